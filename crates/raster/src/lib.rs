@@ -1,0 +1,149 @@
+//! fixedgl's back end: clipping (GL 2.1 §2.12), rasterization of points, lines and polygons
+//! (§3.3–3.5) by llvmpipe's rules, per-fragment operations (§4.1) and the framebuffer (§4.2).
+//!
+//! This crate knows nothing about GL API state. The `gl` crate hands it clip-space vertices with
+//! a flat array of varyings and a [`Shader`] that turns interpolated varyings into a colour; the
+//! meaning of the varyings (colours, eye-space normals for per-pixel lighting, …) is the
+//! shader's business. Flat shading is done by the caller: it copies the provoking vertex's
+//! varyings into every vertex of the primitive before handing it over.
+//!
+//! The exactness target is `../shared/reference/mesa-behaviour.md` §4 (llvmpipe, Mesa 22.3.6).
+
+pub mod clip;
+pub mod fragment;
+pub mod framebuffer;
+pub mod line;
+pub mod point;
+pub mod triangle;
+
+pub use framebuffer::{ColorFormat, Framebuffer};
+
+/// Largest number of varyings a vertex carries.
+pub const MAX_VARYINGS: usize = 24;
+
+/// A vertex after transform and lighting: clip-space position plus varyings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Vertex {
+    /// Clip coordinates (x, y, z, w).
+    pub clip: [f32; 4],
+    /// Varyings; only the first [`RasterState::num_varyings`] are interpolated.
+    pub var: [f32; MAX_VARYINGS],
+}
+
+impl Default for Vertex {
+    fn default() -> Self {
+        Vertex { clip: [0.0, 0.0, 0.0, 1.0], var: [0.0; MAX_VARYINGS] }
+    }
+}
+
+/// Depth comparison (GL 2.1 §4.1.5, glDepthFunc; also glAlphaFunc).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CompareFunc {
+    Never,
+    Less,
+    Equal,
+    Lequal,
+    Greater,
+    Notequal,
+    Gequal,
+    Always,
+}
+
+/// Which polygon faces are culled (glCullFace).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CullFace {
+    Front,
+    Back,
+    FrontAndBack,
+}
+
+/// Blend factors (GL 2.1 §4.1.8, table 4.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BlendFactor {
+    Zero,
+    One,
+    SrcColor,
+    OneMinusSrcColor,
+    DstColor,
+    OneMinusDstColor,
+    SrcAlpha,
+    OneMinusSrcAlpha,
+    DstAlpha,
+    OneMinusDstAlpha,
+    SrcAlphaSaturate,
+}
+
+/// Window rectangle in GL window coordinates (origin bottom-left).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Rect {
+    pub x: i32,
+    pub y: i32,
+    pub width: i32,
+    pub height: i32,
+}
+
+/// Everything the back end needs besides the primitive itself.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RasterState {
+    /// glViewport.
+    pub viewport: Rect,
+    /// glDepthRange (n, f), already clamped to [0, 1].
+    pub depth_range: (f32, f32),
+    /// GL_DEPTH_TEST enabled (and a depth buffer present).
+    pub depth_test: bool,
+    pub depth_func: CompareFunc,
+    /// glDepthMask.
+    pub depth_mask: bool,
+    /// glColorMask (r, g, b, a).
+    pub color_mask: [bool; 4],
+    /// GL_SCISSOR_TEST with glScissor's rectangle, or None.
+    pub scissor: Option<Rect>,
+    /// GL_BLEND with glBlendFunc (src, dst), or None.
+    pub blend: Option<(BlendFactor, BlendFactor)>,
+    /// GL_ALPHA_TEST with glAlphaFunc, or None.
+    pub alpha_test: Option<(CompareFunc, f32)>,
+    /// GL_CULL_FACE with glCullFace, or None.
+    pub cull: Option<CullFace>,
+    /// glFrontFace(GL_CCW).
+    pub front_ccw: bool,
+    /// glPointSize.
+    pub point_size: f32,
+    /// glLineWidth.
+    pub line_width: f32,
+    /// How many leading entries of [`Vertex::var`] are interpolated.
+    pub num_varyings: usize,
+    /// Clamp the shaded colour to [0, 1] before the fragment operations
+    /// (GL_CLAMP_FRAGMENT_COLOR; always on for fixed-point buffers).
+    pub clamp_fragment: bool,
+}
+
+impl Default for RasterState {
+    fn default() -> Self {
+        RasterState {
+            viewport: Rect { x: 0, y: 0, width: 0, height: 0 },
+            depth_range: (0.0, 1.0),
+            depth_test: false,
+            depth_func: CompareFunc::Less,
+            depth_mask: true,
+            color_mask: [true; 4],
+            scissor: None,
+            blend: None,
+            alpha_test: None,
+            cull: None,
+            front_ccw: true,
+            point_size: 1.0,
+            line_width: 1.0,
+            num_varyings: 0,
+            clamp_fragment: true,
+        }
+    }
+}
+
+/// Turns interpolated varyings into a fragment colour (the fixed-function "fragment program":
+/// colour sum for Gouraud, the lighting equation for per-pixel Phong).
+pub trait Shader: Sync {
+    /// `front_facing` is the window-space facing of the polygon (always true for points and
+    /// lines); `var` holds the interpolated varyings, `num_varyings` long. Returns RGBA,
+    /// unclamped.
+    fn shade(&self, front_facing: bool, var: &[f32]) -> [f32; 4];
+}
