@@ -1,0 +1,21 @@
+/* clause: GL 2.1 §2.14.1 attenuation with kc, kl and kq together (kc=0.5, kl=0.2, kq=0.05, d = 0.5 .. 8); mesa-behaviour.md §1.2 */
+#include "light_common.h"
+int main(int argc, char **argv) {
+    case_begin(argc, argv, 64, 64);
+    lc_grid(4, 4, 16);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    lc_black_material();
+    lc_mat4(GL_FRONT, GL_DIFFUSE, 1.0f, 0.8f, 0.5f, 1);
+    lc_light4(GL_LIGHT0, GL_POSITION, 0, 0, 0, 1); /* positional, at the eye */
+    lc_prepare();
+    glNormal3f(0, 0, 1);
+    for (int i = 0; i < 16; i++) {
+        float d = 0.5f + 0.5f * i;
+        glLightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 0.5f);
+        glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.2f);
+        glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.05f);
+        lc_cell(i % 4, i / 4, 0, 0, -d, 1, 0);
+    }
+    return case_finish();
+}

@@ -1,0 +1,17 @@
+/* clause: GL 2.1 §2.14.1 attenuation 1/(kc+kl·d+kq·d²), quadratic term kq alone; mesa-behaviour.md §1.2 */
+#include "light_common.h"
+int main(int argc, char **argv) {
+    case_begin(argc, argv, 64, 64);
+    lc_grid(4, 4, 16);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    lc_black_material();
+    lc_mat4(GL_FRONT, GL_DIFFUSE, 1, 1, 1, 1);
+    lc_light4(GL_LIGHT0, GL_POSITION, 0, 0, 0, 1); /* at the eye */
+    glLightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 0.0f);
+    glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.25f);
+    lc_prepare();
+    glNormal3f(0, 0, 1);
+    for (int i = 0; i < 16; i++) lc_cell(i % 4, i / 4, 0, 0, -(1.0f + 0.35f * i), 1, 0); /* d = 1 .. 6.25 */
+    return case_finish();
+}

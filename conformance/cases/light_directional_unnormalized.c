@@ -1,0 +1,19 @@
+/* clause: GL 2.1 §2.14.1 directional light direction is normalized: (0,0,9,0) = (0,0,1,0); left half (0,9,9,0)-lit sphere, right (0,1,1,0); mesa-behaviour.md §1.2 */
+#include "light_common.h"
+int main(int argc, char **argv) {
+    case_begin(argc, argv, 64, 64);
+    lc_sphere_view();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    lc_black_material();
+    lc_mat4(GL_FRONT, GL_DIFFUSE, 0.9f, 0.8f, 0.6f, 1);
+    lc_mat4(GL_FRONT, GL_SPECULAR, 0.6f, 0.6f, 0.6f, 1);
+    glMaterialf(GL_FRONT, GL_SHININESS, 16.0f);
+    glViewport(0, 0, 32, 64);
+    lc_light4(GL_LIGHT0, GL_POSITION, 0, 9, 9, 0);
+    lc_sphere_at3(1.0f);
+    glViewport(32, 0, 32, 64);
+    lc_light4(GL_LIGHT0, GL_POSITION, 0, 1, 1, 0);
+    lc_sphere_at3(1.0f);
+    return case_finish();
+}

@@ -1,0 +1,15 @@
+/* clause: GL 2.1 §2.14.1 directional light (w=0): L = normalize(P.xyz), the same at every vertex; mesa-behaviour.md §1.2 */
+#include "light_common.h"
+int main(int argc, char **argv) {
+    case_begin(argc, argv, 64, 64);
+    lc_sphere_view();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    lc_black_material();
+    lc_mat4(GL_FRONT, GL_DIFFUSE, 0.9f, 0.8f, 0.6f, 1);
+    lc_mat4(GL_FRONT, GL_SPECULAR, 0.6f, 0.6f, 0.6f, 1);
+    glMaterialf(GL_FRONT, GL_SHININESS, 16.0f);
+    lc_light4(GL_LIGHT0, GL_POSITION, 0.8f, 0.8f, 1.8f, 0); /* same xyz as light_positional_w1 relative to the centre, but w=0 */
+    lc_sphere_at3(1.0f);
+    return case_finish();
+}

@@ -1,0 +1,18 @@
+/* clause: GL 2.1 §2.14.1 positional light with w=2: position (1.6,1.6,-2.4,2) acts as (0.8,0.8,-1.2); mesa-behaviour.md §1.2 */
+#include "light_common.h"
+int main(int argc, char **argv) {
+    case_begin(argc, argv, 64, 64);
+    lc_sphere_view();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    lc_black_material();
+    lc_mat4(GL_FRONT, GL_DIFFUSE, 0.9f, 0.8f, 0.6f, 1);
+    lc_mat4(GL_FRONT, GL_SPECULAR, 0.6f, 0.6f, 0.6f, 1);
+    glMaterialf(GL_FRONT, GL_SHININESS, 16.0f);
+    lc_light4(GL_LIGHT0, GL_POSITION, 1.6f, 1.6f, -2.4f, 2); /* compare light_positional_w1 */
+    GLfloat p[4];
+    glGetLightfv(GL_LIGHT0, GL_POSITION, p);
+    lc_print("position", p, 4);
+    lc_sphere_at3(1.0f);
+    return case_finish();
+}

@@ -1,0 +1,15 @@
+/* clause: GL 2.1 §2.14.1 specular exponent at its maximum, shininess 128 (tight highlight over diffuse); mesa-behaviour.md §1.2 */
+#include "light_common.h"
+int main(int argc, char **argv) {
+    case_begin(argc, argv, 64, 64);
+    lc_sphere_view();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    lc_black_material();
+    lc_light4(GL_LIGHT0, GL_POSITION, 0.3f, 0.4f, 1, 0);
+    lc_mat4(GL_FRONT, GL_DIFFUSE, 0.2f, 0.2f, 0.6f, 1);
+    lc_mat4(GL_FRONT, GL_SPECULAR, 1, 1, 1, 1);
+    glMaterialf(GL_FRONT, GL_SHININESS, 128.0f);
+    lc_sphere_at3(1.0f);
+    return case_finish();
+}
