@@ -147,7 +147,8 @@ static void lc_prepare_identity(void) {
 /* Draws cell (col,row) (row 0 at the top) whose provoking vertex is the object point (x,y,z,w), with the
  * current normal; if colour is not NULL, glColor4fv(colour) is issued before every vertex inside Begin/End.
  * back != 0 winds the cell clockwise (back-facing). Leaves the matrix mode as GL_MODELVIEW. */
-static void lc_cell_c(int col, int row, float x, float y, float z, float w, int back, const float *colour) {
+static void lc_cell_full(int col, int row, float x, float y, float z, float w, int back, const float *colour,
+                         const float *ncorner, const float *ncentre) {
     int W = lc_cols * lc_cs, H = lc_rows * lc_cs;
     double x0 = col * lc_cs, y0 = (lc_rows - 1 - row) * lc_cs;
     double cx = x0 + lc_cs * 0.5 + 0.25, cy = y0 + lc_cs * 0.5 + 0.125;
@@ -174,12 +175,22 @@ static void lc_cell_c(int col, int row, float x, float y, float z, float w, int 
         for (int v = 0; v < 2; v++) {
             float dx = (float)((cxs[idx[v]] - cx) * 2.0 / W), dy = (float)((cys[idx[v]] - cy) * 2.0 / H);
             if (colour) glColor4fv(colour);
+            if (ncorner) glNormal3fv(ncorner);
             glVertex4f((float)(ox + dx) * w, (float)(oy + dy) * w, z, w);
         }
         if (colour) glColor4fv(colour);
+        if (ncentre) glNormal3fv(ncentre);
         glVertex4f(x, y, z, w);
     }
     glEnd();
+}
+static void lc_cell_c(int col, int row, float x, float y, float z, float w, int back, const float *colour) {
+    lc_cell_full(col, row, x, y, z, w, back, colour, NULL, NULL);
+}
+/* As lc_cell, but the corners get normal ncorner and the provoking vertex ncentre (issued inside Begin/End). */
+static void lc_cell_nn(int col, int row, float x, float y, float z, float w, int back, const float *ncorner,
+                       const float *ncentre) {
+    lc_cell_full(col, row, x, y, z, w, back, NULL, ncorner, ncentre);
 }
 static void lc_cell(int col, int row, float x, float y, float z, float w, int back) {
     lc_cell_c(col, row, x, y, z, w, back, NULL);

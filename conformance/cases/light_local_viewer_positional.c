@@ -1,0 +1,16 @@
+/* clause: GL 2.1 §2.14.1 local viewer with a positional light: both L and the eye vector vary per vertex; mesa-behaviour.md §1.2 */
+#include "light_common.h"
+int main(int argc, char **argv) {
+    case_begin(argc, argv, 64, 64);
+    lc_sphere_view();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    lc_black_material();
+    lc_mat4(GL_FRONT, GL_DIFFUSE, 0.3f, 0.3f, 0.5f, 1);
+    lc_mat4(GL_FRONT, GL_SPECULAR, 0.9f, 0.9f, 0.9f, 1);
+    glMaterialf(GL_FRONT, GL_SHININESS, 24.0f);
+    lc_light4(GL_LIGHT0, GL_POSITION, -1.5f, 1.0f, -1.0f, 1);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
+    lc_sphere_at3(1.0f);
+    return case_finish();
+}
