@@ -1,1 +1,288 @@
 //! Homogeneous clipping against the six frustum planes (GL 2.1 §2.12), no guard band.
+//!
+//! Follows gallium's draw_pipe_clip.c as mesa-behaviour.md §4.1 describes it: Sutherland–
+//! Hodgman against the planes in draw's order (w−x, w+x, w−y, w+y, w+z, w−z), new vertices
+//! computed from the inside vertex (`inside + t·(outside − inside)`,
+//! `t = dp_in / (dp_in − dp_out)`), every varying interpolated in clip space (which is
+//! perspective-correct), NaN/∞ distances discard the primitive. Lines clip parametrically
+//! from both ends; points are kept or dropped by their centre.
+
+use crate::{Vertex, MAX_VARYINGS};
+
+/// The clip planes as (a, b, c, d) on (x, y, z, w), in gallium draw's order
+/// (draw_context.c: plane 4 is z ≥ −w, plane 5 z ≤ w).
+pub const CLIP_PLANES: [[f32; 4]; 6] = [
+    [-1.0, 0.0, 0.0, 1.0],
+    [1.0, 0.0, 0.0, 1.0],
+    [0.0, -1.0, 0.0, 1.0],
+    [0.0, 1.0, 0.0, 1.0],
+    [0.0, 0.0, 1.0, 1.0],
+    [0.0, 0.0, -1.0, 1.0],
+];
+
+/// Most vertices a triangle can have after clipping against six planes.
+pub const MAX_CLIPPED_VERTICES: usize = 3 + 6;
+
+/// Signed distance of `c` to plane `p` as draw's dot4 computes it in f32.
+#[inline]
+pub fn plane_distance(c: &[f32; 4], p: usize) -> f32 {
+    let q = &CLIP_PLANES[p];
+    c[0] * q[0] + c[1] * q[1] + c[2] * q[2] + c[3] * q[3]
+}
+
+/// Bit i set when the vertex is outside plane i (distance < 0). NaN counts as outside.
+#[inline]
+pub fn clip_mask(c: &[f32; 4]) -> u32 {
+    let mut m = 0;
+    for p in 0..6 {
+        let d = plane_distance(c, p);
+        if d < 0.0 || d.is_nan() {
+            m |= 1 << p;
+        }
+    }
+    m
+}
+
+/// `a + t·(b − a)` on clip position and the first `nv` varyings (draw's LINTERP).
+#[inline]
+fn lerp_vertex(a: &Vertex, b: &Vertex, t: f32, nv: usize) -> Vertex {
+    let mut out = Vertex {
+        clip: [0.0; 4],
+        var: [0.0; MAX_VARYINGS],
+    };
+    for k in 0..4 {
+        out.clip[k] = a.clip[k] + t * (b.clip[k] - a.clip[k]);
+    }
+    for k in 0..nv.min(MAX_VARYINGS) {
+        out.var[k] = a.var[k] + t * (b.var[k] - a.var[k]);
+    }
+    out
+}
+
+/// A clipped convex polygon (at most [`MAX_CLIPPED_VERTICES`] vertices).
+#[derive(Clone, Debug)]
+pub struct ClippedPolygon {
+    pub verts: [Vertex; MAX_CLIPPED_VERTICES],
+    pub len: usize,
+}
+
+impl ClippedPolygon {
+    pub fn as_slice(&self) -> &[Vertex] {
+        &self.verts[..self.len]
+    }
+
+    /// The triangles of the polygon as draw's emit_poly produces them for the last-vertex
+    /// provoking convention: (v[i−1], v[i], v[0]) for i = 2..n.
+    pub fn fan(&self) -> impl Iterator<Item = [&Vertex; 3]> + '_ {
+        (2..self.len).map(move |i| [&self.verts[i - 1], &self.verts[i], &self.verts[0]])
+    }
+}
+
+/// Clips a triangle. Returns None when it is entirely outside or a distance is NaN/∞;
+/// an unclipped triangle comes back as its three vertices unchanged. `nv` varyings are
+/// interpolated.
+pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
+    let masks = [
+        clip_mask(&v[0].clip),
+        clip_mask(&v[1].clip),
+        clip_mask(&v[2].clip),
+    ];
+    let mut poly = ClippedPolygon {
+        verts: [Vertex::default(); MAX_CLIPPED_VERTICES],
+        len: 3,
+    };
+    poly.verts[0] = *v[0];
+    poly.verts[1] = *v[1];
+    poly.verts[2] = *v[2];
+    let any = masks[0] | masks[1] | masks[2];
+    if any == 0 {
+        return Some(poly);
+    }
+    if masks[0] & masks[1] & masks[2] != 0 {
+        return None;
+    }
+    let mut scratch = [Vertex::default(); MAX_CLIPPED_VERTICES + 1];
+    for p in 0..6 {
+        if any & (1 << p) == 0 {
+            continue;
+        }
+        if poly.len < 3 {
+            return None;
+        }
+        let n = poly.len;
+        let mut out = 0usize;
+        let mut prev = poly.verts[0];
+        let mut dp_prev = plane_distance(&prev.clip, p);
+        if !dp_prev.is_finite() {
+            return None;
+        }
+        for i in 1..=n {
+            let cur = poly.verts[i % n];
+            let dp = plane_distance(&cur.clip, p);
+            if !dp.is_finite() {
+                return None;
+            }
+            if dp_prev >= 0.0 {
+                scratch[out] = prev;
+                out += 1;
+            }
+            if (dp_prev >= 0.0) != (dp >= 0.0) {
+                // mesa-behaviour.md §4.1: from the inside vertex.
+                let (inside, outside, d_in, d_out) = if dp_prev >= 0.0 {
+                    (&prev, &cur, dp_prev, dp)
+                } else {
+                    (&cur, &prev, dp, dp_prev)
+                };
+                let t = d_in / (d_in - d_out);
+                scratch[out] = lerp_vertex(inside, outside, t, nv);
+                out += 1;
+            }
+            prev = cur;
+            dp_prev = dp;
+        }
+        if out > MAX_CLIPPED_VERTICES {
+            return None;
+        }
+        poly.verts[..out].copy_from_slice(&scratch[..out]);
+        poly.len = out;
+    }
+    (poly.len >= 3).then_some(poly)
+}
+
+/// Clips a line segment (draw_pipe_clip.c do_clip_line): the parameters t0 (from v0) and
+/// t1 (from v1) are the largest over the planes each end is outside of; the segment is
+/// dropped when t0 + t1 ≥ 1. A clipped end becomes `v_end + t·(v_other − v_end)`.
+pub fn clip_line(v: [&Vertex; 2], nv: usize) -> Option<[Vertex; 2]> {
+    let m0 = clip_mask(&v[0].clip);
+    let m1 = clip_mask(&v[1].clip);
+    if m0 | m1 == 0 {
+        return Some([*v[0], *v[1]]);
+    }
+    if m0 & m1 != 0 {
+        return None;
+    }
+    let (mut t0, mut t1) = (0.0f32, 0.0f32);
+    for p in 0..6 {
+        if (m0 | m1) & (1 << p) == 0 {
+            continue;
+        }
+        let dp0 = plane_distance(&v[0].clip, p);
+        let dp1 = plane_distance(&v[1].clip, p);
+        if !dp0.is_finite() || !dp1.is_finite() {
+            return None;
+        }
+        if dp1 < 0.0 {
+            t1 = t1.max(dp1 / (dp1 - dp0));
+        }
+        if dp0 < 0.0 {
+            t0 = t0.max(dp0 / (dp0 - dp1));
+        }
+        if t0 + t1 >= 1.0 {
+            return None;
+        }
+    }
+    let a = if m0 != 0 {
+        lerp_vertex(v[0], v[1], t0, nv)
+    } else {
+        *v[0]
+    };
+    let b = if m1 != 0 {
+        lerp_vertex(v[1], v[0], t1, nv)
+    } else {
+        *v[1]
+    };
+    Some([a, b])
+}
+
+/// A point survives clipping when its centre is inside all six planes
+/// (mesa-behaviour.md §4.1: points are clipped by their centre).
+pub fn point_visible(v: &Vertex) -> bool {
+    v.clip.iter().all(|c| c.is_finite()) && clip_mask(&v.clip) == 0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn vtx(x: f32, y: f32, z: f32, w: f32, c: f32) -> Vertex {
+        let mut v = Vertex {
+            clip: [x, y, z, w],
+            ..Default::default()
+        };
+        v.var[0] = c;
+        v
+    }
+
+    #[test]
+    fn inside_triangle_is_unchanged() {
+        let a = vtx(0.0, 0.0, 0.0, 1.0, 0.0);
+        let b = vtx(0.5, 0.0, 0.0, 1.0, 1.0);
+        let c = vtx(0.0, 0.5, 0.0, 1.0, 0.5);
+        let p = clip_triangle([&a, &b, &c], 1).unwrap();
+        assert_eq!(p.as_slice(), &[a, b, c]);
+    }
+
+    #[test]
+    fn fully_outside_is_dropped() {
+        let a = vtx(2.0, 0.0, 0.0, 1.0, 0.0);
+        let b = vtx(3.0, 0.0, 0.0, 1.0, 0.0);
+        let c = vtx(2.0, 0.5, 0.0, 1.0, 0.0);
+        assert!(clip_triangle([&a, &b, &c], 1).is_none());
+    }
+
+    #[test]
+    fn one_vertex_past_right_plane_gives_quad() {
+        // (0,0) (2,0) (0,1): the x = 1 plane cuts edges v0-v1 at (1,0) and v1-v2 at (1,0.5).
+        let a = vtx(0.0, 0.0, 0.0, 1.0, 0.0);
+        let b = vtx(2.0, 0.0, 0.0, 1.0, 1.0);
+        let c = vtx(0.0, 1.0, 0.0, 1.0, 0.0);
+        let p = clip_triangle([&a, &b, &c], 1).unwrap();
+        assert_eq!(p.len, 4);
+        let v = p.as_slice();
+        assert_eq!(v[0].clip, [0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(v[1].clip, [1.0, 0.0, 0.0, 1.0]);
+        assert_eq!(v[1].var[0], 0.5);
+        assert_eq!(v[2].clip, [1.0, 0.5, 0.0, 1.0]);
+        assert_eq!(v[2].var[0], 0.5);
+        assert_eq!(v[3].clip, [0.0, 1.0, 0.0, 1.0]);
+        // Fan from the first vertex, provoking-last order.
+        let tris: Vec<_> = p.fan().map(|t| [t[0].clip, t[1].clip, t[2].clip]).collect();
+        assert_eq!(tris.len(), 2);
+        assert_eq!(tris[0], [v[1].clip, v[2].clip, v[0].clip]);
+        assert_eq!(tris[1], [v[2].clip, v[3].clip, v[0].clip]);
+    }
+
+    #[test]
+    fn near_plane_interpolates_in_clip_space() {
+        // An edge from w=1 (z=0) to w=3 with z = -5 crosses z = -w where z + w = 0.
+        let a = vtx(0.0, 0.0, 0.0, 1.0, 0.0);
+        let b = vtx(0.0, 0.0, -5.0, 3.0, 1.0);
+        let c = vtx(0.5, 0.0, 0.0, 1.0, 0.0);
+        let p = clip_triangle([&a, &b, &c], 1).unwrap();
+        // dp(a) = 1, dp(b) = -2 → t = 1/3 from a.
+        let nv = p.as_slice().iter().find(|v| v.var[0] > 0.0).unwrap();
+        assert!((nv.var[0] - 1.0 / 3.0).abs() < 1e-6);
+        assert!((nv.clip[2] + nv.clip[3]).abs() < 1e-6);
+    }
+
+    #[test]
+    fn line_clipping() {
+        let a = vtx(-3.0, 0.0, 0.0, 1.0, 0.0);
+        let b = vtx(1.0, 0.0, 0.0, 1.0, 1.0);
+        let [p, q] = clip_line([&a, &b], 1).unwrap();
+        assert_eq!(p.clip[0], -1.0);
+        assert_eq!(p.var[0], 0.5);
+        assert_eq!(q, b);
+        let c = vtx(-3.0, 0.0, 0.0, 1.0, 0.0);
+        let d = vtx(-2.0, 5.0, 0.0, 1.0, 0.0);
+        assert!(clip_line([&c, &d], 1).is_none());
+    }
+
+    #[test]
+    fn points_by_centre() {
+        assert!(point_visible(&vtx(1.0, -1.0, 0.0, 1.0, 0.0)));
+        assert!(!point_visible(&vtx(1.0001, 0.0, 0.0, 1.0, 0.0)));
+        assert!(!point_visible(&vtx(0.0, 0.0, 0.0, -1.0, 0.0)));
+        assert!(!point_visible(&vtx(f32::NAN, 0.0, 0.0, 1.0, 0.0)));
+    }
+}

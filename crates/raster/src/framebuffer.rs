@@ -59,15 +59,166 @@ impl Framebuffer {
             ColorFormat::Rgba8 => ColorBuffer::Rgba8(vec![[0; 4]; n]),
             ColorFormat::RgbaF32 => ColorBuffer::RgbaF32(vec![[0.0; 4]; n]),
         };
-        let depth = (depth_bits > 0).then(|| DepthBuffer { bits: depth_bits, values: vec![0; n] });
+        let depth = (depth_bits > 0).then(|| DepthBuffer {
+            bits: depth_bits,
+            values: vec![0; n],
+        });
         let stencil = (stencil_bits > 0).then(|| vec![0; n]);
-        Framebuffer { width, height, color, depth, stencil }
+        Framebuffer {
+            width,
+            height,
+            color,
+            depth,
+            stencil,
+        }
     }
 
     /// Clears the buffers named in `req` inside `scissor` (or everywhere), honouring the
-    /// colour mask for the colour buffer (GL 2.1 §4.2.3).
-    pub fn clear(&mut self, _req: &ClearRequest, _scissor: Option<Rect>, _color_mask: [bool; 4]) {
-        unimplemented!("raster: Framebuffer::clear")
+    /// colour mask for the colour buffer (GL 2.1 §4.2.3). RGBA8 clears store
+    /// lrintf(clamp01(c)·255) (mesa-behaviour.md §3); depth clears store
+    /// round-half-even(d·(2^bits − 1)) computed in double, as llvmpipe does (probe_misc: 0.3 →
+    /// 5033164, 0.65 → 10905190). The depth value is clamped to [0, 1].
+    pub fn clear(&mut self, req: &ClearRequest, scissor: Option<Rect>, color_mask: [bool; 4]) {
+        let (x0, y0, x1, y1) = match self.clip_rect(scissor) {
+            Some(r) => r,
+            None => return,
+        };
+        let w = self.width;
+        if let Some(c) = req.color {
+            match &mut self.color {
+                ColorBuffer::Rgba8(v) => {
+                    let b = c.map(float_to_unorm8);
+                    for y in y0..y1 {
+                        for p in &mut v[y * w + x0..y * w + x1] {
+                            for k in 0..4 {
+                                if color_mask[k] {
+                                    p[k] = b[k];
+                                }
+                            }
+                        }
+                    }
+                }
+                ColorBuffer::RgbaF32(v) => {
+                    for y in y0..y1 {
+                        for p in &mut v[y * w + x0..y * w + x1] {
+                            for k in 0..4 {
+                                if color_mask[k] {
+                                    p[k] = c[k];
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        if let (Some(d), Some(db)) = (req.depth, self.depth.as_mut()) {
+            let z = clear_depth_to_fixed(d, db.bits);
+            for y in y0..y1 {
+                db.values[y * w + x0..y * w + x1].fill(z);
+            }
+        }
+        if let (Some(s), Some(sb)) = (req.stencil, self.stencil.as_mut()) {
+            for y in y0..y1 {
+                sb[y * w + x0..y * w + x1].fill(s);
+            }
+        }
+    }
+
+    /// The framebuffer rectangle (x0, y0, x1, y1), exclusive upper bounds, intersected with
+    /// `scissor`; None when empty.
+    fn clip_rect(&self, scissor: Option<Rect>) -> Option<(usize, usize, usize, usize)> {
+        let (mut x0, mut y0, mut x1, mut y1) = (0i64, 0i64, self.width as i64, self.height as i64);
+        if let Some(s) = scissor {
+            x0 = x0.max(s.x as i64);
+            y0 = y0.max(s.y as i64);
+            x1 = x1.min(s.x as i64 + s.width.max(0) as i64);
+            y1 = y1.min(s.y as i64 + s.height.max(0) as i64);
+        }
+        (x0 < x1 && y0 < y1).then_some((x0 as usize, y0 as usize, x1 as usize, y1 as usize))
+    }
+
+    /// The colour buffer's format.
+    pub fn format(&self) -> ColorFormat {
+        match self.color {
+            ColorBuffer::Rgba8(_) => ColorFormat::Rgba8,
+            ColorBuffer::RgbaF32(_) => ColorFormat::RgbaF32,
+        }
+    }
+
+    /// Depth buffer bits (0 without a depth buffer).
+    pub fn depth_bits(&self) -> u32 {
+        self.depth.as_ref().map_or(0, |d| d.bits)
+    }
+
+    /// The RGBA8 value at (x, y); float buffers convert as lrintf(clamp01(c)·255).
+    pub fn rgba8_at(&self, x: usize, y: usize) -> [u8; 4] {
+        let i = y * self.width + x;
+        match &self.color {
+            ColorBuffer::Rgba8(v) => v[i],
+            ColorBuffer::RgbaF32(v) => v[i].map(float_to_unorm8),
+        }
+    }
+
+    /// Reads the pixels of `rect` (clipped to the framebuffer; pixels outside read as zero)
+    /// as RGBA8, bottom row first, as glReadPixels(GL_RGBA, GL_UNSIGNED_BYTE) does.
+    pub fn read_rgba8(&self, rect: Rect) -> Vec<[u8; 4]> {
+        self.read_rect(rect, [0; 4], |x, y| self.rgba8_at(x, y))
+    }
+
+    /// Reads `rect` as RGBA floats (RGBA8 converted as c / 255), bottom row first.
+    pub fn read_rgba_f32(&self, rect: Rect) -> Vec<[f32; 4]> {
+        self.read_rect(rect, [0.0; 4], |x, y| self.color_at(x, y))
+    }
+
+    /// The stored depth integer at (x, y), or None without a depth buffer.
+    pub fn depth_raw_at(&self, x: usize, y: usize) -> Option<u32> {
+        self.depth.as_ref().map(|d| d.values[y * self.width + x])
+    }
+
+    /// The depth at (x, y) normalized to [0, 1] (value / (2^bits − 1)), or None.
+    pub fn depth_at(&self, x: usize, y: usize) -> Option<f32> {
+        self.depth
+            .as_ref()
+            .map(|d| (d.values[y * self.width + x] as f64 / ((1u64 << d.bits) - 1) as f64) as f32)
+    }
+
+    /// Reads `rect` of the depth buffer as raw integers, bottom row first (None without one).
+    pub fn read_depth_raw(&self, rect: Rect) -> Option<Vec<u32>> {
+        self.depth.as_ref()?;
+        Some(self.read_rect(rect, 0, |x, y| self.depth_raw_at(x, y).unwrap_or(0)))
+    }
+
+    /// Reads `rect` of the depth buffer normalized to [0, 1], bottom row first.
+    pub fn read_depth_f32(&self, rect: Rect) -> Option<Vec<f32>> {
+        self.depth.as_ref()?;
+        Some(self.read_rect(rect, 0.0, |x, y| self.depth_at(x, y).unwrap_or(0.0)))
+    }
+
+    /// The colour buffer as RGBA8 bytes, top row first (for PNG output).
+    pub fn rgba8_top_row_first(&self) -> Vec<u8> {
+        let mut out = Vec::with_capacity(self.width * self.height * 4);
+        for y in (0..self.height).rev() {
+            for x in 0..self.width {
+                out.extend_from_slice(&self.rgba8_at(x, y));
+            }
+        }
+        out
+    }
+
+    fn read_rect<T: Copy>(&self, rect: Rect, zero: T, f: impl Fn(usize, usize) -> T) -> Vec<T> {
+        let (w, h) = (rect.width.max(0) as usize, rect.height.max(0) as usize);
+        let mut out = Vec::with_capacity(w * h);
+        for j in 0..h as i64 {
+            for i in 0..w as i64 {
+                let (x, y) = (rect.x as i64 + i, rect.y as i64 + j);
+                if x >= 0 && y >= 0 && (x as usize) < self.width && (y as usize) < self.height {
+                    out.push(f(x as usize, y as usize));
+                } else {
+                    out.push(zero);
+                }
+            }
+        }
+        out
     }
 
     /// The colour at window position (x, y) as floats (RGBA8 converted as c / 255).
@@ -78,4 +229,27 @@ impl Framebuffer {
             ColorBuffer::RgbaF32(v) => v[i],
         }
     }
+}
+
+/// Float → unorm8 at the colour-buffer write: lrintf(clamp01(c)·255) in f32, round half to
+/// even (mesa-behaviour.md §3). NaN maps to 0.
+pub fn float_to_unorm8(c: f32) -> u8 {
+    let c = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
+    (c * 255.0).round_ties_even() as u8
+}
+
+/// A fragment's window depth → the stored integer of a `bits`-bit depth buffer, as llvmpipe
+/// converts it: round-half-even(z·(2^bits − 1)) in f32, z clamped to [0, 1]
+/// (mesa-behaviour.md §3: 0.25 → 0x400000, 0.5 → 0x800000 for 24 bits).
+pub fn depth_to_fixed(z: f32, bits: u32) -> u32 {
+    let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
+    let max = ((1u64 << bits) - 1) as f32;
+    ((z * max).round_ties_even() as u64).min((1u64 << bits) - 1) as u32
+}
+
+/// The glClearDepth value → the stored integer: round-half-even(d·(2^bits − 1)) in double.
+pub fn clear_depth_to_fixed(d: f64, bits: u32) -> u32 {
+    let d = if d.is_nan() { 0.0 } else { d.clamp(0.0, 1.0) };
+    let max = ((1u64 << bits) - 1) as f64;
+    (d * max).round_ties_even() as u32
 }

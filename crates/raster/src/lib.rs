@@ -17,6 +17,9 @@ pub mod point;
 pub mod triangle;
 
 pub use framebuffer::{ColorFormat, Framebuffer};
+pub use line::draw_line;
+pub use point::draw_point;
+pub use triangle::draw_triangle;
 
 /// Largest number of varyings a vertex carries.
 pub const MAX_VARYINGS: usize = 24;
@@ -32,7 +35,10 @@ pub struct Vertex {
 
 impl Default for Vertex {
     fn default() -> Self {
-        Vertex { clip: [0.0, 0.0, 0.0, 1.0], var: [0.0; MAX_VARYINGS] }
+        Vertex {
+            clip: [0.0, 0.0, 0.0, 1.0],
+            var: [0.0; MAX_VARYINGS],
+        }
     }
 }
 
@@ -120,7 +126,12 @@ pub struct RasterState {
 impl Default for RasterState {
     fn default() -> Self {
         RasterState {
-            viewport: Rect { x: 0, y: 0, width: 0, height: 0 },
+            viewport: Rect {
+                x: 0,
+                y: 0,
+                width: 0,
+                height: 0,
+            },
             depth_range: (0.0, 1.0),
             depth_test: false,
             depth_func: CompareFunc::Less,
@@ -146,4 +157,61 @@ pub trait Shader: Sync {
     /// lines); `var` holds the interpolated varyings, `num_varyings` long. Returns RGBA,
     /// unclamped.
     fn shade(&self, front_facing: bool, var: &[f32]) -> [f32; 4];
+}
+
+/// A vertex after the perspective divide and the viewport transform (GL 2.1 §2.11.1), in GL
+/// window coordinates (y up). Computed in f32 as the gallium draw module does
+/// (mesa-behaviour.md §4.1): `x_w = x_c·(1/w_c)·(w/2) + (x + w/2)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WindowVertex {
+    pub x: f32,
+    pub y: f32,
+    /// Window depth z_w = z_ndc·(f−n)/2 + (f+n)/2.
+    pub z: f32,
+    /// 1 / w_clip.
+    pub inv_w: f32,
+    pub var: [f32; MAX_VARYINGS],
+}
+
+impl RasterState {
+    /// The viewport transform of a clip-space vertex (mesa-behaviour.md §4.1).
+    pub fn to_window(&self, v: &Vertex) -> WindowVertex {
+        let vp = self.viewport;
+        let (sx, tx) = (vp.width as f32 * 0.5, vp.x as f32 + vp.width as f32 * 0.5);
+        let (sy, ty) = (vp.height as f32 * 0.5, vp.y as f32 + vp.height as f32 * 0.5);
+        let (n, f) = self.depth_range;
+        let (sz, tz) = ((f - n) * 0.5, n + (f - n) * 0.5);
+        let inv_w = 1.0 / v.clip[3];
+        WindowVertex {
+            x: v.clip[0] * inv_w * sx + tx,
+            y: v.clip[1] * inv_w * sy + ty,
+            z: v.clip[2] * inv_w * sz + tz,
+            inv_w,
+            var: v.var,
+        }
+    }
+
+    /// The window y of a clip-space vertex in gallium's y-down space for a framebuffer of
+    /// `fb_height` rows (OSMesa renders Y_0_TOP; mesa-behaviour.md §4.1). Points and lines
+    /// apply llvmpipe's rules in this space.
+    pub fn window_y_down(&self, v: &Vertex, fb_height: usize) -> f32 {
+        let vp = self.viewport;
+        let half = vp.height as f32 * 0.5;
+        let ty = fb_height as f32 - (vp.y as f32 + half);
+        v.clip[1] * (1.0 / v.clip[3]) * -half + ty
+    }
+
+    /// The pixel rectangle fragments may be written to: the framebuffer intersected with the
+    /// scissor box, as (x0, y0, x1, y1) with exclusive upper bounds; None when empty.
+    pub fn draw_region(&self, fb: &Framebuffer) -> Option<(i32, i32, i32, i32)> {
+        let (mut x0, mut y0) = (0i32, 0i32);
+        let (mut x1, mut y1) = (fb.width as i32, fb.height as i32);
+        if let Some(s) = self.scissor {
+            x0 = x0.max(s.x);
+            y0 = y0.max(s.y);
+            x1 = x1.min(s.x.saturating_add(s.width.max(0)));
+            y1 = y1.min(s.y.saturating_add(s.height.max(0)));
+        }
+        (x0 < x1 && y0 < y1).then_some((x0, y0, x1, y1))
+    }
 }

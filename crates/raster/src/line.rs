@@ -1,8 +1,283 @@
 //! Line rasterization (GL 2.1 §3.4) by llvmpipe's rules (mesa-behaviour.md §4.4).
+//!
+//! A port of llvmpipe's `try_setup_line` (lp_setup_line.c, non-rectangular lines): the
+//! segment becomes a parallelogram, ±width/2 in y for x-major lines and in x for y-major
+//! ones (width = round(lineWidth), at least 1), after moving the end points by the
+//! "diamond exit" tests so that the first pixel is drawn and the last one is not. The
+//! tests run in f32 in gallium's y-down window space (OSMesa renders Y_0_TOP, with
+//! `bottom_edge_rule`); the parallelogram is then flipped to GL window coordinates and
+//! covered with the same edge functions and tie rule as triangles. Each segment stands
+//! alone: the end rule is what keeps strip joints from being drawn twice.
+//!
+//! Varyings follow llvmpipe's "wide-lines formula": they vary along the major axis only,
+//! perspective-correctly; depth varies linearly along it.
 
-use crate::{Framebuffer, RasterState, Shader, Vertex};
+use crate::clip::clip_line;
+use crate::fragment::FragmentOps;
+use crate::triangle::{Coverage, MAX_FIXED_COORD};
+use crate::{Framebuffer, RasterState, Shader, Vertex, MAX_VARYINGS};
+
+/// llvmpipe's `subpixel_snap`: `iround(256·a)`.
+#[inline]
+fn subpixel_snap(a: f32) -> Option<i64> {
+    let s = (a * 256.0).round_ties_even();
+    (s.is_finite() && s.abs() < MAX_FIXED_COORD as f32).then_some(s as i64)
+}
+
+/// llvmpipe's `sign`: true for x ≥ 0.
+#[inline]
+fn sign(x: f32) -> bool {
+    x >= 0.0
+}
+
+#[inline]
+fn fracf(f: f32) -> f32 {
+    f - f.floor()
+}
+
+/// The parallelogram of a line from `(x1, y1)` to `(x2, y2)` in y-down window coordinates,
+/// as four fixed-point vertices (y-down), exactly as llvmpipe's try_setup_line computes
+/// them. None for zero-length or non-finite lines.
+pub fn line_parallelogram(
+    x1: f32,
+    y1: f32,
+    x2: f32,
+    y2: f32,
+    line_width: f32,
+) -> Option<([i64; 4], [i64; 4])> {
+    let dx = x1 - x2;
+    let dy = y1 - y2;
+    let area = dx * dx + dy * dy;
+    if area == 0.0 || !area.is_finite() {
+        return None;
+    }
+    let pixel_offset = 0.5f32;
+    let width = line_width.max(1.0);
+    let (mut x_offset, mut y_offset) = (0.0f32, 0.0f32);
+    let (mut x_offset_end, mut y_offset_end) = (0.0f32, 0.0f32);
+    let x1diff = x1 - x1.floor() - 0.5;
+    let y1diff = y1 - y1.floor() - 0.5;
+    let mut x2diff = x2 - x2.floor() - 0.5;
+    let mut y2diff = y2 - y2.floor() - 0.5;
+    let fixed_width = (width.min(1.0e6).round_ties_even() as i64) * 256;
+    // After the swap below, (a) is the parallelogram's first end and (b) its second.
+    let (ax, ay, bx, by);
+    let (xs, ys);
+    if dx.abs() >= dy.abs() {
+        // x-major
+        let dydx = dy / dx;
+        if y2diff == -0.5 && dy < 0.0 {
+            y2diff = 0.5;
+        }
+        let draw_start = if x1diff.abs() + y1diff.abs() < 0.5 {
+            true
+        } else if sign(x1diff) == sign(-dx) {
+            false
+        } else if sign(-y1diff) != sign(dy) {
+            true
+        } else {
+            let yintersect = fracf(y1) + x1diff * dydx;
+            yintersect < 1.0 && yintersect > 0.0
+        };
+        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 {
+            false
+        } else if sign(x2diff) != sign(-dx) {
+            false
+        } else if sign(-y2diff) == sign(dy) {
+            true
+        } else {
+            let yintersect = fracf(y2) + x2diff * dydx;
+            yintersect < 1.0 && yintersect > 0.0
+        };
+        if dx < 0.0 {
+            // v2 is to the right of v1: swap.
+            (ax, ay, bx, by) = (x2, y2, x1, y1);
+            let will_draw_start = x1diff <= 0.0;
+            if will_draw_start != draw_start {
+                x_offset_end = -x1diff - 0.5;
+                y_offset_end = x_offset_end * dydx;
+            }
+            let will_draw_end = x2diff > 0.0;
+            if will_draw_end != draw_end {
+                x_offset = -x2diff - 0.5;
+                y_offset = x_offset * dydx;
+            }
+        } else {
+            (ax, ay, bx, by) = (x1, y1, x2, y2);
+            let will_draw_start = x1diff > 0.0;
+            if will_draw_start != draw_start {
+                x_offset = -x1diff + 0.5;
+                y_offset = x_offset * dydx;
+            }
+            let will_draw_end = x2diff <= 0.0;
+            if will_draw_end != draw_end {
+                x_offset_end = -x2diff + 0.5;
+                y_offset_end = x_offset_end * dydx;
+            }
+        }
+        let xa = subpixel_snap(ax + x_offset - pixel_offset)?;
+        let xb = subpixel_snap(bx + x_offset_end - pixel_offset)?;
+        let ya = subpixel_snap(ay + y_offset - pixel_offset)?;
+        let yb = subpixel_snap(by + y_offset_end - pixel_offset)?;
+        xs = [xa, xb, xb, xa];
+        ys = [
+            ya - fixed_width / 2,
+            yb - fixed_width / 2,
+            yb + fixed_width / 2,
+            ya + fixed_width / 2,
+        ];
+    } else {
+        // y-major
+        let dxdy = dx / dy;
+        if x2diff == -0.5 && dx < 0.0 {
+            x2diff = 0.5;
+        }
+        let draw_start = if x1diff.abs() + y1diff.abs() < 0.5 {
+            true
+        } else if sign(-y1diff) == sign(dy) {
+            false
+        } else if sign(x1diff) != sign(-dx) {
+            true
+        } else {
+            let xintersect = fracf(x1) + y1diff * dxdy;
+            xintersect < 1.0 && xintersect > 0.0
+        };
+        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 {
+            false
+        } else if sign(-y2diff) != sign(dy) {
+            false
+        } else if sign(x2diff) == sign(-dx) {
+            true
+        } else {
+            let xintersect = fracf(x2) + y2diff * dxdy;
+            xintersect < 1.0 && xintersect >= 0.0
+        };
+        if dy > 0.0 {
+            // v2 is above v1 (y down): swap. bottom_edge_rule is set.
+            (ax, ay, bx, by) = (x2, y2, x1, y1);
+            let will_draw_start = y1diff >= 0.0;
+            let will_draw_end = y2diff < 0.0;
+            if will_draw_start != draw_start {
+                y_offset_end = -y1diff + 0.5;
+                x_offset_end = y_offset_end * dxdy;
+            }
+            if will_draw_end != draw_end {
+                y_offset = -y2diff + 0.5;
+                x_offset = y_offset * dxdy;
+            }
+        } else {
+            (ax, ay, bx, by) = (x1, y1, x2, y2);
+            let will_draw_start = y1diff < 0.0;
+            let will_draw_end = y2diff >= 0.0;
+            if will_draw_start != draw_start {
+                y_offset = -y1diff - 0.5;
+                x_offset = y_offset * dxdy;
+            }
+            if will_draw_end != draw_end {
+                y_offset_end = -y2diff - 0.5;
+                x_offset_end = y_offset_end * dxdy;
+            }
+        }
+        let xa = subpixel_snap(ax + x_offset - pixel_offset)?;
+        let xb = subpixel_snap(bx + x_offset_end - pixel_offset)?;
+        let ya = subpixel_snap(ay + y_offset - pixel_offset)?;
+        let yb = subpixel_snap(by + y_offset_end - pixel_offset)?;
+        xs = [
+            xa - fixed_width / 2,
+            xb - fixed_width / 2,
+            xb + fixed_width / 2,
+            xa + fixed_width / 2,
+        ];
+        ys = [ya, yb, yb, ya];
+    }
+    Some((xs, ys))
+}
 
 /// Clips and rasterizes one line segment given in clip coordinates.
-pub fn draw_line(_fb: &mut Framebuffer, _st: &RasterState, _sh: &dyn Shader, _v: [&Vertex; 2]) {
-    unimplemented!("raster: draw_line")
+pub fn draw_line(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: [&Vertex; 2]) {
+    let nv = st.num_varyings.min(MAX_VARYINGS);
+    let Some([c0, c1]) = clip_line(v, nv) else {
+        return;
+    };
+    let Some(region) = st.draw_region(fb) else {
+        return;
+    };
+    let w0 = st.to_window(&c0);
+    let w1 = st.to_window(&c1);
+    let yd0 = st.window_y_down(&c0, fb.height);
+    let yd1 = st.window_y_down(&c1, fb.height);
+    let Some((xs, ys_down)) = line_parallelogram(w0.x, yd0, w1.x, yd1, st.line_width) else {
+        return;
+    };
+    // y-down fixed → GL fixed: sample row j_d ↔ GL row H−1−j_d.
+    let flip = (fb.height as i64 - 1) * 256;
+    let ys = ys_down.map(|y| flip - y);
+    let Some((cov, _)) = Coverage::new(&xs, &ys) else {
+        return;
+    };
+
+    // Interpolation along the major axis (lp_setup_line.c linear_coef/perspective_coef with
+    // the wide-lines dx/dy), evaluated in f64.
+    let x_major = (w0.x - w1.x).abs() >= (yd0 - yd1).abs();
+    let (p0, p1) = if x_major {
+        (w0.x as f64, w1.x as f64)
+    } else {
+        (yd0 as f64, yd1 as f64)
+    };
+    let inv_len = 1.0 / (p1 - p0);
+    let (iw0, iw1) = (w0.inv_w as f64, w1.inv_w as f64);
+    let (z0, z1) = (w0.z as f64, w1.z as f64);
+    let height = fb.height as f64;
+    let ops = FragmentOps::new(st, fb);
+    let width = fb.width;
+    let mut var = [0.0f32; MAX_VARYINGS];
+    cov.for_each_pixel(region, |x, y| {
+        let c = if x_major {
+            x as f64 + 0.5
+        } else {
+            height - (y as f64 + 0.5)
+        };
+        let s = (c - p0) * inv_len;
+        let z = ops.depth_fixed((z0 + s * (z1 - z0)) as f32);
+        let idx = y as usize * width + x as usize;
+        ops.process(fb, idx, z, || {
+            let q0 = (1.0 - s) * iw0;
+            let q1 = s * iw1;
+            let inv = 1.0 / (q0 + q1);
+            for (k, o) in var.iter_mut().enumerate().take(nv) {
+                *o = ((q0 * c0.var[k] as f64 + q1 * c1.var[k] as f64) * inv) as f32;
+            }
+            sh.shade(true, &var[..nv])
+        });
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Pixels (GL coords) a width-1 line between GL window points covers on a 16×16 buffer.
+    fn pixels(a: (f32, f32), b: (f32, f32), width: f32) -> Vec<(i32, i32)> {
+        let (xs, yd) = line_parallelogram(a.0, 16.0 - a.1, b.0, 16.0 - b.1, width).unwrap();
+        let ys = yd.map(|y| 15 * 256 - y);
+        let (cov, _) = Coverage::new(&xs, &ys).unwrap();
+        let mut out = Vec::new();
+        cov.for_each_pixel((0, 0, 16, 16), |x, y| out.push((x, y)));
+        out
+    }
+
+    #[test]
+    fn horizontal_line_drops_last_pixel() {
+        // mesa-behaviour.md §4.4: (1.5,1.5)→(13.5,1.5) lights x = 1..12.
+        let p = pixels((1.5, 1.5), (13.5, 1.5), 1.0);
+        assert_eq!(p, (1..=12).map(|x| (x, 1)).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn vertical_line_downwards() {
+        // A vertical line from y = 8.5 down to 1.5 lights y = 2..8.
+        let mut p = pixels((5.5, 8.5), (5.5, 1.5), 1.0);
+        p.sort();
+        assert_eq!(p, (2..=8).map(|y| (5, y)).collect::<Vec<_>>());
+    }
 }

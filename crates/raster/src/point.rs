@@ -1,8 +1,111 @@
 //! Point rasterization (GL 2.1 §3.3) by llvmpipe's rules (mesa-behaviour.md §4.4).
+//!
+//! llvmpipe's legacy (non-sprite) points, lp_setup_point.c: the size is rounded to an
+//! integer (round half down, minimum 1); size 1 lights pixel (floor x, floor y); an odd
+//! size is a square centred on the centre of that pixel; an even size a square centred on
+//! (floor(x+½), floor(y+½)). Computed in gallium's y-down space on the 1/256 grid
+//! (`subpixel_snap` without the half-pixel offset, minus one for the bottom-edge rule).
+//! The point is clipped by its centre (§4.1) and then bounded only by the framebuffer and
+//! scissor. The colour and depth are the vertex's.
 
-use crate::{Framebuffer, RasterState, Shader, Vertex};
+use crate::clip::point_visible;
+use crate::fragment::FragmentOps;
+use crate::{Framebuffer, RasterState, Shader, Vertex, MAX_VARYINGS};
+
+/// The rounded size llvmpipe uses: `max(1, (snap(size) + 127) & !255) / 256`.
+pub fn point_int_size(size: f32) -> i64 {
+    let s = (size.clamp(0.0, 1.0e6) * 256.0).round_ties_even() as i64;
+    (((s + 127) & !255).max(256)) >> 8
+}
+
+/// The pixel rectangle (x0, y0, x1, y1), inclusive, in GL window coordinates (y up), that
+/// a point at window position (x, y_down) covers; `y_down` is gallium's y-down coordinate
+/// and `fb_height` the framebuffer height. None for non-finite input.
+pub fn point_rect(
+    x: f32,
+    y_down: f32,
+    size: f32,
+    fb_height: usize,
+) -> Option<(i64, i64, i64, i64)> {
+    if !x.is_finite() || !y_down.is_finite() || x.abs() > 1.0e7 || y_down.abs() > 1.0e7 {
+        return None;
+    }
+    let x0 = (x * 256.0).round_ties_even() as i64;
+    let y0 = (y_down * 256.0).round_ties_even() as i64 - 1; // adj for bottom_edge_rule
+    let w = point_int_size(size);
+    let (bx, by) = if w == 1 {
+        (x0 >> 8, y0 >> 8)
+    } else if w & 1 == 1 {
+        ((x0 >> 8) - (w - 1) / 2, (y0 >> 8) - (w - 1) / 2)
+    } else {
+        (((x0 + 128) >> 8) - w / 2, ((y0 + 128) >> 8) - w / 2)
+    };
+    // y-down rows by..by+w-1 → GL rows.
+    let h = fb_height as i64;
+    Some((bx, h - 1 - (by + w - 1), bx + w - 1, h - 1 - by))
+}
 
 /// Clips (by centre) and rasterizes one point given in clip coordinates.
-pub fn draw_point(_fb: &mut Framebuffer, _st: &RasterState, _sh: &dyn Shader, _v: &Vertex) {
-    unimplemented!("raster: draw_point")
+pub fn draw_point(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: &Vertex) {
+    if !point_visible(v) {
+        return;
+    }
+    let Some(region) = st.draw_region(fb) else {
+        return;
+    };
+    let win = st.to_window(v);
+    let y_down = st.window_y_down(v, fb.height);
+    let Some((x0, y0, x1, y1)) = point_rect(win.x, y_down, st.point_size, fb.height) else {
+        return;
+    };
+    let x0 = x0.max(region.0 as i64);
+    let y0 = y0.max(region.1 as i64);
+    let x1 = x1.min(region.2 as i64 - 1);
+    let y1 = y1.min(region.3 as i64 - 1);
+    if x0 > x1 || y0 > y1 {
+        return;
+    }
+    let ops = FragmentOps::new(st, fb);
+    let nv = st.num_varyings.min(MAX_VARYINGS);
+    let z = ops.depth_fixed(win.z);
+    let mut color = None;
+    for y in y0..=y1 {
+        for x in x0..=x1 {
+            let idx = y as usize * fb.width + x as usize;
+            ops.process(fb, idx, z, || {
+                *color.get_or_insert_with(|| sh.shade(true, &v.var[..nv]))
+            });
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn size_rounding() {
+        assert_eq!(point_int_size(0.1), 1);
+        assert_eq!(point_int_size(1.0), 1);
+        assert_eq!(point_int_size(1.5), 1);
+        assert_eq!(point_int_size(1.51), 2);
+        assert_eq!(point_int_size(2.5), 2);
+        assert_eq!(point_int_size(3.0), 3);
+    }
+
+    // Window (x, y) in GL coordinates on a 16-row framebuffer.
+    fn rect(x: f32, y: f32, size: f32) -> (i64, i64, i64, i64) {
+        point_rect(x, 16.0 - y, size, 16).unwrap()
+    }
+
+    #[test]
+    fn llvmpipe_examples() {
+        // mesa-behaviour.md §4.4 and exp_raster 7a/7b.
+        assert_eq!(rect(8.0, 3.0, 2.0), (7, 2, 8, 3));
+        assert_eq!(rect(12.5, 3.5, 3.0), (11, 2, 13, 4));
+        assert_eq!(rect(3.5, 3.5, 2.0), (3, 3, 4, 4));
+        assert_eq!(rect(3.0, 3.0, 1.0), (3, 3, 3, 3));
+        assert_eq!(rect(7.99, 3.01, 1.0), (7, 3, 7, 3));
+        assert_eq!(rect(11.5, 3.5, 1.0), (11, 3, 11, 3));
+    }
 }

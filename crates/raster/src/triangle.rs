@@ -1,13 +1,325 @@
 //! Polygon rasterization (GL 2.1 §3.5) by llvmpipe's rules (mesa-behaviour.md §4.2).
+//!
+//! Per-triangle work ([`TriangleSetup::new`]: viewport transform, snapping, facing, edge
+//! functions, interpolation set-up) is kept apart from per-pixel work
+//! ([`rasterize_triangle`], which covers one rectangle), so that a binning rasterizer can
+//! set a triangle up once and rasterize it tile by tile on several threads.
+//!
+//! The model is probes/ref_raster.c, checked pixel by pixel against llvmpipe:
+//! * window positions snapped to 1/256 px: `X = rne((x_w − 0.5)·256)`, same for y (GL y up);
+//! * pixel (i, j) is sampled at (256i, 256j) with exact 64-bit integer edge functions;
+//! * a sample on an edge is covered for left edges and horizontal bottom edges;
+//! * varyings are interpolated perspective-correctly in f64 from the *unsnapped* float window
+//!   positions at the pixel centre; depth linearly in screen space.
 
-use crate::{Framebuffer, RasterState, Shader, Vertex};
+use crate::clip::clip_triangle;
+use crate::fragment::FragmentOps;
+use crate::{CullFace, Framebuffer, RasterState, Shader, Vertex, WindowVertex, MAX_VARYINGS};
+
+/// Sub-pixel precision: 8 bits (llvmpipe FIXED_ORDER).
+pub const FIXED_ORDER: u32 = 8;
+/// One pixel in fixed point.
+pub const FIXED_ONE: i64 = 1 << FIXED_ORDER;
+
+/// Largest |fixed-point coordinate| accepted; larger primitives are dropped so that edge
+/// products stay inside i64. (2^30 / 256 = 4 194 304 px; clipping keeps ordinary geometry
+/// inside the viewport.)
+pub const MAX_FIXED_COORD: i64 = 1 << 30;
+
+/// `rne((v − 0.5)·256)` in f32 as llvmpipe snaps window coordinates (mesa-behaviour.md §4.2).
+/// None when the value is not finite or out of range.
+#[inline]
+pub fn snap(v: f32) -> Option<i64> {
+    let s = ((v - 0.5) * 256.0).round_ties_even();
+    (s.is_finite() && s.abs() < MAX_FIXED_COORD as f32).then_some(s as i64)
+}
+
+/// One edge function in fixed point, GL window coordinates (y up):
+/// `E(X, Y) = a·X + b·Y + c`; a sample is covered when `E ≥ 0` for every edge of the
+/// primitive (the tie rule is folded into `c`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Edge {
+    pub a: i64,
+    pub b: i64,
+    pub c: i64,
+}
+
+impl Edge {
+    /// The edge from (xa, ya) to (xb, yb) of a counter-clockwise (positive-area, y up)
+    /// polygon, interior on its left. Samples exactly on it count as covered when it is a
+    /// left edge (dy < 0) or a horizontal bottom edge (dy = 0, dx > 0).
+    pub fn new(xa: i64, ya: i64, xb: i64, yb: i64) -> Edge {
+        let (dx, dy) = (xb - xa, yb - ya);
+        let tie_in = dy < 0 || (dy == 0 && dx > 0);
+        Edge {
+            a: -dy,
+            b: dx,
+            c: dy * xa - dx * ya - if tie_in { 0 } else { 1 },
+        }
+    }
+
+    #[inline]
+    pub fn eval(&self, x: i64, y: i64) -> i64 {
+        self.a * x + self.b * y + self.c
+    }
+}
+
+/// Edge functions of a convex polygon of up to four fixed-point vertices (triangles, and
+/// the parallelograms of lines), plus the covered-pixel bounding box.
+#[derive(Clone, Copy, Debug)]
+pub struct Coverage {
+    pub edges: [Edge; 4],
+    pub num_edges: usize,
+    /// Inclusive pixel bounds (x0, y0, x1, y1) of the samples that may be covered.
+    pub bbox: (i32, i32, i32, i32),
+}
+
+impl Coverage {
+    /// Builds the edges of a convex polygon given in either winding; None when it has zero
+    /// area. Returns the coverage and whether the input was counter-clockwise (y up).
+    pub fn new(xs: &[i64], ys: &[i64]) -> Option<(Coverage, bool)> {
+        let n = xs.len();
+        debug_assert!(n == ys.len() && (3..=4).contains(&n));
+        let mut area2 = 0i128;
+        for i in 0..n {
+            let j = (i + 1) % n;
+            area2 += xs[i] as i128 * ys[j] as i128 - xs[j] as i128 * ys[i] as i128;
+        }
+        if area2 == 0 {
+            return None;
+        }
+        let ccw = area2 > 0;
+        let mut edges = [Edge { a: 0, b: 0, c: -1 }; 4];
+        for (k, e) in edges.iter_mut().enumerate().take(n) {
+            let (i, j) = if ccw {
+                (k, (k + 1) % n)
+            } else {
+                ((n - k) % n, (2 * n - k - 1) % n)
+            };
+            *e = Edge::new(xs[i], ys[i], xs[j], ys[j]);
+        }
+        let (minx, maxx) = (*xs.iter().min()?, *xs.iter().max()?);
+        let (miny, maxy) = (*ys.iter().min()?, *ys.iter().max()?);
+        let bbox = (
+            minx.div_euclid(FIXED_ONE) as i32 + (minx.rem_euclid(FIXED_ONE) != 0) as i32,
+            miny.div_euclid(FIXED_ONE) as i32 + (miny.rem_euclid(FIXED_ONE) != 0) as i32,
+            maxx.div_euclid(FIXED_ONE) as i32,
+            maxy.div_euclid(FIXED_ONE) as i32,
+        );
+        Some((
+            Coverage {
+                edges,
+                num_edges: n,
+                bbox,
+            },
+            ccw,
+        ))
+    }
+
+    /// Calls `f(x, y)` for every covered pixel inside `rect` (x0, y0, x1, y1; exclusive
+    /// upper bounds), row by row, with incremental integer edge stepping.
+    #[inline]
+    pub fn for_each_pixel(&self, rect: (i32, i32, i32, i32), mut f: impl FnMut(i32, i32)) {
+        let x0 = rect.0.max(self.bbox.0);
+        let y0 = rect.1.max(self.bbox.1);
+        let x1 = rect.2.min(self.bbox.2.saturating_add(1));
+        let y1 = rect.3.min(self.bbox.3.saturating_add(1));
+        if x0 >= x1 || y0 >= y1 {
+            return;
+        }
+        let ne = self.num_edges;
+        let mut row = [0i64; 4];
+        let mut step = [0i64; 4];
+        for k in 0..ne {
+            step[k] = self.edges[k].a * FIXED_ONE;
+        }
+        for y in y0..y1 {
+            for k in 0..ne {
+                row[k] = self.edges[k].eval(x0 as i64 * FIXED_ONE, y as i64 * FIXED_ONE);
+            }
+            let mut e = row;
+            for x in x0..x1 {
+                if e[..ne].iter().all(|&v| v >= 0) {
+                    f(x, y);
+                }
+                for k in 0..ne {
+                    e[k] += step[k];
+                }
+            }
+        }
+    }
+}
+
+/// A triangle after set-up: coverage, facing and interpolation, ready to be rasterized
+/// within any rectangle.
+#[derive(Clone, Debug)]
+pub struct TriangleSetup {
+    pub coverage: Coverage,
+    /// Window-space facing (GL 2.1 §3.5.1) from the snapped signed area and glFrontFace.
+    pub front_facing: bool,
+    wx: [f64; 3],
+    wy: [f64; 3],
+    inv_den: f64,
+    dx20: f64,
+    dy20: f64,
+    dx10: f64,
+    dy10: f64,
+    inv_w: [f64; 3],
+    z: [f64; 3],
+    var: [[f32; MAX_VARYINGS]; 3],
+    nv: usize,
+}
+
+impl TriangleSetup {
+    /// Sets up a triangle given in window coordinates. None when it snaps to zero area or
+    /// its coordinates are not finite / out of range.
+    pub fn new(w: [&WindowVertex; 3], front_ccw: bool, nv: usize) -> Option<TriangleSetup> {
+        let mut xs = [0i64; 3];
+        let mut ys = [0i64; 3];
+        for k in 0..3 {
+            xs[k] = snap(w[k].x)?;
+            ys[k] = snap(w[k].y)?;
+            if !w[k].z.is_finite() || !w[k].inv_w.is_finite() {
+                return None;
+            }
+        }
+        let (coverage, ccw) = Coverage::new(&xs, &ys)?;
+        let wx = [w[0].x as f64, w[1].x as f64, w[2].x as f64];
+        let wy = [w[0].y as f64, w[1].y as f64, w[2].y as f64];
+        let (dx10, dy10) = (wx[1] - wx[0], wy[1] - wy[0]);
+        let (dx20, dy20) = (wx[2] - wx[0], wy[2] - wy[0]);
+        let den = dx10 * dy20 - dx20 * dy10;
+        let nv = nv.min(MAX_VARYINGS);
+        Some(TriangleSetup {
+            coverage,
+            front_facing: ccw == front_ccw,
+            wx,
+            wy,
+            inv_den: if den != 0.0 { 1.0 / den } else { 0.0 },
+            dx20,
+            dy20,
+            dx10,
+            dy10,
+            inv_w: [w[0].inv_w as f64, w[1].inv_w as f64, w[2].inv_w as f64],
+            z: [w[0].z as f64, w[1].z as f64, w[2].z as f64],
+            var: [w[0].var, w[1].var, w[2].var],
+            nv,
+        })
+    }
+
+    /// Screen-space barycentrics (l0, l1, l2) at the centre of pixel (x, y).
+    #[inline]
+    fn barycentrics(&self, x: i32, y: i32) -> [f64; 3] {
+        let px = x as f64 + 0.5 - self.wx[0];
+        let py = y as f64 + 0.5 - self.wy[0];
+        let l1 = (px * self.dy20 - self.dx20 * py) * self.inv_den;
+        let l2 = (self.dx10 * py - px * self.dy10) * self.inv_den;
+        [1.0 - l1 - l2, l1, l2]
+    }
+
+    /// Window depth at the centre of pixel (x, y), linear in screen space.
+    #[inline]
+    pub fn depth_at(&self, x: i32, y: i32) -> f32 {
+        let l = self.barycentrics(x, y);
+        (l[0] * self.z[0] + l[1] * self.z[1] + l[2] * self.z[2]) as f32
+    }
+
+    /// Perspective-correct varyings at the centre of pixel (x, y) into `out[..nv]`.
+    #[inline]
+    pub fn varyings_at(&self, x: i32, y: i32, out: &mut [f32; MAX_VARYINGS]) {
+        let l = self.barycentrics(x, y);
+        let mut q = [
+            l[0] * self.inv_w[0],
+            l[1] * self.inv_w[1],
+            l[2] * self.inv_w[2],
+        ];
+        let s = q[0] + q[1] + q[2];
+        for v in &mut q {
+            *v /= s;
+        }
+        for (k, o) in out.iter_mut().enumerate().take(self.nv) {
+            *o = (q[0] * self.var[0][k] as f64
+                + q[1] * self.var[1][k] as f64
+                + q[2] * self.var[2][k] as f64) as f32;
+        }
+    }
+
+    /// Number of interpolated varyings.
+    pub fn num_varyings(&self) -> usize {
+        self.nv
+    }
+}
+
+/// Rasterizes a set-up triangle within `rect` (x0, y0, x1, y1; exclusive upper bounds,
+/// already intersected with the draw region), shading each covered fragment and running the
+/// fragment operations.
+pub fn rasterize_triangle(
+    fb: &mut Framebuffer,
+    ops: &FragmentOps,
+    setup: &TriangleSetup,
+    sh: &dyn Shader,
+    rect: (i32, i32, i32, i32),
+) {
+    let width = fb.width;
+    let nv = setup.nv;
+    let mut var = [0.0f32; MAX_VARYINGS];
+    setup.coverage.for_each_pixel(rect, |x, y| {
+        let idx = y as usize * width + x as usize;
+        let z = ops.depth_fixed(setup.depth_at(x, y));
+        ops.process(fb, idx, z, || {
+            setup.varyings_at(x, y, &mut var);
+            sh.shade(setup.front_facing, &var[..nv])
+        });
+    });
+}
+
+/// Whether a triangle of the given facing is culled (glCullFace).
+#[inline]
+pub fn is_culled(cull: Option<CullFace>, front_facing: bool) -> bool {
+    match cull {
+        None => false,
+        Some(CullFace::FrontAndBack) => true,
+        Some(CullFace::Front) => front_facing,
+        Some(CullFace::Back) => !front_facing,
+    }
+}
+
+/// Clips a triangle and sets up the resulting fan, culled triangles removed
+/// (the per-triangle half of [`draw_triangle`], for binning callers).
+pub fn setup_triangles(st: &RasterState, v: [&Vertex; 3], out: &mut Vec<TriangleSetup>) {
+    if st.cull == Some(CullFace::FrontAndBack) {
+        return;
+    }
+    let nv = st.num_varyings.min(MAX_VARYINGS);
+    let Some(poly) = clip_triangle(v, nv) else {
+        return;
+    };
+    for tri in poly.fan() {
+        let w = [
+            st.to_window(tri[0]),
+            st.to_window(tri[1]),
+            st.to_window(tri[2]),
+        ];
+        if let Some(s) = TriangleSetup::new([&w[0], &w[1], &w[2]], st.front_ccw, nv) {
+            if !is_culled(st.cull, s.front_facing) {
+                out.push(s);
+            }
+        }
+    }
+}
 
 /// Clips, culls and rasterizes one triangle given in clip coordinates.
-pub fn draw_triangle(
-    _fb: &mut Framebuffer,
-    _st: &RasterState,
-    _sh: &dyn Shader,
-    _v: [&Vertex; 3],
-) {
-    unimplemented!("raster: draw_triangle")
+pub fn draw_triangle(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: [&Vertex; 3]) {
+    let Some(region) = st.draw_region(fb) else {
+        return;
+    };
+    let mut tris = Vec::new();
+    setup_triangles(st, v, &mut tris);
+    if tris.is_empty() {
+        return;
+    }
+    let ops = FragmentOps::new(st, fb);
+    for t in &tris {
+        rasterize_triangle(fb, &ops, t, sh, region);
+    }
 }
