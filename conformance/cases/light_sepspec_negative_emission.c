@@ -1,0 +1,24 @@
+/* clause: GL 2.1 §2.14.1/§3.9 separate specular: primary and secondary are clamped separately, so a negative emission (-0.5) darkens the highlight only with GL_SINGLE_COLOR (left) and not with GL_SEPARATE_SPECULAR_COLOR (right); mesa-behaviour.md §1.2 */
+#include "light_common.h"
+int main(int argc, char **argv) {
+    case_begin(argc, argv, 128, 64);
+    lc_sphere_view();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    lc_black_material();
+    lc_mat4(GL_FRONT, GL_EMISSION, -0.5f, -0.5f, -0.5f, 1);
+    lc_mat4(GL_FRONT, GL_DIFFUSE, 0.9f, 0.5f, 0.3f, 1);
+    lc_mat4(GL_FRONT, GL_SPECULAR, 0.8f, 0.8f, 1.0f, 1);
+    glMaterialf(GL_FRONT, GL_SHININESS, 12.0f);
+    lc_light4(GL_LIGHT0, GL_POSITION, -1, 1, 1, 0);
+    glViewport(0, 0, 64, 64);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+    lc_sphere_at3(1.0f);
+    glViewport(64, 0, 64, 64);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+    lc_sphere_at3(1.0f);
+    GLint cc;
+    glGetIntegerv(GL_LIGHT_MODEL_COLOR_CONTROL, &cc);
+    printf("color control 0x%04x\n", cc);
+    return case_finish();
+}
