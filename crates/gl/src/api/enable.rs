@@ -1,0 +1,132 @@
+//! glEnable / glDisable / glIsEnabled (GL 2.1 §2.13–4.1, table 6.x "enable" entries).
+//!
+//! Capabilities fixedgl does not implement (texturing, fog, stencil test, smoothing, stipple,
+//! logic ops, user clip planes, polygon offset) are accepted and queryable but change nothing
+//! in rendering; docs/api-coverage.md lists them.
+
+use std::collections::BTreeSet;
+
+use crate::context::{dirty, Context};
+use crate::enums::*;
+use crate::types::*;
+
+/// Capabilities that are accepted and stored but not implemented by the renderer.
+pub const UNIMPLEMENTED_CAPS: &[GLenum] = &[
+    GL_FOG, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_GEN_S,
+    GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q, GL_STENCIL_TEST, GL_POINT_SMOOTH,
+    GL_LINE_SMOOTH, GL_POLYGON_SMOOTH, GL_LINE_STIPPLE, GL_POLYGON_STIPPLE, GL_INDEX_LOGIC_OP,
+    GL_COLOR_LOGIC_OP, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT,
+    GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2, GL_CLIP_PLANE3, GL_CLIP_PLANE4,
+    GL_CLIP_PLANE5, GL_AUTO_NORMAL, GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4, GL_MAP1_COLOR_4,
+    GL_MAP1_NORMAL, GL_MAP1_INDEX, GL_MAP1_TEXTURE_COORD_1, GL_MAP1_TEXTURE_COORD_2,
+    GL_MAP1_TEXTURE_COORD_3, GL_MAP1_TEXTURE_COORD_4, GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4,
+    GL_MAP2_COLOR_4, GL_MAP2_NORMAL, GL_MAP2_INDEX, GL_MAP2_TEXTURE_COORD_1,
+    GL_MAP2_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4,
+    GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE,
+];
+
+/// Storage for the unimplemented capabilities' enables.
+pub(crate) type OtherCaps = BTreeSet<GLenum>;
+
+impl Context {
+    fn set_cap(&mut self, cap: GLenum, on: bool) {
+        if self.in_begin_end() {
+            return;
+        }
+        let r = &mut self.raster;
+        let l = &mut self.lighting;
+        match cap {
+            GL_LIGHTING => l.lighting = on,
+            GL_LIGHT0..=GL_LIGHT7 => l.lights[(cap - GL_LIGHT0) as usize].enabled = on,
+            GL_NORMALIZE => l.normalize = on,
+            GL_RESCALE_NORMAL => l.rescale_normal = on,
+            GL_COLOR_MATERIAL => {
+                let was = l.color_material;
+                l.color_material = on;
+                if on && !was {
+                    // Takes the current colour now; pending glMaterial values still override
+                    // it at the next flush (mesa-behaviour.md §1.4.6).
+                    self.apply_color_material();
+                }
+            }
+            GL_DEPTH_TEST => r.depth_test = on,
+            GL_CULL_FACE => r.cull_face = on,
+            GL_SCISSOR_TEST => r.scissor_test = on,
+            GL_BLEND => r.blend = on,
+            GL_ALPHA_TEST => r.alpha_test = on,
+            GL_DITHER => r.dither = on,
+            GL_COLOR_SUM => r.color_sum = on,
+            GL_MULTISAMPLE => r.multisample = on,
+            _ if UNIMPLEMENTED_CAPS.contains(&cap) => {
+                if on {
+                    self.other_caps.insert(cap);
+                } else {
+                    self.other_caps.remove(&cap);
+                }
+            }
+            _ => return self.set_error(GL_INVALID_ENUM),
+        }
+        self.dirty |= dirty::LIGHTING;
+    }
+
+    /// glEnable.
+    pub fn enable(&mut self, cap: GLenum) {
+        self.set_cap(cap, true)
+    }
+
+    /// glDisable.
+    pub fn disable(&mut self, cap: GLenum) {
+        self.set_cap(cap, false)
+    }
+
+    /// glIsEnabled (capabilities and client arrays).
+    pub fn is_enabled(&mut self, cap: GLenum) -> GLboolean {
+        if self.in_begin_end() {
+            return GL_FALSE;
+        }
+        match self.cap_enabled(cap) {
+            Some(b) => b as GLboolean,
+            None => {
+                self.set_error(GL_INVALID_ENUM);
+                GL_FALSE
+            }
+        }
+    }
+
+    /// The value of an enable, or None for an unknown capability.
+    pub(crate) fn cap_enabled(&self, cap: GLenum) -> Option<bool> {
+        let r = &self.raster;
+        let l = &self.lighting;
+        let a = &self.arrays;
+        Some(match cap {
+            GL_LIGHTING => l.lighting,
+            GL_LIGHT0..=GL_LIGHT7 => l.lights[(cap - GL_LIGHT0) as usize].enabled,
+            GL_NORMALIZE => l.normalize,
+            GL_RESCALE_NORMAL => l.rescale_normal,
+            GL_COLOR_MATERIAL => l.color_material,
+            GL_DEPTH_TEST => r.depth_test,
+            GL_CULL_FACE => r.cull_face,
+            GL_SCISSOR_TEST => r.scissor_test,
+            GL_BLEND => r.blend,
+            GL_ALPHA_TEST => r.alpha_test,
+            GL_DITHER => r.dither,
+            GL_COLOR_SUM => r.color_sum,
+            GL_MULTISAMPLE => r.multisample,
+            GL_VERTEX_ARRAY => a.vertex.enabled,
+            GL_NORMAL_ARRAY => a.normal.enabled,
+            GL_COLOR_ARRAY => a.color.enabled,
+            GL_SECONDARY_COLOR_ARRAY => a.secondary_color.enabled,
+            GL_TEXTURE_COORD_ARRAY => a.tex_coord.enabled,
+            GL_INDEX_ARRAY => a.index.enabled,
+            GL_FOG_COORD_ARRAY => a.fog_coord.enabled,
+            GL_EDGE_FLAG_ARRAY => a.edge_flag.enabled,
+            _ if UNIMPLEMENTED_CAPS.contains(&cap) => self.other_caps.contains(&cap),
+            _ => return None,
+        })
+    }
+
+    /// Unimplemented capabilities currently enabled (they do not affect rendering).
+    pub fn unimplemented_caps_enabled(&self) -> Vec<GLenum> {
+        self.other_caps.iter().copied().collect()
+    }
+}

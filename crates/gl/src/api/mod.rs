@@ -1,0 +1,8 @@
+//! The GL entry points, one module per group of the GL 2.1 spec.
+pub mod enable;
+pub mod lighting;
+pub mod matrix;
+pub mod pixels;
+pub mod query;
+pub mod raster_state;
+pub mod vertex;

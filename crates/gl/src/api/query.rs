@@ -1,0 +1,288 @@
+//! State queries: glGetBooleanv / glGetIntegerv / glGetFloatv / glGetDoublev, glGetString,
+//! glGetPointerv (GL 2.1 §6.1.1–6.1.2 with the type conversions of §6.1.2; limits as
+//! Mesa 22.3.6 llvmpipe reports them).
+
+use glam::Mat4;
+
+use crate::api::lighting::{light_model_pname_count, light_pname_count, material_pname_count};
+use crate::context::Context;
+use crate::convert::float_to_int;
+use crate::enums::*;
+use crate::types::*;
+
+/// A queried value with its natural type, which decides the conversions of §6.1.2.
+enum Value {
+    Bool(Vec<bool>),
+    /// Integers and enums.
+    Int(Vec<i64>),
+    /// Floats; glGetIntegerv rounds them.
+    Float(Vec<f64>),
+    /// Normalized values (colours, depths, normals); glGetIntegerv maps [−1, 1] linearly onto
+    /// the integer range.
+    Norm(Vec<f64>),
+}
+
+fn mat(m: &Mat4, transpose: bool) -> Value {
+    let m = if transpose { m.transpose() } else { *m };
+    Value::Float(m.to_cols_array().iter().map(|&v| v as f64).collect())
+}
+
+fn v4(v: glam::Vec4) -> Vec<f64> {
+    v.to_array().iter().map(|&c| c as f64).collect()
+}
+
+/// Version, vendor and renderer strings of glGetString.
+pub const VENDOR: &str = "fixedgl";
+pub const RENDERER: &str = "fixedgl (software, llvmpipe-exact fixed function)";
+pub const VERSION: &str = concat!("1.5 fixedgl ", env!("CARGO_PKG_VERSION"));
+/// Only extensions whose functionality works.
+pub const EXTENSIONS: &str = "GL_WIN_phong_shading GL_EXT_separate_specular_color \
+GL_EXT_rescale_normal GL_EXT_secondary_color GL_ARB_transpose_matrix";
+
+impl Context {
+    fn value(&mut self, pname: GLenum) -> Option<Value> {
+        use Value::*;
+        if let Some(b) = self.cap_enabled(pname) {
+            return Some(Bool(vec![b]));
+        }
+        let r = &self.raster;
+        let l = &self.lighting;
+        let t = &self.transform;
+        let a = &self.arrays;
+        let c = &self.current;
+        let fb = &self.fb;
+        let i = |v: &[i64]| Some(Int(v.to_vec()));
+        let e = |v: GLenum| Some(Int(vec![v as i64]));
+        let f = |v: &[f64]| Some(Float(v.to_vec()));
+        let color_bits = match fb.color {
+            raster::framebuffer::ColorBuffer::Rgba8(_) => 8,
+            raster::framebuffer::ColorBuffer::RgbaF32(_) => 32,
+        };
+        match pname {
+            GL_CURRENT_COLOR => Some(Norm(v4(c.color))),
+            GL_CURRENT_SECONDARY_COLOR => Some(Norm(v4(c.secondary_color))),
+            GL_CURRENT_NORMAL => Some(Norm(c.normal.to_array().iter().map(|&v| v as f64).collect())),
+            GL_CURRENT_TEXTURE_COORDS => Some(Float(v4(c.tex_coord))),
+            GL_CURRENT_INDEX => f(&[c.index as f64]),
+            GL_EDGE_FLAG => Some(Bool(vec![c.edge_flag])),
+            GL_MODELVIEW_MATRIX => Some(mat(t.modelview.top(), false)),
+            GL_PROJECTION_MATRIX => Some(mat(t.projection.top(), false)),
+            GL_TEXTURE_MATRIX => Some(mat(t.texture.top(), false)),
+            GL_TRANSPOSE_MODELVIEW_MATRIX => Some(mat(t.modelview.top(), true)),
+            GL_TRANSPOSE_PROJECTION_MATRIX => Some(mat(t.projection.top(), true)),
+            GL_TRANSPOSE_TEXTURE_MATRIX => Some(mat(t.texture.top(), true)),
+            GL_MODELVIEW_STACK_DEPTH => i(&[t.modelview.stack.len() as i64]),
+            GL_PROJECTION_STACK_DEPTH => i(&[t.projection.stack.len() as i64]),
+            GL_TEXTURE_STACK_DEPTH => i(&[t.texture.stack.len() as i64]),
+            GL_MAX_MODELVIEW_STACK_DEPTH => i(&[t.modelview.max_depth as i64]),
+            GL_MAX_PROJECTION_STACK_DEPTH => i(&[t.projection.max_depth as i64]),
+            GL_MAX_TEXTURE_STACK_DEPTH => i(&[t.texture.max_depth as i64]),
+            GL_MATRIX_MODE => e(t.matrix_mode),
+            GL_VIEWPORT => i(&r.viewport.map(|v| v as i64)),
+            GL_MAX_VIEWPORT_DIMS => i(&[16384, 16384]),
+            GL_DEPTH_RANGE => Some(Norm(r.depth_range.to_vec())),
+            GL_MAX_LIGHTS => i(&[8]),
+            GL_MAX_CLIP_PLANES => i(&[8]),
+            GL_SHADE_MODEL => e(l.shade_model),
+            GL_LIGHT_MODEL_AMBIENT => Some(Norm(v4(l.model_ambient))),
+            GL_LIGHT_MODEL_LOCAL_VIEWER => Some(Bool(vec![l.local_viewer])),
+            GL_LIGHT_MODEL_TWO_SIDE => Some(Bool(vec![l.two_side])),
+            GL_LIGHT_MODEL_COLOR_CONTROL => e(if l.separate_specular {
+                GL_SEPARATE_SPECULAR_COLOR
+            } else {
+                GL_SINGLE_COLOR
+            }),
+            GL_COLOR_MATERIAL_FACE => e(l.color_material_face),
+            GL_COLOR_MATERIAL_PARAMETER => e(l.color_material_mode),
+            GL_CLAMP_VERTEX_COLOR => Some(Bool(vec![l.clamp_vertex_color])),
+            GL_CLAMP_FRAGMENT_COLOR => e(r.clamp_fragment_color),
+            GL_FRONT_FACE => e(r.front_face),
+            GL_CULL_FACE_MODE => e(r.cull_face_mode),
+            GL_POLYGON_MODE => i(&r.polygon_mode.map(|m| m as i64)),
+            GL_DEPTH_FUNC => e(r.depth_func),
+            GL_DEPTH_WRITEMASK => Some(Bool(vec![r.depth_mask])),
+            GL_DEPTH_CLEAR_VALUE => Some(Norm(vec![r.clear_depth])),
+            GL_COLOR_CLEAR_VALUE => Some(Norm(v4(r.clear_color))),
+            GL_STENCIL_CLEAR_VALUE => i(&[r.clear_stencil as i64]),
+            GL_COLOR_WRITEMASK => Some(Bool(r.color_mask.to_vec())),
+            GL_POINT_SIZE => f(&[r.point_size as f64]),
+            GL_LINE_WIDTH => f(&[r.line_width as f64]),
+            GL_POINT_SIZE_RANGE | GL_ALIASED_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE
+            | GL_ALIASED_LINE_WIDTH_RANGE => f(&[1.0, 255.0]),
+            GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => f(&[0.1f32 as f64]),
+            GL_SCISSOR_BOX => i(&r.scissor.map(|v| v as i64)),
+            GL_BLEND_SRC => e(r.blend_src),
+            GL_BLEND_DST => e(r.blend_dst),
+            GL_ALPHA_TEST_FUNC => e(r.alpha_func),
+            GL_ALPHA_TEST_REF => Some(Norm(vec![r.alpha_ref as f64])),
+            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => i(&[color_bits]),
+            GL_DEPTH_BITS => i(&[fb.depth.as_ref().map_or(0, |d| d.bits as i64)]),
+            GL_STENCIL_BITS => i(&[if fb.stencil.is_some() { 8 } else { 0 }]),
+            GL_INDEX_BITS | GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS
+            | GL_ACCUM_ALPHA_BITS | GL_AUX_BUFFERS | GL_SAMPLE_BUFFERS | GL_SAMPLES => i(&[0]),
+            GL_SUBPIXEL_BITS => i(&[8]),
+            GL_RGBA_MODE => Some(Bool(vec![true])),
+            GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => Some(Bool(vec![false])),
+            GL_PACK_ALIGNMENT => i(&[self.pack_alignment as i64]),
+            GL_UNPACK_ALIGNMENT => i(&[self.unpack_alignment as i64]),
+            GL_PERSPECTIVE_CORRECTION_HINT => e(r.hints[0]),
+            GL_POINT_SMOOTH_HINT => e(r.hints[1]),
+            GL_LINE_SMOOTH_HINT => e(r.hints[2]),
+            GL_POLYGON_SMOOTH_HINT => e(r.hints[3]),
+            GL_FOG_HINT => e(r.hints[4]),
+            GL_PHONG_HINT_WIN => e(r.phong_hint),
+            GL_PROVOKING_VERTEX => e(if r.provoking_first {
+                GL_FIRST_VERTEX_CONVENTION
+            } else {
+                GL_LAST_VERTEX_CONVENTION
+            }),
+            GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION => Some(Bool(vec![false])),
+            GL_VERTEX_ARRAY_SIZE => i(&[a.vertex.size as i64]),
+            GL_VERTEX_ARRAY_TYPE => e(a.vertex.ty),
+            GL_VERTEX_ARRAY_STRIDE => i(&[a.vertex.stride as i64]),
+            GL_NORMAL_ARRAY_TYPE => e(a.normal.ty),
+            GL_NORMAL_ARRAY_STRIDE => i(&[a.normal.stride as i64]),
+            GL_COLOR_ARRAY_SIZE => i(&[a.color.size as i64]),
+            GL_COLOR_ARRAY_TYPE => e(a.color.ty),
+            GL_COLOR_ARRAY_STRIDE => i(&[a.color.stride as i64]),
+            GL_SECONDARY_COLOR_ARRAY_SIZE => i(&[a.secondary_color.size as i64]),
+            GL_SECONDARY_COLOR_ARRAY_TYPE => e(a.secondary_color.ty),
+            GL_SECONDARY_COLOR_ARRAY_STRIDE => i(&[a.secondary_color.stride as i64]),
+            GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => i(&[3000]),
+            GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => i(&[16]),
+            _ => None,
+        }
+    }
+
+    fn query(&mut self, pname: GLenum, n: usize) -> Option<Value> {
+        if self.in_begin_end() {
+            return None;
+        }
+        self.flush_current();
+        let Some(v) = self.value(pname) else {
+            self.set_error(GL_INVALID_ENUM);
+            return None;
+        };
+        if n < get_pname_count(pname).unwrap_or(0) {
+            self.set_error(GL_INVALID_VALUE);
+            return None;
+        }
+        Some(v)
+    }
+
+    /// glGetBooleanv: non-zero values are GL_TRUE.
+    pub fn get_booleanv(&mut self, pname: GLenum, params: &mut [GLboolean]) {
+        let Some(v) = self.query(pname, params.len()) else { return };
+        let out: Vec<bool> = match v {
+            Value::Bool(b) => b,
+            Value::Int(x) => x.iter().map(|&v| v != 0).collect(),
+            Value::Float(x) | Value::Norm(x) => x.iter().map(|&v| v != 0.0).collect(),
+        };
+        for (p, b) in params.iter_mut().zip(out) {
+            *p = b as GLboolean;
+        }
+    }
+
+    /// glGetIntegerv: floats round to nearest; normalized values map linearly onto the
+    /// integer range (Mesa's FLOAT_TO_INT).
+    pub fn get_integerv(&mut self, pname: GLenum, params: &mut [GLint]) {
+        let Some(v) = self.query(pname, params.len()) else { return };
+        let out: Vec<i32> = match v {
+            Value::Bool(b) => b.iter().map(|&v| v as i32).collect(),
+            Value::Int(x) => x.iter().map(|&v| v as i32).collect(),
+            Value::Float(x) => x.iter().map(|&v| v.round() as i32).collect(),
+            Value::Norm(x) => x.iter().map(|&v| float_to_int(v as f32)).collect(),
+        };
+        for (p, b) in params.iter_mut().zip(out) {
+            *p = b;
+        }
+    }
+
+    /// glGetDoublev.
+    pub fn get_doublev(&mut self, pname: GLenum, params: &mut [GLdouble]) {
+        let Some(v) = self.query(pname, params.len()) else { return };
+        let out: Vec<f64> = match v {
+            Value::Bool(b) => b.iter().map(|&v| v as i32 as f64).collect(),
+            Value::Int(x) => x.iter().map(|&v| v as f64).collect(),
+            Value::Float(x) | Value::Norm(x) => x,
+        };
+        for (p, b) in params.iter_mut().zip(out) {
+            *p = b;
+        }
+    }
+
+    /// glGetFloatv.
+    pub fn get_floatv(&mut self, pname: GLenum, params: &mut [GLfloat]) {
+        let mut d = vec![0.0f64; params.len()];
+        let before = self.error;
+        self.get_doublev(pname, &mut d);
+        if before == GL_NO_ERROR && self.error != GL_NO_ERROR {
+            return;
+        }
+        for (p, v) in params.iter_mut().zip(d) {
+            *p = v as f32;
+        }
+    }
+
+    /// glGetString: vendor, renderer and version name fixedgl; GL_EXTENSIONS lists only
+    /// what works. Unknown names record GL_INVALID_ENUM.
+    pub fn get_string(&mut self, name: GLenum) -> Option<&'static str> {
+        if self.in_begin_end() {
+            return None;
+        }
+        match name {
+            GL_VENDOR => Some(VENDOR),
+            GL_RENDERER => Some(RENDERER),
+            GL_VERSION => Some(VERSION),
+            GL_EXTENSIONS => Some(EXTENSIONS),
+            _ => {
+                self.set_error(GL_INVALID_ENUM);
+                None
+            }
+        }
+    }
+
+    /// glGetPointerv: the address recorded by a client-memory array pointer (0 otherwise).
+    pub fn get_pointerv(&mut self, pname: GLenum) -> usize {
+        let a = &self.arrays;
+        match pname {
+            GL_VERTEX_ARRAY_POINTER => a.vertex.source.address(),
+            GL_NORMAL_ARRAY_POINTER => a.normal.source.address(),
+            GL_COLOR_ARRAY_POINTER => a.color.source.address(),
+            GL_SECONDARY_COLOR_ARRAY_POINTER => a.secondary_color.source.address(),
+            GL_TEXTURE_COORD_ARRAY_POINTER => a.tex_coord.source.address(),
+            _ => {
+                self.set_error(GL_INVALID_ENUM);
+                0
+            }
+        }
+    }
+}
+
+/// Values returned by a glGet pname (None for pnames fixedgl does not know).
+pub fn get_pname_count(pname: GLenum) -> Option<usize> {
+    Some(match pname {
+        GL_MODELVIEW_MATRIX | GL_PROJECTION_MATRIX | GL_TEXTURE_MATRIX
+        | GL_TRANSPOSE_MODELVIEW_MATRIX | GL_TRANSPOSE_PROJECTION_MATRIX
+        | GL_TRANSPOSE_TEXTURE_MATRIX => 16,
+        GL_CURRENT_COLOR | GL_CURRENT_SECONDARY_COLOR | GL_CURRENT_TEXTURE_COORDS | GL_VIEWPORT
+        | GL_LIGHT_MODEL_AMBIENT | GL_COLOR_CLEAR_VALUE | GL_COLOR_WRITEMASK | GL_SCISSOR_BOX => {
+            4
+        }
+        GL_CURRENT_NORMAL => 3,
+        GL_MAX_VIEWPORT_DIMS | GL_DEPTH_RANGE | GL_POLYGON_MODE | GL_POINT_SIZE_RANGE
+        | GL_ALIASED_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => 2,
+        _ => 1,
+    })
+}
+
+/// The number of values a light, material, light-model or glGet pname takes or returns:
+/// what the C ABI uses to turn a pointer into a slice. Light and material pnames win over
+/// glGet pnames with the same value.
+pub fn pname_count(pname: GLenum) -> usize {
+    light_pname_count(pname)
+        .or_else(|| material_pname_count(pname))
+        .or_else(|| light_model_pname_count(pname))
+        .or_else(|| get_pname_count(pname))
+        .unwrap_or(1)
+}

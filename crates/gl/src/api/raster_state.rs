@@ -1,0 +1,318 @@
+//! Rasterization, per-fragment and framebuffer-control commands (GL 2.1 §2.11.1, §3.3–3.5,
+//! §4.1–4.2): viewport, depth, culling, point/line size, scissor, blending, clears.
+
+use raster::framebuffer::ClearRequest;
+
+use crate::context::Context;
+use crate::enums::*;
+use crate::types::*;
+
+/// Largest viewport dimension (GL_MAX_VIEWPORT_DIMS), as llvmpipe.
+pub const MAX_VIEWPORT: GLint = 16384;
+
+fn is_compare_func(f: GLenum) -> bool {
+    (GL_NEVER..=GL_ALWAYS).contains(&f)
+}
+
+fn is_blend_factor(f: GLenum, dst: bool) -> bool {
+    matches!(
+        f,
+        GL_ZERO
+            | GL_ONE
+            | GL_SRC_COLOR
+            | GL_ONE_MINUS_SRC_COLOR
+            | GL_DST_COLOR
+            | GL_ONE_MINUS_DST_COLOR
+            | GL_SRC_ALPHA
+            | GL_ONE_MINUS_SRC_ALPHA
+            | GL_DST_ALPHA
+            | GL_ONE_MINUS_DST_ALPHA
+    ) || (!dst && f == GL_SRC_ALPHA_SATURATE)
+}
+
+impl Context {
+    /// glViewport: negative sizes are GL_INVALID_VALUE; sizes clamp to GL_MAX_VIEWPORT_DIMS.
+    pub fn viewport(&mut self, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+        if self.in_begin_end() {
+            return;
+        }
+        if width < 0 || height < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        self.raster.viewport = [x, y, width.min(MAX_VIEWPORT), height.min(MAX_VIEWPORT)];
+    }
+
+    /// glDepthRange: both values clamp to [0, 1].
+    pub fn depth_range(&mut self, near: GLclampd, far: GLclampd) {
+        if self.in_begin_end() {
+            return;
+        }
+        self.raster.depth_range = [near.clamp(0.0, 1.0), far.clamp(0.0, 1.0)];
+    }
+
+    /// glDepthFunc.
+    pub fn depth_func(&mut self, func: GLenum) {
+        if self.in_begin_end() {
+            return;
+        }
+        if !is_compare_func(func) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.raster.depth_func = func;
+    }
+
+    /// glDepthMask.
+    pub fn depth_mask(&mut self, flag: GLboolean) {
+        if self.in_begin_end() {
+            return;
+        }
+        self.raster.depth_mask = flag != 0;
+    }
+
+    /// glColorMask.
+    pub fn color_mask(&mut self, r: GLboolean, g: GLboolean, b: GLboolean, a: GLboolean) {
+        if self.in_begin_end() {
+            return;
+        }
+        self.raster.color_mask = [r != 0, g != 0, b != 0, a != 0];
+    }
+
+    /// glClearColor (stored unclamped; clamped when written to a fixed-point buffer).
+    pub fn clear_color(&mut self, r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
+        if self.in_begin_end() {
+            return;
+        }
+        self.raster.clear_color = glam::Vec4::new(r, g, b, a);
+    }
+
+    /// glClearDepth: clamps to [0, 1].
+    pub fn clear_depth(&mut self, depth: GLclampd) {
+        if self.in_begin_end() {
+            return;
+        }
+        self.raster.clear_depth = depth.clamp(0.0, 1.0);
+    }
+
+    /// glClearStencil.
+    pub fn clear_stencil(&mut self, s: GLint) {
+        if self.in_begin_end() {
+            return;
+        }
+        self.raster.clear_stencil = s;
+    }
+
+    /// glClear (§4.2.3): honours the scissor box and the colour mask.
+    pub fn clear(&mut self, mask: GLbitfield) {
+        let known =
+            GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+        if mask & !known != 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        if self.in_begin_end() {
+            return;
+        }
+        self.flush_current();
+        let r = &self.raster;
+        let req = ClearRequest {
+            color: (mask & GL_COLOR_BUFFER_BIT != 0).then_some(r.clear_color.to_array()),
+            depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && r.depth_mask).then_some(r.clear_depth),
+            stencil: (mask & GL_STENCIL_BUFFER_BIT != 0).then_some(r.clear_stencil as u8),
+        };
+        let scissor = r.scissor_test.then(|| raster::Rect {
+            x: r.scissor[0],
+            y: r.scissor[1],
+            width: r.scissor[2],
+            height: r.scissor[3],
+        });
+        let cm = r.color_mask;
+        self.fb.clear(&req, scissor, cm);
+    }
+
+    /// glCullFace.
+    pub fn cull_face(&mut self, mode: GLenum) {
+        if self.in_begin_end() {
+            return;
+        }
+        if !matches!(mode, GL_FRONT | GL_BACK | GL_FRONT_AND_BACK) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.raster.cull_face_mode = mode;
+    }
+
+    /// glFrontFace.
+    pub fn front_face(&mut self, mode: GLenum) {
+        if self.in_begin_end() {
+            return;
+        }
+        if !matches!(mode, GL_CW | GL_CCW) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.raster.front_face = mode;
+    }
+
+    /// glPointSize: size ≤ 0 is GL_INVALID_VALUE.
+    pub fn point_size(&mut self, size: GLfloat) {
+        if self.in_begin_end() {
+            return;
+        }
+        if size.is_nan() || size <= 0.0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        self.raster.point_size = size;
+    }
+
+    /// glLineWidth: width ≤ 0 is GL_INVALID_VALUE.
+    pub fn line_width(&mut self, width: GLfloat) {
+        if self.in_begin_end() {
+            return;
+        }
+        if width.is_nan() || width <= 0.0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        self.raster.line_width = width;
+    }
+
+    /// glScissor: negative sizes are GL_INVALID_VALUE.
+    pub fn scissor(&mut self, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+        if self.in_begin_end() {
+            return;
+        }
+        if width < 0 || height < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        self.raster.scissor = [x, y, width, height];
+    }
+
+    /// glBlendFunc.
+    pub fn blend_func(&mut self, src: GLenum, dst: GLenum) {
+        if self.in_begin_end() {
+            return;
+        }
+        if !is_blend_factor(src, false) || !is_blend_factor(dst, true) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.raster.blend_src = src;
+        self.raster.blend_dst = dst;
+    }
+
+    /// glAlphaFunc: the reference clamps to [0, 1].
+    pub fn alpha_func(&mut self, func: GLenum, reference: GLclampf) {
+        if self.in_begin_end() {
+            return;
+        }
+        if !is_compare_func(func) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.raster.alpha_func = func;
+        self.raster.alpha_ref = reference.clamp(0.0, 1.0);
+    }
+
+    /// glHint: targets of GL 1.x plus GL_PHONG_HINT_WIN; hints change nothing here.
+    pub fn hint(&mut self, target: GLenum, mode: GLenum) {
+        if self.in_begin_end() {
+            return;
+        }
+        if !matches!(mode, GL_FASTEST | GL_NICEST | GL_DONT_CARE) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        let slot = match target {
+            GL_PERSPECTIVE_CORRECTION_HINT => 0,
+            GL_POINT_SMOOTH_HINT => 1,
+            GL_LINE_SMOOTH_HINT => 2,
+            GL_POLYGON_SMOOTH_HINT => 3,
+            GL_FOG_HINT => 4,
+            GL_PHONG_HINT_WIN => {
+                self.raster.phong_hint = mode;
+                return;
+            }
+            GL_GENERATE_MIPMAP_HINT | GL_TEXTURE_COMPRESSION_HINT => return,
+            _ => return self.set_error(GL_INVALID_ENUM),
+        };
+        self.raster.hints[slot] = mode;
+    }
+
+    /// glProvokingVertex (GL 3.2; Mesa exposes it in compatibility contexts).
+    pub fn provoking_vertex(&mut self, mode: GLenum) {
+        if self.in_begin_end() {
+            return;
+        }
+        match mode {
+            GL_FIRST_VERTEX_CONVENTION => self.raster.provoking_first = true,
+            GL_LAST_VERTEX_CONVENTION => self.raster.provoking_first = false,
+            _ => self.set_error(GL_INVALID_ENUM),
+        }
+    }
+
+    /// glClampColor (GL 3.0 / ARB_color_buffer_float): vertex and fragment colour clamping.
+    pub fn clamp_color(&mut self, target: GLenum, clamp: GLenum) {
+        if self.in_begin_end() {
+            return;
+        }
+        let ok = clamp == GL_TRUE as GLenum || clamp == GL_FALSE as GLenum || clamp == GL_FIXED_ONLY;
+        if !ok {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        match target {
+            GL_CLAMP_VERTEX_COLOR => {
+                self.lighting.clamp_vertex_color = clamp != GL_FALSE as GLenum;
+                self.dirty |= crate::context::dirty::LIGHTING;
+            }
+            GL_CLAMP_FRAGMENT_COLOR => self.raster.clamp_fragment_color = clamp,
+            GL_CLAMP_READ_COLOR => {}
+            _ => self.set_error(GL_INVALID_ENUM),
+        }
+    }
+
+    /// glPolygonMode: stored; only GL_FILL is rasterized (GL_LINE/GL_POINT are not implemented).
+    pub fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
+        if self.in_begin_end() {
+            return;
+        }
+        if !matches!(face, GL_FRONT | GL_BACK | GL_FRONT_AND_BACK)
+            || !matches!(mode, GL_POINT | GL_LINE | GL_FILL)
+        {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        if face != GL_BACK {
+            self.raster.polygon_mode[0] = mode;
+        }
+        if face != GL_FRONT {
+            self.raster.polygon_mode[1] = mode;
+        }
+    }
+
+    /// glPixelStorei: GL_PACK_ALIGNMENT / GL_UNPACK_ALIGNMENT (1, 2, 4, 8); other pnames are
+    /// accepted and ignored.
+    pub fn pixel_store_i(&mut self, pname: GLenum, param: GLint) {
+        if self.in_begin_end() {
+            return;
+        }
+        match pname {
+            GL_PACK_ALIGNMENT | GL_UNPACK_ALIGNMENT => {
+                if !matches!(param, 1 | 2 | 4 | 8) {
+                    return self.set_error(GL_INVALID_VALUE);
+                }
+                if pname == GL_PACK_ALIGNMENT {
+                    self.pack_alignment = param;
+                } else {
+                    self.unpack_alignment = param;
+                }
+            }
+            GL_PACK_ROW_LENGTH | GL_PACK_SKIP_ROWS | GL_PACK_SKIP_PIXELS | GL_UNPACK_ROW_LENGTH
+            | GL_UNPACK_SKIP_ROWS | GL_UNPACK_SKIP_PIXELS | GL_PACK_SWAP_BYTES
+            | GL_PACK_LSB_FIRST | GL_UNPACK_SWAP_BYTES | GL_UNPACK_LSB_FIRST
+            | GL_PACK_IMAGE_HEIGHT | GL_PACK_SKIP_IMAGES | GL_UNPACK_IMAGE_HEIGHT
+            | GL_UNPACK_SKIP_IMAGES => {
+                if param < 0 {
+                    self.set_error(GL_INVALID_VALUE);
+                }
+            }
+            _ => self.set_error(GL_INVALID_ENUM),
+        }
+    }
+
+    /// glPixelStoref.
+    pub fn pixel_store_f(&mut self, pname: GLenum, param: GLfloat) {
+        self.pixel_store_i(pname, param.round() as GLint);
+    }
+}

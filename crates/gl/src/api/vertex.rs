@@ -1,0 +1,229 @@
+//! glBegin/glEnd and the immediate-mode vertex attributes (GL 2.1 §2.6–2.7).
+//!
+//! The typed variants (glVertex3f, glColor4ubv, glNormal3b, …) are generated from one table
+//! per family by the macros below; each converts its arguments and calls one core method.
+
+use glam::{Vec3, Vec4};
+
+use crate::assembly::{valid_mode, DrawPath, Primitive};
+use crate::context::{dirty, Context};
+use crate::convert::*;
+use crate::enums::*;
+use crate::state::color_material_bits;
+use crate::tnl::VertexAttribs;
+use crate::types::*;
+
+impl Context {
+    /// glBegin (§2.6.1).
+    pub fn begin(&mut self, mode: GLenum) {
+        if !valid_mode(mode) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        if self.in_begin_end() {
+            return;
+        }
+        self.flush_current();
+        self.primitive = Some(Primitive { mode, vertices: Vec::new() });
+    }
+
+    /// glEnd: assembles and rasterizes the primitive.
+    pub fn end(&mut self) {
+        let Some(p) = self.primitive.take() else {
+            return self.set_error(GL_INVALID_OPERATION);
+        };
+        self.draw_batch(p.mode, p.vertices, DrawPath::Sequential);
+    }
+
+    /// Issues a vertex with the current attributes (glVertex4f's core).
+    pub(crate) fn emit_vertex(&mut self, position: Vec4) {
+        if self.primitive.is_none() {
+            // Outside Begin/End a vertex has no effect (§2.6.3, "undefined"; Mesa ignores it).
+            return;
+        }
+        let a = VertexAttribs {
+            position,
+            normal: self.current.normal,
+            color: self.current.color,
+            secondary: self.current.secondary_color,
+            color_varies: false,
+        };
+        let v = self.process_vertex(&a);
+        if let Some(p) = self.primitive.as_mut() {
+            p.vertices.push(v);
+        }
+    }
+
+    /// Sets the current colour; with colour material on, a changed colour updates the tracked
+    /// material attributes (§2.14.3; Mesa only when the value changed, mesa-behaviour.md §1.4.6).
+    pub(crate) fn set_current_color(&mut self, c: Vec4) {
+        let changed = self.current.color != c;
+        self.current.color = c;
+        if changed && self.lighting.color_material {
+            let (faces, attrs) = color_material_bits(
+                self.lighting.color_material_face,
+                self.lighting.color_material_mode,
+            );
+            crate::state::set_material(&mut self.lighting.material, faces, attrs, c);
+            if self.primitive.is_none() {
+                self.pending_color_material = Some((faces, attrs, c));
+            }
+            self.dirty |= dirty::LIGHTING;
+        }
+    }
+
+    /// glVertex4f; the other glVertex forms convert to it.
+    pub fn vertex_4f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+        self.emit_vertex(Vec4::new(x, y, z, w));
+    }
+
+    /// glNormal3f; the other glNormal forms convert to it. Stored unnormalized.
+    pub fn normal_3f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat) {
+        self.current.normal = Vec3::new(x, y, z);
+    }
+
+    /// glColor4f; the other glColor forms convert to it.
+    pub fn color_4f(&mut self, r: GLfloat, g: GLfloat, b: GLfloat, a: GLfloat) {
+        self.set_current_color(Vec4::new(r, g, b, a));
+    }
+
+    /// glSecondaryColor3f (GL 1.4); alpha stays 1... the secondary alpha plays no part.
+    pub fn secondary_color_3f(&mut self, r: GLfloat, g: GLfloat, b: GLfloat) {
+        self.current.secondary_color = Vec4::new(r, g, b, 1.0);
+    }
+
+    /// glTexCoord4f: stored for glGet; texturing is not implemented.
+    pub fn tex_coord_4f(&mut self, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
+        self.current.tex_coord = Vec4::new(s, t, r, q);
+    }
+
+    /// glEdgeFlag: stored for glGet; polygon modes other than GL_FILL are not implemented.
+    pub fn edge_flag(&mut self, flag: GLboolean) {
+        self.current.edge_flag = flag != 0;
+    }
+}
+
+/// Generates `name(args)` and `namev(&[T; N])` methods converting each component with `conv`
+/// and calling `target` with the missing components filled from `fill`.
+macro_rules! attrib_family {
+    ($target:ident; $( $name:ident, $namev:ident, $t:ty, $conv:expr, [$($a:ident),+], [$($fill:expr),*] );+ $(;)?) => {
+        impl Context {
+            $(
+                #[doc = concat!("The GL entry point `", stringify!($name), "` (converts to `", stringify!($target), "`).")]
+                #[allow(clippy::redundant_closure_call)]
+                pub fn $name(&mut self, $($a: $t),+) {
+                    self.$target($($conv($a)),+ $(, $fill)*);
+                }
+                #[doc = concat!("The vector form of `", stringify!($name), "`.")]
+                pub fn $namev(&mut self, v: &[$t; attrib_family!(@count $($a)+)]) {
+                    let [$($a),+] = *v;
+                    self.$name($($a),+);
+                }
+            )+
+        }
+    };
+    (@count $($a:ident)+) => { <[()]>::len(&[$(attrib_family!(@unit $a)),+]) };
+    (@unit $a:ident) => { () };
+}
+
+/// Generates vector forms that call `target` with the components unchanged.
+macro_rules! vector_only {
+    ($( $target:ident, $namev:ident, $t:ty, [$($a:ident),+] );+ $(;)?) => {
+        impl Context {
+            $(
+                #[doc = concat!("The vector form of `", stringify!($target), "`.")]
+                pub fn $namev(&mut self, v: &[$t; attrib_family!(@count $($a)+)]) {
+                    let [$($a),+] = *v;
+                    self.$target($($a),+);
+                }
+            )+
+        }
+    };
+}
+
+fn f(v: f32) -> f32 {
+    v
+}
+fn d(v: f64) -> f32 {
+    v as f32
+}
+fn i(v: i32) -> f32 {
+    v as f32
+}
+fn s(v: i16) -> f32 {
+    v as f32
+}
+
+attrib_family! { vertex_4f;
+    vertex_2f, vertex_2fv, GLfloat, f, [x, y], [0.0, 1.0];
+    vertex_3f, vertex_3fv, GLfloat, f, [x, y, z], [1.0];
+    vertex_2d, vertex_2dv, GLdouble, d, [x, y], [0.0, 1.0];
+    vertex_3d, vertex_3dv, GLdouble, d, [x, y, z], [1.0];
+    vertex_4d, vertex_4dv, GLdouble, d, [x, y, z, w], [];
+    vertex_2i, vertex_2iv, GLint, i, [x, y], [0.0, 1.0];
+    vertex_3i, vertex_3iv, GLint, i, [x, y, z], [1.0];
+    vertex_4i, vertex_4iv, GLint, i, [x, y, z, w], [];
+    vertex_2s, vertex_2sv, GLshort, s, [x, y], [0.0, 1.0];
+    vertex_3s, vertex_3sv, GLshort, s, [x, y, z], [1.0];
+    vertex_4s, vertex_4sv, GLshort, s, [x, y, z, w], [];
+}
+
+attrib_family! { normal_3f;
+    normal_3d, normal_3dv, GLdouble, d, [x, y, z], [];
+    normal_3b, normal_3bv, GLbyte, byte_to_float, [x, y, z], [];
+    normal_3s, normal_3sv, GLshort, short_to_float, [x, y, z], [];
+    normal_3i, normal_3iv, GLint, int_to_float, [x, y, z], [];
+}
+
+attrib_family! { color_4f;
+    color_3f, color_3fv, GLfloat, f, [r, g, b], [1.0];
+    color_3d, color_3dv, GLdouble, d, [r, g, b], [1.0];
+    color_4d, color_4dv, GLdouble, d, [r, g, b, a], [];
+    color_3b, color_3bv, GLbyte, byte_to_float, [r, g, b], [1.0];
+    color_4b, color_4bv, GLbyte, byte_to_float, [r, g, b, a], [];
+    color_3ub, color_3ubv, GLubyte, ubyte_to_float, [r, g, b], [1.0];
+    color_4ub, color_4ubv, GLubyte, ubyte_to_float, [r, g, b, a], [];
+    color_3s, color_3sv, GLshort, short_to_float, [r, g, b], [1.0];
+    color_4s, color_4sv, GLshort, short_to_float, [r, g, b, a], [];
+    color_3us, color_3usv, GLushort, ushort_to_float, [r, g, b], [1.0];
+    color_4us, color_4usv, GLushort, ushort_to_float, [r, g, b, a], [];
+    color_3i, color_3iv, GLint, int_to_float, [r, g, b], [1.0];
+    color_4i, color_4iv, GLint, int_to_float, [r, g, b, a], [];
+    color_3ui, color_3uiv, GLuint, uint_to_float, [r, g, b], [1.0];
+    color_4ui, color_4uiv, GLuint, uint_to_float, [r, g, b, a], [];
+}
+
+attrib_family! { secondary_color_3f;
+    secondary_color_3d, secondary_color_3dv, GLdouble, d, [r, g, b], [];
+    secondary_color_3b, secondary_color_3bv, GLbyte, byte_to_float, [r, g, b], [];
+    secondary_color_3ub, secondary_color_3ubv, GLubyte, ubyte_to_float, [r, g, b], [];
+    secondary_color_3s, secondary_color_3sv, GLshort, short_to_float, [r, g, b], [];
+    secondary_color_3us, secondary_color_3usv, GLushort, ushort_to_float, [r, g, b], [];
+    secondary_color_3i, secondary_color_3iv, GLint, int_to_float, [r, g, b], [];
+    secondary_color_3ui, secondary_color_3uiv, GLuint, uint_to_float, [r, g, b], [];
+}
+
+attrib_family! { tex_coord_4f;
+    tex_coord_1f, tex_coord_1fv, GLfloat, f, [s0], [0.0, 0.0, 1.0];
+    tex_coord_2f, tex_coord_2fv, GLfloat, f, [s0, t0], [0.0, 1.0];
+    tex_coord_3f, tex_coord_3fv, GLfloat, f, [s0, t0, r0], [1.0];
+    tex_coord_1d, tex_coord_1dv, GLdouble, d, [s0], [0.0, 0.0, 1.0];
+    tex_coord_2d, tex_coord_2dv, GLdouble, d, [s0, t0], [0.0, 1.0];
+    tex_coord_3d, tex_coord_3dv, GLdouble, d, [s0, t0, r0], [1.0];
+    tex_coord_4d, tex_coord_4dv, GLdouble, d, [s0, t0, r0, q0], [];
+    tex_coord_1i, tex_coord_1iv, GLint, i, [s0], [0.0, 0.0, 1.0];
+    tex_coord_2i, tex_coord_2iv, GLint, i, [s0, t0], [0.0, 1.0];
+    tex_coord_3i, tex_coord_3iv, GLint, i, [s0, t0, r0], [1.0];
+    tex_coord_4i, tex_coord_4iv, GLint, i, [s0, t0, r0, q0], [];
+    tex_coord_1s, tex_coord_1sv, GLshort, s, [s0], [0.0, 0.0, 1.0];
+    tex_coord_2s, tex_coord_2sv, GLshort, s, [s0, t0], [0.0, 1.0];
+    tex_coord_3s, tex_coord_3sv, GLshort, s, [s0, t0, r0], [1.0];
+    tex_coord_4s, tex_coord_4sv, GLshort, s, [s0, t0, r0, q0], [];
+}
+
+vector_only! {
+    vertex_4f, vertex_4fv, GLfloat, [x, y, z, w];
+    normal_3f, normal_3fv, GLfloat, [x, y, z];
+    color_4f, color_4fv, GLfloat, [r, g, b, a];
+    secondary_color_3f, secondary_color_3fv, GLfloat, [r, g, b];
+    tex_coord_4f, tex_coord_4fv, GLfloat, [s0, t0, r0, q0];
+}

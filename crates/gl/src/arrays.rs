@@ -1,0 +1,453 @@
+//! Vertex arrays (GL 2.1 §2.8): client-state enables, the array pointers, and glArrayElement /
+//! glDrawArrays / glDrawElements.
+//!
+//! The safe Rust API copies array data into the context ([`ArraySource::owned`]); the C ABI
+//! records the caller's pointer ([`ArraySource::Client`]) and hands the memory in at draw time
+//! through [`ClientMemory`].
+
+use std::sync::Arc;
+
+use glam::{Vec3, Vec4};
+
+use crate::assembly::{valid_mode, DrawPath};
+use crate::context::Context;
+use crate::convert;
+use crate::enums::*;
+use crate::tnl::VertexAttribs;
+use crate::types::*;
+
+/// Where an array's data lives.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub enum ArraySource {
+    /// No pointer set (GL's NULL).
+    #[default]
+    None,
+    /// Bytes owned by the context.
+    Owned(Arc<[u8]>),
+    /// A caller-owned address (the C ABI's pointer, kept for glGetPointerv); its bytes are
+    /// passed in at draw time.
+    Client(usize),
+}
+
+impl ArraySource {
+    /// Copies `bytes` into the context.
+    pub fn owned(bytes: &[u8]) -> Self {
+        ArraySource::Owned(bytes.into())
+    }
+    /// Copies native-endian f32 values into the context.
+    pub fn from_f32(v: &[f32]) -> Self {
+        let bytes: Vec<u8> = v.iter().flat_map(|f| f.to_ne_bytes()).collect();
+        ArraySource::Owned(bytes.into())
+    }
+    /// The address glGetPointerv reports.
+    pub fn address(&self) -> usize {
+        match self {
+            ArraySource::Client(a) => *a,
+            _ => 0,
+        }
+    }
+}
+
+/// One array's pointer state (table 6.6–6.8).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArrayPointer {
+    pub enabled: bool,
+    pub size: GLint,
+    pub ty: GLenum,
+    pub stride: GLsizei,
+    pub source: ArraySource,
+}
+
+impl ArrayPointer {
+    fn new(size: GLint) -> Self {
+        ArrayPointer { enabled: false, size, ty: GL_FLOAT, stride: 0, source: ArraySource::None }
+    }
+    /// Bytes between consecutive elements.
+    pub fn effective_stride(&self) -> usize {
+        if self.stride > 0 {
+            self.stride as usize
+        } else {
+            self.size as usize * type_size(self.ty)
+        }
+    }
+    /// Bytes needed to read elements 0..=max_index.
+    pub fn bytes_needed(&self, max_index: usize) -> usize {
+        max_index * self.effective_stride() + self.size as usize * type_size(self.ty)
+    }
+}
+
+/// The vertex-array client state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClientArrays {
+    pub vertex: ArrayPointer,
+    pub normal: ArrayPointer,
+    pub color: ArrayPointer,
+    pub secondary_color: ArrayPointer,
+    pub tex_coord: ArrayPointer,
+    pub index: ArrayPointer,
+    pub fog_coord: ArrayPointer,
+    pub edge_flag: ArrayPointer,
+}
+
+impl Default for ClientArrays {
+    fn default() -> Self {
+        ClientArrays {
+            vertex: ArrayPointer::new(4),
+            normal: ArrayPointer::new(3),
+            color: ArrayPointer::new(4),
+            secondary_color: ArrayPointer::new(3),
+            tex_coord: ArrayPointer::new(4),
+            index: ArrayPointer::new(1),
+            fog_coord: ArrayPointer::new(1),
+            edge_flag: ArrayPointer::new(1),
+        }
+    }
+}
+
+/// Caller memory for [`ArraySource::Client`] arrays: each slice starts at the array's pointer
+/// and is at least [`ArrayPointer::bytes_needed`] long for the indices drawn.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ClientMemory<'a> {
+    pub vertex: Option<&'a [u8]>,
+    pub normal: Option<&'a [u8]>,
+    pub color: Option<&'a [u8]>,
+    pub secondary_color: Option<&'a [u8]>,
+}
+
+/// Size in bytes of a GL data type.
+pub fn type_size(ty: GLenum) -> usize {
+    match ty {
+        GL_BYTE | GL_UNSIGNED_BYTE => 1,
+        GL_SHORT | GL_UNSIGNED_SHORT => 2,
+        GL_INT | GL_UNSIGNED_INT | GL_FLOAT => 4,
+        GL_DOUBLE => 8,
+        _ => 0,
+    }
+}
+
+/// Reads component `k` of element `i` as f32; `normalized` applies the colour/normal
+/// integer conversions of §2.1.2 (mesa-behaviour.md §3).
+fn read_component(bytes: &[u8], p: &ArrayPointer, i: usize, k: usize, normalized: bool) -> f32 {
+    let sz = type_size(p.ty);
+    let off = i * p.effective_stride() + k * sz;
+    let b = &bytes[off..off + sz];
+    match p.ty {
+        GL_BYTE => {
+            let v = b[0] as i8;
+            if normalized {
+                convert::byte_to_float(v)
+            } else {
+                v as f32
+            }
+        }
+        GL_UNSIGNED_BYTE => {
+            if normalized {
+                convert::ubyte_to_float(b[0])
+            } else {
+                b[0] as f32
+            }
+        }
+        GL_SHORT => {
+            let v = i16::from_ne_bytes([b[0], b[1]]);
+            if normalized {
+                convert::short_to_float(v)
+            } else {
+                v as f32
+            }
+        }
+        GL_UNSIGNED_SHORT => {
+            let v = u16::from_ne_bytes([b[0], b[1]]);
+            if normalized {
+                convert::ushort_to_float(v)
+            } else {
+                v as f32
+            }
+        }
+        GL_INT => {
+            let v = i32::from_ne_bytes([b[0], b[1], b[2], b[3]]);
+            if normalized {
+                convert::int_to_float(v)
+            } else {
+                v as f32
+            }
+        }
+        GL_UNSIGNED_INT => {
+            let v = u32::from_ne_bytes([b[0], b[1], b[2], b[3]]);
+            if normalized {
+                convert::uint_to_float(v)
+            } else {
+                v as f32
+            }
+        }
+        GL_FLOAT => f32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
+        _ => f64::from_ne_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]) as f32,
+    }
+}
+
+/// The resolved bytes of the enabled arrays for one draw.
+struct Fetch<'a> {
+    vertex: &'a [u8],
+    normal: Option<&'a [u8]>,
+    color: Option<&'a [u8]>,
+    secondary: Option<&'a [u8]>,
+}
+
+fn resolve<'a>(p: &'a ArrayPointer, client: Option<&'a [u8]>) -> Option<&'a [u8]> {
+    if !p.enabled {
+        return None;
+    }
+    match &p.source {
+        ArraySource::Owned(b) => Some(b),
+        ArraySource::Client(_) => client,
+        ArraySource::None => None,
+    }
+}
+
+impl Context {
+    /// glEnableClientState / glDisableClientState.
+    fn client_state(&mut self, array: GLenum, on: bool) {
+        let a = &mut self.arrays;
+        let p = match array {
+            GL_VERTEX_ARRAY => &mut a.vertex,
+            GL_NORMAL_ARRAY => &mut a.normal,
+            GL_COLOR_ARRAY => &mut a.color,
+            GL_SECONDARY_COLOR_ARRAY => &mut a.secondary_color,
+            GL_TEXTURE_COORD_ARRAY => &mut a.tex_coord,
+            GL_INDEX_ARRAY => &mut a.index,
+            GL_FOG_COORD_ARRAY => &mut a.fog_coord,
+            GL_EDGE_FLAG_ARRAY => &mut a.edge_flag,
+            _ => return self.set_error(GL_INVALID_ENUM),
+        };
+        p.enabled = on;
+    }
+
+    /// glEnableClientState.
+    pub fn enable_client_state(&mut self, array: GLenum) {
+        self.client_state(array, true)
+    }
+
+    /// glDisableClientState.
+    pub fn disable_client_state(&mut self, array: GLenum) {
+        self.client_state(array, false)
+    }
+
+    /// glVertexPointer (§2.8: size 2..4; SHORT, INT, FLOAT, DOUBLE).
+    pub fn vertex_pointer(&mut self, size: GLint, ty: GLenum, stride: GLsizei, src: ArraySource) {
+        if !(2..=4).contains(&size) || stride < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        if !matches!(ty, GL_SHORT | GL_INT | GL_FLOAT | GL_DOUBLE) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.arrays.vertex = ArrayPointer { enabled: self.arrays.vertex.enabled, size, ty, stride, source: src };
+    }
+
+    /// glNormalPointer (BYTE, SHORT, INT, FLOAT, DOUBLE).
+    pub fn normal_pointer(&mut self, ty: GLenum, stride: GLsizei, src: ArraySource) {
+        if stride < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        if !matches!(ty, GL_BYTE | GL_SHORT | GL_INT | GL_FLOAT | GL_DOUBLE) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.arrays.normal = ArrayPointer { enabled: self.arrays.normal.enabled, size: 3, ty, stride, source: src };
+    }
+
+    /// glColorPointer (size 3 or 4; all integer types, FLOAT, DOUBLE).
+    pub fn color_pointer(&mut self, size: GLint, ty: GLenum, stride: GLsizei, src: ArraySource) {
+        if !(3..=4).contains(&size) || stride < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        if type_size(ty) == 0 {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.arrays.color = ArrayPointer { enabled: self.arrays.color.enabled, size, ty, stride, source: src };
+    }
+
+    /// glSecondaryColorPointer (size 3).
+    pub fn secondary_color_pointer(&mut self, size: GLint, ty: GLenum, stride: GLsizei, src: ArraySource) {
+        if size != 3 || stride < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        if type_size(ty) == 0 {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.arrays.secondary_color = ArrayPointer { enabled: self.arrays.secondary_color.enabled, size, ty, stride, source: src };
+    }
+
+    fn fetch<'a>(&'a self, mem: &ClientMemory<'a>) -> Option<Fetch<'a>> {
+        let a = &self.arrays;
+        Some(Fetch {
+            vertex: resolve(&a.vertex, mem.vertex)?,
+            normal: resolve(&a.normal, mem.normal),
+            color: resolve(&a.color, mem.color),
+            secondary: resolve(&a.secondary_color, mem.secondary_color),
+        })
+    }
+
+    /// The attributes of element `i`; None when an array is too short for it.
+    fn element_attribs(&self, f: &Fetch<'_>, i: usize) -> Option<VertexAttribs> {
+        let a = &self.arrays;
+        let fits = |p: &ArrayPointer, b: &[u8]| p.bytes_needed(i) <= b.len();
+        if !fits(&a.vertex, f.vertex) {
+            return None;
+        }
+        let mut pos = Vec4::new(0.0, 0.0, 0.0, 1.0);
+        for k in 0..a.vertex.size as usize {
+            pos[k] = read_component(f.vertex, &a.vertex, i, k, false);
+        }
+        let mut attrs = VertexAttribs {
+            position: pos,
+            normal: self.current.normal,
+            color: self.current.color,
+            secondary: self.current.secondary_color,
+            color_varies: false,
+        };
+        if let Some(b) = f.normal {
+            if !fits(&a.normal, b) {
+                return None;
+            }
+            attrs.normal = Vec3::from_array(std::array::from_fn(|k| read_component(b, &a.normal, i, k, true)));
+        }
+        if let Some(b) = f.color {
+            if !fits(&a.color, b) {
+                return None;
+            }
+            let mut c = Vec4::ONE;
+            for k in 0..a.color.size as usize {
+                c[k] = read_component(b, &a.color, i, k, true);
+            }
+            attrs.color = c;
+            attrs.color_varies = true;
+        }
+        if let Some(b) = f.secondary {
+            if !fits(&a.secondary_color, b) {
+                return None;
+            }
+            let mut c = Vec4::new(0.0, 0.0, 0.0, 1.0);
+            for k in 0..3 {
+                c[k] = read_component(b, &a.secondary_color, i, k, true);
+            }
+            attrs.secondary = c;
+        }
+        Some(attrs)
+    }
+
+    /// Processes the elements `indices` and draws them as `mode`. An element outside an
+    /// array's data records GL_INVALID_OPERATION and draws nothing.
+    fn draw_indices(&mut self, mode: GLenum, indices: impl Iterator<Item = usize>, path: DrawPath, mem: &ClientMemory<'_>) {
+        let mut attrs = Vec::new();
+        {
+            let Some(f) = self.fetch(mem) else { return };
+            for i in indices {
+                match self.element_attribs(&f, i) {
+                    Some(a) => attrs.push(a),
+                    None => return self.set_error(GL_INVALID_OPERATION),
+                }
+            }
+        }
+        let verts = attrs.iter().map(|a| self.process_vertex(a)).collect();
+        self.draw_batch(mode, verts, path);
+    }
+
+    fn check_draw(&mut self, mode: GLenum, count: GLsizei) -> bool {
+        if !valid_mode(mode) {
+            self.set_error(GL_INVALID_ENUM);
+            return false;
+        }
+        if count < 0 {
+            self.set_error(GL_INVALID_VALUE);
+            return false;
+        }
+        if self.in_begin_end() {
+            return false;
+        }
+        self.flush_current();
+        true
+    }
+
+    /// glDrawArrays with context-owned arrays.
+    pub fn draw_arrays(&mut self, mode: GLenum, first: GLint, count: GLsizei) {
+        self.draw_arrays_client(mode, first, count, &ClientMemory::default())
+    }
+
+    /// glDrawArrays, with caller memory for [`ArraySource::Client`] arrays.
+    pub fn draw_arrays_client(&mut self, mode: GLenum, first: GLint, count: GLsizei, mem: &ClientMemory<'_>) {
+        if first < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        if !self.check_draw(mode, count) {
+            return;
+        }
+        let first = first as usize;
+        self.draw_indices(mode, first..first + count as usize, DrawPath::Sequential, mem);
+    }
+
+    /// glDrawElements with context-owned arrays; `indices` holds the native-endian index bytes.
+    pub fn draw_elements(&mut self, mode: GLenum, count: GLsizei, ty: GLenum, indices: &[u8]) {
+        self.draw_elements_client(mode, count, ty, indices, &ClientMemory::default())
+    }
+
+    /// glDrawElements, with caller memory for [`ArraySource::Client`] arrays.
+    pub fn draw_elements_client(&mut self, mode: GLenum, count: GLsizei, ty: GLenum, indices: &[u8], mem: &ClientMemory<'_>) {
+        if count < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        if !valid_mode(mode) || !matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        if !self.check_draw(mode, count) {
+            return;
+        }
+        let sz = type_size(ty);
+        let count = count as usize;
+        if indices.len() < count * sz {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        let idx: Vec<usize> = indices[..count * sz]
+            .chunks_exact(sz)
+            .map(|c| match sz {
+                1 => c[0] as usize,
+                2 => u16::from_ne_bytes([c[0], c[1]]) as usize,
+                _ => u32::from_ne_bytes([c[0], c[1], c[2], c[3]]) as usize,
+            })
+            .collect();
+        self.draw_indices(mode, idx.into_iter(), DrawPath::Indexed, mem);
+    }
+
+    /// glDrawElements with u32 indices (convenience).
+    pub fn draw_elements_u32(&mut self, mode: GLenum, indices: &[u32]) {
+        let bytes: Vec<u8> = indices.iter().flat_map(|i| i.to_ne_bytes()).collect();
+        self.draw_elements(mode, indices.len() as GLsizei, GL_UNSIGNED_INT, &bytes)
+    }
+
+    /// glArrayElement with context-owned arrays.
+    pub fn array_element(&mut self, i: GLint) {
+        self.array_element_client(i, &ClientMemory::default())
+    }
+
+    /// glArrayElement: inside Begin/End, issues element `i` as glNormal/glColor/glVertex would.
+    pub fn array_element_client(&mut self, i: GLint, mem: &ClientMemory<'_>) {
+        if i < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        let attrs = {
+            let Some(f) = self.fetch(mem) else { return };
+            self.element_attribs(&f, i as usize)
+        };
+        let Some(a) = attrs else {
+            return self.set_error(GL_INVALID_OPERATION);
+        };
+        // Element values become current, as the equivalent immediate-mode calls would.
+        if self.arrays.normal.enabled {
+            self.current.normal = a.normal;
+        }
+        if self.arrays.color.enabled {
+            self.set_current_color(a.color);
+        }
+        if self.arrays.secondary_color.enabled {
+            self.current.secondary_color = a.secondary;
+        }
+        self.emit_vertex(a.position);
+    }
+}

@@ -1,0 +1,297 @@
+//! Primitive assembly (GL 2.1 §2.6.1): the ten primitive types decomposed into points, lines
+//! and triangles, with the provoking vertex of table 2.12 and llvmpipe's quad and polygon
+//! splits (mesa-behaviour.md §4.1), then handed to the rasterizer.
+
+use raster::{RasterState, Shader, Vertex};
+
+use crate::context::Context;
+use crate::enums::*;
+use crate::types::*;
+
+/// Which entry point issued the vertices: llvmpipe splits quads differently per path.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum DrawPath {
+    /// glBegin/glEnd and glDrawArrays.
+    Sequential,
+    /// glDrawElements (and display lists in Mesa).
+    Indexed,
+}
+
+/// A primitive being assembled between glBegin and glEnd.
+#[derive(Clone, Debug)]
+pub(crate) struct Primitive {
+    pub mode: GLenum,
+    pub vertices: Vec<Vertex>,
+}
+
+/// True for the ten primitive modes of glBegin.
+pub(crate) fn valid_mode(mode: GLenum) -> bool {
+    mode <= GL_POLYGON
+}
+
+/// A primitive to rasterize: vertex indices into the batch plus the provoking vertex.
+enum Piece {
+    Point(usize),
+    Line([usize; 2], usize),
+    Triangle([usize; 3], usize),
+}
+
+/// Decomposes `n` vertices of `mode` (table 2.12; mesa-behaviour.md §4.1 splits).
+fn decompose(
+    mode: GLenum,
+    n: usize,
+    path: DrawPath,
+    flat: bool,
+    first: bool,
+    out: &mut Vec<Piece>,
+) {
+    let tri = |a: usize, b: usize, c: usize, first_pv: usize, out: &mut Vec<Piece>| {
+        out.push(Piece::Triangle([a, b, c], if first { first_pv } else { c }));
+    };
+    match mode {
+        GL_POINTS => out.extend((0..n).map(Piece::Point)),
+        GL_LINES => {
+            for i in (0..n / 2 * 2).step_by(2) {
+                out.push(Piece::Line([i, i + 1], if first { i } else { i + 1 }));
+            }
+        }
+        GL_LINE_STRIP | GL_LINE_LOOP => {
+            if n < 2 {
+                return;
+            }
+            for i in 0..n - 1 {
+                out.push(Piece::Line([i, i + 1], if first { i } else { i + 1 }));
+            }
+            if mode == GL_LINE_LOOP {
+                out.push(Piece::Line([n - 1, 0], if first { n - 1 } else { 0 }));
+            }
+        }
+        GL_TRIANGLES => {
+            for i in (0..n / 3 * 3).step_by(3) {
+                tri(i, i + 1, i + 2, i, out);
+            }
+        }
+        GL_TRIANGLE_STRIP => {
+            for i in 0..n.saturating_sub(2) {
+                if i % 2 == 0 {
+                    tri(i, i + 1, i + 2, i, out);
+                } else {
+                    tri(i + 1, i, i + 2, i, out);
+                }
+            }
+        }
+        GL_TRIANGLE_FAN => {
+            for i in 1..n.saturating_sub(1) {
+                tri(0, i, i + 1, i, out);
+            }
+        }
+        GL_QUADS => {
+            // Provoking vertex v3 for both halves, whatever glProvokingVertex says
+            // (GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION = FALSE).
+            for q in (0..n / 4 * 4).step_by(4) {
+                let (v0, v1, v2, v3) = (q, q + 1, q + 2, q + 3);
+                if path == DrawPath::Sequential && !flat && !first {
+                    // llvmpipe's rect path: diagonal v0–v2.
+                    out.push(Piece::Triangle([v0, v1, v2], v3));
+                    out.push(Piece::Triangle([v0, v2, v3], v3));
+                } else {
+                    out.push(Piece::Triangle([v0, v1, v3], v3));
+                    out.push(Piece::Triangle([v1, v2, v3], v3));
+                }
+            }
+        }
+        GL_QUAD_STRIP => {
+            let mut i = 0;
+            while i + 3 < n {
+                let (s0, s1, s2, s3) = (i, i + 1, i + 2, i + 3);
+                out.push(Piece::Triangle([s0, s1, s3], s3));
+                out.push(Piece::Triangle([s2, s0, s3], s3));
+                i += 2;
+            }
+        }
+        GL_POLYGON => {
+            // Fan around v0 with v0 emitted last; provoking vertex v0.
+            for i in 2..n {
+                out.push(Piece::Triangle([i - 1, i, 0], 0));
+            }
+        }
+        _ => {}
+    }
+}
+
+impl Context {
+    /// Snapshot of the rasterizer's state.
+    pub(crate) fn raster_state(&self, num_varyings: usize) -> RasterState {
+        let r = &self.raster;
+        let rect = |v: [GLint; 4]| raster::Rect { x: v[0], y: v[1], width: v[2], height: v[3] };
+        RasterState {
+            viewport: rect(r.viewport),
+            depth_range: (r.depth_range[0] as f32, r.depth_range[1] as f32),
+            depth_test: r.depth_test && self.fb.depth.is_some(),
+            depth_func: compare_func(r.depth_func),
+            depth_mask: r.depth_mask,
+            color_mask: r.color_mask,
+            scissor: r.scissor_test.then(|| rect(r.scissor)),
+            blend: r.blend.then(|| (blend_factor(r.blend_src), blend_factor(r.blend_dst))),
+            alpha_test: r.alpha_test.then(|| (compare_func(r.alpha_func), r.alpha_ref)),
+            cull: r.cull_face.then_some(match r.cull_face_mode {
+                GL_FRONT => raster::CullFace::Front,
+                GL_BACK => raster::CullFace::Back,
+                _ => raster::CullFace::FrontAndBack,
+            }),
+            front_ccw: r.front_face == GL_CCW,
+            point_size: r.point_size,
+            line_width: r.line_width,
+            num_varyings,
+            clamp_fragment: match r.clamp_fragment_color {
+                GL_FALSE_ENUM => false,
+                GL_TRUE_ENUM => true,
+                _ => matches!(self.fb.color, raster::framebuffer::ColorBuffer::Rgba8(_)),
+            },
+        }
+    }
+
+    /// Rasterizes a batch of processed vertices as `mode`.
+    pub(crate) fn draw_batch(&mut self, mode: GLenum, mut verts: Vec<Vertex>, path: DrawPath) {
+        let flat = self.lighting.shade_model == GL_FLAT;
+        let first = self.raster.provoking_first;
+        let mut pieces = Vec::new();
+        decompose(mode, verts.len(), path, flat, first, &mut pieces);
+        if pieces.is_empty() {
+            return;
+        }
+        let (shader, nvar) = self.fragment_shader();
+        let st = self.raster_state(nvar);
+        let shader: &dyn Shader = shader.as_ref();
+        let fb = &mut self.fb;
+        let flat_copy = |idx: &[usize], pv: usize, verts: &mut [Vertex]| -> Vec<Vertex> {
+            idx.iter()
+                .map(|&i| {
+                    let mut v = verts[i];
+                    if flat {
+                        v.var = verts[pv].var;
+                    }
+                    v
+                })
+                .collect()
+        };
+        for p in pieces {
+            match p {
+                Piece::Point(i) => {
+                    if finite(&verts[i]) {
+                        raster::point::draw_point(fb, &st, shader, &verts[i]);
+                    }
+                }
+                Piece::Line(idx, pv) => {
+                    let v = flat_copy(&idx, pv, &mut verts);
+                    if v.iter().all(finite) {
+                        raster::line::draw_line(fb, &st, shader, [&v[0], &v[1]]);
+                    }
+                }
+                Piece::Triangle(idx, pv) => {
+                    let v = flat_copy(&idx, pv, &mut verts);
+                    if v.iter().all(finite) {
+                        raster::triangle::draw_triangle(fb, &st, shader, [&v[0], &v[1], &v[2]]);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Vertices with a NaN or infinite coordinate are not drawn (a clean no-draw).
+fn finite(v: &Vertex) -> bool {
+    v.clip.iter().all(|c| c.is_finite())
+}
+
+const GL_FALSE_ENUM: GLenum = GL_FALSE as GLenum;
+const GL_TRUE_ENUM: GLenum = GL_TRUE as GLenum;
+
+pub(crate) fn compare_func(f: GLenum) -> raster::CompareFunc {
+    use raster::CompareFunc::*;
+    match f {
+        GL_NEVER => Never,
+        GL_LESS => Less,
+        GL_EQUAL => Equal,
+        GL_LEQUAL => Lequal,
+        GL_GREATER => Greater,
+        GL_NOTEQUAL => Notequal,
+        GL_GEQUAL => Gequal,
+        _ => Always,
+    }
+}
+
+pub(crate) fn blend_factor(f: GLenum) -> raster::BlendFactor {
+    use raster::BlendFactor::*;
+    match f {
+        GL_ZERO => Zero,
+        GL_ONE => One,
+        GL_SRC_COLOR => SrcColor,
+        GL_ONE_MINUS_SRC_COLOR => OneMinusSrcColor,
+        GL_DST_COLOR => DstColor,
+        GL_ONE_MINUS_DST_COLOR => OneMinusDstColor,
+        GL_SRC_ALPHA => SrcAlpha,
+        GL_ONE_MINUS_SRC_ALPHA => OneMinusSrcAlpha,
+        GL_DST_ALPHA => DstAlpha,
+        GL_ONE_MINUS_DST_ALPHA => OneMinusDstAlpha,
+        _ => SrcAlphaSaturate,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tris(mode: GLenum, n: usize, path: DrawPath, flat: bool) -> Vec<([usize; 3], usize)> {
+        let mut out = Vec::new();
+        decompose(mode, n, path, flat, false, &mut out);
+        out.into_iter()
+            .filter_map(|p| match p {
+                Piece::Triangle(t, pv) => Some((t, pv)),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn quad_splits_follow_llvmpipe_per_path() {
+        // mesa-behaviour.md §4.1 table.
+        assert_eq!(
+            tris(GL_QUADS, 4, DrawPath::Sequential, false),
+            vec![([0, 1, 2], 3), ([0, 2, 3], 3)]
+        );
+        assert_eq!(
+            tris(GL_QUADS, 4, DrawPath::Indexed, false),
+            vec![([0, 1, 3], 3), ([1, 2, 3], 3)]
+        );
+        assert_eq!(
+            tris(GL_QUADS, 4, DrawPath::Sequential, true),
+            vec![([0, 1, 3], 3), ([1, 2, 3], 3)]
+        );
+        assert_eq!(
+            tris(GL_QUAD_STRIP, 6, DrawPath::Sequential, false),
+            vec![([0, 1, 3], 3), ([2, 0, 3], 3), ([2, 3, 5], 5), ([4, 2, 5], 5)]
+        );
+    }
+
+    #[test]
+    fn polygon_is_a_fan_with_v0_last_and_provoking() {
+        assert_eq!(
+            tris(GL_POLYGON, 5, DrawPath::Sequential, false),
+            vec![([1, 2, 0], 0), ([2, 3, 0], 0), ([3, 4, 0], 0)]
+        );
+    }
+
+    #[test]
+    fn strips_and_fans_provoke_with_their_last_vertex() {
+        assert_eq!(
+            tris(GL_TRIANGLE_STRIP, 5, DrawPath::Sequential, false),
+            vec![([0, 1, 2], 2), ([2, 1, 3], 3), ([2, 3, 4], 4)]
+        );
+        assert_eq!(
+            tris(GL_TRIANGLE_FAN, 4, DrawPath::Sequential, false),
+            vec![([0, 1, 2], 2), ([0, 2, 3], 3)]
+        );
+        assert_eq!(tris(GL_TRIANGLES, 7, DrawPath::Sequential, false).len(), 2);
+    }
+}

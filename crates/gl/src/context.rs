@@ -1,0 +1,198 @@
+//! The GL context: API-visible state, the sticky error flag (GL 2.1 §2.5), derived state kept
+//! up to date through dirty flags, and the framebuffer it draws into.
+
+use glam::{Mat3, Mat4, Vec4};
+use raster::{ColorFormat, Framebuffer};
+
+use crate::arrays::ClientArrays;
+use crate::assembly::Primitive;
+use crate::enums::*;
+use crate::state::*;
+use crate::tnl::lighting::LightingSetup;
+use crate::types::*;
+
+/// Dirty bits for derived state.
+pub(crate) mod dirty {
+    pub const MATRIX: u32 = 1;
+    pub const LIGHTING: u32 = 2;
+}
+
+/// State derived from the API state, recomputed when its dirty bit is set.
+#[derive(Clone, Debug)]
+pub(crate) struct Derived {
+    pub mvp: Mat4,
+    pub modelview: Mat4,
+    /// Inverse-transpose of the upper 3×3 of the modelview (§2.11.3).
+    pub normal_matrix: Mat3,
+    /// GL_RESCALE_NORMAL factor: 1 / |third row of MV⁻¹| (mesa-behaviour.md §1.1).
+    pub rescale: f32,
+    pub lighting: LightingSetup,
+}
+
+/// A glMaterial call outside Begin/End waiting for the next flush (mesa-behaviour.md §1.4.6).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct PendingMaterial {
+    pub faces: u8,
+    pub attrs: u8,
+    pub value: Vec4,
+}
+
+/// A GL rendering context with its own framebuffer.
+pub struct Context {
+    pub(crate) error: GLenum,
+    pub(crate) lighting: LightingState,
+    pub(crate) transform: TransformState,
+    pub(crate) current: Current,
+    pub(crate) raster: RasterControl,
+    pub(crate) arrays: ClientArrays,
+    pub(crate) fb: Framebuffer,
+    pub(crate) dirty: u32,
+    pub(crate) derived: Option<Derived>,
+    pub(crate) pending_materials: Vec<PendingMaterial>,
+    /// A glColor with colour material enabled changed the tracked attributes; re-applied after
+    /// pending glMaterial values at the next flush (mesa-behaviour.md §1.4.6).
+    pub(crate) pending_color_material: Option<(u8, u8, Vec4)>,
+    /// Inside glBegin/glEnd: the primitive being assembled.
+    pub(crate) primitive: Option<Primitive>,
+    pub(crate) pack_alignment: GLint,
+    pub(crate) unpack_alignment: GLint,
+    pub(crate) other_caps: crate::api::enable::OtherCaps,
+}
+
+impl Context {
+    /// A context with an RGBA8 colour buffer, 24-bit depth and 8-bit stencil, whose viewport
+    /// and scissor box cover the whole buffer.
+    pub fn new(width: usize, height: usize) -> Self {
+        Self::with_format(width, height, ColorFormat::Rgba8, 24, 8)
+    }
+
+    /// A context with the given colour format and depth/stencil sizes (0 = none).
+    pub fn with_format(
+        width: usize,
+        height: usize,
+        format: ColorFormat,
+        depth_bits: u32,
+        stencil_bits: u32,
+    ) -> Self {
+        let mut raster = RasterControl::default();
+        raster.viewport = [0, 0, width as GLint, height as GLint];
+        raster.scissor = raster.viewport;
+        Context {
+            error: GL_NO_ERROR,
+            lighting: LightingState::default(),
+            transform: TransformState::default(),
+            current: Current::default(),
+            raster,
+            arrays: ClientArrays::default(),
+            fb: Framebuffer::new(width, height, format, depth_bits, stencil_bits),
+            dirty: !0,
+            derived: None,
+            pending_materials: Vec::new(),
+            pending_color_material: None,
+            primitive: None,
+            pack_alignment: 4,
+            unpack_alignment: 4,
+            other_caps: Default::default(),
+        }
+    }
+
+    /// The framebuffer (colour, depth, stencil), bottom row first.
+    pub fn framebuffer(&self) -> &Framebuffer {
+        &self.fb
+    }
+
+    /// Replaces the framebuffer by a new one of another size; state (viewport included) is
+    /// kept, as OSMesaMakeCurrent does on a resize (mesa-behaviour.md §4.1).
+    pub fn resize(&mut self, width: usize, height: usize) {
+        let depth = self.fb.depth.as_ref().map_or(0, |d| d.bits);
+        let stencil = if self.fb.stencil.is_some() { 8 } else { 0 };
+        let format = match self.fb.color {
+            raster::framebuffer::ColorBuffer::Rgba8(_) => ColorFormat::Rgba8,
+            raster::framebuffer::ColorBuffer::RgbaF32(_) => ColorFormat::RgbaF32,
+        };
+        self.fb = Framebuffer::new(width, height, format, depth, stencil);
+    }
+
+    /// Records `e` unless an error is already pending (GL 2.1 §2.5: the first error is kept).
+    pub(crate) fn set_error(&mut self, e: GLenum) {
+        if self.error == GL_NO_ERROR {
+            self.error = e;
+        }
+    }
+
+    /// glGetError: returns and clears the recorded error.
+    pub fn get_error(&mut self) -> GLenum {
+        std::mem::replace(&mut self.error, GL_NO_ERROR)
+    }
+
+    /// True (and GL_INVALID_OPERATION recorded) when called between glBegin and glEnd.
+    pub(crate) fn in_begin_end(&mut self) -> bool {
+        if self.primitive.is_some() {
+            self.set_error(GL_INVALID_OPERATION);
+            true
+        } else {
+            false
+        }
+    }
+
+    /// Applies state that Mesa defers to the next flush: pending glMaterial values, then a
+    /// colour-material update (vbo_exec_copy_to_current's order).
+    pub(crate) fn flush_current(&mut self) {
+        if self.pending_materials.is_empty() && self.pending_color_material.is_none() {
+            return;
+        }
+        for p in std::mem::take(&mut self.pending_materials) {
+            set_material(&mut self.lighting.material, p.faces, p.attrs, p.value);
+        }
+        if let Some((faces, attrs, c)) = self.pending_color_material.take() {
+            set_material(&mut self.lighting.material, faces, attrs, c);
+        }
+        self.dirty |= dirty::LIGHTING;
+    }
+
+    /// Derived state, recomputed where dirty.
+    pub(crate) fn derived(&mut self) -> &Derived {
+        if self.derived.is_none() || self.dirty != 0 {
+            let mv = *self.transform.modelview.top();
+            let p = *self.transform.projection.top();
+            let recompute_matrix = self.derived.is_none() || self.dirty & dirty::MATRIX != 0;
+            let recompute_lighting = self.derived.is_none() || self.dirty & dirty::LIGHTING != 0;
+            let d = self.derived.get_or_insert_with(|| Derived {
+                mvp: Mat4::IDENTITY,
+                modelview: Mat4::IDENTITY,
+                normal_matrix: Mat3::IDENTITY,
+                rescale: 1.0,
+                lighting: LightingSetup::new(&self.lighting),
+            });
+            if recompute_matrix {
+                d.mvp = p * mv;
+                d.modelview = mv;
+                let inv = mv.inverse();
+                let inv = if inv.is_finite() { inv } else { Mat4::IDENTITY };
+                d.normal_matrix = Mat3::from_mat4(inv).transpose();
+                // Third row of MV⁻¹ (m20, m21, m22).
+                let r = glam::Vec3::new(inv.x_axis.z, inv.y_axis.z, inv.z_axis.z);
+                let len = r.dot(r).sqrt();
+                d.rescale = if len > 0.0 { 1.0 / len } else { 1.0 };
+            }
+            if recompute_lighting {
+                d.lighting = LightingSetup::new(&self.lighting);
+            }
+            self.dirty = 0;
+        }
+        self.derived.as_ref().expect("derived state computed above")
+    }
+
+    /// glFlush: rendering is synchronous, so there is nothing to wait for.
+    pub fn flush(&mut self) {
+        if self.in_begin_end() {
+            return;
+        }
+        self.flush_current();
+    }
+
+    /// glFinish: as glFlush.
+    pub fn finish(&mut self) {
+        self.flush();
+    }
+}

@@ -1,0 +1,257 @@
+//! The lighting equation (GL 2.1 §2.14.1) with Mesa 22.3.6 llvmpipe's quirks
+//! (mesa-behaviour.md §1). This is the only implementation of lighting in fixedgl: the
+//! per-vertex path (flat, Gouraud) and the per-pixel Phong path both call [`light`].
+//!
+//! [`LightingSetup`] is derived state: built from the API-visible [`LightingState`] when it
+//! changes (Mesa's `_mesa_update_lighting`), so that the per-vertex work does no per-light
+//! branching on state that cannot change between vertices.
+
+use glam::{Vec3, Vec4};
+
+use crate::state::{LightingState, Material};
+
+/// One enabled light, pre-digested.
+#[derive(Clone, Copy, Debug)]
+struct LightSetup {
+    positional: bool,
+    /// Positional: P.xyz / P.w. Directional: normalize(P.xyz).
+    pos: Vec3,
+    /// Attenuation applies (positional and kc≠1 or kl≠0 or kq≠0).
+    attenuated: bool,
+    kc: f32,
+    kl: f32,
+    kq: f32,
+    /// Spot: normalized direction, cos(cutoff) clamped to ≥ 0, exponent.
+    spot: Option<(Vec3, f32, f32)>,
+    /// Directional light with an infinite viewer: normalize(normalize(P.xyz) + (0,0,1)).
+    half: Vec3,
+    ambient: Vec3,
+    diffuse: Vec3,
+    specular: Vec3,
+}
+
+/// Lighting state specialised for evaluation (derived; rebuilt on change).
+#[derive(Clone, Debug)]
+pub struct LightingSetup {
+    lights: Vec<LightSetup>,
+    model_ambient: Vec3,
+    pub two_side: bool,
+    local_viewer: bool,
+    pub separate_specular: bool,
+    clamp: bool,
+    /// Shininess 0 on every face that is lit (Mesa's degenerate LIT path, §1.4.1).
+    shininess_zero: bool,
+}
+
+/// Result of lighting one point: primary and secondary colour for the front and back faces.
+/// The back colours are only computed with two-sided lighting; otherwise they equal the front.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LitColors {
+    pub front: Vec4,
+    pub front_secondary: Vec3,
+    pub back: Vec4,
+    pub back_secondary: Vec3,
+}
+
+impl LightingSetup {
+    /// Derives the setup from API state (lights, light model; materials are read per call
+    /// because colour material and glMaterial inside Begin/End change them per vertex).
+    pub fn new(st: &LightingState) -> Self {
+        let lights = st
+            .lights
+            .iter()
+            .filter(|l| l.enabled)
+            .map(|l| {
+                let positional = l.position.w != 0.0;
+                let pos = if positional {
+                    l.position.truncate() / l.position.w
+                } else {
+                    normalize(l.position.truncate())
+                };
+                let attenuated = positional
+                    && (l.constant_attenuation != 1.0
+                        || l.linear_attenuation != 0.0
+                        || l.quadratic_attenuation != 0.0);
+                let spot = (l.spot_cutoff != 180.0).then(|| {
+                    let cos_cutoff = ((l.spot_cutoff as f64 * std::f64::consts::PI / 180.0) as f32)
+                        .cos()
+                        .max(0.0);
+                    (normalize(l.spot_direction), cos_cutoff, l.spot_exponent)
+                });
+                LightSetup {
+                    positional,
+                    pos,
+                    attenuated,
+                    kc: l.constant_attenuation,
+                    kl: l.linear_attenuation,
+                    kq: l.quadratic_attenuation,
+                    spot,
+                    half: normalize(pos + Vec3::Z),
+                    ambient: l.ambient.truncate(),
+                    diffuse: l.diffuse.truncate(),
+                    specular: l.specular.truncate(),
+                }
+            })
+            .collect();
+        LightingSetup {
+            lights,
+            model_ambient: st.model_ambient.truncate(),
+            two_side: st.two_side,
+            local_viewer: st.local_viewer,
+            separate_specular: st.separate_specular,
+            clamp: st.clamp_vertex_color,
+            shininess_zero: st.material[0].shininess == 0.0
+                && (!st.two_side || st.material[1].shininess == 0.0),
+        }
+    }
+
+    /// Evaluates the lighting equation at eye-space position `eye` (w ignored, §1.1) with the
+    /// transformed normal `n` and the materials `mat` (front, back; colour material already
+    /// applied). Colours are clamped to [0, 1] when GL_CLAMP_VERTEX_COLOR is on.
+    pub fn light(&self, mat: &[Material; 2], eye: Vec3, n: Vec3) -> LitColors {
+        let (front, front_secondary) = self.light_face(&mat[0], eye, n, false);
+        let (back, back_secondary) = if self.two_side {
+            self.light_face(&mat[1], eye, n, true)
+        } else {
+            (front, front_secondary)
+        };
+        LitColors { front, front_secondary, back, back_secondary }
+    }
+
+    fn light_face(&self, m: &Material, eye: Vec3, n: Vec3, back: bool) -> (Vec4, Vec3) {
+        let sign = if back { -1.0 } else { 1.0 };
+        // Scene colour: e_m + a_lm * a_m (STATE_LIGHTMODEL_SCENECOLOR).
+        let mut pri = m.emission.truncate() + self.model_ambient * m.ambient.truncate();
+        let mut sec = Vec3::ZERO;
+        let eye_dir = if self.local_viewer { normalize(eye) } else { Vec3::ZERO };
+        for l in &self.lights {
+            let (vp, dist) = if l.positional {
+                let d = l.pos - eye;
+                let len2 = d.dot(d);
+                let rsq = 1.0 / len2.sqrt();
+                (d * rsq, 1.0 / rsq)
+            } else {
+                (l.pos, 0.0)
+            };
+            let mut att = 1.0f32;
+            if l.attenuated {
+                att = 1.0 / (l.kc + l.kl * dist + l.kq * (dist * dist));
+            }
+            if let Some((dir, cos_cutoff, exponent)) = l.spot {
+                // Strict cone test and |s|^e (mesa-behaviour.md §1.4.3; the spec says ≥).
+                let s = -vp.dot(dir);
+                att *= if s > cos_cutoff { pow(s.abs(), exponent) } else { 0.0 };
+            }
+            let nl = sign * n.dot(vp);
+            let spec = if nl <= 0.0 {
+                0.0
+            } else if self.shininess_zero {
+                // Mesa's degenerate LIT (§1.4.1): 1, or (N·L)^(N·L) for attenuated lights and spots.
+                if l.attenuated || l.spot.is_some() {
+                    pow(nl, nl)
+                } else {
+                    1.0
+                }
+            } else {
+                let h = if self.local_viewer {
+                    normalize(vp - eye_dir)
+                } else if l.positional {
+                    normalize(vp + Vec3::Z)
+                } else {
+                    l.half
+                };
+                let nh = (sign * n.dot(h)).max(0.0);
+                pow(nh, m.shininess)
+            };
+            let diff = nl.max(0.0);
+            pri += l.ambient * m.ambient.truncate() * att;
+            pri += l.diffuse * m.diffuse.truncate() * (diff * att);
+            let s = l.specular * m.specular.truncate() * (spec * att);
+            if self.separate_specular {
+                sec += s;
+            } else {
+                pri += s;
+            }
+        }
+        let mut out = pri.extend(m.diffuse.w);
+        if self.clamp {
+            out = out.clamp(Vec4::ZERO, Vec4::ONE);
+            sec = sec.clamp(Vec3::ZERO, Vec3::ONE);
+        }
+        (out, sec)
+    }
+}
+
+/// llvmpipe's pow: 0 for a zero base even with a zero exponent (gallivm `lp_build_pow`,
+/// mesa-behaviour.md §1.4.2; softpipe and the spec give pow(0, 0) = 1).
+fn pow(x: f32, y: f32) -> f32 {
+    if x == 0.0 {
+        0.0
+    } else {
+        x.powf(y)
+    }
+}
+
+/// v · rsq(v·v), as Mesa's NRM3; a zero vector stays zero.
+pub fn normalize(v: Vec3) -> Vec3 {
+    let len2 = v.dot(v);
+    if len2 == 0.0 {
+        v
+    } else {
+        v * (1.0 / len2.sqrt())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::LightingState;
+
+    fn setup(f: impl FnOnce(&mut LightingState)) -> (LightingSetup, [Material; 2]) {
+        let mut st = LightingState::default();
+        st.lights[0].enabled = true;
+        f(&mut st);
+        (LightingSetup::new(&st), st.material)
+    }
+
+    #[test]
+    fn default_light0_head_on_gives_ambient_plus_diffuse() {
+        // 0.2*0.2 scene ambient + 0.8 diffuse (spec §2.14.1 with table 6.10 defaults).
+        let (s, m) = setup(|_| {});
+        let c = s.light(&m, Vec3::new(0.0, 0.0, -3.0), Vec3::Z);
+        assert!((c.front.x - 0.84).abs() < 1e-6, "{:?}", c.front);
+        assert_eq!(c.front.w, 1.0);
+    }
+
+    #[test]
+    fn back_facing_normal_without_two_side_is_ambient_only() {
+        // mesa-behaviour.md §1.3: N=(0,0,-1) facing away from the light gives 0.04.
+        let (s, m) = setup(|_| {});
+        let c = s.light(&m, Vec3::new(0.0, 0.0, -3.0), -Vec3::Z);
+        assert!((c.front.x - 0.04).abs() < 1e-6);
+    }
+
+    #[test]
+    fn shininess_zero_with_spot_uses_nl_to_the_nl() {
+        // mesa-behaviour.md §1.4.1: positional spot, N·L = 0.8 → 0.8^0.8 specular factor.
+        let (s, mut m) = setup(|st| {
+            st.lights[0].position = Vec4::new(0.0, 0.0, 0.0, 1.0);
+            st.lights[0].spot_cutoff = 60.0;
+            st.lights[0].spot_direction = Vec3::new(0.0, 0.0, -1.0);
+            st.lights[0].diffuse = Vec4::new(0.0, 0.0, 0.0, 1.0);
+            st.model_ambient = Vec4::new(0.0, 0.0, 0.0, 1.0);
+        });
+        m[0].specular = Vec4::ONE;
+        m[0].ambient = Vec4::new(0.0, 0.0, 0.0, 1.0);
+        // Vertex straight below the light; normal tilted so that N·L = 0.8.
+        let n = Vec3::new(0.6, 0.0, 0.8);
+        let c = s.light(&m, Vec3::new(0.0, 0.0, -2.0), n);
+        assert!((c.front.x - 0.8f32.powf(0.8)).abs() < 1e-5, "{:?}", c.front);
+    }
+
+    #[test]
+    fn pow_zero_zero_is_zero_like_llvmpipe() {
+        assert_eq!(pow(0.0, 0.0), 0.0);
+        assert_eq!(pow(0.5, 0.0), 1.0);
+    }
+}

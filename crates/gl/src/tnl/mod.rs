@@ -1,0 +1,165 @@
+//! Transform and lighting (GL 2.1 §2.11–2.14): object-space vertex → clip coordinates plus the
+//! varyings the rasterizer interpolates, and the fragment-stage shaders that consume them.
+
+pub mod lighting;
+
+use glam::{Vec3, Vec4};
+use raster::{Shader, Vertex};
+
+use crate::context::Context;
+use crate::enums::*;
+use crate::state::{color_material_bits, set_material, Material};
+use lighting::{normalize, LightingSetup};
+
+/// Varying layout of the per-vertex (flat / Gouraud) path.
+pub(crate) mod gouraud {
+    pub const FRONT: usize = 0;
+    pub const BACK: usize = 4;
+    pub const FRONT_SECONDARY: usize = 8;
+    pub const BACK_SECONDARY: usize = 11;
+    pub const COUNT: usize = 14;
+}
+
+/// Varying layout of the per-pixel Phong path (GL_WIN_phong_shading).
+pub(crate) mod phong {
+    pub const EYE: usize = 0;
+    pub const NORMAL: usize = 3;
+    pub const COLOR: usize = 6;
+    pub const COUNT: usize = 10;
+}
+
+/// The per-vertex attributes a vertex is issued with.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct VertexAttribs {
+    pub position: Vec4,
+    pub normal: Vec3,
+    pub color: Vec4,
+    pub secondary: Vec4,
+    /// The colour comes from a colour array, so colour material tracks it per vertex.
+    pub color_varies: bool,
+}
+
+impl Context {
+    /// True when the per-pixel Phong path is selected and lighting is on.
+    pub(crate) fn phong_active(&self) -> bool {
+        self.lighting.shade_model == GL_PHONG_WIN && self.lighting.lighting
+    }
+
+    /// Transforms and lights one vertex (§2.11, §2.14).
+    pub(crate) fn process_vertex(&mut self, a: &VertexAttribs) -> Vertex {
+        let phong = self.phong_active();
+        let lighting_on = self.lighting.lighting;
+        let clamp = self.lighting.clamp_vertex_color;
+        let color_sum = self.raster.color_sum;
+        let normalize_on = self.lighting.normalize;
+        let rescale_on = self.lighting.rescale_normal;
+        let cm = (self.lighting.color_material && a.color_varies).then(|| {
+            color_material_bits(
+                self.lighting.color_material_face,
+                self.lighting.color_material_mode,
+            )
+        });
+        let mut mats = self.lighting.material;
+        if let Some((faces, attrs)) = cm {
+            set_material(&mut mats, faces, attrs, a.color);
+        }
+        let d = self.derived();
+        let mut v = Vertex { clip: (d.mvp * a.position).to_array(), ..Vertex::default() };
+        if !lighting_on {
+            let mut c = a.color;
+            let mut s = if color_sum { a.secondary } else { Vec4::ZERO };
+            if clamp {
+                c = c.clamp(Vec4::ZERO, Vec4::ONE);
+                s = s.clamp(Vec4::ZERO, Vec4::ONE);
+            }
+            put(&mut v.var, gouraud::FRONT, &c.to_array());
+            put(&mut v.var, gouraud::BACK, &c.to_array());
+            put(&mut v.var, gouraud::FRONT_SECONDARY, &s.truncate().to_array());
+            put(&mut v.var, gouraud::BACK_SECONDARY, &s.truncate().to_array());
+            return v;
+        }
+        // Eye-space position: V.xyz, not divided by V.w (mesa-behaviour.md §1.1).
+        let eye = (d.modelview * a.position).truncate();
+        let mut n = d.normal_matrix * a.normal;
+        if normalize_on {
+            n = normalize(n);
+        } else if rescale_on {
+            n *= d.rescale;
+        }
+        if phong {
+            put(&mut v.var, phong::EYE, &eye.to_array());
+            put(&mut v.var, phong::NORMAL, &n.to_array());
+            put(&mut v.var, phong::COLOR, &a.color.to_array());
+            return v;
+        }
+        let lit = d.lighting.light(&mats, eye, n);
+        put(&mut v.var, gouraud::FRONT, &lit.front.to_array());
+        put(&mut v.var, gouraud::BACK, &lit.back.to_array());
+        put(&mut v.var, gouraud::FRONT_SECONDARY, &lit.front_secondary.to_array());
+        put(&mut v.var, gouraud::BACK_SECONDARY, &lit.back_secondary.to_array());
+        v
+    }
+
+    /// The shader for the current state and how many varyings it reads.
+    pub(crate) fn fragment_shader(&mut self) -> (Box<dyn Shader>, usize) {
+        if self.phong_active() {
+            let color_material = self.lighting.color_material.then(|| {
+                color_material_bits(
+                    self.lighting.color_material_face,
+                    self.lighting.color_material_mode,
+                )
+            });
+            let mats = self.lighting.material;
+            let setup = self.derived().lighting.clone();
+            (Box::new(PhongShader { setup, mats, color_material }), phong::COUNT)
+        } else {
+            (Box::new(GouraudShader), gouraud::COUNT)
+        }
+    }
+}
+
+fn put(dst: &mut [f32], at: usize, v: &[f32]) {
+    dst[at..at + v.len()].copy_from_slice(v);
+}
+
+/// Flat and Gouraud shading: the interpolated primary colour of the facing side plus its
+/// secondary colour (colour sum, §3.9).
+pub(crate) struct GouraudShader;
+
+impl Shader for GouraudShader {
+    fn shade(&self, front_facing: bool, var: &[f32]) -> [f32; 4] {
+        let (c, s) = if front_facing {
+            (gouraud::FRONT, gouraud::FRONT_SECONDARY)
+        } else {
+            (gouraud::BACK, gouraud::BACK_SECONDARY)
+        };
+        [var[c] + var[s], var[c + 1] + var[s + 1], var[c + 2] + var[s + 2], var[c + 3]]
+    }
+}
+
+/// Per-pixel Phong shading (GL_WIN_phong_shading): the interpolated eye-space position and
+/// normal are lit with the same [`LightingSetup::light`] the per-vertex path uses.
+pub(crate) struct PhongShader {
+    setup: LightingSetup,
+    mats: [Material; 2],
+    color_material: Option<(u8, u8)>,
+}
+
+impl Shader for PhongShader {
+    fn shade(&self, front_facing: bool, var: &[f32]) -> [f32; 4] {
+        let eye = Vec3::from_slice(&var[phong::EYE..phong::EYE + 3]);
+        let n = normalize(Vec3::from_slice(&var[phong::NORMAL..phong::NORMAL + 3]));
+        let mut mats = self.mats;
+        if let Some((faces, attrs)) = self.color_material {
+            let c = Vec4::from_slice(&var[phong::COLOR..phong::COLOR + 4]);
+            set_material(&mut mats, faces, attrs, c);
+        }
+        let lit = self.setup.light(&mats, eye, n);
+        let (c, s) = if front_facing || !self.setup.two_side {
+            (lit.front, lit.front_secondary)
+        } else {
+            (lit.back, lit.back_secondary)
+        };
+        [c.x + s.x, c.y + s.y, c.z + s.z, c.w]
+    }
+}
