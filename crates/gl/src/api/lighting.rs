@@ -18,7 +18,8 @@ fn is_color_pname(pname: GLenum) -> bool {
 }
 
 fn vec4(v: &[f32]) -> Vec4 {
-    Vec4::new(v[0], v[1], v[2], v[3])
+    let g = |i: usize| v.get(i).copied().unwrap_or(0.0);
+    Vec4::new(g(0), g(1), g(2), g(3))
 }
 
 impl Context {
