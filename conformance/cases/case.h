@@ -12,9 +12,17 @@
  *       return case_finish();                 // glFinish, prints pending GL errors, writes the image
  *   }
  * Build: cc -O1 -I conformance/cases x.c -lOSMesa -lGLU -lGL -lm
+ *
+ * The first line of every case is a comment citing its clause: a C comment starting "clause:".
+ * A case may declare a pixel budget, only where mesa-behaviour.md shows why, on a comment line starting
+ * "budget: N pixels:" followed by the reason (which must cite mesa-behaviour.md).
+ * The runner reads both. The renderer string goes to a side file (case_info), never to stdout.
  */
 #ifndef FIXEDGL_CASE_H
 #define FIXEDGL_CASE_H
+#ifndef GL_GLEXT_PROTOTYPES
+#define GL_GLEXT_PROTOTYPES 1 /* glProvokingVertex, glClampColor: GL 3.x entry points Mesa exports */
+#endif
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glu.h>
@@ -34,6 +42,20 @@ static void case_errors(const char *where) {
     while ((e = glGetError()) != GL_NO_ERROR) printf("error after %s: 0x%04x\n", where, e);
 }
 
+/* Writes GL_RENDERER and GL_VERSION of the current context to the file named by $CASE_INFO_FILE (if set),
+ * so the runner can record which renderer produced an image. Never prints to stdout. Cases that create
+ * their own contexts call it once after their first OSMesaMakeCurrent. */
+static void case_info(void) {
+    const char *path = getenv("CASE_INFO_FILE");
+    if (!path) return;
+    FILE *f = fopen(path, "w");
+    if (!f) return;
+    const char *r = (const char *)glGetString(GL_RENDERER);
+    const char *v = (const char *)glGetString(GL_VERSION);
+    fprintf(f, "renderer=%s\nversion=%s\n", r ? r : "(null)", v ? v : "(null)");
+    fclose(f);
+}
+
 /* Creates a w×h RGBA/GL_UNSIGNED_BYTE context with 24-bit depth and 8-bit stencil. */
 static void case_begin_ext(int argc, char **argv, int w, int h, GLint depth, GLint stencil) {
     case_out = argc > 1 ? argv[1] : NULL;
@@ -46,6 +68,7 @@ static void case_begin_ext(int argc, char **argv, int w, int h, GLint depth, GLi
         fprintf(stderr, "OSMesaMakeCurrent failed\n");
         exit(2);
     }
+    case_info();
 }
 static void case_begin(int argc, char **argv, int w, int h) { case_begin_ext(argc, argv, w, h, 24, 8); }
 
@@ -74,5 +97,32 @@ static void case_print4f(const char *what, const GLfloat *v) {
 }
 static void case_print4i(const char *what, const GLint *v) {
     printf("%s: %d %d %d %d\n", what, v[0], v[1], v[2], v[3]);
+}
+
+/* Projection glOrtho(0,w,0,h,-1,1) and identity modelview for the case's size: object x,y = window x,y. */
+static void case_window_ortho(void) {
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, case_w, 0, case_h, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
+/* Prints the RGBA8 value of window pixel (x,y) read back with glReadPixels. */
+static void case_print_pixel(int x, int y) {
+    GLubyte p[4];
+    glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+    printf("pixel %d,%d: %u %u %u %u\n", x, y, p[0], p[1], p[2], p[3]);
+}
+
+/* Prints the 4x4 matrix `name` (column-major, as glGetFloatv returns it) one column per line. */
+static void case_print_matrix(const char *what, GLenum name) {
+    GLfloat m[16];
+    glGetFloatv(name, m);
+    for (int c = 0; c < 4; c++) {
+        char label[96];
+        snprintf(label, sizeof label, "%s col%d", what, c);
+        case_print4f(label, m + 4 * c);
+    }
 }
 #endif

@@ -1,1 +1,128 @@
-fn main() {}
+//! `cargo run --release -p conformance -- [--live | --update] [--case NAME] [--list] [--jobs N] [--timeout S]`
+//!
+//! Without flags: fixedgl against the committed references. `--live`: re-render the references with Mesa
+//! (fails if a committed one is stale), run softpipe as a second opinion. `--update` (`--bless`): rewrite the
+//! references from Mesa llvmpipe. Writes target/conformance/index.html and, for full runs, docs/conformance.md.
+//! The last line is `conformance: H/T cases hold against llvmpipe (Mesa 22.3.6)`; exit status 1 when H < T.
+
+use conformance::suite::{self, Mode, Options};
+use conformance::{cases, repo_root, report};
+use std::process::ExitCode;
+use std::time::Duration;
+
+fn usage() -> ExitCode {
+    eprintln!("usage: conformance [--live | --update | --bless] [--case NAME] [--list] [--jobs N] [--timeout SECONDS] [--no-docs]");
+    ExitCode::from(2)
+}
+
+fn main() -> ExitCode {
+    let root = repo_root();
+    let mut opts = Options::new(&root, Mode::Committed);
+    let mut list = false;
+    let mut docs = true;
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--live" => opts.mode = Mode::Live,
+            "--update" | "--bless" => opts.mode = Mode::Update,
+            "--list" => list = true,
+            "--no-docs" => docs = false,
+            "--case" => match args.next() {
+                Some(n) => opts.only = Some(n),
+                None => return usage(),
+            },
+            "--jobs" => match args.next().and_then(|n| n.parse().ok()) {
+                Some(n) => opts.jobs = n,
+                None => return usage(),
+            },
+            "--timeout" => match args.next().and_then(|n| n.parse().ok()) {
+                Some(n) => opts.timeout = Duration::from_secs(n),
+                None => return usage(),
+            },
+            "-h" | "--help" => {
+                usage();
+                return ExitCode::SUCCESS;
+            }
+            _ => return usage(),
+        }
+    }
+    if list {
+        return match cases::discover(&cases::cases_dir(&root)) {
+            Ok(all) => {
+                for c in &all {
+                    let budget = c
+                        .budget
+                        .as_ref()
+                        .map(|b| format!("  [budget {} px]", b.pixels))
+                        .unwrap_or_default();
+                    println!("{:<40} {}{}", c.name, c.clause, budget);
+                }
+                println!("{} cases", all.len());
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("{e}");
+                ExitCode::FAILURE
+            }
+        };
+    }
+    let s = match suite::run(&root, &opts) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("conformance: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    for r in &s.results {
+        let sp = r
+            .softpipe
+            .as_ref()
+            .map(|v| format!("  [softpipe: {}]", report::status(v, r.budget())))
+            .unwrap_or_default();
+        let stale = if r.stale.is_some() {
+            "  [STALE REFERENCE]"
+        } else {
+            ""
+        };
+        let status = match &r.build_error {
+            Some(e) => format!("build failed: {}", e.lines().next().unwrap_or("")),
+            None => report::status(&r.fixedgl, r.budget()),
+        };
+        println!("{:<40} {}{}{}", r.case.name, status, sp, stale);
+    }
+    let images = match report::write_html(&opts.out_dir, &s) {
+        Ok(i) => i,
+        Err(e) => {
+            eprintln!("conformance: report: {e}");
+            Vec::new()
+        }
+    };
+    if opts.only.is_some() {
+        for (r, imgs) in s.results.iter().zip(&images) {
+            for (label, p) in imgs.all() {
+                println!("{} {}: {}", r.case.name, label, p.display());
+            }
+            if let Some(e) = &r.build_error {
+                println!("{e}");
+            }
+        }
+    } else if docs {
+        let md = root.join("docs").join("conformance.md");
+        if let Err(e) = std::fs::write(&md, report::markdown(&s)) {
+            eprintln!("conformance: {}: {e}", md.display());
+        }
+    }
+    for e in &s.errors {
+        eprintln!("conformance: {e}");
+    }
+    if let Err(e) = &s.dropin {
+        eprintln!("conformance: fixedgl {e}");
+    }
+    println!("report: {}", opts.out_dir.join("index.html").display());
+    println!("{}", s.summary_line());
+    if s.holding() < s.results.len() || !s.errors.is_empty() {
+        ExitCode::FAILURE
+    } else {
+        ExitCode::SUCCESS
+    }
+}

@@ -1,0 +1,3 @@
+/* clause: GL 2.1 §2.6.1 polygon; GL 2.1 §2.14.7 smooth shading; mesa-behaviour.md §4.1 polygon fan */
+#include "prim.h"
+int main(int argc, char **argv) { return prim_case(argc, argv, GL_POLYGON, GL_SMOOTH, prim_ring, 8, 1); }

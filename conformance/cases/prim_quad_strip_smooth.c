@@ -1,0 +1,3 @@
+/* clause: GL 2.1 §2.6.1 quadrilateral strip; GL 2.1 §2.14.7 smooth shading; mesa-behaviour.md §4.1 quad split */
+#include "prim.h"
+int main(int argc, char **argv) { return prim_case(argc, argv, GL_QUAD_STRIP, GL_SMOOTH, prim_band, 8, 1); }

@@ -1,0 +1,3 @@
+/* clause: GL 2.1 §2.6.1 triangle fan; GL 2.1 §2.14.7 flat shading, provoking vertex table 2.12; mesa-behaviour.md §4.1 */
+#include "prim.h"
+int main(int argc, char **argv) { return prim_case(argc, argv, GL_TRIANGLE_FAN, GL_FLAT, prim_ring, 8, 1); }
