@@ -1,0 +1,409 @@
+//! Hand-written bodies of the table's `custom` entry points: the calls that involve the OSMesa
+//! buffer (glFlush, glFinish), static strings (glGetString), the C layer's error flag
+//! (glGetError), caller-owned vertex arrays (GL 2.1 §2.8) and glReadPixels (§4.3.2).
+
+use std::ffi::c_void;
+
+use gl::arrays::ClientMemory;
+use gl::*;
+
+use crate::entry::call;
+use crate::osmesa::{ClientArray, OsContext};
+
+/// GL_VERSION: the API fixedgl exports; docs/api-coverage.md lists what each entry point does.
+const VERSION: &[u8] = b"1.5 fixedgl 0.1.0\0";
+const VENDOR: &[u8] = b"fixedgl\0";
+const RENDERER: &[u8] = b"fixedgl (software fixed-function GL 1.x, Mesa llvmpipe rules)\0";
+/// Only extensions whose behaviour is implemented by the core.
+const EXTENSIONS: &[u8] = b"GL_EXT_rescale_normal GL_EXT_separate_specular_color\0";
+
+pub unsafe fn glGetString(name: GLenum) -> *const GLubyte {
+    call("glGetString", |_c| {
+        let s: &'static [u8] = match name {
+            GL_VENDOR => VENDOR,
+            GL_RENDERER => RENDERER,
+            GL_VERSION => VERSION,
+            GL_EXTENSIONS => EXTENSIONS,
+            _ => return Err(GL_INVALID_ENUM),
+        };
+        Ok(s.as_ptr())
+    })
+}
+
+pub unsafe fn glGetError() -> GLenum {
+    call("glGetError", |c| {
+        if c.error != GL_NO_ERROR {
+            return Ok(std::mem::replace(&mut c.error, GL_NO_ERROR));
+        }
+        Ok(c.core()?.get_error())
+    })
+}
+
+pub unsafe fn glFlush() {
+    call("glFlush", |c| {
+        c.core()?.flush();
+        c.write_user_buffer();
+        Ok(())
+    })
+}
+
+pub unsafe fn glFinish() {
+    call("glFinish", |c| {
+        c.core()?.finish();
+        c.write_user_buffer();
+        Ok(())
+    })
+}
+
+fn array_of(c: &mut OsContext, array: GLenum) -> Option<&mut ClientArray> {
+    match array {
+        GL_VERTEX_ARRAY => Some(&mut c.vertex),
+        GL_NORMAL_ARRAY => Some(&mut c.normal),
+        GL_COLOR_ARRAY => Some(&mut c.color),
+        GL_SECONDARY_COLOR_ARRAY => Some(&mut c.secondary_color),
+        _ => None,
+    }
+}
+
+pub unsafe fn glEnableClientState(array: GLenum) {
+    call("glEnableClientState", |c| {
+        if let Some(a) = array_of(c, array) {
+            a.enabled = true;
+        }
+        c.core()?.enable_client_state(array);
+        Ok(())
+    })
+}
+
+pub unsafe fn glDisableClientState(array: GLenum) {
+    call("glDisableClientState", |c| {
+        if let Some(a) = array_of(c, array) {
+            a.enabled = false;
+        }
+        c.core()?.disable_client_state(array);
+        Ok(())
+    })
+}
+
+/// Records a pointer in the C layer (for the draw calls) when the core accepts it: the core
+/// validates size/type/stride; the C layer keeps the values the core keeps.
+fn set_pointer(
+    c: &mut OsContext,
+    array: GLenum,
+    size: GLint,
+    ty: GLenum,
+    stride: GLsizei,
+    p: *const c_void,
+) {
+    let valid_size = match array {
+        GL_VERTEX_ARRAY => (2..=4).contains(&size),
+        GL_COLOR_ARRAY => (3..=4).contains(&size),
+        _ => size == 3,
+    };
+    if valid_size && stride >= 0 && gl::arrays::type_size(ty) != 0 {
+        if let Some(a) = array_of(c, array) {
+            *a = ClientArray {
+                enabled: a.enabled,
+                addr: p as usize,
+                size,
+                ty,
+                stride,
+            };
+        }
+    }
+}
+
+pub unsafe fn glVertexPointer(size: GLint, type_: GLenum, stride: GLsizei, pointer: *const c_void) {
+    call("glVertexPointer", |c| {
+        set_pointer(c, GL_VERTEX_ARRAY, size, type_, stride, pointer);
+        c.core()?
+            .vertex_pointer(size, type_, stride, ArraySource::Client(pointer as usize));
+        Ok(())
+    })
+}
+
+pub unsafe fn glNormalPointer(type_: GLenum, stride: GLsizei, pointer: *const c_void) {
+    call("glNormalPointer", |c| {
+        set_pointer(c, GL_NORMAL_ARRAY, 3, type_, stride, pointer);
+        c.core()?
+            .normal_pointer(type_, stride, ArraySource::Client(pointer as usize));
+        Ok(())
+    })
+}
+
+pub unsafe fn glColorPointer(size: GLint, type_: GLenum, stride: GLsizei, pointer: *const c_void) {
+    call("glColorPointer", |c| {
+        set_pointer(c, GL_COLOR_ARRAY, size, type_, stride, pointer);
+        c.core()?
+            .color_pointer(size, type_, stride, ArraySource::Client(pointer as usize));
+        Ok(())
+    })
+}
+
+pub unsafe fn glSecondaryColorPointer(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    pointer: *const c_void,
+) {
+    call("glSecondaryColorPointer", |c| {
+        set_pointer(c, GL_SECONDARY_COLOR_ARRAY, size, type_, stride, pointer);
+        c.core()?.secondary_color_pointer(
+            size,
+            type_,
+            stride,
+            ArraySource::Client(pointer as usize),
+        );
+        Ok(())
+    })
+}
+
+/// The caller's bytes of every enabled array, long enough for elements 0..=max. A null
+/// pointer on an enabled array is GL_INVALID_VALUE (nothing is drawn).
+///
+/// # Safety
+/// Each enabled array's pointer addresses at least `bytes_needed(max)` readable bytes, as GL
+/// requires of the caller for the elements it draws.
+unsafe fn client_memory<'a>(c: &OsContext, max: usize) -> Result<ClientMemory<'a>, GLenum> {
+    let get = |a: &ClientArray| -> Result<Option<&'a [u8]>, GLenum> {
+        if !a.enabled {
+            return Ok(None);
+        }
+        if a.addr == 0 {
+            return Err(GL_INVALID_VALUE);
+        }
+        // SAFETY: see the function's contract.
+        Ok(Some(unsafe {
+            std::slice::from_raw_parts(a.addr as *const u8, a.bytes_needed(max))
+        }))
+    };
+    Ok(ClientMemory {
+        vertex: get(&c.vertex)?,
+        normal: get(&c.normal)?,
+        color: get(&c.color)?,
+        secondary_color: get(&c.secondary_color)?,
+    })
+}
+
+pub unsafe fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
+    call("glDrawArrays", |c| {
+        if first < 0 || count < 0 {
+            c.core()?.draw_arrays(mode, first, count);
+            return Ok(());
+        }
+        if count == 0 {
+            return Ok(());
+        }
+        // SAFETY: the caller's arrays hold elements first..first+count.
+        let mem = unsafe { client_memory(c, (first + count - 1) as usize)? };
+        c.core()?.draw_arrays_client(mode, first, count, &mem);
+        Ok(())
+    })
+}
+
+fn index_size(ty: GLenum) -> usize {
+    match ty {
+        GL_UNSIGNED_BYTE => 1,
+        GL_UNSIGNED_SHORT => 2,
+        GL_UNSIGNED_INT => 4,
+        _ => 0,
+    }
+}
+
+/// The index bytes of a glDrawElements call and the largest index among them.
+///
+/// # Safety
+/// `indices` addresses `count` indices of type `ty`.
+unsafe fn index_bytes<'a>(
+    count: GLsizei,
+    ty: GLenum,
+    indices: *const c_void,
+) -> Result<(&'a [u8], usize), GLenum> {
+    let sz = index_size(ty);
+    if indices.is_null() {
+        return Err(GL_INVALID_VALUE);
+    }
+    // SAFETY: `count` indices of `sz` bytes (GL's contract for client-side indices).
+    let bytes = unsafe { std::slice::from_raw_parts(indices as *const u8, count as usize * sz) };
+    let max = bytes
+        .chunks_exact(sz)
+        .map(|b| match sz {
+            1 => b[0] as usize,
+            2 => u16::from_ne_bytes([b[0], b[1]]) as usize,
+            _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as usize,
+        })
+        .max()
+        .unwrap_or(0);
+    Ok((bytes, max))
+}
+
+pub unsafe fn glDrawElements(mode: GLenum, count: GLsizei, type_: GLenum, indices: *const c_void) {
+    call("glDrawElements", |c| {
+        if count <= 0 || index_size(type_) == 0 {
+            c.core()?.draw_elements(mode, count, type_, &[]);
+            return Ok(());
+        }
+        // SAFETY: the caller passes `count` indices and arrays covering the largest.
+        let (bytes, max) = unsafe { index_bytes(count, type_, indices)? };
+        // SAFETY: as above.
+        let mem = unsafe { client_memory(c, max)? };
+        c.core()?
+            .draw_elements_client(mode, count, type_, bytes, &mem);
+        Ok(())
+    })
+}
+
+pub unsafe fn glDrawRangeElements(
+    mode: GLenum,
+    start: GLuint,
+    end: GLuint,
+    count: GLsizei,
+    type_: GLenum,
+    indices: *const c_void,
+) {
+    if end < start {
+        call("glDrawRangeElements", |_| -> Result<(), GLenum> {
+            Err(GL_INVALID_VALUE)
+        });
+        return;
+    }
+    // SAFETY: same contract as glDrawElements.
+    unsafe { glDrawElements(mode, count, type_, indices) }
+}
+
+pub unsafe fn glArrayElement(i: GLint) {
+    call("glArrayElement", |c| {
+        if i < 0 {
+            c.core()?.array_element(i);
+            return Ok(());
+        }
+        // SAFETY: the caller's arrays hold element i.
+        let mem = unsafe { client_memory(c, i as usize)? };
+        c.core()?.array_element_client(i, &mem);
+        Ok(())
+    })
+}
+
+pub unsafe fn glMultiDrawArrays(
+    mode: GLenum,
+    first: *const GLint,
+    count: *const GLsizei,
+    drawcount: GLsizei,
+) {
+    if drawcount < 0 {
+        call("glMultiDrawArrays", |_| -> Result<(), GLenum> {
+            Err(GL_INVALID_VALUE)
+        });
+        return;
+    }
+    if drawcount > 0 && (first.is_null() || count.is_null()) {
+        call("glMultiDrawArrays", |_| -> Result<(), GLenum> {
+            Err(GL_INVALID_VALUE)
+        });
+        return;
+    }
+    for i in 0..drawcount as usize {
+        // SAFETY: `drawcount` entries in each array.
+        unsafe { glDrawArrays(mode, *first.add(i), *count.add(i)) };
+    }
+}
+
+pub unsafe fn glMultiDrawElements(
+    mode: GLenum,
+    count: *const GLsizei,
+    type_: GLenum,
+    indices: *const *const c_void,
+    drawcount: GLsizei,
+) {
+    if drawcount < 0 || (drawcount > 0 && (count.is_null() || indices.is_null())) {
+        call("glMultiDrawElements", |_| -> Result<(), GLenum> {
+            Err(GL_INVALID_VALUE)
+        });
+        return;
+    }
+    for i in 0..drawcount as usize {
+        // SAFETY: `drawcount` entries in each array.
+        unsafe { glDrawElements(mode, *count.add(i), type_, *indices.add(i)) };
+    }
+}
+
+pub unsafe fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
+    call("glGetPointerv", |c| {
+        if params.is_null() {
+            return Err(GL_INVALID_VALUE);
+        }
+        let a = match pname {
+            GL_VERTEX_ARRAY_POINTER => c.vertex.addr,
+            GL_NORMAL_ARRAY_POINTER => c.normal.addr,
+            GL_COLOR_ARRAY_POINTER => c.color.addr,
+            GL_SECONDARY_COLOR_ARRAY_POINTER => c.secondary_color.addr,
+            _ => return Err(GL_INVALID_ENUM),
+        };
+        // SAFETY: checked non-null; one pointer is written.
+        unsafe { *params = a as *mut c_void };
+        Ok(())
+    })
+}
+
+/// Components per pixel of a glReadPixels format, or 0 for an unknown one.
+fn format_components(format: GLenum) -> usize {
+    match format {
+        GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_LUMINANCE | GL_DEPTH_COMPONENT
+        | GL_STENCIL_INDEX | GL_COLOR_INDEX => 1,
+        GL_LUMINANCE_ALPHA => 2,
+        GL_RGB | GL_BGR => 3,
+        GL_RGBA | GL_BGRA => 4,
+        _ => 0,
+    }
+}
+
+fn type_bytes(ty: GLenum) -> usize {
+    match ty {
+        GL_UNSIGNED_BYTE | GL_BYTE => 1,
+        GL_UNSIGNED_SHORT | GL_SHORT => 2,
+        GL_UNSIGNED_INT | GL_INT | GL_FLOAT => 4,
+        _ => 0,
+    }
+}
+
+pub unsafe fn glReadPixels(
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *mut c_void,
+) {
+    call("glReadPixels", |c| {
+        let g = c.core()?;
+        let (comps, tb) = (format_components(format), type_bytes(type_));
+        if width <= 0 || height <= 0 || comps == 0 || tb == 0 {
+            // Let the core record the error (or do nothing for an empty rectangle).
+            g.read_pixels(x, y, width, height, format, type_, &mut []);
+            return Ok(());
+        }
+        if pixels.is_null() {
+            return Err(GL_INVALID_VALUE);
+        }
+        // The caller's destination size under the pack state (GL 2.1 §4.3.2, table 3.5).
+        let mut v = [0i32; 1];
+        let mut get = |p: GLenum| {
+            g.get_integerv(p, &mut v);
+            v[0].max(0) as usize
+        };
+        let align = get(GL_PACK_ALIGNMENT).max(1);
+        let row_len = get(GL_PACK_ROW_LENGTH);
+        let skip_rows = get(GL_PACK_SKIP_ROWS);
+        let skip_px = get(GL_PACK_SKIP_PIXELS);
+        let row_px = if row_len > 0 { row_len } else { width as usize };
+        let px = comps * tb;
+        let row = (row_px * px).div_ceil(align) * align;
+        let len = (skip_rows + height as usize - 1) * row + (skip_px + width as usize) * px;
+        // SAFETY: the caller's buffer holds the image glReadPixels writes under the current pack
+        // state, which is `len` bytes from `pixels`.
+        let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, len) };
+        g.read_pixels(x, y, width, height, format, type_, dst);
+        Ok(())
+    })
+}
