@@ -1,9 +1,11 @@
 //! Homogeneous clipping against the six frustum planes (GL 2.1 §2.12), no guard band.
 //!
 //! Follows gallium's draw_pipe_clip.c as mesa-behaviour.md §4.1 describes it: Sutherland–
-//! Hodgman against the planes in draw's order (w−x, w+x, w−y, w+y, w+z, w−z), new vertices
-//! computed from the inside vertex (`inside + t·(outside − inside)`,
-//! `t = dp_in / (dp_in − dp_out)`), every varying interpolated in clip space (which is
+//! Hodgman against the planes in draw's order (w−x, w+x, w−y, w+y, w+z, w−z), a new vertex
+//! computed from whichever end is nearer the plane (`near + t·(far − near)`,
+//! `t = dp_near / (dp_near − dp_far)`; §4.1 gives the inside-vertex form, which Mesa 22.3
+//! uses only when the inside end is nearer or on ties), every varying interpolated in clip
+//! space (which is
 //! perspective-correct), NaN/∞ distances discard the primitive. Lines clip parametrically
 //! from both ends; points are kept or dropped by their centre.
 
@@ -64,6 +66,8 @@ fn lerp_vertex(a: &Vertex, b: &Vertex, t: f32, nv: usize) -> Vertex {
 pub struct ClippedPolygon {
     pub verts: [Vertex; MAX_CLIPPED_VERTICES],
     pub len: usize,
+    /// False when no vertex was outside: the triangle is passed on as given.
+    pub clipped: bool,
 }
 
 impl ClippedPolygon {
@@ -71,10 +75,19 @@ impl ClippedPolygon {
         &self.verts[..self.len]
     }
 
-    /// The triangles of the polygon as draw's emit_poly produces them for the last-vertex
-    /// provoking convention: (v[i−1], v[i], v[0]) for i = 2..n.
+    /// The triangles of the polygon as draw's clip stage passes them on: an unclipped
+    /// triangle unchanged, a clipped polygon as emit_poly's fan for the last-vertex
+    /// provoking convention, (v[i−1], v[i], v[0]) for i = 2..n. (The order decides
+    /// llvmpipe's float set-up, e.g. the depth plane.)
     pub fn fan(&self) -> impl Iterator<Item = [&Vertex; 3]> + '_ {
-        (2..self.len).map(move |i| [&self.verts[i - 1], &self.verts[i], &self.verts[0]])
+        let unclipped = !self.clipped;
+        (2..self.len).map(move |i| {
+            if unclipped {
+                [&self.verts[0], &self.verts[1], &self.verts[2]]
+            } else {
+                [&self.verts[i - 1], &self.verts[i], &self.verts[0]]
+            }
+        })
     }
 }
 
@@ -90,6 +103,7 @@ pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
     let mut poly = ClippedPolygon {
         verts: [Vertex::default(); MAX_CLIPPED_VERTICES],
         len: 3,
+        clipped: false,
     };
     poly.verts[0] = *v[0];
     poly.verts[1] = *v[1];
@@ -101,6 +115,7 @@ pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
     if masks[0] & masks[1] & masks[2] != 0 {
         return None;
     }
+    poly.clipped = true;
     let mut scratch = [Vertex::default(); MAX_CLIPPED_VERTICES + 1];
     for p in 0..6 {
         if any & (1 << p) == 0 {
@@ -127,14 +142,20 @@ pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
                 out += 1;
             }
             if (dp_prev >= 0.0) != (dp >= 0.0) {
-                // mesa-behaviour.md §4.1: from the inside vertex.
+                // From the vertex nearer the plane (draw_pipe_clip.c do_clip_tri in 22.3:
+                // `-dp < dp_prev`); ties from the inside one. Matching Mesa's depth values
+                // on near/far-clipped triangles needs exactly this (tests/mesa_fixture.rs);
+                // mesa-behaviour.md §4.1 says "from the inside vertex", which is the tie case.
                 let (inside, outside, d_in, d_out) = if dp_prev >= 0.0 {
                     (&prev, &cur, dp_prev, dp)
                 } else {
                     (&cur, &prev, dp, dp_prev)
                 };
-                let t = d_in / (d_in - d_out);
-                scratch[out] = lerp_vertex(inside, outside, t, nv);
+                scratch[out] = if -d_out < d_in {
+                    lerp_vertex(outside, inside, d_out / (d_out - d_in), nv)
+                } else {
+                    lerp_vertex(inside, outside, d_in / (d_in - d_out), nv)
+                };
                 out += 1;
             }
             prev = cur;

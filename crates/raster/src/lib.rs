@@ -166,6 +166,8 @@ pub trait Shader: Sync {
 pub struct WindowVertex {
     pub x: f32,
     pub y: f32,
+    /// y in gallium's y-down window space (see [`RasterState::window_y_down`]).
+    pub y_down: f32,
     /// Window depth z_w = z_ndc·(f−n)/2 + (f+n)/2.
     pub z: f32,
     /// 1 / w_clip.
@@ -174,8 +176,9 @@ pub struct WindowVertex {
 }
 
 impl RasterState {
-    /// The viewport transform of a clip-space vertex (mesa-behaviour.md §4.1).
-    pub fn to_window(&self, v: &Vertex) -> WindowVertex {
+    /// The viewport transform of a clip-space vertex (mesa-behaviour.md §4.1) for a
+    /// framebuffer of `fb_height` rows.
+    pub fn to_window(&self, v: &Vertex, fb_height: usize) -> WindowVertex {
         let vp = self.viewport;
         let (sx, tx) = (vp.width as f32 * 0.5, vp.x as f32 + vp.width as f32 * 0.5);
         let (sy, ty) = (vp.height as f32 * 0.5, vp.y as f32 + vp.height as f32 * 0.5);
@@ -185,6 +188,7 @@ impl RasterState {
         WindowVertex {
             x: v.clip[0] * inv_w * sx + tx,
             y: v.clip[1] * inv_w * sy + ty,
+            y_down: self.window_y_down(v, fb_height),
             z: v.clip[2] * inv_w * sz + tz,
             inv_w,
             var: v.var,

@@ -202,10 +202,10 @@ pub fn draw_line(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: [&V
     let Some(region) = st.draw_region(fb) else {
         return;
     };
-    let w0 = st.to_window(&c0);
-    let w1 = st.to_window(&c1);
-    let yd0 = st.window_y_down(&c0, fb.height);
-    let yd1 = st.window_y_down(&c1, fb.height);
+    let w0 = st.to_window(&c0, fb.height);
+    let w1 = st.to_window(&c1, fb.height);
+    let yd0 = w0.y_down;
+    let yd1 = w1.y_down;
     let Some((xs, ys_down)) = line_parallelogram(w0.x, yd0, w1.x, yd1, st.line_width) else {
         return;
     };

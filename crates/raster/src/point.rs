@@ -53,8 +53,8 @@ pub fn draw_point(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: &V
     let Some(region) = st.draw_region(fb) else {
         return;
     };
-    let win = st.to_window(v);
-    let y_down = st.window_y_down(v, fb.height);
+    let win = st.to_window(v, fb.height);
+    let y_down = win.y_down;
     let Some((x0, y0, x1, y1)) = point_rect(win.x, y_down, st.point_size, fb.height) else {
         return;
     };

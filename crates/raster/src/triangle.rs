@@ -165,15 +165,23 @@ pub struct TriangleSetup {
     dx10: f64,
     dy10: f64,
     inv_w: [f64; 3],
-    z: [f64; 3],
+    /// llvmpipe's f32 depth plane in y-down space: (a0, dz/dx, dz/dy) about the pixel-centre
+    /// origin, and the framebuffer height for the flip.
+    zplane: [f32; 3],
+    fb_height: i32,
     var: [[f32; MAX_VARYINGS]; 3],
     nv: usize,
 }
 
 impl TriangleSetup {
-    /// Sets up a triangle given in window coordinates. None when it snaps to zero area or
-    /// its coordinates are not finite / out of range.
-    pub fn new(w: [&WindowVertex; 3], front_ccw: bool, nv: usize) -> Option<TriangleSetup> {
+    /// Sets up a triangle given in window coordinates on a framebuffer of `fb_height` rows.
+    /// None when it snaps to zero area or its coordinates are not finite / out of range.
+    pub fn new(
+        w: [&WindowVertex; 3],
+        front_ccw: bool,
+        nv: usize,
+        fb_height: usize,
+    ) -> Option<TriangleSetup> {
         let mut xs = [0i64; 3];
         let mut ys = [0i64; 3];
         for k in 0..3 {
@@ -190,6 +198,13 @@ impl TriangleSetup {
         let (dx20, dy20) = (wx[2] - wx[0], wy[2] - wy[0]);
         let den = dx10 * dy20 - dx20 * dy10;
         let nv = nv.min(MAX_VARYINGS);
+        // lp_setup_tri.c hands clockwise triangles to the set-up code as (v1, v0, v2).
+        let o = if ccw {
+            [w[0], w[1], w[2]]
+        } else {
+            [w[1], w[0], w[2]]
+        };
+        let zplane = depth_plane(o);
         Some(TriangleSetup {
             coverage,
             front_facing: ccw == front_ccw,
@@ -201,7 +216,8 @@ impl TriangleSetup {
             dx10,
             dy10,
             inv_w: [w[0].inv_w as f64, w[1].inv_w as f64, w[2].inv_w as f64],
-            z: [w[0].z as f64, w[1].z as f64, w[2].z as f64],
+            zplane,
+            fb_height: fb_height as i32,
             var: [w[0].var, w[1].var, w[2].var],
             nv,
         })
@@ -217,11 +233,16 @@ impl TriangleSetup {
         [1.0 - l1 - l2, l1, l2]
     }
 
-    /// Window depth at the centre of pixel (x, y), linear in screen space.
+    /// Window depth at the centre of pixel (x, y), linear in screen space, evaluated as
+    /// llvmpipe's fragment shader does (lp_bld_interp.c: two `fmuladd`s, fused on the
+    /// reference machine's FMA-capable CPU) on the y-down pixel coordinates:
+    /// `fma(dzdy, y, fma(dzdx, x, a0))` in f32. This reproduces Mesa's stored depth exactly
+    /// (tests/mesa_fixture.rs), which matters for depth-test ties.
     #[inline]
     pub fn depth_at(&self, x: i32, y: i32) -> f32 {
-        let l = self.barycentrics(x, y);
-        (l[0] * self.z[0] + l[1] * self.z[1] + l[2] * self.z[2]) as f32
+        let [a0, dzdx, dzdy] = self.zplane;
+        let yd = (self.fb_height - 1 - y) as f32;
+        dzdy.mul_add(yd, dzdx.mul_add(x as f32, a0))
     }
 
     /// Perspective-correct varyings at the centre of pixel (x, y) into `out[..nv]`.
@@ -248,6 +269,29 @@ impl TriangleSetup {
     pub fn num_varyings(&self) -> usize {
         self.nv
     }
+}
+
+/// llvmpipe's depth plane (lp_state_setup.c init_args + calc_coef4) in f32, y-down space,
+/// for the vertices in the order the set-up code receives them.
+fn depth_plane(v: [&WindowVertex; 3]) -> [f32; 3] {
+    let (x0, y0) = (v[0].x, v[0].y_down);
+    let (x1, y1) = (v[1].x, v[1].y_down);
+    let (x2, y2) = (v[2].x, v[2].y_down);
+    let (x0c, y0c) = (x0 - 0.5, y0 - 0.5);
+    let (dx01, dy01) = (x0 - x1, y0 - y1);
+    let (dx20, dy20) = (x2 - x0, y2 - y0);
+    let e = dx01 * dy20;
+    let f = dy01 * dx20;
+    let ooa = 1.0 / (e - f);
+    let (dy20_ooa, dy01_ooa) = (dy20 * ooa, dy01 * ooa);
+    let (dx20_ooa, dx01_ooa) = (dx20 * ooa, dx01 * ooa);
+    let (a0, a1, a2) = (v[0].z, v[1].z, v[2].z);
+    let da01 = a0 - a1;
+    let da20 = a2 - a0;
+    let dadx = da01 * dy20_ooa - da20 * dy01_ooa;
+    let dady = da20 * dx01_ooa - da01 * dx20_ooa;
+    let attr_0 = a0 - (dadx * x0c + dady * y0c);
+    [attr_0, dadx, dady]
 }
 
 /// Rasterizes a set-up triangle within `rect` (x0, y0, x1, y1; exclusive upper bounds,
@@ -286,7 +330,12 @@ pub fn is_culled(cull: Option<CullFace>, front_facing: bool) -> bool {
 
 /// Clips a triangle and sets up the resulting fan, culled triangles removed
 /// (the per-triangle half of [`draw_triangle`], for binning callers).
-pub fn setup_triangles(st: &RasterState, v: [&Vertex; 3], out: &mut Vec<TriangleSetup>) {
+pub fn setup_triangles(
+    st: &RasterState,
+    fb_height: usize,
+    v: [&Vertex; 3],
+    out: &mut Vec<TriangleSetup>,
+) {
     if st.cull == Some(CullFace::FrontAndBack) {
         return;
     }
@@ -296,11 +345,11 @@ pub fn setup_triangles(st: &RasterState, v: [&Vertex; 3], out: &mut Vec<Triangle
     };
     for tri in poly.fan() {
         let w = [
-            st.to_window(tri[0]),
-            st.to_window(tri[1]),
-            st.to_window(tri[2]),
+            st.to_window(tri[0], fb_height),
+            st.to_window(tri[1], fb_height),
+            st.to_window(tri[2], fb_height),
         ];
-        if let Some(s) = TriangleSetup::new([&w[0], &w[1], &w[2]], st.front_ccw, nv) {
+        if let Some(s) = TriangleSetup::new([&w[0], &w[1], &w[2]], st.front_ccw, nv, fb_height) {
             if !is_culled(st.cull, s.front_facing) {
                 out.push(s);
             }
@@ -314,7 +363,7 @@ pub fn draw_triangle(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v:
         return;
     };
     let mut tris = Vec::new();
-    setup_triangles(st, v, &mut tris);
+    setup_triangles(st, fb.height, v, &mut tris);
     if tris.is_empty() {
         return;
     }

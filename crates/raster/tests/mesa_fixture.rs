@@ -1,0 +1,168 @@
+//! Replays the random triangles of tests/fixtures/mesa_triangles.c through the rasterizer
+//! and compares with the images Mesa llvmpipe rendered (see tests/fixtures/README.md):
+//! identical coverage, colour within 1 LSB, identical stored 24-bit depth (the depth plane is
+//! llvmpipe's f32 plane with fused multiply-adds, and clipped vertices come from the end
+//! nearer the plane, as in Mesa 22.3; see triangle.rs and clip.rs).
+
+mod common;
+use common::ColorShader;
+use raster::framebuffer::ClearRequest;
+use raster::{draw_triangle, ColorFormat, CompareFunc, Framebuffer, Vertex};
+
+struct Scene {
+    w: usize,
+    h: usize,
+    depth_test: bool,
+    verts: Vec<Vertex>,
+}
+
+fn parse(text: &str) -> Scene {
+    let mut lines = text.lines();
+    let hdr: Vec<usize> = lines
+        .next()
+        .unwrap()
+        .split_whitespace()
+        .map(|t| t.parse().unwrap())
+        .collect();
+    let verts: Vec<Vertex> = lines
+        .map(|l| {
+            let n: Vec<f32> = l.split_whitespace().map(|t| t.parse().unwrap()).collect();
+            let mut v = Vertex {
+                clip: [n[0], n[1], n[2], n[3]],
+                ..Default::default()
+            };
+            v.var[..4].copy_from_slice(&n[4..8]);
+            v
+        })
+        .collect();
+    assert_eq!(verts.len(), hdr[2] * 3);
+    Scene {
+        w: hdr[0],
+        h: hdr[1],
+        depth_test: hdr[3] != 0,
+        verts,
+    }
+}
+
+fn render(s: &Scene) -> Framebuffer {
+    let mut fb = Framebuffer::new(s.w, s.h, ColorFormat::Rgba8, 24, 8);
+    fb.clear(
+        &ClearRequest {
+            color: Some([0.0; 4]),
+            depth: Some(1.0),
+            stencil: Some(0),
+        },
+        None,
+        [true; 4],
+    );
+    let mut st = common::state(s.w as i32, s.h as i32);
+    st.depth_test = s.depth_test;
+    st.depth_func = CompareFunc::Less;
+    for t in s.verts.chunks(3) {
+        draw_triangle(&mut fb, &st, &ColorShader, [&t[0], &t[1], &t[2]]);
+    }
+    fb
+}
+
+/// Compares with Mesa's image; returns a report of every mismatch.
+/// Largest accepted difference between Mesa's and fixedgl's stored 24-bit depth.
+const DEPTH_TOLERANCE: i64 = 0;
+
+fn compare(name: &str, fb: &Framebuffer, rgba: &[u8], depth: Option<&[u8]>) -> Vec<String> {
+    let mut bad = Vec::new();
+    let (mut lit, mut off1) = (0, 0);
+    let (mut zdiff, mut zmax) = (0, 0);
+    for y in 0..fb.height {
+        for x in 0..fb.width {
+            let i = (y * fb.width + x) * 4;
+            let m = &rgba[i..i + 4];
+            let g = fb.rgba8_at(x, y);
+            if (m[3] != 0) != (g[3] != 0) {
+                bad.push(format!(
+                    "{name}: coverage differs at ({x},{y}): Mesa {m:?}, fixedgl {g:?}"
+                ));
+                continue;
+            }
+            lit += (m[3] != 0) as usize;
+            let d = (0..4)
+                .map(|k| (m[k] as i32 - g[k] as i32).abs())
+                .max()
+                .unwrap();
+            if d > 1 {
+                bad.push(format!(
+                    "{name}: colour differs by {d} at ({x},{y}): Mesa {m:?}, fixedgl {g:?}"
+                ));
+            }
+            off1 += (d == 1) as usize;
+            if let Some(z) = depth {
+                let mz = u32::from_le_bytes(z[i..i + 4].try_into().unwrap()) as i64;
+                let gz = fb.depth_raw_at(x, y).unwrap() as i64;
+                zdiff += (mz != gz) as usize;
+                zmax = zmax.max((mz - gz).abs());
+                if (mz - gz).abs() > DEPTH_TOLERANCE {
+                    bad.push(format!(
+                        "{name}: depth differs at ({x},{y}): Mesa {mz}, fixedgl {gz}"
+                    ));
+                }
+            }
+        }
+    }
+    eprintln!(
+        "{name}: {lit} pixels lit, {off1} off by 1 LSB, {zdiff} depths differ (max {zmax}), {} mismatches",
+        bad.len()
+    );
+    assert!(lit > 2000, "{name}: scene too empty to mean anything");
+    bad
+}
+
+fn check(name: &str, verts: &str, rgba: &[u8], depth: Option<&[u8]>) {
+    let s = parse(verts);
+    let fb = render(&s);
+    let bad = compare(name, &fb, rgba, depth);
+    assert!(
+        bad.is_empty(),
+        "{} mismatches:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+}
+
+#[test]
+fn w1_triangles_match_mesa() {
+    check(
+        "w1",
+        include_str!("fixtures/w1.verts"),
+        include_bytes!("fixtures/w1.rgba"),
+        None,
+    );
+}
+
+#[test]
+fn perspective_triangles_match_mesa() {
+    check(
+        "persp",
+        include_str!("fixtures/persp.verts"),
+        include_bytes!("fixtures/persp.rgba"),
+        None,
+    );
+}
+
+#[test]
+fn depth_tested_triangles_match_mesa() {
+    check(
+        "depth",
+        include_str!("fixtures/depth.verts"),
+        include_bytes!("fixtures/depth.rgba"),
+        Some(include_bytes!("fixtures/depth.depth")),
+    );
+}
+
+#[test]
+fn unclipped_depth_tested_triangles_match_mesa() {
+    check(
+        "depth_inside",
+        include_str!("fixtures/depth_inside.verts"),
+        include_bytes!("fixtures/depth_inside.rgba"),
+        Some(include_bytes!("fixtures/depth_inside.depth")),
+    );
+}
