@@ -37,7 +37,9 @@ fn fracf(f: f32) -> f32 {
 
 /// The parallelogram of a line from `(x1, y1)` to `(x2, y2)` in y-down window coordinates,
 /// as four fixed-point vertices (y-down), exactly as llvmpipe's try_setup_line computes
-/// them. None for zero-length or non-finite lines.
+/// them. None for zero-length or non-finite lines. (Kept branch for branch with the C, hence
+/// the allowed lints.)
+#[allow(clippy::if_same_then_else, clippy::manual_range_contains)]
 pub fn line_parallelogram(
     x1: f32,
     y1: f32,

@@ -127,27 +127,35 @@ impl Coverage {
         if x0 >= x1 || y0 >= y1 {
             return;
         }
-        let ne = self.num_edges;
-        let mut row = [0i64; 4];
-        let mut step = [0i64; 4];
-        for k in 0..ne {
-            step[k] = self.edges[k].a * FIXED_ONE;
-        }
+        let edges = &self.edges[..self.num_edges];
         for y in y0..y1 {
-            for k in 0..ne {
-                row[k] = self.edges[k].eval(x0 as i64 * FIXED_ONE, y as i64 * FIXED_ONE);
+            // The covered span of this row, solved exactly from each edge function
+            // E(x) = E(x0) + a·256·(x − x0) ≥ 0.
+            let (mut lo, mut hi) = (x0 as i64, x1 as i64 - 1);
+            for e in edges {
+                let e0 = e.eval(x0 as i64 * FIXED_ONE, y as i64 * FIXED_ONE);
+                let step = e.a * FIXED_ONE;
+                if step > 0 {
+                    // x − x0 ≥ ceil(−e0 / step)
+                    lo = lo.max(x0 as i64 + div_ceil(-e0, step));
+                } else if step < 0 {
+                    // x − x0 ≤ floor(e0 / −step)
+                    hi = hi.min(x0 as i64 + e0.div_euclid(-step));
+                } else if e0 < 0 {
+                    hi = lo - 1;
+                }
             }
-            let mut e = row;
-            for x in x0..x1 {
-                if e[..ne].iter().all(|&v| v >= 0) {
-                    f(x, y);
-                }
-                for k in 0..ne {
-                    e[k] += step[k];
-                }
+            for x in lo..=hi {
+                f(x as i32, y);
             }
         }
     }
+}
+
+/// ⌈a / b⌉ for b > 0.
+#[inline]
+fn div_ceil(a: i64, b: i64) -> i64 {
+    -((-a).div_euclid(b))
 }
 
 /// A triangle after set-up: coverage, facing and interpolation, ready to be rasterized
