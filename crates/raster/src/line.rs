@@ -2,7 +2,8 @@
 //!
 //! A port of llvmpipe's `try_setup_line` (lp_setup_line.c, non-rectangular lines): the
 //! segment becomes a parallelogram, ±width/2 in y for x-major lines and in x for y-major
-//! ones (width = round(lineWidth), at least 1), after moving the end points by the
+//! ones (width = util_iround(lineWidth): half away from zero, so 2.5 → 3; at least 1),
+//! after moving the end points by the
 //! "diamond exit" tests so that the first pixel is drawn and the last one is not. The
 //! tests run in f32 in gallium's y-down window space (OSMesa renders Y_0_TOP, with
 //! `bottom_edge_rule`); the parallelogram is then flipped to GL window coordinates and
@@ -17,11 +18,22 @@ use crate::fragment::FragmentOps;
 use crate::triangle::{Coverage, MAX_FIXED_COORD};
 use crate::{Framebuffer, RasterState, Shader, Vertex, MAX_VARYINGS};
 
-/// llvmpipe's `subpixel_snap`: `iround(256·a)`.
+/// gallium's `util_iround` on x86-64 (u_math.h, generic branch): `(int)(f + 0.5f)` for
+/// f ≥ 0, `(int)(f − 0.5f)` otherwise, in f32: round half away from zero.
 #[inline]
-fn subpixel_snap(a: f32) -> Option<i64> {
-    let s = (a * 256.0).round_ties_even();
-    (s.is_finite() && s.abs() < MAX_FIXED_COORD as f32).then_some(s as i64)
+pub fn util_iround(f: f32) -> i64 {
+    if f >= 0.0 {
+        (f + 0.5) as i64
+    } else {
+        (f - 0.5) as i64
+    }
+}
+
+/// llvmpipe's `subpixel_snap`: `util_iround(256·a)`. None when out of range.
+#[inline]
+pub fn subpixel_snap(a: f32) -> Option<i64> {
+    let s = a * 256.0;
+    (s.is_finite() && s.abs() < MAX_FIXED_COORD as f32).then(|| util_iround(s))
 }
 
 /// llvmpipe's `sign`: true for x ≥ 0.
@@ -61,7 +73,7 @@ pub fn line_parallelogram(
     let y1diff = y1 - y1.floor() - 0.5;
     let mut x2diff = x2 - x2.floor() - 0.5;
     let mut y2diff = y2 - y2.floor() - 0.5;
-    let fixed_width = (width.min(1.0e6).round_ties_even() as i64) * 256;
+    let fixed_width = util_iround(width.min(1.0e6)) * 256;
     // After the swap below, (a) is the parallelogram's first end and (b) its second.
     let (ax, ay, bx, by);
     let (xs, ys);

@@ -10,11 +10,12 @@
 
 use crate::clip::point_visible;
 use crate::fragment::FragmentOps;
+use crate::line::util_iround;
 use crate::{Framebuffer, RasterState, Shader, Vertex, MAX_VARYINGS};
 
-/// The rounded size llvmpipe uses: `max(1, (snap(size) + 127) & !255) / 256`.
+/// The rounded size llvmpipe uses: `max(1, (subpixel_snap(size) + 127) & !255) / 256`.
 pub fn point_int_size(size: f32) -> i64 {
-    let s = (size.clamp(0.0, 1.0e6) * 256.0).round_ties_even() as i64;
+    let s = util_iround(size.clamp(0.0, 1.0e6) * 256.0);
     (((s + 127) & !255).max(256)) >> 8
 }
 
@@ -30,8 +31,8 @@ pub fn point_rect(
     if !x.is_finite() || !y_down.is_finite() || x.abs() > 1.0e7 || y_down.abs() > 1.0e7 {
         return None;
     }
-    let x0 = (x * 256.0).round_ties_even() as i64;
-    let y0 = (y_down * 256.0).round_ties_even() as i64 - 1; // adj for bottom_edge_rule
+    let x0 = util_iround(x * 256.0);
+    let y0 = util_iround(y_down * 256.0) - 1; // adj for bottom_edge_rule
     let w = point_int_size(size);
     let (bx, by) = if w == 1 {
         (x0 >> 8, y0 >> 8)

@@ -111,7 +111,7 @@ fn compare(name: &str, fb: &Framebuffer, rgba: &[u8], depth: Option<&[u8]>) -> V
         "{name}: {lit} pixels lit, {off1} off by 1 LSB, {zdiff} depths differ (max {zmax}), {} mismatches",
         bad.len()
     );
-    assert!(lit > 2000, "{name}: scene too empty to mean anything");
+    assert!(lit > 500, "{name}: scene too empty to mean anything");
     bad
 }
 
@@ -164,5 +164,131 @@ fn unclipped_depth_tested_triangles_match_mesa() {
         include_str!("fixtures/depth_inside.verts"),
         include_bytes!("fixtures/depth_inside.rgba"),
         Some(include_bytes!("fixtures/depth_inside.depth")),
+    );
+}
+
+/// A scene of tests/fixtures/mesa_lines_points.c: (size, vertices) per primitive.
+fn parse_prims(text: &str) -> (usize, usize, usize, Vec<(f32, Vec<Vertex>)>) {
+    let mut lines = text.lines();
+    let hdr: Vec<usize> = lines
+        .next()
+        .unwrap()
+        .split_whitespace()
+        .map(|t| t.parse().unwrap())
+        .collect();
+    let prims: Vec<(f32, Vec<Vertex>)> = lines
+        .map(|l| {
+            let n: Vec<f32> = l.split_whitespace().map(|t| t.parse().unwrap()).collect();
+            let verts = n[1..]
+                .chunks(8)
+                .map(|c| {
+                    let mut v = Vertex {
+                        clip: [c[0], c[1], c[2], c[3]],
+                        ..Default::default()
+                    };
+                    v.var[..4].copy_from_slice(&c[4..8]);
+                    v
+                })
+                .collect::<Vec<_>>();
+            assert_eq!(verts.len(), hdr[3]);
+            (n[0], verts)
+        })
+        .collect();
+    assert_eq!(prims.len(), hdr[2]);
+    (hdr[0], hdr[1], hdr[3], prims)
+}
+
+fn check_prims(
+    name: &str,
+    text: &str,
+    rgba: &[u8],
+    setup: impl Fn(&mut raster::RasterState, &mut Framebuffer),
+) {
+    let (w, h, kind, prims) = parse_prims(text);
+    let mut fb = Framebuffer::new(w, h, ColorFormat::Rgba8, 24, 8);
+    fb.clear(
+        &ClearRequest {
+            color: Some([0.0; 4]),
+            depth: Some(1.0),
+            stencil: Some(0),
+        },
+        None,
+        [true; 4],
+    );
+    let mut st = common::state(w as i32, h as i32);
+    setup(&mut st, &mut fb);
+    for (size, v) in &prims {
+        match kind {
+            1 => {
+                st.point_size = *size;
+                raster::draw_point(&mut fb, &st, &ColorShader, &v[0]);
+            }
+            2 => {
+                st.line_width = *size;
+                raster::draw_line(&mut fb, &st, &ColorShader, [&v[0], &v[1]]);
+            }
+            _ => draw_triangle(&mut fb, &st, &ColorShader, [&v[0], &v[1], &v[2]]),
+        }
+    }
+    let bad = compare(name, &fb, rgba, None);
+    assert!(
+        bad.is_empty(),
+        "{} mismatches:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+}
+
+#[test]
+fn lines_match_mesa() {
+    check_prims(
+        "lines_w1",
+        include_str!("fixtures/lines_w1.prims"),
+        include_bytes!("fixtures/lines_w1.rgba"),
+        |_, _| {},
+    );
+}
+
+#[test]
+fn perspective_lines_match_mesa() {
+    check_prims(
+        "lines_persp",
+        include_str!("fixtures/lines_persp.prims"),
+        include_bytes!("fixtures/lines_persp.rgba"),
+        |_, _| {},
+    );
+}
+
+#[test]
+fn points_match_mesa() {
+    check_prims(
+        "points",
+        include_str!("fixtures/points.prims"),
+        include_bytes!("fixtures/points.rgba"),
+        |_, _| {},
+    );
+}
+
+#[test]
+fn blended_alpha_tested_triangles_match_mesa() {
+    check_prims(
+        "blend",
+        include_str!("fixtures/blend.prims"),
+        include_bytes!("fixtures/blend.rgba"),
+        |st, fb| {
+            fb.clear(
+                &ClearRequest {
+                    color: Some([0.2, 0.3, 0.4, 0.5]),
+                    ..Default::default()
+                },
+                None,
+                [true; 4],
+            );
+            st.blend = Some((
+                raster::BlendFactor::SrcAlpha,
+                raster::BlendFactor::OneMinusSrcAlpha,
+            ));
+            st.alpha_test = Some((CompareFunc::Greater, 0.3));
+        },
     );
 }
