@@ -10,12 +10,9 @@ use gl::*;
 use crate::entry::call;
 use crate::osmesa::{ClientArray, OsContext};
 
-/// GL_VERSION: the API fixedgl exports; docs/api-coverage.md lists what each entry point does.
-const VERSION: &[u8] = b"1.5 fixedgl 0.1.0\0";
-const VENDOR: &[u8] = b"fixedgl\0";
-const RENDERER: &[u8] = b"fixedgl (software fixed-function GL 1.x, Mesa llvmpipe rules)\0";
-/// Only extensions whose behaviour is implemented by the core.
-const EXTENSIONS: &[u8] = b"GL_EXT_rescale_normal GL_EXT_separate_specular_color\0";
+use gl::api::query::{
+    EXTENSIONS_C as EXTENSIONS, RENDERER_C as RENDERER, VENDOR_C as VENDOR, VERSION_C as VERSION,
+};
 
 pub unsafe fn glGetString(name: GLenum) -> *const GLubyte {
     call("glGetString", |_c| {
@@ -345,27 +342,6 @@ pub unsafe fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
     })
 }
 
-/// Components per pixel of a glReadPixels format, or 0 for an unknown one.
-fn format_components(format: GLenum) -> usize {
-    match format {
-        GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_LUMINANCE | GL_DEPTH_COMPONENT
-        | GL_STENCIL_INDEX | GL_COLOR_INDEX => 1,
-        GL_LUMINANCE_ALPHA => 2,
-        GL_RGB | GL_BGR => 3,
-        GL_RGBA | GL_BGRA => 4,
-        _ => 0,
-    }
-}
-
-fn type_bytes(ty: GLenum) -> usize {
-    match ty {
-        GL_UNSIGNED_BYTE | GL_BYTE => 1,
-        GL_UNSIGNED_SHORT | GL_SHORT => 2,
-        GL_UNSIGNED_INT | GL_INT | GL_FLOAT => 4,
-        _ => 0,
-    }
-}
-
 pub unsafe fn glReadPixels(
     x: GLint,
     y: GLint,
@@ -377,29 +353,16 @@ pub unsafe fn glReadPixels(
 ) {
     call("glReadPixels", |c| {
         let g = c.core()?;
-        let (comps, tb) = (format_components(format), type_bytes(type_));
-        if width <= 0 || height <= 0 || comps == 0 || tb == 0 {
+        // The caller's destination size under the pack state the core honours (alignment).
+        let len = gl::image_size(width, height, format, type_, g.pack_alignment());
+        let Some(len) = len.filter(|&n| n > 0 && width > 0 && height > 0) else {
             // Let the core record the error (or do nothing for an empty rectangle).
             g.read_pixels(x, y, width, height, format, type_, &mut []);
             return Ok(());
-        }
+        };
         if pixels.is_null() {
             return Err(GL_INVALID_VALUE);
         }
-        // The caller's destination size under the pack state (GL 2.1 §4.3.2, table 3.5).
-        let mut v = [0i32; 1];
-        let mut get = |p: GLenum| {
-            g.get_integerv(p, &mut v);
-            v[0].max(0) as usize
-        };
-        let align = get(GL_PACK_ALIGNMENT).max(1);
-        let row_len = get(GL_PACK_ROW_LENGTH);
-        let skip_rows = get(GL_PACK_SKIP_ROWS);
-        let skip_px = get(GL_PACK_SKIP_PIXELS);
-        let row_px = if row_len > 0 { row_len } else { width as usize };
-        let px = comps * tb;
-        let row = (row_px * px).div_ceil(align) * align;
-        let len = (skip_rows + height as usize - 1) * row + (skip_px + width as usize) * px;
         // SAFETY: the caller's buffer holds the image glReadPixels writes under the current pack
         // state, which is `len` bytes from `pixels`.
         let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, len) };

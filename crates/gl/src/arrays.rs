@@ -60,7 +60,13 @@ pub struct ArrayPointer {
 
 impl ArrayPointer {
     fn new(size: GLint) -> Self {
-        ArrayPointer { enabled: false, size, ty: GL_FLOAT, stride: 0, source: ArraySource::None }
+        ArrayPointer {
+            enabled: false,
+            size,
+            ty: GL_FLOAT,
+            stride: 0,
+            source: ArraySource::None,
+        }
     }
     /// Bytes between consecutive elements.
     pub fn effective_stride(&self) -> usize {
@@ -239,7 +245,13 @@ impl Context {
         if !matches!(ty, GL_SHORT | GL_INT | GL_FLOAT | GL_DOUBLE) {
             return self.set_error(GL_INVALID_ENUM);
         }
-        self.arrays.vertex = ArrayPointer { enabled: self.arrays.vertex.enabled, size, ty, stride, source: src };
+        self.arrays.vertex = ArrayPointer {
+            enabled: self.arrays.vertex.enabled,
+            size,
+            ty,
+            stride,
+            source: src,
+        };
     }
 
     /// glNormalPointer (BYTE, SHORT, INT, FLOAT, DOUBLE).
@@ -250,7 +262,13 @@ impl Context {
         if !matches!(ty, GL_BYTE | GL_SHORT | GL_INT | GL_FLOAT | GL_DOUBLE) {
             return self.set_error(GL_INVALID_ENUM);
         }
-        self.arrays.normal = ArrayPointer { enabled: self.arrays.normal.enabled, size: 3, ty, stride, source: src };
+        self.arrays.normal = ArrayPointer {
+            enabled: self.arrays.normal.enabled,
+            size: 3,
+            ty,
+            stride,
+            source: src,
+        };
     }
 
     /// glColorPointer (size 3 or 4; all integer types, FLOAT, DOUBLE).
@@ -261,18 +279,36 @@ impl Context {
         if type_size(ty) == 0 {
             return self.set_error(GL_INVALID_ENUM);
         }
-        self.arrays.color = ArrayPointer { enabled: self.arrays.color.enabled, size, ty, stride, source: src };
+        self.arrays.color = ArrayPointer {
+            enabled: self.arrays.color.enabled,
+            size,
+            ty,
+            stride,
+            source: src,
+        };
     }
 
     /// glSecondaryColorPointer (size 3).
-    pub fn secondary_color_pointer(&mut self, size: GLint, ty: GLenum, stride: GLsizei, src: ArraySource) {
+    pub fn secondary_color_pointer(
+        &mut self,
+        size: GLint,
+        ty: GLenum,
+        stride: GLsizei,
+        src: ArraySource,
+    ) {
         if size != 3 || stride < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
         if type_size(ty) == 0 {
             return self.set_error(GL_INVALID_ENUM);
         }
-        self.arrays.secondary_color = ArrayPointer { enabled: self.arrays.secondary_color.enabled, size, ty, stride, source: src };
+        self.arrays.secondary_color = ArrayPointer {
+            enabled: self.arrays.secondary_color.enabled,
+            size,
+            ty,
+            stride,
+            source: src,
+        };
     }
 
     fn fetch<'a>(&'a self, mem: &ClientMemory<'a>) -> Option<Fetch<'a>> {
@@ -307,7 +343,9 @@ impl Context {
             if !fits(&a.normal, b) {
                 return None;
             }
-            attrs.normal = Vec3::from_array(std::array::from_fn(|k| read_component(b, &a.normal, i, k, true)));
+            attrs.normal = Vec3::from_array(std::array::from_fn(|k| {
+                read_component(b, &a.normal, i, k, true)
+            }));
         }
         if let Some(b) = f.color {
             if !fits(&a.color, b) {
@@ -335,7 +373,13 @@ impl Context {
 
     /// Processes the elements `indices` and draws them as `mode`. An element outside an
     /// array's data records GL_INVALID_OPERATION and draws nothing.
-    fn draw_indices(&mut self, mode: GLenum, indices: impl Iterator<Item = usize>, path: DrawPath, mem: &ClientMemory<'_>) {
+    fn draw_indices(
+        &mut self,
+        mode: GLenum,
+        indices: impl Iterator<Item = usize>,
+        path: DrawPath,
+        mem: &ClientMemory<'_>,
+    ) {
         let mut attrs = Vec::new();
         {
             let Some(f) = self.fetch(mem) else { return };
@@ -372,7 +416,13 @@ impl Context {
     }
 
     /// glDrawArrays, with caller memory for [`ArraySource::Client`] arrays.
-    pub fn draw_arrays_client(&mut self, mode: GLenum, first: GLint, count: GLsizei, mem: &ClientMemory<'_>) {
+    pub fn draw_arrays_client(
+        &mut self,
+        mode: GLenum,
+        first: GLint,
+        count: GLsizei,
+        mem: &ClientMemory<'_>,
+    ) {
         if first < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
@@ -380,7 +430,12 @@ impl Context {
             return;
         }
         let first = first as usize;
-        self.draw_indices(mode, first..first + count as usize, DrawPath::Sequential, mem);
+        self.draw_indices(
+            mode,
+            first..first + count as usize,
+            DrawPath::Sequential,
+            mem,
+        );
     }
 
     /// glDrawElements with context-owned arrays; `indices` holds the native-endian index bytes.
@@ -389,11 +444,20 @@ impl Context {
     }
 
     /// glDrawElements, with caller memory for [`ArraySource::Client`] arrays.
-    pub fn draw_elements_client(&mut self, mode: GLenum, count: GLsizei, ty: GLenum, indices: &[u8], mem: &ClientMemory<'_>) {
+    pub fn draw_elements_client(
+        &mut self,
+        mode: GLenum,
+        count: GLsizei,
+        ty: GLenum,
+        indices: &[u8],
+        mem: &ClientMemory<'_>,
+    ) {
         if count < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
-        if !valid_mode(mode) || !matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT) {
+        if !valid_mode(mode)
+            || !matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT)
+        {
             return self.set_error(GL_INVALID_ENUM);
         }
         if !self.check_draw(mode, count) {

@@ -123,7 +123,12 @@ impl Context {
     /// Snapshot of the rasterizer's state.
     pub(crate) fn raster_state(&self, num_varyings: usize) -> RasterState {
         let r = &self.raster;
-        let rect = |v: [GLint; 4]| raster::Rect { x: v[0], y: v[1], width: v[2], height: v[3] };
+        let rect = |v: [GLint; 4]| raster::Rect {
+            x: v[0],
+            y: v[1],
+            width: v[2],
+            height: v[3],
+        };
         RasterState {
             viewport: rect(r.viewport),
             depth_range: (r.depth_range[0] as f32, r.depth_range[1] as f32),
@@ -132,8 +137,12 @@ impl Context {
             depth_mask: r.depth_mask,
             color_mask: r.color_mask,
             scissor: r.scissor_test.then(|| rect(r.scissor)),
-            blend: r.blend.then(|| (blend_factor(r.blend_src), blend_factor(r.blend_dst))),
-            alpha_test: r.alpha_test.then(|| (compare_func(r.alpha_func), r.alpha_ref)),
+            blend: r
+                .blend
+                .then(|| (blend_factor(r.blend_src), blend_factor(r.blend_dst))),
+            alpha_test: r
+                .alpha_test
+                .then(|| (compare_func(r.alpha_func), r.alpha_ref)),
             cull: r.cull_face.then_some(match r.cull_face_mode {
                 GL_FRONT => raster::CullFace::Front,
                 GL_BACK => raster::CullFace::Back,
@@ -160,7 +169,19 @@ impl Context {
         if pieces.is_empty() {
             return;
         }
-        let (shader, nvar) = self.fragment_shader();
+        if self.phong_active()
+            && matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP)
+        {
+            // GL_WIN_phong_shading lights points and lines at their vertices.
+            self.light_phong_vertices(&mut verts);
+        }
+        let (shader, nvar) = if self.phong_active()
+            && !matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP)
+        {
+            self.fragment_shader()
+        } else {
+            self.gouraud_shader()
+        };
         let st = self.raster_state(nvar);
         let shader: &dyn Shader = shader.as_ref();
         let fb = &mut self.fb;
@@ -270,7 +291,12 @@ mod tests {
         );
         assert_eq!(
             tris(GL_QUAD_STRIP, 6, DrawPath::Sequential, false),
-            vec![([0, 1, 3], 3), ([2, 0, 3], 3), ([2, 3, 5], 5), ([4, 2, 5], 5)]
+            vec![
+                ([0, 1, 3], 3),
+                ([2, 0, 3], 3),
+                ([2, 3, 5], 5),
+                ([4, 2, 5], 5)
+            ]
         );
     }
 

@@ -26,7 +26,11 @@ pub struct Light {
 
 impl Light {
     pub fn new(index: usize) -> Self {
-        let on = if index == 0 { Vec4::ONE } else { Vec4::new(0.0, 0.0, 0.0, 1.0) };
+        let on = if index == 0 {
+            Vec4::ONE
+        } else {
+            Vec4::new(0.0, 0.0, 0.0, 1.0)
+        };
         Light {
             enabled: false,
             ambient: Vec4::new(0.0, 0.0, 0.0, 1.0),
@@ -173,7 +177,10 @@ pub struct MatrixStack {
 
 impl MatrixStack {
     pub fn new(max_depth: usize) -> Self {
-        MatrixStack { stack: vec![Mat4::IDENTITY], max_depth }
+        MatrixStack {
+            stack: vec![Mat4::IDENTITY],
+            max_depth,
+        }
     }
     pub fn top(&self) -> &Mat4 {
         self.stack.last().expect("matrix stack is never empty")

@@ -26,7 +26,11 @@ fn light_defaults_match_table_6_10() {
     for i in 0..8 {
         let l = GL_LIGHT0 + i;
         assert_eq!(light4(&mut c, l, GL_AMBIENT), [0.0, 0.0, 0.0, 1.0]);
-        let on = if i == 0 { [1.0; 4] } else { [0.0, 0.0, 0.0, 1.0] };
+        let on = if i == 0 {
+            [1.0; 4]
+        } else {
+            [0.0, 0.0, 0.0, 1.0]
+        };
         assert_eq!(light4(&mut c, l, GL_DIFFUSE), on);
         assert_eq!(light4(&mut c, l, GL_SPECULAR), on);
         assert_eq!(light4(&mut c, l, GL_POSITION), [0.0, 0.0, 1.0, 0.0]);
@@ -79,7 +83,12 @@ fn material_and_model_defaults() {
     c.get_floatv(GL_CURRENT_NORMAL, &mut n);
     assert_eq!(n, [0.0, 0.0, 1.0]);
     let mut b = [9u8; 1];
-    for p in [GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHTING, GL_NORMALIZE] {
+    for p in [
+        GL_LIGHT_MODEL_LOCAL_VIEWER,
+        GL_LIGHT_MODEL_TWO_SIDE,
+        GL_LIGHTING,
+        GL_NORMALIZE,
+    ] {
         c.get_booleanv(p, &mut b);
         assert_eq!(b[0], GL_FALSE);
     }
@@ -131,27 +140,78 @@ fn lighting_error_codes() {
     // mesa-behaviour.md §2 error table.
     let mut c = ctx();
     let cases: Vec<(Box<dyn Fn(&mut Context)>, GLenum)> = vec![
-        (Box::new(|c| c.light_f(GL_LIGHT0 + 8, GL_SPOT_EXPONENT, 1.0)), GL_INVALID_ENUM),
+        (
+            Box::new(|c| c.light_f(GL_LIGHT0 + 8, GL_SPOT_EXPONENT, 1.0)),
+            GL_INVALID_ENUM,
+        ),
         (Box::new(|c| c.enable(GL_LIGHT0 + 8)), GL_INVALID_ENUM),
-        (Box::new(|c| c.get_light_fv(GL_LIGHT0 + 8, GL_AMBIENT, &mut [0.0; 4])), GL_INVALID_ENUM),
-        (Box::new(|c| c.light_f(GL_LIGHT0, GL_SHININESS, 1.0)), GL_INVALID_ENUM),
-        (Box::new(|c| c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, -1.0)), GL_INVALID_VALUE),
-        (Box::new(|c| c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 91.0)), GL_INVALID_VALUE),
-        (Box::new(|c| c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 179.0)), GL_INVALID_VALUE),
-        (Box::new(|c| c.light_f(GL_LIGHT0, GL_SPOT_EXPONENT, 129.0)), GL_INVALID_VALUE),
-        (Box::new(|c| c.light_f(GL_LIGHT0, GL_SPOT_EXPONENT, -0.5)), GL_INVALID_VALUE),
-        (Box::new(|c| c.light_f(GL_LIGHT0, GL_CONSTANT_ATTENUATION, -1.0)), GL_INVALID_VALUE),
-        (Box::new(|c| c.light_f(GL_LIGHT0, GL_LINEAR_ATTENUATION, -1.0)), GL_INVALID_VALUE),
-        (Box::new(|c| c.light_f(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, -1.0)), GL_INVALID_VALUE),
-        (Box::new(|c| c.material_f(GL_FRONT, GL_SHININESS, 129.0)), GL_INVALID_VALUE),
-        (Box::new(|c| c.material_f(GL_LEFT, GL_SHININESS, 1.0)), GL_INVALID_ENUM),
-        (Box::new(|c| c.get_material_fv(GL_FRONT_AND_BACK, GL_AMBIENT, &mut [0.0; 4])), GL_INVALID_ENUM),
-        (Box::new(|c| c.light_model_f(GL_LIGHT_MODEL_COLOR_CONTROL, 0.0)), GL_INVALID_ENUM),
-        (Box::new(|c| c.light_model_f(GL_SHININESS, 0.0)), GL_INVALID_ENUM),
+        (
+            Box::new(|c| c.get_light_fv(GL_LIGHT0 + 8, GL_AMBIENT, &mut [0.0; 4])),
+            GL_INVALID_ENUM,
+        ),
+        (
+            Box::new(|c| c.light_f(GL_LIGHT0, GL_SHININESS, 1.0)),
+            GL_INVALID_ENUM,
+        ),
+        (
+            Box::new(|c| c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, -1.0)),
+            GL_INVALID_VALUE,
+        ),
+        (
+            Box::new(|c| c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 91.0)),
+            GL_INVALID_VALUE,
+        ),
+        (
+            Box::new(|c| c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 179.0)),
+            GL_INVALID_VALUE,
+        ),
+        (
+            Box::new(|c| c.light_f(GL_LIGHT0, GL_SPOT_EXPONENT, 129.0)),
+            GL_INVALID_VALUE,
+        ),
+        (
+            Box::new(|c| c.light_f(GL_LIGHT0, GL_SPOT_EXPONENT, -0.5)),
+            GL_INVALID_VALUE,
+        ),
+        (
+            Box::new(|c| c.light_f(GL_LIGHT0, GL_CONSTANT_ATTENUATION, -1.0)),
+            GL_INVALID_VALUE,
+        ),
+        (
+            Box::new(|c| c.light_f(GL_LIGHT0, GL_LINEAR_ATTENUATION, -1.0)),
+            GL_INVALID_VALUE,
+        ),
+        (
+            Box::new(|c| c.light_f(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, -1.0)),
+            GL_INVALID_VALUE,
+        ),
+        (
+            Box::new(|c| c.material_f(GL_FRONT, GL_SHININESS, 129.0)),
+            GL_INVALID_VALUE,
+        ),
+        (
+            Box::new(|c| c.material_f(GL_LEFT, GL_SHININESS, 1.0)),
+            GL_INVALID_ENUM,
+        ),
+        (
+            Box::new(|c| c.get_material_fv(GL_FRONT_AND_BACK, GL_AMBIENT, &mut [0.0; 4])),
+            GL_INVALID_ENUM,
+        ),
+        (
+            Box::new(|c| c.light_model_f(GL_LIGHT_MODEL_COLOR_CONTROL, 0.0)),
+            GL_INVALID_ENUM,
+        ),
+        (
+            Box::new(|c| c.light_model_f(GL_SHININESS, 0.0)),
+            GL_INVALID_ENUM,
+        ),
         (Box::new(|c| c.shade_model(GL_LINE)), GL_INVALID_ENUM),
         (Box::new(|c| c.front_face(GL_FRONT)), GL_INVALID_ENUM),
         (Box::new(|c| c.cull_face(GL_CCW)), GL_INVALID_ENUM),
-        (Box::new(|c| c.color_material(GL_FRONT, GL_SHININESS)), GL_INVALID_ENUM),
+        (
+            Box::new(|c| c.color_material(GL_FRONT, GL_SHININESS)),
+            GL_INVALID_ENUM,
+        ),
         (Box::new(|c| c.pop_matrix()), GL_STACK_UNDERFLOW),
     ];
     for (i, (f, want)) in cases.iter().enumerate() {

@@ -39,7 +39,9 @@ impl Context {
         if self.in_begin_end() {
             return;
         }
-        let Some(i) = self.light_index(light) else { return };
+        let Some(i) = self.light_index(light) else {
+            return;
+        };
         let Some(n) = light_pname_count(pname) else {
             return self.set_error(GL_INVALID_ENUM);
         };
@@ -105,7 +107,9 @@ impl Context {
         if self.in_begin_end() {
             return;
         }
-        let Some(i) = self.light_index(light) else { return };
+        let Some(i) = self.light_index(light) else {
+            return;
+        };
         let Some(n) = light_pname_count(pname) else {
             return self.set_error(GL_INVALID_ENUM);
         };
@@ -141,7 +145,11 @@ impl Context {
             return self.set_error(GL_INVALID_VALUE);
         }
         for k in 0..n {
-            params[k] = if is_color_pname(pname) { float_to_int(f[k]) } else { f[k] as i32 };
+            params[k] = if is_color_pname(pname) {
+                float_to_int(f[k])
+            } else {
+                f[k] as i32
+            };
         }
     }
 
@@ -161,7 +169,9 @@ impl Context {
     /// waits for the next flush as in Mesa's vbo module (mesa-behaviour.md §1.4.6); attributes
     /// tracked by an enabled colour material are not changed.
     pub fn material_fv(&mut self, face: GLenum, pname: GLenum, params: &[GLfloat]) {
-        let Some(faces) = self.face_bits(face) else { return };
+        let Some(faces) = self.face_bits(face) else {
+            return;
+        };
         let attrs = match pname {
             GL_AMBIENT => mat_attr::AMBIENT,
             GL_DIFFUSE => mat_attr::DIFFUSE,
@@ -180,9 +190,16 @@ impl Context {
         if pname == GL_SHININESS && !(0.0..=128.0).contains(&params[0]) {
             return self.set_error(GL_INVALID_VALUE);
         }
-        let value = if n == 1 { Vec4::splat(params[0]) } else { vec4(params) };
+        let value = if n == 1 {
+            Vec4::splat(params[0])
+        } else {
+            vec4(params)
+        };
         let tracked = self.lighting.color_material.then(|| {
-            color_material_bits(self.lighting.color_material_face, self.lighting.color_material_mode)
+            color_material_bits(
+                self.lighting.color_material_face,
+                self.lighting.color_material_mode,
+            )
         });
         for face in [FACE_FRONT, FACE_BACK] {
             if faces & face == 0 {
@@ -199,7 +216,11 @@ impl Context {
                 set_material(&mut self.lighting.material, face, attrs, value);
                 self.dirty |= dirty::LIGHTING;
             } else {
-                self.pending_materials.push(PendingMaterial { faces: face, attrs, value });
+                self.pending_materials.push(PendingMaterial {
+                    faces: face,
+                    attrs,
+                    value,
+                });
             }
         }
     }
@@ -343,9 +364,16 @@ impl Context {
 
     /// Copies the current colour into the tracked material attributes.
     pub(crate) fn apply_color_material(&mut self) {
-        let (faces, attrs) =
-            color_material_bits(self.lighting.color_material_face, self.lighting.color_material_mode);
-        set_material(&mut self.lighting.material, faces, attrs, self.current.color);
+        let (faces, attrs) = color_material_bits(
+            self.lighting.color_material_face,
+            self.lighting.color_material_mode,
+        );
+        set_material(
+            &mut self.lighting.material,
+            faces,
+            attrs,
+            self.current.color,
+        );
         self.dirty |= dirty::LIGHTING;
     }
 
@@ -375,7 +403,10 @@ pub fn light_pname_count(pname: GLenum) -> Option<usize> {
     match pname {
         GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_POSITION => Some(4),
         GL_SPOT_DIRECTION => Some(3),
-        GL_SPOT_EXPONENT | GL_SPOT_CUTOFF | GL_CONSTANT_ATTENUATION | GL_LINEAR_ATTENUATION
+        GL_SPOT_EXPONENT
+        | GL_SPOT_CUTOFF
+        | GL_CONSTANT_ATTENUATION
+        | GL_LINEAR_ATTENUATION
         | GL_QUADRATIC_ATTENUATION => Some(1),
         _ => None,
     }

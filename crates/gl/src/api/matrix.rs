@@ -164,7 +164,15 @@ impl Context {
 
     /// glFrustum: GL_INVALID_VALUE for n ≤ 0, f ≤ 0, n = f, l = r or b = t.
     #[allow(clippy::too_many_arguments)]
-    pub fn frustum(&mut self, l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
+    pub fn frustum(
+        &mut self,
+        l: GLdouble,
+        r: GLdouble,
+        b: GLdouble,
+        t: GLdouble,
+        n: GLdouble,
+        f: GLdouble,
+    ) {
         if self.in_begin_end() {
             return;
         }
@@ -188,7 +196,15 @@ impl Context {
 
     /// glOrtho: GL_INVALID_VALUE for l = r, b = t or n = f.
     #[allow(clippy::too_many_arguments)]
-    pub fn ortho(&mut self, l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
+    pub fn ortho(
+        &mut self,
+        l: GLdouble,
+        r: GLdouble,
+        b: GLdouble,
+        t: GLdouble,
+        n: GLdouble,
+        f: GLdouble,
+    ) {
         if self.in_begin_end() {
             return;
         }
@@ -200,7 +216,12 @@ impl Context {
             Vec4::new(2.0 / (r - l), 0.0, 0.0, 0.0),
             Vec4::new(0.0, 2.0 / (t - b), 0.0, 0.0),
             Vec4::new(0.0, 0.0, -2.0 / (f - n), 0.0),
-            Vec4::new(-(r + l) / (r - l), -(t + b) / (t - b), -(f + n) / (f - n), 1.0),
+            Vec4::new(
+                -(r + l) / (r - l),
+                -(t + b) / (t - b),
+                -(f + n) / (f - n),
+                1.0,
+            ),
         ));
     }
 }

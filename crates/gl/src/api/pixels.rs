@@ -29,9 +29,19 @@ fn type_bytes(ty: GLenum) -> Option<usize> {
 
 /// Bytes glReadPixels writes for a w×h image with the given pack alignment; None for an
 /// unsupported format/type.
-pub fn image_size(w: GLsizei, h: GLsizei, format: GLenum, ty: GLenum, alignment: GLint) -> Option<usize> {
+pub fn image_size(
+    w: GLsizei,
+    h: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    alignment: GLint,
+) -> Option<usize> {
     let px = components(format)? * type_bytes(ty)?;
-    let (w, h, a) = (w.max(0) as usize, h.max(0) as usize, alignment.max(1) as usize);
+    let (w, h, a) = (
+        w.max(0) as usize,
+        h.max(0) as usize,
+        alignment.max(1) as usize,
+    );
     let row = (w * px).div_ceil(a) * a;
     Some(if h == 0 { 0 } else { row * (h - 1) + w * px })
 }
@@ -47,7 +57,16 @@ impl Context {
     /// types UNSIGNED_BYTE, UNSIGNED_SHORT, UNSIGNED_INT and FLOAT. Pixels outside the
     /// framebuffer are left untouched.
     #[allow(clippy::too_many_arguments)]
-    pub fn read_pixels(&mut self, x: GLint, y: GLint, w: GLsizei, h: GLsizei, format: GLenum, ty: GLenum, out: &mut [u8]) {
+    pub fn read_pixels(
+        &mut self,
+        x: GLint,
+        y: GLint,
+        w: GLsizei,
+        h: GLsizei,
+        format: GLenum,
+        ty: GLenum,
+        out: &mut [u8],
+    ) {
         if self.in_begin_end() {
             return;
         }
@@ -57,7 +76,10 @@ impl Context {
         let (Some(nc), Some(tb)) = (components(format), type_bytes(ty)) else {
             return self.set_error(GL_INVALID_ENUM);
         };
-        if !matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT | GL_FLOAT) {
+        if !matches!(
+            ty,
+            GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT | GL_FLOAT
+        ) {
             return self.set_error(GL_INVALID_ENUM);
         }
         if format == GL_DEPTH_COMPONENT && self.fb.depth.is_none()
@@ -95,7 +117,9 @@ impl Context {
                         raw_depth = Some((d.values[idx], d.bits));
                         vec![(d.values[idx] as f64 / max) as f32]
                     }
-                    GL_STENCIL_INDEX => vec![self.fb.stencil.as_ref().expect("checked")[idx] as f32],
+                    GL_STENCIL_INDEX => {
+                        vec![self.fb.stencil.as_ref().expect("checked")[idx] as f32]
+                    }
                     _ => {
                         vals = self.fb.color_at(fx as usize, fy as usize);
                         let [r, g, b, al] = vals;
@@ -117,7 +141,13 @@ impl Context {
                 for (k, &c) in comps.iter().enumerate() {
                     let o = base + k * tb;
                     match ty {
-                        GL_UNSIGNED_BYTE => out[o] = if format == GL_STENCIL_INDEX { c as u8 } else { float_to_ubyte(c) },
+                        GL_UNSIGNED_BYTE => {
+                            out[o] = if format == GL_STENCIL_INDEX {
+                                c as u8
+                            } else {
+                                float_to_ubyte(c)
+                            }
+                        }
                         GL_UNSIGNED_SHORT => {
                             let v = match raw_depth {
                                 Some((z, bits)) if bits >= 16 => (z >> (bits - 16)) as u16,
@@ -161,6 +191,7 @@ impl Context {
 
     /// Saves the colour buffer as a PNG.
     pub fn save_png(&self, path: impl AsRef<std::path::Path>) -> Result<(), image::ImageError> {
-        self.to_image().save_with_format(path, image::ImageFormat::Png)
+        self.to_image()
+            .save_with_format(path, image::ImageFormat::Png)
     }
 }

@@ -31,13 +31,24 @@ fn v4(v: glam::Vec4) -> Vec<f64> {
     v.to_array().iter().map(|&c| c as f64).collect()
 }
 
-/// Version, vendor and renderer strings of glGetString.
-pub const VENDOR: &str = "fixedgl";
-pub const RENDERER: &str = "fixedgl (software, llvmpipe-exact fixed function)";
-pub const VERSION: &str = concat!("1.5 fixedgl ", env!("CARGO_PKG_VERSION"));
-/// Only extensions whose functionality works.
-pub const EXTENSIONS: &str = "GL_WIN_phong_shading GL_EXT_separate_specular_color \
-GL_EXT_rescale_normal GL_EXT_secondary_color GL_ARB_transpose_matrix";
+/// Defines each glGetString string as `&str` and as NUL-terminated bytes for the C ABI.
+macro_rules! gl_strings {
+    ($($(#[$m:meta])* $name:ident, $cname:ident = $s:expr;)*) => {
+        $($(#[$m])* pub const $name: &str = $s;
+        $(#[$m])* pub const $cname: &[u8] = concat!($s, "\0").as_bytes();)*
+    };
+}
+
+gl_strings! {
+    /// GL_VENDOR.
+    VENDOR, VENDOR_C = "fixedgl";
+    /// GL_RENDERER.
+    RENDERER, RENDERER_C = "fixedgl (software fixed-function GL 1.x, Mesa llvmpipe rules)";
+    /// GL_VERSION: the API fixedgl exports.
+    VERSION, VERSION_C = concat!("1.5 fixedgl ", env!("CARGO_PKG_VERSION"));
+    /// GL_EXTENSIONS: only extensions whose functionality works.
+    EXTENSIONS, EXTENSIONS_C = "GL_WIN_phong_shading GL_EXT_separate_specular_color GL_EXT_rescale_normal GL_EXT_secondary_color GL_ARB_transpose_matrix";
+}
 
 impl Context {
     fn value(&mut self, pname: GLenum) -> Option<Value> {
@@ -61,7 +72,9 @@ impl Context {
         match pname {
             GL_CURRENT_COLOR => Some(Norm(v4(c.color))),
             GL_CURRENT_SECONDARY_COLOR => Some(Norm(v4(c.secondary_color))),
-            GL_CURRENT_NORMAL => Some(Norm(c.normal.to_array().iter().map(|&v| v as f64).collect())),
+            GL_CURRENT_NORMAL => Some(Norm(
+                c.normal.to_array().iter().map(|&v| v as f64).collect(),
+            )),
             GL_CURRENT_TEXTURE_COORDS => Some(Float(v4(c.tex_coord))),
             GL_CURRENT_INDEX => f(&[c.index as f64]),
             GL_EDGE_FLAG => Some(Bool(vec![c.edge_flag])),
@@ -107,7 +120,9 @@ impl Context {
             GL_COLOR_WRITEMASK => Some(Bool(r.color_mask.to_vec())),
             GL_POINT_SIZE => f(&[r.point_size as f64]),
             GL_LINE_WIDTH => f(&[r.line_width as f64]),
-            GL_POINT_SIZE_RANGE | GL_ALIASED_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE
+            GL_POINT_SIZE_RANGE
+            | GL_ALIASED_POINT_SIZE_RANGE
+            | GL_LINE_WIDTH_RANGE
             | GL_ALIASED_LINE_WIDTH_RANGE => f(&[1.0, 255.0]),
             GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => f(&[0.1f32 as f64]),
             GL_SCISSOR_BOX => i(&r.scissor.map(|v| v as i64)),
@@ -172,7 +187,9 @@ impl Context {
 
     /// glGetBooleanv: non-zero values are GL_TRUE.
     pub fn get_booleanv(&mut self, pname: GLenum, params: &mut [GLboolean]) {
-        let Some(v) = self.query(pname, params.len()) else { return };
+        let Some(v) = self.query(pname, params.len()) else {
+            return;
+        };
         let out: Vec<bool> = match v {
             Value::Bool(b) => b,
             Value::Int(x) => x.iter().map(|&v| v != 0).collect(),
@@ -186,7 +203,9 @@ impl Context {
     /// glGetIntegerv: floats round to nearest; normalized values map linearly onto the
     /// integer range (Mesa's FLOAT_TO_INT).
     pub fn get_integerv(&mut self, pname: GLenum, params: &mut [GLint]) {
-        let Some(v) = self.query(pname, params.len()) else { return };
+        let Some(v) = self.query(pname, params.len()) else {
+            return;
+        };
         let out: Vec<i32> = match v {
             Value::Bool(b) => b.iter().map(|&v| v as i32).collect(),
             Value::Int(x) => x.iter().map(|&v| v as i32).collect(),
@@ -200,7 +219,9 @@ impl Context {
 
     /// glGetDoublev.
     pub fn get_doublev(&mut self, pname: GLenum, params: &mut [GLdouble]) {
-        let Some(v) = self.query(pname, params.len()) else { return };
+        let Some(v) = self.query(pname, params.len()) else {
+            return;
+        };
         let out: Vec<f64> = match v {
             Value::Bool(b) => b.iter().map(|&v| v as i32 as f64).collect(),
             Value::Int(x) => x.iter().map(|&v| v as f64).collect(),
@@ -262,16 +283,28 @@ impl Context {
 /// Values returned by a glGet pname (None for pnames fixedgl does not know).
 pub fn get_pname_count(pname: GLenum) -> Option<usize> {
     Some(match pname {
-        GL_MODELVIEW_MATRIX | GL_PROJECTION_MATRIX | GL_TEXTURE_MATRIX
-        | GL_TRANSPOSE_MODELVIEW_MATRIX | GL_TRANSPOSE_PROJECTION_MATRIX
+        GL_MODELVIEW_MATRIX
+        | GL_PROJECTION_MATRIX
+        | GL_TEXTURE_MATRIX
+        | GL_TRANSPOSE_MODELVIEW_MATRIX
+        | GL_TRANSPOSE_PROJECTION_MATRIX
         | GL_TRANSPOSE_TEXTURE_MATRIX => 16,
-        GL_CURRENT_COLOR | GL_CURRENT_SECONDARY_COLOR | GL_CURRENT_TEXTURE_COORDS | GL_VIEWPORT
-        | GL_LIGHT_MODEL_AMBIENT | GL_COLOR_CLEAR_VALUE | GL_COLOR_WRITEMASK | GL_SCISSOR_BOX => {
-            4
-        }
+        GL_CURRENT_COLOR
+        | GL_CURRENT_SECONDARY_COLOR
+        | GL_CURRENT_TEXTURE_COORDS
+        | GL_VIEWPORT
+        | GL_LIGHT_MODEL_AMBIENT
+        | GL_COLOR_CLEAR_VALUE
+        | GL_COLOR_WRITEMASK
+        | GL_SCISSOR_BOX => 4,
         GL_CURRENT_NORMAL => 3,
-        GL_MAX_VIEWPORT_DIMS | GL_DEPTH_RANGE | GL_POLYGON_MODE | GL_POINT_SIZE_RANGE
-        | GL_ALIASED_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => 2,
+        GL_MAX_VIEWPORT_DIMS
+        | GL_DEPTH_RANGE
+        | GL_POLYGON_MODE
+        | GL_POINT_SIZE_RANGE
+        | GL_ALIASED_POINT_SIZE_RANGE
+        | GL_LINE_WIDTH_RANGE
+        | GL_ALIASED_LINE_WIDTH_RANGE => 2,
         _ => 1,
     })
 }

@@ -248,7 +248,8 @@ impl Context {
         if self.in_begin_end() {
             return;
         }
-        let ok = clamp == GL_TRUE as GLenum || clamp == GL_FALSE as GLenum || clamp == GL_FIXED_ONLY;
+        let ok =
+            clamp == GL_TRUE as GLenum || clamp == GL_FALSE as GLenum || clamp == GL_FIXED_ONLY;
         if !ok {
             return self.set_error(GL_INVALID_ENUM);
         }
@@ -298,10 +299,19 @@ impl Context {
                     self.unpack_alignment = param;
                 }
             }
-            GL_PACK_ROW_LENGTH | GL_PACK_SKIP_ROWS | GL_PACK_SKIP_PIXELS | GL_UNPACK_ROW_LENGTH
-            | GL_UNPACK_SKIP_ROWS | GL_UNPACK_SKIP_PIXELS | GL_PACK_SWAP_BYTES
-            | GL_PACK_LSB_FIRST | GL_UNPACK_SWAP_BYTES | GL_UNPACK_LSB_FIRST
-            | GL_PACK_IMAGE_HEIGHT | GL_PACK_SKIP_IMAGES | GL_UNPACK_IMAGE_HEIGHT
+            GL_PACK_ROW_LENGTH
+            | GL_PACK_SKIP_ROWS
+            | GL_PACK_SKIP_PIXELS
+            | GL_UNPACK_ROW_LENGTH
+            | GL_UNPACK_SKIP_ROWS
+            | GL_UNPACK_SKIP_PIXELS
+            | GL_PACK_SWAP_BYTES
+            | GL_PACK_LSB_FIRST
+            | GL_UNPACK_SWAP_BYTES
+            | GL_UNPACK_LSB_FIRST
+            | GL_PACK_IMAGE_HEIGHT
+            | GL_PACK_SKIP_IMAGES
+            | GL_UNPACK_IMAGE_HEIGHT
             | GL_UNPACK_SKIP_IMAGES => {
                 if param < 0 {
                     self.set_error(GL_INVALID_VALUE);

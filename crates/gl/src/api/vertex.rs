@@ -23,7 +23,10 @@ impl Context {
             return;
         }
         self.flush_current();
-        self.primitive = Some(Primitive { mode, vertices: Vec::new() });
+        self.primitive = Some(Primitive {
+            mode,
+            vertices: Vec::new(),
+        });
     }
 
     /// glEnd: assembles and rasterizes the primitive.

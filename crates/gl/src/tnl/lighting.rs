@@ -115,7 +115,12 @@ impl LightingSetup {
         } else {
             (front, front_secondary)
         };
-        LitColors { front, front_secondary, back, back_secondary }
+        LitColors {
+            front,
+            front_secondary,
+            back,
+            back_secondary,
+        }
     }
 
     fn light_face(&self, m: &Material, eye: Vec3, n: Vec3, back: bool) -> (Vec4, Vec3) {
@@ -123,7 +128,11 @@ impl LightingSetup {
         // Scene colour: e_m + a_lm * a_m (STATE_LIGHTMODEL_SCENECOLOR).
         let mut pri = m.emission.truncate() + self.model_ambient * m.ambient.truncate();
         let mut sec = Vec3::ZERO;
-        let eye_dir = if self.local_viewer { normalize(eye) } else { Vec3::ZERO };
+        let eye_dir = if self.local_viewer {
+            normalize(eye)
+        } else {
+            Vec3::ZERO
+        };
         for l in &self.lights {
             let (vp, dist) = if l.positional {
                 let d = l.pos - eye;
@@ -140,7 +149,11 @@ impl LightingSetup {
             if let Some((dir, cos_cutoff, exponent)) = l.spot {
                 // Strict cone test and |s|^e (mesa-behaviour.md §1.4.3; the spec says ≥).
                 let s = -vp.dot(dir);
-                att *= if s > cos_cutoff { pow(s.abs(), exponent) } else { 0.0 };
+                att *= if s > cos_cutoff {
+                    pow(s.abs(), exponent)
+                } else {
+                    0.0
+                };
             }
             let nl = sign * n.dot(vp);
             let spec = if nl <= 0.0 {

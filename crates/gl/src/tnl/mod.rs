@@ -64,7 +64,10 @@ impl Context {
             set_material(&mut mats, faces, attrs, a.color);
         }
         let d = self.derived();
-        let mut v = Vertex { clip: (d.mvp * a.position).to_array(), ..Vertex::default() };
+        let mut v = Vertex {
+            clip: (d.mvp * a.position).to_array(),
+            ..Vertex::default()
+        };
         if !lighting_on {
             let mut c = a.color;
             let mut s = if color_sum { a.secondary } else { Vec4::ZERO };
@@ -74,8 +77,16 @@ impl Context {
             }
             put(&mut v.var, gouraud::FRONT, &c.to_array());
             put(&mut v.var, gouraud::BACK, &c.to_array());
-            put(&mut v.var, gouraud::FRONT_SECONDARY, &s.truncate().to_array());
-            put(&mut v.var, gouraud::BACK_SECONDARY, &s.truncate().to_array());
+            put(
+                &mut v.var,
+                gouraud::FRONT_SECONDARY,
+                &s.truncate().to_array(),
+            );
+            put(
+                &mut v.var,
+                gouraud::BACK_SECONDARY,
+                &s.truncate().to_array(),
+            );
             return v;
         }
         // Eye-space position: V.xyz, not divided by V.w (mesa-behaviour.md §1.1).
@@ -95,9 +106,57 @@ impl Context {
         let lit = d.lighting.light(&mats, eye, n);
         put(&mut v.var, gouraud::FRONT, &lit.front.to_array());
         put(&mut v.var, gouraud::BACK, &lit.back.to_array());
-        put(&mut v.var, gouraud::FRONT_SECONDARY, &lit.front_secondary.to_array());
-        put(&mut v.var, gouraud::BACK_SECONDARY, &lit.back_secondary.to_array());
+        put(
+            &mut v.var,
+            gouraud::FRONT_SECONDARY,
+            &lit.front_secondary.to_array(),
+        );
+        put(
+            &mut v.var,
+            gouraud::BACK_SECONDARY,
+            &lit.back_secondary.to_array(),
+        );
         v
+    }
+
+    /// Replaces Phong varyings (eye position, normal, colour) by the colours lit at the vertex,
+    /// for primitives that GL_WIN_phong_shading lights per vertex (points and lines).
+    pub(crate) fn light_phong_vertices(&mut self, verts: &mut [Vertex]) {
+        let cm = self.lighting.color_material.then(|| {
+            color_material_bits(
+                self.lighting.color_material_face,
+                self.lighting.color_material_mode,
+            )
+        });
+        let base = self.lighting.material;
+        let setup = &self.derived().lighting;
+        for v in verts {
+            let eye = Vec3::from_slice(&v.var[phong::EYE..phong::EYE + 3]);
+            let n = Vec3::from_slice(&v.var[phong::NORMAL..phong::NORMAL + 3]);
+            let mut mats = base;
+            if let Some((faces, attrs)) = cm {
+                let c = Vec4::from_slice(&v.var[phong::COLOR..phong::COLOR + 4]);
+                set_material(&mut mats, faces, attrs, c);
+            }
+            let lit = setup.light(&mats, eye, n);
+            put(&mut v.var, gouraud::FRONT, &lit.front.to_array());
+            put(&mut v.var, gouraud::BACK, &lit.back.to_array());
+            put(
+                &mut v.var,
+                gouraud::FRONT_SECONDARY,
+                &lit.front_secondary.to_array(),
+            );
+            put(
+                &mut v.var,
+                gouraud::BACK_SECONDARY,
+                &lit.back_secondary.to_array(),
+            );
+        }
+    }
+
+    /// The flat/Gouraud colour-sum shader.
+    pub(crate) fn gouraud_shader(&self) -> (Box<dyn Shader>, usize) {
+        (Box::new(GouraudShader), gouraud::COUNT)
     }
 
     /// The shader for the current state and how many varyings it reads.
@@ -111,7 +170,14 @@ impl Context {
             });
             let mats = self.lighting.material;
             let setup = self.derived().lighting.clone();
-            (Box::new(PhongShader { setup, mats, color_material }), phong::COUNT)
+            (
+                Box::new(PhongShader {
+                    setup,
+                    mats,
+                    color_material,
+                }),
+                phong::COUNT,
+            )
         } else {
             (Box::new(GouraudShader), gouraud::COUNT)
         }
@@ -133,7 +199,12 @@ impl Shader for GouraudShader {
         } else {
             (gouraud::BACK, gouraud::BACK_SECONDARY)
         };
-        [var[c] + var[s], var[c + 1] + var[s + 1], var[c + 2] + var[s + 2], var[c + 3]]
+        [
+            var[c] + var[s],
+            var[c + 1] + var[s + 1],
+            var[c + 2] + var[s + 2],
+            var[c + 3],
+        ]
     }
 }
 

@@ -1,0 +1,16 @@
+/* clause: GL 2.1 §2.14.1 per-light ambient, diffuse, specular colours per pixel */
+/* tolerance: phong (within 2 LSB on >= 99.9% of pixels; Mesa reference is the GLSL program in phong.h) */
+#include "phong.h"
+
+int main(int argc, char **argv) {
+    case_begin(argc, argv, 96, 96);
+    phong_view();
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    { float p[4] = {1.5f, 1, 1.5f, 1}; glLightfv(GL_LIGHT0, GL_POSITION, p); }
+    { float s[4] = {1, 1, 1, 1}; glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, s); glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 40); }
+    { float a[4] = {0.1f, 0.2f, 0.0f, 1}, d[4] = {0.9f, 0.6f, 0.2f, 1}, s[4] = {0.3f, 0.5f, 1, 1}; glLightfv(GL_LIGHT0, GL_AMBIENT, a); glLightfv(GL_LIGHT0, GL_DIFFUSE, d); glLightfv(GL_LIGHT0, GL_SPECULAR, s); }
+    phong_on();
+    phong_sphere(1.3f, 16, 12);
+    phong_off();
+    return case_finish();
+}
