@@ -15,7 +15,13 @@ use crate::{Framebuffer, RasterState, Shader, Vertex, MAX_VARYINGS};
 
 /// The rounded size llvmpipe uses: `max(1, (subpixel_snap(size) + 127) & !255) / 256`.
 pub fn point_int_size(size: f32) -> i64 {
-    let s = util_iround(size.clamp(0.0, 1.0e6) * 256.0);
+    // try_setup_point clamps to LP_MAX_POINT_WIDTH (255) first.
+    let size = if size.is_nan() {
+        1.0
+    } else {
+        size.clamp(0.0, 255.0)
+    };
+    let s = util_iround(size * 256.0);
     (((s + 127) & !255).max(256)) >> 8
 }
 

@@ -608,3 +608,39 @@ fn clear_with_mask_and_scissor() {
         vec![[0, 128, 0, 255], [255, 128, 64, 255], [0; 4]]
     );
 }
+
+#[test]
+fn points_clip_by_centre_and_overhang_the_viewport() {
+    // exp_pointclip (mesa-behaviour.md §4.1): size-5 points centred outside draw nothing; one
+    // centred inside near the viewport's edge is drawn whole, 10 of its 25 pixels outside.
+    let mut st = state(16, 16);
+    st.point_size = 5.0;
+    let mut fb = fb16();
+    point(&mut fb, &st, -1.0, 8.5);
+    point(&mut fb, &st, 8.5, 16.5);
+    assert!((0..16).all(|x| (0..16).all(|y| fb.rgba8_at(x, y)[0] == 0)));
+    st.viewport = Rect {
+        x: 4,
+        y: 4,
+        width: 8,
+        height: 8,
+    };
+    // glOrtho(0,16,0,16) object (15, 8) → NDC (0.875, 0).
+    let mut p = raster::Vertex {
+        clip: [0.875, 0.0, 0.0, 1.0],
+        ..Default::default()
+    };
+    p.var[..4].copy_from_slice(&WHITE);
+    draw_point(&mut fb, &st, &ColorShader, &p);
+    let lit: Vec<(usize, usize)> = (0..16)
+        .flat_map(|y| (0..16).map(move |x| (x, y)))
+        .filter(|&(x, y)| fb.rgba8_at(x, y)[0] != 0)
+        .collect();
+    assert_eq!(lit.len(), 25);
+    assert_eq!(
+        lit.iter()
+            .filter(|&&(x, y)| !(4..12).contains(&x) || !(4..12).contains(&y))
+            .count(),
+        10
+    );
+}
