@@ -156,7 +156,7 @@ def mode_header():
     seen = {}
     for text in [core] + [t for _, t in blocks]:
         for m in re.finditer(r'^#define\s+(GL_[A-Z0-9_]+)\s+(0x[0-9A-Fa-f]+|\d+)\s*$', text, re.M):
-            if not m.group(1).startswith('GL_VERSION') and m.group(1) not in seen:
+            if not re.match(r'GL_VERSION_\d', m.group(1)) and m.group(1) not in seen:
                 seen[m.group(1)] = m.group(2)
     rows = read_table()
     h = ['/* fixedgl: GL/gl.h for OpenGL 1.0-1.5 (the API fixedgl\'s libGL/libOSMesa export).',

@@ -141,11 +141,31 @@ impl OsContext {
             self.width as usize
         };
         let stride = bpp * row_px;
-        let order: [usize; 4] = match self.format {
-            OSMESA_BGRA => [2, 1, 0, 3],
-            OSMESA_ARGB => [3, 0, 1, 2],
+        // Mesa reorders BGRA/ARGB only for 8-bit buffers; 16-bit and float buffers of those
+        // formats receive RGBA order (observed on Mesa 22.3.6, examples/c/api.c).
+        let order: [usize; 4] = match (self.format, self.ty) {
+            (OSMESA_BGRA, GL_UNSIGNED_BYTE) => [2, 1, 0, 3],
+            (OSMESA_ARGB, GL_UNSIGNED_BYTE) => [3, 0, 1, 2],
             _ => [0, 1, 2, 3],
         };
+        if (self.format, self.ty) == (OSMESA_RGB, GL_UNSIGNED_SHORT) {
+            // Mesa 22.3.6 writes zeros into an RGB/GL_UNSIGNED_SHORT buffer (examples/c/api.c);
+            // fixedgl matches it.
+            for y in 0..h {
+                // SAFETY: as below: `height` rows of `stride` bytes.
+                let row = unsafe {
+                    std::slice::from_raw_parts_mut(
+                        (self.buffer as *mut u8).add(y * stride),
+                        bpp * w,
+                    )
+                };
+                row.fill(0);
+            }
+            if self.depth_copy.is_some() {
+                self.take_depth_copy();
+            }
+            return;
+        }
         let comps = if self.format == OSMESA_RGB { 3 } else { 4 };
         let clamp = self.clamp || self.ty != GL_FLOAT;
         for y in 0..h {

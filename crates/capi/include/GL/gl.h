@@ -507,6 +507,7 @@ typedef ptrdiff_t GLsizeiptr;
 #define GL_Q 0x2003
 #define GL_VENDOR 0x1F00
 #define GL_RENDERER 0x1F01
+#define GL_VERSION 0x1F02
 #define GL_EXTENSIONS 0x1F03
 #define GL_NO_ERROR 0
 #define GL_INVALID_ENUM 0x0500

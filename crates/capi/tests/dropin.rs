@@ -1,0 +1,421 @@
+//! The C drop-in, end to end: lays out the drop-in from the libOSMesa.so cargo built for this
+//! test run (or uses `FIXEDGL_DROPIN`, e.g. `target/dropin` from `cargo xtask dropin`), builds
+//! the programs of examples/c with `cc` against it, runs them, and compares their output with
+//! the same programs built and run on Mesa (libosmesa6). Reference output always comes from
+//! running Mesa. Without Mesa the comparisons print SKIP; with `CI` set they fail instead.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+fn root() -> PathBuf {
+    xtask::root()
+}
+
+fn work() -> PathBuf {
+    let d = xtask::target_dir().join("capi-tests");
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// The drop-in directory (built once per test process).
+fn dropin() -> &'static Path {
+    static D: OnceLock<PathBuf> = OnceLock::new();
+    D.get_or_init(|| {
+        if let Some(d) = std::env::var_os("FIXEDGL_DROPIN") {
+            return PathBuf::from(d);
+        }
+        // cargo builds the cdylib beside this test binary: target/<profile>/deps/libOSMesa.so.
+        let exe = std::env::current_exe().unwrap();
+        let so = exe.parent().unwrap().join("libOSMesa.so");
+        assert!(so.exists(), "{} not built", so.display());
+        let out = work().join("dropin");
+        xtask::layout(&so, &out).expect("lay out the drop-in");
+        out
+    })
+}
+
+/// True when Mesa's OSMesa (headers and library) is installed.
+fn mesa() -> bool {
+    let ok = Path::new("/usr/include/GL/osmesa.h").exists()
+        && Command::new("pkg-config")
+            .args(["--exists", "osmesa"])
+            .env_remove("PKG_CONFIG_PATH")
+            .status()
+            .is_ok_and(|s| s.success());
+    if !ok {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "Mesa's libosmesa6-dev is required in CI"
+        );
+        eprintln!("SKIP: Mesa's OSMesa (libosmesa6-dev) is not installed; no Mesa reference to compare with");
+    }
+    ok
+}
+
+fn run(cmd: &mut Command) -> std::process::Output {
+    let out = cmd
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
+    assert!(
+        out.status.success(),
+        "{cmd:?} failed ({}):\n{}{}",
+        out.status,
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
+fn pkg_config(args: &[&str]) -> Vec<String> {
+    let out = run(Command::new("pkg-config")
+        .args(args)
+        .env("PKG_CONFIG_PATH", dropin().join("pkgconfig"))
+        .env("PKG_CONFIG_LIBDIR", dropin().join("pkgconfig")));
+    String::from_utf8(out.stdout)
+        .unwrap()
+        .split_whitespace()
+        .map(String::from)
+        .collect()
+}
+
+/// Builds examples/c/<name>.c against the drop-in (pkg-config osmesa) or against Mesa.
+fn build(name: &str, against_mesa: bool) -> PathBuf {
+    build_as(name, against_mesa, "")
+}
+
+/// As [`build`], with a tag in the executable's name (tests run in parallel).
+fn build_as(name: &str, against_mesa: bool, tag: &str) -> PathBuf {
+    let src = root().join("examples/c").join(format!("{name}.c"));
+    let exe = work().join(format!(
+        "{name}{tag}-{}",
+        if against_mesa { "mesa" } else { "fixedgl" }
+    ));
+    let mut cc = Command::new(std::env::var("CC").unwrap_or_else(|_| "cc".into()));
+    cc.args(["-O2", "-Wall", "-o"]).arg(&exe).arg(&src);
+    if against_mesa {
+        cc.args(["-lOSMesa", "-lGLU", "-lGL"]);
+    } else {
+        cc.args(pkg_config(&["--cflags", "--libs", "osmesa"]))
+            .args(["-lGLU", "-lGL"]);
+        cc.arg(format!("-L{}", dropin().display()));
+    }
+    cc.args(["-lm", "-lpthread"]);
+    run(&mut cc);
+    exe
+}
+
+/// Runs `exe` on fixedgl (LD_LIBRARY_PATH = the drop-in) or on the system's Mesa.
+fn exec(exe: &Path, on_fixedgl: bool, args: &[&Path]) -> std::process::Output {
+    let mut c = Command::new(exe);
+    c.args(args).env("LP_NUM_THREADS", "0");
+    if on_fixedgl {
+        c.env("LD_LIBRARY_PATH", dropin());
+    } else {
+        c.env_remove("LD_LIBRARY_PATH");
+    }
+    run(&mut c)
+}
+
+struct Image {
+    w: usize,
+    h: usize,
+    px: Vec<u8>,
+}
+
+fn read_pam(p: &Path) -> Image {
+    let b = std::fs::read(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+    let end = b
+        .windows(7)
+        .position(|w| w == b"ENDHDR\n")
+        .expect("PAM header")
+        + 7;
+    let hdr = String::from_utf8_lossy(&b[..end]).to_string();
+    let field = |k: &str| -> usize {
+        hdr.lines()
+            .find_map(|l| l.strip_prefix(k))
+            .expect("PAM field")
+            .trim()
+            .parse()
+            .unwrap()
+    };
+    let (w, h) = (field("WIDTH "), field("HEIGHT "));
+    assert_eq!(field("DEPTH "), 4);
+    let px = b[end..].to_vec();
+    assert_eq!(px.len(), w * h * 4, "{}: truncated", p.display());
+    Image { w, h, px }
+}
+
+/// Within 1 LSB per channel everywhere and identical coverage (the same pixels differ from the
+/// background, which is the colour of pixel (0,0) of Mesa's image).
+fn assert_close(what: &str, mesa: &Image, ours: &Image) {
+    assert_eq!((mesa.w, mesa.h), (ours.w, ours.h), "{what}: size");
+    let bg = &mesa.px[..4];
+    let (mut worst, mut over, mut coverage) = (0u8, 0usize, 0usize);
+    for (a, b) in mesa.px.chunks_exact(4).zip(ours.px.chunks_exact(4)) {
+        let d = a.iter().zip(b).map(|(x, y)| x.abs_diff(*y)).max().unwrap();
+        worst = worst.max(d);
+        over += (d > 1) as usize;
+        coverage += ((a == bg) != (b == bg)) as usize;
+    }
+    let covered = mesa.px.chunks_exact(4).filter(|p| *p != bg).count();
+    assert!(
+        covered > mesa.w * mesa.h / 20,
+        "{what}: Mesa drew almost nothing ({covered} px)"
+    );
+    assert!(
+        over == 0 && coverage == 0,
+        "{what}: {over} pixels differ by more than 1 LSB (max {worst}), {coverage} pixels differ in coverage"
+    );
+}
+
+/// Builds `name` against the drop-in and against Mesa, runs both, compares the images.
+fn compare_example(name: &str) {
+    let ours_exe = build(name, false);
+    let ours = work().join(format!("{name}-fixedgl.pam"));
+    exec(&ours_exe, true, &[&ours]);
+    let img = read_pam(&ours);
+    if !mesa() {
+        return;
+    }
+    let mesa_exe = build(name, true);
+    let reference = work().join(format!("{name}-mesa.pam"));
+    exec(&mesa_exe, false, &[&reference]);
+    assert_close(name, &read_pam(&reference), &img);
+}
+
+#[test]
+fn osdemo_matches_mesa() {
+    compare_example("osdemo");
+}
+
+#[test]
+fn glu_quadrics_match_mesa() {
+    compare_example("quadrics");
+}
+
+#[test]
+fn vertex_arrays_match_mesa() {
+    compare_example("varrays");
+}
+
+#[test]
+fn two_threads_two_contexts_match_mesa() {
+    let exe = build("threads", false);
+    let (a, b) = (
+        work().join("threads-a-fixedgl.pam"),
+        work().join("threads-b-fixedgl.pam"),
+    );
+    exec(&exe, true, &[&a, &b]);
+    let (ia, ib) = (read_pam(&a), read_pam(&b));
+    assert_ne!(ia.px, ib.px, "the two scenes differ");
+    if !mesa() {
+        return;
+    }
+    let exe = build("threads", true);
+    let (ma, mb) = (
+        work().join("threads-a-mesa.pam"),
+        work().join("threads-b-mesa.pam"),
+    );
+    exec(&exe, false, &[&ma, &mb]);
+    assert_close("thread A", &read_pam(&ma), &ia);
+    assert_close("thread B", &read_pam(&mb), &ib);
+}
+
+/// The binary built against Mesa's headers and libraries, run unchanged on fixedgl.
+#[test]
+fn mesa_built_binary_runs_on_dropin() {
+    if !mesa() {
+        return;
+    }
+    let exe = build_as("quadrics", true, "-abi");
+    let (reference, ours) = (
+        work().join("quadrics-mesa-bin-on-mesa.pam"),
+        work().join("quadrics-mesa-bin-on-fixedgl.pam"),
+    );
+    exec(&exe, false, &[&reference]);
+    exec(&exe, true, &[&ours]);
+    assert_close(
+        "Mesa-built quadrics on fixedgl",
+        &read_pam(&reference),
+        &read_pam(&ours),
+    );
+    // The same binary really ran on fixedgl: api.c built against Mesa reports fixedgl's vendor.
+    let api = build_as("api", true, "-abi");
+    let out = String::from_utf8(exec(&api, true, &[]).stdout).unwrap();
+    assert!(out.contains("!vendor: fixedgl"), "{out}");
+}
+
+/// OSMesa plumbing (format/type acceptance and the bytes written, Y_UP, ROW_LENGTH, when the
+/// buffer is written, GetIntegerv, GetDepthBuffer/GetColorBuffer, resize, errors): every line
+/// of examples/c/api.c's output equals Mesa's, except the implementation-specific '!' lines.
+#[test]
+fn osmesa_api_facts_match_mesa() {
+    let exe = build("api", false);
+    let ours = String::from_utf8(exec(&exe, true, &[]).stdout).unwrap();
+    assert!(
+        ours.contains("!getprocaddress glBogusFunctionXYZ: 0"),
+        "unknown names give NULL:\n{ours}"
+    );
+    assert!(ours.contains("!vendor: fixedgl"), "{ours}");
+    if !mesa() {
+        return;
+    }
+    let mesa_exe = build("api", true);
+    let theirs = String::from_utf8(exec(&mesa_exe, false, &[]).stdout).unwrap();
+    let keep = |s: &str| {
+        s.lines()
+            .filter(|l| !l.starts_with('!'))
+            .map(String::from)
+            .collect::<Vec<_>>()
+    };
+    let (a, b) = (keep(&theirs), keep(&ours));
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!(x, y, "Mesa vs fixedgl");
+    }
+    assert_eq!(a.len(), b.len(), "line count");
+}
+
+/// Layout of target/dropin: sonames, the libGL shim's dependency, exports, headers, pkg-config.
+#[test]
+fn dropin_layout_sonames_exports_pkg_config() {
+    let d = dropin();
+    let readelf = |f: &str| {
+        String::from_utf8(run(Command::new("readelf").arg("-d").arg(d.join(f))).stdout).unwrap()
+    };
+    let osm = readelf("libOSMesa.so.8");
+    assert!(osm.contains("Library soname: [libOSMesa.so.8]"), "{osm}");
+    let gl = readelf("libGL.so.1");
+    assert!(gl.contains("Library soname: [libGL.so.1]"), "{gl}");
+    assert!(gl.contains("Shared library: [libOSMesa.so.8]"), "{gl}");
+    assert_eq!(
+        std::fs::read_link(d.join("libOSMesa.so")).unwrap(),
+        Path::new("libOSMesa.so.8")
+    );
+    // One GL state: the shim defines no gl* symbol of its own.
+    let nm = |f: &str| {
+        String::from_utf8(
+            run(Command::new("nm")
+                .args(["-D", "--defined-only"])
+                .arg(d.join(f)))
+            .stdout,
+        )
+        .unwrap()
+    };
+    let shim = nm("libGL.so.1");
+    assert!(
+        !shim.lines().any(|l| l
+            .split_whitespace()
+            .last()
+            .is_some_and(|s| s.starts_with("gl"))),
+        "{shim}"
+    );
+    let syms: std::collections::HashSet<String> = nm("libOSMesa.so.8")
+        .lines()
+        .filter_map(|l| l.split_whitespace().last().map(String::from))
+        .collect();
+    for name in OSMesa::GL_ENTRY_POINTS.iter().chain(&[
+        "OSMesaCreateContext",
+        "OSMesaMakeCurrent",
+        "OSMesaPostprocess",
+    ]) {
+        assert!(syms.contains(*name), "{name} not exported");
+    }
+    assert!(OSMesa::GL_ENTRY_POINTS.len() > 450);
+    // pkg-config names only the drop-in, and the headers come from it.
+    let flags = pkg_config(&["--cflags", "--libs", "osmesa"]);
+    assert!(flags.iter().any(|f| f == "-lOSMesa"), "{flags:?}");
+    let src = work().join("hdr.c");
+    std::fs::write(&src, "#include <GL/osmesa.h>\n#ifndef FIXEDGL_OSMESA\n#error not fixedgl's osmesa.h\n#endif\nint main(void){return glGetError();}\n").unwrap();
+    let deps = run(Command::new("cc")
+        .arg("-M")
+        .args(pkg_config(&["--cflags", "osmesa"]))
+        .arg(&src));
+    let deps = String::from_utf8(deps.stdout).unwrap();
+    let inc = d.join("include/GL").canonicalize().unwrap();
+    let from_dropin = |h: &str| {
+        deps.split_whitespace()
+            .filter(|t| t.ends_with(&format!("/GL/{h}")))
+            .all(|t| Path::new(t).canonicalize().unwrap() == inc.join(h))
+            && deps.contains(&format!("/GL/{h}"))
+    };
+    assert!(
+        from_dropin("gl.h") && from_dropin("osmesa.h"),
+        "GL headers from the drop-in: {deps}"
+    );
+    let exe = work().join("hdr");
+    run(Command::new("cc")
+        .arg("-o")
+        .arg(&exe)
+        .arg(&src)
+        .args(pkg_config(&["--cflags", "--libs", "gl"])));
+    exec(&exe, true, &[]);
+}
+
+/// A program linked -lGL only (through the libGL.so linker script) still gets every gl*.
+#[test]
+fn link_with_lgl_and_no_as_needed_reaches_one_state() {
+    let exe = work().join("quadrics-both-names");
+    let src = root().join("examples/c/quadrics.c");
+    let mut cc = Command::new("cc");
+    cc.arg("-o").arg(&exe).arg(&src).arg("-Wl,--no-as-needed");
+    cc.args(pkg_config(&["--cflags", "osmesa"]))
+        .arg(format!("-L{}", dropin().display()));
+    cc.args(["-lGL", "-lOSMesa", "-lGLU", "-lm"]);
+    run(&mut cc);
+    let needed =
+        String::from_utf8(run(Command::new("readelf").arg("-d").arg(&exe)).stdout).unwrap();
+    assert!(
+        needed.contains("[libGL.so.1]") && needed.contains("[libOSMesa.so.8]"),
+        "{needed}"
+    );
+    let out = work().join("quadrics-both-names.pam");
+    exec(&exe, true, &[&out]);
+    let img = read_pam(&out);
+    assert!(
+        img.px.chunks_exact(4).filter(|p| p[0] > 100).count() > 1000,
+        "GLU's calls drew into the context"
+    );
+}
+
+/// PyOpenGL (Debian's python3-opengl, a client nobody here wrote) on fixedgl vs on Mesa.
+#[test]
+fn pyopengl_lit_sphere_matches_mesa() {
+    let py = Path::new("/usr/bin/python3");
+    let have = py.exists()
+        && Command::new(py)
+            .args(["-c", "import OpenGL.osmesa"])
+            .env("PYOPENGL_PLATFORM", "osmesa")
+            .status()
+            .is_ok_and(|s| s.success());
+    if !have {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "python3-opengl is required in CI"
+        );
+        eprintln!("SKIP: /usr/bin/python3 with python3-opengl is not installed");
+        return;
+    }
+    let script = root().join("crates/capi/tests/pyopengl_sphere.py");
+    let go = |fixedgl: bool, out: &Path| {
+        let mut c = Command::new(py);
+        c.arg(&script).arg(out).env("PYOPENGL_PLATFORM", "osmesa");
+        if fixedgl {
+            c.env("LD_LIBRARY_PATH", dropin());
+        } else {
+            c.env_remove("LD_LIBRARY_PATH");
+        }
+        String::from_utf8(run(&mut c).stdout).unwrap()
+    };
+    let ours = work().join("pyopengl-fixedgl.pam");
+    assert!(
+        go(true, &ours).contains("vendor: fixedgl"),
+        "PyOpenGL loaded fixedgl"
+    );
+    if !mesa() {
+        return;
+    }
+    let reference = work().join("pyopengl-mesa.pam");
+    assert!(go(false, &reference).contains("vendor: Mesa"));
+    assert_close("PyOpenGL sphere", &read_pam(&reference), &read_pam(&ours));
+}
