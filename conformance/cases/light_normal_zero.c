@@ -6,7 +6,9 @@ int main(int argc, char **argv) {
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
     lc_mat4(GL_FRONT, GL_EMISSION, 0.1f, 0.0f, 0.2f, 1);
-    lc_mat4(GL_FRONT, GL_SPECULAR, 1, 1, 1, 1);
+    lc_mat4(GL_FRONT, GL_DIFFUSE, 0.5f, 0.6f, 0.4f, 1);
+    lc_mat4(GL_FRONT, GL_SPECULAR, 0.3f, 0.3f, 0.3f, 1);
+    lc_light4(GL_LIGHT0, GL_POSITION, 0.6f, 0, 0.8f, 0);
     glMaterialf(GL_FRONT, GL_SHININESS, 10.0f);
     lc_light4(GL_LIGHT0, GL_AMBIENT, 0.2f, 0.3f, 0.1f, 1);
     for (int i = 0; i < 16; i++) {
