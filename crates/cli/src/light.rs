@@ -228,22 +228,25 @@ pub fn combine(scene: Vec<GlLight>, specs: &[LightSpec]) -> Result<(Vec<GlLight>
     for s in specs {
         match s.replace {
             Some(n) if n < lights.len() => lights[n] = s.light.clone(),
-            Some(n) => return Err(err!(
+            Some(n) => {
+                return Err(err!(
                 "--light {n}@…: the scene has {} light(s), so there is no light {n} to override",
                 lights.len()
-            )),
+            ))
+            }
             None => added.push(s.light.clone()),
         }
     }
-    // Command-line lights are always kept: they go first among the candidates for dropping.
+    // Command-line lights are kept before scene lights; past eight, the last ones are dropped.
     let total = lights.len() + added.len();
     let mut warning = None;
     if total > MAX_LIGHTS {
         let keep_scene = MAX_LIGHTS.saturating_sub(added.len());
-        let dropped: Vec<String> = lights[keep_scene..]
+        let mut dropped: Vec<String> = lights[keep_scene..]
             .iter()
             .map(|l| l.name.clone())
             .collect();
+        dropped.extend(added.iter().skip(MAX_LIGHTS).map(|l| l.name.clone()));
         lights.truncate(keep_scene);
         added.truncate(MAX_LIGHTS);
         let mut kept: Vec<String> = lights.iter().map(|l| l.name.clone()).collect();

@@ -204,7 +204,7 @@ fn main() {
         accessors: Vec::new(),
         meshes: Vec::new(),
     };
-    let floor = b.mesh("floor", &grid(4.0, 48), 0);
+    let floor = b.mesh("floor", &grid(4.0, 64), 0);
     let gold = b.mesh("gold sphere", &sphere(0.7, 48, 24), 1);
     let red = b.mesh("red sphere", &sphere(0.55, 40, 20), 2);
     let blue = b.mesh("blue cube", &cube(0.45), 3);
@@ -226,9 +226,9 @@ fn main() {
     ];
     // Lights: (name, KHR light, node translation, aim direction).
     let lamps = [
-        ([-2.6, 1.2, 1.6], [1.0, 0.3, 0.2], "red lamp", glow[0]),
-        ([2.6, 1.0, 1.8], [0.3, 0.85, 1.0], "cyan lamp", glow[1]),
-        ([0.6, 2.2, -3.0], [0.75, 0.4, 1.0], "violet lamp", glow[2]),
+        ([-2.3, 0.9, 1.4], [1.0, 0.3, 0.2], "red lamp", glow[0]),
+        ([2.3, 0.8, 1.7], [0.3, 0.85, 1.0], "cyan lamp", glow[1]),
+        ([0.9, 1.7, -2.6], [0.75, 0.4, 1.0], "violet lamp", glow[2]),
     ];
     let mut lights = vec![
         json!({"name": "sun", "type": "directional", "color": [1.0, 0.95, 0.85], "intensity": 0.55}),
