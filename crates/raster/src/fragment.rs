@@ -129,7 +129,12 @@ impl FragmentOps {
         let m = self.color_mask;
         match &mut fb.color {
             ColorBuffer::Rgba8(v) => {
-                let src = c.map(float_to_unorm8);
+                let src = [
+                    float_to_unorm8(c[0]),
+                    float_to_unorm8(c[1]),
+                    float_to_unorm8(c[2]),
+                    float_to_unorm8(c[3]),
+                ];
                 let out = match self.blend {
                     None => src,
                     Some((sf, df)) => blend_unorm8(src, v[idx], sf, df),
@@ -249,6 +254,20 @@ mod tests {
         assert_eq!(mul_unorm8(255, 255), 255);
         assert_eq!(mul_unorm8(0, 255), 0);
         assert_eq!(mul_unorm8(128, 255), 128);
+    }
+
+    #[test]
+    fn rne_matches_round_ties_even() {
+        let mut x = -70000.0f32;
+        while x < 70000.0 {
+            assert_eq!(crate::framebuffer::rne(x), x.round_ties_even(), "{x}");
+            x += 0.125 + x.abs() * 1e-4;
+        }
+        for x in [
+            0.5f32, 1.5, 2.5, -0.5, -2.5, 8388607.5, 16777215.0, 4194303.75, 1e9, -1e9,
+        ] {
+            assert_eq!(crate::framebuffer::rne(x), x.round_ties_even(), "{x}");
+        }
     }
 
     #[test]

@@ -231,20 +231,30 @@ impl Framebuffer {
     }
 }
 
+/// Round half to even of an f32 whose magnitude is below 2^51, without a libm call: adding
+/// 1.5·2^52 in f64 rounds the exact value once to an integer (default rounding mode).
+#[inline]
+pub fn rne(x: f32) -> f32 {
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    ((x as f64 + MAGIC) - MAGIC) as f32
+}
+
 /// Float → unorm8 at the colour-buffer write: lrintf(clamp01(c)·255) in f32, round half to
 /// even (mesa-behaviour.md §3). NaN maps to 0.
+#[inline]
 pub fn float_to_unorm8(c: f32) -> u8 {
     let c = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
-    (c * 255.0).round_ties_even() as u8
+    rne(c * 255.0) as u8
 }
 
 /// A fragment's window depth → the stored integer of a `bits`-bit depth buffer, as llvmpipe
 /// converts it: round-half-even(z·(2^bits − 1)) in f32, z clamped to [0, 1]
 /// (mesa-behaviour.md §3: 0.25 → 0x400000, 0.5 → 0x800000 for 24 bits).
+#[inline]
 pub fn depth_to_fixed(z: f32, bits: u32) -> u32 {
     let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
     let max = ((1u64 << bits) - 1) as f32;
-    ((z * max).round_ties_even() as u64).min((1u64 << bits) - 1) as u32
+    (rne(z * max) as u64).min((1u64 << bits) - 1) as u32
 }
 
 /// The glClearDepth value → the stored integer: round-half-even(d·(2^bits − 1)) in double.

@@ -30,8 +30,8 @@ pub const MAX_FIXED_COORD: i64 = 1 << 30;
 /// None when the value is not finite or out of range.
 #[inline]
 pub fn snap(v: f32) -> Option<i64> {
-    let s = ((v - 0.5) * 256.0).round_ties_even();
-    (s.is_finite() && s.abs() < MAX_FIXED_COORD as f32).then_some(s as i64)
+    let s = (v - 0.5) * 256.0;
+    (s.is_finite() && s.abs() < MAX_FIXED_COORD as f32).then(|| crate::framebuffer::rne(s) as i64)
 }
 
 /// One edge function in fixed point, GL window coordinates (y up):
