@@ -194,7 +194,10 @@ impl TriangleSetup {
         let mut ys = [0i64; 3];
         for k in 0..3 {
             xs[k] = snap(w[k].x)?;
-            ys[k] = snap(w[k].y)?;
+            // llvmpipe snaps gallium's y-down coordinate; flip the fixed-point value so that
+            // sample row j_d maps to GL row H−1−j_d (identical to snapping y up whenever both
+            // floats are exact, which mesa-behaviour.md §4.2's model assumes).
+            ys[k] = (fb_height as i64 - 1) * FIXED_ONE - snap(w[k].y_down)?;
             if !w[k].z.is_finite() || !w[k].inv_w.is_finite() {
                 return None;
             }
