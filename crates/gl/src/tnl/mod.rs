@@ -11,11 +11,12 @@ use crate::enums::*;
 use crate::state::{color_material_bits, set_material, Material};
 use lighting::{normalize, LightingSetup};
 
-/// Varying layout of the per-vertex (flat / Gouraud) path.
+/// Varying layout of the per-vertex (flat / Gouraud) path, ordered so that the common cases
+/// interpolate a prefix: 4 (one-sided, single colour), 7 (+ secondary), 14 (two-sided).
 pub(crate) mod gouraud {
     pub const FRONT: usize = 0;
-    pub const BACK: usize = 4;
-    pub const FRONT_SECONDARY: usize = 8;
+    pub const FRONT_SECONDARY: usize = 4;
+    pub const BACK: usize = 7;
     pub const BACK_SECONDARY: usize = 11;
     pub const COUNT: usize = 14;
 }
@@ -154,9 +155,17 @@ impl Context {
         }
     }
 
-    /// The flat/Gouraud colour-sum shader.
+    /// The flat/Gouraud colour-sum shader, specialised on which varyings the state needs.
     pub(crate) fn gouraud_shader(&self) -> (Box<dyn Shader>, usize) {
-        (Box::new(GouraudShader), gouraud::COUNT)
+        let l = &self.lighting;
+        let two_sided = l.lighting && l.two_side;
+        let secondary = if l.lighting { l.separate_specular } else { self.raster.color_sum };
+        match (two_sided, secondary) {
+            (false, false) => (Box::new(GouraudShader::<false, false>), gouraud::FRONT_SECONDARY),
+            (false, true) => (Box::new(GouraudShader::<false, true>), gouraud::BACK),
+            (true, false) => (Box::new(GouraudShader::<true, false>), gouraud::COUNT),
+            (true, true) => (Box::new(GouraudShader::<true, true>), gouraud::COUNT),
+        }
     }
 
     /// The shader for the current state and how many varyings it reads.
@@ -179,7 +188,7 @@ impl Context {
                 phong::COUNT,
             )
         } else {
-            (Box::new(GouraudShader), gouraud::COUNT)
+            self.gouraud_shader()
         }
     }
 }
@@ -189,22 +198,23 @@ fn put(dst: &mut [f32], at: usize, v: &[f32]) {
 }
 
 /// Flat and Gouraud shading: the interpolated primary colour of the facing side plus its
-/// secondary colour (colour sum, §3.9).
-pub(crate) struct GouraudShader;
+/// secondary colour (colour sum, §3.9). `TWO_SIDED` picks the back colours on back faces;
+/// `SECONDARY` adds the secondary colour.
+pub(crate) struct GouraudShader<const TWO_SIDED: bool, const SECONDARY: bool>;
 
-impl Shader for GouraudShader {
+impl<const TWO_SIDED: bool, const SECONDARY: bool> Shader for GouraudShader<TWO_SIDED, SECONDARY> {
+    #[inline]
     fn shade(&self, front_facing: bool, var: &[f32]) -> [f32; 4] {
-        let (c, s) = if front_facing {
-            (gouraud::FRONT, gouraud::FRONT_SECONDARY)
-        } else {
+        let (c, s) = if TWO_SIDED && !front_facing {
             (gouraud::BACK, gouraud::BACK_SECONDARY)
+        } else {
+            (gouraud::FRONT, gouraud::FRONT_SECONDARY)
         };
-        [
-            var[c] + var[s],
-            var[c + 1] + var[s + 1],
-            var[c + 2] + var[s + 2],
-            var[c + 3],
-        ]
+        if SECONDARY {
+            [var[c] + var[s], var[c + 1] + var[s + 1], var[c + 2] + var[s + 2], var[c + 3]]
+        } else {
+            [var[c], var[c + 1], var[c + 2], var[c + 3]]
+        }
     }
 }
 
