@@ -41,9 +41,7 @@ fn parse_params(s: &str) -> Vec<Param> {
     s.split(", ")
         .map(|p| {
             let p = p.trim();
-            let split = p
-                .rfind(|c: char| c == ' ' || c == '*')
-                .expect("parameter has a name");
+            let split = p.rfind([' ', '*']).expect("parameter has a name");
             let name = p[split + 1..].to_string();
             let ctype = p[..split + 1].trim().to_string();
             let name = match name.as_str() {

@@ -83,9 +83,63 @@ static void layout(int y_up, int row_length)
     OSMesaDestroyContext(c);
 }
 
+/* A float buffer stores unclamped colours until OSMesaColorClamp(GL_TRUE). */
+static void color_clamp(void)
+{
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    float buf[4 * 4];
+    OSMesaMakeCurrent(c, buf, GL_FLOAT, 2, 2);
+    glClearColor(2.0f, -1.0f, 0.5f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    printf("float clear unclamped: %g %g %g %g\n", buf[0], buf[1], buf[2], buf[3]);
+    glBegin(GL_QUADS);
+    glColor4f(3.0f, -2.0f, 0.25f, 1.0f);
+    glVertex2f(-1, -1); glVertex2f(1, -1); glVertex2f(1, 1); glVertex2f(-1, 1);
+    glEnd();
+    glFinish();
+    printf("float quad unclamped: %g %g %g %g\n", buf[0], buf[1], buf[2], buf[3]);
+    OSMesaColorClamp(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    printf("float clear clamped: %g %g %g %g\n", buf[0], buf[1], buf[2], buf[3]);
+    glBegin(GL_QUADS);
+    glColor4f(3.0f, -2.0f, 0.25f, 1.0f);
+    glVertex2f(-1, -1); glVertex2f(1, -1); glVertex2f(1, 1); glVertex2f(-1, 1);
+    glEnd();
+    glFinish();
+    printf("float quad clamped: %g %g %g %g\n", buf[0], buf[1], buf[2], buf[3]);
+    printf("float error: 0x%x\n", glGetError());
+    OSMesaDestroyContext(c);
+}
+
+/* Two contexts on one thread keep separate state. */
+static void two_contexts(void)
+{
+    unsigned char a[4 * 4], b[4 * 4];
+    OSMesaContext ca = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    OSMesaContext cb = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    OSMesaMakeCurrent(ca, a, GL_UNSIGNED_BYTE, 2, 2);
+    glClearColor(1, 0, 0, 1);
+    OSMesaMakeCurrent(cb, b, GL_UNSIGNED_BYTE, 2, 2);
+    glClearColor(0, 1, 0, 1);
+    OSMesaMakeCurrent(ca, a, GL_UNSIGNED_BYTE, 2, 2);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    OSMesaMakeCurrent(cb, b, GL_UNSIGNED_BYTE, 2, 2);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    dump("two contexts a", a, 4);
+    dump("two contexts b", b, 4);
+    OSMesaDestroyContext(ca);
+    OSMesaDestroyContext(cb);
+}
+
 int main(void)
 {
     formats();
+    color_clamp();
+    two_contexts();
     layout(1, 0);
     layout(0, 0);
     layout(1, 8);

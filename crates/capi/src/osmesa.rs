@@ -91,8 +91,6 @@ pub struct OsContext {
     pub normal: ClientArray,
     pub color: ClientArray,
     pub secondary_color: ClientArray,
-    /// OSMesaColorClamp.
-    pub clamp: bool,
 }
 
 impl OsContext {
@@ -167,7 +165,6 @@ impl OsContext {
             return;
         }
         let comps = if self.format == OSMESA_RGB { 3 } else { 4 };
-        let clamp = self.clamp || self.ty != GL_FLOAT;
         for y in 0..h {
             let dst_row = if self.y_up {
                 y
@@ -193,8 +190,8 @@ impl OsContext {
                     }
                     (ColorBuffer::RgbaF32(v), GL_FLOAT) => {
                         for k in 0..comps {
+                            // Stored as rendered: fragment clamping is the core's (glClampColor).
                             let c = v[i][order[k]];
-                            let c = if clamp { c.clamp(0.0, 1.0) } else { c };
                             px[k * 4..k * 4 + 4].copy_from_slice(&c.to_ne_bytes());
                         }
                     }
@@ -294,7 +291,6 @@ fn create(format: GLenum, depth: i32, stencil: i32, accum: i32) -> *mut OsContex
         normal: ClientArray::default(),
         color: ClientArray::default(),
         secondary_color: ClientArray::default(),
-        clamp: false,
     }))
 }
 
@@ -670,7 +666,6 @@ pub unsafe extern "C" fn OSMesaGetProcAddress(name: *const c_char) -> *const c_v
 #[no_mangle]
 pub extern "C" fn OSMesaColorClamp(enable: GLboolean) {
     entry::call("OSMesaColorClamp", |c| {
-        c.clamp = enable != 0;
         let g = c.core()?;
         g.clamp_color(
             GL_CLAMP_FRAGMENT_COLOR,

@@ -419,3 +419,40 @@ fn pyopengl_lit_sphere_matches_mesa() {
     assert!(go(false, &reference).contains("vendor: Mesa"));
     assert_close("PyOpenGL sphere", &read_pam(&reference), &read_pam(&ours));
 }
+
+/// Unimplemented entry points: GL_INVALID_OPERATION, and one stderr line per function naming
+/// it (none with FIXEDGL_QUIET=1).
+#[test]
+fn missing_entry_points_are_named_once_on_stderr() {
+    let exe = work().join("missing-fixedgl");
+    run(Command::new("cc")
+        .arg("-o")
+        .arg(&exe)
+        .arg(root().join("crates/capi/tests/c/missing.c"))
+        .args(pkg_config(&["--cflags", "--libs", "osmesa"])));
+    let out = exec(&exe, true, &[]);
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(
+        stdout,
+        "glAccum: 0x502\nglAccum again: 0x502\nglGenLists: 0 0x502\nafter: 0x0\n"
+    );
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(
+        stderr.lines().filter(|l| l.contains("glAccum")).count(),
+        1,
+        "{stderr}"
+    );
+    assert_eq!(
+        stderr.lines().filter(|l| l.contains("glGenLists")).count(),
+        1,
+        "{stderr}"
+    );
+    let quiet = run(Command::new(&exe)
+        .env("LD_LIBRARY_PATH", dropin())
+        .env("FIXEDGL_QUIET", "1"));
+    assert!(
+        quiet.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&quiet.stderr)
+    );
+}

@@ -89,7 +89,7 @@ pub fn layout(so_built: &Path, out: &Path) -> Result<(), String> {
     let gl1 = out.join("libGL.so.1");
     let _ = fs::remove_file(&gl1);
     run(Command::new(env::var("CC").unwrap_or_else(|_| "cc".into()))
-        .current_dir(&out)
+        .current_dir(out)
         .args([
             "-shared",
             "-fPIC",

@@ -1,0 +1,162 @@
+//! The C ABI called directly from Rust (the rlib of crates/capi): OSMesaGetProcAddress for every
+//! exported name, panics contained at the boundary, null array pointers, calls without a
+//! current context, and unimplemented entry points. These are fixedgl's own guarantees (issue 3),
+//! not Mesa behaviour: Mesa crashes on most of these null pointers.
+
+use std::ffi::{c_void, CString};
+
+use gl::*;
+use OSMesa::osmesa::*;
+use OSMesa::*;
+
+/// A current 4×4 RGBA8 context on this thread (each test runs on its own thread).
+fn context(buf: &mut [u8; 64]) -> OSMesaContext {
+    let c = OSMesaCreateContext(OSMESA_RGBA, std::ptr::null_mut());
+    assert!(!c.is_null());
+    // SAFETY: a live context and a 4×4×4-byte buffer.
+    assert_eq!(
+        unsafe { OSMesaMakeCurrent(c, buf.as_mut_ptr() as *mut c_void, GL_UNSIGNED_BYTE, 4, 4) },
+        GL_TRUE
+    );
+    c
+}
+
+fn error() -> GLenum {
+    // SAFETY: plain GL call.
+    unsafe { glGetError() }
+}
+
+#[test]
+fn get_proc_address_every_exported_name_and_null_for_unknown() {
+    for name in GL_ENTRY_POINTS.iter().chain(&[
+        "OSMesaCreateContext",
+        "OSMesaGetProcAddress",
+        "OSMesaColorClamp",
+    ]) {
+        let n = CString::new(*name).unwrap();
+        // SAFETY: NUL-terminated name.
+        assert!(
+            !unsafe { OSMesaGetProcAddress(n.as_ptr()) }.is_null(),
+            "{name}"
+        );
+    }
+    for bogus in ["glBogusFunctionXYZ", "glBegin2", "", "OSMesaNothing"] {
+        let n = CString::new(bogus).unwrap();
+        // SAFETY: NUL-terminated name.
+        assert!(
+            unsafe { OSMesaGetProcAddress(n.as_ptr()) }.is_null(),
+            "{bogus}"
+        );
+    }
+    let n = CString::new("glVertex3f").unwrap();
+    // SAFETY: NUL-terminated name.
+    assert_eq!(
+        unsafe { OSMesaGetProcAddress(n.as_ptr()) },
+        glVertex3f as *const c_void
+    );
+}
+
+#[test]
+fn a_panic_in_the_core_is_contained_and_recorded() {
+    let mut buf = [0u8; 64];
+    let c = context(&mut buf);
+    let r: u32 = OSMesa::entry::call("test", |_| -> Result<u32, GLenum> { panic!("boom") });
+    assert_eq!(r, 0);
+    assert_eq!(error(), GL_INVALID_OPERATION);
+    assert_eq!(error(), GL_NO_ERROR);
+    // SAFETY: live context.
+    unsafe { OSMesaDestroyContext(c) };
+}
+
+#[test]
+fn null_array_pointers_record_invalid_value_and_draw_nothing() {
+    let mut buf = [0u8; 64];
+    let c = context(&mut buf);
+    // SAFETY: GL calls with deliberately null pointers; fixedgl checks them.
+    unsafe {
+        glLightfv(GL_LIGHT0, GL_POSITION, std::ptr::null());
+        assert_eq!(error(), GL_INVALID_VALUE);
+        glVertex3fv(std::ptr::null());
+        assert_eq!(error(), GL_INVALID_VALUE);
+        glLoadMatrixf(std::ptr::null());
+        assert_eq!(error(), GL_INVALID_VALUE);
+        glGetFloatv(GL_MODELVIEW_MATRIX, std::ptr::null_mut());
+        assert_eq!(error(), GL_INVALID_VALUE);
+        glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, std::ptr::null_mut());
+        assert_eq!(error(), GL_INVALID_VALUE);
+
+        glClearColor(0.0, 0.0, 1.0, 1.0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glVertexPointer(2, GL_FLOAT, 0, std::ptr::null());
+        glEnableClientState(GL_VERTEX_ARRAY);
+        assert_eq!(error(), GL_NO_ERROR);
+        glColor3f(1.0, 0.0, 0.0);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        assert_eq!(error(), GL_INVALID_VALUE);
+        let idx = [0u8, 1, 2];
+        glDrawElements(
+            GL_TRIANGLES,
+            3,
+            GL_UNSIGNED_BYTE,
+            idx.as_ptr() as *const c_void,
+        );
+        assert_eq!(error(), GL_INVALID_VALUE);
+        let v = [-1.0f32, -1.0, 3.0, -1.0, -1.0, 3.0];
+        glVertexPointer(2, GL_FLOAT, 0, v.as_ptr() as *const c_void);
+        glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_BYTE, std::ptr::null());
+        assert_eq!(error(), GL_INVALID_VALUE);
+        glFinish();
+    }
+    assert!(
+        buf.chunks_exact(4).all(|p| p == [0, 0, 255, 255]),
+        "nothing drawn: {buf:?}"
+    );
+    // The same draw with a real array covers the buffer.
+    let v = [-1.0f32, -1.0, 3.0, -1.0, -1.0, 3.0];
+    // SAFETY: a 3-vertex array.
+    unsafe {
+        glVertexPointer(2, GL_FLOAT, 0, v.as_ptr() as *const c_void);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glFinish();
+    }
+    assert_eq!(error(), GL_NO_ERROR);
+    assert!(
+        buf.chunks_exact(4).all(|p| p == [255, 0, 0, 255]),
+        "drawn: {buf:?}"
+    );
+    // SAFETY: live context.
+    unsafe { OSMesaDestroyContext(c) };
+}
+
+#[test]
+fn without_a_current_context_gl_calls_do_nothing() {
+    assert!(OSMesaGetCurrentContext().is_null());
+    // SAFETY: GL calls with no current context are no-ops.
+    unsafe {
+        glClear(GL_COLOR_BUFFER_BIT);
+        glLightfv(GL_LIGHT0, GL_POSITION, std::ptr::null());
+        glAccum(GL_ACCUM, 1.0);
+        assert!(glGetString(GL_VENDOR).is_null());
+    }
+    assert_eq!(error(), GL_NO_ERROR);
+}
+
+#[test]
+fn unimplemented_entry_points_record_invalid_operation() {
+    let mut buf = [0u8; 64];
+    let c = context(&mut buf);
+    // SAFETY: plain GL calls.
+    unsafe {
+        glAccum(GL_ACCUM, 1.0);
+        assert_eq!(error(), GL_INVALID_OPERATION);
+        assert_eq!(glGenLists(1), 0);
+        assert_eq!(error(), GL_INVALID_OPERATION);
+        let v = std::ffi::CStr::from_ptr(glGetString(GL_VENDOR) as *const std::ffi::c_char);
+        assert_eq!(v.to_str().unwrap(), "fixedgl");
+        OSMesaDestroyContext(c);
+    }
+    assert!(
+        OSMesaGetCurrentContext().is_null(),
+        "destroying the current context releases it"
+    );
+}
