@@ -8,6 +8,14 @@
 //! varyings into every vertex of the primitive before handing it over.
 //!
 //! The exactness target is `../shared/reference/mesa-behaviour.md` §4 (llvmpipe, Mesa 22.3.6).
+//! The Mesa-rendered fixtures in `tests/fixtures/` (see its README) are reproduced with
+//! identical coverage and stored depth and colour within 1 LSB.
+//!
+//! Entry points: [`draw_triangle`], [`draw_line`], [`draw_point`] (clip, rasterize, shade,
+//! fragment operations) and [`Framebuffer::clear`]. For a binning rasterizer the triangle
+//! path is split into [`triangle::setup_triangles`] (per triangle: clipping, viewport,
+//! snapping, culling, interpolation set-up) and [`triangle::rasterize_triangle`] (per pixel,
+//! within any rectangle), with [`fragment::FragmentOps`] derived once per draw.
 
 pub mod clip;
 pub mod fragment;

@@ -131,3 +131,53 @@ fn float_buffer_keeps_unclamped_colour() {
     draw_triangle(&mut fb, &st, &ColorShader, [&a, &b, &c]);
     assert_eq!(fb.color_at(1, 1), [1.0, 0.0, 0.5, 1.0]);
 }
+
+#[test]
+fn colour_mask_and_depth_mask() {
+    let mut fb = Framebuffer::new(4, 4, ColorFormat::Rgba8, 24, 0);
+    let req = raster::framebuffer::ClearRequest {
+        color: Some([0.0, 0.0, 0.0, 0.0]),
+        depth: Some(1.0),
+        stencil: None,
+    };
+    fb.clear(&req, None, [true; 4]);
+    let mut st = common::state(4, 4);
+    st.depth_test = true;
+    st.depth_mask = false;
+    st.color_mask = [false, true, false, true];
+    let mk = |x: f32, y: f32| {
+        let mut p = Vertex {
+            clip: [x, y, 0.0, 1.0],
+            ..Default::default()
+        };
+        p.var[..4].copy_from_slice(&[1.0, 0.5, 0.25, 1.0]);
+        p
+    };
+    let (a, b, c) = (mk(-1.0, -1.0), mk(3.0, -1.0), mk(-1.0, 3.0));
+    draw_triangle(&mut fb, &st, &ColorShader, [&a, &b, &c]);
+    assert_eq!(fb.rgba8_at(2, 2), [0, 128, 0, 255]);
+    assert_eq!(
+        fb.depth_raw_at(2, 2),
+        Some(0xFFFFFF),
+        "depth mask off: no depth write"
+    );
+    st.depth_mask = true;
+    draw_triangle(&mut fb, &st, &ColorShader, [&a, &b, &c]);
+    assert_eq!(fb.depth_raw_at(2, 2), Some(0x800000));
+    // Depth test disabled: no depth writes at all (GL 2.1 §4.1.5).
+    st.depth_test = false;
+    let mut far = [a, b, c];
+    for v in &mut far {
+        v.clip[2] = 0.9;
+    }
+    draw_triangle(&mut fb, &st, &ColorShader, [&far[0], &far[1], &far[2]]);
+    assert_eq!(fb.depth_raw_at(2, 2), Some(0x800000));
+    // GL_LESS against the stored 0.5 rejects the far triangle.
+    st.depth_test = true;
+    st.color_mask = [true; 4];
+    for v in &mut far {
+        v.var[..4].copy_from_slice(&[0.0, 0.0, 1.0, 1.0]);
+    }
+    draw_triangle(&mut fb, &st, &ColorShader, [&far[0], &far[1], &far[2]]);
+    assert_eq!(fb.rgba8_at(2, 2), [0, 128, 0, 255]);
+}
