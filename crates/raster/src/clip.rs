@@ -77,7 +77,7 @@ impl ClippedPolygon {
 
     /// The triangles of the polygon as draw's clip stage passes them on: an unclipped
     /// triangle unchanged, a clipped polygon as emit_poly's fan for the last-vertex
-    /// provoking convention, (v[i−1], v[i], v[0]) for i = 2..n. (The order decides
+    /// provoking convention, `(v[i−1], v[i], v[0])` for i = 2..n. (The order decides
     /// llvmpipe's float set-up, e.g. the depth plane.)
     pub fn fan(&self) -> impl Iterator<Item = [&Vertex; 3]> + '_ {
         let unclipped = !self.clipped;
