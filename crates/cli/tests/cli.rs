@@ -297,3 +297,51 @@ fn default_scene_and_turntable() {
     let f1 = std::fs::read(dir.join("t_001.png")).unwrap();
     assert_ne!(f0, f1, "turntable frames are identical");
 }
+
+#[test]
+fn light_model_flags_change_the_image() {
+    let dir = tmpdir("flags");
+    let run = |name: &str, extra: &[&str]| -> Vec<u8> {
+        let out = dir.join(name);
+        let mut args = vec!["render", "-o", out.to_str().unwrap(), "--size", "96x72"];
+        args.extend_from_slice(extra);
+        let o = fixedgl(&args);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        image::open(&out).unwrap().to_rgba8().into_raw()
+    };
+    let plain = run("plain.png", &[]);
+    for (name, flag) in [
+        ("lv.png", "--local-viewer"),
+        ("flat.png", "--shade=flat"),
+        ("phong.png", "--shade=phong"),
+    ] {
+        assert_ne!(run(name, &[flag]), plain, "{flag} changed nothing");
+    }
+    // Separate specular: vertex colours clamp before the sum, which changes saturated highlights.
+    assert_ne!(
+        run("sep.png", &["--separate-specular"]),
+        plain,
+        "--separate-specular changed nothing"
+    );
+    let amb = run("amb.png", &["--ambient", "0"]);
+    assert_ne!(amb, plain, "--ambient changed nothing");
+    let bg = run("bg.png", &["--background", "1,1,1"]);
+    assert_eq!(&bg[..4], &[255, 255, 255, 255]);
+}
+
+#[test]
+fn two_side_lights_the_back_face() {
+    let dir = tmpdir("twoside");
+    let scene = quad_scene(&dir);
+    // Seen from behind (eye at z = −4), GL's headlight shines on the back; the normal (0,0,1)
+    // points away from it. One-sided: ambient only, red 0.2·0.9 = 0.18 → 46. Two-sided: the
+    // flipped normal faces the light and red saturates.
+    for (flag, red) in [(None, 45..=47), (Some("--two-side"), 255..=255)] {
+        let mut args = vec!["--size", "32x32", "--camera", "0,0,-4,0,0,0"];
+        args.extend(flag);
+        let (o, out) = render(&dir, &scene, &args);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let c = rgba(&image::open(&out).unwrap().to_rgba8(), 16, 16);
+        assert!(red.contains(&c[0]), "{flag:?}: {c:?}");
+    }
+}
