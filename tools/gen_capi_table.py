@@ -9,8 +9,9 @@ Modes:
   header    Write crates/capi/include/GL/gl.h: fixedgl's own gl.h (types, GL 1.0-1.5 enums,
             prototypes from the table), so the drop-in builds with no Mesa headers installed.
   coverage  Write docs/api-coverage.md from the table.
-  probe     List table entries marked missing whose core method now exists in crates/gl/src
-            (`pub fn <method>(`), to help update the status column.
+  sync      Set the status column from what the core has: every marshallable entry is tried as
+            implemented and those whose core method the compiler reports absent become missing
+            (runs `cargo build -p capi`).
 
 Table columns (tab-separated): name, return type, C parameters, core method ('-' for none),
 conv, status (implemented | partial | missing), note.
@@ -84,7 +85,7 @@ def method_name(name):
 CUSTOM = {'glGetString', 'glFlush', 'glFinish', 'glVertexPointer', 'glNormalPointer', 'glColorPointer',
           'glDrawArrays', 'glDrawElements', 'glDrawRangeElements', 'glArrayElement', 'glMultiDrawArrays',
           'glMultiDrawElements', 'glReadPixels', 'glGetPointerv', 'glGetError', 'glEnableClientState',
-          'glDisableClientState', 'glSecondaryColorPointer'}
+          'glDisableClientState', 'glSecondaryColorPointer', 'glEnable'}
 FIXED = {'glClipPlane': 'v4', 'glGetClipPlane': 'out4', 'glPolygonStipple': 'v128',
          'glGetPolygonStipple': 'out128', 'glRectdv': 'v2', 'glRectfv': 'v2', 'glRectiv': 'v2',
          'glRectsv': 'v2'}
@@ -204,19 +205,42 @@ def mode_coverage():
     open(COVERAGE, 'w').write('\n'.join(d) + '\n')
 
 
-def mode_probe():
-    src = ''
-    for dp, _, fs in os.walk(os.path.join(ROOT, 'crates/gl/src')):
-        for fn in fs:
-            if fn.endswith('.rs'):
-                src += open(os.path.join(dp, fn)).read()
-    have = set(re.findall(r'pub fn (\w+)\s*[(<]', src))
-    for name, f in read_table().items():
-        if f[5] == 'missing' and f[3] in have:
-            print('%s\t%s' % (name, f[3]))
-        if f[5] != 'missing' and f[3] not in have and f[4] != 'custom':
-            print('GONE %s\t%s' % (name, f[3]))
+def write_rows(rows):
+    lines = open(TABLE).readlines()
+    out = []
+    for line in lines:
+        name = line.split('\t', 1)[0]
+        out.append(line if line.startswith('#') or name not in rows else '\t'.join(rows[name]).rstrip('\t') + '\n')
+    open(TABLE, 'w').writelines(out)
+
+
+def mode_sync():
+    """Marks every marshallable entry implemented, then builds crates/capi and marks missing
+    each entry whose core method the compiler reports absent (`no method named`), until the
+    crate builds. Entries marked partial keep their status."""
+    import subprocess
+    rows = read_table()
+    for f in rows.values():
+        if f[5] == 'missing' and f[4] not in ('ptr',):
+            f[5] = 'implemented'
+    write_rows(rows)
+    while True:
+        r = subprocess.run(['cargo', 'build', '-p', 'capi', '--message-format=short'], cwd=ROOT,
+                           capture_output=True, text=True)
+        absent = set(re.findall(r"no method named `(\w+)` found for mutable reference `&mut gl::Context`", r.stderr))
+        if r.returncode == 0 or not absent:
+            break
+        for f in rows.values():
+            if f[3] in absent and f[4] != 'custom':
+                f[5] = 'missing'
+        write_rows(rows)
+    if r.returncode != 0:
+        sys.exit(r.stderr)
+    counts = {}
+    for f in rows.values():
+        counts[f[5]] = counts.get(f[5], 0) + 1
+    print(counts, file=sys.stderr)
 
 
 if __name__ == '__main__':
-    {'table': mode_table, 'header': mode_header, 'coverage': mode_coverage, 'probe': mode_probe}[sys.argv[1]]()
+    {'table': mode_table, 'header': mode_header, 'coverage': mode_coverage, 'sync': mode_sync}[sys.argv[1]]()

@@ -156,8 +156,12 @@ fn main() {
         let mut body = String::new();
         let mut args = Vec::new();
         let mut outs = Vec::new();
+        // `rect` / `rect:v2`: glRect* as the Begin(QUADS)/Vertex2f/End sequence (custom::rect).
+        let rect = conv.starts_with("rect");
         let (kind, numconv) = match conv {
             "f32" | "unorm" | "snorm" => ("-", conv),
+            "rect" => ("-", "f32"),
+            "rect:v2" => ("v2", "f32"),
             k => (k, "-"),
         };
         for p in &ps {
@@ -186,7 +190,7 @@ fn main() {
                 .unwrap();
                 args.push(format!("&mut {n}_buf"));
                 outs.push(n.clone());
-            } else if let Some(k) = kind.strip_prefix('v') {
+            } else if let Some(k) = kind.strip_prefix('v').filter(|_| kind != "v1s") {
                 let conv_elem = if numconv == "-" {
                     String::new()
                 } else {
@@ -204,7 +208,20 @@ fn main() {
                     "        let {n} = crate::entry::array::<{t}, {k}>({n})?{conv_elem};"
                 )
                 .unwrap();
-                args.push(format!("&{n}"));
+                if rect {
+                    args.push(format!("{n}[0]"));
+                    args.push(format!("{n}[1]"));
+                } else {
+                    args.push(format!("&{n}"));
+                }
+            } else if kind == "v1s" {
+                // A one-value vector form of a scalar method (glEdgeFlagv).
+                writeln!(
+                    body,
+                    "        let {n} = crate::entry::array::<{t}, 1>({n})?[0];"
+                )
+                .unwrap();
+                args.push(n.clone());
             } else if kind == "pname" || kind == "n" {
                 writeln!(
                     body,
@@ -223,8 +240,17 @@ fn main() {
         )
         .unwrap();
         code.push_str(&body);
-        writeln!(code, "        let g = cx.core()?;").unwrap();
-        writeln!(code, "        let r = g.{method}({});", args.join(", ")).unwrap();
+        if rect {
+            writeln!(
+                code,
+                "        let r = crate::custom::rect(cx, {})?;",
+                args.join(", ")
+            )
+            .unwrap();
+        } else {
+            writeln!(code, "        let g = cx.core()?;").unwrap();
+            writeln!(code, "        let r = g.{method}({});", args.join(", ")).unwrap();
+        }
         for n in &outs {
             writeln!(code, "        crate::entry::write_out({n}, &{n}_buf);").unwrap();
         }

@@ -135,9 +135,38 @@ static void two_contexts(void)
     OSMesaDestroyContext(cb);
 }
 
+/* glRect* and its error inside glBegin/glEnd. */
+static void rects(void)
+{
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    unsigned char buf[4 * 6 * 6];
+    OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, 6, 6);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor3f(1, 0.5f, 0);
+    glRectf(-0.5f, -0.5f, 0.5f, 0.5f);
+    const GLint a[2] = {-1, -1}, b[2] = {0, 0};
+    glColor3f(0, 0, 1);
+    glRectiv(a, b);
+    glBegin(GL_TRIANGLES);
+    glRectd(0, 0, 1, 1);
+    glEnd();
+    printf("rect inside begin/end: 0x%x\n", glGetError());
+    printf("rect error after: 0x%x\n", glGetError());
+    glFinish();
+    dump("rects", buf, sizeof buf);
+    GLboolean flag = GL_FALSE;
+    glEdgeFlagv(&flag);
+    GLboolean got = 7;
+    glGetBooleanv(GL_EDGE_FLAG, &got);
+    printf("edge flag: %d 0x%x\n", got, glGetError());
+    OSMesaDestroyContext(c);
+}
+
 int main(void)
 {
     formats();
+    rects();
     color_clamp();
     two_contexts();
     layout(1, 0);

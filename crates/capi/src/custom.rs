@@ -370,3 +370,76 @@ pub unsafe fn glReadPixels(
         Ok(())
     })
 }
+
+/// glRect (GL 2.1 §2.10): exactly Begin(POLYGON)… in the spec; Mesa issues Begin(GL_QUADS),
+/// Vertex2f(x1,y1), (x2,y1), (x2,y2), (x1,y2), End, which decides the llvmpipe quad split.
+pub fn rect(c: &mut OsContext, x1: f32, y1: f32, x2: f32, y2: f32) -> Result<(), GLenum> {
+    let g = c.core()?;
+    // Inside Begin/End glBegin records GL_INVALID_OPERATION and starts nothing: read the core's
+    // error flag around it so the vertices are not added to the caller's primitive.
+    let prior = g.get_error();
+    g.begin(GL_QUADS);
+    let e = g.get_error();
+    if prior != GL_NO_ERROR {
+        c.record_error(prior);
+    }
+    if e != GL_NO_ERROR {
+        return Err(e);
+    }
+    let g = c.core()?;
+    g.vertex_2f(x1, y1);
+    g.vertex_2f(x2, y1);
+    g.vertex_2f(x2, y2);
+    g.vertex_2f(x1, y2);
+    g.end();
+    Ok(())
+}
+
+/// Names of the capabilities the core accepts but does not render (gl::UNIMPLEMENTED_CAPS).
+fn cap_name(cap: GLenum) -> String {
+    let n = match cap {
+        GL_FOG => "GL_FOG",
+        GL_TEXTURE_1D => "GL_TEXTURE_1D",
+        GL_TEXTURE_2D => "GL_TEXTURE_2D",
+        GL_TEXTURE_3D => "GL_TEXTURE_3D",
+        GL_TEXTURE_CUBE_MAP => "GL_TEXTURE_CUBE_MAP",
+        GL_STENCIL_TEST => "GL_STENCIL_TEST",
+        GL_POINT_SMOOTH => "GL_POINT_SMOOTH",
+        GL_LINE_SMOOTH => "GL_LINE_SMOOTH",
+        GL_POLYGON_SMOOTH => "GL_POLYGON_SMOOTH",
+        GL_LINE_STIPPLE => "GL_LINE_STIPPLE",
+        GL_POLYGON_STIPPLE => "GL_POLYGON_STIPPLE",
+        GL_COLOR_LOGIC_OP => "GL_COLOR_LOGIC_OP",
+        GL_POLYGON_OFFSET_FILL => "GL_POLYGON_OFFSET_FILL",
+        GL_POLYGON_OFFSET_LINE => "GL_POLYGON_OFFSET_LINE",
+        GL_POLYGON_OFFSET_POINT => "GL_POLYGON_OFFSET_POINT",
+        GL_AUTO_NORMAL => "GL_AUTO_NORMAL",
+        c if (GL_CLIP_PLANE0..=GL_CLIP_PLANE5).contains(&c) => {
+            return format!("GL_CLIP_PLANE{}", c - GL_CLIP_PLANE0)
+        }
+        c if (GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q).contains(&c) => "GL_TEXTURE_GEN_*",
+        _ => return format!("0x{cap:04X}"),
+    };
+    n.to_string()
+}
+
+static NOTED_CAPS: std::sync::Mutex<Vec<GLenum>> = std::sync::Mutex::new(Vec::new());
+
+/// glEnable: as the core's, plus one stderr note per capability the core stores but does not
+/// render (fog, texturing, stencil test, …), so the user knows why the image lacks it.
+pub unsafe fn glEnable(cap: GLenum) {
+    call("glEnable", |c| {
+        if gl::UNIMPLEMENTED_CAPS.contains(&cap) && !crate::entry::quiet() {
+            let mut noted = NOTED_CAPS.lock().unwrap_or_else(|e| e.into_inner());
+            if !noted.contains(&cap) {
+                noted.push(cap);
+                eprintln!(
+                    "fixedgl: glEnable({}) is accepted but not implemented; it has no effect",
+                    cap_name(cap)
+                );
+            }
+        }
+        c.core()?.enable(cap);
+        Ok(())
+    })
+}
