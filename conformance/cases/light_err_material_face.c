@@ -14,6 +14,8 @@ int main(int argc, char **argv) {
     TRY(glGetMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, v));
     TRY(glGetMaterialiv(GL_FRONT_AND_BACK, GL_SHININESS, iv));
     TRY(glGetMaterialfv(GL_LEFT, GL_DIFFUSE, v));
+    lc_print("v after the failing glGetMaterialfv calls (unchanged)", v, 4);
+    lc_printi("iv after the failing glGetMaterialiv call (unchanged)", iv, 4);
     TRY(glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, v));
     TRY(glMaterialfv(GL_BACK, GL_DIFFUSE, v));
     printf("end\n");

@@ -1,4 +1,4 @@
-/* clause: Mesa accepts glLightf/glMaterialf/glLightModelf with a vector pname (GL_AMBIENT etc.): sets (v,0,0,0) without an error; mesa-behaviour.md §2 silent acceptance */
+/* clause: Mesa accepts glLightf/glLighti/glLightModelf with a vector pname (GL_AMBIENT etc.): sets (v,0,0,0) without an error; mesa-behaviour.md §2 silent acceptance */
 #include "light_common.h"
 #include <limits.h>
 int main(int argc, char **argv) {
@@ -10,9 +10,8 @@ int main(int argc, char **argv) {
     glLightf(GL_LIGHT0, GL_AMBIENT, 0.5f);
     case_errors("glLightf(GL_AMBIENT)");
     glGetLightfv(GL_LIGHT0, GL_AMBIENT, v); lc_print("light ambient", v, 4);
-    glMaterialf(GL_FRONT, GL_DIFFUSE, 0.7f);
-    case_errors("glMaterialf(GL_DIFFUSE)");
-    glGetMaterialfv(GL_FRONT, GL_DIFFUSE, v); lc_print("material diffuse", v, 4);
+    /* glMaterialf with a vector pname is left out: Mesa reads 4 floats from &param, so the other three are
+     * whatever follows on the stack (not reproducible) */
     glLightModelf(GL_LIGHT_MODEL_AMBIENT, 0.3f);
     case_errors("glLightModelf(GL_LIGHT_MODEL_AMBIENT)");
     glGetFloatv(GL_LIGHT_MODEL_AMBIENT, v); lc_print("model ambient", v, 4);

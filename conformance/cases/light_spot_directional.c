@@ -12,7 +12,7 @@ int main(int argc, char **argv) {
     glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 3.0f);
     lc_prepare();
     for (int i = 0; i < 16; i++) {
-        float a = (float)(4.0 * i * M_PI / 180.0); /* spot direction tilted 0..60° from -L */
+        float a = (float)((4.0 * i + 1.5) * M_PI / 180.0); /* spot direction tilted 1.5..61.5° from -L (never on the 40° edge) */
         lc_light4(GL_LIGHT0, GL_SPOT_DIRECTION, sinf(a), 0, -cosf(a), 0);
         glNormal3f(0, 0, 1);
         lc_cell(i % 4, i / 4, 0, 0, -3, 1, 0);
