@@ -68,6 +68,9 @@ pub struct ClippedPolygon {
     pub len: usize,
     /// False when no vertex was outside: the triangle is passed on as given.
     pub clipped: bool,
+    /// Which vertices the clipper created (their window coordinates come from
+    /// draw_pipe_clip.c's unfused C viewport transform).
+    pub generated: [bool; MAX_CLIPPED_VERTICES],
 }
 
 impl ClippedPolygon {
@@ -80,14 +83,13 @@ impl ClippedPolygon {
     /// provoking convention, `(v[i−1], v[i], v[0])` for i = 2..n. (The order decides
     /// llvmpipe's float set-up, e.g. the depth plane.)
     pub fn fan(&self) -> impl Iterator<Item = [&Vertex; 3]> + '_ {
+        self.fan_indices().map(move |[a, b, c]| [&self.verts[a], &self.verts[b], &self.verts[c]])
+    }
+
+    /// [`ClippedPolygon::fan`] as vertex indices.
+    pub fn fan_indices(&self) -> impl Iterator<Item = [usize; 3]> + '_ {
         let unclipped = !self.clipped;
-        (2..self.len).map(move |i| {
-            if unclipped {
-                [&self.verts[0], &self.verts[1], &self.verts[2]]
-            } else {
-                [&self.verts[i - 1], &self.verts[i], &self.verts[0]]
-            }
-        })
+        (2..self.len).map(move |i| if unclipped { [0, 1, 2] } else { [i - 1, i, 0] })
     }
 }
 
@@ -104,6 +106,7 @@ pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
         verts: [Vertex::default(); MAX_CLIPPED_VERTICES],
         len: 3,
         clipped: false,
+        generated: [false; MAX_CLIPPED_VERTICES],
     };
     poly.verts[0] = *v[0];
     poly.verts[1] = *v[1];
@@ -117,6 +120,7 @@ pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
     }
     poly.clipped = true;
     let mut scratch = [Vertex::default(); MAX_CLIPPED_VERTICES + 1];
+    let mut scratch_gen = [false; MAX_CLIPPED_VERTICES + 1];
     for p in 0..6 {
         if any & (1 << p) == 0 {
             continue;
@@ -127,18 +131,21 @@ pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
         let n = poly.len;
         let mut out = 0usize;
         let mut prev = poly.verts[0];
+        let mut prev_gen = poly.generated[0];
         let mut dp_prev = plane_distance(&prev.clip, p);
         if !dp_prev.is_finite() {
             return None;
         }
         for i in 1..=n {
             let cur = poly.verts[i % n];
+            let cur_gen = poly.generated[i % n];
             let dp = plane_distance(&cur.clip, p);
             if !dp.is_finite() {
                 return None;
             }
             if dp_prev >= 0.0 {
                 scratch[out] = prev;
+                scratch_gen[out] = prev_gen;
                 out += 1;
             }
             if (dp_prev >= 0.0) != (dp >= 0.0) {
@@ -156,15 +163,18 @@ pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
                 } else {
                     lerp_vertex(inside, outside, d_in / (d_in - d_out), nv)
                 };
+                scratch_gen[out] = true;
                 out += 1;
             }
             prev = cur;
+            prev_gen = cur_gen;
             dp_prev = dp;
         }
         if out > MAX_CLIPPED_VERTICES {
             return None;
         }
         poly.verts[..out].copy_from_slice(&scratch[..out]);
+        poly.generated[..out].copy_from_slice(&scratch_gen[..out]);
         poly.len = out;
     }
     (poly.len >= 3).then_some(poly)
@@ -174,10 +184,15 @@ pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
 /// t1 (from v1) are the largest over the planes each end is outside of; the segment is
 /// dropped when t0 + t1 ≥ 1. A clipped end becomes `v_end + t·(v_other − v_end)`.
 pub fn clip_line(v: [&Vertex; 2], nv: usize) -> Option<[Vertex; 2]> {
+    clip_line_generated(v, nv).map(|(l, _)| l)
+}
+
+/// [`clip_line`], also saying which end the clipper moved.
+pub fn clip_line_generated(v: [&Vertex; 2], nv: usize) -> Option<([Vertex; 2], [bool; 2])> {
     let m0 = clip_mask(&v[0].clip);
     let m1 = clip_mask(&v[1].clip);
     if m0 | m1 == 0 {
-        return Some([*v[0], *v[1]]);
+        return Some(([*v[0], *v[1]], [false, false]));
     }
     if m0 & m1 != 0 {
         return None;
@@ -212,7 +227,7 @@ pub fn clip_line(v: [&Vertex; 2], nv: usize) -> Option<[Vertex; 2]> {
     } else {
         *v[1]
     };
-    Some([a, b])
+    Some(([a, b], [m0 != 0, m1 != 0]))
 }
 
 /// A point survives clipping when its centre is inside all six planes

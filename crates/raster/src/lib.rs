@@ -103,6 +103,9 @@ pub struct RasterState {
     pub viewport: Rect,
     /// glDepthRange (n, f), already clamped to [0, 1].
     pub depth_range: (f32, f32),
+    /// glDepthRange as the doubles GL stores, when known (Mesa computes the viewport's depth
+    /// scale and translate from them in double); None uses `depth_range`.
+    pub depth_range_f64: Option<(f64, f64)>,
     /// GL_DEPTH_TEST enabled (and a depth buffer present).
     pub depth_test: bool,
     pub depth_func: CompareFunc,
@@ -141,6 +144,7 @@ impl Default for RasterState {
                 height: 0,
             },
             depth_range: (0.0, 1.0),
+            depth_range_f64: None,
             depth_test: false,
             depth_func: CompareFunc::Less,
             depth_mask: true,
@@ -185,32 +189,53 @@ pub struct WindowVertex {
 
 impl RasterState {
     /// The viewport transform of a clip-space vertex (mesa-behaviour.md §4.1) for a
-    /// framebuffer of `fb_height` rows.
+    /// framebuffer of `fb_height` rows, as the draw module's JIT applies it to vertices
+    /// straight from the vertex stage: `fma(x_c·(1/w), scale, translate)` (draw_llvm.c
+    /// `generate_viewport` uses `lp_build_fmuladd`, fused on the reference FMA CPU).
     pub fn to_window(&self, v: &Vertex, fb_height: usize) -> WindowVertex {
+        self.viewport_transform(v, fb_height, true)
+    }
+
+    /// The viewport transform of a vertex the clipper created: draw_pipe_clip.c's C code
+    /// `pos·oow·scale + trans`, not fused.
+    pub fn to_window_clipped(&self, v: &Vertex, fb_height: usize) -> WindowVertex {
+        self.viewport_transform(v, fb_height, false)
+    }
+
+    /// Viewport scale and translate for (x, y_up, y_down, z), in f32 as st/mesa computes them
+    /// (depth terms from doubles: `_mesa_get_viewport_xform`).
+    fn viewport_xform(&self, fb_height: usize) -> ([f32; 4], [f32; 4]) {
         let vp = self.viewport;
-        let (sx, tx) = (vp.width as f32 * 0.5, vp.x as f32 + vp.width as f32 * 0.5);
-        let (sy, ty) = (vp.height as f32 * 0.5, vp.y as f32 + vp.height as f32 * 0.5);
-        let (n, f) = self.depth_range;
-        let (sz, tz) = ((f - n) * 0.5, n + (f - n) * 0.5);
+        let (hw, hh) = (vp.width as f32 * 0.5, vp.height as f32 * 0.5);
+        let (n, f) = self.depth_range_f64.unwrap_or((self.depth_range.0 as f64, self.depth_range.1 as f64));
+        let half_depth = (f - n) / 2.0;
+        (
+            [hw, hh, -hh, half_depth as f32],
+            [
+                vp.x as f32 + hw,
+                vp.y as f32 + hh,
+                fb_height as f32 - (vp.y as f32 + hh),
+                (n + half_depth) as f32,
+            ],
+        )
+    }
+
+    fn viewport_transform(&self, v: &Vertex, fb_height: usize, fused: bool) -> WindowVertex {
+        let (scale, trans) = self.viewport_xform(fb_height);
         let inv_w = 1.0 / v.clip[3];
-        WindowVertex {
-            x: v.clip[0] * inv_w * sx + tx,
-            y: v.clip[1] * inv_w * sy + ty,
-            y_down: self.window_y_down(v, fb_height),
-            z: v.clip[2] * inv_w * sz + tz,
-            inv_w,
-            var: v.var,
+        let p = [v.clip[0] * inv_w, v.clip[1] * inv_w, v.clip[1] * inv_w, v.clip[2] * inv_w];
+        let mut o = [0.0f32; 4];
+        for k in 0..4 {
+            o[k] = if fused { p[k].mul_add(scale[k], trans[k]) } else { p[k] * scale[k] + trans[k] };
         }
+        WindowVertex { x: o[0], y: o[1], y_down: o[2], z: o[3], inv_w, var: v.var }
     }
 
     /// The window y of a clip-space vertex in gallium's y-down space for a framebuffer of
-    /// `fb_height` rows (OSMesa renders Y_0_TOP; mesa-behaviour.md §4.1). Points and lines
-    /// apply llvmpipe's rules in this space.
+    /// `fb_height` rows (OSMesa renders Y_0_TOP; mesa-behaviour.md §4.1). Points, lines and
+    /// llvmpipe's triangle set-up work in this space.
     pub fn window_y_down(&self, v: &Vertex, fb_height: usize) -> f32 {
-        let vp = self.viewport;
-        let half = vp.height as f32 * 0.5;
-        let ty = fb_height as f32 - (vp.y as f32 + half);
-        v.clip[1] * (1.0 / v.clip[3]) * -half + ty
+        self.to_window(v, fb_height).y_down
     }
 
     /// The pixel rectangle fragments may be written to: the framebuffer intersected with the

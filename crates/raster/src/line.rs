@@ -13,7 +13,7 @@
 //! Varyings follow llvmpipe's "wide-lines formula": they vary along the major axis only,
 //! perspective-correctly; depth varies linearly along it.
 
-use crate::clip::clip_line;
+use crate::clip::clip_line_generated;
 use crate::fragment::FragmentOps;
 use crate::triangle::{Coverage, MAX_FIXED_COORD};
 use crate::{Framebuffer, RasterState, Shader, Vertex, MAX_VARYINGS};
@@ -207,17 +207,46 @@ pub fn line_parallelogram(
     Some((xs, ys))
 }
 
+/// llvmpipe's depth plane of a line (lp_setup_line.c `linear_coef` with the "wide-lines"
+/// dx/dy, in f32, y-down space): (a0, dz/dx, dz/dy) about the pixel-centre origin, from the
+/// ends in their original order. The fragment shader evaluates it with two fused
+/// multiply-adds.
+pub fn line_depth_plane(x1: f32, y1: f32, z1: f32, x2: f32, y2: f32, z2: f32) -> [f32; 3] {
+    let dx = x1 - x2;
+    let dy = y1 - y2;
+    let oneoverarea = 1.0 / (dx * dx + dy * dy);
+    let (info_dx, info_dy) = if dx.abs() >= dy.abs() {
+        let dydx = dy / dx;
+        (dx * (1.0 + dydx * dydx), 0.0)
+    } else {
+        let dxdy = dx / dy;
+        (0.0, dy * (1.0 + dxdy * dxdy))
+    };
+    let da21 = z1 - z2;
+    let dadx = da21 * info_dx * oneoverarea;
+    let dady = da21 * info_dy * oneoverarea;
+    let a0 = z1 - (dadx * (x1 - 0.5) + dady * (y1 - 0.5));
+    [a0, dadx, dady]
+}
+
 /// Clips and rasterizes one line segment given in clip coordinates.
 pub fn draw_line(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: [&Vertex; 2]) {
     let nv = st.num_varyings.min(MAX_VARYINGS);
-    let Some([c0, c1]) = clip_line(v, nv) else {
+    let Some(([c0, c1], generated)) = clip_line_generated(v, nv) else {
         return;
     };
     let Some(region) = st.draw_region(fb) else {
         return;
     };
-    let w0 = st.to_window(&c0, fb.height);
-    let w1 = st.to_window(&c1, fb.height);
+    let win = |c: &Vertex, generated: bool| {
+        if generated {
+            st.to_window_clipped(c, fb.height)
+        } else {
+            st.to_window(c, fb.height)
+        }
+    };
+    let w0 = win(&c0, generated[0]);
+    let w1 = win(&c1, generated[1]);
     let yd0 = w0.y_down;
     let yd1 = w1.y_down;
     let Some((xs, ys_down)) = line_parallelogram(w0.x, yd0, w1.x, yd1, st.line_width) else {
@@ -240,8 +269,9 @@ pub fn draw_line(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: [&V
     };
     let inv_len = 1.0 / (p1 - p0);
     let (iw0, iw1) = (w0.inv_w as f64, w1.inv_w as f64);
-    let (z0, z1) = (w0.z as f64, w1.z as f64);
+    let [za0, dzdx, dzdy] = line_depth_plane(w0.x, yd0, w0.z, w1.x, yd1, w1.z);
     let height = fb.height as f64;
+    let yd_max = fb.height as i32 - 1;
     let ops = FragmentOps::new(st, fb);
     let width = fb.width;
     let mut var = [0.0f32; MAX_VARYINGS];
@@ -252,7 +282,7 @@ pub fn draw_line(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: [&V
             height - (y as f64 + 0.5)
         };
         let s = (c - p0) * inv_len;
-        let z = ops.depth_fixed((z0 + s * (z1 - z0)) as f32);
+        let z = ops.depth_fixed(dzdy.mul_add((yd_max - y) as f32, dzdx.mul_add(x as f32, za0)));
         let idx = y as usize * width + x as usize;
         ops.process(fb, idx, z, || {
             let q0 = (1.0 - s) * iw0;

@@ -354,12 +354,15 @@ pub fn setup_triangles(
     let Some(poly) = clip_triangle(v, nv) else {
         return;
     };
-    for tri in poly.fan() {
-        let w = [
-            st.to_window(tri[0], fb_height),
-            st.to_window(tri[1], fb_height),
-            st.to_window(tri[2], fb_height),
-        ];
+    let win = |i: usize| {
+        if poly.generated[i] {
+            st.to_window_clipped(&poly.verts[i], fb_height)
+        } else {
+            st.to_window(&poly.verts[i], fb_height)
+        }
+    };
+    for [a, b, c] in poly.fan_indices() {
+        let w = [win(a), win(b), win(c)];
         if let Some(s) = TriangleSetup::new([&w[0], &w[1], &w[2]], st.front_ccw, nv, fb_height) {
             if !is_culled(st.cull, s.front_facing) {
                 out.push(s);

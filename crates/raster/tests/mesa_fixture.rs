@@ -292,3 +292,59 @@ fn blended_alpha_tested_triangles_match_mesa() {
         },
     );
 }
+
+#[test]
+fn mixed_primitives_under_state_match_mesa() {
+    // tests/fixtures/mesa_state.c: viewport/scissor offsets, depth range, GEQUAL, colour
+    // mask, front-face culling with glFrontFace(GL_CW), on a non-square buffer.
+    let text = include_str!("fixtures/state.prims");
+    let mut lines = text.lines();
+    let hdr: Vec<usize> = lines.next().unwrap().split_whitespace().map(|t| t.parse().unwrap()).collect();
+    let (w, h) = (hdr[0], hdr[1]);
+    let mut fb = Framebuffer::new(w, h, ColorFormat::Rgba8, 24, 8);
+    fb.clear(&ClearRequest { color: Some([0.0; 4]), depth: Some(0.0), stencil: Some(0) }, None, [true; 4]);
+    let mut st = common::state(w as i32, h as i32);
+    st.viewport = raster::Rect { x: 5, y: 9, width: 100, height: 90 };
+    st.scissor = Some(raster::Rect { x: 10, y: 12, width: 90, height: 80 });
+    st.depth_range = (0.2, 0.9);
+    st.depth_test = true;
+    st.depth_func = CompareFunc::Gequal;
+    st.color_mask = [true, true, false, true];
+    st.cull = Some(raster::CullFace::Front);
+    st.front_ccw = false;
+    let mut count = [0usize; 4];
+    for l in lines {
+        let n: Vec<f32> = l.split_whitespace().map(|t| t.parse().unwrap()).collect();
+        let kind = n[0] as usize;
+        let v: Vec<Vertex> = n[2..]
+            .chunks(8)
+            .map(|c| {
+                let mut v = Vertex { clip: [c[0], c[1], c[2], c[3]], ..Default::default() };
+                v.var[..4].copy_from_slice(&c[4..8]);
+                v
+            })
+            .collect();
+        assert_eq!(v.len(), kind);
+        count[kind] += 1;
+        match kind {
+            1 => {
+                st.point_size = n[1];
+                raster::draw_point(&mut fb, &st, &ColorShader, &v[0]);
+            }
+            2 => {
+                st.line_width = n[1];
+                raster::draw_line(&mut fb, &st, &ColorShader, [&v[0], &v[1]]);
+            }
+            _ => draw_triangle(&mut fb, &st, &ColorShader, [&v[0], &v[1], &v[2]]),
+        }
+    }
+    assert_eq!(count[1] + count[2] + count[3], hdr[2]);
+    assert!(count.iter().skip(1).all(|&c| c > 30), "{count:?}");
+    let bad = compare(
+        "state",
+        &fb,
+        include_bytes!("fixtures/state.rgba"),
+        Some(include_bytes!("fixtures/state.depth")),
+    );
+    assert!(bad.is_empty(), "{} mismatches:\n{}", bad.len(), bad.join("\n"));
+}
