@@ -339,7 +339,14 @@ pub fn run(root: &Path, opts: &Options) -> Result<SuiteResult, String> {
         .filter_map(|r| r.llvmpipe.as_ref())
         .find_map(|lp| Some((lp.renderer.clone()?, lp.version.clone()?)));
     let (renderer, gl_version, date) = match (&live_info, &committed_manifest) {
-        (Some((r, v)), _) => (r.clone(), v.clone(), references::utc_now()),
+        (Some((r, v)), _) => {
+            // The date is when the committed references were rendered; only --update renders new ones.
+            let date = match (&committed_manifest, opts.mode) {
+                (Some(m), Mode::Live) => m.generated_utc.clone(),
+                _ => references::utc_now(),
+            };
+            (r.clone(), v.clone(), date)
+        }
         (None, Some(m)) => (
             m.renderer.clone(),
             m.gl_version.clone(),
