@@ -83,7 +83,8 @@ impl ClippedPolygon {
     /// provoking convention, `(v[i−1], v[i], v[0])` for i = 2..n. (The order decides
     /// llvmpipe's float set-up, e.g. the depth plane.)
     pub fn fan(&self) -> impl Iterator<Item = [&Vertex; 3]> + '_ {
-        self.fan_indices().map(move |[a, b, c]| [&self.verts[a], &self.verts[b], &self.verts[c]])
+        self.fan_indices()
+            .map(move |[a, b, c]| [&self.verts[a], &self.verts[b], &self.verts[c]])
     }
 
     /// [`ClippedPolygon::fan`] as vertex indices.

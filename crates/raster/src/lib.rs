@@ -207,7 +207,9 @@ impl RasterState {
     fn viewport_xform(&self, fb_height: usize) -> ([f32; 4], [f32; 4]) {
         let vp = self.viewport;
         let (hw, hh) = (vp.width as f32 * 0.5, vp.height as f32 * 0.5);
-        let (n, f) = self.depth_range_f64.unwrap_or((self.depth_range.0 as f64, self.depth_range.1 as f64));
+        let (n, f) = self
+            .depth_range_f64
+            .unwrap_or((self.depth_range.0 as f64, self.depth_range.1 as f64));
         let half_depth = (f - n) / 2.0;
         (
             [hw, hh, -hh, half_depth as f32],
@@ -223,12 +225,28 @@ impl RasterState {
     fn viewport_transform(&self, v: &Vertex, fb_height: usize, fused: bool) -> WindowVertex {
         let (scale, trans) = self.viewport_xform(fb_height);
         let inv_w = 1.0 / v.clip[3];
-        let p = [v.clip[0] * inv_w, v.clip[1] * inv_w, v.clip[1] * inv_w, v.clip[2] * inv_w];
+        let p = [
+            v.clip[0] * inv_w,
+            v.clip[1] * inv_w,
+            v.clip[1] * inv_w,
+            v.clip[2] * inv_w,
+        ];
         let mut o = [0.0f32; 4];
         for k in 0..4 {
-            o[k] = if fused { p[k].mul_add(scale[k], trans[k]) } else { p[k] * scale[k] + trans[k] };
+            o[k] = if fused {
+                p[k].mul_add(scale[k], trans[k])
+            } else {
+                p[k] * scale[k] + trans[k]
+            };
         }
-        WindowVertex { x: o[0], y: o[1], y_down: o[2], z: o[3], inv_w, var: v.var }
+        WindowVertex {
+            x: o[0],
+            y: o[1],
+            y_down: o[2],
+            z: o[3],
+            inv_w,
+            var: v.var,
+        }
     }
 
     /// The window y of a clip-space vertex in gallium's y-down space for a framebuffer of

@@ -299,13 +299,36 @@ fn mixed_primitives_under_state_match_mesa() {
     // mask, front-face culling with glFrontFace(GL_CW), on a non-square buffer.
     let text = include_str!("fixtures/state.prims");
     let mut lines = text.lines();
-    let hdr: Vec<usize> = lines.next().unwrap().split_whitespace().map(|t| t.parse().unwrap()).collect();
+    let hdr: Vec<usize> = lines
+        .next()
+        .unwrap()
+        .split_whitespace()
+        .map(|t| t.parse().unwrap())
+        .collect();
     let (w, h) = (hdr[0], hdr[1]);
     let mut fb = Framebuffer::new(w, h, ColorFormat::Rgba8, 24, 8);
-    fb.clear(&ClearRequest { color: Some([0.0; 4]), depth: Some(0.0), stencil: Some(0) }, None, [true; 4]);
+    fb.clear(
+        &ClearRequest {
+            color: Some([0.0; 4]),
+            depth: Some(0.0),
+            stencil: Some(0),
+        },
+        None,
+        [true; 4],
+    );
     let mut st = common::state(w as i32, h as i32);
-    st.viewport = raster::Rect { x: 5, y: 9, width: 100, height: 90 };
-    st.scissor = Some(raster::Rect { x: 10, y: 12, width: 90, height: 80 });
+    st.viewport = raster::Rect {
+        x: 5,
+        y: 9,
+        width: 100,
+        height: 90,
+    };
+    st.scissor = Some(raster::Rect {
+        x: 10,
+        y: 12,
+        width: 90,
+        height: 80,
+    });
     st.depth_range = (0.2, 0.9);
     st.depth_test = true;
     st.depth_func = CompareFunc::Gequal;
@@ -319,7 +342,10 @@ fn mixed_primitives_under_state_match_mesa() {
         let v: Vec<Vertex> = n[2..]
             .chunks(8)
             .map(|c| {
-                let mut v = Vertex { clip: [c[0], c[1], c[2], c[3]], ..Default::default() };
+                let mut v = Vertex {
+                    clip: [c[0], c[1], c[2], c[3]],
+                    ..Default::default()
+                };
                 v.var[..4].copy_from_slice(&c[4..8]);
                 v
             })
@@ -346,5 +372,10 @@ fn mixed_primitives_under_state_match_mesa() {
         include_bytes!("fixtures/state.rgba"),
         Some(include_bytes!("fixtures/state.depth")),
     );
-    assert!(bad.is_empty(), "{} mismatches:\n{}", bad.len(), bad.join("\n"));
+    assert!(
+        bad.is_empty(),
+        "{} mismatches:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
 }
