@@ -265,9 +265,9 @@ impl TriangleSetup {
             l[1] * self.inv_w[1],
             l[2] * self.inv_w[2],
         ];
-        let s = q[0] + q[1] + q[2];
+        let r = 1.0 / (q[0] + q[1] + q[2]);
         for v in &mut q {
-            *v /= s;
+            *v *= r;
         }
         for (k, o) in out.iter_mut().enumerate().take(self.nv) {
             *o = (q[0] * self.var[0][k] as f64
@@ -347,6 +347,16 @@ pub fn setup_triangles(
     v: [&Vertex; 3],
     out: &mut Vec<TriangleSetup>,
 ) {
+    for_each_setup(st, fb_height, v, |s| out.push(s));
+}
+
+/// Calls `f` with the set-up of each visible triangle of the clipped fan.
+fn for_each_setup(
+    st: &RasterState,
+    fb_height: usize,
+    v: [&Vertex; 3],
+    mut f: impl FnMut(TriangleSetup),
+) {
     if st.cull == Some(CullFace::FrontAndBack) {
         return;
     }
@@ -365,7 +375,7 @@ pub fn setup_triangles(
         let w = [win(a), win(b), win(c)];
         if let Some(s) = TriangleSetup::new([&w[0], &w[1], &w[2]], st.front_ccw, nv, fb_height) {
             if !is_culled(st.cull, s.front_facing) {
-                out.push(s);
+                f(s);
             }
         }
     }
@@ -376,13 +386,9 @@ pub fn draw_triangle(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v:
     let Some(region) = st.draw_region(fb) else {
         return;
     };
-    let mut tris = Vec::new();
-    setup_triangles(st, fb.height, v, &mut tris);
-    if tris.is_empty() {
-        return;
-    }
     let ops = FragmentOps::new(st, fb);
-    for t in &tris {
-        rasterize_triangle(fb, &ops, t, sh, region);
-    }
+    let height = fb.height;
+    for_each_setup(st, height, v, |t| {
+        rasterize_triangle(fb, &ops, &t, sh, region)
+    });
 }
