@@ -32,6 +32,8 @@ pub struct Options {
     pub timeout: Duration,
     /// Output directory for the report and images (target/conformance).
     pub out_dir: PathBuf,
+    /// Where the case binaries are built (target/conformance/bin), shared by the runner and the test.
+    pub bin_dir: PathBuf,
 }
 
 impl Options {
@@ -176,7 +178,7 @@ fn run_one(
 ) -> CaseResult {
     let cases_dir = cases::cases_dir(root);
     let refs_dir = references::references_dir(root);
-    let bin_dir = opts.out_dir.join("bin");
+    let bin_dir = &opts.bin_dir;
     let work = opts.out_dir.join("run").join(&case.name);
     let budget = case.budget.as_ref().map_or(0, |b| b.pixels);
     let not_run = |why: &str| Verdict {
@@ -187,7 +189,7 @@ fn run_one(
         heat: None,
     };
     let committed = references::load(&refs_dir, &case.name);
-    let bin = match exec::build_case(&case.name, &case.source, &cases_dir, &bin_dir, dropin.ok()) {
+    let bin = match exec::build_case(&case.name, &case.source, &cases_dir, bin_dir, dropin.ok()) {
         Ok(b) => b,
         Err(e) => {
             return CaseResult {

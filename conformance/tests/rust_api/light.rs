@@ -1,0 +1,548 @@
+//! Ports of the lighting cases (`conformance/cases/light_*.c`): every term, attenuation, spots, two-sided,
+//! separate specular, colour material, normal processing, eight lights, local viewer, light position and
+//! the state queries of transformed light parameters (GL 2.1 §2.14.1–§2.14.3).
+
+use super::harness::begin;
+use super::lc::{self, black_material, light4, mat4, model4, sphere_at3, sphere_view};
+use gl::*;
+use std::f64::consts::PI;
+
+#[test]
+fn light_emission() {
+    let mut c = begin("light_emission", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_EMISSION, 0.8, 0.4, 0.2, 1.0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_scene_ambient() {
+    let mut c = begin("light_scene_ambient", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    black_material(&mut c);
+    model4(&mut c, GL_LIGHT_MODEL_AMBIENT, 0.8, 0.6, 1.0, 1.0);
+    mat4(&mut c, GL_FRONT, GL_AMBIENT, 1.0, 0.5, 0.2, 1.0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_ambient_per_light() {
+    let mut c = begin("light_ambient_per_light", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    light4(&mut c, GL_LIGHT0, GL_AMBIENT, 0.6, 0.8, 0.4, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_DIFFUSE, 0.0, 0.0, 0.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_SPECULAR, 0.0, 0.0, 0.0, 1.0);
+    mat4(&mut c, GL_FRONT, GL_AMBIENT, 1.0, 0.5, 1.0, 1.0);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 1.0, 1.0, 1.0, 1.0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_diffuse() {
+    let mut c = begin("light_diffuse", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 1.0, 1.0, 1.0, 0.0);
+    light4(&mut c, GL_LIGHT0, GL_DIFFUSE, 1.0, 0.8, 0.6, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_SPECULAR, 0.0, 0.0, 0.0, 1.0);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.4, 0.9, 1.0, 1.0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_specular() {
+    let mut c = begin("light_specular", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 1.0, 1.0, 1.0, 0.0);
+    light4(&mut c, GL_LIGHT0, GL_DIFFUSE, 0.0, 0.0, 0.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_SPECULAR, 1.0, 0.9, 0.5, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 1.0, 1.0, 0.8, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 20.0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_atten_kc() {
+    let mut c = begin("light_atten_kc", 64, 64);
+    let mut g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 1.0, 0.8, 0.5, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 0.0, 1.0);
+    g.prepare(&mut c);
+    c.normal_3f(0.0, 0.0, 1.0);
+    for i in 0..16 {
+        let d = 2.0f32;
+        c.light_f(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 0.5 + 0.25 * i as f32);
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -d, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_atten_kl() {
+    let mut c = begin("light_atten_kl", 64, 64);
+    let mut g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 1.0, 0.8, 0.5, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 0.0, 1.0);
+    g.prepare(&mut c);
+    c.normal_3f(0.0, 0.0, 1.0);
+    for i in 0..16 {
+        let d = 1.0f32 + 0.5 * i as f32;
+        c.light_f(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 0.0);
+        c.light_f(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.5);
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -d, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_atten_kq() {
+    let mut c = begin("light_atten_kq", 64, 64);
+    let mut g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 1.0, 1.0, 1.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 0.0, 1.0);
+    c.light_f(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 0.0);
+    c.light_f(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.25);
+    g.prepare(&mut c);
+    c.normal_3f(0.0, 0.0, 1.0);
+    for i in 0..16 {
+        g.cell(
+            &mut c,
+            i % 4,
+            i / 4,
+            (0.0, 0.0, -(1.0f32 + 0.35 * i as f32), 1.0),
+            false,
+        );
+    }
+    c.finish();
+}
+
+#[test]
+fn light_spot_cutoff() {
+    let mut c = begin("light_spot_cutoff", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.9, 0.8, 0.6, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.6, 0.6, 0.6, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 16.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 2.0, 2.0, 0.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_SPOT_DIRECTION, -2.0, -2.0, -2.2, 0.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 10.0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_spot_exponent() {
+    let mut c = begin("light_spot_exponent", 64, 64);
+    let mut g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.9, 0.8, 0.6, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 0.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_SPOT_DIRECTION, 0.0, 0.0, -1.0, 0.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 60.0);
+    g.prepare(&mut c);
+    const E: [f32; 16] = [
+        0.0, 0.5, 1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0, 32.0, 48.0, 64.0, 96.0, 128.0,
+    ];
+    let a = (20.0 * PI / 180.0) as f32;
+    for i in 0..16 {
+        c.light_f(GL_LIGHT0, GL_SPOT_EXPONENT, E[i as usize]);
+        c.normal_3f(-a.sin(), 0.0, a.cos());
+        g.cell(
+            &mut c,
+            i % 4,
+            i / 4,
+            (2.0 * a.sin(), 0.0, -2.0 * a.cos(), 1.0),
+            false,
+        );
+    }
+    c.finish();
+}
+
+#[test]
+fn light_spot_cone_edge_strict() {
+    let mut c = begin("light_spot_cone_edge_strict", 64, 64);
+    let mut g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.9, 0.8, 0.6, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 0.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_SPOT_DIRECTION, 0.0, 0.0, -1.0, 0.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 90.0);
+    g.prepare(&mut c);
+    const Z: [f32; 4] = [0.5, 0.0, -0.01, -1.0];
+    for i in 0..16 {
+        let y = 0.25f32 * (i % 4) as f32;
+        let zz = Z[(i / 4) as usize];
+        let len = (1.0 + y * y + zz * zz).sqrt();
+        c.normal_3f(-1.0 / len, -y / len, -zz / len);
+        g.cell(&mut c, i % 4, i / 4, (1.0, y, zz, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_twoside_back_material() {
+    let mut c = begin("light_twoside_back_material", 64, 64);
+    let g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.9, 0.5, 0.2, 1.0);
+    mat4(&mut c, GL_FRONT, GL_AMBIENT, 0.3, 0.1, 0.0, 1.0);
+    mat4(&mut c, GL_BACK, GL_DIFFUSE, 0.2, 0.6, 0.9, 1.0);
+    mat4(&mut c, GL_BACK, GL_AMBIENT, 0.0, 0.1, 0.3, 1.0);
+    model4(&mut c, GL_LIGHT_MODEL_AMBIENT, 0.5, 0.5, 0.5, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.3, 0.4, 1.0, 0.0);
+    c.light_model_i(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE as GLint);
+    for i in 0..16 {
+        let back = i >= 8;
+        let a = (f64::from(i % 8 - 4) * 15.0 * PI / 180.0) as f32;
+        let s = if back { -1.0f32 } else { 1.0 };
+        c.normal_3f(s * a.sin(), 0.0, s * a.cos());
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -3.0, 1.0), back);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_sepspec_saturation() {
+    let mut c = begin("light_sepspec_saturation", 128, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 1.3, 0.3, 0.2, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.7, 0.7, 0.7, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 6.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 1.0, 1.0, 1.0, 0.0);
+    c.viewport(0, 0, 64, 64);
+    c.light_model_i(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR as GLint);
+    sphere_at3(&mut c, 1.0);
+    c.viewport(64, 0, 64, 64);
+    c.light_model_i(
+        GL_LIGHT_MODEL_COLOR_CONTROL,
+        GL_SEPARATE_SPECULAR_COLOR as GLint,
+    );
+    sphere_at3(&mut c, 1.0);
+    let mut cc = [0i32; 1];
+    c.get_integerv(GL_LIGHT_MODEL_COLOR_CONTROL, &mut cc);
+    c.print(format!("color control 0x{:04x}\n", cc[0]));
+    c.finish();
+}
+
+/// The shared body of the light_cm_*_{front,fab} cases: untracked two-sided material, then tracked cells.
+fn cm_case(name: &'static str, face: GLenum, mode: GLenum) {
+    let mut c = begin(name, 64, 64);
+    let g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    c.light_model_i(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE as GLint);
+    model4(&mut c, GL_LIGHT_MODEL_AMBIENT, 0.2, 0.2, 0.2, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_AMBIENT, 0.3, 0.3, 0.3, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_DIFFUSE, 0.5, 0.5, 0.5, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_SPECULAR, 0.6, 0.6, 0.6, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 1.0, 0.0);
+    mat4(&mut c, GL_FRONT, GL_EMISSION, 0.05, 0.0, 0.0, 1.0);
+    mat4(&mut c, GL_FRONT, GL_AMBIENT, 0.2, 0.1, 0.1, 1.0);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.4, 0.3, 0.3, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.3, 0.3, 0.2, 1.0);
+    mat4(&mut c, GL_BACK, GL_EMISSION, 0.0, 0.0, 0.05, 1.0);
+    mat4(&mut c, GL_BACK, GL_AMBIENT, 0.1, 0.1, 0.2, 1.0);
+    mat4(&mut c, GL_BACK, GL_DIFFUSE, 0.3, 0.3, 0.4, 1.0);
+    mat4(&mut c, GL_BACK, GL_SPECULAR, 0.2, 0.3, 0.3, 1.0);
+    c.material_f(GL_FRONT_AND_BACK, GL_SHININESS, 10.0);
+    lc::flush_material(&mut c);
+    c.color_material(face, mode);
+    c.enable(GL_COLOR_MATERIAL);
+    const COL: [[f32; 4]; 8] = [
+        [0.8, 0.0, 0.0, 1.0],
+        [0.0, 0.8, 0.0, 1.0],
+        [0.0, 0.0, 0.8, 1.0],
+        [0.8, 0.8, 0.0, 1.0],
+        [0.0, 0.8, 0.8, 1.0],
+        [0.8, 0.0, 0.8, 1.0],
+        [0.4, 0.4, 0.4, 1.0],
+        [0.8, 0.4, 0.2, 1.0],
+    ];
+    for i in 0..16 {
+        let back = i >= 8;
+        let a = 0.35f32;
+        let s = if back { -1.0f32 } else { 1.0 };
+        c.normal_3f(s * a.sin(), 0.0, s * a.cos());
+        g.cell_c(
+            &mut c,
+            i % 4,
+            i / 4,
+            (0.0, 0.0, -3.0, 1.0),
+            back,
+            Some(&COL[(i % 8) as usize]),
+        );
+    }
+    // The C cases query GL_DIFFUSE when the tracked mode is GL_AMBIENT_AND_DIFFUSE, else the mode itself.
+    let q = if mode == GL_AMBIENT_AND_DIFFUSE {
+        GL_DIFFUSE
+    } else {
+        mode
+    };
+    let mut m = [0f32; 4];
+    c.get_material_fv(GL_FRONT, q, &mut m);
+    lc::print(&mut c, "front after draw", &m, 4);
+    c.get_material_fv(GL_BACK, q, &mut m);
+    lc::print(&mut c, "back after draw", &m, 4);
+    c.finish();
+}
+
+#[test]
+fn light_cm_diffuse_front() {
+    cm_case("light_cm_diffuse_front", GL_FRONT, GL_DIFFUSE);
+}
+
+#[test]
+fn light_cm_ambdiff_fab() {
+    cm_case(
+        "light_cm_ambdiff_fab",
+        GL_FRONT_AND_BACK,
+        GL_AMBIENT_AND_DIFFUSE,
+    );
+}
+
+#[test]
+fn light_normal_normalize_scaled() {
+    let mut c = begin("light_normal_normalize_scaled", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.5, 0.7, 0.4, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.5, 0.5, 0.5, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 10.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, -1.0, 1.0, 1.0, 0.0);
+    c.enable(GL_NORMALIZE);
+    c.translate_f(0.0, 0.0, -3.0);
+    c.scale_f(2.0, 2.0, 2.0);
+    lc::sphere(&mut c, 0.5);
+    c.finish();
+}
+
+#[test]
+fn light_normal_rescale_nonuniform() {
+    let mut c = begin("light_normal_rescale_nonuniform", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.5, 0.7, 0.4, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.5, 0.5, 0.5, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 10.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, -1.0, 1.0, 1.0, 0.0);
+    c.enable(GL_RESCALE_NORMAL);
+    c.translate_f(0.0, 0.0, -3.0);
+    c.scale_f(1.0, 1.0, 0.5);
+    lc::sphere(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_shininess128() {
+    let mut c = begin("light_shininess128", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.3, 0.4, 1.0, 0.0);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.2, 0.2, 0.6, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 1.0, 1.0, 1.0, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 128.0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_eight_lights() {
+    let mut c = begin("light_eight_lights", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.8, 0.8, 0.8, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.4, 0.4, 0.4, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 30.0);
+    let mut max = [0i32; 1];
+    c.get_integerv(GL_MAX_LIGHTS, &mut max);
+    c.print(format!("max lights {}\n", max[0]));
+    for i in 0..8u32 {
+        let l = GL_LIGHT0 + i;
+        let a = (f64::from(i) * PI / 4.0) as f32;
+        let r = if i & 1 != 0 { 0.5f32 } else { 0.1 };
+        let gg = if i & 2 != 0 { 0.5f32 } else { 0.1 };
+        let b = if i & 4 != 0 { 0.5f32 } else { 0.1 };
+        light4(&mut c, l, GL_DIFFUSE, r, gg, b, 1.0);
+        light4(&mut c, l, GL_SPECULAR, r, gg, b, 1.0);
+        if i % 2 != 0 {
+            light4(&mut c, l, GL_POSITION, 2.0 * a.cos(), 2.0 * a.sin(), -2.0, 1.0);
+        } else {
+            light4(&mut c, l, GL_POSITION, a.cos(), a.sin(), 0.7, 0.0);
+        }
+        if i == 3 {
+            light4(&mut c, l, GL_SPOT_DIRECTION, -a.cos(), -a.sin(), -1.0, 0.0);
+            c.light_f(l, GL_SPOT_CUTOFF, 30.0);
+        }
+        if i == 5 {
+            c.light_f(l, GL_LINEAR_ATTENUATION, 0.5);
+        }
+        c.enable(l);
+    }
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_local_viewer_on() {
+    let mut c = begin("light_local_viewer_on", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.3, 0.3, 0.5, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.9, 0.9, 0.9, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 24.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 1.0, 0.0);
+    c.light_model_i(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE as GLint);
+    c.translate_f(0.6, 0.0, 0.0);
+    sphere_at3(&mut c, 0.7);
+    c.finish();
+}
+
+#[test]
+fn light_pos_set_after_view() {
+    let mut c = begin("light_pos_set_after_view", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.9, 0.8, 0.6, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.6, 0.6, 0.6, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 16.0);
+    c.translate_f(0.0, 0.0, -3.0);
+    c.rotate_f(70.0, 0.0, 1.0, 0.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 1.0, 1.0, 1.0, 0.0);
+    lc::sphere(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_get_position_transformed() {
+    let mut c = begin("light_get_position_transformed", 16, 16);
+    let mut v = [0f32; 4];
+    c.matrix_mode(GL_MODELVIEW);
+    c.load_identity();
+    c.translate_f(1.0, 2.0, 3.0);
+    c.scale_f(2.0, 2.0, 2.0);
+    light4(&mut c, GL_LIGHT1, GL_POSITION, 1.0, 1.0, 1.0, 1.0);
+    c.get_light_fv(GL_LIGHT1, GL_POSITION, &mut v);
+    lc::print(&mut c, "(1,1,1,1)", &v, 4);
+    light4(&mut c, GL_LIGHT2, GL_POSITION, 1.0, 0.0, 0.0, 2.0);
+    c.get_light_fv(GL_LIGHT2, GL_POSITION, &mut v);
+    lc::print(&mut c, "(1,0,0,2)", &v, 4);
+    light4(&mut c, GL_LIGHT3, GL_POSITION, 0.0, 0.0, 2.0, 0.0);
+    c.get_light_fv(GL_LIGHT3, GL_POSITION, &mut v);
+    lc::print(&mut c, "(0,0,2,0)", &v, 4);
+    c.load_identity();
+    c.get_light_fv(GL_LIGHT1, GL_POSITION, &mut v);
+    lc::print(&mut c, "(1,1,1,1) after glLoadIdentity", &v, 4);
+    c.rotate_f(90.0, 0.0, 0.0, 1.0);
+    c.translate_f(0.0, 0.0, -5.0);
+    light4(&mut c, GL_LIGHT4, GL_POSITION, 1.0, 2.0, 3.0, 1.0);
+    c.get_light_fv(GL_LIGHT4, GL_POSITION, &mut v);
+    lc::print(&mut c, "RotZ(90)·T(0,0,-5): (1,2,3,1)", &v, 4);
+    light4(&mut c, GL_LIGHT5, GL_POSITION, 1.0, 2.0, 3.0, 0.0);
+    c.get_light_fv(GL_LIGHT5, GL_POSITION, &mut v);
+    lc::print(&mut c, "RotZ(90)·T(0,0,-5): (1,2,3,0)", &v, 4);
+    c.load_identity();
+    let m: [f32; 16] = [
+        1.0, 0.0, 0.0, 0.5, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+    ];
+    c.load_matrix_f(&m);
+    light4(&mut c, GL_LIGHT6, GL_POSITION, 2.0, 1.0, 1.0, 1.0);
+    c.get_light_fv(GL_LIGHT6, GL_POSITION, &mut v);
+    lc::print(&mut c, "projective MV: (2,1,1,1)", &v, 4);
+    c.load_identity();
+    c.errors("queries");
+    let mut g = lc::grid(&mut c, 1, 1, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    g.prepare_identity();
+    c.load_identity();
+    g.cell(&mut c, 0, 0, (0.0, 0.0, -3.0, 1.0), false);
+    c.finish();
+}
+
+#[test]
+fn light_get_spot_direction_transformed() {
+    let mut c = begin("light_get_spot_direction_transformed", 16, 16);
+    let mut v = [0f32; 4];
+    c.matrix_mode(GL_MODELVIEW);
+    c.load_identity();
+    c.scale_f(2.0, 2.0, 2.0);
+    light4(&mut c, GL_LIGHT1, GL_SPOT_DIRECTION, 0.0, 0.0, -1.0, 0.0);
+    c.get_light_fv(GL_LIGHT1, GL_SPOT_DIRECTION, &mut v);
+    lc::print(&mut c, "S(2)", &v, 3);
+    c.load_identity();
+    c.rotate_f(90.0, 0.0, 1.0, 0.0);
+    light4(&mut c, GL_LIGHT2, GL_SPOT_DIRECTION, 0.0, 0.0, -1.0, 0.0);
+    c.get_light_fv(GL_LIGHT2, GL_SPOT_DIRECTION, &mut v);
+    lc::print(&mut c, "RotY(90)", &v, 3);
+    c.load_identity();
+    c.translate_f(4.0, 5.0, 6.0);
+    light4(&mut c, GL_LIGHT3, GL_SPOT_DIRECTION, 1.0, 2.0, 3.0, 0.0);
+    c.get_light_fv(GL_LIGHT3, GL_SPOT_DIRECTION, &mut v);
+    lc::print(&mut c, "T(4,5,6)", &v, 3);
+    c.load_identity();
+    c.scale_f(1.0, 3.0, 0.5);
+    c.rotate_f(45.0, 1.0, 0.0, 0.0);
+    light4(&mut c, GL_LIGHT4, GL_SPOT_DIRECTION, 0.0, 1.0, -1.0, 0.0);
+    c.get_light_fv(GL_LIGHT4, GL_SPOT_DIRECTION, &mut v);
+    lc::print(&mut c, "S(1,3,0.5)·RotX(45)", &v, 3);
+    c.load_identity();
+    light4(&mut c, GL_LIGHT5, GL_SPOT_DIRECTION, 0.0, 0.0, -7.0, 0.0);
+    c.get_light_fv(GL_LIGHT5, GL_SPOT_DIRECTION, &mut v);
+    lc::print(&mut c, "(0,0,-7) kept unnormalized", &v, 3);
+    c.errors("queries");
+    let mut g = lc::grid(&mut c, 1, 1, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    g.prepare_identity();
+    c.load_identity();
+    g.cell(&mut c, 0, 0, (0.0, 0.0, -3.0, 1.0), false);
+    c.finish();
+}

@@ -1,0 +1,188 @@
+//! Ports of the matrix, state-query and error cases (`conformance/cases/{matrix,query,errors}_*.c`;
+//! GL 2.1 §2.5 errors, §2.11.2 matrices, §6.2 state tables), compared mostly as text.
+
+use super::harness::{begin, g};
+use gl::*;
+
+#[test]
+fn matrix_load_mult() {
+    const M: [f32; 16] = [
+        1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0, 16.0,
+    ];
+    const SHEAR: [f64; 16] = [
+        1.0, 0.0, 0.0, 0.0, 0.5, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.1, -0.2, 0.0, 1.0,
+    ];
+    let mut c = begin("matrix_load_mult", 64, 64);
+    c.matrix_mode(GL_MODELVIEW);
+    c.load_matrix_f(&M);
+    c.print_matrix("load", GL_MODELVIEW_MATRIX);
+    c.mult_matrix_f(&M);
+    c.print_matrix("load*mult", GL_MODELVIEW_MATRIX);
+    c.load_transpose_matrix_f(&M);
+    c.print_matrix("load transpose", GL_MODELVIEW_MATRIX);
+    let mut t = [0f32; 16];
+    c.get_floatv(GL_TRANSPOSE_MODELVIEW_MATRIX, &mut t);
+    c.print4f("GL_TRANSPOSE_MODELVIEW_MATRIX row0", &t);
+    c.load_identity();
+    c.mult_matrix_d(&SHEAR);
+    let mut dm = [0f64; 16];
+    c.get_doublev(GL_MODELVIEW_MATRIX, &mut dm);
+    c.print(format!(
+        "double: {} {} {} {}\n",
+        g(dm[4], 9),
+        g(dm[12], 9),
+        g(dm[13], 9),
+        g(dm[15], 9)
+    ));
+    c.begin(GL_TRIANGLES);
+    c.color_3f(1.0, 0.0, 0.0);
+    c.vertex_2f(-0.8, -0.8);
+    c.color_3f(0.0, 1.0, 0.0);
+    c.vertex_2f(0.6, -0.7);
+    c.color_3f(0.0, 0.0, 1.0);
+    c.vertex_2f(-0.3, 0.7);
+    c.end();
+    c.finish();
+}
+
+#[test]
+fn query_defaults() {
+    let mut c = begin("query_defaults", 40, 30);
+    let mut iv = [0i32; 4];
+    let mut fv = [0f32; 4];
+    c.get_integerv(GL_VIEWPORT, &mut iv);
+    c.print4i("GL_VIEWPORT", &iv);
+    c.get_floatv(GL_DEPTH_RANGE, &mut fv);
+    let s = format!("GL_DEPTH_RANGE: {} {}\n", g(fv[0].into(), 6), g(fv[1].into(), 6));
+    c.print(s);
+    c.get_floatv(GL_CURRENT_COLOR, &mut fv);
+    c.print4f("GL_CURRENT_COLOR", &fv);
+    c.get_floatv(GL_CURRENT_NORMAL, &mut fv);
+    let s = format!(
+        "GL_CURRENT_NORMAL: {} {} {}\n",
+        g(fv[0].into(), 6),
+        g(fv[1].into(), 6),
+        g(fv[2].into(), 6)
+    );
+    c.print(s);
+    c.get_floatv(GL_COLOR_CLEAR_VALUE, &mut fv);
+    c.print4f("GL_COLOR_CLEAR_VALUE", &fv);
+    c.get_floatv(GL_DEPTH_CLEAR_VALUE, &mut fv);
+    let s = format!("GL_DEPTH_CLEAR_VALUE: {}\n", g(fv[0].into(), 6));
+    c.print(s);
+    let ints: [(GLenum, &str); 20] = [
+        (GL_MAX_LIGHTS, "GL_MAX_LIGHTS"),
+        (GL_MAX_CLIP_PLANES, "GL_MAX_CLIP_PLANES"),
+        (GL_MAX_MODELVIEW_STACK_DEPTH, "GL_MAX_MODELVIEW_STACK_DEPTH"),
+        (GL_MAX_PROJECTION_STACK_DEPTH, "GL_MAX_PROJECTION_STACK_DEPTH"),
+        (GL_SHADE_MODEL, "GL_SHADE_MODEL"),
+        (GL_FRONT_FACE, "GL_FRONT_FACE"),
+        (GL_CULL_FACE_MODE, "GL_CULL_FACE_MODE"),
+        (GL_DEPTH_FUNC, "GL_DEPTH_FUNC"),
+        (GL_MATRIX_MODE, "GL_MATRIX_MODE"),
+        (GL_MODELVIEW_STACK_DEPTH, "GL_MODELVIEW_STACK_DEPTH"),
+        (GL_RED_BITS, "GL_RED_BITS"),
+        (GL_GREEN_BITS, "GL_GREEN_BITS"),
+        (GL_BLUE_BITS, "GL_BLUE_BITS"),
+        (GL_ALPHA_BITS, "GL_ALPHA_BITS"),
+        (GL_DEPTH_BITS, "GL_DEPTH_BITS"),
+        (GL_STENCIL_BITS, "GL_STENCIL_BITS"),
+        (GL_SUBPIXEL_BITS, "GL_SUBPIXEL_BITS"),
+        (GL_POLYGON_MODE, "GL_POLYGON_MODE"),
+        (GL_BLEND_SRC, "GL_BLEND_SRC"),
+        (GL_BLEND_DST, "GL_BLEND_DST"),
+    ];
+    for (e, n) in ints {
+        let mut v = [-7i32, -7];
+        c.get_integerv(e, &mut v);
+        c.print(format!("{n}: {}\n", v[0]));
+    }
+    let caps: [(GLenum, &str); 11] = [
+        (GL_DEPTH_TEST, "GL_DEPTH_TEST"),
+        (GL_CULL_FACE, "GL_CULL_FACE"),
+        (GL_LIGHTING, "GL_LIGHTING"),
+        (GL_LIGHT0, "GL_LIGHT0"),
+        (GL_NORMALIZE, "GL_NORMALIZE"),
+        (GL_RESCALE_NORMAL, "GL_RESCALE_NORMAL"),
+        (GL_COLOR_MATERIAL, "GL_COLOR_MATERIAL"),
+        (GL_SCISSOR_TEST, "GL_SCISSOR_TEST"),
+        (GL_BLEND, "GL_BLEND"),
+        (GL_DITHER, "GL_DITHER"),
+        (GL_POINT_SMOOTH, "GL_POINT_SMOOTH"),
+    ];
+    for (e, n) in caps {
+        let on = c.is_enabled(e);
+        c.print(format!("glIsEnabled({n}): {on}\n"));
+    }
+    let mut b = [0u8; 4];
+    c.get_booleanv(GL_COLOR_WRITEMASK, &mut b);
+    c.print(format!(
+        "GL_COLOR_WRITEMASK: {} {} {} {}\n",
+        b[0], b[1], b[2], b[3]
+    ));
+    c.finish();
+}
+
+#[test]
+fn errors_sticky_first() {
+    let mut c = begin("errors_sticky_first", 16, 16);
+    c.enable(0x1234);
+    c.viewport(0, 0, -1, -1);
+    c.pop_matrix();
+    let e1 = c.get_error();
+    let e2 = c.get_error();
+    let e3 = c.get_error();
+    c.print(format!(
+        "first 0x{e1:04x}, then 0x{e2:04x}, then 0x{e3:04x}\n"
+    ));
+    c.depth_func(0x1234);
+    let mut f = [0i32; 1];
+    c.get_integerv(GL_DEPTH_FUNC, &mut f);
+    c.print(format!("GL_DEPTH_FUNC after bad call: 0x{:04x}\n", f[0]));
+    c.errors("end");
+    c.finish();
+}
+
+#[test]
+fn errors_stack_overflow_underflow() {
+    let mut c = begin("errors_stack_overflow_underflow", 16, 16);
+    const MODES: [GLenum; 3] = [GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE];
+    const DEPTHS: [GLenum; 3] = [
+        GL_MODELVIEW_STACK_DEPTH,
+        GL_PROJECTION_STACK_DEPTH,
+        GL_TEXTURE_STACK_DEPTH,
+    ];
+    for m in 0..3 {
+        c.matrix_mode(MODES[m]);
+        c.pop_matrix();
+        c.errors("pop at depth 1");
+        let mut pushes = 0;
+        for i in 0..40 {
+            c.push_matrix();
+            let e = c.get_error();
+            if e != GL_NO_ERROR {
+                c.print(format!(
+                    "mode 0x{:04x}: push {} gives 0x{e:04x}\n",
+                    MODES[m],
+                    i + 1
+                ));
+                break;
+            }
+            pushes += 1;
+        }
+        let mut d = [0i32; 1];
+        c.get_integerv(DEPTHS[m], &mut d);
+        c.print(format!(
+            "mode 0x{:04x}: {pushes} pushes succeeded, depth {}\n",
+            MODES[m], d[0]
+        ));
+        c.translate_f(1.0, 0.0, 0.0);
+        for _ in 0..pushes {
+            c.pop_matrix();
+        }
+        c.get_integerv(DEPTHS[m], &mut d);
+        c.print(format!("after pops depth {}\n", d[0]));
+        c.errors("pops");
+    }
+    c.finish();
+}
