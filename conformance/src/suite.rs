@@ -38,12 +38,14 @@ pub struct Options {
 
 impl Options {
     pub fn new(root: &Path, mode: Mode) -> Options {
+        let out_dir = root.join("target").join("conformance");
         Options {
             mode,
             only: None,
             jobs: 2,
             timeout: Duration::from_secs(20),
-            out_dir: root.join("target").join("conformance"),
+            bin_dir: out_dir.join("bin"),
+            out_dir,
         }
     }
 }
