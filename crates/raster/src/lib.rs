@@ -171,6 +171,32 @@ pub trait Shader: Sync {
     fn shade(&self, front_facing: bool, var: &[f32]) -> [f32; 4];
 }
 
+/// `a·b + c` with a single rounding (IEEE fused multiply-add) in f32, as llvmpipe's
+/// `lp_build_fmuladd` computes it on an FMA CPU, without a libm call: the product is exact
+/// in f64 and the f64 sum is rounded once more to f32, which is the correctly rounded result
+/// unless the sum lands exactly on an f32 rounding midpoint; then the sum's exact error
+/// (TwoSum) decides the direction.
+#[inline]
+pub fn fma_f32(a: f32, b: f32, c: f32) -> f32 {
+    let p = a as f64 * b as f64;
+    let cd = c as f64;
+    let s = p + cd;
+    let bits = s.to_bits();
+    if bits & 0x1FFF_FFFF == 0x1000_0000 {
+        let bb = s - p;
+        let e = (p - (s - bb)) + (cd - bb);
+        if e != 0.0 {
+            let t = if (e > 0.0) == (s > 0.0) {
+                bits + 1
+            } else {
+                bits - 1
+            };
+            return f64::from_bits(t) as f32;
+        }
+    }
+    s as f32
+}
+
 /// A vertex after the perspective divide and the viewport transform (GL 2.1 §2.11.1), in GL
 /// window coordinates (y up). Computed in f32 as the gallium draw module does
 /// (mesa-behaviour.md §4.1): `x_w = x_c·(1/w_c)·(w/2) + (x + w/2)`.
@@ -234,7 +260,7 @@ impl RasterState {
         let mut o = [0.0f32; 4];
         for k in 0..4 {
             o[k] = if fused {
-                p[k].mul_add(scale[k], trans[k])
+                fma_f32(p[k], scale[k], trans[k])
             } else {
                 p[k] * scale[k] + trans[k]
             };

@@ -16,7 +16,7 @@
 use crate::clip::clip_line_generated;
 use crate::fragment::FragmentOps;
 use crate::triangle::{Coverage, MAX_FIXED_COORD};
-use crate::{Framebuffer, RasterState, Shader, Vertex, MAX_VARYINGS};
+use crate::{fma_f32, Framebuffer, RasterState, Shader, Vertex, MAX_VARYINGS};
 
 /// gallium's `util_iround` on x86-64 (u_math.h, generic branch): `(int)(f + 0.5f)` for
 /// f ≥ 0, `(int)(f − 0.5f)` otherwise, in f32: round half away from zero.
@@ -282,7 +282,11 @@ pub fn draw_line(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: [&V
             height - (y as f64 + 0.5)
         };
         let s = (c - p0) * inv_len;
-        let z = ops.depth_fixed(dzdy.mul_add((yd_max - y) as f32, dzdx.mul_add(x as f32, za0)));
+        let z = ops.depth_fixed(fma_f32(
+            dzdy,
+            (yd_max - y) as f32,
+            fma_f32(dzdx, x as f32, za0),
+        ));
         let idx = y as usize * width + x as usize;
         ops.process(fb, idx, z, || {
             let q0 = (1.0 - s) * iw0;

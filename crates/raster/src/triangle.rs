@@ -14,7 +14,9 @@
 
 use crate::clip::clip_triangle;
 use crate::fragment::FragmentOps;
-use crate::{CullFace, Framebuffer, RasterState, Shader, Vertex, WindowVertex, MAX_VARYINGS};
+use crate::{
+    fma_f32, CullFace, Framebuffer, RasterState, Shader, Vertex, WindowVertex, MAX_VARYINGS,
+};
 
 /// Sub-pixel precision: 8 bits (llvmpipe FIXED_ORDER).
 pub const FIXED_ORDER: u32 = 8;
@@ -176,6 +178,9 @@ pub struct TriangleSetup {
     /// llvmpipe's f32 depth plane in y-down space: (a0, dz/dx, dz/dy) about the pixel-centre
     /// origin, and the framebuffer height for the flip.
     zplane: [f32; 3],
+    /// Planes of 1/w and of each varying premultiplied by 1/w (perspective_coef), f32.
+    wplane: [f32; 3],
+    vplanes: [[f32; 3]; MAX_VARYINGS],
     fb_height: i32,
     var: [[f32; MAX_VARYINGS]; 3],
     nv: usize,
@@ -216,6 +221,18 @@ impl TriangleSetup {
             [w[1], w[0], w[2]]
         };
         let zplane = depth_plane(o);
+        let wplane = plane(o, [o[0].inv_w, o[1].inv_w, o[2].inv_w]);
+        let mut vplanes = [[0.0f32; 3]; MAX_VARYINGS];
+        for (k, p) in vplanes.iter_mut().enumerate().take(nv.min(MAX_VARYINGS)) {
+            *p = plane(
+                o,
+                [
+                    o[0].var[k] * o[0].inv_w,
+                    o[1].var[k] * o[1].inv_w,
+                    o[2].var[k] * o[2].inv_w,
+                ],
+            );
+        }
         Some(TriangleSetup {
             coverage,
             front_facing: ccw == front_ccw,
@@ -228,6 +245,8 @@ impl TriangleSetup {
             dy10,
             inv_w: [w[0].inv_w as f64, w[1].inv_w as f64, w[2].inv_w as f64],
             zplane,
+            wplane,
+            vplanes,
             fb_height: fb_height as i32,
             var: [w[0].var, w[1].var, w[2].var],
             nv,
@@ -253,12 +272,26 @@ impl TriangleSetup {
     pub fn depth_at(&self, x: i32, y: i32) -> f32 {
         let [a0, dzdx, dzdy] = self.zplane;
         let yd = (self.fb_height - 1 - y) as f32;
-        dzdy.mul_add(yd, dzdx.mul_add(x as f32, a0))
+        fma_f32(dzdy, yd, fma_f32(dzdx, x as f32, a0))
     }
 
-    /// Perspective-correct varyings at the centre of pixel (x, y) into `out[..nv]`.
+    /// Perspective-correct varyings at the centre of pixel (x, y) into `out[..nv]`, as
+    /// llvmpipe's fragment shader computes them: each (a/w) plane and the 1/w plane
+    /// evaluated with fused multiply-adds in f32, then `a = (a/w) · (1 / (1/w))`.
     #[inline]
     pub fn varyings_at(&self, x: i32, y: i32, out: &mut [f32; MAX_VARYINGS]) {
+        let (xf, yf) = (x as f32, (self.fb_height - 1 - y) as f32);
+        let ev = |p: &[f32; 3]| fma_f32(p[2], yf, fma_f32(p[1], xf, p[0]));
+        let oow = 1.0 / ev(&self.wplane);
+        for (o, p) in out.iter_mut().zip(&self.vplanes).take(self.nv) {
+            *o = ev(p) * oow;
+        }
+    }
+
+    /// The double-precision model of probes/ref_raster.c (perspective-correct barycentrics
+    /// from the unsnapped window positions at the pixel centre); within 1 LSB of llvmpipe.
+    #[inline]
+    pub fn varyings_at_f64(&self, x: i32, y: i32, out: &mut [f32; MAX_VARYINGS]) {
         let l = self.barycentrics(x, y);
         let mut q = [
             l[0] * self.inv_w[0],
@@ -285,6 +318,12 @@ impl TriangleSetup {
 /// llvmpipe's depth plane (lp_state_setup.c init_args + calc_coef4) in f32, y-down space,
 /// for the vertices in the order the set-up code receives them.
 fn depth_plane(v: [&WindowVertex; 3]) -> [f32; 3] {
+    plane(v, [v[0].z, v[1].z, v[2].z])
+}
+
+/// llvmpipe's plane of attribute values `a` (lp_state_setup.c init_args + calc_coef4) in
+/// f32, y-down space, about the pixel-centre origin: (a0, da/dx, da/dy).
+fn plane(v: [&WindowVertex; 3], a: [f32; 3]) -> [f32; 3] {
     let (x0, y0) = (v[0].x, v[0].y_down);
     let (x1, y1) = (v[1].x, v[1].y_down);
     let (x2, y2) = (v[2].x, v[2].y_down);
@@ -296,12 +335,11 @@ fn depth_plane(v: [&WindowVertex; 3]) -> [f32; 3] {
     let ooa = 1.0 / (e - f);
     let (dy20_ooa, dy01_ooa) = (dy20 * ooa, dy01 * ooa);
     let (dx20_ooa, dx01_ooa) = (dx20 * ooa, dx01 * ooa);
-    let (a0, a1, a2) = (v[0].z, v[1].z, v[2].z);
-    let da01 = a0 - a1;
-    let da20 = a2 - a0;
+    let da01 = a[0] - a[1];
+    let da20 = a[2] - a[0];
     let dadx = da01 * dy20_ooa - da20 * dy01_ooa;
     let dady = da20 * dx01_ooa - da01 * dx20_ooa;
-    let attr_0 = a0 - (dadx * x0c + dady * y0c);
+    let attr_0 = a[0] - (dadx * x0c + dady * y0c);
     [attr_0, dadx, dady]
 }
 
@@ -391,4 +429,92 @@ pub fn draw_triangle(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v:
     for_each_setup(st, height, v, |t| {
         rasterize_triangle(fb, &ops, &t, sh, region)
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn wv(x: f32, y: f32, iw: f32, c: f32) -> WindowVertex {
+        let mut var = [0.0; MAX_VARYINGS];
+        var[0] = c;
+        WindowVertex {
+            x,
+            y,
+            y_down: 64.0 - y,
+            z: 0.5,
+            inv_w: iw,
+            var,
+        }
+    }
+
+    #[test]
+    fn f32_planes_agree_with_the_f64_model() {
+        let a = wv(3.25, 4.5, 1.0, 0.0);
+        let b = wv(60.5, 10.0, 0.4, 1.0);
+        let c = wv(20.0, 61.75, 1.7, 0.3);
+        let s = TriangleSetup::new([&a, &b, &c], true, 1, 64).unwrap();
+        let (mut p, mut q) = ([0.0; MAX_VARYINGS], [0.0; MAX_VARYINGS]);
+        let mut n = 0;
+        s.coverage.for_each_pixel((0, 0, 64, 64), |x, y| {
+            s.varyings_at(x, y, &mut p);
+            s.varyings_at_f64(x, y, &mut q);
+            assert!(
+                (p[0] - q[0]).abs() < 1e-5,
+                "({x},{y}): {} vs {}",
+                p[0],
+                q[0]
+            );
+            n += 1;
+        });
+        assert!(n > 1000);
+    }
+
+    #[test]
+    fn fma_f32_is_correctly_rounded() {
+        // Against the hardware/libm fused multiply-add on a deterministic pseudo-random set,
+        // plus products that land on rounding midpoints.
+        let mut x = 0x1234_5678u32;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            f32::from_bits((x & 0x807f_ffff) | ((x % 40 + 107) << 23))
+        };
+        for _ in 0..200_000 {
+            let (a, b, c) = (next(), next(), next());
+            assert_eq!(
+                fma_f32(a, b, c).to_bits(),
+                a.mul_add(b, c).to_bits(),
+                "{a} {b} {c}"
+            );
+        }
+        let e = f32::EPSILON;
+        for (a, b, c) in [
+            (1.0 + e, 1.0 - e, -1.0),
+            (1.0 + e, 1.0 + e, 0.5 * e),
+            (3.0, 1.0 + e, -3.0),
+        ] {
+            assert_eq!(fma_f32(a, b, c).to_bits(), a.mul_add(b, c).to_bits());
+        }
+    }
+
+    #[test]
+    fn edge_tie_rule() {
+        // CCW square (1,1)-(3,3) in fixed point: left and bottom edges include their samples.
+        let xs = [256, 768, 768, 256];
+        let ys = [256, 256, 768, 768];
+        let (cov, ccw) = Coverage::new(&xs, &ys).unwrap();
+        assert!(ccw);
+        let mut px = Vec::new();
+        cov.for_each_pixel((0, 0, 8, 8), |x, y| px.push((x, y)));
+        assert_eq!(px, vec![(1, 1), (2, 1), (1, 2), (2, 2)]);
+        // The same square clockwise covers the same samples.
+        let (cov, ccw) = Coverage::new(&[256, 256, 768, 768], &[256, 768, 768, 256]).unwrap();
+        assert!(!ccw);
+        let mut px2 = Vec::new();
+        cov.for_each_pixel((0, 0, 8, 8), |x, y| px2.push((x, y)));
+        assert_eq!(px, px2);
+        assert!(Coverage::new(&[0, 256, 512], &[0, 0, 0]).is_none());
+    }
 }

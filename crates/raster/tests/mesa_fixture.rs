@@ -1,6 +1,6 @@
 //! Replays the random triangles of tests/fixtures/mesa_triangles.c through the rasterizer
 //! and compares with the images Mesa llvmpipe rendered (see tests/fixtures/README.md):
-//! identical coverage, colour within 1 LSB, identical stored 24-bit depth (the depth plane is
+//! identical coverage, identical RGBA8 colour, identical stored 24-bit depth (the depth plane is
 //! llvmpipe's f32 plane with fused multiply-adds, and clipped vertices come from the end
 //! nearer the plane, as in Mesa 22.3; see triangle.rs and clip.rs).
 
@@ -67,6 +67,9 @@ fn render(s: &Scene) -> Framebuffer {
 /// Compares with Mesa's image; returns a report of every mismatch.
 /// Largest accepted difference between Mesa's and fixedgl's stored 24-bit depth.
 const DEPTH_TOLERANCE: i64 = 0;
+/// Largest accepted per-channel colour difference. mesa-behaviour.md §4.2 promises ≤ 1 LSB
+/// for the double-precision model; the f32 plane model in triangle.rs is bit-exact here.
+const COLOUR_TOLERANCE: i32 = 0;
 
 fn compare(name: &str, fb: &Framebuffer, rgba: &[u8], depth: Option<&[u8]>) -> Vec<String> {
     let mut bad = Vec::new();
@@ -88,7 +91,7 @@ fn compare(name: &str, fb: &Framebuffer, rgba: &[u8], depth: Option<&[u8]>) -> V
                 .map(|k| (m[k] as i32 - g[k] as i32).abs())
                 .max()
                 .unwrap();
-            if d > 1 {
+            if d > COLOUR_TOLERANCE {
                 bad.push(format!(
                     "{name}: colour differs by {d} at ({x},{y}): Mesa {m:?}, fixedgl {g:?}"
                 ));
