@@ -90,7 +90,12 @@ fn main() -> ExitCode {
         };
         println!("{:<40} {}{}{}", r.case.name, status, sp, stale);
     }
-    let images = match report::write_html(&opts.out_dir, &s) {
+    // A single-case run keeps the full report (index.html) and writes case-<name>.html beside it.
+    let html_name = match &opts.only {
+        Some(n) => format!("case-{n}.html"),
+        None => "index.html".to_owned(),
+    };
+    let images = match report::write_html(&opts.out_dir, &html_name, &s) {
         Ok(i) => i,
         Err(e) => {
             eprintln!("conformance: report: {e}");
@@ -118,7 +123,7 @@ fn main() -> ExitCode {
     if let Err(e) = &s.dropin {
         eprintln!("conformance: fixedgl {e}");
     }
-    println!("report: {}", opts.out_dir.join("index.html").display());
+    println!("report: {}", opts.out_dir.join(&html_name).display());
     println!("{}", s.summary_line());
     if s.holding() < s.results.len() || !s.errors.is_empty() {
         ExitCode::FAILURE

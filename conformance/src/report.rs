@@ -130,8 +130,13 @@ fn case_status(r: &CaseResult) -> String {
     status(&r.fixedgl, r.budget())
 }
 
-/// Writes index.html (and every case's images) into `out_dir`; returns each case's image paths.
-pub fn write_html(out_dir: &Path, s: &SuiteResult) -> Result<Vec<CaseImages>, String> {
+/// Writes the report `out_dir/<html_name>` (and every case's images under `out_dir/cases/`); returns each
+/// case's image paths.
+pub fn write_html(
+    out_dir: &Path,
+    html_name: &str,
+    s: &SuiteResult,
+) -> Result<Vec<CaseImages>, String> {
     fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let images: Vec<CaseImages> = s
         .results
@@ -269,7 +274,7 @@ figure{{display:inline-block;margin:4px}}pre{{background:#f4f4f4;max-height:12em
             );
         }
     }
-    fs::write(out_dir.join("index.html"), h).map_err(|e| format!("index.html: {e}"))?;
+    fs::write(out_dir.join(html_name), h).map_err(|e| format!("{html_name}: {e}"))?;
     Ok(images)
 }
 

@@ -36,7 +36,7 @@ fn fixedgl_matches_committed_llvmpipe_references() {
     let mut opts = Options::new(&root, Mode::Committed);
     opts.out_dir = root.join("target").join("conformance-test");
     let s = suite::run(&root, &opts).expect("conformance suite runs");
-    let _ = report::write_html(&opts.out_dir, &s);
+    let _ = report::write_html(&opts.out_dir, "index.html", &s);
     let failing: Vec<String> = s
         .results
         .iter()
