@@ -184,7 +184,7 @@ fn main() {
             {
                 writeln!(
                     body,
-                    "        let mut {n}_buf = crate::entry::out_buf::<{t}>({n}, {})?;",
+                    "        let mut {n}_buf = unsafe {{ crate::entry::out_buf::<{t}>({n}, {}) }}?;",
                     count(k)
                 )
                 .unwrap();

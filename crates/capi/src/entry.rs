@@ -123,12 +123,20 @@ pub unsafe fn slice_in<T: Copy>(p: *const T, n: usize) -> Result<Vec<T>, GLenum>
         .collect())
 }
 
-/// A zeroed buffer for the `n` values a glGet-style call writes to `p`.
-pub fn out_buf<T: Copy + Default>(p: *mut T, n: usize) -> Result<Vec<T>, GLenum> {
+/// A buffer for the `n` values a glGet-style call writes to `p`, holding the caller's current
+/// values, so that a call that fails (or writes fewer values) leaves the caller's array as it
+/// was, as Mesa does.
+///
+/// # Safety
+/// `p` is null or points at `n` readable and writable values of `T`.
+pub unsafe fn out_buf<T: Copy + Default>(p: *mut T, n: usize) -> Result<Vec<T>, GLenum> {
     if p.is_null() {
         return Err(GL_INVALID_VALUE);
     }
-    Ok(vec![T::default(); n])
+    // SAFETY: non-null and `n` values long by the GL signature; read one by one, unaligned.
+    Ok((0..n)
+        .map(|i| unsafe { std::ptr::read_unaligned(p.add(i)) })
+        .collect())
 }
 
 /// Copies `v` out to the caller's array.

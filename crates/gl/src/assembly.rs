@@ -132,6 +132,8 @@ impl Context {
         RasterState {
             viewport: rect(r.viewport),
             depth_range: (r.depth_range[0] as f32, r.depth_range[1] as f32),
+            depth_range_f64: Some((r.depth_range[0], r.depth_range[1])),
+            flat_shading: self.lighting.shade_model == GL_FLAT,
             depth_test: r.depth_test && self.fb.depth.is_some(),
             depth_func: compare_func(r.depth_func),
             depth_mask: r.depth_mask,

@@ -27,11 +27,11 @@ pub fn short_to_float(c: i16) -> f32 {
 pub fn int_to_float(c: i32) -> f32 {
     ((2.0 * c as f64 + 1.0) / 4294967295.0) as f32
 }
-/// Float → signed int, the inverse of [`int_to_float`] (glGet*iv of colours; Mesa's
-/// FLOAT_TO_INT: values outside [−1, 1] give garbage in Mesa, here they saturate).
+/// Float → signed int for glGet*iv of colours and other normalized values: Mesa's
+/// FLOAT_TO_INT, (GLint)(2147483647.0 · f), truncating (−1 → −2147483647, 0.5 → 1073741823).
+/// Values outside [−1, 1] give garbage in Mesa; here they saturate.
 pub fn float_to_int(f: f32) -> i32 {
-    let v = (f as f64 * 4294967295.0 - 1.0) / 2.0;
-    v.clamp(i32::MIN as f64, i32::MAX as f64) as i32
+    (2147483647.0 * f as f64) as i32
 }
 /// Float colour → unorm8 at the colour-buffer write: lrintf(clamp01(c) · 255).
 pub fn float_to_ubyte(c: f32) -> u8 {
