@@ -129,6 +129,11 @@ pub struct RasterState {
     pub line_width: f32,
     /// How many leading entries of [`Vertex::var`] are interpolated.
     pub num_varyings: usize,
+    /// GL_FLAT: the caller has copied the provoking vertex's varyings into every vertex and
+    /// they are used as they are, not interpolated (llvmpipe's LP_INTERP_CONSTANT). With
+    /// smooth shading even equal vertex values go through the perspective planes, whose f32
+    /// rounding Mesa shows (e.g. 0.5 → 127 or 128 in RGBA8).
+    pub flat_shading: bool,
     /// Clamp the shaded colour to [0, 1] before the fragment operations
     /// (GL_CLAMP_FRAGMENT_COLOR; always on for fixed-point buffers).
     pub clamp_fragment: bool,
@@ -157,6 +162,7 @@ impl Default for RasterState {
             point_size: 1.0,
             line_width: 1.0,
             num_varyings: 0,
+            flat_shading: false,
             clamp_fragment: true,
         }
     }

@@ -11,7 +11,7 @@
 //! alone: the end rule is what keeps strip joints from being drawn twice.
 //!
 //! Varyings follow llvmpipe's "wide-lines formula": they vary along the major axis only,
-//! perspective-correctly; depth varies linearly along it.
+//! perspective-correctly (planes of a/w and 1/w in f32); depth varies linearly along it.
 
 use crate::clip::clip_line_generated;
 use crate::fragment::FragmentOps;
@@ -207,10 +207,10 @@ pub fn line_parallelogram(
     Some((xs, ys))
 }
 
-/// llvmpipe's depth plane of a line (lp_setup_line.c `linear_coef` with the "wide-lines"
-/// dx/dy, in f32, y-down space): (a0, dz/dx, dz/dy) about the pixel-centre origin, from the
-/// ends in their original order. The fragment shader evaluates it with two fused
-/// multiply-adds.
+/// llvmpipe's plane of an attribute along a line (lp_setup_line.c `linear_coef` with the
+/// "wide-lines" dx/dy, in f32, y-down space): (a0, da/dx, da/dy) about the pixel-centre
+/// origin, from the ends (x1, y1, z1) and (x2, y2, z2) in their original order. The fragment
+/// shader evaluates it with two fused multiply-adds. Used for depth, 1/w and a·(1/w).
 pub fn line_depth_plane(x1: f32, y1: f32, z1: f32, x2: f32, y2: f32, z2: f32) -> [f32; 3] {
     let dx = x1 - x2;
     let dy = y1 - y2;
@@ -260,40 +260,32 @@ pub fn draw_line(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: [&V
     };
 
     // Interpolation along the major axis (lp_setup_line.c linear_coef/perspective_coef with
-    // the wide-lines dx/dy), evaluated in f64.
-    let x_major = (w0.x - w1.x).abs() >= (yd0 - yd1).abs();
-    let (p0, p1) = if x_major {
-        (w0.x as f64, w1.x as f64)
-    } else {
-        (yd0 as f64, yd1 as f64)
-    };
-    let inv_len = 1.0 / (p1 - p0);
-    let (iw0, iw1) = (w0.inv_w as f64, w1.inv_w as f64);
-    let [za0, dzdx, dzdy] = line_depth_plane(w0.x, yd0, w0.z, w1.x, yd1, w1.z);
-    let height = fb.height as f64;
+    // the wide-lines dx/dy), f32 planes.
+    let plane = |a0: f32, a1: f32| line_depth_plane(w0.x, yd0, a0, w1.x, yd1, a1);
+    let zplane = plane(w0.z, w1.z);
+    // perspective_coef: the planes of a·(1/w) and of 1/w.
+    let wplane = plane(w0.inv_w, w1.inv_w);
+    let mut vplanes = [[0.0f32; 3]; MAX_VARYINGS];
+    for (k, p) in vplanes.iter_mut().enumerate().take(nv) {
+        *p = plane(c0.var[k] * w0.inv_w, c1.var[k] * w1.inv_w);
+    }
     let yd_max = fb.height as i32 - 1;
     let ops = FragmentOps::new(st, fb);
+    let flat = st.flat_shading;
     let width = fb.width;
     let mut var = [0.0f32; MAX_VARYINGS];
     cov.for_each_pixel(region, |x, y| {
-        let c = if x_major {
-            x as f64 + 0.5
-        } else {
-            height - (y as f64 + 0.5)
-        };
-        let s = (c - p0) * inv_len;
-        let z = ops.depth_fixed(fma_f32(
-            dzdy,
-            (yd_max - y) as f32,
-            fma_f32(dzdx, x as f32, za0),
-        ));
+        let (xf, yf) = (x as f32, (yd_max - y) as f32);
+        let ev = |p: &[f32; 3]| fma_f32(p[2], yf, fma_f32(p[1], xf, p[0]));
+        let z = ops.depth_fixed(ev(&zplane));
         let idx = y as usize * width + x as usize;
         ops.process(fb, idx, z, || {
-            let q0 = (1.0 - s) * iw0;
-            let q1 = s * iw1;
-            let inv = 1.0 / (q0 + q1);
-            for (k, o) in var.iter_mut().enumerate().take(nv) {
-                *o = ((q0 * c0.var[k] as f64 + q1 * c1.var[k] as f64) * inv) as f32;
+            if flat {
+                return sh.shade(true, &c0.var[..nv]);
+            }
+            let oow = 1.0 / ev(&wplane);
+            for (o, p) in var.iter_mut().zip(&vplanes).take(nv) {
+                *o = ev(p) * oow;
             }
             sh.shade(true, &var[..nv])
         });

@@ -165,6 +165,8 @@ fn div_ceil(a: i64, b: i64) -> i64 {
 #[derive(Clone, Debug)]
 pub struct TriangleSetup {
     pub coverage: Coverage,
+    /// Varyings are constant: [`TriangleSetup::varyings_at`] returns the first vertex's.
+    pub flat: bool,
     /// Window-space facing (GL 2.1 §3.5.1) from the snapped signed area and glFrontFace.
     pub front_facing: bool,
     wx: [f64; 3],
@@ -235,6 +237,7 @@ impl TriangleSetup {
         }
         Some(TriangleSetup {
             coverage,
+            flat: false,
             front_facing: ccw == front_ccw,
             wx,
             wy,
@@ -280,6 +283,10 @@ impl TriangleSetup {
     /// evaluated with fused multiply-adds in f32, then `a = (a/w) · (1 / (1/w))`.
     #[inline]
     pub fn varyings_at(&self, x: i32, y: i32, out: &mut [f32; MAX_VARYINGS]) {
+        if self.flat {
+            out[..self.nv].copy_from_slice(&self.var[0][..self.nv]);
+            return;
+        }
         let (xf, yf) = (x as f32, (self.fb_height - 1 - y) as f32);
         let ev = |p: &[f32; 3]| fma_f32(p[2], yf, fma_f32(p[1], xf, p[0]));
         let oow = 1.0 / ev(&self.wplane);
@@ -411,8 +418,10 @@ fn for_each_setup(
     };
     for [a, b, c] in poly.fan_indices() {
         let w = [win(a), win(b), win(c)];
-        if let Some(s) = TriangleSetup::new([&w[0], &w[1], &w[2]], st.front_ccw, nv, fb_height) {
+        if let Some(mut s) = TriangleSetup::new([&w[0], &w[1], &w[2]], st.front_ccw, nv, fb_height)
+        {
             if !is_culled(st.cull, s.front_facing) {
+                s.flat = st.flat_shading;
                 f(s);
             }
         }

@@ -13,6 +13,7 @@ struct Scene {
     w: usize,
     h: usize,
     depth_test: bool,
+    flat: bool,
     verts: Vec<Vertex>,
 }
 
@@ -40,6 +41,7 @@ fn parse(text: &str) -> Scene {
         w: hdr[0],
         h: hdr[1],
         depth_test: hdr[3] != 0,
+        flat: hdr[4] != 0,
         verts,
     }
 }
@@ -58,7 +60,17 @@ fn render(s: &Scene) -> Framebuffer {
     let mut st = common::state(s.w as i32, s.h as i32);
     st.depth_test = s.depth_test;
     st.depth_func = CompareFunc::Less;
+    st.flat_shading = s.flat;
     for t in s.verts.chunks(3) {
+        let mut t = [t[0], t[1], t[2]];
+        if s.flat {
+            // What the gl crate does for GL_FLAT: the provoking (last) vertex's varyings
+            // everywhere.
+            let pv = t[2].var;
+            for v in &mut t {
+                v.var = pv;
+            }
+        }
         draw_triangle(&mut fb, &st, &ColorShader, [&t[0], &t[1], &t[2]]);
     }
     fb
@@ -157,6 +169,32 @@ fn depth_tested_triangles_match_mesa() {
         include_str!("fixtures/depth.verts"),
         include_bytes!("fixtures/depth.rgba"),
         Some(include_bytes!("fixtures/depth.depth")),
+    );
+}
+
+#[test]
+fn constant_smooth_colour_keeps_mesas_rounding() {
+    // Every vertex (0.5, 0.25, 0.75) with GL_SMOOTH: Mesa's perspective planes give 127 or
+    // 128 for red depending on the pixel.
+    let rgba = include_bytes!("fixtures/const_smooth.rgba");
+    let reds: std::collections::BTreeSet<u8> =
+        rgba.chunks(4).filter(|p| p[3] != 0).map(|p| p[0]).collect();
+    assert_eq!(reds.into_iter().collect::<Vec<_>>(), vec![127, 128]);
+    check(
+        "const_smooth",
+        include_str!("fixtures/const_smooth.verts"),
+        rgba,
+        None,
+    );
+}
+
+#[test]
+fn flat_shaded_triangles_match_mesa() {
+    check(
+        "flat",
+        include_str!("fixtures/flat.verts"),
+        include_bytes!("fixtures/flat.rgba"),
+        None,
     );
 }
 
