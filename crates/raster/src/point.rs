@@ -6,7 +6,8 @@
 //! (floor(x+½), floor(y+½)). Computed in gallium's y-down space on the 1/256 grid
 //! (`subpixel_snap` without the half-pixel offset, minus one for the bottom-edge rule).
 //! The point is clipped by its centre (§4.1) and then bounded only by the framebuffer and
-//! scissor. The colour and depth are the vertex's.
+//! scissor. The colour and depth are the vertex's (a smooth varying goes through llvmpipe's
+//! a·(1/w)·(1/(1/w)) round trip in f32).
 
 use crate::clip::point_visible;
 use crate::fragment::FragmentOps;
@@ -75,12 +76,21 @@ pub fn draw_point(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: &V
     let ops = FragmentOps::new(st, fb);
     let nv = st.num_varyings.min(MAX_VARYINGS);
     let z = ops.depth_fixed(win.z);
+    // lp_setup_point.c point_persp_coeff: a perspective varying is stored as a·(1/w) and the
+    // fragment shader multiplies by 1/(1/w), in f32; flat varyings are used as they are.
+    let mut var = v.var;
+    if !st.flat_shading {
+        let oow = 1.0 / win.inv_w;
+        for a in var.iter_mut().take(nv) {
+            *a = (*a * win.inv_w) * oow;
+        }
+    }
     let mut color = None;
     for y in y0..=y1 {
         for x in x0..=x1 {
             let idx = y as usize * fb.width + x as usize;
             ops.process(fb, idx, z, || {
-                *color.get_or_insert_with(|| sh.shade(true, &v.var[..nv]))
+                *color.get_or_insert_with(|| sh.shade(true, &var[..nv]))
             });
         }
     }

@@ -420,3 +420,29 @@ fn mixed_primitives_under_state_match_mesa() {
         bad.join("\n")
     );
 }
+
+#[test]
+fn constant_colour_lines_and_points_keep_mesas_rounding() {
+    // Every vertex (0.5, 0.25, 0.75), smooth, random w: Mesa gives 127 or 128 for red.
+    for (name, text, rgba) in [
+        (
+            "lines_const",
+            include_str!("fixtures/lines_const.prims"),
+            &include_bytes!("fixtures/lines_const.rgba")[..],
+        ),
+        (
+            "points_const",
+            include_str!("fixtures/points_const.prims"),
+            &include_bytes!("fixtures/points_const.rgba")[..],
+        ),
+    ] {
+        let reds: std::collections::BTreeSet<u8> =
+            rgba.chunks(4).filter(|p| p[3] != 0).map(|p| p[0]).collect();
+        assert_eq!(
+            reds.into_iter().collect::<Vec<_>>(),
+            vec![127, 128],
+            "{name}"
+        );
+        check_prims(name, text, rgba, |_, _| {});
+    }
+}
