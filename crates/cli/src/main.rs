@@ -38,6 +38,7 @@ struct RenderArgs {
     scene: Option<PathBuf>,
 
     /// Output PNG [default: fixedgl.png]. With --turntable, frames are OUT_000.png, OUT_001.png, ...
+    /// Example: -o render.png
     #[arg(short, long, value_name = "OUT.png")]
     output: Option<PathBuf>,
 
@@ -79,16 +80,17 @@ struct RenderArgs {
     turntable: Option<u32>,
 
     /// Two-sided lighting (GL_LIGHT_MODEL_TWO_SIDE): back faces lit with flipped normals.
+    /// Example: fixedgl render open_box.glb --two-side
     #[arg(long)]
     two_side: bool,
 
     /// Local viewer (GL_LIGHT_MODEL_LOCAL_VIEWER): specular highlights use the true direction
-    /// to the eye instead of (0,0,1).
+    /// to the eye instead of (0,0,1). Example: fixedgl render --local-viewer
     #[arg(long)]
     local_viewer: bool,
 
     /// Separate specular colour (GL_SEPARATE_SPECULAR_COLOR): specular is added after
-    /// the primary colour is interpolated.
+    /// the primary colour is interpolated. Example: fixedgl render --separate-specular
     #[arg(long)]
     separate_specular: bool,
 }
@@ -202,7 +204,16 @@ fn run_render(a: RenderArgs) -> Result<()> {
 }
 
 fn main() {
-    let cli = Cli::parse();
+    // Usage errors: clap's first line only, exit code 1 like every other bad input.
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) if !e.use_stderr() => e.exit(),
+        Err(e) => {
+            let text = e.render().to_string();
+            eprintln!("{}", text.lines().next().unwrap_or("error: bad arguments"));
+            std::process::exit(1);
+        }
+    };
     let args = match cli.command {
         Some(Command::Render(a)) => a,
         None => RenderArgs::default(),

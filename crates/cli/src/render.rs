@@ -23,6 +23,8 @@ pub struct Draw {
     /// `None`: glDrawArrays over all vertices.
     pub indices: Option<Vec<u32>>,
     pub material: GlMaterial,
+    /// Per-vertex ambient and diffuse (GL_COLOR_MATERIAL), if the mesh has COLOR_0.
+    pub colors: Option<Vec<[f32; 4]>>,
 }
 
 /// What [`draw`] renders.
@@ -77,6 +79,7 @@ pub fn prepare(scene: &Scene, opts: &RenderOptions) -> Result<Plan> {
                 normals: n.clone(),
                 indices: m.indices.clone(),
                 material: m.material,
+                colors: m.colors.clone(),
             },
             (None, Shade::Flat) => {
                 let tris = normals::triangles(m.mode, &m.elements());
@@ -88,6 +91,10 @@ pub fn prepare(scene: &Scene, opts: &RenderOptions) -> Result<Plan> {
                     normals: n,
                     indices: None,
                     material: m.material,
+                    colors: m
+                        .colors
+                        .as_ref()
+                        .map(|c| tris.iter().flatten().map(|&v| c[v as usize]).collect()),
                 }
             }
             (None, _) => {
@@ -99,6 +106,7 @@ pub fn prepare(scene: &Scene, opts: &RenderOptions) -> Result<Plan> {
                     normals: normals::averaged(&m.positions, &tris),
                     indices: m.indices.clone(),
                     material: m.material,
+                    colors: m.colors.clone(),
                 }
             }
         };
@@ -215,6 +223,13 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
             gl::ArraySource::from_f32(&flatten(&d.positions)),
         );
         ctx.normal_pointer(GL_FLOAT, 0, gl::ArraySource::from_f32(&flatten(&d.normals)));
+        if let Some(c) = &d.colors {
+            let flat: Vec<f32> = c.iter().flatten().copied().collect();
+            ctx.color_material(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+            ctx.enable(GL_COLOR_MATERIAL);
+            ctx.enable_client_state(GL_COLOR_ARRAY);
+            ctx.color_pointer(4, GL_FLOAT, 0, gl::ArraySource::from_f32(&flat));
+        }
         match &d.indices {
             Some(idx) => {
                 let bytes: Vec<u8> = idx.iter().flat_map(|i| i.to_ne_bytes()).collect();
@@ -226,6 +241,10 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
                 );
             }
             None => ctx.draw_arrays(gl_mode(d.mode), 0, d.positions.len() as GLsizei),
+        }
+        if d.colors.is_some() {
+            ctx.disable(GL_COLOR_MATERIAL);
+            ctx.disable_client_state(GL_COLOR_ARRAY);
         }
         ctx.pop_matrix();
     }
@@ -263,6 +282,7 @@ mod tests {
                 positions,
                 indices: None,
                 material: GlMaterial::default(),
+                colors: None,
             }],
             camera: None,
             lights: vec![],

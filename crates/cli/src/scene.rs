@@ -31,6 +31,8 @@ pub struct Mesh {
     /// `None`: not indexed.
     pub indices: Option<Vec<u32>>,
     pub material: GlMaterial,
+    /// COLOR_0 times baseColorFactor (drawn with GL_COLOR_MATERIAL, GL_AMBIENT_AND_DIFFUSE).
+    pub colors: Option<Vec<[f32; 4]>>,
 }
 
 impl Mesh {
@@ -256,6 +258,9 @@ fn read_primitive(
     if let Some(i) = prim.indices() {
         check_accessor(&i, buffers, &format!("{name} indices"))?;
     }
+    if let Some(c) = prim.get(&gltf::Semantic::Colors(0)) {
+        check_accessor(&c, buffers, &format!("{name} COLOR_0"))?;
+    }
     let reader = prim.reader(|b| buffers.get(b.index()).map(|d| &d.0[..]));
     let positions: Vec<[f32; 3]> = reader
         .read_positions()
@@ -283,6 +288,22 @@ fn read_primitive(
             ));
         }
     }
+    let material = material::from_gltf(Some(prim.material()));
+    let colors: Option<Vec<[f32; 4]>> = reader.read_colors(0).map(|c| {
+        let b = material.diffuse;
+        c.into_rgba_f32()
+            .map(|c| [c[0] * b[0], c[1] * b[1], c[2] * b[2], c[3] * b[3]])
+            .collect()
+    });
+    if let Some(c) = &colors {
+        if c.len() != positions.len() {
+            return Err(err!(
+                "{name}: COLOR_0 has {} entries for {} positions",
+                c.len(),
+                positions.len()
+            ));
+        }
+    }
     Ok(Mesh {
         name,
         model,
@@ -290,6 +311,7 @@ fn read_primitive(
         positions,
         normals,
         indices,
-        material: material::from_gltf(Some(prim.material())),
+        material,
+        colors,
     })
 }

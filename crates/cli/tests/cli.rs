@@ -135,6 +135,8 @@ fn bad_options() {
         (&["--shade", "toon"][..], "--shade"),
         (&["--background", "red"][..], "--background"),
         (&["--turntable", "0"][..], "--turntable"),
+        (&["--turntable", "many"][..], "--turntable"),
+        (&["--no-such-flag"][..], "--no-such-flag"),
     ] {
         let (o, _) = render(&dir, &scene, args);
         assert_fails(&o, needle, &dir, &["scene.bin", "scene.gltf"]);
@@ -343,5 +345,79 @@ fn two_side_lights_the_back_face() {
         assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
         let c = rgba(&image::open(&out).unwrap().to_rgba8(), 16, 16);
         assert!(red.contains(&c[0]), "{flag:?}: {c:?}");
+    }
+}
+
+#[test]
+fn glb_file_and_orthographic_camera() {
+    let dir = tmpdir("glb");
+    let glb = dir.join("default.glb");
+    std::fs::write(&glb, fixedgl::DEFAULT_SCENE).unwrap();
+    let (o, out) = render(&dir, &glb, &["--size", "40x30"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(image::open(&out).unwrap().to_rgba8().dimensions(), (40, 30));
+    // The quad (y in [−1, 1]) under an orthographic camera with ymag 2 fills the middle half of
+    // the image height: rows 8..24 of 32 hold it, rows 0..8 are background.
+    let cam = vec![json!({"translation": [0.0, 0.0, 5.0], "camera": 0})];
+    let extra = json!({"cameras": [{"type": "orthographic",
+        "orthographic": {"xmag": 2.0, "ymag": 2.0, "znear": 1.0, "zfar": 10.0}}]});
+    let (doc, bin) = document(&[quad()], json!({}), cam, extra);
+    let scene = write(&dir, &doc, &bin);
+    let (o, out) = render(&dir, &scene, &["--size", "32x32", "--background", "0,0,1"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let img = image::open(&out).unwrap().to_rgba8();
+    for y in [0, 7, 24, 31] {
+        assert_eq!(rgba(&img, 16, y), [0, 0, 255, 255], "row {y}");
+        assert_eq!(rgba(&img, y, 16), [0, 0, 255, 255], "column {y}");
+    }
+    for y in [8, 16, 23] {
+        assert_eq!(rgba(&img, 16, y)[0], 255, "row {y}");
+    }
+}
+
+#[test]
+fn generator_reproduces_the_embedded_scene() {
+    let dir = tmpdir("gen");
+    let out = dir.join("scene.glb");
+    let o = Command::new(env!("CARGO_BIN_EXE_make_default_scene"))
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        std::fs::read(&out).unwrap() == fixedgl::DEFAULT_SCENE,
+        "assets/default_scene.glb is stale: rerun make_default_scene"
+    );
+}
+
+#[test]
+fn vertex_colors_drive_ambient_and_diffuse() {
+    let dir = tmpdir("colors");
+    let mut q = quad();
+    q.colors = Some(vec![[0.0, 1.0, 0.0, 1.0]; 4]);
+    // White, fully rough (no specular): COLOR_0 alone colours it. Headlight, N·L = 1:
+    // 0.2·(0,1,0) + (0,1,0) → (0, 1, 0) after clamping.
+    q.material = Some(([1.0, 1.0, 1.0, 1.0], 0.0, 1.0));
+    let (doc, bin) = document(&[q], json!({}), vec![], json!({}));
+    let scene = write(&dir, &doc, &bin);
+    for shade in ["smooth", "flat"] {
+        let (o, out) = render(
+            &dir,
+            &scene,
+            &[
+                "--size",
+                "32x32",
+                "--camera",
+                "0,0,4,0,0,0",
+                "--shade",
+                shade,
+            ],
+        );
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        assert_eq!(
+            rgba(&image::open(&out).unwrap().to_rgba8(), 16, 16),
+            [0, 255, 0, 255],
+            "{shade}"
+        );
     }
 }

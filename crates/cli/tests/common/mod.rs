@@ -29,6 +29,8 @@ pub struct Prim {
     pub normals: Option<Vec<[f32; 3]>>,
     pub indices: Option<Vec<u16>>,
     pub mode: u32,
+    /// COLOR_0 (RGBA float).
+    pub colors: Option<Vec<[f32; 4]>>,
     /// baseColorFactor, metallic, roughness.
     pub material: Option<([f32; 4], f32, f32)>,
 }
@@ -45,6 +47,7 @@ pub fn quad() -> Prim {
         normals: Some(vec![[0.0, 0.0, 1.0]; 4]),
         indices: Some(vec![0, 1, 2, 0, 2, 3]),
         mode: 4,
+        colors: None,
         material: Some(([0.9, 0.2, 0.1, 1.0], 0.0, 0.5)),
     }
 }
@@ -89,6 +92,16 @@ pub fn document(
                 json!({"bufferView": v, "componentType": 5126, "count": n.len(), "type": "VEC3"}),
             );
             attrs["NORMAL"] = json!(accessors.len() - 1);
+        }
+        if let Some(c) = &p.colors {
+            let v = push(
+                c.iter().flatten().flat_map(|x| x.to_le_bytes()).collect(),
+                &mut views,
+            );
+            accessors.push(
+                json!({"bufferView": v, "componentType": 5126, "count": c.len(), "type": "VEC4"}),
+            );
+            attrs["COLOR_0"] = json!(accessors.len() - 1);
         }
         let mut prim = json!({"attributes": attrs, "mode": p.mode});
         if let Some(i) = &p.indices {
