@@ -153,7 +153,11 @@ pub fn check(name: &str, image: &image::RgbaImage, text: &str) {
         }
     }
     let ok = compare::holds(true, text_equal, &outcome, budget);
-    assert_eq!(ok, problems.is_empty(), "{name}: verdict and problems disagree");
+    assert_eq!(
+        ok,
+        problems.is_empty(),
+        "{name}: verdict and problems disagree"
+    );
     assert!(
         ok,
         "{name} does not hold against Mesa llvmpipe (fixedgl image: {}):\n{}",

@@ -108,9 +108,9 @@ fn light_atten_kl() {
     g.prepare(&mut c);
     c.normal_3f(0.0, 0.0, 1.0);
     for i in 0..16 {
-        let d = 1.0f32 + 0.5 * i as f32;
+        let d = 1.5f32 + 0.6 * i as f32;
         c.light_f(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 0.0);
-        c.light_f(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.5);
+        c.light_f(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.4);
         g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -d, 1.0), false);
     }
     c.finish();
@@ -409,7 +409,15 @@ fn light_eight_lights() {
         light4(&mut c, l, GL_DIFFUSE, r, gg, b, 1.0);
         light4(&mut c, l, GL_SPECULAR, r, gg, b, 1.0);
         if i % 2 != 0 {
-            light4(&mut c, l, GL_POSITION, 2.0 * a.cos(), 2.0 * a.sin(), -2.0, 1.0);
+            light4(
+                &mut c,
+                l,
+                GL_POSITION,
+                2.0 * a.cos(),
+                2.0 * a.sin(),
+                -2.0,
+                1.0,
+            );
         } else {
             light4(&mut c, l, GL_POSITION, a.cos(), a.sin(), 0.7, 0.0);
         }

@@ -53,7 +53,11 @@ fn query_defaults() {
     c.get_integerv(GL_VIEWPORT, &mut iv);
     c.print4i("GL_VIEWPORT", &iv);
     c.get_floatv(GL_DEPTH_RANGE, &mut fv);
-    let s = format!("GL_DEPTH_RANGE: {} {}\n", g(fv[0].into(), 6), g(fv[1].into(), 6));
+    let s = format!(
+        "GL_DEPTH_RANGE: {} {}\n",
+        g(fv[0].into(), 6),
+        g(fv[1].into(), 6)
+    );
     c.print(s);
     c.get_floatv(GL_CURRENT_COLOR, &mut fv);
     c.print4f("GL_CURRENT_COLOR", &fv);
@@ -74,7 +78,10 @@ fn query_defaults() {
         (GL_MAX_LIGHTS, "GL_MAX_LIGHTS"),
         (GL_MAX_CLIP_PLANES, "GL_MAX_CLIP_PLANES"),
         (GL_MAX_MODELVIEW_STACK_DEPTH, "GL_MAX_MODELVIEW_STACK_DEPTH"),
-        (GL_MAX_PROJECTION_STACK_DEPTH, "GL_MAX_PROJECTION_STACK_DEPTH"),
+        (
+            GL_MAX_PROJECTION_STACK_DEPTH,
+            "GL_MAX_PROJECTION_STACK_DEPTH",
+        ),
         (GL_SHADE_MODEL, "GL_SHADE_MODEL"),
         (GL_FRONT_FACE, "GL_FRONT_FACE"),
         (GL_CULL_FACE_MODE, "GL_CULL_FACE_MODE"),
