@@ -163,9 +163,34 @@ static void rects(void)
     OSMesaDestroyContext(c);
 }
 
+/* Re-binding a context to a buffer of another type. fixedgl keeps the colour precision of the
+ * first binding (8-bit here), so these clear values are ones exact in 8 bits. */
+static void retype(void)
+{
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    unsigned char ub[4 * 4];
+    float fl[4 * 4];
+    unsigned short us[4 * 4];
+    OSMesaMakeCurrent(c, ub, GL_UNSIGNED_BYTE, 2, 2);
+    glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    printf("retype ub: %d %d %d %d\n", ub[0], ub[1], ub[2], ub[3]);
+    printf("retype float makecurrent: %d\n", OSMesaMakeCurrent(c, fl, GL_FLOAT, 2, 2));
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    printf("retype float: %.6f %.6f %.6f %.6f\n", fl[0], fl[1], fl[2], fl[3]);
+    printf("retype ushort makecurrent: %d\n", OSMesaMakeCurrent(c, us, GL_UNSIGNED_SHORT, 2, 2));
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    printf("retype ushort: %d %d %d %d\n", us[0], us[1], us[2], us[3]);
+    OSMesaDestroyContext(c);
+}
+
 int main(void)
 {
     formats();
+    retype();
     rects();
     color_clamp();
     two_contexts();

@@ -10,18 +10,20 @@ use gl::*;
 use crate::entry::call;
 use crate::osmesa::{ClientArray, OsContext};
 
-use gl::api::query::{
-    EXTENSIONS_C as EXTENSIONS, RENDERER_C as RENDERER, VENDOR_C as VENDOR, VERSION_C as VERSION,
-};
+use gl::api::query::{EXTENSIONS_C, RENDERER_C, VENDOR_C, VERSION_C};
 
 pub unsafe fn glGetString(name: GLenum) -> *const GLubyte {
-    call("glGetString", |_c| {
+    call("glGetString", |c| {
+        // The core decides the strings and records the errors; the C layer hands out the
+        // NUL-terminated static copies.
+        if c.core()?.get_string(name).is_none() {
+            return Ok(std::ptr::null());
+        }
         let s: &'static [u8] = match name {
-            GL_VENDOR => VENDOR,
-            GL_RENDERER => RENDERER,
-            GL_VERSION => VERSION,
-            GL_EXTENSIONS => EXTENSIONS,
-            _ => return Err(GL_INVALID_ENUM),
+            GL_VENDOR => VENDOR_C,
+            GL_RENDERER => RENDERER_C,
+            GL_VERSION => VERSION_C,
+            _ => EXTENSIONS_C,
         };
         Ok(s.as_ptr())
     })
@@ -329,13 +331,7 @@ pub unsafe fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
         if params.is_null() {
             return Err(GL_INVALID_VALUE);
         }
-        let a = match pname {
-            GL_VERTEX_ARRAY_POINTER => c.vertex.addr,
-            GL_NORMAL_ARRAY_POINTER => c.normal.addr,
-            GL_COLOR_ARRAY_POINTER => c.color.addr,
-            GL_SECONDARY_COLOR_ARRAY_POINTER => c.secondary_color.addr,
-            _ => return Err(GL_INVALID_ENUM),
-        };
+        let a = c.core()?.get_pointerv(pname);
         // SAFETY: checked non-null; one pointer is written.
         unsafe { *params = a as *mut c_void };
         Ok(())

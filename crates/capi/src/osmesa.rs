@@ -182,29 +182,40 @@ impl OsContext {
             for x in 0..w {
                 let px = &mut row[x * bpp..(x + 1) * bpp];
                 let i = y * fb.width + x;
-                match (&fb.color, self.ty) {
-                    (ColorBuffer::Rgba8(v), _) => {
+                // The core's colour buffer matches the user type chosen at the first
+                // MakeCurrent; a later MakeCurrent with another type converts from it.
+                let rgba: [f32; 4] = match &fb.color {
+                    ColorBuffer::Rgba8(v) if self.ty == GL_UNSIGNED_BYTE => {
                         for k in 0..comps {
                             px[k] = v[i][order[k]];
                         }
+                        continue;
                     }
-                    (ColorBuffer::RgbaF32(v), GL_FLOAT) => {
+                    ColorBuffer::Rgba8(v) => v[i].map(|c| c as f32 / 255.0),
+                    ColorBuffer::RgbaF32(v) => v[i],
+                };
+                let unorm = |c: f32, m: f32| (c.clamp(0.0, 1.0) * m).round_ties_even();
+                match self.ty {
+                    GL_UNSIGNED_BYTE => {
                         for k in 0..comps {
-                            // Stored as rendered: fragment clamping is the core's (glClampColor).
-                            let c = v[i][order[k]];
-                            px[k * 4..k * 4 + 4].copy_from_slice(&c.to_ne_bytes());
+                            px[k] = unorm(rgba[order[k]], 255.0) as u8;
                         }
                     }
-                    (ColorBuffer::RgbaF32(v), GL_UNSIGNED_SHORT_5_6_5) => {
-                        let q = |c: f32, m: f32| (c.clamp(0.0, 1.0) * m).round_ties_even() as u16;
-                        let c = v[i];
-                        let p = (q(c[0], 31.0) << 11) | (q(c[1], 63.0) << 5) | q(c[2], 31.0);
+                    // Stored as rendered: fragment clamping is the core's (glClampColor).
+                    GL_FLOAT => {
+                        for k in 0..comps {
+                            px[k * 4..k * 4 + 4].copy_from_slice(&rgba[order[k]].to_ne_bytes());
+                        }
+                    }
+                    GL_UNSIGNED_SHORT_5_6_5 => {
+                        let q = |c: f32, m: f32| unorm(c, m) as u16;
+                        let p =
+                            (q(rgba[0], 31.0) << 11) | (q(rgba[1], 63.0) << 5) | q(rgba[2], 31.0);
                         px.copy_from_slice(&p.to_ne_bytes());
                     }
-                    (ColorBuffer::RgbaF32(v), _) => {
+                    _ => {
                         for k in 0..comps {
-                            let c =
-                                (v[i][order[k]].clamp(0.0, 1.0) * 65535.0).round_ties_even() as u16;
+                            let c = unorm(rgba[order[k]], 65535.0) as u16;
                             px[k * 2..k * 2 + 2].copy_from_slice(&c.to_ne_bytes());
                         }
                     }
@@ -462,6 +473,17 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
             }
             Some(g) => {
                 let fb = g.framebuffer();
+                let have = match fb.color {
+                    ColorBuffer::Rgba8(_) => ColorFormat::Rgba8,
+                    ColorBuffer::RgbaF32(_) => ColorFormat::RgbaF32,
+                };
+                if have != cf {
+                    static RETYPE: AtomicBool = AtomicBool::new(false);
+                    note_once(
+                        &RETYPE,
+                        "OSMesaMakeCurrent with another buffer type keeps the colour precision of the first binding",
+                    );
+                }
                 if fb.width != width as usize || fb.height != height as usize {
                     g.resize(width as usize, height as usize);
                 }
