@@ -235,6 +235,7 @@ def mode_sync():
     each entry whose core method the compiler reports absent (`no method named`), until the
     crate builds. Entries marked partial keep their status."""
     import subprocess
+    saved = open(TABLE).read()
     rows = read_table()
     for f in rows.values():
         if f[5] == 'missing' and f[4] not in ('ptr',):
@@ -251,6 +252,7 @@ def mode_sync():
                 f[5] = 'missing'
         write_rows(rows)
     if r.returncode != 0:
+        open(TABLE, 'w').write(saved)  # the core does not build right now: keep the old table
         sys.exit(r.stderr)
     counts = {}
     for f in rows.values():
