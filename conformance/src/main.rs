@@ -84,10 +84,7 @@ fn main() -> ExitCode {
         } else {
             ""
         };
-        let status = match &r.build_error {
-            Some(e) => format!("build failed: {}", e.lines().next().unwrap_or("")),
-            None => report::status(&r.fixedgl, r.budget()),
-        };
+        let status = report::case_status(r);
         println!("{:<40} {}{}{}", r.case.name, status, sp, stale);
     }
     // A single-case run keeps the full report (index.html) and writes case-<name>.html beside it.

@@ -123,11 +123,35 @@ fn numbers(v: &Verdict) -> [String; 4] {
     }
 }
 
-fn case_status(r: &CaseResult) -> String {
+/// Status of a case against llvmpipe, with fixedgl's first stderr line when it does not hold.
+pub fn case_status(r: &CaseResult) -> String {
     if let Some(e) = &r.build_error {
         return format!("build failed: {}", e.lines().next().unwrap_or(""));
     }
-    status(&r.fixedgl, r.budget())
+    let st = status(&r.fixedgl, r.budget());
+    match (r.holds(), first_stderr_line(&r.fixedgl)) {
+        (false, Some(note)) => format!("{st} — stderr: {note}"),
+        _ => st,
+    }
+}
+
+/// The first non-empty line fixedgl printed on stderr (a hint at why a case fails), shortened.
+fn first_stderr_line(v: &Verdict) -> Option<String> {
+    let line = v
+        .run
+        .stderr
+        .lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty())?;
+    let line = line
+        .rsplit(": symbol lookup error: ")
+        .next()
+        .unwrap_or(line);
+    Some(if line.chars().count() > 90 {
+        format!("{}…", line.chars().take(90).collect::<String>())
+    } else {
+        line.to_owned()
+    })
 }
 
 /// Writes the report `out_dir/<html_name>` (and every case's images under `out_dir/cases/`); returns each
