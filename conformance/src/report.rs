@@ -143,10 +143,7 @@ fn first_stderr_line(v: &Verdict) -> Option<String> {
         .lines()
         .map(str::trim)
         .find(|l| !l.is_empty())?;
-    let line = line
-        .rsplit(": symbol lookup error: ")
-        .next()
-        .unwrap_or(line);
+    let line = line.find("undefined symbol:").map_or(line, |i| &line[i..]);
     Some(if line.chars().count() > 90 {
         format!("{}…", line.chars().take(90).collect::<String>())
     } else {
