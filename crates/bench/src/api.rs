@@ -1,0 +1,169 @@
+//! The GL subset the scenes use, as one trait with two implementations: a dlopen'ed OSMesa
+//! (crate::ffi, for Mesa and fixedgl's drop-in) and fixedgl's Rust API (`gl::Context`).
+//! Scenes are generic over it, so each implementation runs the same calls with the same values.
+
+use gl::{GLbitfield, GLenum, GLint, GLsizei};
+use std::sync::Arc;
+
+/// A u32 index list, also kept as native-endian bytes for the Rust API's draw_elements.
+pub struct Indices {
+    pub u32: Vec<u32>,
+    pub bytes: Vec<u8>,
+}
+
+impl Indices {
+    pub fn new(u32: Vec<u32>) -> Indices {
+        let bytes = u32.iter().flat_map(|i| i.to_ne_bytes()).collect();
+        Indices { u32, bytes }
+    }
+}
+
+/// The calls a scene makes (GL names, see docs/api-conventions.md).
+pub trait Gl {
+    fn enable(&mut self, cap: GLenum);
+    fn enable_client_state(&mut self, array: GLenum);
+    fn matrix_mode(&mut self, mode: GLenum);
+    fn load_identity(&mut self);
+    fn push_matrix(&mut self);
+    fn pop_matrix(&mut self);
+    fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64);
+    fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64);
+    fn translate_f(&mut self, x: f32, y: f32, z: f32);
+    fn rotate_f(&mut self, a: f32, x: f32, y: f32, z: f32);
+    fn light_fv(&mut self, light: GLenum, pname: GLenum, v: &[f32; 4]);
+    fn light_f(&mut self, light: GLenum, pname: GLenum, v: f32);
+    fn light_model_i(&mut self, pname: GLenum, v: GLint);
+    fn material_fv(&mut self, face: GLenum, pname: GLenum, v: &[f32; 4]);
+    fn material_f(&mut self, face: GLenum, pname: GLenum, v: f32);
+    fn shade_model(&mut self, mode: GLenum);
+    fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32);
+    fn clear(&mut self, mask: GLbitfield);
+    fn begin(&mut self, mode: GLenum);
+    fn end(&mut self);
+    fn normal_3f(&mut self, x: f32, y: f32, z: f32);
+    fn vertex_3f(&mut self, x: f32, y: f32, z: f32);
+    /// glVertexPointer(size, GL_FLOAT, 0, data).
+    fn vertex_pointer_f32(&mut self, size: GLint, data: Arc<[f32]>);
+    /// glNormalPointer(GL_FLOAT, 0, data).
+    fn normal_pointer_f32(&mut self, data: Arc<[f32]>);
+    /// glDrawElements(mode, n, GL_UNSIGNED_INT, indices).
+    fn draw_elements_u32(&mut self, mode: GLenum, idx: &Indices);
+    fn finish(&mut self);
+    /// glReadPixels of the whole w×h framebuffer as RGBA8, bottom row first.
+    fn read_rgba(&mut self, w: usize, h: usize) -> Vec<u8>;
+    /// glGetError.
+    fn error(&mut self) -> GLenum;
+}
+
+impl Gl for gl::Context {
+    fn enable(&mut self, cap: GLenum) {
+        gl::Context::enable(self, cap)
+    }
+    fn enable_client_state(&mut self, array: GLenum) {
+        gl::Context::enable_client_state(self, array)
+    }
+    fn matrix_mode(&mut self, mode: GLenum) {
+        gl::Context::matrix_mode(self, mode)
+    }
+    fn load_identity(&mut self) {
+        gl::Context::load_identity(self)
+    }
+    fn push_matrix(&mut self) {
+        gl::Context::push_matrix(self)
+    }
+    fn pop_matrix(&mut self) {
+        gl::Context::pop_matrix(self)
+    }
+    fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        gl::Context::frustum(self, l, r, b, t, n, f)
+    }
+    fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        gl::Context::ortho(self, l, r, b, t, n, f)
+    }
+    fn translate_f(&mut self, x: f32, y: f32, z: f32) {
+        gl::Context::translate_f(self, x, y, z)
+    }
+    fn rotate_f(&mut self, a: f32, x: f32, y: f32, z: f32) {
+        gl::Context::rotate_f(self, a, x, y, z)
+    }
+    fn light_fv(&mut self, light: GLenum, pname: GLenum, v: &[f32; 4]) {
+        gl::Context::light_fv(self, light, pname, v)
+    }
+    fn light_f(&mut self, light: GLenum, pname: GLenum, v: f32) {
+        gl::Context::light_f(self, light, pname, v)
+    }
+    fn light_model_i(&mut self, pname: GLenum, v: GLint) {
+        gl::Context::light_model_i(self, pname, v)
+    }
+    fn material_fv(&mut self, face: GLenum, pname: GLenum, v: &[f32; 4]) {
+        gl::Context::material_fv(self, face, pname, v)
+    }
+    fn material_f(&mut self, face: GLenum, pname: GLenum, v: f32) {
+        gl::Context::material_f(self, face, pname, v)
+    }
+    fn shade_model(&mut self, mode: GLenum) {
+        gl::Context::shade_model(self, mode)
+    }
+    fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        gl::Context::clear_color(self, r, g, b, a)
+    }
+    fn clear(&mut self, mask: GLbitfield) {
+        gl::Context::clear(self, mask)
+    }
+    fn begin(&mut self, mode: GLenum) {
+        gl::Context::begin(self, mode)
+    }
+    fn end(&mut self) {
+        gl::Context::end(self)
+    }
+    #[inline]
+    fn normal_3f(&mut self, x: f32, y: f32, z: f32) {
+        gl::Context::normal_3f(self, x, y, z)
+    }
+    #[inline]
+    fn vertex_3f(&mut self, x: f32, y: f32, z: f32) {
+        gl::Context::vertex_4f(self, x, y, z, 1.0)
+    }
+    fn vertex_pointer_f32(&mut self, size: GLint, data: Arc<[f32]>) {
+        gl::Context::vertex_pointer(
+            self,
+            size,
+            gl::GL_FLOAT,
+            0,
+            gl::ArraySource::from_f32(&data),
+        )
+    }
+    fn normal_pointer_f32(&mut self, data: Arc<[f32]>) {
+        gl::Context::normal_pointer(self, gl::GL_FLOAT, 0, gl::ArraySource::from_f32(&data))
+    }
+    fn draw_elements_u32(&mut self, mode: GLenum, idx: &Indices) {
+        gl::Context::draw_elements(
+            self,
+            mode,
+            idx.u32.len() as GLsizei,
+            gl::GL_UNSIGNED_INT,
+            &idx.bytes,
+        )
+    }
+    fn finish(&mut self) {
+        gl::Context::finish(self)
+    }
+    fn read_rgba(&mut self, w: usize, h: usize) -> Vec<u8> {
+        let mut out = vec![0u8; w * h * 4];
+        gl::Context::pixel_store_i(self, gl::GL_PACK_ALIGNMENT, 1);
+        gl::Context::read_pixels(
+            self,
+            0,
+            0,
+            w as GLsizei,
+            h as GLsizei,
+            gl::GL_RGBA,
+            gl::GL_UNSIGNED_BYTE,
+            &mut out,
+        );
+        out
+    }
+    fn error(&mut self) -> GLenum {
+        gl::Context::get_error(self)
+    }
+}
