@@ -439,3 +439,31 @@ pub unsafe fn glEnable(cap: GLenum) {
         Ok(())
     })
 }
+
+/// Bytes per list name of a glCallLists `type` (0 for an invalid type).
+fn list_name_size(ty: GLenum) -> usize {
+    match ty {
+        GL_BYTE | GL_UNSIGNED_BYTE => 1,
+        GL_SHORT | GL_UNSIGNED_SHORT | GL_2_BYTES => 2,
+        GL_3_BYTES => 3,
+        GL_INT | GL_UNSIGNED_INT | GL_FLOAT | GL_4_BYTES => 4,
+        _ => 0,
+    }
+}
+
+pub unsafe fn glCallLists(n: GLsizei, type_: GLenum, lists: *const c_void) {
+    call("glCallLists", |c| {
+        let size = list_name_size(type_);
+        if n <= 0 || size == 0 {
+            c.core()?.call_lists(n, type_, &[]);
+            return Ok(());
+        }
+        if lists.is_null() {
+            return Err(GL_INVALID_VALUE);
+        }
+        // SAFETY: the caller passes `n` names of `type_`; non-null checked above.
+        let bytes = unsafe { std::slice::from_raw_parts(lists as *const u8, n as usize * size) };
+        c.core()?.call_lists(n, type_, bytes);
+        Ok(())
+    })
+}

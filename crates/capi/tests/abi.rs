@@ -149,7 +149,7 @@ fn unimplemented_entry_points_record_invalid_operation() {
     unsafe {
         glAccum(GL_ACCUM, 1.0);
         assert_eq!(error(), GL_INVALID_OPERATION);
-        assert_eq!(glGenLists(1), 0);
+        assert_eq!(glRenderMode(GL_SELECT), 0);
         assert_eq!(error(), GL_INVALID_OPERATION);
         let v = std::ffi::CStr::from_ptr(glGetString(GL_VENDOR) as *const std::ffi::c_char);
         assert_eq!(v.to_str().unwrap(), "fixedgl");

@@ -434,7 +434,7 @@ fn missing_entry_points_are_named_once_on_stderr() {
     let stdout = String::from_utf8(out.stdout).unwrap();
     assert_eq!(
         stdout,
-        "glAccum: 0x502\nglAccum again: 0x502\nglGenLists: 0 0x502\nafter: 0x0\n"
+        "glAccum: 0x502\nglAccum again: 0x502\nglRenderMode: 0 0x502\nafter: 0x0\n"
     );
     let stderr = String::from_utf8(out.stderr).unwrap();
     assert_eq!(
@@ -443,7 +443,10 @@ fn missing_entry_points_are_named_once_on_stderr() {
         "{stderr}"
     );
     assert_eq!(
-        stderr.lines().filter(|l| l.contains("glGenLists")).count(),
+        stderr
+            .lines()
+            .filter(|l| l.contains("glRenderMode"))
+            .count(),
         1,
         "{stderr}"
     );
@@ -455,4 +458,9 @@ fn missing_entry_points_are_named_once_on_stderr() {
         "{}",
         String::from_utf8_lossy(&quiet.stderr)
     );
+}
+
+#[test]
+fn display_lists_and_attrib_stack_match_mesa() {
+    compare_example("lists");
 }

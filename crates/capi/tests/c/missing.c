@@ -12,8 +12,8 @@ int main(void)
     printf("glAccum: 0x%x\n", glGetError());
     glAccum(GL_ACCUM, 1.0f);
     printf("glAccum again: 0x%x\n", glGetError());
-    GLuint list = glGenLists(1);
-    printf("glGenLists: %u 0x%x\n", list, glGetError());
+    GLint r = glRenderMode(GL_SELECT);
+    printf("glRenderMode: %d 0x%x\n", r, glGetError());
     printf("after: 0x%x\n", glGetError());
     OSMesaDestroyContext(c);
     return 0;
