@@ -44,9 +44,9 @@ struct RenderArgs {
 
     /// Shading: flat (GL_FLAT; meshes without normals get face normals), smooth (GL_SMOOTH,
     /// Gouraud; missing normals are averaged from the adjacent faces) or phong (per-pixel,
-    /// GL_PHONG_WIN). Example: --shade flat
-    #[arg(long, value_name = "MODE", default_value = "smooth")]
-    shade: String,
+    /// GL_PHONG_WIN). Example: --shade flat [default: smooth]
+    #[arg(long, value_name = "MODE")]
+    shade: Option<String>,
 
     /// Image size in pixels. Example: --size 1920x1080 [default: 800x600]
     #[arg(long, value_name = "WxH")]
@@ -96,10 +96,10 @@ struct RenderArgs {
 }
 
 fn build_options(a: &RenderArgs) -> Result<RenderOptions> {
-    let mut o = RenderOptions {
-        shade: options::parse_shade(&a.shade)?,
-        ..Default::default()
-    };
+    let mut o = RenderOptions::default();
+    if let Some(s) = &a.shade {
+        o.shade = options::parse_shade(s)?;
+    }
     if let Some(s) = &a.size {
         (o.width, o.height) = options::parse_size(s)?;
     }

@@ -421,3 +421,16 @@ fn vertex_colors_drive_ambient_and_diffuse() {
         );
     }
 }
+
+#[test]
+fn no_arguments_renders_the_default_scene() {
+    let dir = tmpdir("noargs");
+    let o = Command::new(env!("CARGO_BIN_EXE_fixedgl"))
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let img = image::open(dir.join("fixedgl.png")).unwrap().to_rgba8();
+    assert_eq!(img.dimensions(), (800, 600));
+    assert_eq!(files(&dir), ["fixedgl.png"]);
+}
