@@ -38,20 +38,33 @@ pub unsafe fn glGetError() -> GLenum {
     })
 }
 
+/// glFlush/glFinish, then the copy into the caller's buffer (Mesa's flush_front). Inside
+/// Begin/End the core records GL_INVALID_OPERATION and nothing is written, as in Mesa.
+fn flush(c: &mut OsContext, finish: bool) -> Result<(), GLenum> {
+    let g = c.core()?;
+    let prior = g.get_error();
+    if finish {
+        g.finish();
+    } else {
+        g.flush();
+    }
+    let e = g.get_error();
+    if prior != GL_NO_ERROR {
+        c.record_error(prior);
+    }
+    if e != GL_NO_ERROR {
+        return Err(e);
+    }
+    c.write_user_buffer();
+    Ok(())
+}
+
 pub unsafe fn glFlush() {
-    call("glFlush", |c| {
-        c.core()?.flush();
-        c.write_user_buffer();
-        Ok(())
-    })
+    call("glFlush", |c| flush(c, false))
 }
 
 pub unsafe fn glFinish() {
-    call("glFinish", |c| {
-        c.core()?.finish();
-        c.write_user_buffer();
-        Ok(())
-    })
+    call("glFinish", |c| flush(c, true))
 }
 
 fn array_of(c: &mut OsContext, array: GLenum) -> Option<&mut ClientArray> {

@@ -390,6 +390,19 @@ impl Context {
                 }
             }
         }
+        if self.list_recording() {
+            // Arrays are dereferenced when the list is compiled (§5.4).
+            let recorded = attrs.clone();
+            let cmd = move |c: &mut Context| c.draw_attribs(mode, &recorded, DrawPath::Indexed);
+            if self.record_command(Box::new(cmd)) {
+                return;
+            }
+        }
+        self.draw_attribs(mode, &attrs, path);
+    }
+
+    /// Transforms, lights and draws vertices given with their attributes.
+    pub(crate) fn draw_attribs(&mut self, mode: GLenum, attrs: &[VertexAttribs], path: DrawPath) {
         let verts = attrs.iter().map(|a| self.process_vertex(a)).collect();
         self.draw_batch(mode, verts, path);
     }
@@ -502,16 +515,19 @@ impl Context {
         let Some(a) = attrs else {
             return self.set_error(GL_INVALID_OPERATION);
         };
-        // Element values become current, as the equivalent immediate-mode calls would.
+        // Element values become current, as the equivalent immediate-mode calls would (and
+        // those calls are what a display list records).
         if self.arrays.normal.enabled {
-            self.current.normal = a.normal;
+            self.normal_3f(a.normal.x, a.normal.y, a.normal.z);
         }
         if self.arrays.color.enabled {
-            self.set_current_color(a.color);
+            self.color_4f(a.color.x, a.color.y, a.color.z, a.color.w);
         }
         if self.arrays.secondary_color.enabled {
-            self.current.secondary_color = a.secondary;
+            let s = a.secondary;
+            self.secondary_color_3f(s.x, s.y, s.z);
         }
-        self.emit_vertex(a.position);
+        let p = a.position;
+        self.vertex_4f(p.x, p.y, p.z, p.w);
     }
 }

@@ -57,6 +57,9 @@ pub struct Context {
     pub(crate) pack_alignment: GLint,
     pub(crate) unpack_alignment: GLint,
     pub(crate) other_caps: crate::api::enable::OtherCaps,
+    pub(crate) lists: crate::api::list::DisplayLists,
+    pub(crate) attrib_stack: Vec<crate::api::attrib::AttribSnapshot>,
+    pub(crate) client_attrib_stack: Vec<crate::api::attrib::ClientAttribSnapshot>,
 }
 
 impl Context {
@@ -93,6 +96,9 @@ impl Context {
             pack_alignment: 4,
             unpack_alignment: 4,
             other_caps: Default::default(),
+            lists: Default::default(),
+            attrib_stack: Vec::new(),
+            client_attrib_stack: Vec::new(),
         }
     }
 

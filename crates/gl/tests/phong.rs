@@ -80,7 +80,10 @@ fn phong_state_is_queryable() {
     assert_eq!(v[0] as GLenum, GL_PHONG_WIN);
     c.get_integerv(GL_PHONG_HINT_WIN, &mut v);
     assert_eq!(v[0] as GLenum, GL_NICEST);
-    assert!(c.get_string(GL_EXTENSIONS).unwrap().contains("GL_WIN_phong_shading"));
+    assert!(c
+        .get_string(GL_EXTENSIONS)
+        .unwrap()
+        .contains("GL_WIN_phong_shading"));
 }
 
 #[test]

@@ -139,7 +139,8 @@ fn spot_direction_uses_the_upper_3x3_and_stays_unnormalized() {
 fn lighting_error_codes() {
     // mesa-behaviour.md §2 error table.
     let mut c = ctx();
-    let cases: Vec<(Box<dyn Fn(&mut Context)>, GLenum)> = vec![
+    type Call = Box<dyn Fn(&mut Context)>;
+    let cases: Vec<(Call, GLenum)> = vec![
         (
             Box::new(|c| c.light_f(GL_LIGHT0 + 8, GL_SPOT_EXPONENT, 1.0)),
             GL_INVALID_ENUM,

@@ -6,6 +6,7 @@
 
 use std::collections::BTreeSet;
 
+use crate::api::list::record;
 use crate::context::{dirty, Context};
 use crate::enums::*;
 use crate::types::*;
@@ -108,11 +109,13 @@ impl Context {
 
     /// glEnable.
     pub fn enable(&mut self, cap: GLenum) {
+        record!(self, move |c: &mut Context| c.enable(cap));
         self.set_cap(cap, true)
     }
 
     /// glDisable.
     pub fn disable(&mut self, cap: GLenum) {
+        record!(self, move |c: &mut Context| c.disable(cap));
         self.set_cap(cap, false)
     }
 

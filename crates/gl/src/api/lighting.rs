@@ -3,6 +3,7 @@
 
 use glam::{Vec3, Vec4};
 
+use crate::api::list::record;
 use crate::context::{dirty, Context, PendingMaterial};
 use crate::convert::{float_to_int, int_to_float};
 use crate::enums::*;
@@ -36,6 +37,10 @@ impl Context {
     /// glLightfv (§2.14.1). Position and spot direction are transformed by the modelview
     /// current now and stored in eye coordinates (mesa-behaviour.md §2).
     pub fn light_fv(&mut self, light: GLenum, pname: GLenum, params: &[GLfloat]) {
+        record!(self, {
+            let params = params.to_vec();
+            move |c: &mut Context| c.light_fv(light, pname, &params)
+        });
         if self.in_begin_end() {
             return;
         }
@@ -169,6 +174,10 @@ impl Context {
     /// waits for the next flush as in Mesa's vbo module (mesa-behaviour.md §1.4.6); attributes
     /// tracked by an enabled colour material are not changed.
     pub fn material_fv(&mut self, face: GLenum, pname: GLenum, params: &[GLfloat]) {
+        record!(self, {
+            let params = params.to_vec();
+            move |c: &mut Context| c.material_fv(face, pname, &params)
+        });
         let Some(faces) = self.face_bits(face) else {
             return;
         };
@@ -294,6 +303,10 @@ impl Context {
 
     /// glLightModelfv (§2.14.1, table 2.10).
     pub fn light_model_fv(&mut self, pname: GLenum, params: &[GLfloat]) {
+        record!(self, {
+            let params = params.to_vec();
+            move |c: &mut Context| c.light_model_fv(pname, &params)
+        });
         if self.in_begin_end() {
             return;
         }
@@ -343,6 +356,7 @@ impl Context {
 
     /// glColorMaterial (§2.14.3). While enabled, the new mode takes the current colour now.
     pub fn color_material(&mut self, face: GLenum, mode: GLenum) {
+        record!(self, move |c: &mut Context| c.color_material(face, mode));
         if self.in_begin_end() {
             return;
         }
@@ -379,6 +393,7 @@ impl Context {
 
     /// glShadeModel: GL_FLAT, GL_SMOOTH, or GL_PHONG_WIN (per-pixel lighting).
     pub fn shade_model(&mut self, mode: GLenum) {
+        record!(self, move |c: &mut Context| c.shade_model(mode));
         if self.in_begin_end() {
             return;
         }

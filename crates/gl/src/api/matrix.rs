@@ -3,6 +3,7 @@
 
 use glam::{Mat4, Vec4};
 
+use crate::api::list::record;
 use crate::context::{dirty, Context};
 use crate::enums::*;
 use crate::state::MatrixStack;
@@ -46,6 +47,7 @@ impl Context {
 
     /// glMatrixMode.
     pub fn matrix_mode(&mut self, mode: GLenum) {
+        record!(self, move |c: &mut Context| c.matrix_mode(mode));
         if self.in_begin_end() {
             return;
         }
@@ -57,11 +59,16 @@ impl Context {
 
     /// glLoadIdentity.
     pub fn load_identity(&mut self) {
+        record!(self, move |c: &mut Context| c.load_identity());
         self.set_top(Mat4::IDENTITY);
     }
 
     /// glLoadMatrixf (column-major).
     pub fn load_matrix_f(&mut self, m: &[GLfloat; 16]) {
+        record!(self, {
+            let m = *m;
+            move |c: &mut Context| c.load_matrix_f(&m)
+        });
         self.set_top(Mat4::from_cols_array(m));
     }
 
@@ -72,6 +79,10 @@ impl Context {
 
     /// glMultMatrixf.
     pub fn mult_matrix_f(&mut self, m: &[GLfloat; 16]) {
+        record!(self, {
+            let m = *m;
+            move |c: &mut Context| c.mult_matrix_f(&m)
+        });
         self.mult(Mat4::from_cols_array(m));
     }
 
@@ -82,6 +93,10 @@ impl Context {
 
     /// glLoadTransposeMatrixf (GL 1.3).
     pub fn load_transpose_matrix_f(&mut self, m: &[GLfloat; 16]) {
+        record!(self, {
+            let m = *m;
+            move |c: &mut Context| c.load_transpose_matrix_f(&m)
+        });
         self.set_top(Mat4::from_cols_array(m).transpose());
     }
 
@@ -92,6 +107,10 @@ impl Context {
 
     /// glMultTransposeMatrixf.
     pub fn mult_transpose_matrix_f(&mut self, m: &[GLfloat; 16]) {
+        record!(self, {
+            let m = *m;
+            move |c: &mut Context| c.mult_transpose_matrix_f(&m)
+        });
         self.mult(Mat4::from_cols_array(m).transpose());
     }
 
@@ -102,6 +121,7 @@ impl Context {
 
     /// glPushMatrix: GL_STACK_OVERFLOW at the stack's maximum depth.
     pub fn push_matrix(&mut self) {
+        record!(self, move |c: &mut Context| c.push_matrix());
         if self.in_begin_end() {
             return;
         }
@@ -115,6 +135,7 @@ impl Context {
 
     /// glPopMatrix: GL_STACK_UNDERFLOW at depth 1.
     pub fn pop_matrix(&mut self) {
+        record!(self, move |c: &mut Context| c.pop_matrix());
         if self.in_begin_end() {
             return;
         }
@@ -128,6 +149,7 @@ impl Context {
 
     /// glTranslatef.
     pub fn translate_f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat) {
+        record!(self, move |c: &mut Context| c.translate_f(x, y, z));
         self.mult(Mat4::from_translation(glam::Vec3::new(x, y, z)));
     }
 
@@ -138,6 +160,7 @@ impl Context {
 
     /// glScalef.
     pub fn scale_f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat) {
+        record!(self, move |c: &mut Context| c.scale_f(x, y, z));
         self.mult(Mat4::from_scale(glam::Vec3::new(x, y, z)));
     }
 
@@ -148,6 +171,7 @@ impl Context {
 
     /// glRotatef: `angle` degrees about (x, y, z).
     pub fn rotate_f(&mut self, angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
+        record!(self, move |c: &mut Context| c.rotate_f(angle, x, y, z));
         match rotation(angle, x, y, z) {
             Some(m) => self.mult(m),
             // A zero axis leaves the matrix unchanged; the Begin/End check still applies.
@@ -173,6 +197,7 @@ impl Context {
         n: GLdouble,
         f: GLdouble,
     ) {
+        record!(self, move |c: &mut Context| c.frustum(l, r, b, t, n, f));
         if self.in_begin_end() {
             return;
         }
@@ -205,6 +230,7 @@ impl Context {
         n: GLdouble,
         f: GLdouble,
     ) {
+        record!(self, move |c: &mut Context| c.ortho(l, r, b, t, n, f));
         if self.in_begin_end() {
             return;
         }

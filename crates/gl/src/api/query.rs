@@ -165,6 +165,12 @@ impl Context {
             GL_SECONDARY_COLOR_ARRAY_STRIDE => i(&[a.secondary_color.stride as i64]),
             GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => i(&[3000]),
             GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => i(&[16]),
+            GL_ATTRIB_STACK_DEPTH => i(&[self.attrib_depths().0 as i64]),
+            GL_CLIENT_ATTRIB_STACK_DEPTH => i(&[self.attrib_depths().1 as i64]),
+            GL_MAX_LIST_NESTING => i(&[crate::api::list::MAX_LIST_NESTING as i64]),
+            GL_LIST_INDEX => i(&[self.list_state().0 as i64]),
+            GL_LIST_MODE => e(self.list_state().1),
+            GL_LIST_BASE => i(&[self.lists.base as i64]),
             _ => None,
         }
     }

@@ -3,6 +3,7 @@
 
 use raster::framebuffer::ClearRequest;
 
+use crate::api::list::record;
 use crate::context::Context;
 use crate::enums::*;
 use crate::types::*;
@@ -33,6 +34,7 @@ fn is_blend_factor(f: GLenum, dst: bool) -> bool {
 impl Context {
     /// glViewport: negative sizes are GL_INVALID_VALUE; sizes clamp to GL_MAX_VIEWPORT_DIMS.
     pub fn viewport(&mut self, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+        record!(self, move |c: &mut Context| c.viewport(x, y, width, height));
         if self.in_begin_end() {
             return;
         }
@@ -44,6 +46,7 @@ impl Context {
 
     /// glDepthRange: both values clamp to [0, 1].
     pub fn depth_range(&mut self, near: GLclampd, far: GLclampd) {
+        record!(self, move |c: &mut Context| c.depth_range(near, far));
         if self.in_begin_end() {
             return;
         }
@@ -52,6 +55,7 @@ impl Context {
 
     /// glDepthFunc.
     pub fn depth_func(&mut self, func: GLenum) {
+        record!(self, move |c: &mut Context| c.depth_func(func));
         if self.in_begin_end() {
             return;
         }
@@ -63,6 +67,7 @@ impl Context {
 
     /// glDepthMask.
     pub fn depth_mask(&mut self, flag: GLboolean) {
+        record!(self, move |c: &mut Context| c.depth_mask(flag));
         if self.in_begin_end() {
             return;
         }
@@ -71,6 +76,7 @@ impl Context {
 
     /// glColorMask.
     pub fn color_mask(&mut self, r: GLboolean, g: GLboolean, b: GLboolean, a: GLboolean) {
+        record!(self, move |c: &mut Context| c.color_mask(r, g, b, a));
         if self.in_begin_end() {
             return;
         }
@@ -79,6 +85,7 @@ impl Context {
 
     /// glClearColor (stored unclamped; clamped when written to a fixed-point buffer).
     pub fn clear_color(&mut self, r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
+        record!(self, move |c: &mut Context| c.clear_color(r, g, b, a));
         if self.in_begin_end() {
             return;
         }
@@ -87,6 +94,7 @@ impl Context {
 
     /// glClearDepth: clamps to [0, 1].
     pub fn clear_depth(&mut self, depth: GLclampd) {
+        record!(self, move |c: &mut Context| c.clear_depth(depth));
         if self.in_begin_end() {
             return;
         }
@@ -95,6 +103,7 @@ impl Context {
 
     /// glClearStencil.
     pub fn clear_stencil(&mut self, s: GLint) {
+        record!(self, move |c: &mut Context| c.clear_stencil(s));
         if self.in_begin_end() {
             return;
         }
@@ -103,6 +112,7 @@ impl Context {
 
     /// glClear (§4.2.3): honours the scissor box and the colour mask.
     pub fn clear(&mut self, mask: GLbitfield) {
+        record!(self, move |c: &mut Context| c.clear(mask));
         let known =
             GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         if mask & !known != 0 {
@@ -130,6 +140,7 @@ impl Context {
 
     /// glCullFace.
     pub fn cull_face(&mut self, mode: GLenum) {
+        record!(self, move |c: &mut Context| c.cull_face(mode));
         if self.in_begin_end() {
             return;
         }
@@ -141,6 +152,7 @@ impl Context {
 
     /// glFrontFace.
     pub fn front_face(&mut self, mode: GLenum) {
+        record!(self, move |c: &mut Context| c.front_face(mode));
         if self.in_begin_end() {
             return;
         }
@@ -152,6 +164,7 @@ impl Context {
 
     /// glPointSize: size ≤ 0 is GL_INVALID_VALUE.
     pub fn point_size(&mut self, size: GLfloat) {
+        record!(self, move |c: &mut Context| c.point_size(size));
         if self.in_begin_end() {
             return;
         }
@@ -163,6 +176,7 @@ impl Context {
 
     /// glLineWidth: width ≤ 0 is GL_INVALID_VALUE.
     pub fn line_width(&mut self, width: GLfloat) {
+        record!(self, move |c: &mut Context| c.line_width(width));
         if self.in_begin_end() {
             return;
         }
@@ -174,6 +188,7 @@ impl Context {
 
     /// glScissor: negative sizes are GL_INVALID_VALUE.
     pub fn scissor(&mut self, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+        record!(self, move |c: &mut Context| c.scissor(x, y, width, height));
         if self.in_begin_end() {
             return;
         }
@@ -185,6 +200,7 @@ impl Context {
 
     /// glBlendFunc.
     pub fn blend_func(&mut self, src: GLenum, dst: GLenum) {
+        record!(self, move |c: &mut Context| c.blend_func(src, dst));
         if self.in_begin_end() {
             return;
         }
@@ -197,6 +213,7 @@ impl Context {
 
     /// glAlphaFunc: the reference clamps to [0, 1].
     pub fn alpha_func(&mut self, func: GLenum, reference: GLclampf) {
+        record!(self, move |c: &mut Context| c.alpha_func(func, reference));
         if self.in_begin_end() {
             return;
         }
@@ -209,6 +226,7 @@ impl Context {
 
     /// glHint: targets of GL 1.x plus GL_PHONG_HINT_WIN; hints change nothing here.
     pub fn hint(&mut self, target: GLenum, mode: GLenum) {
+        record!(self, move |c: &mut Context| c.hint(target, mode));
         if self.in_begin_end() {
             return;
         }
@@ -233,6 +251,7 @@ impl Context {
 
     /// glProvokingVertex (GL 3.2; Mesa exposes it in compatibility contexts).
     pub fn provoking_vertex(&mut self, mode: GLenum) {
+        record!(self, move |c: &mut Context| c.provoking_vertex(mode));
         if self.in_begin_end() {
             return;
         }
@@ -245,6 +264,7 @@ impl Context {
 
     /// glClampColor (GL 3.0 / ARB_color_buffer_float): vertex and fragment colour clamping.
     pub fn clamp_color(&mut self, target: GLenum, clamp: GLenum) {
+        record!(self, move |c: &mut Context| c.clamp_color(target, clamp));
         if self.in_begin_end() {
             return;
         }
@@ -266,6 +286,7 @@ impl Context {
 
     /// glPolygonMode: stored; only GL_FILL is rasterized (GL_LINE/GL_POINT are not implemented).
     pub fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
+        record!(self, move |c: &mut Context| c.polygon_mode(face, mode));
         if self.in_begin_end() {
             return;
         }

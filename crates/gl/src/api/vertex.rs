@@ -5,6 +5,7 @@
 
 use glam::{Vec3, Vec4};
 
+use crate::api::list::record;
 use crate::assembly::{valid_mode, DrawPath, Primitive};
 use crate::context::{dirty, Context};
 use crate::convert::*;
@@ -16,6 +17,7 @@ use crate::types::*;
 impl Context {
     /// glBegin (§2.6.1).
     pub fn begin(&mut self, mode: GLenum) {
+        record!(self, move |c: &mut Context| c.begin(mode));
         if !valid_mode(mode) {
             return self.set_error(GL_INVALID_ENUM);
         }
@@ -31,10 +33,17 @@ impl Context {
 
     /// glEnd: assembles and rasterizes the primitive.
     pub fn end(&mut self) {
+        record!(self, move |c: &mut Context| c.end());
         let Some(p) = self.primitive.take() else {
             return self.set_error(GL_INVALID_OPERATION);
         };
-        self.draw_batch(p.mode, p.vertices, DrawPath::Sequential);
+        // Mesa draws compiled lists through its indexed path (mesa-behaviour.md §4.1).
+        let path = if self.in_list_execution() {
+            DrawPath::Indexed
+        } else {
+            DrawPath::Sequential
+        };
+        self.draw_batch(p.mode, p.vertices, path);
     }
 
     /// Issues a vertex with the current attributes (glVertex4f's core).
@@ -76,31 +85,37 @@ impl Context {
 
     /// glVertex4f; the other glVertex forms convert to it.
     pub fn vertex_4f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+        record!(self, move |c: &mut Context| c.vertex_4f(x, y, z, w));
         self.emit_vertex(Vec4::new(x, y, z, w));
     }
 
     /// glNormal3f; the other glNormal forms convert to it. Stored unnormalized.
     pub fn normal_3f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat) {
+        record!(self, move |c: &mut Context| c.normal_3f(x, y, z));
         self.current.normal = Vec3::new(x, y, z);
     }
 
     /// glColor4f; the other glColor forms convert to it.
     pub fn color_4f(&mut self, r: GLfloat, g: GLfloat, b: GLfloat, a: GLfloat) {
+        record!(self, move |c: &mut Context| c.color_4f(r, g, b, a));
         self.set_current_color(Vec4::new(r, g, b, a));
     }
 
     /// glSecondaryColor3f (GL 1.4); alpha stays 1... the secondary alpha plays no part.
     pub fn secondary_color_3f(&mut self, r: GLfloat, g: GLfloat, b: GLfloat) {
+        record!(self, move |c: &mut Context| c.secondary_color_3f(r, g, b));
         self.current.secondary_color = Vec4::new(r, g, b, 1.0);
     }
 
     /// glTexCoord4f: stored for glGet; texturing is not implemented.
     pub fn tex_coord_4f(&mut self, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
+        record!(self, move |c: &mut Context| c.tex_coord_4f(s, t, r, q));
         self.current.tex_coord = Vec4::new(s, t, r, q);
     }
 
     /// glEdgeFlag: stored for glGet; polygon modes other than GL_FILL are not implemented.
     pub fn edge_flag(&mut self, flag: GLboolean) {
+        record!(self, move |c: &mut Context| c.edge_flag(flag));
         self.current.edge_flag = flag != 0;
     }
 }

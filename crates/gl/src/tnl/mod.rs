@@ -159,9 +159,16 @@ impl Context {
     pub(crate) fn gouraud_shader(&self) -> (Box<dyn Shader>, usize) {
         let l = &self.lighting;
         let two_sided = l.lighting && l.two_side;
-        let secondary = if l.lighting { l.separate_specular } else { self.raster.color_sum };
+        let secondary = if l.lighting {
+            l.separate_specular
+        } else {
+            self.raster.color_sum
+        };
         match (two_sided, secondary) {
-            (false, false) => (Box::new(GouraudShader::<false, false>), gouraud::FRONT_SECONDARY),
+            (false, false) => (
+                Box::new(GouraudShader::<false, false>),
+                gouraud::FRONT_SECONDARY,
+            ),
             (false, true) => (Box::new(GouraudShader::<false, true>), gouraud::BACK),
             (true, false) => (Box::new(GouraudShader::<true, false>), gouraud::COUNT),
             (true, true) => (Box::new(GouraudShader::<true, true>), gouraud::COUNT),
@@ -211,7 +218,12 @@ impl<const TWO_SIDED: bool, const SECONDARY: bool> Shader for GouraudShader<TWO_
             (gouraud::FRONT, gouraud::FRONT_SECONDARY)
         };
         if SECONDARY {
-            [var[c] + var[s], var[c + 1] + var[s + 1], var[c + 2] + var[s + 2], var[c + 3]]
+            [
+                var[c] + var[s],
+                var[c + 1] + var[s + 1],
+                var[c + 2] + var[s + 2],
+                var[c + 3],
+            ]
         } else {
             [var[c], var[c + 1], var[c + 2], var[c + 3]]
         }

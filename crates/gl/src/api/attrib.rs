@@ -1,0 +1,185 @@
+//! Attribute stacks (GL 2.1 §6.1.14): glPushAttrib / glPopAttrib and
+//! glPushClientAttrib / glPopClientAttrib, restoring the groups named by the mask.
+
+use crate::api::list::record;
+use crate::arrays::ClientArrays;
+use crate::context::{dirty, Context};
+use crate::enums::*;
+use crate::state::{Current, LightingState, RasterControl};
+use crate::types::*;
+
+/// GL_MAX_ATTRIB_STACK_DEPTH and GL_MAX_CLIENT_ATTRIB_STACK_DEPTH, as Mesa.
+pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
+
+/// The state saved by one glPushAttrib: every group, restored by mask.
+#[derive(Clone, Debug)]
+pub(crate) struct AttribSnapshot {
+    mask: GLbitfield,
+    lighting: LightingState,
+    raster: RasterControl,
+    current: Current,
+    matrix_mode: GLenum,
+    other_caps: crate::api::enable::OtherCaps,
+}
+
+/// The state saved by one glPushClientAttrib.
+#[derive(Clone, Debug)]
+pub(crate) struct ClientAttribSnapshot {
+    mask: GLbitfield,
+    arrays: ClientArrays,
+    pack_alignment: GLint,
+    unpack_alignment: GLint,
+}
+
+impl Context {
+    /// glPushAttrib.
+    pub fn push_attrib(&mut self, mask: GLbitfield) {
+        record!(self, move |c: &mut Context| c.push_attrib(mask));
+        if self.in_begin_end() {
+            return;
+        }
+        if self.attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
+            return self.set_error(GL_STACK_OVERFLOW);
+        }
+        self.flush_current();
+        self.attrib_stack.push(AttribSnapshot {
+            mask,
+            lighting: self.lighting.clone(),
+            raster: self.raster.clone(),
+            current: self.current,
+            matrix_mode: self.transform.matrix_mode,
+            other_caps: self.other_caps.clone(),
+        });
+    }
+
+    /// glPopAttrib: restores the groups pushed by the matching glPushAttrib.
+    pub fn pop_attrib(&mut self) {
+        record!(self, move |c: &mut Context| c.pop_attrib());
+        if self.in_begin_end() {
+            return;
+        }
+        let Some(s) = self.attrib_stack.pop() else {
+            return self.set_error(GL_STACK_UNDERFLOW);
+        };
+        self.flush_current();
+        let m = s.mask;
+        let (l, sl) = (&mut self.lighting, &s.lighting);
+        let (r, sr) = (&mut self.raster, &s.raster);
+        if m & GL_CURRENT_BIT != 0 {
+            self.current = s.current;
+        }
+        if m & GL_LIGHTING_BIT != 0 {
+            let (normalize, rescale) = (l.normalize, l.rescale_normal);
+            *l = sl.clone();
+            l.normalize = normalize;
+            l.rescale_normal = rescale;
+        }
+        if m & GL_ENABLE_BIT != 0 {
+            l.lighting = sl.lighting;
+            for (d, s) in l.lights.iter_mut().zip(sl.lights.iter()) {
+                d.enabled = s.enabled;
+            }
+            l.normalize = sl.normalize;
+            l.rescale_normal = sl.rescale_normal;
+            l.color_material = sl.color_material;
+            r.depth_test = sr.depth_test;
+            r.cull_face = sr.cull_face;
+            r.scissor_test = sr.scissor_test;
+            r.blend = sr.blend;
+            r.alpha_test = sr.alpha_test;
+            r.dither = sr.dither;
+            r.color_sum = sr.color_sum;
+            r.multisample = sr.multisample;
+            self.other_caps = s.other_caps.clone();
+        }
+        if m & GL_TRANSFORM_BIT != 0 {
+            self.transform.matrix_mode = s.matrix_mode;
+            l.normalize = sl.normalize;
+            l.rescale_normal = sl.rescale_normal;
+        }
+        if m & GL_DEPTH_BUFFER_BIT != 0 {
+            r.depth_test = sr.depth_test;
+            r.depth_func = sr.depth_func;
+            r.clear_depth = sr.clear_depth;
+            r.depth_mask = sr.depth_mask;
+        }
+        if m & GL_COLOR_BUFFER_BIT != 0 {
+            r.alpha_test = sr.alpha_test;
+            r.alpha_func = sr.alpha_func;
+            r.alpha_ref = sr.alpha_ref;
+            r.blend = sr.blend;
+            r.blend_src = sr.blend_src;
+            r.blend_dst = sr.blend_dst;
+            r.dither = sr.dither;
+            r.color_mask = sr.color_mask;
+            r.clear_color = sr.clear_color;
+            r.clamp_fragment_color = sr.clamp_fragment_color;
+        }
+        if m & GL_POLYGON_BIT != 0 {
+            r.cull_face = sr.cull_face;
+            r.cull_face_mode = sr.cull_face_mode;
+            r.front_face = sr.front_face;
+            r.polygon_mode = sr.polygon_mode;
+        }
+        if m & GL_VIEWPORT_BIT != 0 {
+            r.viewport = sr.viewport;
+            r.depth_range = sr.depth_range;
+        }
+        if m & GL_SCISSOR_BIT != 0 {
+            r.scissor_test = sr.scissor_test;
+            r.scissor = sr.scissor;
+        }
+        if m & GL_POINT_BIT != 0 {
+            r.point_size = sr.point_size;
+        }
+        if m & GL_LINE_BIT != 0 {
+            r.line_width = sr.line_width;
+        }
+        if m & GL_HINT_BIT != 0 {
+            r.hints = sr.hints;
+            r.phong_hint = sr.phong_hint;
+        }
+        if m & GL_STENCIL_BUFFER_BIT != 0 {
+            r.clear_stencil = sr.clear_stencil;
+        }
+        self.dirty |= dirty::LIGHTING;
+    }
+
+    /// glPushClientAttrib.
+    pub fn push_client_attrib(&mut self, mask: GLbitfield) {
+        if self.in_begin_end() {
+            return;
+        }
+        if self.client_attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
+            return self.set_error(GL_STACK_OVERFLOW);
+        }
+        self.client_attrib_stack.push(ClientAttribSnapshot {
+            mask,
+            arrays: self.arrays.clone(),
+            pack_alignment: self.pack_alignment,
+            unpack_alignment: self.unpack_alignment,
+        });
+    }
+
+    /// glPopClientAttrib.
+    pub fn pop_client_attrib(&mut self) {
+        if self.in_begin_end() {
+            return;
+        }
+        let Some(s) = self.client_attrib_stack.pop() else {
+            return self.set_error(GL_STACK_UNDERFLOW);
+        };
+        if s.mask & GL_CLIENT_VERTEX_ARRAY_BIT != 0 {
+            self.arrays = s.arrays;
+        }
+        if s.mask & GL_CLIENT_PIXEL_STORE_BIT != 0 {
+            self.pack_alignment = s.pack_alignment;
+            self.unpack_alignment = s.unpack_alignment;
+        }
+    }
+
+    /// Depths of the attribute stacks (GL_ATTRIB_STACK_DEPTH, GL_CLIENT_ATTRIB_STACK_DEPTH).
+    pub(crate) fn attrib_depths(&self) -> (usize, usize) {
+        (self.attrib_stack.len(), self.client_attrib_stack.len())
+    }
+}

@@ -1,0 +1,222 @@
+//! Display lists (GL 2.1 §5.4): glNewList/glEndList record commands, glCallList replays them.
+//!
+//! A recorded command is a closure over the call's arguments (values copied at compile time),
+//! the SerenityOS LibGL approach: every recordable entry point starts with `record!`, which
+//! stores the call while a list is being compiled. Vertex-array draws are dereferenced when
+//! compiled, as GL requires. Mesa decomposes quads from display lists on the v1–v3 diagonal
+//! (mesa-behaviour.md §4.1); [`Context::in_list_execution`] selects that path.
+
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+use crate::context::Context;
+use crate::enums::*;
+use crate::types::*;
+
+/// One recorded command.
+pub(crate) type Command = Box<dyn Fn(&mut Context) + Send + Sync>;
+
+/// GL_MAX_LIST_NESTING, as Mesa.
+pub const MAX_LIST_NESTING: usize = 64;
+
+/// Display-list state: the lists, the list being compiled and the call nesting.
+#[derive(Default)]
+pub(crate) struct DisplayLists {
+    lists: BTreeMap<GLuint, Arc<Vec<Command>>>,
+    /// (name, mode, commands) of the list being compiled.
+    compiling: Option<(GLuint, GLenum, Vec<Command>)>,
+    /// glCallList nesting depth (commands run from a list are not recorded again).
+    executing: usize,
+    pub base: GLuint,
+}
+
+impl DisplayLists {
+    /// True when the current call must be recorded.
+    #[inline]
+    pub fn recording(&self) -> bool {
+        self.compiling.is_some() && self.executing == 0
+    }
+
+    /// Stores `cmd`; returns true when the list is GL_COMPILE (the call must not execute now).
+    pub fn record(&mut self, cmd: Command) -> bool {
+        match &mut self.compiling {
+            Some((_, mode, cmds)) => {
+                cmds.push(cmd);
+                *mode == GL_COMPILE
+            }
+            None => false,
+        }
+    }
+}
+
+/// Records the call as a display-list command while a list is being compiled; returns from
+/// the entry point in GL_COMPILE mode.
+macro_rules! record {
+    ($self:ident, $cmd:expr) => {
+        if $self.lists.recording() && $self.lists.record(Box::new($cmd)) {
+            return;
+        }
+    };
+}
+pub(crate) use record;
+
+impl Context {
+    /// True while commands of a display list are running.
+    pub(crate) fn in_list_execution(&self) -> bool {
+        self.lists.executing > 0
+    }
+
+    /// True while a list is being compiled (draws are then dereferenced and recorded).
+    pub(crate) fn list_recording(&self) -> bool {
+        self.lists.recording()
+    }
+
+    /// Stores a command built by the caller (used by the array draws).
+    pub(crate) fn record_command(&mut self, cmd: Command) -> bool {
+        self.lists.record(cmd)
+    }
+
+    /// glGenLists: `range` consecutive unused names, or 0.
+    pub fn gen_lists(&mut self, range: GLsizei) -> GLuint {
+        if self.in_begin_end() {
+            return 0;
+        }
+        if range < 0 {
+            self.set_error(GL_INVALID_VALUE);
+            return 0;
+        }
+        if range == 0 {
+            return 0;
+        }
+        let mut first = 1u32;
+        for (&name, _) in self.lists.lists.iter() {
+            if name >= first && name - first < range as u32 {
+                first = name + 1;
+            }
+        }
+        for k in 0..range as u32 {
+            self.lists.lists.insert(first + k, Arc::new(Vec::new()));
+        }
+        first
+    }
+
+    /// glDeleteLists.
+    pub fn delete_lists(&mut self, list: GLuint, range: GLsizei) {
+        if self.in_begin_end() {
+            return;
+        }
+        if range < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        for k in 0..range as u32 {
+            self.lists.lists.remove(&list.wrapping_add(k));
+        }
+    }
+
+    /// glIsList.
+    pub fn is_list(&mut self, list: GLuint) -> GLboolean {
+        if self.in_begin_end() {
+            return GL_FALSE;
+        }
+        self.lists.lists.contains_key(&list) as GLboolean
+    }
+
+    /// glNewList: GL_COMPILE or GL_COMPILE_AND_EXECUTE.
+    pub fn new_list(&mut self, list: GLuint, mode: GLenum) {
+        if self.in_begin_end() {
+            return;
+        }
+        if list == 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        if mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        if self.lists.compiling.is_some() {
+            return self.set_error(GL_INVALID_OPERATION);
+        }
+        self.flush_current();
+        self.lists.compiling = Some((list, mode, Vec::new()));
+    }
+
+    /// glEndList.
+    pub fn end_list(&mut self) {
+        if self.in_begin_end() {
+            return;
+        }
+        let Some((name, _, cmds)) = self.lists.compiling.take() else {
+            return self.set_error(GL_INVALID_OPERATION);
+        };
+        self.lists.lists.insert(name, Arc::new(cmds));
+    }
+
+    /// glCallList: runs the list's commands (nesting limited to GL_MAX_LIST_NESTING).
+    pub fn call_list(&mut self, list: GLuint) {
+        record!(self, move |c: &mut Context| c.call_list(list));
+        if self.lists.executing >= MAX_LIST_NESTING {
+            return;
+        }
+        let Some(cmds) = self.lists.lists.get(&list).cloned() else {
+            return;
+        };
+        self.lists.executing += 1;
+        for cmd in cmds.iter() {
+            cmd(self);
+        }
+        self.lists.executing -= 1;
+    }
+
+    /// glCallLists: `ty` is one of the GL_BYTE … GL_4_BYTES name types; names are offset
+    /// by glListBase.
+    pub fn call_lists(&mut self, n: GLsizei, ty: GLenum, lists: &[u8]) {
+        if n < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        let size = match ty {
+            GL_BYTE | GL_UNSIGNED_BYTE => 1,
+            GL_SHORT | GL_UNSIGNED_SHORT | GL_2_BYTES => 2,
+            GL_3_BYTES => 3,
+            GL_INT | GL_UNSIGNED_INT | GL_FLOAT | GL_4_BYTES => 4,
+            _ => return self.set_error(GL_INVALID_ENUM),
+        };
+        let n = n as usize;
+        if lists.len() < n * size {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        let names: Vec<GLuint> = lists[..n * size]
+            .chunks_exact(size)
+            .map(|b| match ty {
+                GL_BYTE => b[0] as i8 as i32 as u32,
+                GL_UNSIGNED_BYTE => b[0] as u32,
+                GL_SHORT => i16::from_ne_bytes([b[0], b[1]]) as i32 as u32,
+                GL_UNSIGNED_SHORT => u16::from_ne_bytes([b[0], b[1]]) as u32,
+                GL_INT | GL_UNSIGNED_INT => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
+                GL_FLOAT => f32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as u32,
+                GL_2_BYTES => (b[0] as u32) << 8 | b[1] as u32,
+                GL_3_BYTES => (b[0] as u32) << 16 | (b[1] as u32) << 8 | b[2] as u32,
+                _ => u32::from_be_bytes([b[0], b[1], b[2], b[3]]),
+            })
+            .collect();
+        let base = self.lists.base;
+        for name in names {
+            self.call_list(base.wrapping_add(name));
+        }
+    }
+
+    /// glListBase.
+    pub fn list_base(&mut self, base: GLuint) {
+        record!(self, move |c: &mut Context| c.list_base(base));
+        if self.in_begin_end() {
+            return;
+        }
+        self.lists.base = base;
+    }
+
+    /// (GL_LIST_INDEX, GL_LIST_MODE) for glGet.
+    pub(crate) fn list_state(&self) -> (GLuint, GLenum) {
+        match &self.lists.compiling {
+            Some((name, mode, _)) => (*name, *mode),
+            None => (0, 0),
+        }
+    }
+}
