@@ -118,6 +118,7 @@ pub fn check(name: &str, image: &image::RgbaImage, text: &str) {
     let source_text = std::fs::read_to_string(&source)
         .unwrap_or_else(|e| panic!("{name}: no C case {}: {e}", source.display()));
     let case = cases::parse(name, &source, &source_text).unwrap_or_else(|e| panic!("{e}"));
+    check_port_is_current(&root, name);
     let budget = case.budget.as_ref().map_or(0, |b| b.pixels);
     let reference = references::load(&references::references_dir(&root), name)
         .unwrap_or_else(|e| panic!("{name}: {e}"))
@@ -164,6 +165,65 @@ pub fn check(name: &str, image: &image::RgbaImage, text: &str) {
         png.display(),
         problems.join("\n")
     );
+}
+
+/// The digests of the C sources each port was written from (`rust_api/ported.txt`).
+const PORTED: &str = include_str!("ported.txt");
+
+/// FNV-1a 64 over the case's `.c` and every local header it includes (recursively, each once, in
+/// include order), so that a change to a C case or its helpers is caught instead of silently diverging.
+pub fn source_digest(root: &std::path::Path, name: &str) -> u64 {
+    fn visit(dir: &std::path::Path, file: &str, seen: &mut Vec<String>, h: &mut u64) {
+        if seen.iter().any(|s| s == file) {
+            return;
+        }
+        seen.push(file.to_owned());
+        let path = dir.join(file);
+        let text = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        for b in file.bytes().chain([0]).chain(text.iter().copied()) {
+            *h ^= u64::from(b);
+            *h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+        for line in String::from_utf8_lossy(&text).lines() {
+            if let Some(inc) = line
+                .trim()
+                .strip_prefix("#include \"")
+                .and_then(|r| r.split('"').next())
+            {
+                visit(dir, inc, seen, h);
+            }
+        }
+    }
+    let mut h = 0xcbf2_9ce4_8422_2325u64;
+    visit(
+        &cases::cases_dir(root),
+        &format!("{name}.c"),
+        &mut Vec::new(),
+        &mut h,
+    );
+    h
+}
+
+fn check_port_is_current(root: &std::path::Path, name: &str) {
+    let now = source_digest(root, name);
+    let recorded = PORTED
+        .lines()
+        .filter_map(|l| l.split_once(' '))
+        .find(|(n, _)| *n == name)
+        .map(|(_, d)| d.trim().to_owned());
+    let now_hex = format!("{now:016x}");
+    match recorded {
+        Some(d) if d == now_hex => {}
+        Some(d) => panic!(
+            "{name}: conformance/cases/{name}.c or a header it includes changed since this port was written \
+             (digest {d}, now {now_hex}). Re-check the Rust port against the C case, then set its line in \
+             conformance/tests/rust_api/ported.txt to `{name} {now_hex}`."
+        ),
+        None => panic!(
+            "{name}: no line in conformance/tests/rust_api/ported.txt; after checking the port against the C \
+             case add `{name} {now_hex}`"
+        ),
+    }
 }
 
 fn text_diff(want: &str, got: &str) -> String {

@@ -554,3 +554,164 @@ fn light_get_spot_direction_transformed() {
     g.cell(&mut c, 0, 0, (0.0, 0.0, -3.0, 1.0), false);
     c.finish();
 }
+
+#[test]
+fn light_shininess0_directional() {
+    let mut c = begin("light_shininess0_directional", 64, 64);
+    let g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 1.0, 0.0, 0.01, 0.0);
+    light4(&mut c, GL_LIGHT0, GL_SPECULAR, 0.9, 0.6, 0.3, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 1.0, 1.0, 1.0, 1.0);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.0, 0.2, 0.4, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 0.0);
+    for i in 0..16 {
+        let a = (PI * f64::from(i - 5) / 10.0) as f32;
+        g.cell_n(&mut c, i % 4, i / 4, a.cos(), 0.0, -a.sin());
+    }
+    c.finish();
+}
+
+#[test]
+fn light_twoside_flat_provoking() {
+    let mut c = begin("light_twoside_flat_provoking", 64, 64);
+    let g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.9, 0.5, 0.2, 1.0);
+    mat4(&mut c, GL_FRONT, GL_AMBIENT, 0.3, 0.1, 0.0, 1.0);
+    mat4(&mut c, GL_BACK, GL_DIFFUSE, 0.2, 0.6, 0.9, 1.0);
+    mat4(&mut c, GL_BACK, GL_AMBIENT, 0.0, 0.1, 0.3, 1.0);
+    model4(&mut c, GL_LIGHT_MODEL_AMBIENT, 0.5, 0.5, 0.5, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.3, 0.4, 1.0, 0.0);
+    c.light_model_i(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE as GLint);
+    for i in 0..16 {
+        let back = i & 1 != 0;
+        let a = (f64::from(i / 2) * 11.0 * PI / 180.0) as f32;
+        let s = if back { -1.0f32 } else { 1.0 };
+        let nc = [0.0, 0.0, -s];
+        let np = [s * a.sin(), 0.0, s * a.cos()];
+        g.cell_nn(&mut c, i % 4, i / 4, (0.0, 0.0, -3.0, 1.0), back, &nc, &np);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_get_defaults_light0() {
+    let mut c = begin("light_get_defaults_light0", 16, 16);
+    let mut v = [0f32; 4];
+    let mut iv = [0i32; 4];
+    let q: [(GLenum, &str, usize); 10] = [
+        (GL_AMBIENT, "ambient", 4),
+        (GL_DIFFUSE, "diffuse", 4),
+        (GL_SPECULAR, "specular", 4),
+        (GL_POSITION, "position", 4),
+        (GL_SPOT_DIRECTION, "spot direction", 3),
+        (GL_SPOT_EXPONENT, "spot exponent", 1),
+        (GL_SPOT_CUTOFF, "spot cutoff", 1),
+        (GL_CONSTANT_ATTENUATION, "kc", 1),
+        (GL_LINEAR_ATTENUATION, "kl", 1),
+        (GL_QUADRATIC_ATTENUATION, "kq", 1),
+    ];
+    for (p, n, k) in q {
+        c.get_light_fv(GL_LIGHT0, p, &mut v);
+        lc::print(&mut c, n, &v, k);
+        c.get_light_iv(GL_LIGHT0, p, &mut iv);
+        if p == GL_POSITION || k == 1 || p == GL_SPOT_DIRECTION {
+            lc::printi(&mut c, n, &iv, k);
+        }
+    }
+    let on = c.is_enabled(GL_LIGHT0);
+    c.print(format!("light0 enabled {on}\n"));
+    c.errors("queries");
+    let mut g = lc::grid(&mut c, 1, 1, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    g.prepare_identity();
+    c.load_identity();
+    g.cell(&mut c, 0, 0, (0.0, 0.0, -3.0, 1.0), false);
+    c.finish();
+}
+
+#[test]
+fn light_get_lightiv_truncation() {
+    let mut c = begin("light_get_lightiv_truncation", 16, 16);
+    let mut v = [0f32; 4];
+    let mut iv = [0i32; 4];
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 1.7, -2.7, 3.5, 1.0);
+    c.get_light_iv(GL_LIGHT0, GL_POSITION, &mut iv);
+    lc::printi(&mut c, "position (1.7,-2.7,3.5,1)", &iv, 4);
+    light4(&mut c, GL_LIGHT0, GL_SPOT_DIRECTION, 0.9, -0.9, -1.99, 0.0);
+    c.get_light_iv(GL_LIGHT0, GL_SPOT_DIRECTION, &mut iv);
+    lc::printi(&mut c, "spot direction (0.9,-0.9,-1.99)", &iv, 3);
+    c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 45.9);
+    c.get_light_iv(GL_LIGHT0, GL_SPOT_CUTOFF, &mut iv);
+    lc::printi(&mut c, "cutoff 45.9", &iv, 1);
+    c.light_f(GL_LIGHT0, GL_SPOT_EXPONENT, 3.99);
+    c.get_light_iv(GL_LIGHT0, GL_SPOT_EXPONENT, &mut iv);
+    lc::printi(&mut c, "exponent 3.99", &iv, 1);
+    c.light_f(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 0.75);
+    c.get_light_iv(GL_LIGHT0, GL_CONSTANT_ATTENUATION, &mut iv);
+    lc::printi(&mut c, "kc 0.75", &iv, 1);
+    c.light_f(GL_LIGHT0, GL_LINEAR_ATTENUATION, 2.5);
+    c.get_light_iv(GL_LIGHT0, GL_LINEAR_ATTENUATION, &mut iv);
+    lc::printi(&mut c, "kl 2.5", &iv, 1);
+    c.light_iv(GL_LIGHT0, GL_POSITION, &[3, -4, 5, 1]);
+    c.get_light_fv(GL_LIGHT0, GL_POSITION, &mut v);
+    lc::print(&mut c, "glLightiv position (3,-4,5,1)", &v, 4);
+    c.light_i(GL_LIGHT0, GL_SPOT_CUTOFF, 30);
+    c.get_light_fv(GL_LIGHT0, GL_SPOT_CUTOFF, &mut v);
+    lc::print(&mut c, "glLighti cutoff 30", &v, 1);
+    c.light_i(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 2);
+    c.get_light_fv(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, &mut v);
+    lc::print(&mut c, "glLighti kq 2", &v, 1);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 1.0, 0.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 180.0);
+    c.light_f(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 1.0);
+    c.light_f(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.0);
+    c.light_f(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.0);
+    c.errors("queries");
+    let mut g = lc::grid(&mut c, 1, 1, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    g.prepare_identity();
+    c.load_identity();
+    g.cell(&mut c, 0, 0, (0.0, 0.0, -3.0, 1.0), false);
+    c.finish();
+}
+
+#[test]
+fn light_normal_byte() {
+    let mut c = begin("light_normal_byte", 64, 64);
+    let g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    let mut n = [0f32; 4];
+    let line = |label: &str, n: &[f32; 4]| {
+        format!(
+            "{label}: {:.6} {:.6} {:.6}\n",
+            f64::from(n[0]),
+            f64::from(n[1]),
+            f64::from(n[2])
+        )
+    };
+    c.normal_3b(0, 0, 127);
+    c.get_floatv(GL_CURRENT_NORMAL, &mut n);
+    c.print(line("normal3b(0,0,127)", &n));
+    c.normal_3b(-128, 64, 0);
+    c.get_floatv(GL_CURRENT_NORMAL, &mut n);
+    c.print(line("normal3b(-128,64,0)", &n));
+    c.normal_3s(0, 0, 32767);
+    c.get_floatv(GL_CURRENT_NORMAL, &mut n);
+    c.print(line("normal3s(0,0,32767)", &n));
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 1.0, 0.0, 0.0, 0.0);
+    for i in 0..16 {
+        let b = (i * 8 - 64) as i8;
+        c.normal_3b(b, 0, 100);
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -3.0, 1.0), false);
+    }
+    c.finish();
+}

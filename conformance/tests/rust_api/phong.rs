@@ -163,6 +163,8 @@ fn phong_two_sided() {
 }
 
 #[test]
+// The C case's literals (0.5236, 3.1416, `* -1`) are kept as written.
+#[allow(clippy::approx_constant, clippy::neg_multiply)]
 fn phong_quads_strip_fan() {
     let mut c = begin("phong_quads_strip_fan", 96, 96);
     phong_view(&mut c);
