@@ -16,7 +16,7 @@
 use crate::clip::clip_line_generated;
 use crate::fragment::FragmentOps;
 use crate::triangle::{Coverage, MAX_FIXED_COORD};
-use crate::{fma_f32, Framebuffer, RasterState, Shader, Vertex, MAX_VARYINGS};
+use crate::{fma_f32, Framebuffer, RasterState, Shader, Vertex, WindowVertex, MAX_VARYINGS};
 
 /// gallium's `util_iround` on x86-64 (u_math.h, generic branch): `(int)(f + 0.5f)` for
 /// f ≥ 0, `(int)(f − 0.5f)` otherwise, in f32: round half away from zero.
@@ -247,6 +247,23 @@ pub fn draw_line(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: [&V
     };
     let w0 = win(&c0, generated[0]);
     let w1 = win(&c1, generated[1]);
+    rasterize_line(fb, st, sh, &w0, &w1, true, region);
+}
+
+/// Rasterizes a line between two window-space vertices (no clipping) within `region`,
+/// shading with `front_facing` (true for GL lines; the polygon's facing for the edges of a
+/// polygon in GL_LINE mode).
+pub fn rasterize_line(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    w0: &WindowVertex,
+    w1: &WindowVertex,
+    front_facing: bool,
+    region: (i32, i32, i32, i32),
+) {
+    let nv = st.num_varyings.min(MAX_VARYINGS);
+    let (c0, c1) = (w0, w1);
     let yd0 = w0.y_down;
     let yd1 = w1.y_down;
     let Some((xs, ys_down)) = line_parallelogram(w0.x, yd0, w1.x, yd1, st.line_width) else {
@@ -281,13 +298,13 @@ pub fn draw_line(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: [&V
         let idx = y as usize * width + x as usize;
         ops.process(fb, idx, z, || {
             if flat {
-                return sh.shade(true, &c0.var[..nv]);
+                return sh.shade(front_facing, &c0.var[..nv]);
             }
             let oow = 1.0 / ev(&wplane);
             for (o, p) in var.iter_mut().zip(&vplanes).take(nv) {
                 *o = ev(p) * oow;
             }
-            sh.shade(true, &var[..nv])
+            sh.shade(front_facing, &var[..nv])
         });
     });
 }

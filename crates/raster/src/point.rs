@@ -12,7 +12,7 @@
 use crate::clip::point_visible;
 use crate::fragment::FragmentOps;
 use crate::line::util_iround;
-use crate::{Framebuffer, RasterState, Shader, Vertex, MAX_VARYINGS};
+use crate::{Framebuffer, RasterState, Shader, Vertex, WindowVertex, MAX_VARYINGS};
 
 /// The rounded size llvmpipe uses: `max(1, (subpixel_snap(size) + 127) & !255) / 256`.
 pub fn point_int_size(size: f32) -> i64 {
@@ -62,6 +62,19 @@ pub fn draw_point(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: &V
         return;
     };
     let win = st.to_window(v, fb.height);
+    rasterize_point(fb, st, sh, &win, true, region);
+}
+
+/// Rasterizes a point at a window-space vertex (no clipping) within `region`, shading with
+/// `front_facing` (true for GL points; the polygon's facing in GL_POINT polygon mode).
+pub fn rasterize_point(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    win: &WindowVertex,
+    front_facing: bool,
+    region: (i32, i32, i32, i32),
+) {
     let y_down = win.y_down;
     let Some((x0, y0, x1, y1)) = point_rect(win.x, y_down, st.point_size, fb.height) else {
         return;
@@ -78,7 +91,7 @@ pub fn draw_point(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: &V
     let z = ops.depth_fixed(win.z);
     // lp_setup_point.c point_persp_coeff: a perspective varying is stored as a·(1/w) and the
     // fragment shader multiplies by 1/(1/w), in f32; flat varyings are used as they are.
-    let mut var = v.var;
+    let mut var = win.var;
     if !st.flat_shading {
         let oow = 1.0 / win.inv_w;
         for a in var.iter_mut().take(nv) {
@@ -90,7 +103,7 @@ pub fn draw_point(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: &V
         for x in x0..=x1 {
             let idx = y as usize * fb.width + x as usize;
             ops.process(fb, idx, z, || {
-                *color.get_or_insert_with(|| sh.shade(true, &var[..nv]))
+                *color.get_or_insert_with(|| sh.shade(front_facing, &var[..nv]))
             });
         }
     }
