@@ -153,6 +153,13 @@ static void rects(void)
     glEnd();
     printf("rect inside begin/end: 0x%x\n", glGetError());
     printf("rect error after: 0x%x\n", glGetError());
+    memset(buf, 0x11, sizeof buf);
+    glBegin(GL_POINTS);
+    glFinish();
+    GLenum inside = glGetError(); /* Mesa: 0 inside Begin/End, the error stays pending */
+    glEnd();
+    printf("finish inside begin/end: 0x%x then 0x%x\n", inside, glGetError());
+    dump("buffer after finish inside begin/end", buf, 8);
     glFinish();
     dump("rects", buf, sizeof buf);
     GLboolean flag = GL_FALSE;

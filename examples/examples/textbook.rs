@@ -1,6 +1,6 @@
 //! The lecture's worked example, printed: Gouraud intensity interpolation and Phong normal
 //! interpolation on scan line y = 1 of the triangle P1 = (1, 2), P2 = (5, 0), P3 = (3, 4).
-use examples::textbook::{worked_example, PhongModel};
+use examples::textbook::{rasterized_gouraud, worked_example, PhongModel};
 use glam::Vec3;
 
 fn main() {
@@ -35,4 +35,8 @@ fn main() {
             w.ip_phong, w.ip
         );
     }
+    println!(
+        "\nfixedgl's rasterizer (GL_SMOOTH, float colour buffer) at p = (3.5, 1): {:.4}",
+        rasterized_gouraud()
+    );
 }

@@ -4,7 +4,9 @@
 //! R = 2(N·L)N − L evaluated at the interpolated normal.
 //!
 //! The raster crate exposes no interpolation helper, so this module implements the scan-line
-//! scheme itself: along each edge by y, then along the span by x.
+//! scheme itself (along each edge by y, then along the span by x), and [`rasterized_gouraud`]
+//! checks it against fixedgl's own rasterizer: the triangle drawn with GL_SMOOTH into a float
+//! colour buffer and the pixel centred on p read back.
 
 use glam::Vec3;
 
@@ -114,6 +116,29 @@ pub fn worked_example(x5_override: Option<f32>) -> Worked {
     }
 }
 
+/// Draws P1P2P3 with colours I1..I3 (lighting off, GL_SMOOTH) into a 24×24 float colour
+/// buffer whose pixel (14, 4) is centred on p = (3.5, 1) (4 pixels per unit, ortho offset by
+/// half a pixel), and returns the red channel there: the rasterizer's interpolated intensity.
+pub fn rasterized_gouraud() -> f32 {
+    use gl::*;
+    let mut ctx = gl::Context::with_format(24, 24, gl::ColorFormat::RgbaF32, 24, 8);
+    ctx.clear(GL_COLOR_BUFFER_BIT);
+    ctx.matrix_mode(GL_PROJECTION);
+    ctx.load_identity();
+    let (lo, hi) = (-0.125, -0.125 + 24.0 * 0.25);
+    ctx.ortho(lo, hi, lo, hi, -1.0, 1.0);
+    ctx.matrix_mode(GL_MODELVIEW);
+    ctx.load_identity();
+    ctx.shade_model(GL_SMOOTH);
+    ctx.begin(GL_TRIANGLES);
+    for (p, i) in [([1.0, 2.0], 0.26), ([5.0, 0.0], 0.34), ([3.0, 4.0], 0.43)] {
+        ctx.color_3f(i, i, i);
+        ctx.vertex_2f(p[0], p[1]);
+    }
+    ctx.end();
+    ctx.framebuffer().color_at(14, 4)[0]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -151,6 +176,18 @@ mod tests {
         assert!(close(w.i5, 0.3625, 1e-6));
         assert!(close(w.ip, 0.30 + 0.0625 / 3.0, 1e-6), "{}", w.ip);
         assert!(close(w.ip_phong, 0.45, 0.005), "{}", w.ip_phong);
+    }
+
+    #[test]
+    fn rasterizer_agrees_with_the_true_span() {
+        // The rasterizer interpolates linearly over the triangle: it matches the scan line
+        // with the true edge crossing x5 = 4.5 (0.3208), not the lecture's x5 = 4 (0.3313).
+        let r = rasterized_gouraud();
+        let true_span = worked_example(None).ip;
+        assert!(
+            close(r, true_span, 1e-5),
+            "rasterizer {r}, scan line {true_span}"
+        );
     }
 
     #[test]
