@@ -1,0 +1,3 @@
+/* clause: GL 2.1 §2.8 glDrawArrays of every primitive mode, smooth shading (§2.14.7 provoking vertex); mesa-behaviour.md §4.1 quad split by path */
+#include "arrays_modes.h"
+int main(int argc, char **argv) { return am_case(argc, argv, GL_SMOOTH, 0); }
