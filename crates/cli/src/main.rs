@@ -74,8 +74,8 @@ struct RenderArgs {
     #[arg(long, value_name = "RGB")]
     background: Option<String>,
 
-    /// Write N frames turning the scene once around the vertical axis through its centre
-    /// (lights and camera stay). Example: --turntable 24
+    /// Write N frames orbiting the camera once around the vertical axis through the scene's
+    /// centre (scene lights stay with the scene). Example: --turntable 24
     #[arg(long, value_name = "N")]
     turntable: Option<u32>,
 

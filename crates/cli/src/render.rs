@@ -148,8 +148,9 @@ fn set_light(ctx: &mut gl::Context, i: usize, l: &GlLight) {
     ctx.enable(id);
 }
 
-/// Renders the plan, the scene turned by `spin` radians about the vertical axis through
-/// its centre (the turntable; lights and camera stay put).
+/// Renders the plan, the world (geometry and lights) turned by `spin` radians about the
+/// vertical axis through the centre of its bounds: the camera orbits the scene (the turntable).
+/// Eye-space lights (the headlight) stay with the camera.
 pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaImage> {
     let mut ctx = gl::Context::new(opts.width as usize, opts.height as usize);
     let bg = opts.background;
@@ -198,18 +199,19 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
     for (i, li) in plan.lights.iter().enumerate().filter(|(_, l)| l.eye_space) {
         set_light(&mut ctx, i, li);
     }
-    ctx.load_matrix_f(&plan.camera.view.to_cols_array());
+    // The turntable turns the whole world (geometry and its lights) under the camera.
+    let c = plan.center;
+    let turn = Mat4::from_translation(c) * Mat4::from_rotation_y(spin) * Mat4::from_translation(-c);
+    ctx.load_matrix_f(&(plan.camera.view * turn).to_cols_array());
     for (i, li) in plan.lights.iter().enumerate().filter(|(_, l)| !l.eye_space) {
         set_light(&mut ctx, i, li);
     }
 
-    let c = plan.center;
-    let turn = Mat4::from_translation(c) * Mat4::from_rotation_y(spin) * Mat4::from_translation(-c);
     ctx.enable_client_state(GL_VERTEX_ARRAY);
     ctx.enable_client_state(GL_NORMAL_ARRAY);
     for d in &plan.draws {
         ctx.push_matrix();
-        ctx.mult_matrix_f(&(turn * d.model).to_cols_array());
+        ctx.mult_matrix_f(&d.model.to_cols_array());
         let m = &d.material;
         ctx.material_fv(GL_FRONT_AND_BACK, GL_AMBIENT, &m.ambient);
         ctx.material_fv(GL_FRONT_AND_BACK, GL_DIFFUSE, &m.diffuse);

@@ -298,6 +298,13 @@ fn default_scene_and_turntable() {
     let f0 = std::fs::read(dir.join("t_000.png")).unwrap();
     let f1 = std::fs::read(dir.join("t_001.png")).unwrap();
     assert_ne!(f0, f1, "turntable frames are identical");
+    // Frame 0 is the unturned view.
+    let single = dir.join("single.png");
+    let o = fixedgl(&["render", "-o", single.to_str().unwrap(), "--size", "20x15"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let a = image::open(&single).unwrap().to_rgba8();
+    let b = image::open(dir.join("t_000.png")).unwrap().to_rgba8();
+    assert!(a == b, "turntable frame 0 differs from the plain render");
 }
 
 #[test]
