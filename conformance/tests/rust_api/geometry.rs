@@ -576,3 +576,145 @@ fn lines_widths() {
     c.end();
     c.finish();
 }
+
+// ---- vertex arrays (quad_split_drawarrays.c, quad_split_drawelements.c) ----
+fn qs_arrays(c: &mut Case) {
+    c.enable_client_state(GL_VERTEX_ARRAY);
+    c.enable_client_state(GL_COLOR_ARRAY);
+    let pos: Vec<f32> = QS_POS.iter().flatten().copied().collect();
+    let col: Vec<f32> = QS_COL.iter().flatten().copied().collect();
+    c.vertex_pointer(2, GL_FLOAT, 0, ArraySource::from_f32(&pos));
+    c.color_pointer(3, GL_FLOAT, 0, ArraySource::from_f32(&col));
+}
+
+#[test]
+fn quad_split_drawarrays() {
+    let mut c = qs_setup("quad_split_drawarrays");
+    qs_arrays(&mut c);
+    c.draw_arrays(GL_QUADS, 0, 4);
+    c.finish();
+}
+
+#[test]
+fn quad_split_drawelements() {
+    const IDX: [u8; 4] = [0, 1, 2, 3];
+    let mut c = qs_setup("quad_split_drawelements");
+    qs_arrays(&mut c);
+    c.draw_elements(GL_QUADS, 4, GL_UNSIGNED_BYTE, &IDX);
+    c.finish();
+}
+
+// ---- perspective, scissor, line ends, fill rule ----
+#[test]
+fn persp_colour() {
+    let mut c = begin("persp_colour", 64, 64);
+    c.matrix_mode(GL_PROJECTION);
+    c.load_identity();
+    c.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
+    c.matrix_mode(GL_MODELVIEW);
+    c.load_identity();
+    c.begin(GL_TRIANGLES);
+    c.color_3f(1.0, 0.0, 0.0);
+    c.vertex_3f(-0.9, -0.9, -1.1);
+    c.color_3f(0.0, 1.0, 0.0);
+    c.vertex_3f(8.0, -8.0, -9.5);
+    c.color_3f(0.0, 0.0, 1.0);
+    c.vertex_3f(-0.2, 0.9, -1.2);
+    c.end();
+    for x in (2..64).step_by(6) {
+        c.print_pixel(x, 10);
+    }
+    c.finish();
+}
+
+#[test]
+fn scissor_points_lines() {
+    let mut c = begin("scissor_points_lines", 32, 32);
+    c.viewport(4, 4, 24, 24);
+    c.enable(GL_SCISSOR_TEST);
+    c.scissor(2, 2, 20, 26);
+    c.point_size(5.0);
+    c.begin(GL_POINTS);
+    c.color_3f(1.0, 0.0, 0.0);
+    c.vertex_2f(-0.95, -0.95);
+    c.color_3f(0.0, 1.0, 0.0);
+    c.vertex_2f(0.95, 0.1);
+    c.end();
+    c.line_width(3.0);
+    c.begin(GL_LINES);
+    c.color_3f(0.0, 0.0, 1.0);
+    c.vertex_2f(-1.2, 0.6);
+    c.vertex_2f(1.2, 0.4);
+    c.end();
+    c.finish();
+}
+
+fn covered(c: &mut Case, x: i32, y: i32) -> u8 {
+    let mut p = [0u8; 4];
+    c.read_pixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, &mut p);
+    u8::from(p[0] > 0)
+}
+
+#[test]
+fn lines_endpoints() {
+    let mut c = begin("lines_endpoints", 32, 32);
+    c.window_ortho();
+    c.begin(GL_LINES);
+    let lines: [([f32; 3], [f32; 2], [f32; 2]); 7] = [
+        ([1.0, 0.0, 0.0], [1.5, 1.5], [13.5, 1.5]),
+        ([0.0, 1.0, 0.0], [20.5, 8.5], [20.5, 1.5]),
+        ([0.0, 0.0, 1.0], [13.5, 4.5], [1.5, 4.5]),
+        ([1.0, 1.0, 0.0], [24.5, 1.5], [24.5, 9.5]),
+        ([1.0, 0.0, 1.0], [2.0, 12.0], [14.0, 18.0]),
+        ([0.0, 1.0, 1.0], [3.5, 28.5], [15.5, 16.5]),
+        ([1.0, 1.0, 1.0], [28.2, 12.3], [28.2, 12.3]),
+    ];
+    for (col, a, b) in lines {
+        c.color_3f(col[0], col[1], col[2]);
+        c.vertex_2f(a[0], a[1]);
+        c.vertex_2f(b[0], b[1]);
+    }
+    c.end();
+    for x in 0..15 {
+        let v = covered(&mut c, x, 1);
+        c.print(format!("{v}"));
+    }
+    c.print(" <- row 1\n");
+    c.finish();
+}
+
+fn square(c: &mut Case, x0: f32, y0: f32, x1: f32, y1: f32) {
+    c.begin(GL_TRIANGLES);
+    c.vertex_2f(x0, y0);
+    c.vertex_2f(x1, y0);
+    c.vertex_2f(x1, y1);
+    c.vertex_2f(x0, y0);
+    c.vertex_2f(x1, y1);
+    c.vertex_2f(x0, y1);
+    c.end();
+}
+
+#[test]
+fn fill_rule_half_integer_squares() {
+    let mut c = begin("fill_rule_half_integer_squares", 32, 32);
+    c.window_ortho();
+    c.color_3f(1.0, 1.0, 1.0);
+    square(&mut c, 2.5, 2.5, 6.5, 6.5);
+    c.color_3f(1.0, 0.0, 0.0);
+    square(&mut c, 9.5, 2.5, 10.5, 3.5);
+    c.color_3f(0.0, 1.0, 0.0);
+    square(&mut c, 13.5, 2.5, 20.5, 12.5);
+    c.color_3f(0.0, 0.0, 1.0);
+    square(&mut c, 2.0, 16.0, 9.0, 23.0);
+    c.color_3f(1.0, 1.0, 0.0);
+    square(&mut c, 12.25, 16.75, 19.75, 27.25);
+    for y in 1..8 {
+        c.print(format!("row {y}:"));
+        for x in 1..8 {
+            let v = covered(&mut c, x, y);
+            c.print(format!(" {v}"));
+        }
+        c.print("\n");
+    }
+    c.finish();
+}
