@@ -140,16 +140,20 @@ pub fn build_case(
             return Ok(bin);
         }
     }
+    // Build under a temporary name and rename, so an interrupted build never leaves a binary that looks
+    // up to date.
+    let tmp = bin_dir.join(format!(".{name}.{}.tmp", std::process::id()));
     let attempt = |extra: &[String]| -> Result<(), String> {
         let mut cmd = Command::new("cc");
         cmd.arg("-O1").arg("-I").arg(cases_dir);
         cmd.args(extra);
-        cmd.arg(source).arg("-o").arg(&bin);
+        cmd.arg(source).arg("-o").arg(&tmp);
         cmd.args(["-lOSMesa", "-lGLU", "-lGL", "-lm"]);
         let out = cmd.output().map_err(|e| format!("cannot run cc: {e}"))?;
         if out.status.success() {
-            Ok(())
+            fs::rename(&tmp, &bin).map_err(|e| format!("cannot rename {}: {e}", tmp.display()))
         } else {
+            let _ = fs::remove_file(&tmp);
             Err(String::from_utf8_lossy(&out.stderr).into_owned())
         }
     };

@@ -6,6 +6,8 @@ use crate::compare::{self, ImageOutcome};
 use crate::exec::{self, Implementation, RunOutput};
 use crate::references::{self, Manifest, Reference};
 use image::RgbaImage;
+use std::fs;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -301,8 +303,69 @@ fn run_one(
     }
 }
 
+/// An exclusive lock on the build directory (`bin_dir/.lock`, holding the owner's pid), so two runs by
+/// different people in one working tree do not rebuild or rerun the same binaries at the same time. A lock
+/// whose owner no longer exists is taken over; otherwise this waits up to 10 minutes.
+struct RunLock(PathBuf);
+
+impl RunLock {
+    fn acquire(bin_dir: &Path) -> Result<RunLock, String> {
+        fs::create_dir_all(bin_dir)
+            .map_err(|e| format!("cannot create {}: {e}", bin_dir.display()))?;
+        let path = bin_dir.join(".lock");
+        let start = Instant::now();
+        let mut told = false;
+        loop {
+            match fs::OpenOptions::new()
+                .write(true)
+                .create_new(true)
+                .open(&path)
+            {
+                Ok(mut f) => {
+                    let _ = write!(f, "{}", std::process::id());
+                    return Ok(RunLock(path));
+                }
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                    let owner = fs::read_to_string(&path).unwrap_or_default();
+                    let alive = owner
+                        .trim()
+                        .parse::<u32>()
+                        .is_ok_and(|pid| Path::new(&format!("/proc/{pid}")).exists());
+                    if !alive && start.elapsed() > Duration::from_secs(1) {
+                        let _ = fs::remove_file(&path);
+                        continue;
+                    }
+                    if start.elapsed() > Duration::from_secs(600) {
+                        return Err(format!(
+                            "{} held by pid {} for 10 minutes",
+                            path.display(),
+                            owner.trim()
+                        ));
+                    }
+                    if !told {
+                        eprintln!(
+                            "conformance: waiting for another run (pid {}) to finish",
+                            owner.trim()
+                        );
+                        told = true;
+                    }
+                    std::thread::sleep(Duration::from_millis(200));
+                }
+                Err(e) => return Err(format!("cannot create {}: {e}", path.display())),
+            }
+        }
+    }
+}
+
+impl Drop for RunLock {
+    fn drop(&mut self) {
+        let _ = fs::remove_file(&self.0);
+    }
+}
+
 /// Runs the suite (or one case) and returns the results; writes no report.
 pub fn run(root: &Path, opts: &Options) -> Result<SuiteResult, String> {
+    let _lock = RunLock::acquire(&opts.bin_dir)?;
     let start = Instant::now();
     let mut all = cases::discover(&cases::cases_dir(root))?;
     if let Some(only) = &opts.only {
