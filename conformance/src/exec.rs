@@ -109,13 +109,42 @@ pub fn dropin_status(root: &Path) -> Result<PathBuf, String> {
     }
 }
 
+/// The `#include "x.h"` files of `source` found in `cases_dir`, followed transitively.
+fn local_includes(source: &Path, cases_dir: &Path) -> Vec<PathBuf> {
+    let mut found: Vec<PathBuf> = Vec::new();
+    let mut todo = vec![source.to_owned()];
+    while let Some(file) = todo.pop() {
+        let Ok(text) = fs::read_to_string(&file) else {
+            continue;
+        };
+        for line in text.lines() {
+            let Some(rest) = line.trim_start().strip_prefix("#include") else {
+                continue;
+            };
+            let Some(name) = rest
+                .trim()
+                .strip_prefix('"')
+                .and_then(|r| r.split('"').next())
+            else {
+                continue;
+            };
+            let path = cases_dir.join(name);
+            if path.exists() && !found.contains(&path) {
+                found.push(path.clone());
+                todo.push(path);
+            }
+        }
+    }
+    found
+}
+
 fn mtime(p: &Path) -> Option<SystemTime> {
     fs::metadata(p).and_then(|m| m.modified()).ok()
 }
 
 /// Builds `source` into `bin_dir/<name>` with `cc -O1 -I <cases> … -lOSMesa -lGLU -lGL -lm`, unless the
-/// binary is newer than the source and every `.h` in the cases directory. If linking against the system libraries fails and a drop-in
-/// exists, retries linking against the drop-in (a machine without Mesa).
+/// binary is newer than the source and the local headers it includes. If linking against the system
+/// libraries fails and a drop-in exists, retries linking against the drop-in (a machine without Mesa).
 pub fn build_case(
     name: &str,
     source: &Path,
@@ -125,16 +154,11 @@ pub fn build_case(
 ) -> Result<PathBuf, String> {
     fs::create_dir_all(bin_dir).map_err(|e| format!("cannot create {}: {e}", bin_dir.display()))?;
     let bin = bin_dir.join(name);
-    // Headers shared by cases (case.h and friends): newest modification time.
-    let newest_header = fs::read_dir(cases_dir)
-        .map(|d| {
-            d.flatten()
-                .filter(|e| e.path().extension().and_then(|x| x.to_str()) == Some("h"))
-                .filter_map(|e| mtime(&e.path()))
-                .max()
-        })
-        .ok()
-        .flatten();
+    // The local headers the case includes (transitively): newest modification time.
+    let newest_header = local_includes(source, cases_dir)
+        .iter()
+        .filter_map(|h| mtime(h))
+        .max();
     if let (Some(b), Some(s)) = (mtime(&bin), mtime(source)) {
         if b >= s && !matches!(newest_header, Some(h) if h > b) {
             return Ok(bin);
@@ -264,5 +288,17 @@ pub fn run_case(
         renderer: field("renderer="),
         version: field("version="),
         elapsed,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn finds_transitive_local_includes() {
+        let dir = crate::cases::cases_dir(&crate::repo_root());
+        let inc = super::local_includes(&dir.join("prim_quads_flat.c"), &dir);
+        assert!(inc.contains(&dir.join("prim.h")), "{inc:?}");
+        assert!(inc.contains(&dir.join("case.h")), "{inc:?}");
+        assert!(!inc.contains(&dir.join("clip.h")), "{inc:?}");
     }
 }
