@@ -1,4 +1,4 @@
-/* clause: GL 2.1 §2.6.1, §2.12 two consecutive glBegin(GL_QUADS) blocks, the first needing clipping: merged into one draw, both split v1-v3 on llvmpipe; mesa-behaviour.md §4.1 quad split, clipping */
+/* clause: GL 2.1 §2.6.1, §2.12 two consecutive glBegin(GL_QUADS) blocks, the first needing clipping, no flush between: observed on llvmpipe, both split v1-v3 (as one draw); mesa-behaviour.md §4.1 quad split, clipping */
 #include "quad_split.h"
 int main(int argc, char **argv) {
     static const int order[4] = {0, 1, 2, 3};
@@ -11,7 +11,7 @@ int main(int argc, char **argv) {
         glVertex2fv(p[i]);
     }
     glEnd();
-    /* no flush: Mesa merges consecutive glBegin/glEnd blocks of one mode into one draw */
+    /* no flush here (compare quad_split_clipped, which flushes) */
     glBegin(GL_QUADS); /* the same quad, unclipped, in the top-right corner for comparison */
     for (int i = 0; i < 4; i++) {
         static const GLfloat p[4][2] = {{0.3f, 0.3f}, {0.98f, 0.32f}, {0.97f, 0.97f}, {0.35f, 0.95f}};
