@@ -183,6 +183,34 @@ figure{{display:inline-block;margin:4px}}pre{{background:#f4f4f4;max-height:12em
         }),
         s.elapsed.as_secs_f64()
     );
+    h.push_str("<h2>Summary</h2><table><tr><th>case</th><th>clause</th><th>fixedgl</th><th>max diff</th><th>px &gt;1 LSB</th><th>coverage</th><th>budget</th><th>softpipe (2nd opinion)</th><th>sp max diff</th><th>sp failing px</th></tr>");
+    for r in &s.results {
+        let n = numbers(&r.fixedgl);
+        let (sp, spn) = match &r.softpipe {
+            Some(v) => (status(v, r.budget()), numbers(v)),
+            None => (
+                "not run".into(),
+                ["–".into(), "–".into(), "–".into(), "–".into()],
+            ),
+        };
+        let _ = write!(
+            h,
+            "<tr><td><a href='#{0}'>{0}</a>{9}</td><td>{1}</td><td class={2}>{3}</td><td>{4}</td><td>{5}</td><td>{6}</td><td>{7}</td><td>{8}</td><td>{10}</td><td>{11}</td></tr>",
+            esc(&r.case.name),
+            esc(&r.case.clause),
+            if r.holds() { "ok" } else { "bad" },
+            esc(&case_status(r)),
+            n[0],
+            n[1],
+            n[2],
+            r.budget(),
+            esc(&sp),
+            if r.stale.is_some() { " <b>(stale ref)</b>" } else { "" },
+            spn[0],
+            spn[3],
+        );
+    }
+    h.push_str("</table>");
     if !s.errors.is_empty() {
         h.push_str("<h2>Problems</h2><ul>");
         for e in &s.errors {
@@ -213,34 +241,6 @@ figure{{display:inline-block;margin:4px}}pre{{background:#f4f4f4;max-height:12em
         }
         h.push_str("</ul>");
     }
-    h.push_str("<h2>Summary</h2><table><tr><th>case</th><th>clause</th><th>fixedgl</th><th>max diff</th><th>px &gt;1 LSB</th><th>coverage</th><th>budget</th><th>softpipe (2nd opinion)</th><th>sp max diff</th><th>sp failing px</th></tr>");
-    for r in &s.results {
-        let n = numbers(&r.fixedgl);
-        let (sp, spn) = match &r.softpipe {
-            Some(v) => (status(v, r.budget()), numbers(v)),
-            None => (
-                "not run".into(),
-                ["–".into(), "–".into(), "–".into(), "–".into()],
-            ),
-        };
-        let _ = write!(
-            h,
-            "<tr><td><a href='#{0}'>{0}</a>{9}</td><td>{1}</td><td class={2}>{3}</td><td>{4}</td><td>{5}</td><td>{6}</td><td>{7}</td><td>{8}</td><td>{10}</td><td>{11}</td></tr>",
-            esc(&r.case.name),
-            esc(&r.case.clause),
-            if r.holds() { "ok" } else { "bad" },
-            esc(&case_status(r)),
-            n[0],
-            n[1],
-            n[2],
-            r.budget(),
-            esc(&sp),
-            if r.stale.is_some() { " <b>(stale ref)</b>" } else { "" },
-            spn[0],
-            spn[3],
-        );
-    }
-    h.push_str("</table>");
     for (r, imgs) in s.results.iter().zip(&images) {
         let n = numbers(&r.fixedgl);
         let _ = write!(
