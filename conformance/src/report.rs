@@ -110,6 +110,18 @@ pub fn status(v: &Verdict, budget: u64) -> String {
 }
 
 /// (max diff, pixels >1 LSB, coverage mismatches, failing) as text cells.
+/// Pixels differing at all (any channel, any amount), as text.
+fn differing(v: &Verdict) -> String {
+    match &v.image {
+        ImageOutcome::Compared(d) => format!(
+            "{} of {}",
+            d.differing,
+            u64::from(d.width) * u64::from(d.height)
+        ),
+        _ => "–".into(),
+    }
+}
+
 fn numbers(v: &Verdict) -> [String; 4] {
     match &v.image {
         ImageOutcome::Compared(d) => [
@@ -245,7 +257,7 @@ figure{{display:inline-block;margin:4px}}pre{{background:#f4f4f4;max-height:12em
         let n = numbers(&r.fixedgl);
         let _ = write!(
             h,
-            "<h2 id='{0}'>{0}</h2><p>Clause: {1}</p><p>fixedgl: <b>{2}</b> — max diff {3}, pixels &gt;1 LSB {4}, coverage mismatches {5}, failing {6}, budget {7}{8}</p>",
+            "<h2 id='{0}'>{0}</h2><p>Clause: {1}</p><p>fixedgl: <b>{2}</b> — max diff {3}, pixels differing {9}, pixels &gt;1 LSB {4}, coverage mismatches {5}, failing {6}, budget {7}{8}</p>",
             esc(&r.case.name),
             esc(&r.case.clause),
             esc(&case_status(r)),
@@ -254,11 +266,12 @@ figure{{display:inline-block;margin:4px}}pre{{background:#f4f4f4;max-height:12em
             n[2],
             n[3],
             r.budget(),
-            r.case.budget.as_ref().map(|b| format!(" ({})", esc(&b.reason))).unwrap_or_default()
+            r.case.budget.as_ref().map(|b| format!(" ({})", esc(&b.reason))).unwrap_or_default(),
+            differing(&r.fixedgl)
         );
         if let Some(v) = &r.softpipe {
             let sn = numbers(v);
-            let _ = write!(h, "<p>softpipe (second opinion): {} — max diff {}, pixels &gt;1 LSB {}, coverage mismatches {}</p>", esc(&status(v, r.budget())), sn[0], sn[1], sn[2]);
+            let _ = write!(h, "<p>softpipe (second opinion): {} — max diff {}, pixels differing {}, pixels &gt;1 LSB {}, coverage mismatches {}</p>", esc(&status(v, r.budget())), sn[0], differing(v), sn[1], sn[2]);
         }
         if let Some(st) = &r.stale {
             let _ = write!(h, "<p><b>Stale reference:</b> {}</p>", esc(st));
