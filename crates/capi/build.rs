@@ -84,6 +84,8 @@ fn main() {
     let table = fs::read_to_string("gl_api.txt").expect("read gl_api.txt");
     let mut code = String::new();
     let mut names = Vec::new();
+    // Calls of every entry point with the same argument for every parameter (robustness test).
+    let mut smoke = String::new();
     for (lineno, line) in table.lines().enumerate() {
         if line.starts_with('#') || line.trim().is_empty() {
             continue;
@@ -102,6 +104,17 @@ fn main() {
         );
         names.push(name.to_string());
         let ps = parse_params(params);
+        let smoke_args: Vec<String> = ps
+            .iter()
+            .map(|p| {
+                if is_ptr(p) {
+                    "arg.ptr()".to_string()
+                } else {
+                    "arg.num()".to_string()
+                }
+            })
+            .collect();
+        writeln!(smoke, "    let _ = {name}({});", smoke_args.join(", ")).unwrap();
         let rret = rust_type(ret);
         let sig_params: Vec<String> = ps
             .iter()
@@ -276,6 +289,16 @@ fn main() {
         "        _ => return None,\n    }};\n    Some(p)\n}}\n"
     )
     .unwrap();
+    writeln!(
+        code,
+        "/// Calls every GL entry point with `arg` for each parameter (tests only).\n\
+         /// # Safety\n/// Pointers from `arg` must be valid for whatever the calls read or write.\n\
+         #[doc(hidden)]\npub unsafe fn call_every_entry_point(arg: &impl crate::entry::SmokeArg) {{"
+    )
+    .unwrap();
+    code.push_str("    // SAFETY: the caller's contract.\n    unsafe {\n");
+    code.push_str(&smoke);
+    code.push_str("    }\n}\n\n");
     writeln!(code, "/// The names of all GL entry points in the table.").unwrap();
     writeln!(code, "pub const GL_ENTRY_POINTS: &[&str] = &[").unwrap();
     for n in &names {

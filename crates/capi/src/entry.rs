@@ -182,3 +182,35 @@ macro_rules! norm {
     })* };
 }
 norm!(u8, u16, u32, i8, i16, i32);
+
+/// Argument values for [`crate::call_every_entry_point`]: one number (converted to each
+/// parameter's type) and one pointer for every pointer parameter.
+#[doc(hidden)]
+pub trait SmokeArg {
+    fn num<T: FromSmoke>(&self) -> T;
+    fn ptr<T: FromSmokePtr>(&self) -> T;
+}
+
+#[doc(hidden)]
+pub trait FromSmoke {
+    fn from_i64(v: i64) -> Self;
+}
+macro_rules! from_smoke {
+    ($($t:ty),*) => { $(impl FromSmoke for $t { fn from_i64(v: i64) -> Self { v as $t } })* };
+}
+from_smoke!(i8, u8, i16, u16, i32, u32, isize, f32, f64);
+
+#[doc(hidden)]
+pub trait FromSmokePtr {
+    fn from_addr(a: usize) -> Self;
+}
+impl<T> FromSmokePtr for *const T {
+    fn from_addr(a: usize) -> Self {
+        a as *const T
+    }
+}
+impl<T> FromSmokePtr for *mut T {
+    fn from_addr(a: usize) -> Self {
+        a as *mut T
+    }
+}

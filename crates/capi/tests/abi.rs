@@ -160,3 +160,66 @@ fn unimplemented_entry_points_record_invalid_operation() {
         "destroying the current context releases it"
     );
 }
+
+/// One value for every parameter: `num` for numbers, `addr` for pointers.
+struct Arg {
+    num: i64,
+    addr: usize,
+}
+
+impl OSMesa::entry::SmokeArg for Arg {
+    fn num<T: OSMesa::entry::FromSmoke>(&self) -> T {
+        T::from_i64(self.num)
+    }
+    fn ptr<T: OSMesa::entry::FromSmokePtr>(&self) -> T {
+        T::from_addr(self.addr)
+    }
+}
+
+/// Every one of the 484 entry points, called with null pointers and zeros, then with other
+/// numbers and pointers into a zeroed scratch area, outside and inside glBegin/glEnd: no crash,
+/// no panic out of the library, and the context still renders afterwards.
+#[test]
+fn every_entry_point_survives_null_and_junk_arguments() {
+    std::env::set_var("FIXEDGL_QUIET", "1");
+    let mut buf = [0u8; 64];
+    let c = context(&mut buf);
+    // 1 MiB of zeros, 16-byte aligned: larger than anything the calls below can address.
+    let scratch = vec![0u128; 1 << 16];
+    let s = scratch.as_ptr() as usize;
+    // Numbers: zero, small, negative, GL_UNSIGNED_BYTE (a valid type) and a large count.
+    for (num, addr) in [(0, 0), (1, s), (3, s), (-1, s), (0x1401, s), (1000, s)] {
+        for inside in [false, true] {
+            // SAFETY: the pointers are null (checked by fixedgl) or address the zeroed scratch.
+            unsafe {
+                if inside {
+                    glBegin(GL_TRIANGLES);
+                }
+                call_every_entry_point(&Arg { num, addr });
+                glEnd();
+                while glGetError() != GL_NO_ERROR {}
+                // The context is still current (calls above may release it: make it current).
+                OSMesaMakeCurrent(c, buf.as_mut_ptr() as *mut c_void, GL_UNSIGNED_BYTE, 4, 4);
+            }
+        }
+    }
+    // Still a working context.
+    // SAFETY: plain GL calls on the current context.
+    unsafe {
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glViewport(0, 0, 4, 4);
+        glDisable(GL_LIGHTING);
+        glDisable(GL_DEPTH_TEST);
+        glClearColor(0.0, 0.0, 0.0, 1.0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glColor3f(0.0, 1.0, 0.0);
+        glRectf(-1.0, -1.0, 1.0, 1.0);
+        glFinish();
+    }
+    assert_eq!(&buf[..4], &[0, 255, 0, 255]);
+    // SAFETY: live context.
+    unsafe { OSMesaDestroyContext(c) };
+}
