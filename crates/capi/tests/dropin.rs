@@ -240,6 +240,27 @@ fn mesa_built_binary_runs_on_dropin() {
         &read_pam(&reference),
         &read_pam(&ours),
     );
+    // Linked with --no-as-needed the binary also records Mesa's (glvnd's) libGL.so.1; the
+    // drop-in's libGL.so.1 takes its place and everything still reaches one state.
+    let both = work().join("quadrics-mesa-both-names");
+    run(Command::new("cc")
+        .arg("-o")
+        .arg(&both)
+        .arg(root().join("examples/c/quadrics.c"))
+        .args(["-Wl,--no-as-needed", "-lOSMesa", "-lGLU", "-lGL", "-lm"]));
+    let needed =
+        String::from_utf8(run(Command::new("readelf").arg("-d").arg(&both)).stdout).unwrap();
+    assert!(
+        needed.contains("[libGL.so.1]") && needed.contains("[libOSMesa.so.8]"),
+        "{needed}"
+    );
+    let ours_both = work().join("quadrics-mesa-both-names-on-fixedgl.pam");
+    exec(&both, true, &[&ours_both]);
+    assert_close(
+        "Mesa-built quadrics (libGL.so.1 + libOSMesa.so.8) on fixedgl",
+        &read_pam(&reference),
+        &read_pam(&ours_both),
+    );
     // The same binary really ran on fixedgl: api.c built against Mesa reports fixedgl's vendor.
     let api = build_as("api", true, "-abi");
     let out = String::from_utf8(exec(&api, true, &[]).stdout).unwrap();
