@@ -317,6 +317,8 @@ fn run(o: Options) -> Result<(), String> {
         lp_num_threads: std::env::var("LP_NUM_THREADS").ok(),
         ..Default::default()
     };
+    let load = || std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    let load_start = load();
     if info.commit.ends_with("-dirty") {
         info.notes.push(
             "the working tree had uncommitted changes (several engineers share it): the commit is approximate".into(),
@@ -369,6 +371,12 @@ fn run(o: Options) -> Result<(), String> {
     let tris = run_list(scenes::triangle_sweep(o.quick), &mut notes)?;
     let res = run_list(scenes::resolution_sweep(o.quick), &mut notes)?;
     info.notes.extend(notes);
+    let first3 = |s: &str| s.split_whitespace().take(3).collect::<Vec<_>>().join(" ");
+    info.notes.push(format!(
+        "load average (1/5/15 min) at start {}, at end {}: other work on this shared machine shows up as noise",
+        first3(&load_start),
+        first3(&load())
+    ));
     info.total_secs = start.elapsed().as_secs_f64();
     if main.is_empty() && tris.is_empty() && res.is_empty() {
         return Err(format!(
@@ -408,6 +416,7 @@ fn run(o: Options) -> Result<(), String> {
         "Triangle count at 1024×1024 (sphere, glBegin/glEnd, 8 lights)",
         "triangles",
         &report::curves(&tris, |r| r.triangles as f64),
+        &|x| report::count(x.round() as usize),
     )?;
     let svg_r = docs.join("perf/scaling_resolution.svg");
     report::plot(
@@ -415,6 +424,7 @@ fn run(o: Options) -> Result<(), String> {
         "Resolution with the scene-1 mesh (131k triangles, 8 lights)",
         "pixels (width × height)",
         &report::curves(&res, |r| (r.width * r.height) as f64),
+        &|x| format!("{}²", x.sqrt().round()),
     )?;
     println!(
         "wrote {}, {}, {}",

@@ -12,19 +12,32 @@ const HISTORY_START: &str = "<!-- history:start -->";
 const HISTORY_END: &str = "<!-- history:end -->";
 
 /// The intro used when docs/performance.md does not exist yet.
-pub const DEFAULT_INTRO: &str = "# Performance: fixedgl vs Mesa llvmpipe\n\n\
-Side-by-side timing of fixedgl and Mesa 22.3.6 llvmpipe on the fixed-function workloads of issue 7.\n\
-`cargo run --release -p bench` loads Mesa's `libOSMesa.so.8` and fixedgl's drop-in\n\
-(`target/dropin/libOSMesa.so.8`, rebuilt by the benchmark through `cargo xtask dropin`) into one process with\n\
-dlopen, resolves every entry point per library, and draws identical scenes (same calls, same float values)\n\
-through both, alternating Mesa / fixedgl / fixedgl Rust API frame batches for several rounds after a warm-up\n\
-frame. Each time is the median ms per frame, glFinish included. The Rust API column is the same scene drawn\n\
-through `gl::Context` directly, without the C ABI. Before a scene is timed, both read-backs (glReadPixels,\n\
-RGBA8) are compared: *identical* means the same covered pixels and every channel within 1 LSB; anything else is\n\
-flagged **DIFFERS** in the table and printed as a WARNING. Ratio = Mesa ms / fixedgl ms: above 1 fixedgl is\n\
-faster; the target of issue 7 is ≥ 2 on every scene.\n\n\
-Options: `--quick` (3 rounds, smaller sweeps, a few minutes), `--scene N` (one scene, e.g. `1`, `6a`, `7t`;\n\
-prints only), `--no-write` (leave docs/ alone), `--rounds N`, `--no-dropin-build`.\n";
+pub const DEFAULT_INTRO: &str = "# Performance: fixedgl vs Mesa llvmpipe
+
+Side-by-side timing of fixedgl and Mesa 22.3.6 llvmpipe on the fixed-function workloads of issue 7, produced by
+`cargo run --release -p bench` (crates/bench). The benchmark rebuilds fixedgl's drop-in
+(`cargo xtask dropin`, a no-op when up to date), loads Mesa's `/usr/lib/x86_64-linux-gnu/libOSMesa.so.8` and
+`target/dropin/libOSMesa.so.8` into one process with dlopen (RTLD_LOCAL | RTLD_NOW, every entry point resolved
+per library) and draws identical scenes through both: the same GL calls with the same float values, computed once.
+The *Rust API* column is the same scene drawn through `gl::Context` directly, without the C ABI.
+
+How it measures: per scene, one warm-up frame each (llvmpipe compiles its shaders there), then the image check,
+then rounds of Mesa, fixedgl drop-in, Rust API in turn (A B C A B C …), each a batch of frames lasting at least
+30 ms; a frame is glClear + drawing + glFinish. The time is the median ms per frame over the rounds. Before timing,
+the read-backs (glReadPixels, RGBA8) are compared: *identical* means the same covered pixels (the scenes clear to
+alpha 0 and draw alpha 1) and every channel within 1 LSB; anything else is flagged **DIFFERS** in the table and
+printed as a WARNING. Ratio = Mesa ms / fixedgl ms: above 1 fixedgl is faster; issue 7 asks for at least 2 on
+every scene. The machine is shared with other work, so single numbers carry some noise (see the load averages).
+
+The scenes: the sphere is built with gluSphere's float math (sin/cos in double stored to float) and drawn as one
+GL_TRIANGLE_STRIP per stack, pole rows included (gluSphere itself uses quad strips, fans at the poles and caps
+slices at 239); 8 lights as in the exp_perf.c probe (directional and positional alternating, every third a spot),
+GL_NORMALIZE, perspective 40°. Scene 2 draws the same triangles, winding and provoking vertices with
+glDrawElements. The torus, fill and tiny-triangle scenes use two lights, two lights and one light.
+
+Options: `--quick` (3 rounds, smaller sweeps, about 2 minutes), `--scene ID` (one scene: `1` … `5`, `6`, `6a`,
+`6b`, `7`, `7t`, `7r`; prints only), `--no-write` (leave docs/ alone), `--rounds N`, `--no-dropin-build`.
+";
 
 /// Facts about the run printed in the report.
 #[derive(Clone, Debug, Default)]
@@ -104,14 +117,21 @@ fn ratio_cell(r: Option<f64>) -> String {
     r.map_or("—".into(), |r| format!("{r:.2}×"))
 }
 
-fn count(n: usize) -> String {
-    if n >= 1_000_000 {
-        format!("{:.2}M", n as f64 / 1e6)
-    } else if n >= 1000 {
-        format!("{:.1}k", n as f64 / 1e3)
+/// A count with 3 significant digits: 1058 → "1.06k", 131072 → "131k", 4192904 → "4.19M".
+pub fn count(n: usize) -> String {
+    let (v, unit) = match n {
+        0..=999 => return n.to_string(),
+        1000..=999_999 => (n as f64 / 1e3, "k"),
+        _ => (n as f64 / 1e6, "M"),
+    };
+    let digits = if v < 10.0 {
+        2
+    } else if v < 100.0 {
+        1
     } else {
-        n.to_string()
-    }
+        0
+    };
+    format!("{v:.digits$}{unit}")
 }
 
 /// The scene table in markdown.
@@ -286,7 +306,13 @@ pub fn curves(results: &[SceneResult], x_of: impl Fn(&SceneResult) -> f64) -> Ve
 }
 
 /// Writes a log-log SVG plot of the curves.
-pub fn plot(path: &str, title: &str, x_label: &str, curves: &[Curve]) -> Result<(), String> {
+pub fn plot(
+    path: &str,
+    title: &str,
+    x_label: &str,
+    curves: &[Curve],
+    x_fmt: &dyn Fn(f64) -> String,
+) -> Result<(), String> {
     let all: Vec<(f64, f64)> = curves
         .iter()
         .flat_map(|c| c.points.iter().copied())
@@ -302,7 +328,18 @@ pub fn plot(path: &str, title: &str, x_label: &str, curves: &[Curve]) -> Result<
         y1 = y1.max(*y);
     }
     let (x0, x1) = (x0 / 1.5, x1 * 1.5);
-    let (y0, y1) = ((y0 / 2.0).max(1e-3), y1 * 2.0);
+    let (y0, y1) = ((y0 / 1.6).max(1e-3), y1 * 1.6);
+    // Ticks: x at the measured points, y at 1-2-5 steps.
+    let mut xk: Vec<f64> = curves
+        .iter()
+        .flat_map(|c| c.points.iter().map(|p| p.0))
+        .collect();
+    xk.sort_by(f64::total_cmp);
+    xk.dedup();
+    let yk: Vec<f64> = (-3..6)
+        .flat_map(|e| [1.0, 2.0, 5.0].map(|m| m * 10f64.powi(e)))
+        .filter(|y| (y0..=y1).contains(y))
+        .collect();
     let root = SVGBackend::new(path, (900, 560)).into_drawing_area();
     let e = |e: DrawingAreaErrorKind<_>| format!("{path}: {e}");
     root.fill(&WHITE).map_err(e)?;
@@ -311,16 +348,36 @@ pub fn plot(path: &str, title: &str, x_label: &str, curves: &[Curve]) -> Result<
         .margin(16)
         .x_label_area_size(48)
         .y_label_area_size(64)
-        .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
+        .build_cartesian_2d(
+            (x0..x1).log_scale().with_key_points(xk),
+            (y0..y1).log_scale().with_key_points(yk),
+        )
         .map_err(e)?;
     chart
         .configure_mesh()
         .x_desc(x_label)
         .y_desc("ms / frame (median)")
-        .x_label_formatter(&|x| count(x.round() as usize))
+        .x_label_formatter(&|x| x_fmt(*x))
         .y_label_formatter(&|y| format!("{y}"))
         .draw()
         .map_err(e)?;
+    // A slope-1 guide through fixedgl's largest point: linear cost runs parallel to it.
+    if let Some(&(xr, yr)) = curves
+        .iter()
+        .find(|c| c.label.starts_with("fixedgl (drop-in"))
+        .and_then(|c| c.points.last())
+    {
+        let grey = RGBColor(150, 150, 150);
+        let (ga, gb) = (x0.max(y0 * xr / yr), x1.min(y1 * xr / yr));
+        let guide = [(ga, yr * ga / xr), (gb, yr * gb / xr)];
+        chart
+            .draw_series(DashedLineSeries::new(guide, 6, 4, grey.stroke_width(1)))
+            .map_err(e)?
+            .label("linear (∝ x) guide")
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], grey.stroke_width(1))
+            });
+    }
     for c in curves {
         let color = c.color;
         chart
@@ -394,7 +451,7 @@ mod tests {
         assert_eq!(lines.len(), 5);
         assert_eq!(
             lines[2],
-            "| 1 | scene 1 | 1024×1024 | 131.1k | 115 | 250 | 225 | 0.46× | identical (exact) |"
+            "| 1 | scene 1 | 1024×1024 | 131k | 115 | 250 | 225 | 0.46× | identical (exact) |"
         );
         assert!(lines[3].contains(
             "| 0.05× | **DIFFERS**: 5 coverage mismatches, max channel diff 9, 3 px > 1 LSB |"
@@ -459,6 +516,15 @@ mod tests {
         let res = vec![result("1", Some(100.0), 400.0, Some(bad))];
         let row = history_row(&RunInfo::default(), &res, &["1"]);
         assert!(row.ends_with("| 0.25× (differs) |"));
+    }
+
+    #[test]
+    fn counts() {
+        assert_eq!(count(968), "968");
+        assert_eq!(count(1058), "1.06k");
+        assert_eq!(count(131_072), "131k");
+        assert_eq!(count(1_000_000), "1.00M");
+        assert_eq!(count(4_193_408), "4.19M");
     }
 
     #[test]
