@@ -71,6 +71,11 @@ pub struct ClippedPolygon {
     /// Which vertices the clipper created (their window coordinates come from
     /// draw_pipe_clip.c's unfused C viewport transform).
     pub generated: [bool; MAX_CLIPPED_VERTICES],
+    /// Edge flag of the edge starting at each vertex (draw_pipe_clip.c `inEdges`).
+    pub edge: [bool; MAX_CLIPPED_VERTICES],
+    /// Per-vertex edge flag (`vertex_header::edgeflag`): false for a vertex where the
+    /// polygon leaves the view volume, so the edge along the clip plane is not drawn.
+    pub vertex_edge: [bool; MAX_CLIPPED_VERTICES],
 }
 
 impl ClippedPolygon {
@@ -98,6 +103,12 @@ impl ClippedPolygon {
 /// an unclipped triangle comes back as its three vertices unchanged. `nv` varyings are
 /// interpolated.
 pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
+    clip_triangle_edges(v, nv, [true; 3])
+}
+
+/// [`clip_triangle`] carrying edge flags (`edges[i]`: the edge from v[i] to v[i+1 mod 3])
+/// through the clipper as draw_pipe_clip.c does, for glPolygonMode.
+pub fn clip_triangle_edges(v: [&Vertex; 3], nv: usize, edges: [bool; 3]) -> Option<ClippedPolygon> {
     let masks = [
         clip_mask(&v[0].clip),
         clip_mask(&v[1].clip),
@@ -108,7 +119,10 @@ pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
         len: 3,
         clipped: false,
         generated: [false; MAX_CLIPPED_VERTICES],
+        edge: [true; MAX_CLIPPED_VERTICES],
+        vertex_edge: [true; MAX_CLIPPED_VERTICES],
     };
+    poly.edge[..3].copy_from_slice(&edges);
     poly.verts[0] = *v[0];
     poly.verts[1] = *v[1];
     poly.verts[2] = *v[2];
@@ -122,6 +136,8 @@ pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
     poly.clipped = true;
     let mut scratch = [Vertex::default(); MAX_CLIPPED_VERTICES + 1];
     let mut scratch_gen = [false; MAX_CLIPPED_VERTICES + 1];
+    let mut scratch_edge = [true; MAX_CLIPPED_VERTICES + 1];
+    let mut scratch_vedge = [true; MAX_CLIPPED_VERTICES + 1];
     for p in 0..6 {
         if any & (1 << p) == 0 {
             continue;
@@ -133,6 +149,7 @@ pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
         let mut out = 0usize;
         let mut prev = poly.verts[0];
         let mut prev_gen = poly.generated[0];
+        let (mut prev_edge, mut prev_vedge) = (poly.edge[0], poly.vertex_edge[0]);
         let mut dp_prev = plane_distance(&prev.clip, p);
         if !dp_prev.is_finite() {
             return None;
@@ -140,6 +157,7 @@ pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
         for i in 1..=n {
             let cur = poly.verts[i % n];
             let cur_gen = poly.generated[i % n];
+            let (cur_edge, cur_vedge) = (poly.edge[i % n], poly.vertex_edge[i % n]);
             let dp = plane_distance(&cur.clip, p);
             if !dp.is_finite() {
                 return None;
@@ -147,6 +165,8 @@ pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
             if dp_prev >= 0.0 {
                 scratch[out] = prev;
                 scratch_gen[out] = prev_gen;
+                scratch_edge[out] = prev_edge;
+                scratch_vedge[out] = prev_vedge;
                 out += 1;
             }
             if (dp_prev >= 0.0) != (dp >= 0.0) {
@@ -165,10 +185,16 @@ pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
                     lerp_vertex(inside, outside, d_in / (d_in - d_out), nv)
                 };
                 scratch_gen[out] = true;
+                // Going out: no edge along the frustum plane; coming in: the outside
+                // vertex's flag.
+                scratch_edge[out] = prev_edge;
+                scratch_vedge[out] = if dp < 0.0 { false } else { prev_vedge };
                 out += 1;
             }
             prev = cur;
             prev_gen = cur_gen;
+            prev_edge = cur_edge;
+            prev_vedge = cur_vedge;
             dp_prev = dp;
         }
         if out > MAX_CLIPPED_VERTICES {
@@ -176,6 +202,8 @@ pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
         }
         poly.verts[..out].copy_from_slice(&scratch[..out]);
         poly.generated[..out].copy_from_slice(&scratch_gen[..out]);
+        poly.edge[..out].copy_from_slice(&scratch_edge[..out]);
+        poly.vertex_edge[..out].copy_from_slice(&scratch_vedge[..out]);
         poly.len = out;
     }
     (poly.len >= 3).then_some(poly)

@@ -87,6 +87,17 @@ pub enum BlendFactor {
     SrcAlphaSaturate,
 }
 
+/// How polygons of one facing are rasterized (glPolygonMode, GL 2.1 §3.5.4).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum PolygonMode {
+    #[default]
+    Fill,
+    /// The polygon's flagged edges as lines (line width and rules apply).
+    Line,
+    /// The polygon's flagged vertices as points (point size and rules apply).
+    Point,
+}
+
 /// Window rectangle in GL window coordinates (origin bottom-left).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Rect {
@@ -121,6 +132,8 @@ pub struct RasterState {
     pub alpha_test: Option<(CompareFunc, f32)>,
     /// GL_CULL_FACE with glCullFace, or None.
     pub cull: Option<CullFace>,
+    /// glPolygonMode for (front, back) faces.
+    pub polygon_mode: [PolygonMode; 2],
     /// glFrontFace(GL_CCW).
     pub front_ccw: bool,
     /// glPointSize.
@@ -158,6 +171,7 @@ impl Default for RasterState {
             blend: None,
             alpha_test: None,
             cull: None,
+            polygon_mode: [PolygonMode::Fill; 2],
             front_ccw: true,
             point_size: 1.0,
             line_width: 1.0,

@@ -446,3 +446,116 @@ fn constant_colour_lines_and_points_keep_mesas_rounding() {
         check_prims(name, text, rgba, |_, _| {});
     }
 }
+
+/// tests/fixtures/mesa_polygon_mode.c: GL_TRIANGLES with glPolygonMode and glEdgeFlag.
+fn check_polygon_mode(
+    name: &str,
+    text: &str,
+    rgba: &[u8],
+    modes: [raster::PolygonMode; 2],
+    lw: f32,
+    ps: f32,
+    known: &[(usize, usize)],
+) {
+    let mut lines = text.lines();
+    let hdr: Vec<usize> = lines
+        .next()
+        .unwrap()
+        .split_whitespace()
+        .map(|t| t.parse().unwrap())
+        .collect();
+    let (w, h) = (hdr[0], hdr[1]);
+    let mut fb = Framebuffer::new(w, h, ColorFormat::Rgba8, 24, 8);
+    fb.clear(
+        &ClearRequest {
+            color: Some([0.0; 4]),
+            depth: Some(1.0),
+            stencil: Some(0),
+        },
+        None,
+        [true; 4],
+    );
+    let mut st = common::state(w as i32, h as i32);
+    st.polygon_mode = modes;
+    st.line_width = lw;
+    st.point_size = ps;
+    let mut n = 0;
+    for l in lines {
+        let f: Vec<f32> = l.split_whitespace().map(|t| t.parse().unwrap()).collect();
+        let mask = f[0] as u32;
+        let v: Vec<Vertex> = f[1..]
+            .chunks(8)
+            .map(|c| {
+                let mut v = Vertex {
+                    clip: [c[0], c[1], c[2], c[3]],
+                    ..Default::default()
+                };
+                v.var[..4].copy_from_slice(&c[4..8]);
+                v
+            })
+            .collect();
+        let edges = [mask & 1 != 0, mask & 2 != 0, mask & 4 != 0];
+        raster::triangle::draw_triangle_edges(
+            &mut fb,
+            &st,
+            &ColorShader,
+            [&v[0], &v[1], &v[2]],
+            edges,
+        );
+        n += 1;
+    }
+    assert_eq!(n, hdr[2]);
+    let bad = compare(name, &fb, rgba, None);
+    // `known`: pixels of a documented, not yet reproduced difference (see the test).
+    let unexpected: Vec<&String> = bad
+        .iter()
+        .filter(|m| {
+            !known
+                .iter()
+                .any(|(x, y)| m.contains(&format!(" at ({x},{y}):")))
+        })
+        .collect();
+    assert!(
+        unexpected.is_empty(),
+        "{} mismatches:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+    assert_eq!(
+        bad.len(),
+        known.len(),
+        "the known differences changed: {bad:?}"
+    );
+}
+
+#[test]
+fn polygon_mode_line_front_point_back_matches_mesa() {
+    use raster::PolygonMode::*;
+    check_polygon_mode(
+        "pm_line_point",
+        include_str!("fixtures/pm_line_point.prims"),
+        include_bytes!("fixtures/pm_line_point.rgba"),
+        [Line, Point],
+        1.0,
+        3.0,
+        &[],
+    );
+}
+
+#[test]
+fn polygon_mode_with_edge_flags_matches_mesa() {
+    use raster::PolygonMode::*;
+    check_polygon_mode(
+        "pm_edgeflags",
+        include_str!("fixtures/pm_edgeflags.prims"),
+        include_bytes!("fixtures/pm_edgeflags.rgba"),
+        [Point, Line],
+        2.0,
+        1.0,
+        // Known difference, not in the polygon-mode logic but in the line rules: a width-2
+        // line (75.5,36)→(81.5,55.5) whose two long sides both pass exactly through pixel
+        // centres on row 42. Mesa lights 77–78 for this direction and 76–77 for the reverse
+        // (a direct GL_LINES probe shows the same); fixedgl lights 76–77 for both.
+        &[(76, 42), (78, 42)],
+    );
+}
