@@ -106,3 +106,21 @@ fn default_scene_has_seven_lights_and_a_camera() {
     mats.dedup();
     assert!(mats.len() >= 6, "{} distinct materials", mats.len());
 }
+
+#[test]
+fn embedded_data_uri_buffer() {
+    assert_eq!(base64(b"Man"), "TWFu");
+    assert_eq!(base64(b"Ma"), "TWE=");
+    assert_eq!(base64(b"M"), "TQ==");
+    let dir = tmpdir("datauri");
+    let (mut doc, bin) = document(&[quad()], json!({}), vec![], json!({}));
+    doc["buffers"][0]["uri"] = json!(format!(
+        "data:application/octet-stream;base64,{}",
+        base64(&bin)
+    ));
+    let p = dir.join("embedded.gltf");
+    std::fs::write(&p, serde_json::to_vec(&doc).unwrap()).unwrap();
+    let s = scene::load_path(&p).unwrap();
+    assert_eq!(s.meshes[0].positions.len(), 4);
+    assert_eq!(s.meshes[0].normals.as_ref().unwrap()[3], [0.0, 0.0, 1.0]);
+}
