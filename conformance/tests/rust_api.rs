@@ -7,6 +7,8 @@
 
 #[path = "rust_api/geometry.rs"]
 mod geometry;
+#[path = "rust_api/glu.rs"]
+mod glu;
 #[path = "rust_api/harness.rs"]
 mod harness;
 #[path = "rust_api/lc.rs"]

@@ -718,3 +718,32 @@ fn fill_rule_half_integer_squares() {
     }
     c.finish();
 }
+
+#[test]
+fn persp_depth_linear() {
+    let mut c = begin("persp_depth_linear", 64, 64);
+    c.matrix_mode(GL_PROJECTION);
+    c.load_identity();
+    super::glu::perspective(&mut c, 60.0, 1.0, 1.0, 20.0);
+    c.matrix_mode(GL_MODELVIEW);
+    c.load_identity();
+    c.enable(GL_DEPTH_TEST);
+    c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    c.begin(GL_TRIANGLE_STRIP);
+    c.color_3f(1.0, 1.0, 1.0);
+    c.vertex_3f(-1.3, -1.0, -1.5);
+    c.color_3f(1.0, 1.0, 1.0);
+    c.vertex_3f(1.3, -1.0, -1.5);
+    c.color_3f(0.0, 0.0, 0.0);
+    c.vertex_3f(-1.3, -1.0, -15.0);
+    c.color_3f(0.0, 0.0, 0.0);
+    c.vertex_3f(1.3, -1.0, -15.0);
+    c.end();
+    for y in (1..32).step_by(3) {
+        let z = read_depth_uint(&mut c, 32, y);
+        let mut p = [0u8; 4];
+        c.read_pixels(32, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, &mut p);
+        c.print(format!("y {y:2}: depth 0x{z:08x} colour {}\n", p[0]));
+    }
+    c.finish();
+}

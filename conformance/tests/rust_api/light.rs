@@ -715,3 +715,20 @@ fn light_normal_byte() {
     }
     c.finish();
 }
+
+#[test]
+fn light_glu_sphere() {
+    let mut c = begin("light_glu_sphere", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.7, 0.5, 0.3, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.8, 0.8, 0.8, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 25.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, -2.0, 2.0, 1.0, 1.0);
+    // gluNewQuadric: client-side state only.
+    c.translate_f(0.0, 0.0, -3.0);
+    c.rotate_f(-70.0, 1.0, 0.0, 0.0);
+    super::glu::sphere(&mut c, 1.0, 20, 14);
+    c.finish();
+}

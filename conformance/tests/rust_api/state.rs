@@ -1,6 +1,7 @@
 //! Ports of the matrix, state-query and error cases (`conformance/cases/{matrix,query,errors}_*.c`;
 //! GL 2.1 §2.5 errors, §2.11.2 matrices, §6.2 state tables), compared mostly as text.
 
+use super::glu;
 use super::harness::{begin, g};
 use gl::*;
 
@@ -190,6 +191,84 @@ fn errors_stack_overflow_underflow() {
         c.get_integerv(DEPTHS[m], &mut d);
         c.print(format!("after pops depth {}\n", d[0]));
         c.errors("pops");
+    }
+    c.finish();
+}
+
+#[test]
+fn matrix_frustum_ortho() {
+    let mut c = begin("matrix_frustum_ortho", 64, 64);
+    c.matrix_mode(GL_PROJECTION);
+    c.load_identity();
+    c.frustum(-1.0, 2.0, -0.5, 1.5, 1.0, 11.0);
+    c.print_matrix("frustum", GL_PROJECTION_MATRIX);
+    c.load_identity();
+    c.ortho(-2.0, 6.0, -1.0, 3.0, -4.0, 12.0);
+    c.print_matrix("ortho", GL_PROJECTION_MATRIX);
+    c.load_identity();
+    glu::perspective(&mut c, 45.0, 1.5, 0.5, 50.0);
+    c.print_matrix("gluPerspective", GL_PROJECTION_MATRIX);
+    c.load_identity();
+    glu::ortho_2d(&mut c, 0.0, 64.0, 0.0, 64.0);
+    c.print_matrix("gluOrtho2D", GL_PROJECTION_MATRIX);
+    c.frustum(-1.0, 1.0, -1.0, 1.0, 0.0, 10.0);
+    c.errors("glFrustum near=0");
+    c.frustum(-1.0, -1.0, -1.0, 1.0, 1.0, 10.0);
+    c.errors("glFrustum left=right");
+    c.ortho(0.0, 1.0, 2.0, 2.0, 0.0, 1.0);
+    c.errors("glOrtho bottom=top");
+    c.load_identity();
+    c.frustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0);
+    c.matrix_mode(GL_MODELVIEW);
+    c.begin(GL_TRIANGLES);
+    c.color_3f(1.0, 0.0, 0.0);
+    c.vertex_3f(-1.0, -1.0, -2.0);
+    c.color_3f(0.0, 1.0, 0.0);
+    c.vertex_3f(1.5, -1.0, -4.0);
+    c.color_3f(0.0, 0.0, 1.0);
+    c.vertex_3f(0.0, 2.0, -6.0);
+    c.end();
+    c.finish();
+}
+
+#[test]
+fn query_matrices_after_transforms() {
+    let mut c = begin("query_matrices_after_transforms", 64, 64);
+    c.matrix_mode(GL_PROJECTION);
+    glu::perspective(&mut c, 50.0, 1.0, 0.5, 20.0);
+    c.print_matrix("projection", GL_PROJECTION_MATRIX);
+    c.matrix_mode(GL_MODELVIEW);
+    glu::look_at(&mut c, 2.0, 3.0, 6.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+    c.print_matrix("view", GL_MODELVIEW_MATRIX);
+    c.translate_f(0.5, -0.25, 0.1);
+    c.rotate_f(33.0, 0.2, 1.0, 0.1);
+    c.scale_f(1.5, 0.75, 1.0);
+    c.print_matrix("view*model", GL_MODELVIEW_MATRIX);
+    c.enable(GL_DEPTH_TEST);
+    c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const COL: [[f32; 3]; 6] = [
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [1.0, 1.0, 0.0],
+        [0.0, 1.0, 1.0],
+        [1.0, 0.0, 1.0],
+    ];
+    for (f, col) in COL.iter().enumerate() {
+        let ax = f / 2;
+        let s: f32 = if f & 1 != 0 { 1.0 } else { -1.0 };
+        c.color_3fv(col);
+        c.begin(GL_QUADS);
+        for k in 0..4 {
+            let u: f32 = if k == 1 || k == 2 { 1.0 } else { -1.0 };
+            let v: f32 = if k >= 2 { 1.0 } else { -1.0 };
+            let mut p = [0f32; 3];
+            p[ax] = s;
+            p[(ax + 1) % 3] = u * s;
+            p[(ax + 2) % 3] = v;
+            c.vertex_3fv(&p);
+        }
+        c.end();
     }
     c.finish();
 }
