@@ -146,3 +146,31 @@ pub fn save(ctx: &mut gl::Context, name: &str) {
     ctx.save_png(&p).expect("write PNG");
     println!("wrote {}", p.display());
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sphere_is_closed_outward_and_unit() {
+        let s = Sphere::new(0.5, 10, 10);
+        assert_eq!(s.positions.len(), 11 * 11 * 3);
+        assert_eq!(s.indices.len(), 10 * 10 * 6);
+        let p = |i: u32| Vec3::from_slice(&s.positions[3 * i as usize..3 * i as usize + 3]);
+        for n in s.normals.chunks(3) {
+            assert!((Vec3::from_slice(n).length() - 1.0).abs() < 1e-6);
+        }
+        let mut outward = 0;
+        for t in s.indices.chunks(3) {
+            let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
+            let n = (b - a).cross(c - a);
+            // Pole triangles are degenerate (two vertices coincide); all others face outward
+            // when counter-clockwise.
+            if n.length() > 1e-7 {
+                assert!(n.dot(a + b + c) > 0.0, "inward triangle {t:?}");
+                outward += 1;
+            }
+        }
+        assert_eq!(outward, 10 * 10 * 2 - 2 * 10);
+    }
+}
