@@ -169,8 +169,11 @@ pub fn line_parallelogram(
         if dy > 0.0 {
             // v2 is above v1 (y down): swap. bottom_edge_rule is set.
             (ax, ay, bx, by) = (x2, y2, x1, y1);
+            // Mesa 22.3 (observed): an end exactly on a pixel centre row counts as drawn
+            // (`<=`), which the newer source's bottom_edge_rule branch writes as `<`. The probe
+            // line (75.5,36)→(81.5,55.5) width 2 needs this (tests/mesa_fixture.rs).
             let will_draw_start = y1diff >= 0.0;
-            let will_draw_end = y2diff < 0.0;
+            let will_draw_end = y2diff <= 0.0;
             if will_draw_start != draw_start {
                 y_offset_end = -y1diff + 0.5;
                 x_offset_end = y_offset_end * dxdy;

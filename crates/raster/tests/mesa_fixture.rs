@@ -552,10 +552,53 @@ fn polygon_mode_with_edge_flags_matches_mesa() {
         [Point, Line],
         2.0,
         1.0,
-        // Known difference, not in the polygon-mode logic but in the line rules: a width-2
-        // line (75.5,36)→(81.5,55.5) whose two long sides both pass exactly through pixel
-        // centres on row 42. Mesa lights 77–78 for this direction and 76–77 for the reverse
-        // (a direct GL_LINES probe shows the same); fixedgl lights 76–77 for both.
-        &[(76, 42), (78, 42)],
+        &[],
     );
+}
+
+#[test]
+fn lines_on_half_integer_grids_match_mesa() {
+    // Every end point on an integer or half-integer: ties on the long sides of wide lines.
+    check_prims(
+        "lines_ties",
+        include_str!("fixtures/lines_ties.prims"),
+        include_bytes!("fixtures/lines_ties.rgba"),
+        |_, _| {},
+    );
+}
+
+#[test]
+fn perspective_lines_on_half_integer_grids_match_mesa_but_two_pixels() {
+    // Known difference, not reproduced: a width-1.5 (drawn 2) line from about (9, 90) to
+    // (13.5, 88.5) whose perspective-divided end points land a few ulp off the grid; Mesa
+    // lights (10,90) where fixedgl lights (10,88). Everything else must match exactly.
+    let (w, h, _, prims) = parse_prims(include_str!("fixtures/lines_ties_persp.prims"));
+    let mut fb = Framebuffer::new(w, h, ColorFormat::Rgba8, 24, 8);
+    fb.clear(
+        &ClearRequest {
+            color: Some([0.0; 4]),
+            depth: Some(1.0),
+            stencil: Some(0),
+        },
+        None,
+        [true; 4],
+    );
+    let mut st = common::state(w as i32, h as i32);
+    for (size, v) in &prims {
+        st.line_width = *size;
+        raster::draw_line(&mut fb, &st, &ColorShader, [&v[0], &v[1]]);
+    }
+    let bad = compare(
+        "lines_ties_persp",
+        &fb,
+        include_bytes!("fixtures/lines_ties_persp.rgba"),
+        None,
+    );
+    let known = [" at (10,88):", " at (10,90):"];
+    assert!(
+        bad.iter().all(|m| known.iter().any(|k| m.contains(k))),
+        "{}",
+        bad.join("\n")
+    );
+    assert_eq!(bad.len(), 2, "the known difference changed: {bad:?}");
 }
