@@ -57,15 +57,7 @@ pub fn prepare(scene: &Scene, opts: &RenderOptions) -> Result<Plan> {
         }
         (None, None) => camera::frame(b, aspect),
     };
-    let scene_lights = if scene.lights.is_empty()
-        && opts.lights.iter().all(|l| l.replace.is_some())
-        && !opts.lights.is_empty()
-    {
-        Vec::new()
-    } else {
-        scene.lights.clone()
-    };
-    let (mut lights, warning) = light::combine(scene_lights, &opts.lights)?;
+    let (mut lights, warning) = light::combine(scene.lights.clone(), &opts.lights)?;
     if lights.is_empty() {
         lights.push(GlLight::gl_default_light0());
     }
