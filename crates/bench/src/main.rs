@@ -29,10 +29,12 @@ struct Options {
     write: bool,
     rounds: Option<usize>,
     build_dropin: bool,
+    mesa: String,
 }
 
-const USAGE: &str = "usage: cargo run --release -p bench -- [--quick] [--scene ID] [--no-write] [--rounds N] [--no-dropin-build]\n\
-  --scene ID   1, 2, 3, 4, 5, 6 (6a+6b), 6a, 6b, 7 (both sweeps), 7t or 7r; implies --no-write";
+const USAGE: &str = "usage: cargo run --release -p bench -- [--quick] [--scene ID] [--no-write] [--rounds N] [--no-dropin-build] [--mesa PATH]\n\
+  --scene ID   1, 2, 3, 4, 5, 6 (6a+6b), 6a, 6b, 7 (both sweeps), 7t or 7r; implies --no-write\n\
+  --mesa PATH  Mesa's libOSMesa.so.8 (default /usr/lib/x86_64-linux-gnu/libOSMesa.so.8)";
 
 fn parse_args(args: &[String]) -> Result<Options, String> {
     let mut o = Options {
@@ -41,6 +43,7 @@ fn parse_args(args: &[String]) -> Result<Options, String> {
         write: true,
         rounds: None,
         build_dropin: true,
+        mesa: MESA_PATH.into(),
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -61,6 +64,7 @@ fn parse_args(args: &[String]) -> Result<Options, String> {
                     .ok_or("--rounds needs a positive number")?;
                 o.rounds = Some(n);
             }
+            "--mesa" => o.mesa = it.next().ok_or("--mesa needs a path")?.clone(),
             "-h" | "--help" => return Err(USAGE.into()),
             other => return Err(format!("unknown argument {other}\n{USAGE}")),
         }
@@ -69,7 +73,8 @@ fn parse_args(args: &[String]) -> Result<Options, String> {
 }
 
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+    let r = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    r.canonicalize().unwrap_or(r)
 }
 
 fn target_dir() -> PathBuf {
@@ -291,10 +296,13 @@ fn run(o: Options) -> Result<(), String> {
         }
     }
     let fixedgl = ffi::Implementation::open(&dropin.to_string_lossy())?;
-    let mesa = if Path::new(MESA_PATH).exists() {
-        Some(ffi::Implementation::open(MESA_PATH)?)
+    let mesa = if Path::new(&o.mesa).exists() {
+        Some(ffi::Implementation::open(&o.mesa)?)
     } else {
-        eprintln!("WARNING: {MESA_PATH} not found: reporting fixedgl alone, no image checks");
+        eprintln!(
+            "WARNING: {} not found: reporting fixedgl alone, no image checks",
+            o.mesa
+        );
         None
     };
     let impls = Impls { mesa, fixedgl };
@@ -468,6 +476,9 @@ mod tests {
         assert_eq!(o.scene.as_deref(), Some("6a"));
         let o = parse_args(&args(&["--no-write", "--rounds", "5"])).unwrap();
         assert!(!o.write && o.rounds == Some(5) && o.build_dropin);
+        assert_eq!(o.mesa, MESA_PATH);
+        let o = parse_args(&args(&["--mesa", "/x/libOSMesa.so.8"])).unwrap();
+        assert_eq!(o.mesa, "/x/libOSMesa.so.8");
         assert!(parse_args(&args(&["--rounds", "0"])).is_err());
         assert!(parse_args(&args(&["--bogus"])).is_err());
         assert!(parse_args(&args(&["--scene"])).is_err());
