@@ -48,7 +48,8 @@ struct RenderArgs {
     #[arg(long, value_name = "MODE")]
     shade: Option<String>,
 
-    /// Image size in pixels. Example: --size 1920x1080 [default: 800x600]
+    /// Image size in pixels. Example: --size 1920x1080 [default: 800x600, or 800 wide at the
+    /// aspect ratio of the scene's camera]
     #[arg(long, value_name = "WxH")]
     size: Option<String>,
 
@@ -162,6 +163,13 @@ fn run_render(a: RenderArgs) -> Result<()> {
     };
     if scene.meshes.is_empty() {
         eprintln!("warning: the scene has no meshes; the image will be empty");
+    }
+    let mut opts = opts;
+    if let (None, None, Some(r)) = (&a.size, &opts.camera, scene.camera_aspect) {
+        // No --size: 800 pixels wide at the scene camera's aspect ratio.
+        if r.is_finite() && (0.05..=20.0).contains(&r) {
+            opts.height = ((opts.width as f32 / r).round() as u32).clamp(1, options::MAX_SIZE);
+        }
     }
     let plan = render::prepare(&scene, &opts)?;
     if let Some(w) = &plan.warning {

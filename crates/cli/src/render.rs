@@ -279,6 +279,7 @@ mod tests {
                 colors: None,
             }],
             camera: None,
+            camera_aspect: None,
             lights: vec![],
             bounds,
         }

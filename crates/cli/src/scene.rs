@@ -51,6 +51,8 @@ pub struct Scene {
     pub meshes: Vec<Mesh>,
     /// The first camera met walking the scene (depth first, in node order).
     pub camera: Option<Camera>,
+    /// That camera's width/height: perspective `aspectRatio`, orthographic `xmag / ymag`.
+    pub camera_aspect: Option<f32>,
     /// glTF lights, in the order the walk meets them.
     pub lights: Vec<GlLight>,
     /// World-space bounds of every mesh.
@@ -116,6 +118,7 @@ pub fn load_bytes(bytes: &[u8], base: Option<&Path>) -> Result<Scene> {
     let mut scene = Scene {
         meshes: Vec::new(),
         camera: None,
+        camera_aspect: None,
         lights: Vec::new(),
         bounds: Bounds::empty(),
     };
@@ -149,16 +152,22 @@ fn walk(
     }
     if let (None, Some(cam)) = (&scene.camera, node.camera()) {
         let projection = match cam.projection() {
-            gltf::camera::Projection::Perspective(p) => Projection::Perspective {
-                yfov: p.yfov(),
-                znear: p.znear(),
-                zfar: p.zfar().unwrap_or(f32::INFINITY),
-            },
-            gltf::camera::Projection::Orthographic(o) => Projection::Orthographic {
-                ymag: o.ymag(),
-                znear: o.znear(),
-                zfar: o.zfar(),
-            },
+            gltf::camera::Projection::Perspective(p) => {
+                scene.camera_aspect = p.aspect_ratio();
+                Projection::Perspective {
+                    yfov: p.yfov(),
+                    znear: p.znear(),
+                    zfar: p.zfar().unwrap_or(f32::INFINITY),
+                }
+            }
+            gltf::camera::Projection::Orthographic(o) => {
+                scene.camera_aspect = Some(o.xmag() / o.ymag());
+                Projection::Orthographic {
+                    ymag: o.ymag(),
+                    znear: o.znear(),
+                    zfar: o.zfar(),
+                }
+            }
         };
         scene.camera = Some(Camera {
             view: world.inverse(),

@@ -370,6 +370,13 @@ fn glb_file_and_orthographic_camera() {
         "orthographic": {"xmag": 2.0, "ymag": 2.0, "znear": 1.0, "zfar": 10.0}}]});
     let (doc, bin) = document(&[quad()], json!({}), cam, extra);
     let scene = write(&dir, &doc, &bin);
+    // Without --size the image takes the camera's aspect (xmag / ymag = 1): 800×800.
+    let (o, out) = render(&dir, &scene, &[]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(
+        image::open(&out).unwrap().to_rgba8().dimensions(),
+        (800, 800)
+    );
     let (o, out) = render(&dir, &scene, &["--size", "32x32", "--background", "0,0,1"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let img = image::open(&out).unwrap().to_rgba8();
