@@ -155,7 +155,7 @@ fn frame_path(out: &Path, i: u32, n: u32) -> PathBuf {
 }
 
 fn run_render(a: RenderArgs) -> Result<()> {
-    let opts = build_options(&a)?;
+    let mut opts = build_options(&a)?;
     let scene = match &a.scene {
         Some(p) => scene::load_path(p)?,
         None => scene::load_bytes(fixedgl::DEFAULT_SCENE, None)
@@ -164,7 +164,6 @@ fn run_render(a: RenderArgs) -> Result<()> {
     if scene.meshes.is_empty() {
         eprintln!("warning: the scene has no meshes; the image will be empty");
     }
-    let mut opts = opts;
     if let (None, None, Some(r)) = (&a.size, &opts.camera, scene.camera_aspect) {
         // No --size: 800 pixels wide at the scene camera's aspect ratio.
         if r.is_finite() && (0.05..=20.0).contains(&r) {
