@@ -147,7 +147,6 @@ impl Drop for OsMesaGl {
             (self.imp.f.make_current)(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0);
             (self.imp.f.destroy_context)(self.ctx);
         }
-        let _ = (&self.buffer, &self.imp.lib);
     }
 }
 

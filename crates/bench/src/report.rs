@@ -19,7 +19,8 @@ Side-by-side timing of fixedgl and Mesa 22.3.6 llvmpipe on the fixed-function wo
 (`cargo xtask dropin`, a no-op when up to date), loads Mesa's `/usr/lib/x86_64-linux-gnu/libOSMesa.so.8` and
 `target/dropin/libOSMesa.so.8` into one process with dlopen (RTLD_LOCAL | RTLD_NOW, every entry point resolved
 per library) and draws identical scenes through both: the same GL calls with the same float values, computed once.
-The *Rust API* column is the same scene drawn through `gl::Context` directly, without the C ABI.
+The *fixedgl* column is the drop-in driven through its C ABI exactly as Mesa is; the *Rust API* column is the
+same scene drawn through `gl::Context` directly.
 
 How it measures: per scene, one warm-up frame each (llvmpipe compiles its shaders there), then the image check,
 then rounds of Mesa, fixedgl drop-in, Rust API in turn (A B C A B C …), each a batch of frames lasting at least

@@ -34,6 +34,8 @@ pub struct ImageDiff {
     pub coverage_mismatch: usize,
     /// Largest channel difference over pixels covered in both.
     pub max_diff: u8,
+    /// Pixels covered in both whose largest channel difference is exactly 1 LSB.
+    pub off_by_1lsb: usize,
     /// Pixels covered in both with a channel more than 1 LSB apart.
     pub over_1lsb: usize,
 }
@@ -50,7 +52,10 @@ impl ImageDiff {
             if self.max_diff == 0 {
                 "identical (exact)".into()
             } else {
-                "identical (≤1 LSB)".into()
+                format!(
+                    "identical (coverage equal; {} px 1 LSB off)",
+                    self.off_by_1lsb
+                )
             }
         } else {
             format!(
@@ -82,6 +87,7 @@ pub fn compare(reference: &[u8], test: &[u8]) -> ImageDiff {
                 .max()
                 .unwrap_or(0);
             d.max_diff = d.max_diff.max(m);
+            d.off_by_1lsb += (m == 1) as usize;
             d.over_1lsb += (m > 1) as usize;
         }
     }
@@ -123,8 +129,8 @@ mod tests {
         let b = px(&[[0, 0, 0, 0], [11, 20, 29, 255], [5, 5, 5, 255]]);
         let d = compare(&a, &b);
         assert!(d.identical());
-        assert_eq!(d.max_diff, 1);
-        assert_eq!(d.summary(), "identical (≤1 LSB)");
+        assert_eq!((d.max_diff, d.off_by_1lsb), (1, 1));
+        assert_eq!(d.summary(), "identical (coverage equal; 1 px 1 LSB off)");
     }
 
     #[test]
