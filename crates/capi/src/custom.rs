@@ -42,6 +42,9 @@ pub unsafe fn glGetError() -> GLenum {
 /// Begin/End the core records GL_INVALID_OPERATION and nothing is written, as in Mesa.
 fn flush(c: &mut OsContext, finish: bool) -> Result<(), GLenum> {
     let g = c.core()?;
+    if g.in_primitive() {
+        return Err(GL_INVALID_OPERATION);
+    }
     let prior = g.get_error();
     if finish {
         g.finish();
@@ -384,18 +387,11 @@ pub unsafe fn glReadPixels(
 /// Vertex2f(x1,y1), (x2,y1), (x2,y2), (x1,y2), End, which decides the llvmpipe quad split.
 pub fn rect(c: &mut OsContext, x1: f32, y1: f32, x2: f32, y2: f32) -> Result<(), GLenum> {
     let g = c.core()?;
-    // Inside Begin/End glBegin records GL_INVALID_OPERATION and starts nothing: read the core's
-    // error flag around it so the vertices are not added to the caller's primitive.
-    let prior = g.get_error();
+    // Inside Begin/End glRect is GL_INVALID_OPERATION and adds nothing to the caller's primitive.
+    if g.in_primitive() {
+        return Err(GL_INVALID_OPERATION);
+    }
     g.begin(GL_QUADS);
-    let e = g.get_error();
-    if prior != GL_NO_ERROR {
-        c.record_error(prior);
-    }
-    if e != GL_NO_ERROR {
-        return Err(e);
-    }
-    let g = c.core()?;
     g.vertex_2f(x1, y1);
     g.vertex_2f(x2, y1);
     g.vertex_2f(x2, y2);
@@ -477,6 +473,29 @@ pub unsafe fn glCallLists(n: GLsizei, type_: GLenum, lists: *const c_void) {
         // SAFETY: the caller passes `n` names of `type_`; non-null checked above.
         let bytes = unsafe { std::slice::from_raw_parts(lists as *const u8, n as usize * size) };
         c.core()?.call_lists(n, type_, bytes);
+        Ok(())
+    })
+}
+
+pub unsafe fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) {
+    call("glInterleavedArrays", |c| {
+        let core = c.core()?;
+        core.interleaved_arrays(format, stride, ArraySource::Client(pointer as usize));
+        // Mirror the arrays the core set (pointer, type, size, stride, enable) for draws.
+        let a = core.client_arrays().clone();
+        let mirror = |m: &mut ClientArray, p: &gl::arrays::ArrayPointer| {
+            *m = ClientArray {
+                enabled: p.enabled,
+                addr: p.source.address(),
+                size: p.size,
+                ty: p.ty,
+                stride: p.stride,
+            };
+        };
+        mirror(&mut c.vertex, &a.vertex);
+        mirror(&mut c.normal, &a.normal);
+        mirror(&mut c.color, &a.color);
+        mirror(&mut c.secondary_color, &a.secondary_color);
         Ok(())
     })
 }
