@@ -78,7 +78,8 @@ gl_table! {
 /// One dlopen'ed libOSMesa.so.8.
 #[derive(Clone)]
 pub struct Implementation {
-    lib: Rc<Library>,
+    /// Keeps the library loaded while its function pointers are in use.
+    _lib: Rc<Library>,
     f: Table,
 }
 
@@ -91,7 +92,7 @@ impl Implementation {
             .map_err(|e| format!("dlopen {path}: {e}"))?;
         let f = Table::load(&lib)?;
         Ok(Implementation {
-            lib: Rc::new(lib),
+            _lib: Rc::new(lib),
             f,
         })
     }
@@ -120,7 +121,7 @@ impl Implementation {
         let g = OsMesaGl {
             imp: self.clone(),
             ctx,
-            buffer,
+            _buffer: buffer,
             arrays: Vec::new(),
         };
         if ok == 0 {
@@ -134,7 +135,8 @@ impl Implementation {
 pub struct OsMesaGl {
     imp: Implementation,
     ctx: OsMesaContext,
-    buffer: Vec<u8>,
+    /// The colour buffer OSMesa renders into (owned here, read through glReadPixels).
+    _buffer: Vec<u8>,
     /// Client arrays handed to gl*Pointer, kept alive while the context may read them.
     arrays: Vec<Arc<[f32]>>,
 }
