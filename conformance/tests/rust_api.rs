@@ -17,5 +17,7 @@ mod lc;
 mod light;
 #[path = "rust_api/phong.rs"]
 mod phong;
+#[path = "rust_api/pitfall.rs"]
+mod pitfall;
 #[path = "rust_api/state.rs"]
 mod state;

@@ -160,6 +160,16 @@ pub fn inverse(m: &[f64; 16]) -> [f64; 16] {
 }
 
 impl Grid {
+    /// The grid variables set directly (as pitfall_15 does), with lc_mvinv still the identity.
+    pub fn new(cols: i32, rows: i32, cs: i32) -> Grid {
+        Grid {
+            cols,
+            rows,
+            cs,
+            mvinv: IDENTITY,
+        }
+    }
+
     /// lc_prepare: reads the modelview (a glGet) and keeps its inverse.
     pub fn prepare(&mut self, c: &mut Case) {
         let mut m = [0f64; 16];
