@@ -30,11 +30,13 @@ struct Options {
     rounds: Option<usize>,
     build_dropin: bool,
     mesa: String,
+    save_images: Option<PathBuf>,
 }
 
-const USAGE: &str = "usage: cargo run --release -p bench -- [--quick] [--scene ID] [--no-write] [--rounds N] [--no-dropin-build] [--mesa PATH]\n\
+const USAGE: &str = "usage: cargo run --release -p bench -- [--quick] [--scene ID] [--no-write] [--rounds N] [--no-dropin-build] [--mesa PATH] [--save-images DIR]\n\
   --scene ID   1, 2, 3, 4, 5, 6 (6a+6b), 6a, 6b, 7 (both sweeps), 7t or 7r; implies --no-write\n\
-  --mesa PATH  Mesa's libOSMesa.so.8 (default /usr/lib/x86_64-linux-gnu/libOSMesa.so.8)";
+  --mesa PATH  Mesa's libOSMesa.so.8 (default /usr/lib/x86_64-linux-gnu/libOSMesa.so.8)\n\
+  --save-images DIR  write each scene's checked read-backs as PNG (scene-ID-WxH-{mesa,fixedgl,rust}.png)";
 
 fn parse_args(args: &[String]) -> Result<Options, String> {
     let mut o = Options {
@@ -44,6 +46,7 @@ fn parse_args(args: &[String]) -> Result<Options, String> {
         rounds: None,
         build_dropin: true,
         mesa: MESA_PATH.into(),
+        save_images: None,
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -65,6 +68,9 @@ fn parse_args(args: &[String]) -> Result<Options, String> {
                 o.rounds = Some(n);
             }
             "--mesa" => o.mesa = it.next().ok_or("--mesa needs a path")?.clone(),
+            "--save-images" => {
+                o.save_images = Some(it.next().ok_or("--save-images needs a directory")?.into())
+            }
             "-h" | "--help" => return Err(USAGE.into()),
             other => return Err(format!("unknown argument {other}\n{USAGE}")),
         }
@@ -157,6 +163,7 @@ struct Impls {
 fn run_scene(
     s: &Scene,
     impls: &Impls,
+    save: Option<&Path>,
     rounds: usize,
     budget_s: f64,
     notes: &mut Vec<String>,
@@ -185,17 +192,27 @@ fn run_scene(
 
     let fixed_img = t.fixedgl.read_rgba(w, h);
     let rust_img = t.rust.read_rgba(w, h);
-    let (check, rust_check) = match t.mesa.as_mut() {
-        Some(g) => {
-            let mesa_img = g.read_rgba(w, h);
-            (
-                Some(stats::compare(&mesa_img, &fixed_img)),
-                Some(stats::compare(&mesa_img, &rust_img)),
-            )
+    let mesa_img = t.mesa.as_mut().map(|g| g.read_rgba(w, h));
+    if let Some(dir) = save {
+        let name = |who: &str| dir.join(format!("scene-{}-{w}x{h}-{who}.png", s.id));
+        save_png(&name("fixedgl"), w, h, &fixed_img)?;
+        save_png(&name("rust"), w, h, &rust_img)?;
+        if let Some(m) = &mesa_img {
+            save_png(&name("mesa"), w, h, m)?;
         }
+    }
+    let (check, rust_check) = match mesa_img {
+        Some(mesa_img) => (
+            Some(stats::compare(&mesa_img, &fixed_img)),
+            Some(stats::compare(&mesa_img, &rust_img)),
+        ),
         None => (None, None),
     };
     let rust_vs_dropin = stats::compare(&fixed_img, &rust_img);
+    let covered = check.map_or(rust_vs_dropin.covered_ref, |c| c.covered_ref);
+    if covered == 0 {
+        errors.push("empty image: the scene drew nothing".into());
+    }
     drop((fixed_img, rust_img));
     for (who, c) in [("fixedgl", &check), ("Rust API", &rust_check)] {
         if let Some(d) = c {
@@ -258,6 +275,18 @@ fn run_scene(
         rust_check,
         errors,
     })
+}
+
+/// Writes a bottom-row-first RGBA8 read-back as a (top-row-first) PNG.
+fn save_png(path: &Path, w: usize, h: usize, rgba: &[u8]) -> Result<(), String> {
+    let mut flipped = Vec::with_capacity(rgba.len());
+    for row in rgba.chunks_exact(w * 4).rev() {
+        flipped.extend_from_slice(row);
+    }
+    let img = image::RgbaImage::from_raw(w as u32, h as u32, flipped)
+        .ok_or_else(|| format!("{}: bad image size", path.display()))?;
+    img.save(path)
+        .map_err(|e| format!("{}: {e}", path.display()))
 }
 
 fn print_result(r: &SceneResult) {
@@ -368,7 +397,14 @@ fn run(o: Options) -> Result<(), String> {
         |list: Vec<Scene>, notes: &mut Vec<String>| -> Result<Vec<SceneResult>, String> {
             let mut out = Vec::new();
             for s in list.iter().filter(|s| selected(&s.id, &o.scene)) {
-                let r = run_scene(s, &impls, info.rounds, budget_s, notes)?;
+                let r = run_scene(
+                    s,
+                    &impls,
+                    o.save_images.as_deref(),
+                    info.rounds,
+                    budget_s,
+                    notes,
+                )?;
                 print_result(&r);
                 out.push(r);
             }

@@ -38,7 +38,8 @@ glDrawElements. The torus, fill and tiny-triangle scenes use two lights, two lig
 
 Options: `--quick` (3 rounds, smaller sweeps, about 2 minutes), `--scene ID` (one scene: `1` … `5`, `6`, `6a`,
 `6b`, `7`, `7t`, `7r`; prints only), `--no-write` (leave docs/ alone), `--rounds N`, `--no-dropin-build`,
-`--mesa PATH` (another Mesa libOSMesa.so.8; a missing one gives a fixedgl-only report).
+`--mesa PATH` (another Mesa libOSMesa.so.8; a missing one gives a fixedgl-only report), `--save-images DIR`
+(the checked read-backs as PNG, to look at a difference).
 ";
 
 /// Facts about the run printed in the report.
