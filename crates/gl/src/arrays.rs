@@ -531,3 +531,101 @@ impl Context {
         self.vertex_4f(p.x, p.y, p.z, p.w);
     }
 }
+
+/// Layout of one glInterleavedArrays format (table 2.5): (texcoord size, colour size and
+/// type, normal, vertex size) with byte offsets and the element size.
+struct Interleaved {
+    tc: i32,
+    color: Option<(i32, GLenum)>,
+    normal: bool,
+    vertex: i32,
+    offsets: [usize; 4],
+    size: usize,
+}
+
+fn interleaved_layout(format: GLenum) -> Option<Interleaved> {
+    let f = 4usize;
+    let c4ub = 4usize;
+    let l = |tc: i32, color: Option<(i32, GLenum)>, normal: bool, vertex: i32| {
+        let tc_b = tc as usize * f;
+        let col_b = match color {
+            Some((_, GL_UNSIGNED_BYTE)) => c4ub,
+            Some((n, _)) => n as usize * f,
+            None => 0,
+        };
+        let n_b = if normal { 3 * f } else { 0 };
+        let offsets = [0, tc_b, tc_b + col_b, tc_b + col_b + n_b];
+        Interleaved { tc, color, normal, vertex, offsets, size: offsets[3] + vertex as usize * f }
+    };
+    Some(match format {
+        GL_V2F => l(0, None, false, 2),
+        GL_V3F => l(0, None, false, 3),
+        GL_C4UB_V2F => l(0, Some((4, GL_UNSIGNED_BYTE)), false, 2),
+        GL_C4UB_V3F => l(0, Some((4, GL_UNSIGNED_BYTE)), false, 3),
+        GL_C3F_V3F => l(0, Some((3, GL_FLOAT)), false, 3),
+        GL_N3F_V3F => l(0, None, true, 3),
+        GL_C4F_N3F_V3F => l(0, Some((4, GL_FLOAT)), true, 3),
+        GL_T2F_V3F => l(2, None, false, 3),
+        GL_T4F_V4F => l(4, None, false, 4),
+        GL_T2F_C4UB_V3F => l(2, Some((4, GL_UNSIGNED_BYTE)), false, 3),
+        GL_T2F_C3F_V3F => l(2, Some((3, GL_FLOAT)), false, 3),
+        GL_T2F_N3F_V3F => l(2, None, true, 3),
+        GL_T2F_C4F_N3F_V3F => l(2, Some((4, GL_FLOAT)), true, 3),
+        GL_T4F_C4F_N3F_V4F => l(4, Some((4, GL_FLOAT)), true, 4),
+        _ => return None,
+    })
+}
+
+impl Context {
+    /// The vertex-array client state (pointers, types, strides, enables).
+    pub fn client_arrays(&self) -> &ClientArrays {
+        &self.arrays
+    }
+
+    /// glInterleavedArrays (§2.8): sets and enables the arrays of one of the 14 formats in
+    /// one buffer, disabling the others. (Texture coordinates are recorded, not rendered.)
+    pub fn interleaved_arrays(&mut self, format: GLenum, stride: GLsizei, src: ArraySource) {
+        if self.in_begin_end() {
+            return;
+        }
+        if stride < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        let Some(l) = interleaved_layout(format) else {
+            return self.set_error(GL_INVALID_ENUM);
+        };
+        let stride = if stride == 0 { l.size as GLsizei } else { stride };
+        let at = |off: usize| match &src {
+            ArraySource::Client(a) => ArraySource::Client(a + off),
+            ArraySource::Owned(b) => ArraySource::Owned(b.get(off..).unwrap_or(&[]).into()),
+            ArraySource::None => ArraySource::None,
+        };
+        let mk = |size: i32, ty: GLenum, off: usize| ArrayPointer {
+            enabled: true,
+            size,
+            ty,
+            stride,
+            source: at(off),
+        };
+        let a = &mut self.arrays;
+        a.edge_flag.enabled = false;
+        a.index.enabled = false;
+        a.fog_coord.enabled = false;
+        a.secondary_color.enabled = false;
+        if l.tc > 0 {
+            a.tex_coord = mk(l.tc, GL_FLOAT, l.offsets[0]);
+        } else {
+            a.tex_coord.enabled = false;
+        }
+        match l.color {
+            Some((n, ty)) => a.color = mk(n, ty, l.offsets[1]),
+            None => a.color.enabled = false,
+        }
+        if l.normal {
+            a.normal = mk(3, GL_FLOAT, l.offsets[2]);
+        } else {
+            a.normal.enabled = false;
+        }
+        a.vertex = mk(l.vertex, GL_FLOAT, l.offsets[3]);
+    }
+}

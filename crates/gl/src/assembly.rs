@@ -150,6 +150,11 @@ impl Context {
                 GL_BACK => raster::CullFace::Back,
                 _ => raster::CullFace::FrontAndBack,
             }),
+            polygon_mode: r.polygon_mode.map(|m| match m {
+                GL_POINT => raster::PolygonMode::Point,
+                GL_LINE => raster::PolygonMode::Line,
+                _ => raster::PolygonMode::Fill,
+            }),
             front_ccw: r.front_face == GL_CCW,
             point_size: r.point_size,
             line_width: r.line_width,
@@ -166,6 +171,14 @@ impl Context {
     pub(crate) fn draw_batch(&mut self, mode: GLenum, mut verts: Vec<Vertex>, path: DrawPath) {
         let flat = self.lighting.shade_model == GL_FLAT;
         let first = self.raster.provoking_first;
+        // A draw with any vertex outside the view volume goes through the draw module's clip
+        // pipeline, which splits quads as the indexed path does (observed on llvmpipe:
+        // conformance cases quad_split_clipped, quad_split_merged_draws).
+        let path = if mode == GL_QUADS && path == DrawPath::Sequential && verts.iter().any(needs_clipping) {
+            DrawPath::Indexed
+        } else {
+            path
+        };
         let mut pieces = Vec::new();
         decompose(mode, verts.len(), path, flat, first, &mut pieces);
         if pieces.is_empty() {
@@ -220,6 +233,12 @@ impl Context {
             }
         }
     }
+}
+
+/// True when a vertex lies outside one of the six clip planes (§2.12).
+fn needs_clipping(v: &Vertex) -> bool {
+    let [x, y, z, w] = v.clip;
+    x < -w || x > w || y < -w || y > w || z < -w || z > w
 }
 
 /// Vertices with a NaN or infinite coordinate are not drawn (a clean no-draw).

@@ -58,6 +58,12 @@ pub struct Context {
     pub(crate) unpack_alignment: GLint,
     pub(crate) other_caps: crate::api::enable::OtherCaps,
     pub(crate) lists: crate::api::list::DisplayLists,
+    /// Independent primitives of consecutive glBegin/glEnd blocks, drawn at the next flush as
+    /// one draw, as Mesa's vbo module merges them (mesa-behaviour.md §4.1 quad splits).
+    pub(crate) pending_draw: Option<(GLenum, Vec<raster::Vertex>)>,
+    /// GL_RED_BITS … GL_ALPHA_BITS as the window system reports them (OSMesa's user buffer
+    /// format), when they differ from the colour buffer's storage.
+    pub(crate) color_bits: Option<[u8; 4]>,
     pub(crate) attrib_stack: Vec<crate::api::attrib::AttribSnapshot>,
     pub(crate) client_attrib_stack: Vec<crate::api::attrib::ClientAttribSnapshot>,
 }
@@ -97,19 +103,31 @@ impl Context {
             unpack_alignment: 4,
             other_caps: Default::default(),
             lists: Default::default(),
+            pending_draw: None,
+            color_bits: None,
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
         }
     }
 
-    /// The framebuffer (colour, depth, stencil), bottom row first.
+    /// The framebuffer (colour, depth, stencil), bottom row first. Primitives of the last
+    /// glBegin/glEnd blocks may still be waiting to be merged: call [`Context::flush`] (or
+    /// any state-reading entry point) first.
     pub fn framebuffer(&self) -> &Framebuffer {
         &self.fb
+    }
+
+    /// Draws the primitives waiting to be merged (Mesa's FLUSH_VERTICES).
+    pub(crate) fn flush_vertices(&mut self) {
+        if let Some((mode, verts)) = self.pending_draw.take() {
+            self.draw_batch(mode, verts, crate::assembly::DrawPath::Sequential);
+        }
     }
 
     /// Replaces the framebuffer by a new one of another size; state (viewport included) is
     /// kept, as OSMesaMakeCurrent does on a resize (mesa-behaviour.md §4.1).
     pub fn resize(&mut self, width: usize, height: usize) {
+        self.flush_vertices();
         let depth = self.fb.depth.as_ref().map_or(0, |d| d.bits);
         let stencil = if self.fb.stencil.is_some() { 8 } else { 0 };
         let format = match self.fb.color {
@@ -119,6 +137,17 @@ impl Context {
         self.fb = Framebuffer::new(width, height, format, depth, stencil);
     }
 
+    /// True between glBegin and glEnd.
+    pub fn in_primitive(&self) -> bool {
+        self.primitive.is_some()
+    }
+
+    /// Sets the colour-channel sizes glGet reports (GL_RED_BITS …), e.g. 0 alpha bits for an
+    /// OSMesa RGB buffer or 16 for a GL_UNSIGNED_SHORT one; None reports the storage's.
+    pub fn set_reported_color_bits(&mut self, bits: Option<[u8; 4]>) {
+        self.color_bits = bits;
+    }
+
     /// Records `e` unless an error is already pending (GL 2.1 §2.5: the first error is kept).
     pub(crate) fn set_error(&mut self, e: GLenum) {
         if self.error == GL_NO_ERROR {
@@ -126,17 +155,25 @@ impl Context {
         }
     }
 
-    /// glGetError: returns and clears the recorded error.
+    /// glGetError: returns and clears the recorded error. Inside glBegin/glEnd it records
+    /// GL_INVALID_OPERATION and returns 0, as Mesa does.
     pub fn get_error(&mut self) -> GLenum {
+        if self.primitive.is_some() {
+            self.set_error(GL_INVALID_OPERATION);
+            return GL_NO_ERROR;
+        }
         std::mem::replace(&mut self.error, GL_NO_ERROR)
     }
 
     /// True (and GL_INVALID_OPERATION recorded) when called between glBegin and glEnd.
+    /// Outside, the entry point is about to change or read state: pending primitives are drawn
+    /// first (Mesa's FLUSH_VERTICES at the top of its state entry points).
     pub(crate) fn in_begin_end(&mut self) -> bool {
         if self.primitive.is_some() {
             self.set_error(GL_INVALID_OPERATION);
             true
         } else {
+            self.flush_vertices();
             false
         }
     }

@@ -7,21 +7,26 @@
 pub fn ubyte_to_float(c: u8) -> f32 {
     c as f32 / 255.0
 }
-/// Unsigned short c → c / 65535.
+/// Unsigned short c → c · (1/65535), as Mesa's USHORT_TO_FLOAT (257 → 0.003921568).
 pub fn ushort_to_float(c: u16) -> f32 {
-    c as f32 / 65535.0
+    c as f32 * (1.0 / 65535.0)
 }
 /// Unsigned int c → c / (2^32 − 1).
 pub fn uint_to_float(c: u32) -> f32 {
     (c as f64 / 4294967295.0) as f32
 }
-/// Signed byte c → (2c + 1) / 255.
+/// Signed byte c → (2c + 1) · (1/255), as Mesa's BYTE_TO_FLOAT (100 → 0.7882354).
 pub fn byte_to_float(c: i8) -> f32 {
-    (2.0 * c as f32 + 1.0) / 255.0
+    (2.0 * c as f32 + 1.0) * (1.0 / 255.0)
 }
-/// Signed short c → (2c + 1) / 65535.
+/// Signed short c → (2c + 1) · (1/65535), as Mesa's SHORT_TO_FLOAT.
 pub fn short_to_float(c: i16) -> f32 {
-    (2.0 * c as f32 + 1.0) / 65535.0
+    (2.0 * c as f32 + 1.0) * (1.0 / 65535.0)
+}
+/// Unorm8 colour-buffer value → float for glReadPixels: c · (1/255), as gallium's unpack
+/// (204 → 0.8000001).
+pub fn unorm8_to_float(c: u8) -> f32 {
+    c as f32 * (1.0 / 255.0)
 }
 /// Signed int c → (2c + 1) / (2^32 − 1).
 pub fn int_to_float(c: i32) -> f32 {

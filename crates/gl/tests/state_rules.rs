@@ -247,8 +247,10 @@ fn calls_inside_begin_end() {
     assert_eq!(c.get_error(), GL_INVALID_OPERATION);
     c.begin(GL_POINTS);
     c.begin(GL_POINTS);
-    assert_eq!(c.get_error(), GL_INVALID_OPERATION);
+    // glGetError inside Begin/End is itself an error and returns 0 (Mesa).
+    assert_eq!(c.get_error(), GL_NO_ERROR);
     c.end();
+    assert_eq!(c.get_error(), GL_INVALID_OPERATION);
     c.begin(GL_POLYGON + 1);
     assert_eq!(c.get_error(), GL_INVALID_ENUM);
 }

@@ -3,7 +3,7 @@
 use raster::framebuffer::ColorBuffer;
 
 use crate::context::Context;
-use crate::convert::{float_to_ubyte, float_to_ushort};
+use crate::convert::{float_to_ubyte, float_to_ushort, unorm8_to_float};
 use crate::enums::*;
 use crate::types::*;
 
@@ -121,7 +121,10 @@ impl Context {
                         vec![self.fb.stencil.as_ref().expect("checked")[idx] as f32]
                     }
                     _ => {
-                        vals = self.fb.color_at(fx as usize, fy as usize);
+                        vals = match &self.fb.color {
+                            ColorBuffer::Rgba8(v) => v[idx].map(unorm8_to_float),
+                            ColorBuffer::RgbaF32(v) => v[idx],
+                        };
                         let [r, g, b, al] = vals;
                         match format {
                             GL_RGBA => vec![r, g, b, al],
@@ -173,7 +176,8 @@ impl Context {
 
     /// The colour buffer as an RGBA8 image, top row first (float buffers clamped and rounded
     /// as an RGBA8 write would).
-    pub fn to_image(&self) -> image::RgbaImage {
+    pub fn to_image(&mut self) -> image::RgbaImage {
+        self.flush_vertices();
         let (w, h) = (self.fb.width, self.fb.height);
         let mut img = image::RgbaImage::new(w as u32, h as u32);
         for y in 0..h {
@@ -190,7 +194,7 @@ impl Context {
     }
 
     /// Saves the colour buffer as a PNG.
-    pub fn save_png(&self, path: impl AsRef<std::path::Path>) -> Result<(), image::ImageError> {
+    pub fn save_png(&mut self, path: impl AsRef<std::path::Path>) -> Result<(), image::ImageError> {
         self.to_image()
             .save_with_format(path, image::ImageFormat::Png)
     }

@@ -65,10 +65,10 @@ impl Context {
         let i = |v: &[i64]| Some(Int(v.to_vec()));
         let e = |v: GLenum| Some(Int(vec![v as i64]));
         let f = |v: &[f64]| Some(Float(v.to_vec()));
-        let color_bits = match fb.color {
-            raster::framebuffer::ColorBuffer::Rgba8(_) => 8,
-            raster::framebuffer::ColorBuffer::RgbaF32(_) => 32,
-        };
+        let color_bits = self.color_bits.unwrap_or(match fb.color {
+            raster::framebuffer::ColorBuffer::Rgba8(_) => [8; 4],
+            raster::framebuffer::ColorBuffer::RgbaF32(_) => [32; 4],
+        });
         match pname {
             GL_CURRENT_COLOR => Some(Norm(v4(c.color))),
             GL_CURRENT_SECONDARY_COLOR => Some(Norm(v4(c.secondary_color))),
@@ -130,7 +130,10 @@ impl Context {
             GL_BLEND_DST => e(r.blend_dst),
             GL_ALPHA_TEST_FUNC => e(r.alpha_func),
             GL_ALPHA_TEST_REF => Some(Norm(vec![r.alpha_ref as f64])),
-            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => i(&[color_bits]),
+            GL_RED_BITS => i(&[color_bits[0] as i64]),
+            GL_GREEN_BITS => i(&[color_bits[1] as i64]),
+            GL_BLUE_BITS => i(&[color_bits[2] as i64]),
+            GL_ALPHA_BITS => i(&[color_bits[3] as i64]),
             GL_DEPTH_BITS => i(&[fb.depth.as_ref().map_or(0, |d| d.bits as i64)]),
             GL_STENCIL_BITS => i(&[if fb.stencil.is_some() { 8 } else { 0 }]),
             GL_INDEX_BITS | GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS

@@ -50,7 +50,9 @@ impl Context {
         if self.in_begin_end() {
             return;
         }
-        self.raster.depth_range = [near.clamp(0.0, 1.0), far.clamp(0.0, 1.0)];
+        // Stored as floats, as Mesa's gl_viewport_attrib (glGetDoublev returns the float).
+        let f = |v: f64| v.clamp(0.0, 1.0) as f32 as f64;
+        self.raster.depth_range = [f(near), f(far)];
     }
 
     /// glDepthFunc.
@@ -83,13 +85,13 @@ impl Context {
         self.raster.color_mask = [r != 0, g != 0, b != 0, a != 0];
     }
 
-    /// glClearColor (stored unclamped; clamped when written to a fixed-point buffer).
+    /// glClearColor: stored clamped to [0, 1], as Mesa 22.3.6 reports it.
     pub fn clear_color(&mut self, r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
         record!(self, move |c: &mut Context| c.clear_color(r, g, b, a));
         if self.in_begin_end() {
             return;
         }
-        self.raster.clear_color = glam::Vec4::new(r, g, b, a);
+        self.raster.clear_color = glam::Vec4::new(r, g, b, a).clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
     }
 
     /// glClearDepth: clamps to [0, 1].

@@ -21,8 +21,9 @@ impl Context {
         if !valid_mode(mode) {
             return self.set_error(GL_INVALID_ENUM);
         }
-        if self.in_begin_end() {
-            return;
+        // Not `in_begin_end`: glBegin does not flush, so that consecutive blocks can merge.
+        if self.primitive.is_some() {
+            return self.set_error(GL_INVALID_OPERATION);
         }
         self.flush_current();
         self.primitive = Some(Primitive {
@@ -37,13 +38,25 @@ impl Context {
         let Some(p) = self.primitive.take() else {
             return self.set_error(GL_INVALID_OPERATION);
         };
-        // Mesa draws compiled lists through its indexed path (mesa-behaviour.md §4.1).
-        let path = if self.in_list_execution() {
-            DrawPath::Indexed
-        } else {
-            DrawPath::Sequential
-        };
-        self.draw_batch(p.mode, p.vertices, path);
+        if self.in_list_execution() {
+            // Mesa draws compiled lists through its indexed path (mesa-behaviour.md §4.1).
+            self.flush_vertices();
+            return self.draw_batch(p.mode, p.vertices, DrawPath::Indexed);
+        }
+        // Independent primitives of consecutive blocks merge into one draw until the next
+        // flush (Mesa's vbo_merge_draws).
+        let mergeable = matches!(p.mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS);
+        match &mut self.pending_draw {
+            Some((mode, verts)) if mergeable && *mode == p.mode => verts.extend(p.vertices),
+            _ => {
+                self.flush_vertices();
+                if mergeable {
+                    self.pending_draw = Some((p.mode, p.vertices));
+                } else {
+                    self.draw_batch(p.mode, p.vertices, DrawPath::Sequential);
+                }
+            }
+        }
     }
 
     /// Issues a vertex with the current attributes (glVertex4f's core).
