@@ -212,7 +212,9 @@ def mode_coverage():
          'not provided; OSMESA_CORE_PROFILE and versions above 1.5 are refused; re-binding a context to a buffer',
          'of another type keeps the first binding\'s colour precision. Mesa\'s quirks that are matched:',
          '16-bit and float BGRA/ARGB buffers receive RGBA order, an RGB/GL_UNSIGNED_SHORT buffer receives',
-         'zeros.', '',
+         'zeros. Rendered images match Mesa within 1 LSB of the buffer\'s own precision in every format',
+         '(crates/capi/tests/dropin.rs); Mesa 22.3.6 corrupts drawn pixels of RGB/GL_UNSIGNED_BYTE buffers',
+         '(stray 255 bytes), which fixedgl does not reproduce: its RGB buffers equal Mesa\'s RGBA rendering.', '',
          'Totals: ' + ', '.join('%s %d' % (k, counts.get(k, 0)) for k in ('implemented', 'partial', 'missing')) +
          ' (of %d).' % len(rows), '',
          '| entry point | status | core method | note |', '|---|---|---|---|']

@@ -506,3 +506,99 @@ fn missing_entry_points_are_named_once_on_stderr() {
 fn display_lists_and_attrib_stack_match_mesa() {
     compare_example("lists");
 }
+
+/// One buffer of examples/c/formats.c's output: name, width, height, bytes per pixel, bytes.
+fn read_formats(p: &Path) -> Vec<(String, usize, usize, usize, Vec<u8>)> {
+    let b = std::fs::read(p).unwrap();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < b.len() {
+        let nl = i + b[i..].iter().position(|&c| c == b'\n').unwrap();
+        let hdr = String::from_utf8(b[i..nl].to_vec()).unwrap();
+        let f: Vec<&str> = hdr.split_whitespace().collect();
+        let (w, h, bpp): (usize, usize, usize) = (
+            f[1].parse().unwrap(),
+            f[2].parse().unwrap(),
+            f[3].parse().unwrap(),
+        );
+        let n = w * h * bpp;
+        out.push((f[0].to_string(), w, h, bpp, b[nl + 1..nl + 1 + n].to_vec()));
+        i = nl + 1 + n;
+    }
+    out
+}
+
+/// The channel values of a buffer, scaled so that 1.0 is one LSB of its own precision.
+fn channels(name: &str, bytes: &[u8]) -> Vec<f64> {
+    if name.ends_with("/FLOAT") {
+        // One LSB of a float buffer taken as 2^-16.
+        bytes
+            .chunks_exact(4)
+            .map(|c| f32::from_ne_bytes([c[0], c[1], c[2], c[3]]) as f64 * 65536.0)
+            .collect()
+    } else if name.ends_with("5_6_5") {
+        bytes
+            .chunks_exact(2)
+            .flat_map(|c| {
+                let p = u16::from_ne_bytes([c[0], c[1]]);
+                [(p >> 11) as f64, ((p >> 5) & 63) as f64, (p & 31) as f64]
+            })
+            .collect()
+    } else if name.ends_with("/UNSIGNED_SHORT") {
+        bytes
+            .chunks_exact(2)
+            .map(|c| u16::from_ne_bytes([c[0], c[1]]) as f64)
+            .collect()
+    } else {
+        bytes.iter().map(|&c| c as f64).collect()
+    }
+}
+
+/// A lit smooth scene rendered into every buffer format/type pair Mesa accepts (8-bit RGBA,
+/// BGRA, ARGB, RGB; 16-bit; float RGBA and RGB; RGB 565): within 1 LSB of Mesa's buffer.
+/// Mesa 22.3.6 corrupts drawn pixels of RGB/GL_UNSIGNED_BYTE buffers (stray 255 bytes), so
+/// that buffer is compared with Mesa's RGBA/GL_UNSIGNED_BYTE rendering without alpha.
+#[test]
+fn every_buffer_format_renders_like_mesa() {
+    let exe = build("formats", false);
+    let ours_path = work().join("formats-fixedgl.bin");
+    exec(&exe, true, &[&ours_path]);
+    let ours = read_formats(&ours_path);
+    assert_eq!(ours.len(), 8);
+    if !mesa() {
+        return;
+    }
+    let mexe = build("formats", true);
+    let mesa_path = work().join("formats-mesa.bin");
+    exec(&mexe, false, &[&mesa_path]);
+    let theirs = read_formats(&mesa_path);
+    let mesa_rgba8 = &theirs
+        .iter()
+        .find(|t| t.0 == "RGBA/UNSIGNED_BYTE")
+        .unwrap()
+        .4;
+    for ((name, w, h, _, a), (_, _, _, _, b)) in theirs.iter().zip(&ours) {
+        let reference: Vec<f64> = if name == "RGB/UNSIGNED_BYTE" {
+            let corrupt = a
+                .chunks_exact(3)
+                .zip(mesa_rgba8.chunks_exact(4))
+                .filter(|(p, q)| p[..] != q[..3])
+                .count();
+            eprintln!("Mesa's RGB/UNSIGNED_BYTE buffer: {corrupt} of {} pixels differ from its RGBA rendering", w * h);
+            mesa_rgba8
+                .chunks_exact(4)
+                .flat_map(|p| p[..3].iter().map(|&c| c as f64))
+                .collect()
+        } else {
+            channels(name, a)
+        };
+        let mine = channels(name, b);
+        assert_eq!(reference.len(), mine.len(), "{name}");
+        let worst = reference
+            .iter()
+            .zip(&mine)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        assert!(worst <= 1.0, "{name}: differs from Mesa by {worst} LSB");
+    }
+}
