@@ -404,7 +404,7 @@ impl Context {
     /// Transforms, lights and draws vertices given with their attributes.
     pub(crate) fn draw_attribs(&mut self, mode: GLenum, attrs: &[VertexAttribs], path: DrawPath) {
         let verts = attrs.iter().map(|a| self.process_vertex(a)).collect();
-        self.draw_batch(mode, verts, path);
+        self.draw_batch(mode, verts, &[], path);
     }
 
     fn check_draw(&mut self, mode: GLenum, count: GLsizei) -> bool {
@@ -555,7 +555,14 @@ fn interleaved_layout(format: GLenum) -> Option<Interleaved> {
         };
         let n_b = if normal { 3 * f } else { 0 };
         let offsets = [0, tc_b, tc_b + col_b, tc_b + col_b + n_b];
-        Interleaved { tc, color, normal, vertex, offsets, size: offsets[3] + vertex as usize * f }
+        Interleaved {
+            tc,
+            color,
+            normal,
+            vertex,
+            offsets,
+            size: offsets[3] + vertex as usize * f,
+        }
     };
     Some(match format {
         GL_V2F => l(0, None, false, 2),
@@ -594,7 +601,11 @@ impl Context {
         let Some(l) = interleaved_layout(format) else {
             return self.set_error(GL_INVALID_ENUM);
         };
-        let stride = if stride == 0 { l.size as GLsizei } else { stride };
+        let stride = if stride == 0 {
+            l.size as GLsizei
+        } else {
+            stride
+        };
         let at = |off: usize| match &src {
             ArraySource::Client(a) => ArraySource::Client(a + off),
             ArraySource::Owned(b) => ArraySource::Owned(b.get(off..).unwrap_or(&[]).into()),

@@ -22,6 +22,8 @@ pub(crate) enum DrawPath {
 pub(crate) struct Primitive {
     pub mode: GLenum,
     pub vertices: Vec<Vertex>,
+    /// glEdgeFlag of each vertex (empty: all true), for glPolygonMode GL_LINE / GL_POINT.
+    pub edge_flags: Vec<bool>,
 }
 
 /// True for the ten primitive modes of glBegin.
@@ -33,7 +35,8 @@ pub(crate) fn valid_mode(mode: GLenum) -> bool {
 enum Piece {
     Point(usize),
     Line([usize; 2], usize),
-    Triangle([usize; 3], usize),
+    /// Vertex indices, provoking vertex, and which edges (v[i] → v[i+1]) are polygon boundary.
+    Triangle([usize; 3], usize, [bool; 3]),
 }
 
 /// Decomposes `n` vertices of `mode` (table 2.12; mesa-behaviour.md §4.1 splits).
@@ -46,7 +49,11 @@ fn decompose(
     out: &mut Vec<Piece>,
 ) {
     let tri = |a: usize, b: usize, c: usize, first_pv: usize, out: &mut Vec<Piece>| {
-        out.push(Piece::Triangle([a, b, c], if first { first_pv } else { c }));
+        out.push(Piece::Triangle(
+            [a, b, c],
+            if first { first_pv } else { c },
+            [true; 3],
+        ));
     };
     match mode {
         GL_POINTS => out.extend((0..n).map(Piece::Point)),
@@ -92,11 +99,11 @@ fn decompose(
                 let (v0, v1, v2, v3) = (q, q + 1, q + 2, q + 3);
                 if path == DrawPath::Sequential && !flat && !first {
                     // llvmpipe's rect path: diagonal v0–v2.
-                    out.push(Piece::Triangle([v0, v1, v2], v3));
-                    out.push(Piece::Triangle([v0, v2, v3], v3));
+                    out.push(Piece::Triangle([v0, v1, v2], v3, [true, true, false]));
+                    out.push(Piece::Triangle([v0, v2, v3], v3, [false, true, true]));
                 } else {
-                    out.push(Piece::Triangle([v0, v1, v3], v3));
-                    out.push(Piece::Triangle([v1, v2, v3], v3));
+                    out.push(Piece::Triangle([v0, v1, v3], v3, [true, false, true]));
+                    out.push(Piece::Triangle([v1, v2, v3], v3, [true, true, false]));
                 }
             }
         }
@@ -104,15 +111,19 @@ fn decompose(
             let mut i = 0;
             while i + 3 < n {
                 let (s0, s1, s2, s3) = (i, i + 1, i + 2, i + 3);
-                out.push(Piece::Triangle([s0, s1, s3], s3));
-                out.push(Piece::Triangle([s2, s0, s3], s3));
+                out.push(Piece::Triangle([s0, s1, s3], s3, [true, true, false]));
+                out.push(Piece::Triangle([s2, s0, s3], s3, [true, false, true]));
                 i += 2;
             }
         }
         GL_POLYGON => {
             // Fan around v0 with v0 emitted last; provoking vertex v0.
             for i in 2..n {
-                out.push(Piece::Triangle([i - 1, i, 0], 0));
+                out.push(Piece::Triangle(
+                    [i - 1, i, 0],
+                    0,
+                    [true, i == n - 1, i == 2],
+                ));
             }
         }
         _ => {}
@@ -167,18 +178,27 @@ impl Context {
         }
     }
 
-    /// Rasterizes a batch of processed vertices as `mode`.
-    pub(crate) fn draw_batch(&mut self, mode: GLenum, mut verts: Vec<Vertex>, path: DrawPath) {
+    /// Rasterizes a batch of processed vertices as `mode`; `edge_flags` holds each vertex's
+    /// glEdgeFlag (empty: all true).
+    pub(crate) fn draw_batch(
+        &mut self,
+        mode: GLenum,
+        mut verts: Vec<Vertex>,
+        edge_flags: &[bool],
+        path: DrawPath,
+    ) {
         let flat = self.lighting.shade_model == GL_FLAT;
         let first = self.raster.provoking_first;
         // A draw with any vertex outside the view volume goes through the draw module's clip
         // pipeline, which splits quads as the indexed path does (observed on llvmpipe:
         // conformance cases quad_split_clipped, quad_split_merged_draws).
-        let path = if mode == GL_QUADS && path == DrawPath::Sequential && verts.iter().any(needs_clipping) {
-            DrawPath::Indexed
-        } else {
-            path
-        };
+        let path =
+            if mode == GL_QUADS && path == DrawPath::Sequential && verts.iter().any(needs_clipping)
+            {
+                DrawPath::Indexed
+            } else {
+                path
+            };
         let mut pieces = Vec::new();
         decompose(mode, verts.len(), path, flat, first, &mut pieces);
         if pieces.is_empty() {
@@ -198,6 +218,7 @@ impl Context {
             self.gouraud_shader()
         };
         let st = self.raster_state(nvar);
+        let filled = st.polygon_mode == [raster::PolygonMode::Fill; 2];
         let shader: &dyn Shader = shader.as_ref();
         let fb = &mut self.fb;
         let flat_copy = |idx: &[usize], pv: usize, verts: &mut [Vertex]| -> Vec<Vertex> {
@@ -224,10 +245,22 @@ impl Context {
                         raster::line::draw_line(fb, &st, shader, [&v[0], &v[1]]);
                     }
                 }
-                Piece::Triangle(idx, pv) => {
+                Piece::Triangle(idx, pv, boundary) => {
                     let v = flat_copy(&idx, pv, &mut verts);
-                    if v.iter().all(finite) {
-                        raster::triangle::draw_triangle(fb, &st, shader, [&v[0], &v[1], &v[2]]);
+                    if !v.iter().all(finite) {
+                        continue;
+                    }
+                    let tri = [&v[0], &v[1], &v[2]];
+                    if filled {
+                        raster::triangle::draw_triangle(fb, &st, shader, tri);
+                    } else {
+                        // Edge flags apply to independent triangles, quads and polygons (§2.6.2).
+                        let flagged = matches!(mode, GL_TRIANGLES | GL_QUADS | GL_POLYGON);
+                        let edges: [bool; 3] = std::array::from_fn(|k| {
+                            boundary[k]
+                                && (!flagged || edge_flags.get(idx[k]).copied().unwrap_or(true))
+                        });
+                        raster::triangle::draw_triangle_edges(fb, &st, shader, tri, edges);
                     }
                 }
             }
@@ -289,7 +322,7 @@ mod tests {
         decompose(mode, n, path, flat, false, &mut out);
         out.into_iter()
             .filter_map(|p| match p {
-                Piece::Triangle(t, pv) => Some((t, pv)),
+                Piece::Triangle(t, pv, _) => Some((t, pv)),
                 _ => None,
             })
             .collect()

@@ -60,7 +60,7 @@ pub struct Context {
     pub(crate) lists: crate::api::list::DisplayLists,
     /// Independent primitives of consecutive glBegin/glEnd blocks, drawn at the next flush as
     /// one draw, as Mesa's vbo module merges them (mesa-behaviour.md §4.1 quad splits).
-    pub(crate) pending_draw: Option<(GLenum, Vec<raster::Vertex>)>,
+    pub(crate) pending_draw: Option<Primitive>,
     /// GL_RED_BITS … GL_ALPHA_BITS as the window system reports them (OSMesa's user buffer
     /// format), when they differ from the colour buffer's storage.
     pub(crate) color_bits: Option<[u8; 4]>,
@@ -119,8 +119,9 @@ impl Context {
 
     /// Draws the primitives waiting to be merged (Mesa's FLUSH_VERTICES).
     pub(crate) fn flush_vertices(&mut self) {
-        if let Some((mode, verts)) = self.pending_draw.take() {
-            self.draw_batch(mode, verts, crate::assembly::DrawPath::Sequential);
+        if let Some(p) = self.pending_draw.take() {
+            let path = crate::assembly::DrawPath::Sequential;
+            self.draw_batch(p.mode, p.vertices, &p.edge_flags, path);
         }
     }
 

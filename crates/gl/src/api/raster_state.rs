@@ -91,7 +91,8 @@ impl Context {
         if self.in_begin_end() {
             return;
         }
-        self.raster.clear_color = glam::Vec4::new(r, g, b, a).clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
+        self.raster.clear_color =
+            glam::Vec4::new(r, g, b, a).clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
     }
 
     /// glClearDepth: clamps to [0, 1].

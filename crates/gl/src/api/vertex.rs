@@ -29,6 +29,7 @@ impl Context {
         self.primitive = Some(Primitive {
             mode,
             vertices: Vec::new(),
+            edge_flags: Vec::new(),
         });
     }
 
@@ -41,19 +42,22 @@ impl Context {
         if self.in_list_execution() {
             // Mesa draws compiled lists through its indexed path (mesa-behaviour.md §4.1).
             self.flush_vertices();
-            return self.draw_batch(p.mode, p.vertices, DrawPath::Indexed);
+            return self.draw_batch(p.mode, p.vertices, &p.edge_flags, DrawPath::Indexed);
         }
         // Independent primitives of consecutive blocks merge into one draw until the next
         // flush (Mesa's vbo_merge_draws).
         let mergeable = matches!(p.mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS);
         match &mut self.pending_draw {
-            Some((mode, verts)) if mergeable && *mode == p.mode => verts.extend(p.vertices),
+            Some(q) if mergeable && q.mode == p.mode => {
+                q.vertices.extend(p.vertices);
+                q.edge_flags.extend(p.edge_flags);
+            }
             _ => {
                 self.flush_vertices();
                 if mergeable {
-                    self.pending_draw = Some((p.mode, p.vertices));
+                    self.pending_draw = Some(p);
                 } else {
-                    self.draw_batch(p.mode, p.vertices, DrawPath::Sequential);
+                    self.draw_batch(p.mode, p.vertices, &p.edge_flags, DrawPath::Sequential);
                 }
             }
         }
@@ -73,8 +77,10 @@ impl Context {
             color_varies: false,
         };
         let v = self.process_vertex(&a);
+        let flag = self.current.edge_flag;
         if let Some(p) = self.primitive.as_mut() {
             p.vertices.push(v);
+            p.edge_flags.push(flag);
         }
     }
 
