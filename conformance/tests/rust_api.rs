@@ -5,6 +5,8 @@
 //! committed Mesa llvmpipe references using the runner's rule (`conformance::compare`). fixedgl's image
 //! goes to `target/conformance/rust/<case>.png` (and the diff heat-map to `<case>.diff.png`).
 
+#[path = "rust_api/fragment.rs"]
+mod fragment;
 #[path = "rust_api/geometry.rs"]
 mod geometry;
 #[path = "rust_api/glu.rs"]

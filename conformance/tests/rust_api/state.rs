@@ -272,3 +272,98 @@ fn query_matrices_after_transforms() {
     }
     c.finish();
 }
+
+#[test]
+fn errors_inside_begin_end() {
+    let mut c = begin("errors_inside_begin_end", 32, 32);
+    c.end();
+    c.errors("glEnd without glBegin");
+    c.begin(GL_TRIANGLES);
+    c.color_3f(1.0, 0.0, 0.0);
+    c.vertex_2f(-0.8, -0.8);
+    c.enable(GL_DEPTH_TEST);
+    c.viewport(0, 0, 4, 4);
+    c.matrix_mode(GL_PROJECTION);
+    c.load_identity();
+    c.clear(GL_COLOR_BUFFER_BIT);
+    c.shade_model(GL_FLAT);
+    c.begin(GL_POINTS);
+    c.vertex_2f(0.8, -0.8);
+    c.color_3f(0.0, 1.0, 0.0);
+    c.vertex_2f(0.0, 0.8);
+    c.end();
+    c.errors("calls inside Begin/End (first error is kept)");
+    let (mut mode, mut vp) = ([0i32; 1], [0i32; 4]);
+    c.get_integerv(GL_MATRIX_MODE, &mut mode);
+    c.get_integerv(GL_VIEWPORT, &mut vp);
+    let depth = c.is_enabled(GL_DEPTH_TEST);
+    c.print(format!(
+        "after: matrix mode 0x{:04x}, depth test {depth}, shade model flat? ",
+        mode[0]
+    ));
+    c.get_integerv(GL_SHADE_MODEL, &mut mode);
+    c.print(format!("{}\n", i32::from(mode[0] == GL_FLAT as i32)));
+    c.print4i("viewport", &vp);
+    c.begin(GL_TRIANGLES);
+    c.get_integerv(GL_VIEWPORT, &mut vp);
+    c.end();
+    c.errors("glGetIntegerv inside Begin/End");
+    c.begin(GL_LINES);
+    let e = c.get_error();
+    c.end();
+    c.print(format!("glGetError inside Begin/End returns 0x{e:04x}\n"));
+    c.errors("after glGetError inside Begin/End");
+    c.finish();
+}
+
+#[test]
+fn normal_conv() {
+    fn show(c: &mut super::harness::Case, what: &str) {
+        let mut n = [0f32; 3];
+        c.get_floatv(GL_CURRENT_NORMAL, &mut n);
+        let s = format!(
+            "{what:<28} -> {} {} {}\n",
+            g(n[0].into(), 7),
+            g(n[1].into(), 7),
+            g(n[2].into(), 7)
+        );
+        c.print(s);
+    }
+    let mut c = begin("normal_conv", 8, 8);
+    c.normal_3b(0, 127, -128);
+    show(&mut c, "glNormal3b(0,127,-128)");
+    c.normal_3b(64, -1, 1);
+    show(&mut c, "glNormal3b(64,-1,1)");
+    c.normal_3s(0, 32767, -16384);
+    show(&mut c, "glNormal3s(0,32767,-16384)");
+    c.normal_3i(0, 2147483647, 1073741824);
+    show(&mut c, "glNormal3i(0,INT_MAX,2^30)");
+    c.normal_3f(3.0, 4.0, 0.0);
+    show(&mut c, "glNormal3f(3,4,0)");
+    c.normal_3d(0.1, -0.2, 0.3);
+    show(&mut c, "glNormal3d(0.1,-0.2,0.3)");
+    c.normal_3bv(&[10, -20, 30]);
+    show(&mut c, "glNormal3bv(10,-20,30)");
+    c.finish();
+}
+
+#[test]
+fn matrix_mode_texture_color() {
+    let mut c = begin("matrix_mode_texture_color", 16, 16);
+    let (mut mode, mut d) = ([0i32; 1], [0i32; 1]);
+    c.get_integerv(GL_MATRIX_MODE, &mut mode);
+    c.print(format!("default GL_MATRIX_MODE 0x{:04x}\n", mode[0]));
+    c.matrix_mode(GL_TEXTURE);
+    c.translate_f(0.25, 0.5, 0.0);
+    c.push_matrix();
+    c.get_integerv(GL_TEXTURE_STACK_DEPTH, &mut d);
+    c.print(format!("texture depth {}\n", d[0]));
+    c.print_matrix("texture", GL_TEXTURE_MATRIX);
+    c.pop_matrix();
+    c.matrix_mode(GL_LIGHT0);
+    c.errors("glMatrixMode(GL_LIGHT0)");
+    c.get_integerv(GL_MATRIX_MODE, &mut mode);
+    c.print(format!("GL_MATRIX_MODE 0x{:04x}\n", mode[0]));
+    c.print_matrix("modelview untouched", GL_MODELVIEW_MATRIX);
+    c.finish();
+}
