@@ -41,6 +41,13 @@ static void formats(void)
                 printf("format %s %s: 0x%x\n", fn[f], tn[t], v);
                 OSMesaGetIntegerv(OSMESA_TYPE, &v);
                 printf("type %s %s: 0x%x\n", fn[f], tn[t], v);
+                GLint bits[6];
+                const GLenum bn[6] = {GL_RED_BITS, GL_GREEN_BITS, GL_BLUE_BITS, GL_ALPHA_BITS, GL_DEPTH_BITS,
+                                      GL_STENCIL_BITS};
+                for (int k = 0; k < 6; k++)
+                    glGetIntegerv(bn[k], &bits[k]);
+                printf("bits %s %s: %d %d %d %d depth %d stencil %d\n", fn[f], tn[t], bits[0], bits[1], bits[2],
+                       bits[3], bits[4], bits[5]);
             }
             OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
             OSMesaDestroyContext(c);
@@ -194,9 +201,29 @@ static void retype(void)
     OSMesaDestroyContext(c);
 }
 
+/* Depth/stencil sizes for the requested bits, and what OSMesaGetDepthBuffer reports. */
+static void depth_formats(void)
+{
+    const int d[][2] = {{0, 0}, {16, 0}, {24, 0}, {32, 0}, {24, 8}, {0, 8}, {8, 0}, {16, 8}};
+    unsigned char buf[64];
+    for (int i = 0; i < 8; i++) {
+        OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, d[i][0], d[i][1], 0, NULL);
+        OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, 4, 4);
+        GLint a, b, w, h, bpv;
+        void *p;
+        glGetIntegerv(GL_DEPTH_BITS, &a);
+        glGetIntegerv(GL_STENCIL_BITS, &b);
+        GLboolean ok = OSMesaGetDepthBuffer(c, &w, &h, &bpv, &p);
+        printf("depth request %d/%d: depth bits %d stencil bits %d getdepthbuffer %d %dx%d bpv %d\n", d[i][0],
+               d[i][1], a, b, ok, w, h, bpv);
+        OSMesaDestroyContext(c);
+    }
+}
+
 int main(void)
 {
     formats();
+    depth_formats();
     retype();
     rects();
     color_clamp();

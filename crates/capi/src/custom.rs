@@ -31,10 +31,12 @@ pub unsafe fn glGetString(name: GLenum) -> *const GLubyte {
 
 pub unsafe fn glGetError() -> GLenum {
     call("glGetError", |c| {
-        if c.error != GL_NO_ERROR {
-            return Ok(std::mem::replace(&mut c.error, GL_NO_ERROR));
+        let g = c.core()?;
+        // Inside Begin/End the core answers (GL_NO_ERROR, keeping the flags, as Mesa).
+        if g.in_primitive() || c.error == GL_NO_ERROR {
+            return Ok(c.core()?.get_error());
         }
-        Ok(c.core()?.get_error())
+        Ok(std::mem::replace(&mut c.error, GL_NO_ERROR))
     })
 }
 
@@ -42,23 +44,15 @@ pub unsafe fn glGetError() -> GLenum {
 /// Begin/End the core records GL_INVALID_OPERATION and nothing is written, as in Mesa.
 fn flush(c: &mut OsContext, finish: bool) -> Result<(), GLenum> {
     let g = c.core()?;
-    if g.in_primitive() {
-        return Err(GL_INVALID_OPERATION);
-    }
-    let prior = g.get_error();
+    let inside = g.in_primitive();
     if finish {
         g.finish();
     } else {
         g.flush();
     }
-    let e = g.get_error();
-    if prior != GL_NO_ERROR {
-        c.record_error(prior);
+    if !inside {
+        c.write_user_buffer();
     }
-    if e != GL_NO_ERROR {
-        return Err(e);
-    }
-    c.write_user_buffer();
     Ok(())
 }
 
@@ -387,9 +381,10 @@ pub unsafe fn glReadPixels(
 /// Vertex2f(x1,y1), (x2,y1), (x2,y2), (x1,y2), End, which decides the llvmpipe quad split.
 pub fn rect(c: &mut OsContext, x1: f32, y1: f32, x2: f32, y2: f32) -> Result<(), GLenum> {
     let g = c.core()?;
-    // Inside Begin/End glRect is GL_INVALID_OPERATION and adds nothing to the caller's primitive.
     if g.in_primitive() {
-        return Err(GL_INVALID_OPERATION);
+        // glBegin records GL_INVALID_OPERATION and starts nothing.
+        g.begin(GL_QUADS);
+        return Ok(());
     }
     g.begin(GL_QUADS);
     g.vertex_2f(x1, y1);

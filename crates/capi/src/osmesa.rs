@@ -489,6 +489,17 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
                 }
             }
         }
+        // The channel sizes glGet reports are the user buffer's, as Mesa's (examples/c/api.c).
+        let bits = match ty {
+            GL_UNSIGNED_SHORT_5_6_5 => [5, 6, 5, 0],
+            GL_UNSIGNED_SHORT => [16; 4],
+            GL_FLOAT => [32; 4],
+            _ => [8; 4],
+        };
+        let alpha = if c.format == OSMESA_RGB { 0 } else { bits[3] };
+        if let Some(g) = c.gl.as_mut() {
+            g.set_reported_color_bits(Some([bits[0], bits[1], bits[2], alpha]));
+        }
         c.buffer = buffer;
         c.ty = ty;
         c.width = width;

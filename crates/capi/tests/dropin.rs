@@ -296,10 +296,6 @@ fn osmesa_api_facts_match_mesa() {
     // still differ (so the list is updated when the core is fixed).
     const KNOWN: &[(&str, &str)] = &[
         (
-            "finish inside begin/end:",
-            "Mesa's glGetError returns 0 inside Begin/End and keeps the error pending",
-        ),
-        (
             "float clear unclamped:",
             "Mesa keeps glClearColor unclamped; a float buffer is cleared to (2, -1, ...)",
         ),
