@@ -9,6 +9,7 @@
 pub mod cases;
 pub mod compare;
 pub mod exec;
+pub mod expected;
 pub mod pam;
 pub mod references;
 pub mod report;

@@ -37,10 +37,25 @@ fn fixedgl_matches_committed_llvmpipe_references() {
     opts.out_dir = root.join("target").join("conformance-test");
     let s = suite::run(&root, &opts).expect("conformance suite runs");
     let _ = report::write_html(&opts.out_dir, "index.html", &s);
+    let expected =
+        conformance::expected::load(&root).expect("read conformance/expected-failures.txt");
+    for r in s.results.iter().filter(|r| !r.holds()) {
+        if let Some(why) = expected.get(&r.case.name) {
+            eprintln!("expected failure: {}: {why}", r.case.name);
+        }
+    }
+    let now_holding: Vec<&String> = expected
+        .keys()
+        .filter(|n| s.results.iter().any(|r| &r.case.name == *n && r.holds()))
+        .collect();
+    assert!(
+        now_holding.is_empty(),
+        "listed in conformance/expected-failures.txt but now holding (remove them): {now_holding:?}"
+    );
     let failing: Vec<String> = s
         .results
         .iter()
-        .filter(|r| !r.holds())
+        .filter(|r| !r.holds() && !expected.contains_key(&r.case.name))
         .map(|r| match &r.build_error {
             Some(e) => format!(
                 "  {}: build failed: {}",
@@ -57,7 +72,7 @@ fn fixedgl_matches_committed_llvmpipe_references() {
     assert!(!s.results.is_empty(), "no conformance cases found");
     assert!(
         failing.is_empty() && s.errors.is_empty(),
-        "{}\n{} of {} cases do not hold (report: {}):\n{}\nproblems:\n{}",
+        "{}\n{} of {} cases do not hold and are not expected failures (report: {}):\n{}\nproblems:\n{}",
         s.summary_line(),
         failing.len(),
         s.results.len(),
