@@ -1367,6 +1367,8 @@ GLAPI void * GLAPIENTRY glMapBuffer(GLenum target, GLenum access);
 GLAPI GLboolean GLAPIENTRY glUnmapBuffer(GLenum target);
 GLAPI void GLAPIENTRY glGetBufferParameteriv(GLenum target, GLenum pname, GLint *params);
 GLAPI void GLAPIENTRY glGetBufferPointerv(GLenum target, GLenum pname, void * *params);
+GLAPI void GLAPIENTRY glProvokingVertex(GLenum mode);
+GLAPI void GLAPIENTRY glClampColor(GLenum target, GLenum clamp);
 
 #ifdef __cplusplus
 }
