@@ -197,7 +197,7 @@ fn main() {
             {
                 writeln!(
                     body,
-                    "        let mut {n}_buf = unsafe {{ crate::entry::out_buf::<{t}>({n}, {}) }}?;",
+                    "        // SAFETY: the caller's array holds the values the GL signature says.\n        let mut {n}_buf = unsafe {{ crate::entry::out_buf::<{t}>({n}, {}) }}?;",
                     count(k)
                 )
                 .unwrap();
@@ -252,6 +252,11 @@ fn main() {
             "    crate::entry::call::<{rty}, _>(\"{name}\", |cx| {{"
         )
         .unwrap();
+        if !body.is_empty() {
+            code.push_str(
+                "        // SAFETY: pointer arguments are read or written only as far as the GL signature\n        // of this entry point allows (crate::entry's marshalling helpers check for null).\n",
+            );
+        }
         code.push_str(&body);
         if rect {
             writeln!(
