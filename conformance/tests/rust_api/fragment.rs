@@ -110,7 +110,6 @@ fn light_display_list() {
 }
 
 #[test]
-#[ignore = "fixedgl differs from Mesa: 23 failing px (max diff 255): GL_LINE quads outline the internal diagonal (6.5,36.5)-(30.5,60.5) of the quad split; same image through the C ABI; see report"]
 fn polygon_mode() {
     let mut c = begin("polygon_mode", 64, 64);
     c.window_ortho();

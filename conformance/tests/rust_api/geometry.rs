@@ -73,69 +73,39 @@ fn prim_case(
     c.finish();
 }
 
-#[test]
-fn prim_triangles_flat() {
-    prim_case(
-        "prim_triangles_flat",
-        GL_TRIANGLES,
-        GL_FLAT,
-        &PRIM_RING,
-        6,
-        1.0,
-    );
+/// One test per prim_*.c case: `prim_case(argc, argv, mode, shade, geometry, count, size)`.
+macro_rules! prim_cases {
+    ($($name:ident: $mode:expr, $shade:expr, $geom:expr, $count:expr, $size:expr;)+) => {
+        $(
+            #[test]
+            fn $name() {
+                prim_case(stringify!($name), $mode, $shade, &$geom, $count, $size);
+            }
+        )+
+    };
 }
 
-#[test]
-fn prim_triangle_fan_flat() {
-    prim_case(
-        "prim_triangle_fan_flat",
-        GL_TRIANGLE_FAN,
-        GL_FLAT,
-        &PRIM_RING,
-        8,
-        1.0,
-    );
-}
-
-#[test]
-fn prim_quad_strip_smooth() {
-    prim_case(
-        "prim_quad_strip_smooth",
-        GL_QUAD_STRIP,
-        GL_SMOOTH,
-        &PRIM_BAND,
-        8,
-        1.0,
-    );
-}
-
-#[test]
-fn prim_quads_flat() {
-    prim_case("prim_quads_flat", GL_QUADS, GL_FLAT, &PRIM_QUADS, 8, 1.0);
-}
-
-#[test]
-fn prim_polygon_smooth() {
-    prim_case(
-        "prim_polygon_smooth",
-        GL_POLYGON,
-        GL_SMOOTH,
-        &PRIM_RING,
-        8,
-        1.0,
-    );
-}
-
-#[test]
-fn prim_line_loop_flat() {
-    prim_case(
-        "prim_line_loop_flat",
-        GL_LINE_LOOP,
-        GL_FLAT,
-        &PRIM_RING,
-        8,
-        1.0,
-    );
+prim_cases! {
+    prim_line_loop_flat: GL_LINE_LOOP, GL_FLAT, PRIM_RING, 8, 1.0;
+    prim_line_loop_smooth: GL_LINE_LOOP, GL_SMOOTH, PRIM_RING, 8, 1.0;
+    prim_line_strip_flat: GL_LINE_STRIP, GL_FLAT, PRIM_RING, 8, 1.0;
+    prim_line_strip_smooth: GL_LINE_STRIP, GL_SMOOTH, PRIM_RING, 8, 1.0;
+    prim_lines_flat: GL_LINES, GL_FLAT, PRIM_RING, 8, 1.0;
+    prim_lines_smooth: GL_LINES, GL_SMOOTH, PRIM_RING, 8, 1.0;
+    prim_points_flat: GL_POINTS, GL_FLAT, PRIM_RING, 8, 2.0;
+    prim_points_smooth: GL_POINTS, GL_SMOOTH, PRIM_RING, 8, 2.0;
+    prim_polygon_flat: GL_POLYGON, GL_FLAT, PRIM_RING, 8, 1.0;
+    prim_polygon_smooth: GL_POLYGON, GL_SMOOTH, PRIM_RING, 8, 1.0;
+    prim_quad_strip_flat: GL_QUAD_STRIP, GL_FLAT, PRIM_BAND, 8, 1.0;
+    prim_quad_strip_smooth: GL_QUAD_STRIP, GL_SMOOTH, PRIM_BAND, 8, 1.0;
+    prim_quads_flat: GL_QUADS, GL_FLAT, PRIM_QUADS, 8, 1.0;
+    prim_quads_smooth: GL_QUADS, GL_SMOOTH, PRIM_QUADS, 8, 1.0;
+    prim_triangle_fan_flat: GL_TRIANGLE_FAN, GL_FLAT, PRIM_RING, 8, 1.0;
+    prim_triangle_fan_smooth: GL_TRIANGLE_FAN, GL_SMOOTH, PRIM_RING, 8, 1.0;
+    prim_triangle_strip_flat: GL_TRIANGLE_STRIP, GL_FLAT, PRIM_BAND, 8, 1.0;
+    prim_triangle_strip_smooth: GL_TRIANGLE_STRIP, GL_SMOOTH, PRIM_BAND, 8, 1.0;
+    prim_triangles_flat: GL_TRIANGLES, GL_FLAT, PRIM_RING, 6, 1.0;
+    prim_triangles_smooth: GL_TRIANGLES, GL_SMOOTH, PRIM_RING, 6, 1.0;
 }
 
 // ---- provoking_first_*.c ----
@@ -264,30 +234,27 @@ fn clip_case(name: &'static str, v: &[[f32; 4]; 3], row: i32) {
     c.finish();
 }
 
-#[test]
-fn clip_left() {
-    clip_case(
-        "clip_left",
-        &[
-            [-2.7, -0.8, 0.0, 1.0],
-            [0.9, -0.6, 0.0, 1.0],
-            [0.3, 0.9, 0.0, 1.0],
-        ],
-        20,
-    );
+/// One test per clip_*.c case built on clip.h: `clip_case(argc, argv, v, row)`.
+macro_rules! clip_cases {
+    ($($name:ident: $v:expr, $row:expr;)+) => {
+        $(
+            #[test]
+            fn $name() {
+                clip_case(stringify!($name), &$v, $row);
+            }
+        )+
+    };
 }
 
-#[test]
-fn clip_near() {
-    clip_case(
-        "clip_near",
-        &[
-            [-0.9, -0.9, -3.0, 1.0],
-            [0.9, -0.7, 0.5, 1.0],
-            [0.0, 0.9, 0.2, 1.0],
-        ],
-        20,
-    );
+clip_cases! {
+    clip_bottom: [[-0.9, -2.9, 0.0, 1.0], [0.8, -0.3, 0.0, 1.0], [-0.2, 0.9, 0.0, 1.0]], 3;
+    clip_corner: [[-0.9, -0.9, 0.0, 1.0], [2.4, 0.3, 0.0, 1.0], [0.2, 2.2, 0.0, 1.0]], 50;
+    clip_far: [[-0.9, -0.9, 2.5, 1.0], [0.9, -0.7, -0.5, 1.0], [0.0, 0.9, 0.2, 1.0]], 20;
+    clip_homogeneous_w: [[-5.4, -1.6, 0.0, 2.0], [1.8, -1.2, 0.0, 2.0], [0.6, 1.8, 0.0, 2.0]], 20;
+    clip_left: [[-2.7, -0.8, 0.0, 1.0], [0.9, -0.6, 0.0, 1.0], [0.3, 0.9, 0.0, 1.0]], 20;
+    clip_near: [[-0.9, -0.9, -3.0, 1.0], [0.9, -0.7, 0.5, 1.0], [0.0, 0.9, 0.2, 1.0]], 20;
+    clip_right: [[-0.8, -0.7, 0.0, 1.0], [3.1, 0.1, 0.0, 1.0], [-0.5, 0.85, 0.0, 1.0]], 30;
+    clip_top: [[-0.85, -0.9, 0.0, 1.0], [0.9, -0.8, 0.0, 1.0], [0.1, 2.6, 0.0, 1.0]], 60;
 }
 
 #[test]
@@ -397,19 +364,27 @@ fn depth_case(name: &'static str, func: GLenum) {
     c.finish();
 }
 
-#[test]
-fn depth_func_less() {
-    depth_case("depth_func_less", GL_LESS);
+/// One test per depth_func_*.c case: `depth_case(argc, argv, func)`.
+macro_rules! depth_cases {
+    ($($name:ident: $func:expr;)+) => {
+        $(
+            #[test]
+            fn $name() {
+                depth_case(stringify!($name), $func);
+            }
+        )+
+    };
 }
 
-#[test]
-fn depth_func_greater() {
-    depth_case("depth_func_greater", GL_GREATER);
-}
-
-#[test]
-fn depth_func_equal() {
-    depth_case("depth_func_equal", GL_EQUAL);
+depth_cases! {
+    depth_func_always: GL_ALWAYS;
+    depth_func_equal: GL_EQUAL;
+    depth_func_gequal: GL_GEQUAL;
+    depth_func_greater: GL_GREATER;
+    depth_func_lequal: GL_LEQUAL;
+    depth_func_less: GL_LESS;
+    depth_func_never: GL_NEVER;
+    depth_func_notequal: GL_NOTEQUAL;
 }
 
 #[test]
@@ -745,5 +720,162 @@ fn persp_depth_linear() {
         c.read_pixels(32, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, &mut p);
         c.print(format!("y {y:2}: depth 0x{z:08x} colour {}\n", p[0]));
     }
+    c.finish();
+}
+
+#[test]
+fn cull_front() {
+    let mut c = begin("cull_front", 64, 64);
+    c.enable(GL_CULL_FACE);
+    c.cull_face(GL_FRONT);
+    cull_scene(&mut c);
+    c.finish();
+}
+
+#[test]
+fn cull_none() {
+    let mut c = begin("cull_none", 64, 64);
+    cull_scene(&mut c);
+    c.finish();
+}
+
+#[test]
+fn cull_mirrored_modelview_y() {
+    let mut c = begin("cull_mirrored_modelview_y", 64, 64);
+    c.scale_f(1.0, -1.0, 1.0);
+    c.front_face(GL_CW);
+    c.enable(GL_CULL_FACE);
+    cull_scene(&mut c);
+    c.finish();
+}
+
+#[test]
+fn cull_mirrored_projection() {
+    let mut c = begin("cull_mirrored_projection", 64, 64);
+    c.matrix_mode(GL_PROJECTION);
+    c.scale_f(-1.0, 1.0, 1.0);
+    c.matrix_mode(GL_MODELVIEW);
+    c.enable(GL_CULL_FACE);
+    cull_scene(&mut c);
+    c.finish();
+}
+
+#[test]
+fn cull_polygon_mode_quads() {
+    let mut c = begin("cull_polygon_mode_quads", 64, 64);
+    c.enable(GL_CULL_FACE);
+    c.begin(GL_QUADS);
+    c.color_3f(1.0, 0.0, 0.0);
+    c.vertex_2f(-0.9, -0.9);
+    c.vertex_2f(-0.1, -0.9);
+    c.vertex_2f(-0.1, -0.1);
+    c.vertex_2f(-0.9, -0.1);
+    c.color_3f(0.0, 1.0, 0.0);
+    c.vertex_2f(0.1, -0.9);
+    c.vertex_2f(0.1, -0.1);
+    c.vertex_2f(0.9, -0.1);
+    c.vertex_2f(0.9, -0.9);
+    c.end();
+    c.begin(GL_QUAD_STRIP);
+    c.color_3f(0.0, 0.0, 1.0);
+    c.vertex_2f(-0.9, 0.1);
+    c.vertex_2f(-0.9, 0.5);
+    c.vertex_2f(-0.4, 0.1);
+    c.vertex_2f(-0.4, 0.5);
+    c.vertex_2f(0.1, 0.1);
+    c.vertex_2f(0.1, 0.5);
+    c.end();
+    c.begin(GL_POLYGON);
+    c.color_3f(1.0, 1.0, 0.0);
+    c.vertex_2f(0.3, 0.9);
+    c.vertex_2f(0.9, 0.9);
+    c.vertex_2f(0.9, 0.6);
+    c.vertex_2f(0.3, 0.6);
+    c.end();
+    c.begin(GL_TRIANGLE_STRIP);
+    c.color_3f(0.0, 1.0, 1.0);
+    c.vertex_2f(-0.9, 0.6);
+    c.vertex_2f(-0.9, 0.9);
+    c.vertex_2f(-0.5, 0.6);
+    c.vertex_2f(-0.5, 0.9);
+    c.vertex_2f(-0.1, 0.6);
+    c.end();
+    c.finish();
+}
+
+#[test]
+fn provoking_first_lines_polygon() {
+    let mut c = begin("provoking_first_lines_polygon", 64, 64);
+    c.window_ortho();
+    c.shade_model(GL_FLAT);
+    c.provoking_vertex(GL_FIRST_VERTEX_CONVENTION);
+    c.begin(GL_LINE_STRIP);
+    for (i, col) in PRIM_COLOUR.iter().enumerate().take(4) {
+        c.color_3fv(col);
+        c.vertex_2f(3.3 + 9.1 * i as f32, 5.2 + (i & 1) as f32 * 20.4);
+    }
+    c.end();
+    c.begin(GL_POLYGON);
+    for i in 0..5 {
+        c.color_3fv(&PRIM_COLOUR[i + 3]);
+        let a = i as f32 * 1.2566;
+        c.vertex_2f(44.3 + 16.2 * a.cos(), 44.1 + 16.3 * a.sin());
+    }
+    c.end();
+    c.finish();
+}
+
+#[test]
+fn quad_split_flat() {
+    let mut c = qs_setup("quad_split_flat");
+    c.shade_model(GL_FLAT);
+    qs_immediate(&mut c, GL_QUADS, &[0, 1, 2, 3]);
+    c.finish();
+}
+
+#[test]
+fn quad_split_polygon() {
+    let mut c = qs_setup("quad_split_polygon");
+    qs_immediate(&mut c, GL_POLYGON, &[1, 2, 3, 0]);
+    c.finish();
+}
+
+#[test]
+fn quad_split_drawarrays_polygon() {
+    const POS: [[f32; 2]; 6] = [
+        [3.2, 4.1],
+        [28.6, 3.3],
+        [30.1, 28.4],
+        [16.2, 30.3],
+        [2.6, 22.2],
+        [1.0, 12.0],
+    ];
+    const COL: [[f32; 3]; 6] = [
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [1.0, 1.0, 1.0],
+        [1.0, 0.0, 1.0],
+        [0.0, 1.0, 1.0],
+    ];
+    let idx: Vec<u8> = [0u16, 1, 2, 3, 4, 5]
+        .iter()
+        .flat_map(|i| i.to_ne_bytes())
+        .collect();
+    let mut c = begin("quad_split_drawarrays_polygon", 64, 64);
+    c.window_ortho();
+    c.enable_client_state(GL_VERTEX_ARRAY);
+    c.enable_client_state(GL_COLOR_ARRAY);
+    let pos: Vec<f32> = POS.iter().flatten().copied().collect();
+    let col: Vec<f32> = COL.iter().flatten().copied().collect();
+    c.vertex_pointer(2, GL_FLOAT, 0, ArraySource::from_f32(&pos));
+    c.color_pointer(3, GL_FLOAT, 0, ArraySource::from_f32(&col));
+    c.draw_arrays(GL_POLYGON, 0, 6);
+    c.translate_f(32.0, 0.0, 0.0);
+    c.draw_elements(GL_POLYGON, 6, GL_UNSIGNED_SHORT, &idx);
+    c.translate_f(-32.0, 32.0, 0.0);
+    c.draw_arrays(GL_QUAD_STRIP, 0, 4);
+    c.translate_f(32.0, 0.0, 0.0);
+    c.draw_elements(GL_QUAD_STRIP, 4, GL_UNSIGNED_SHORT, &idx);
     c.finish();
 }
