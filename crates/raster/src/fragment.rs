@@ -4,7 +4,7 @@
 //! The scissor test is applied by the rasterizers restricting themselves to
 //! [`RasterState::draw_region`]; everything after it lives in [`FragmentOps`].
 
-use crate::framebuffer::{depth_to_fixed, float_to_unorm8, ColorBuffer};
+use crate::framebuffer::{depth_to_fixed, float_to_unorm8, ColorRows, Target};
 use crate::{BlendFactor, CompareFunc, Framebuffer, RasterState};
 
 impl CompareFunc {
@@ -68,16 +68,16 @@ impl FragmentOps {
 
     /// The depth test (and the depth write when it passes) for pixel index `idx`.
     #[inline]
-    pub fn depth_test(&self, fb: &mut Framebuffer, idx: usize, z: u32) -> bool {
+    pub fn depth_test(&self, fb: &mut Target, idx: usize, z: u32) -> bool {
         let Some(func) = self.depth_func else {
             return true;
         };
-        let Some(db) = fb.depth.as_mut() else {
+        let Some(db) = fb.depth.as_deref_mut() else {
             return true;
         };
-        let pass = func.test(z, db.values[idx]);
+        let pass = func.test(z, db[idx]);
         if pass && self.depth_write {
-            db.values[idx] = z;
+            db[idx] = z;
         }
         pass
     }
@@ -87,13 +87,7 @@ impl FragmentOps {
     /// there is no alpha test the depth test runs first (equivalent, since nothing else
     /// depends on the colour).
     #[inline]
-    pub fn process(
-        &self,
-        fb: &mut Framebuffer,
-        idx: usize,
-        z: u32,
-        shade: impl FnOnce() -> [f32; 4],
-    ) {
+    pub fn process(&self, fb: &mut Target, idx: usize, z: u32, shade: impl FnOnce() -> [f32; 4]) {
         if self.alpha_test.is_none() {
             if !self.depth_test(fb, idx, z) {
                 return;
@@ -125,10 +119,13 @@ impl FragmentOps {
 
     /// Blending (GL 2.1 §4.1.8, FUNC_ADD), the colour mask (§4.2.2) and the write.
     #[inline]
-    pub fn write_color(&self, fb: &mut Framebuffer, idx: usize, c: [f32; 4]) {
+    pub fn write_color(&self, fb: &mut Target, idx: usize, c: [f32; 4]) {
         let m = self.color_mask;
         match &mut fb.color {
-            ColorBuffer::Rgba8(v) => {
+            ColorRows::Rgba8(v) if self.blend.is_none() && m == [true; 4] => {
+                v[idx] = c.map(float_to_unorm8);
+            }
+            ColorRows::Rgba8(v) => {
                 let src = [
                     float_to_unorm8(c[0]),
                     float_to_unorm8(c[1]),
@@ -146,7 +143,7 @@ impl FragmentOps {
                     }
                 }
             }
-            ColorBuffer::RgbaF32(v) => {
+            ColorRows::RgbaF32(v) => {
                 let out = match self.blend {
                     None => c,
                     Some((sf, df)) => blend_f32(c, v[idx], sf, df),

@@ -263,3 +263,76 @@ pub fn clear_depth_to_fixed(d: f64, bits: u32) -> u32 {
     let max = ((1u64 << bits) - 1) as f64;
     (d * max).round_ties_even() as u32
 }
+
+/// Mutable colour rows of a [`Target`].
+#[derive(Debug)]
+pub enum ColorRows<'a> {
+    Rgba8(&'a mut [[u8; 4]]),
+    RgbaF32(&'a mut [[f32; 4]]),
+}
+
+/// A band of whole framebuffer rows `row0..row0 + rows` that fragments are written to:
+/// the whole framebuffer ([`Framebuffer::target`]) or one of the disjoint bands that
+/// threads rasterize in parallel ([`Target::split_rows`]).
+#[derive(Debug)]
+pub struct Target<'a> {
+    pub width: usize,
+    /// First framebuffer row of the band.
+    pub row0: usize,
+    /// Number of rows in the band.
+    pub rows: usize,
+    pub color: ColorRows<'a>,
+    pub depth: Option<&'a mut [u32]>,
+}
+
+impl Framebuffer {
+    /// The whole colour and depth buffers as a fragment target.
+    pub fn target(&mut self) -> Target<'_> {
+        Target {
+            width: self.width,
+            row0: 0,
+            rows: self.height,
+            color: match &mut self.color {
+                ColorBuffer::Rgba8(v) => ColorRows::Rgba8(v),
+                ColorBuffer::RgbaF32(v) => ColorRows::RgbaF32(v),
+            },
+            depth: self.depth.as_mut().map(|d| d.values.as_mut_slice()),
+        }
+    }
+}
+
+impl<'a> Target<'a> {
+    /// The index of pixel (x, y) (framebuffer coordinates) in this band's slices.
+    #[inline]
+    pub fn index(&self, x: i32, y: i32) -> usize {
+        (y as usize - self.row0) * self.width + x as usize
+    }
+
+    /// Splits the band into consecutive bands of `rows` rows each (the last may be shorter).
+    pub fn split_rows(self, rows: usize) -> Vec<Target<'a>> {
+        let rows = rows.max(1);
+        let n = self.width * rows;
+        let (w, row0, total) = (self.width, self.row0, self.rows);
+        let colors: Vec<ColorRows<'a>> = match self.color {
+            ColorRows::Rgba8(v) => v.chunks_mut(n.max(1)).map(ColorRows::Rgba8).collect(),
+            ColorRows::RgbaF32(v) => v.chunks_mut(n.max(1)).map(ColorRows::RgbaF32).collect(),
+        };
+        let mut depths: Vec<Option<&'a mut [u32]>> = match self.depth {
+            Some(d) => d.chunks_mut(n.max(1)).map(Some).collect(),
+            None => Vec::new(),
+        };
+        depths.resize_with(colors.len(), || None);
+        colors
+            .into_iter()
+            .zip(depths)
+            .enumerate()
+            .map(|(i, (color, depth))| Target {
+                width: w,
+                row0: row0 + i * rows,
+                rows: rows.min(total - i * rows),
+                color,
+                depth,
+            })
+            .collect()
+    }
+}

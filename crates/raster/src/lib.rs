@@ -24,7 +24,7 @@ pub mod line;
 pub mod point;
 pub mod triangle;
 
-pub use framebuffer::{ColorFormat, Framebuffer};
+pub use framebuffer::{ColorFormat, Framebuffer, Target};
 pub use line::draw_line;
 pub use point::draw_point;
 pub use triangle::draw_triangle;
@@ -189,6 +189,23 @@ pub trait Shader: Sync {
     /// lines); `var` holds the interpolated varyings, `num_varyings` long. Returns RGBA,
     /// unclamped.
     fn shade(&self, front_facing: bool, var: &[f32]) -> [f32; 4];
+
+    /// Some when, for polygons of this facing, [`Shader::shade`] is exactly a colour sum of
+    /// varyings (see [`ColorSum`]); the triangle rasterizer then interpolates only those
+    /// varyings and does the sum itself. None (the default) always calls `shade`.
+    fn color_sum(&self, front_facing: bool) -> Option<ColorSum> {
+        let _ = front_facing;
+        None
+    }
+}
+
+/// A shader that is a plain colour sum (GL 2.1 §3.9): `shade` returns
+/// `[v[p] + v[s], v[p+1] + v[s+1], v[p+2] + v[s+2], v[p+3]]` (f32 additions) with
+/// `p = primary`, `s = secondary`, or `[v[p], v[p+1], v[p+2], v[p+3]]` without a secondary.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ColorSum {
+    pub primary: usize,
+    pub secondary: Option<usize>,
 }
 
 /// `a·b + c` with a single rounding (IEEE fused multiply-add) in f32, as llvmpipe's
@@ -198,7 +215,13 @@ pub trait Shader: Sync {
 /// (TwoSum) decides the direction.
 #[inline]
 pub fn fma_f32(a: f32, b: f32, c: f32) -> f32 {
-    let p = a as f64 * b as f64;
+    fma_f32_product(a as f64 * b as f64, c)
+}
+
+/// [`fma_f32`] given the exact f64 product `p = a·b` of two f32 values (so that a product
+/// shared by many evaluations, e.g. a plane's y term along a row, is computed once).
+#[inline]
+pub fn fma_f32_product(p: f64, c: f32) -> f32 {
     let cd = c as f64;
     let s = p + cd;
     let bits = s.to_bits();

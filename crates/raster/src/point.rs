@@ -99,10 +99,12 @@ pub fn rasterize_point(
         }
     }
     let mut color = None;
+    let width = fb.width;
+    let mut fb = fb.target();
     for y in y0..=y1 {
         for x in x0..=x1 {
-            let idx = y as usize * fb.width + x as usize;
-            ops.process(fb, idx, z, || {
+            let idx = y as usize * width + x as usize;
+            ops.process(&mut fb, idx, z, || {
                 *color.get_or_insert_with(|| sh.shade(front_facing, &var[..nv]))
             });
         }

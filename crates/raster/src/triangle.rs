@@ -17,8 +17,8 @@ use crate::fragment::FragmentOps;
 use crate::line::rasterize_line;
 use crate::point::rasterize_point;
 use crate::{
-    fma_f32, CullFace, Framebuffer, PolygonMode, RasterState, Shader, Vertex, WindowVertex,
-    MAX_VARYINGS,
+    fma_f32, fma_f32_product, ColorSum, CullFace, Framebuffer, PolygonMode, RasterState, Shader,
+    Target, Vertex, WindowVertex, MAX_VARYINGS,
 };
 
 /// Sub-pixel precision: 8 bits (llvmpipe FIXED_ORDER).
@@ -125,6 +125,17 @@ impl Coverage {
     /// upper bounds), row by row, with incremental integer edge stepping.
     #[inline]
     pub fn for_each_pixel(&self, rect: (i32, i32, i32, i32), mut f: impl FnMut(i32, i32)) {
+        self.for_each_span(rect, |y, lo, hi| {
+            for x in lo..=hi {
+                f(x, y);
+            }
+        });
+    }
+
+    /// Calls `f(y, x_lo, x_hi)` for the covered span (inclusive, non-empty) of every row
+    /// inside `rect` (x0, y0, x1, y1; exclusive upper bounds), bottom row first.
+    #[inline]
+    pub fn for_each_span(&self, rect: (i32, i32, i32, i32), mut f: impl FnMut(i32, i32, i32)) {
         let x0 = rect.0.max(self.bbox.0);
         let y0 = rect.1.max(self.bbox.1);
         let x1 = rect.2.min(self.bbox.2.saturating_add(1));
@@ -150,8 +161,8 @@ impl Coverage {
                     hi = lo - 1;
                 }
             }
-            for x in lo..=hi {
-                f(x as i32, y);
+            if lo <= hi {
+                f(y, lo as i32, hi as i32);
             }
         }
     }
@@ -354,25 +365,153 @@ fn plane(v: [&WindowVertex; 3], a: [f32; 3]) -> [f32; 3] {
 }
 
 /// Rasterizes a set-up triangle within `rect` (x0, y0, x1, y1; exclusive upper bounds,
-/// already intersected with the draw region), shading each covered fragment and running the
-/// fragment operations.
+/// already intersected with the draw region; clipped here to the target's rows), shading
+/// each covered fragment and running the fragment operations.
+///
+/// Span by span: the y terms of the depth and varying planes are computed once per row
+/// (exact f64 products, [`fma_f32_product`]), so every value is bit-identical to
+/// [`TriangleSetup::depth_at`] / [`TriangleSetup::varyings_at`]. The depth test runs before
+/// any varying is evaluated (unless alpha testing needs the colour), and a colour-sum shader
+/// ([`Shader::color_sum`]) has only the varyings it reads interpolated, with no per-pixel
+/// dynamic call.
 pub fn rasterize_triangle(
-    fb: &mut Framebuffer,
+    t: &mut Target,
     ops: &FragmentOps,
     setup: &TriangleSetup,
     sh: &dyn Shader,
     rect: (i32, i32, i32, i32),
 ) {
-    let width = fb.width;
+    let rows = (t.row0 as i32, (t.row0 + t.rows) as i32);
+    let rect = (rect.0, rect.1.max(rows.0), rect.2, rect.3.min(rows.1));
+    let front = setup.front_facing;
     let nv = setup.nv;
-    let mut var = [0.0f32; MAX_VARYINGS];
-    setup.coverage.for_each_pixel(rect, |x, y| {
-        let idx = y as usize * width + x as usize;
-        let z = ops.depth_fixed(setup.depth_at(x, y));
-        ops.process(fb, idx, z, || {
-            setup.varyings_at(x, y, &mut var);
-            sh.shade(setup.front_facing, &var[..nv])
-        });
+    match sh.color_sum(front) {
+        Some(cs) if setup.flat => {
+            let c = color_sum_of(&setup.var[0], cs);
+            shade_spans(t, ops, setup, rect, |_, _| c);
+        }
+        Some(ColorSum {
+            primary: p,
+            secondary: None,
+        }) if p + 4 <= nv => {
+            let mut pl = PlaneSet::<4>::new(setup, [p, p + 1, p + 2, p + 3]);
+            shade_spans(t, ops, setup, rect, |yd, xf| {
+                let v = pl.eval(yd, xf);
+                [v[0], v[1], v[2], v[3]]
+            });
+        }
+        Some(ColorSum {
+            primary: p,
+            secondary: Some(s),
+        }) if p + 4 <= nv && s + 3 <= nv => {
+            let mut pl = PlaneSet::<7>::new(setup, [p, p + 1, p + 2, p + 3, s, s + 1, s + 2]);
+            shade_spans(t, ops, setup, rect, |yd, xf| {
+                let v = pl.eval(yd, xf);
+                [v[0] + v[4], v[1] + v[5], v[2] + v[6], v[3]]
+            });
+        }
+        _ if setup.flat => {
+            shade_spans(t, ops, setup, rect, |_, _| {
+                sh.shade(front, &setup.var[0][..nv])
+            });
+        }
+        _ => {
+            let mut pl = PlaneSet::<MAX_VARYINGS>::new(setup, std::array::from_fn(|k| k));
+            pl.n = nv;
+            shade_spans(t, ops, setup, rect, |yd, xf| {
+                let v = pl.eval(yd, xf);
+                sh.shade(front, &v[..nv])
+            });
+        }
+    }
+}
+
+/// The colour-sum shader's result for constant varyings.
+fn color_sum_of(v: &[f32; MAX_VARYINGS], cs: ColorSum) -> [f32; 4] {
+    let p = cs.primary;
+    match cs.secondary {
+        Some(s) => [
+            v[p] + v[s],
+            v[p + 1] + v[s + 1],
+            v[p + 2] + v[s + 2],
+            v[p + 3],
+        ],
+        None => [v[p], v[p + 1], v[p + 2], v[p + 3]],
+    }
+}
+
+/// The perspective planes of `N` chosen varyings plus 1/w, with their y terms cached per
+/// row: `eval` returns what [`TriangleSetup::varyings_at`] computes for those varyings.
+struct PlaneSet<const N: usize> {
+    n: usize,
+    /// (a0, da/dx, da/dy) per chosen varying.
+    planes: [[f32; 3]; N],
+    w: [f32; 3],
+    row_yd: f64,
+    row_terms: [f64; N],
+    row_w: f64,
+}
+
+impl<const N: usize> PlaneSet<N> {
+    fn new(setup: &TriangleSetup, idx: [usize; N]) -> Self {
+        PlaneSet {
+            n: N,
+            planes: idx.map(|k| setup.vplanes[k.min(MAX_VARYINGS - 1)]),
+            w: setup.wplane,
+            row_yd: f64::NAN,
+            row_terms: [0.0; N],
+            row_w: 0.0,
+        }
+    }
+
+    #[inline(always)]
+    fn eval(&mut self, yd: f64, xf: f64) -> [f32; N] {
+        if yd.to_bits() != self.row_yd.to_bits() {
+            self.row_yd = yd;
+            self.row_w = self.w[2] as f64 * yd;
+            for (r, p) in self.row_terms.iter_mut().zip(&self.planes).take(self.n) {
+                *r = p[2] as f64 * yd;
+            }
+        }
+        let ev =
+            |p: &[f32; 3], row: f64| fma_f32_product(row, fma_f32_product(p[1] as f64 * xf, p[0]));
+        let oow = 1.0 / ev(&self.w, self.row_w);
+        let mut out = [0.0f32; N];
+        for ((o, p), r) in out
+            .iter_mut()
+            .zip(&self.planes)
+            .zip(&self.row_terms)
+            .take(self.n)
+        {
+            *o = ev(p, *r) * oow;
+        }
+        out
+    }
+}
+
+/// Walks the covered spans of `setup` within `rect`, computing each fragment's depth and
+/// running the fragment operations; `shade(yd, xf)` (y-down row and x of the pixel as f64)
+/// is called only when the colour is needed.
+#[inline(always)]
+fn shade_spans(
+    t: &mut Target,
+    ops: &FragmentOps,
+    setup: &TriangleSetup,
+    rect: (i32, i32, i32, i32),
+    mut shade: impl FnMut(f64, f64) -> [f32; 4],
+) {
+    let [a0, dzdx, dzdy] = setup.zplane;
+    let dzdx = dzdx as f64;
+    let h = setup.fb_height;
+    setup.coverage.for_each_span(rect, |y, lo, hi| {
+        let yd = (h - 1 - y) as f32 as f64;
+        let zrow = dzdy as f64 * yd;
+        let base = t.index(0, y);
+        for x in lo..=hi {
+            let xf = x as f32 as f64;
+            let z = ops.depth_fixed(fma_f32_product(zrow, fma_f32_product(dzdx * xf, a0)));
+            ops.process(t, base + x as usize, z, || shade(yd, xf));
+        }
     });
 }
 
@@ -460,8 +599,9 @@ pub fn draw_triangle_edges(
     let height = fb.height;
     if st.polygon_mode == [PolygonMode::Fill; 2] {
         let ops = FragmentOps::new(st, fb);
+        let mut target = fb.target();
         for_each_setup(st, height, v, |t| {
-            rasterize_triangle(fb, &ops, &t, sh, region)
+            rasterize_triangle(&mut target, &ops, &t, sh, region)
         });
         return;
     }
@@ -529,7 +669,7 @@ pub fn draw_triangle_edges(
                 if let Some(mut s) = TriangleSetup::new(tri, st.front_ccw, nv, height) {
                     if !is_culled(st.cull, s.front_facing) {
                         s.flat = st.flat_shading;
-                        rasterize_triangle(fb, &ops, &s, sh, region);
+                        rasterize_triangle(&mut fb.target(), &ops, &s, sh, region);
                     }
                 }
             }
@@ -640,6 +780,88 @@ mod tests {
             (3.0, 1.0 + e, -3.0),
         ] {
             assert_eq!(fma_f32(a, b, c).to_bits(), a.mul_add(b, c).to_bits());
+        }
+    }
+
+    /// A colour sum of varyings 0..4 and 4..7, with or without announcing it.
+    struct Sum(bool);
+    impl Shader for Sum {
+        fn shade(&self, _: bool, v: &[f32]) -> [f32; 4] {
+            [v[0] + v[4], v[1] + v[5], v[2] + v[6], v[3]]
+        }
+        fn color_sum(&self, _: bool) -> Option<ColorSum> {
+            self.0.then_some(ColorSum {
+                primary: 0,
+                secondary: Some(4),
+            })
+        }
+    }
+
+    #[test]
+    fn color_sum_path_matches_the_generic_shader_path() {
+        let mut seed = 0x9e37_79b9u32;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            (seed % 100_000) as f32 / 100_000.0
+        };
+        for flat in [false, true] {
+            let mut st = RasterState {
+                viewport: crate::Rect {
+                    x: 0,
+                    y: 0,
+                    width: 64,
+                    height: 48,
+                },
+                depth_test: true,
+                num_varyings: 7,
+                flat_shading: flat,
+                ..RasterState::default()
+            };
+            st.depth_func = crate::CompareFunc::Lequal;
+            let mut fbs =
+                [true, false].map(|_| Framebuffer::new(64, 48, crate::ColorFormat::Rgba8, 24, 0));
+            for fb in &mut fbs {
+                fb.clear(
+                    &crate::framebuffer::ClearRequest {
+                        depth: Some(1.0),
+                        ..Default::default()
+                    },
+                    None,
+                    [true; 4],
+                );
+            }
+            for _ in 0..200 {
+                let v: [Vertex; 3] = std::array::from_fn(|_| {
+                    let w = 0.5 + 2.0 * rnd();
+                    let mut var = [0.0; MAX_VARYINGS];
+                    for a in var.iter_mut().take(7) {
+                        *a = rnd() * 0.7;
+                    }
+                    Vertex {
+                        clip: [
+                            (rnd() * 2.4 - 1.2) * w,
+                            (rnd() * 2.4 - 1.2) * w,
+                            (rnd() * 2.0 - 1.0) * w,
+                            w,
+                        ],
+                        var,
+                    }
+                });
+                for (fb, announce) in fbs.iter_mut().zip([true, false]) {
+                    draw_triangle(fb, &st, &Sum(announce), [&v[0], &v[1], &v[2]]);
+                }
+            }
+            assert_eq!(fbs[0].color, fbs[1].color, "flat {flat}");
+            assert_eq!(fbs[0].depth, fbs[1].depth, "flat {flat}");
+            let lit = fbs[0].read_rgba8(crate::Rect {
+                x: 0,
+                y: 0,
+                width: 64,
+                height: 48,
+            });
+            assert!(lit.iter().filter(|p| p[3] > 0).count() > 1000);
         }
     }
 

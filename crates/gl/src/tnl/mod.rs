@@ -228,6 +228,18 @@ impl<const TWO_SIDED: bool, const SECONDARY: bool> Shader for GouraudShader<TWO_
             [var[c], var[c + 1], var[c + 2], var[c + 3]]
         }
     }
+
+    fn color_sum(&self, front_facing: bool) -> Option<raster::ColorSum> {
+        let (c, s) = if TWO_SIDED && !front_facing {
+            (gouraud::BACK, gouraud::BACK_SECONDARY)
+        } else {
+            (gouraud::FRONT, gouraud::FRONT_SECONDARY)
+        };
+        Some(raster::ColorSum {
+            primary: c,
+            secondary: SECONDARY.then_some(s),
+        })
+    }
 }
 
 /// Per-pixel Phong shading (GL_WIN_phong_shading): the interpolated eye-space position and
