@@ -732,3 +732,26 @@ fn light_glu_sphere() {
     super::glu::sphere(&mut c, 1.0, 20, 14);
     c.finish();
 }
+
+/// The remaining light_cm_<mode>_<face> cases (same body as light_cm_diffuse_front).
+macro_rules! cm_cases {
+    ($($name:ident: $face:expr, $mode:expr;)+) => {
+        $(
+            #[test]
+            fn $name() {
+                cm_case(stringify!($name), $face, $mode);
+            }
+        )+
+    };
+}
+
+cm_cases! {
+    light_cm_ambdiff_front: GL_FRONT, GL_AMBIENT_AND_DIFFUSE;
+    light_cm_ambient_fab: GL_FRONT_AND_BACK, GL_AMBIENT;
+    light_cm_ambient_front: GL_FRONT, GL_AMBIENT;
+    light_cm_diffuse_fab: GL_FRONT_AND_BACK, GL_DIFFUSE;
+    light_cm_emission_fab: GL_FRONT_AND_BACK, GL_EMISSION;
+    light_cm_emission_front: GL_FRONT, GL_EMISSION;
+    light_cm_specular_fab: GL_FRONT_AND_BACK, GL_SPECULAR;
+    light_cm_specular_front: GL_FRONT, GL_SPECULAR;
+}
