@@ -2,7 +2,7 @@
  * at several places (glCallList, glCallLists with a list base), glPushAttrib/glPopAttrib around
  * state changes. Usage: lists out.pam */
 #include <GL/osmesa.h>
-#include <GL/glu.h>
+#include "glu_compat.h"
 #include "common.h"
 
 #define W 200

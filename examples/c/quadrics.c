@@ -2,7 +2,7 @@
  * they must reach the same context), one positional spot light with attenuation, smooth and
  * flat shading. Usage: quadrics out.pam */
 #include <GL/osmesa.h>
-#include <GL/glu.h>
+#include "glu_compat.h"
 #include "common.h"
 
 #define W 256

@@ -79,6 +79,24 @@ fn pkg_config(args: &[&str]) -> Vec<String> {
         .collect()
 }
 
+/// How to link GLU: `-lGLU` with the development package (libglu1-mesa-dev), else the runtime
+/// library itself (python3-opengl pulls in libglu1-mesa); examples/c/glu_compat.h declares
+/// the functions when <GL/glu.h> is absent.
+fn glu() -> &'static str {
+    static G: OnceLock<&'static str> = OnceLock::new();
+    G.get_or_init(|| {
+        let out = Command::new("cc")
+            .arg("-print-file-name=libGLU.so")
+            .output()
+            .expect("cc");
+        if Path::new(String::from_utf8_lossy(&out.stdout).trim()).is_absolute() {
+            "-lGLU"
+        } else {
+            "-l:libGLU.so.1"
+        }
+    })
+}
+
 /// Builds examples/c/<name>.c against the drop-in (pkg-config osmesa) or against Mesa.
 fn build(name: &str, against_mesa: bool) -> PathBuf {
     build_as(name, against_mesa, "")
@@ -94,10 +112,10 @@ fn build_as(name: &str, against_mesa: bool, tag: &str) -> PathBuf {
     let mut cc = Command::new(std::env::var("CC").unwrap_or_else(|_| "cc".into()));
     cc.args(["-O2", "-Wall", "-o"]).arg(&exe).arg(&src);
     if against_mesa {
-        cc.args(["-lOSMesa", "-lGLU", "-lGL"]);
+        cc.args(["-lOSMesa", glu(), "-lGL"]);
     } else {
         cc.args(pkg_config(&["--cflags", "--libs", "osmesa"]))
-            .args(["-lGLU", "-lGL"]);
+            .args([glu(), "-lGL"]);
         cc.arg(format!("-L{}", dropin().display()));
     }
     cc.args(["-lm", "-lpthread"]);
@@ -247,7 +265,7 @@ fn mesa_built_binary_runs_on_dropin() {
         .arg("-o")
         .arg(&both)
         .arg(root().join("examples/c/quadrics.c"))
-        .args(["-Wl,--no-as-needed", "-lOSMesa", "-lGLU", "-lGL", "-lm"]));
+        .args(["-Wl,--no-as-needed", "-lOSMesa", glu(), "-lGL", "-lm"]));
     let needed =
         String::from_utf8(run(Command::new("readelf").arg("-d").arg(&both)).stdout).unwrap();
     assert!(
@@ -399,7 +417,7 @@ fn link_with_lgl_and_no_as_needed_reaches_one_state() {
     cc.arg("-o").arg(&exe).arg(&src).arg("-Wl,--no-as-needed");
     cc.args(pkg_config(&["--cflags", "osmesa"]))
         .arg(format!("-L{}", dropin().display()));
-    cc.args(["-lGL", "-lOSMesa", "-lGLU", "-lm"]);
+    cc.args(["-lGL", "-lOSMesa", glu(), "-lm"]);
     run(&mut cc);
     let needed =
         String::from_utf8(run(Command::new("readelf").arg("-d").arg(&exe)).stdout).unwrap();
