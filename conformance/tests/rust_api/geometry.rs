@@ -879,3 +879,144 @@ fn quad_split_drawarrays_polygon() {
     c.draw_elements(GL_QUAD_STRIP, 4, GL_UNSIGNED_SHORT, &idx);
     c.finish();
 }
+
+// ---- arrays_modes.h ----
+const AM_MODES: [GLenum; 10] = [
+    GL_POINTS,
+    GL_LINES,
+    GL_LINE_STRIP,
+    GL_LINE_LOOP,
+    GL_TRIANGLES,
+    GL_TRIANGLE_STRIP,
+    GL_TRIANGLE_FAN,
+    GL_QUADS,
+    GL_QUAD_STRIP,
+    GL_POLYGON,
+];
+const AM_RING: [[f32; 2]; 8] = [
+    [16.2, 1.6],
+    [26.1, 5.8],
+    [30.3, 15.7],
+    [26.2, 25.9],
+    [15.8, 30.4],
+    [5.6, 26.2],
+    [1.7, 16.1],
+    [5.8, 5.7],
+];
+const AM_BAND: [[f32; 2]; 8] = [
+    [2.2, 5.1],
+    [3.1, 26.3],
+    [10.8, 3.2],
+    [11.6, 28.7],
+    [20.1, 4.6],
+    [21.3, 27.1],
+    [29.7, 3.6],
+    [29.2, 27.8],
+];
+const AM_QUADS: [[f32; 2]; 8] = [
+    [2.1, 3.2],
+    [14.8, 2.1],
+    [13.7, 29.1],
+    [3.4, 27.7],
+    [17.6, 4.3],
+    [30.1, 2.6],
+    [29.4, 29.6],
+    [18.1, 26.1],
+];
+
+/// am_case: every mode from vertex arrays in a 4×3 grid of 32×32 cells.
+fn am_case(name: &'static str, shade: GLenum, elements: bool) {
+    let idx: Vec<u8> = (0u16..8).flat_map(|i| i.to_ne_bytes()).collect();
+    let mut c = begin(name, 128, 96);
+    c.window_ortho();
+    c.shade_model(shade);
+    c.point_size(2.0);
+    c.enable_client_state(GL_VERTEX_ARRAY);
+    c.enable_client_state(GL_COLOR_ARRAY);
+    // am_colour holds the same values as prim_colour.
+    let col: Vec<f32> = PRIM_COLOUR.iter().flatten().copied().collect();
+    c.color_pointer(3, GL_FLOAT, 0, ArraySource::from_f32(&col));
+    for (m, &mode) in AM_MODES.iter().enumerate() {
+        let geom = if mode == GL_TRIANGLE_STRIP || mode == GL_QUAD_STRIP {
+            &AM_BAND
+        } else if mode == GL_QUADS {
+            &AM_QUADS
+        } else {
+            &AM_RING
+        };
+        let count = if mode == GL_TRIANGLES { 6 } else { 8 };
+        let pos: Vec<f32> = geom.iter().flatten().copied().collect();
+        c.vertex_pointer(2, GL_FLOAT, 0, ArraySource::from_f32(&pos));
+        c.load_identity();
+        c.translate_f(32.0 * (m % 4) as f32, 32.0 * (m / 4) as f32, 0.0);
+        if elements {
+            c.draw_elements(mode, count, GL_UNSIGNED_SHORT, &idx);
+        } else {
+            c.draw_arrays(mode, 0, count);
+        }
+    }
+    c.errors("arrays");
+    c.finish();
+}
+
+#[test]
+fn arrays_drawarrays_modes_flat() {
+    am_case("arrays_drawarrays_modes_flat", GL_FLAT, false);
+}
+
+#[test]
+fn arrays_drawarrays_modes_smooth() {
+    am_case("arrays_drawarrays_modes_smooth", GL_SMOOTH, false);
+}
+
+#[test]
+fn arrays_drawelements_modes_flat() {
+    am_case("arrays_drawelements_modes_flat", GL_FLAT, true);
+}
+
+#[test]
+fn arrays_drawelements_modes_smooth() {
+    am_case("arrays_drawelements_modes_smooth", GL_SMOOTH, true);
+}
+
+#[test]
+fn points_sizes_half_integer() {
+    let mut c = begin("points_sizes_half_integer", 64, 32);
+    c.window_ortho();
+    for s in 1..=5i32 {
+        c.point_size(s as f32);
+        c.begin(GL_POINTS);
+        c.color_3f(1.0, s as f32 / 5.0, 0.0);
+        c.vertex_2f(6.5 + (11 * (s - 1)) as f32, 8.5);
+        c.color_3f(0.0, s as f32 / 5.0, 1.0);
+        c.vertex_2f(6.25 + (11 * (s - 1)) as f32, 22.75);
+        c.end();
+    }
+    c.finish();
+}
+
+#[test]
+fn clip_points_lines() {
+    let mut c = begin("clip_points_lines", 64, 64);
+    c.viewport(8, 8, 48, 48);
+    c.point_size(5.0);
+    c.begin(GL_POINTS);
+    c.color_3f(1.0, 0.0, 0.0);
+    c.vertex_2f(-1.05, 0.2);
+    c.color_3f(0.0, 1.0, 0.0);
+    c.vertex_2f(-0.97, -0.3);
+    c.color_3f(0.0, 0.0, 1.0);
+    c.vertex_2f(0.98, 0.98);
+    c.end();
+    c.begin(GL_LINES);
+    c.color_3f(1.0, 1.0, 0.0);
+    c.vertex_2f(-1.5, -0.8);
+    c.color_3f(0.0, 1.0, 1.0);
+    c.vertex_2f(1.7, -0.6);
+    c.color_3f(1.0, 0.0, 1.0);
+    c.vertex_3f(0.1, -1.2, 0.0);
+    c.color_3f(1.0, 1.0, 1.0);
+    c.vertex_3f(0.3, 1.4, 1.8);
+    c.end();
+    c.finish();
+}

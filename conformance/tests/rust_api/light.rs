@@ -755,3 +755,144 @@ cm_cases! {
     light_cm_specular_fab: GL_FRONT_AND_BACK, GL_SPECULAR;
     light_cm_specular_front: GL_FRONT, GL_SPECULAR;
 }
+
+#[test]
+fn light_scene_ambient_default() {
+    let mut c = begin("light_scene_ambient_default", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_no_lights_enabled() {
+    let mut c = begin("light_no_lights_enabled", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.color_4f(1.0, 0.0, 0.0, 1.0);
+    model4(&mut c, GL_LIGHT_MODEL_AMBIENT, 0.2, 0.6, 1.0, 1.0);
+    mat4(&mut c, GL_FRONT, GL_AMBIENT, 1.0, 1.0, 0.5, 1.0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+/// The body shared by the positional/directional sphere cases: black material, diffuse (0.9,0.8,0.6),
+/// specular 0.6, shininess 16, LIGHT0 at `pos`, the unit sphere at (0,0,-3).
+fn pos_case(name: &'static str, pos: [f32; 4]) {
+    let mut c = begin(name, 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.9, 0.8, 0.6, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.6, 0.6, 0.6, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 16.0);
+    light4(
+        &mut c,
+        GL_LIGHT0,
+        GL_POSITION,
+        pos[0],
+        pos[1],
+        pos[2],
+        pos[3],
+    );
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_directional_w0() {
+    pos_case("light_directional_w0", [0.8, 0.8, 1.8, 0.0]);
+}
+
+#[test]
+fn light_positional_negative_w() {
+    pos_case("light_positional_negative_w", [-0.8, -0.8, 1.2, -1.0]);
+}
+
+#[test]
+fn light_positional_w1() {
+    pos_case("light_positional_w1", [0.8, 0.8, -1.2, 1.0]);
+}
+
+/// The body shared by the normal-processing sphere cases: black material, diffuse (0.5,0.7,0.4),
+/// specular 0.5, shininess 10, directional LIGHT0 from (-1,1,1).
+fn normal_case_setup(name: &'static str) -> super::harness::Case {
+    let mut c = begin(name, 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.5, 0.7, 0.4, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.5, 0.5, 0.5, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 10.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, -1.0, 1.0, 1.0, 0.0);
+    c
+}
+
+#[test]
+fn light_flat_sphere() {
+    let mut c = normal_case_setup("light_flat_sphere");
+    c.shade_model(GL_FLAT);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_smooth_sphere() {
+    let mut c = normal_case_setup("light_smooth_sphere");
+    c.shade_model(GL_SMOOTH);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_normal_long() {
+    let mut c = normal_case_setup("light_normal_long");
+    c.translate_f(0.0, 0.0, -3.0);
+    lc::sphere_ns(&mut c, 1.0, 1.6);
+    c.finish();
+}
+
+#[test]
+fn light_normal_short() {
+    let mut c = normal_case_setup("light_normal_short");
+    c.translate_f(0.0, 0.0, -3.0);
+    lc::sphere_ns(&mut c, 1.0, 0.5);
+    c.finish();
+}
+
+#[test]
+fn light_local_viewer_positional() {
+    let mut c = begin("light_local_viewer_positional", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.3, 0.3, 0.5, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.9, 0.9, 0.9, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 24.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, -1.5, 1.0, -1.0, 1.0);
+    c.light_model_i(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE as GLint);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_off_ignores_material() {
+    let mut c = begin("light_off_ignores_material", 64, 32);
+    let g = lc::grid(&mut c, 2, 1, 32);
+    c.enable(GL_LIGHT0);
+    mat4(&mut c, GL_FRONT, GL_EMISSION, 0.5, 0.0, 0.0, 1.0);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.0, 0.5, 0.0, 1.0);
+    c.color_4f(0.2, 0.3, 0.9, 1.0);
+    c.enable(GL_LIGHTING);
+    g.cell(&mut c, 0, 0, (0.0, 0.0, -3.0, 1.0), false);
+    c.disable(GL_LIGHTING);
+    g.cell(&mut c, 1, 0, (0.0, 0.0, -3.0, 1.0), false);
+    let on = c.is_enabled(GL_LIGHTING);
+    c.print(format!("lighting enabled {on}\n"));
+    c.finish();
+}
