@@ -221,17 +221,19 @@ impl Context {
         let filled = st.polygon_mode == [raster::PolygonMode::Fill; 2];
         let shader: &dyn Shader = shader.as_ref();
         let fb = &mut self.fb;
-        let flat_copy = |idx: &[usize], pv: usize, verts: &mut [Vertex]| -> Vec<Vertex> {
-            idx.iter()
-                .map(|&i| {
-                    let mut v = verts[i];
-                    if flat {
-                        v.var = verts[pv].var;
-                    }
-                    v
-                })
-                .collect()
+        // Flat shading copies the provoking vertex's varyings into the primitive's vertices.
+        let flat_copy = |idx: &[usize], pv: usize, verts: &[Vertex]| -> [Vertex; 3] {
+            let mut out = [Vertex::default(); 3];
+            for (o, &i) in out.iter_mut().zip(idx) {
+                *o = verts[i];
+                o.var = verts[pv].var;
+            }
+            out
         };
+        // Filled triangles are set up in order and rasterized together at the end
+        // (possibly on several threads; the batch holds no other primitive type).
+        let mut setups = Vec::with_capacity(SETUP_CHUNK.min(pieces.len() * 2));
+        let height = fb.height;
         for p in pieces {
             match p {
                 Piece::Point(i) => {
@@ -240,19 +242,34 @@ impl Context {
                     }
                 }
                 Piece::Line(idx, pv) => {
-                    let v = flat_copy(&idx, pv, &mut verts);
-                    if v.iter().all(finite) {
-                        raster::line::draw_line(fb, &st, shader, [&v[0], &v[1]]);
+                    let copy;
+                    let v = if flat {
+                        copy = flat_copy(&idx, pv, &verts);
+                        [&copy[0], &copy[1]]
+                    } else {
+                        idx.map(|i| &verts[i])
+                    };
+                    if v.iter().all(|v| finite(v)) {
+                        raster::line::draw_line(fb, &st, shader, v);
                     }
                 }
                 Piece::Triangle(idx, pv, boundary) => {
-                    let v = flat_copy(&idx, pv, &mut verts);
-                    if !v.iter().all(finite) {
+                    let copy;
+                    let tri = if flat {
+                        copy = flat_copy(&idx, pv, &verts);
+                        [&copy[0], &copy[1], &copy[2]]
+                    } else {
+                        idx.map(|i| &verts[i])
+                    };
+                    if !tri.iter().all(|v| finite(v)) {
                         continue;
                     }
-                    let tri = [&v[0], &v[1], &v[2]];
                     if filled {
-                        raster::triangle::draw_triangle(fb, &st, shader, tri);
+                        raster::triangle::setup_triangles(&st, height, tri, &mut setups);
+                        if setups.len() >= SETUP_CHUNK {
+                            raster::triangle::rasterize_triangles(fb, &st, shader, &setups);
+                            setups.clear();
+                        }
                     } else {
                         // Edge flags apply to independent triangles, quads and polygons (§2.6.2).
                         let flagged = matches!(mode, GL_TRIANGLES | GL_QUADS | GL_POLYGON);
@@ -265,8 +282,12 @@ impl Context {
                 }
             }
         }
+        raster::triangle::rasterize_triangles(fb, &st, shader, &setups);
     }
 }
+
+/// Set-up triangles buffered before they are rasterized (bounds the per-draw memory).
+const SETUP_CHUNK: usize = 2048;
 
 /// True when a vertex lies outside one of the six clip planes (§2.12).
 fn needs_clipping(v: &Vertex) -> bool {

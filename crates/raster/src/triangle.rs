@@ -515,6 +515,101 @@ fn shade_spans(
     });
 }
 
+/// Below this many bounding-box pixels a batch is rasterized on the calling thread alone.
+pub const PARALLEL_MIN_PIXELS: i64 = 32 * 1024;
+/// Rows per band when a batch is rasterized on several threads (bands are dealt to the
+/// threads round-robin).
+pub const BAND_ROWS: usize = 16;
+
+/// The number of threads batches are rasterized on (the machine's available parallelism,
+/// at most 8; the `FIXEDGL_THREADS` environment variable overrides it).
+pub fn raster_threads() -> usize {
+    static N: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *N.get_or_init(|| {
+        std::env::var("FIXEDGL_THREADS")
+            .ok()
+            .and_then(|v| v.parse::<usize>().ok())
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+            .clamp(1, 8)
+    })
+}
+
+/// Rasterizes set-up triangles (from [`setup_triangles`]) in order with the fragment
+/// operations of `st`. Large batches are rasterized on [`raster_threads`] threads, each
+/// owning disjoint bands of rows and walking the triangles in order, so every pixel sees
+/// its fragments in primitive order and the result does not depend on the thread count.
+pub fn rasterize_triangles(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    tris: &[TriangleSetup],
+) {
+    rasterize_triangles_on(fb, st, sh, tris, raster_threads());
+}
+
+/// [`rasterize_triangles`] on `threads` threads (when the batch is large enough).
+pub fn rasterize_triangles_on(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    tris: &[TriangleSetup],
+    threads: usize,
+) {
+    let Some(region) = st.draw_region(fb) else {
+        return;
+    };
+    let ops = FragmentOps::new(st, fb);
+    let threads = threads.max(1);
+    let rows_of = |t: &TriangleSetup| {
+        let b = t.coverage.bbox;
+        (b.1.max(region.1), b.3.min(region.3 - 1))
+    };
+    let work: i64 = tris
+        .iter()
+        .map(|t| {
+            let b = t.coverage.bbox;
+            let w = (b.2.min(region.2 - 1) - b.0.max(region.0) + 1).max(0) as i64;
+            let (y0, y1) = rows_of(t);
+            w * (y1 - y0 + 1).max(0) as i64
+        })
+        .sum();
+    if threads < 2 || work < PARALLEL_MIN_PIXELS || fb.height <= BAND_ROWS {
+        let mut target = fb.target();
+        for t in tris {
+            rasterize_triangle(&mut target, &ops, t, sh, region);
+        }
+        return;
+    }
+    let mut groups: Vec<Vec<Target>> = (0..threads).map(|_| Vec::new()).collect();
+    for (i, band) in fb.target().split_rows(BAND_ROWS).into_iter().enumerate() {
+        groups[i % threads].push(band);
+    }
+    let run = |tid: usize, mut bands: Vec<Target>| {
+        for t in tris {
+            let (y0, y1) = rows_of(t);
+            if y0 > y1 {
+                continue;
+            }
+            let (b0, b1) = (y0 as usize / BAND_ROWS, y1 as usize / BAND_ROWS);
+            // The first band of this thread at or after b0.
+            let mut b = b0 + (tid + threads - b0 % threads) % threads;
+            while b <= b1 {
+                rasterize_triangle(&mut bands[b / threads], &ops, t, sh, region);
+                b += threads;
+            }
+        }
+    };
+    std::thread::scope(|s| {
+        let mut it = groups.into_iter().enumerate();
+        let (tid0, first) = it.next().expect("at least one group");
+        for (tid, g) in it {
+            let run = &run;
+            s.spawn(move || run(tid, g));
+        }
+        run(tid0, first);
+    });
+}
+
 /// Whether a triangle of the given facing is culled (glCullFace).
 #[inline]
 pub fn is_culled(cull: Option<CullFace>, front_facing: bool) -> bool {
@@ -862,6 +957,82 @@ mod tests {
                 height: 48,
             });
             assert!(lit.iter().filter(|p| p[3] > 0).count() > 1000);
+        }
+    }
+
+    #[test]
+    fn threaded_batches_match_one_thread() {
+        let mut seed = 0x2545_f491u32;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            (seed % 100_000) as f32 / 100_000.0
+        };
+        let st = RasterState {
+            viewport: crate::Rect {
+                x: 0,
+                y: 0,
+                width: 200,
+                height: 150,
+            },
+            depth_test: true,
+            num_varyings: 7,
+            ..RasterState::default()
+        };
+        let mut tris = Vec::new();
+        for _ in 0..300 {
+            let v: [Vertex; 3] = std::array::from_fn(|_| {
+                let w = 0.5 + 2.0 * rnd();
+                let mut var = [0.0; MAX_VARYINGS];
+                for a in var.iter_mut().take(7) {
+                    *a = rnd() * 0.7;
+                }
+                Vertex {
+                    clip: [
+                        (rnd() * 2.4 - 1.2) * w,
+                        (rnd() * 2.4 - 1.2) * w,
+                        (rnd() * 2.0 - 1.0) * w,
+                        w,
+                    ],
+                    var,
+                }
+            });
+            setup_triangles(&st, 150, [&v[0], &v[1], &v[2]], &mut tris);
+        }
+        let render = |threads: usize| {
+            let mut fb = Framebuffer::new(200, 150, crate::ColorFormat::Rgba8, 24, 0);
+            fb.clear(
+                &crate::framebuffer::ClearRequest {
+                    depth: Some(1.0),
+                    ..Default::default()
+                },
+                None,
+                [true; 4],
+            );
+            rasterize_triangles_on(&mut fb, &st, &Sum(true), &tris, threads);
+            fb
+        };
+        let one = render(1);
+        // One thread draws triangle by triangle as draw_triangle does.
+        let mut fb = Framebuffer::new(200, 150, crate::ColorFormat::Rgba8, 24, 0);
+        fb.clear(
+            &crate::framebuffer::ClearRequest {
+                depth: Some(1.0),
+                ..Default::default()
+            },
+            None,
+            [true; 4],
+        );
+        let ops = FragmentOps::new(&st, &fb);
+        for t in &tris {
+            rasterize_triangle(&mut fb.target(), &ops, t, &Sum(true), (0, 0, 200, 150));
+        }
+        assert_eq!(one.color, fb.color);
+        for n in [2, 3] {
+            let many = render(n);
+            assert_eq!(one.color, many.color, "{n} threads");
+            assert_eq!(one.depth, many.depth, "{n} threads");
         }
     }
 
