@@ -781,14 +781,7 @@ fn light_no_lights_enabled() {
 /// The body shared by the positional/directional sphere cases: black material, diffuse (0.9,0.8,0.6),
 /// specular 0.6, shininess 16, LIGHT0 at `pos`, the unit sphere at (0,0,-3).
 fn pos_case(name: &'static str, pos: [f32; 4]) {
-    let mut c = begin(name, 64, 64);
-    sphere_view(&mut c);
-    c.enable(GL_LIGHTING);
-    c.enable(GL_LIGHT0);
-    black_material(&mut c);
-    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.9, 0.8, 0.6, 1.0);
-    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.6, 0.6, 0.6, 1.0);
-    c.material_f(GL_FRONT, GL_SHININESS, 16.0);
+    let mut c = warm_setup(name);
     light4(
         &mut c,
         GL_LIGHT0,
@@ -894,5 +887,254 @@ fn light_off_ignores_material() {
     g.cell(&mut c, 1, 0, (0.0, 0.0, -3.0, 1.0), false);
     let on = c.is_enabled(GL_LIGHTING);
     c.print(format!("lighting enabled {on}\n"));
+    c.finish();
+}
+
+/// sphere_view, LIGHTING and LIGHT0 on, black material with diffuse (0.9,0.8,0.6), specular 0.6 and
+/// shininess 16: the opening of the light-position cases.
+fn warm_setup(name: &'static str) -> super::harness::Case {
+    let mut c = begin(name, 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.9, 0.8, 0.6, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.6, 0.6, 0.6, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 16.0);
+    c
+}
+
+#[test]
+fn light_cm_alpha_follows_colour() {
+    let mut c = begin("light_cm_alpha_follows_colour", 64, 64);
+    let g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    lc::flush_material(&mut c);
+    c.color_material(GL_FRONT_AND_BACK, GL_DIFFUSE);
+    c.enable(GL_COLOR_MATERIAL);
+    for i in 0..16 {
+        let fi = i as f32;
+        let col = [0.2 + 0.05 * fi, 0.6, 0.9 - 0.05 * fi, fi / 15.0];
+        c.normal_3f(0.0, 0.0, 1.0);
+        g.cell_c(
+            &mut c,
+            i % 4,
+            i / 4,
+            (0.0, 0.0, -3.0, 1.0),
+            false,
+            Some(&col),
+        );
+    }
+    c.finish();
+}
+
+#[test]
+fn light_local_viewer_off() {
+    let mut c = begin("light_local_viewer_off", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.3, 0.3, 0.5, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.9, 0.9, 0.9, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 24.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 1.0, 0.0);
+    c.light_model_i(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE as GLint);
+    c.translate_f(0.6, 0.0, 0.0);
+    sphere_at3(&mut c, 0.7);
+    c.finish();
+}
+
+#[test]
+fn light_negative_light() {
+    let mut c = begin("light_negative_light", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    c.enable(GL_LIGHT1);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 1.0, 1.0, 1.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 1.0, 0.0);
+    light4(&mut c, GL_LIGHT0, GL_DIFFUSE, 0.9, 0.8, 0.6, 1.0);
+    light4(&mut c, GL_LIGHT1, GL_POSITION, 1.0, 1.0, 0.2, 0.0);
+    light4(&mut c, GL_LIGHT1, GL_DIFFUSE, -0.5, -0.8, 0.2, 1.0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+/// normal_case_setup, then (optionally) a normal-processing cap, T(0,0,-3), a scale, lc_sphere(r).
+fn scaled_sphere_case(name: &'static str, cap: Option<GLenum>, s: [f32; 3], r: f32) {
+    let mut c = normal_case_setup(name);
+    if let Some(cap) = cap {
+        c.enable(cap);
+    }
+    c.translate_f(0.0, 0.0, -3.0);
+    c.scale_f(s[0], s[1], s[2]);
+    lc::sphere(&mut c, r);
+    c.finish();
+}
+
+#[test]
+fn light_normal_neither_nonuniform() {
+    scaled_sphere_case(
+        "light_normal_neither_nonuniform",
+        None,
+        [1.4, 0.7, 1.0],
+        0.8,
+    );
+}
+
+#[test]
+fn light_normal_neither_scaled() {
+    scaled_sphere_case("light_normal_neither_scaled", None, [2.0, 2.0, 2.0], 0.5);
+}
+
+#[test]
+fn light_normal_normalize_nonuniform() {
+    scaled_sphere_case(
+        "light_normal_normalize_nonuniform",
+        Some(GL_NORMALIZE),
+        [1.4, 0.7, 1.0],
+        0.8,
+    );
+}
+
+#[test]
+fn light_normal_rescale_scaled() {
+    scaled_sphere_case(
+        "light_normal_rescale_scaled",
+        Some(GL_RESCALE_NORMAL),
+        [2.0, 2.0, 2.0],
+        0.5,
+    );
+}
+
+#[test]
+fn light_normal_normalize_unnormalized() {
+    let mut c = normal_case_setup("light_normal_normalize_unnormalized");
+    c.enable(GL_NORMALIZE);
+    c.translate_f(0.0, 0.0, -3.0);
+    lc::sphere_ns(&mut c, 1.0, 3.0);
+    c.finish();
+}
+
+#[test]
+fn light_normal_rotation() {
+    let mut c = normal_case_setup("light_normal_rotation");
+    c.translate_f(0.0, 0.0, -3.0);
+    c.rotate_f(60.0, 1.0, 0.0, 0.0);
+    c.rotate_f(30.0, 0.0, 0.0, 1.0);
+    lc::sphere(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_pos_set_before_view() {
+    let mut c = warm_setup("light_pos_set_before_view");
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 1.0, 1.0, 1.0, 0.0);
+    c.translate_f(0.0, 0.0, -3.0);
+    c.rotate_f(70.0, 0.0, 1.0, 0.0);
+    lc::sphere(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_pos_translation() {
+    let mut c = warm_setup("light_pos_translation");
+    c.translate_f(-1.5, 0.5, -2.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 0.0, 1.0);
+    c.load_identity();
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_positional_inside_sphere() {
+    let mut c = warm_setup("light_positional_inside_sphere");
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, -3.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_AMBIENT, 0.3, 0.2, 0.1, 1.0);
+    mat4(&mut c, GL_FRONT, GL_AMBIENT, 1.0, 1.0, 1.0, 1.0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_shininess0_spot_quirk() {
+    let mut c = begin("light_shininess0_spot_quirk", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 0.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_SPOT_DIRECTION, 0.0, 0.0, -1.0, 0.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 60.0);
+    light4(&mut c, GL_LIGHT0, GL_SPECULAR, 0.9, 0.9, 0.4, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 1.0, 1.0, 1.0, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 0.0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_shininess_fractional() {
+    let mut c = begin("light_shininess_fractional", 64, 64);
+    let g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 1.0, 1.0, 1.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 1.0, 0.0);
+    for i in 0..16 {
+        c.material_f(GL_FRONT, GL_SHININESS, 0.25 * (i + 1) as f32);
+        c.normal_3f(0.8, 0.0, 0.6);
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -3.0, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_shininess_ramp() {
+    const S: [f32; 16] = [
+        1.0, 2.0, 3.0, 5.0, 8.0, 12.0, 16.0, 24.0, 32.0, 40.0, 50.0, 64.0, 80.0, 96.0, 112.0, 128.0,
+    ];
+    let mut c = begin("light_shininess_ramp", 64, 64);
+    let g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 1.0, 0.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 1.0, 1.0, 1.0, 1.0);
+    for (i, &s) in S.iter().enumerate() {
+        let i = i as i32;
+        c.material_f(GL_FRONT, GL_SHININESS, s);
+        g.cell_n(&mut c, i % 4, i / 4, 0.42262, 0.0, 0.90631);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_atten_ambient() {
+    let mut c = begin("light_atten_ambient", 64, 64);
+    let mut g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_AMBIENT, 1.0, 1.0, 1.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_AMBIENT, 0.9, 0.5, 0.7, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 0.0, 1.0);
+    c.light_f(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 0.2);
+    c.light_f(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.3);
+    g.prepare(&mut c);
+    c.normal_3f(0.0, 0.0, -1.0);
+    for i in 0..16 {
+        g.cell(
+            &mut c,
+            i % 4,
+            i / 4,
+            (0.0, 0.0, -(0.5f32 + 0.6 * i as f32), 1.0),
+            false,
+        );
+    }
     c.finish();
 }
