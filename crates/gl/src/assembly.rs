@@ -39,27 +39,28 @@ enum Piece {
     Triangle([usize; 3], usize, [bool; 3]),
 }
 
-/// Decomposes `n` vertices of `mode` (table 2.12; mesa-behaviour.md §4.1 splits).
-fn decompose(
+/// Decomposes `n` vertices of `mode` (table 2.12; mesa-behaviour.md §4.1 splits), handing
+/// each piece to `out` in order.
+fn decompose<F: FnMut(Piece)>(
     mode: GLenum,
     n: usize,
     path: DrawPath,
     flat: bool,
     first: bool,
-    out: &mut Vec<Piece>,
+    out: &mut F,
 ) {
-    let tri = |a: usize, b: usize, c: usize, first_pv: usize, out: &mut Vec<Piece>| {
-        out.push(Piece::Triangle(
+    let tri = |a: usize, b: usize, c: usize, first_pv: usize, out: &mut F| {
+        out(Piece::Triangle(
             [a, b, c],
             if first { first_pv } else { c },
             [true; 3],
         ));
     };
     match mode {
-        GL_POINTS => out.extend((0..n).map(Piece::Point)),
+        GL_POINTS => (0..n).for_each(|i| out(Piece::Point(i))),
         GL_LINES => {
             for i in (0..n / 2 * 2).step_by(2) {
-                out.push(Piece::Line([i, i + 1], if first { i } else { i + 1 }));
+                out(Piece::Line([i, i + 1], if first { i } else { i + 1 }));
             }
         }
         GL_LINE_STRIP | GL_LINE_LOOP => {
@@ -67,10 +68,10 @@ fn decompose(
                 return;
             }
             for i in 0..n - 1 {
-                out.push(Piece::Line([i, i + 1], if first { i } else { i + 1 }));
+                out(Piece::Line([i, i + 1], if first { i } else { i + 1 }));
             }
             if mode == GL_LINE_LOOP {
-                out.push(Piece::Line([n - 1, 0], if first { n - 1 } else { 0 }));
+                out(Piece::Line([n - 1, 0], if first { n - 1 } else { 0 }));
             }
         }
         GL_TRIANGLES => {
@@ -99,11 +100,11 @@ fn decompose(
                 let (v0, v1, v2, v3) = (q, q + 1, q + 2, q + 3);
                 if path == DrawPath::Sequential && !flat && !first {
                     // llvmpipe's rect path: diagonal v0–v2.
-                    out.push(Piece::Triangle([v0, v1, v2], v3, [true, true, false]));
-                    out.push(Piece::Triangle([v0, v2, v3], v3, [false, true, true]));
+                    out(Piece::Triangle([v0, v1, v2], v3, [true, true, false]));
+                    out(Piece::Triangle([v0, v2, v3], v3, [false, true, true]));
                 } else {
-                    out.push(Piece::Triangle([v0, v1, v3], v3, [true, false, true]));
-                    out.push(Piece::Triangle([v1, v2, v3], v3, [true, true, false]));
+                    out(Piece::Triangle([v0, v1, v3], v3, [true, false, true]));
+                    out(Piece::Triangle([v1, v2, v3], v3, [true, true, false]));
                 }
             }
         }
@@ -111,15 +112,15 @@ fn decompose(
             let mut i = 0;
             while i + 3 < n {
                 let (s0, s1, s2, s3) = (i, i + 1, i + 2, i + 3);
-                out.push(Piece::Triangle([s0, s1, s3], s3, [true, true, false]));
-                out.push(Piece::Triangle([s2, s0, s3], s3, [true, false, true]));
+                out(Piece::Triangle([s0, s1, s3], s3, [true, true, false]));
+                out(Piece::Triangle([s2, s0, s3], s3, [true, false, true]));
                 i += 2;
             }
         }
         GL_POLYGON => {
             // Fan around v0 with v0 emitted last; provoking vertex v0.
             for i in 2..n {
-                out.push(Piece::Triangle(
+                out(Piece::Triangle(
                     [i - 1, i, 0],
                     0,
                     [true, i == n - 1, i == 2],
@@ -199,11 +200,6 @@ impl Context {
             } else {
                 path
             };
-        let mut pieces = Vec::new();
-        decompose(mode, verts.len(), path, flat, first, &mut pieces);
-        if pieces.is_empty() {
-            return;
-        }
         if self.phong_active()
             && matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP)
         {
@@ -232,9 +228,10 @@ impl Context {
         };
         // Filled triangles are set up in order and rasterized together at the end
         // (possibly on several threads; the batch holds no other primitive type).
-        let mut setups = Vec::with_capacity(SETUP_CHUNK.min(pieces.len() * 2));
+        let mut setups = Vec::new();
         let height = fb.height;
-        for p in pieces {
+        let n = verts.len();
+        decompose(mode, n, path, flat, first, &mut |p| {
             match p {
                 Piece::Point(i) => {
                     if finite(&verts[i]) {
@@ -262,7 +259,7 @@ impl Context {
                         idx.map(|i| &verts[i])
                     };
                     if !tri.iter().all(|v| finite(v)) {
-                        continue;
+                        return;
                     }
                     if filled {
                         raster::triangle::setup_triangles(&st, height, tri, &mut setups);
@@ -281,7 +278,7 @@ impl Context {
                     }
                 }
             }
-        }
+        });
         raster::triangle::rasterize_triangles(fb, &st, shader, &setups);
     }
 }
@@ -340,7 +337,7 @@ mod tests {
 
     fn tris(mode: GLenum, n: usize, path: DrawPath, flat: bool) -> Vec<([usize; 3], usize)> {
         let mut out = Vec::new();
-        decompose(mode, n, path, flat, false, &mut out);
+        decompose(mode, n, path, flat, false, &mut |p| out.push(p));
         out.into_iter()
             .filter_map(|p| match p {
                 Piece::Triangle(t, pv, _) => Some((t, pv)),

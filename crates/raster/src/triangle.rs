@@ -12,7 +12,7 @@
 //! * varyings are interpolated perspective-correctly in f64 from the *unsnapped* float window
 //!   positions at the pixel centre; depth linearly in screen space.
 
-use crate::clip::{clip_triangle, clip_triangle_edges, MAX_CLIPPED_VERTICES};
+use crate::clip::{clip_mask, clip_triangle, clip_triangle_edges, MAX_CLIPPED_VERTICES};
 use crate::fragment::FragmentOps;
 use crate::line::rasterize_line;
 use crate::point::rasterize_point;
@@ -643,6 +643,20 @@ fn for_each_setup(
         return;
     }
     let nv = st.num_varyings.min(MAX_VARYINGS);
+    let emit = |w: [WindowVertex; 3], f: &mut dyn FnMut(TriangleSetup)| {
+        if let Some(mut s) = TriangleSetup::new([&w[0], &w[1], &w[2]], st.front_ccw, nv, fb_height)
+        {
+            if !is_culled(st.cull, s.front_facing) {
+                s.flat = st.flat_shading;
+                f(s);
+            }
+        }
+    };
+    if v.iter().all(|v| clip_mask(&v.clip) == 0) {
+        // Inside the view volume: the clipper passes the triangle on unchanged.
+        emit(v.map(|v| st.to_window(v, fb_height)), &mut f);
+        return;
+    }
     let Some(poly) = clip_triangle(v, nv) else {
         return;
     };
@@ -654,14 +668,7 @@ fn for_each_setup(
         }
     };
     for [a, b, c] in poly.fan_indices() {
-        let w = [win(a), win(b), win(c)];
-        if let Some(mut s) = TriangleSetup::new([&w[0], &w[1], &w[2]], st.front_ccw, nv, fb_height)
-        {
-            if !is_culled(st.cull, s.front_facing) {
-                s.flat = st.flat_shading;
-                f(s);
-            }
-        }
+        emit([win(a), win(b), win(c)], &mut f);
     }
 }
 
