@@ -150,7 +150,7 @@ def mode_table():
                 out.append('\t'.join([name, ret, params, method_name(name), default_conv(name, params), 'missing']))
     extra = [o for n, o in old.items() if n not in seen]
     if extra:  # entries added by hand beyond GL 1.5 are kept
-        out.append('# Later entry points that Mesa 22.3.6 exports in its compatibility profile and legacy code calls')
+        out.append('# Later entry points, and aliases of the advertised extensions\' entry points, that Mesa 22.3.6 exports')
         out += ['\t'.join(o).rstrip('\t') for o in extra]
     open(TABLE, 'w').write('\n'.join(out) + '\n')
     print('%d entry points' % (len(seen) + len(extra)), file=sys.stderr)

@@ -494,3 +494,6 @@ pub unsafe fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *con
         Ok(())
     })
 }
+
+/// GL_EXT_secondary_color's name for glSecondaryColorPointer.
+pub use self::glSecondaryColorPointer as glSecondaryColorPointerEXT;

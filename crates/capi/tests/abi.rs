@@ -223,3 +223,53 @@ fn every_entry_point_survives_null_and_junk_arguments() {
     // SAFETY: live context.
     unsafe { OSMesaDestroyContext(c) };
 }
+
+/// The entry points of every extension GL_EXTENSIONS advertises resolve (by their extension
+/// names) through OSMesaGetProcAddress; an advertised extension without a list here fails.
+#[test]
+fn advertised_extensions_have_their_entry_points() {
+    let mut buf = [0u8; 64];
+    let c = context(&mut buf);
+    // SAFETY: glGetString returns a NUL-terminated static string.
+    let ext =
+        unsafe { std::ffi::CStr::from_ptr(glGetString(GL_EXTENSIONS) as *const std::ffi::c_char) };
+    let ext = ext.to_str().unwrap().to_string();
+    let entry_points: &[(&str, &[&str])] = &[
+        ("GL_WIN_phong_shading", &[]),
+        ("GL_EXT_separate_specular_color", &[]),
+        ("GL_EXT_rescale_normal", &[]),
+        ("GL_EXT_bgra", &[]),
+        (
+            "GL_ARB_transpose_matrix",
+            &[
+                "glLoadTransposeMatrixfARB",
+                "glLoadTransposeMatrixdARB",
+                "glMultTransposeMatrixfARB",
+                "glMultTransposeMatrixdARB",
+            ],
+        ),
+        (
+            "GL_EXT_secondary_color",
+            &[
+                "glSecondaryColor3fEXT",
+                "glSecondaryColor3ubvEXT",
+                "glSecondaryColorPointerEXT",
+            ],
+        ),
+    ];
+    for e in ext.split_whitespace() {
+        let Some((_, names)) = entry_points.iter().find(|(n, _)| *n == e) else {
+            panic!("{e} is advertised but this test does not know its entry points");
+        };
+        for name in *names {
+            let n = CString::new(*name).unwrap();
+            // SAFETY: NUL-terminated name.
+            assert!(
+                !unsafe { OSMesaGetProcAddress(n.as_ptr()) }.is_null(),
+                "{e}: {name}"
+            );
+        }
+    }
+    // SAFETY: live context.
+    unsafe { OSMesaDestroyContext(c) };
+}

@@ -1369,6 +1369,27 @@ GLAPI void GLAPIENTRY glGetBufferParameteriv(GLenum target, GLenum pname, GLint 
 GLAPI void GLAPIENTRY glGetBufferPointerv(GLenum target, GLenum pname, void * *params);
 GLAPI void GLAPIENTRY glProvokingVertex(GLenum mode);
 GLAPI void GLAPIENTRY glClampColor(GLenum target, GLenum clamp);
+GLAPI void GLAPIENTRY glLoadTransposeMatrixfARB(const GLfloat *m);
+GLAPI void GLAPIENTRY glLoadTransposeMatrixdARB(const GLdouble *m);
+GLAPI void GLAPIENTRY glMultTransposeMatrixfARB(const GLfloat *m);
+GLAPI void GLAPIENTRY glMultTransposeMatrixdARB(const GLdouble *m);
+GLAPI void GLAPIENTRY glSecondaryColor3bEXT(GLbyte red, GLbyte green, GLbyte blue);
+GLAPI void GLAPIENTRY glSecondaryColor3bvEXT(const GLbyte *v);
+GLAPI void GLAPIENTRY glSecondaryColor3dEXT(GLdouble red, GLdouble green, GLdouble blue);
+GLAPI void GLAPIENTRY glSecondaryColor3dvEXT(const GLdouble *v);
+GLAPI void GLAPIENTRY glSecondaryColor3fEXT(GLfloat red, GLfloat green, GLfloat blue);
+GLAPI void GLAPIENTRY glSecondaryColor3fvEXT(const GLfloat *v);
+GLAPI void GLAPIENTRY glSecondaryColor3iEXT(GLint red, GLint green, GLint blue);
+GLAPI void GLAPIENTRY glSecondaryColor3ivEXT(const GLint *v);
+GLAPI void GLAPIENTRY glSecondaryColor3sEXT(GLshort red, GLshort green, GLshort blue);
+GLAPI void GLAPIENTRY glSecondaryColor3svEXT(const GLshort *v);
+GLAPI void GLAPIENTRY glSecondaryColor3ubEXT(GLubyte red, GLubyte green, GLubyte blue);
+GLAPI void GLAPIENTRY glSecondaryColor3ubvEXT(const GLubyte *v);
+GLAPI void GLAPIENTRY glSecondaryColor3uiEXT(GLuint red, GLuint green, GLuint blue);
+GLAPI void GLAPIENTRY glSecondaryColor3uivEXT(const GLuint *v);
+GLAPI void GLAPIENTRY glSecondaryColor3usEXT(GLushort red, GLushort green, GLushort blue);
+GLAPI void GLAPIENTRY glSecondaryColor3usvEXT(const GLushort *v);
+GLAPI void GLAPIENTRY glSecondaryColorPointerEXT(GLint size, GLenum type, GLsizei stride, const void *pointer);
 
 #ifdef __cplusplus
 }
