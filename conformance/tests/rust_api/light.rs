@@ -1138,3 +1138,193 @@ fn light_atten_ambient() {
     }
     c.finish();
 }
+
+#[test]
+fn light_pos_rotation_positional() {
+    let mut c = warm_setup("light_pos_rotation_positional");
+    c.translate_f(0.0, 0.0, -3.0);
+    c.rotate_f(120.0, 0.0, 0.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 1.5, 0.0, 1.0, 1.0);
+    c.load_identity();
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_pos_scale() {
+    let mut c = warm_setup("light_pos_scale");
+    c.translate_f(0.0, 0.0, -3.0);
+    c.scale_f(0.5, 0.5, 0.5);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 2.4, 2.4, 3.0, 1.0);
+    c.load_identity();
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_positional_w2() {
+    let mut c = warm_setup("light_positional_w2");
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 1.6, 1.6, -2.4, 2.0);
+    let mut p = [0f32; 4];
+    c.get_light_fv(GL_LIGHT0, GL_POSITION, &mut p);
+    lc::print(&mut c, "position", &p, 4);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_spot_cutoff180_no_spot() {
+    let mut c = warm_setup("light_spot_cutoff180_no_spot");
+    light4(&mut c, GL_LIGHT0, GL_POSITION, -1.0, 1.0, 0.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_SPOT_DIRECTION, 1.0, 0.0, 0.0, 0.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_EXPONENT, 100.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 180.0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_spot_exponent_sphere() {
+    let mut c = warm_setup("light_spot_exponent_sphere");
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 2.0, 2.0, 0.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_SPOT_DIRECTION, -2.0, -2.0, -2.6, 0.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 40.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_EXPONENT, 40.0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_all_terms() {
+    let mut c = begin("light_all_terms", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    model4(&mut c, GL_LIGHT_MODEL_AMBIENT, 0.1, 0.1, 0.3, 1.0);
+    mat4(&mut c, GL_FRONT, GL_EMISSION, 0.1, 0.0, 0.0, 1.0);
+    mat4(&mut c, GL_FRONT, GL_AMBIENT, 0.5, 0.5, 0.5, 1.0);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.2, 0.7, 0.3, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.8, 0.8, 0.8, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 30.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, -2.0, 2.0, 1.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_AMBIENT, 0.2, 0.1, 0.0, 1.0);
+    c.light_f(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.1);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_directional_unnormalized() {
+    let mut c = warm_setup("light_directional_unnormalized");
+    c.viewport(0, 0, 32, 64);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 9.0, 9.0, 0.0);
+    sphere_at3(&mut c, 1.0);
+    c.viewport(32, 0, 32, 64);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 1.0, 1.0, 0.0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_normal_default() {
+    let mut c = begin("light_normal_default", 64, 64);
+    let g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    let mut n = [0f32; 4];
+    c.get_floatv(GL_CURRENT_NORMAL, &mut n);
+    lc::print(&mut c, "current normal", &n, 3);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.5, 0.5, 0.5, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 4.0);
+    for i in 0..16 {
+        let a = (f64::from(i) * PI / 24.0) as f32;
+        light4(&mut c, GL_LIGHT0, GL_POSITION, a.sin(), 0.0, a.cos(), 0.0);
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -3.0, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_normal_normalize_beats_rescale() {
+    let mut c = normal_case_setup("light_normal_normalize_beats_rescale");
+    c.enable(GL_NORMALIZE);
+    c.enable(GL_RESCALE_NORMAL);
+    c.translate_f(0.0, 0.0, -3.0);
+    c.scale_f(1.0, 1.0, 0.5);
+    lc::sphere(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_pos_push_pop() {
+    let mut c = warm_setup("light_pos_push_pop");
+    c.push_matrix();
+    c.translate_f(0.0, 0.0, -3.0);
+    c.rotate_f(-60.0, 1.0, 0.0, 0.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 2.0, 1.0);
+    c.pop_matrix();
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_spot_cutoff90_sphere() {
+    let mut c = warm_setup("light_spot_cutoff90_sphere");
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 1.6, 0.0, -2.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_SPOT_DIRECTION, 0.0, 1.0, 0.0, 0.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 90.0);
+    light4(&mut c, GL_LIGHT0, GL_AMBIENT, 0.2, 0.2, 0.2, 1.0);
+    mat4(&mut c, GL_FRONT, GL_AMBIENT, 0.4, 0.6, 1.0, 1.0);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_spot_with_attenuation() {
+    let mut c = warm_setup("light_spot_with_attenuation");
+    light4(&mut c, GL_LIGHT0, GL_POSITION, -1.5, 1.5, -1.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_SPOT_DIRECTION, 1.5, -1.5, -2.0, 0.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 35.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_EXPONENT, 8.0);
+    c.light_f(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.4);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_twoside_back_alpha() {
+    let mut c = begin("light_twoside_back_alpha", 64, 64);
+    let g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.8, 0.8, 0.2, 0.75);
+    mat4(&mut c, GL_BACK, GL_DIFFUSE, 0.2, 0.8, 0.8, 0.25);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 1.0, 0.0);
+    c.light_model_i(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE as GLint);
+    for i in 0..16 {
+        let back = (i + i / 4) & 1 != 0;
+        c.normal_3f(0.0, 0.0, if back { -1.0 } else { 1.0 });
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -3.0, 1.0), back);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_twoside_inside_view() {
+    let mut c = begin("light_twoside_inside_view", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 1.0, 0.2, 0.2, 1.0);
+    mat4(&mut c, GL_BACK, GL_DIFFUSE, 0.3, 0.9, 0.4, 1.0);
+    mat4(&mut c, GL_BACK, GL_SPECULAR, 0.8, 0.8, 0.8, 1.0);
+    c.material_f(GL_BACK, GL_SHININESS, 12.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.5, 0.5, -3.0, 1.0);
+    c.light_model_i(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE as GLint);
+    c.enable(GL_CULL_FACE);
+    c.cull_face(GL_FRONT);
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
