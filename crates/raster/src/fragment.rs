@@ -123,7 +123,12 @@ impl FragmentOps {
         let m = self.color_mask;
         match &mut fb.color {
             ColorRows::Rgba8(v) if self.blend.is_none() && m == [true; 4] => {
-                v[idx] = c.map(float_to_unorm8);
+                v[idx] = [
+                    float_to_unorm8(c[0]),
+                    float_to_unorm8(c[1]),
+                    float_to_unorm8(c[2]),
+                    float_to_unorm8(c[3]),
+                ];
             }
             ColorRows::Rgba8(v) => {
                 let src = [

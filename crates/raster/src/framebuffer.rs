@@ -239,12 +239,20 @@ pub fn rne(x: f32) -> f32 {
     ((x as f64 + MAGIC) - MAGIC) as f32
 }
 
+/// `rne(x) as u32` for 0 ≤ x < 2^31 (or −0): after adding 1.5·2^52 in f64 the rounded
+/// integer sits in the low bits of the sum's representation.
+#[inline]
+fn rne_u32(x: f32) -> u32 {
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    (x as f64 + MAGIC).to_bits() as u32
+}
+
 /// Float → unorm8 at the colour-buffer write: lrintf(clamp01(c)·255) in f32, round half to
 /// even (mesa-behaviour.md §3). NaN maps to 0.
 #[inline]
 pub fn float_to_unorm8(c: f32) -> u8 {
     let c = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
-    rne(c * 255.0) as u8
+    rne_u32(c * 255.0) as u8
 }
 
 /// A fragment's window depth → the stored integer of a `bits`-bit depth buffer, as llvmpipe
@@ -254,7 +262,12 @@ pub fn float_to_unorm8(c: f32) -> u8 {
 pub fn depth_to_fixed(z: f32, bits: u32) -> u32 {
     let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
     let max = ((1u64 << bits) - 1) as f32;
-    (rne(z * max) as u64).min((1u64 << bits) - 1) as u32
+    if bits <= 24 {
+        // z·max ≤ max < 2^31.
+        rne_u32(z * max)
+    } else {
+        (rne(z * max) as u64).min((1u64 << bits) - 1) as u32
+    }
 }
 
 /// The glClearDepth value → the stored integer: round-half-even(d·(2^bits − 1)) in double.
@@ -334,5 +347,37 @@ impl<'a> Target<'a> {
                 depth,
             })
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unorm_conversions_match_rne() {
+        let mut x = 0x1357_9bdfu32;
+        for i in 0..400_000u32 {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            // Values around [0, 1], plus exact midpoints k/255 ± half steps.
+            let z = if i % 2 == 0 {
+                (x as f32 / u32::MAX as f32) * 1.2 - 0.1
+            } else {
+                ((x % 512) as f32 + 0.5) / 510.0
+            };
+            let c = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
+            assert_eq!(float_to_unorm8(z), rne(c * 255.0) as u8, "{z}");
+            for bits in [16u32, 24, 32] {
+                let max = ((1u64 << bits) - 1) as f32;
+                let want = (rne(c * max) as u64).min((1u64 << bits) - 1) as u32;
+                assert_eq!(depth_to_fixed(z, bits), want, "{z} {bits}");
+            }
+        }
+        assert_eq!(float_to_unorm8(f32::NAN), 0);
+        assert_eq!(float_to_unorm8(-0.0), 0);
+        assert_eq!(depth_to_fixed(1.0, 24), 0xff_ffff);
+        assert_eq!(depth_to_fixed(0.5, 24), 0x80_0000);
     }
 }
