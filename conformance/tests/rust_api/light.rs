@@ -1328,3 +1328,260 @@ fn light_twoside_inside_view() {
     sphere_at3(&mut c, 1.0);
     c.finish();
 }
+
+/// lc_grid(4,4,16), LIGHTING and LIGHT0 on, black material: the opening of most cell cases.
+fn cells_setup(name: &'static str) -> (super::harness::Case, lc::Grid) {
+    let mut c = begin(name, 64, 64);
+    let g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    black_material(&mut c);
+    (c, g)
+}
+
+#[test]
+fn light_atten_amplify() {
+    let (mut c, mut g) = cells_setup("light_atten_amplify");
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 1.0, 0.8, 0.5, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 0.0, 1.0);
+    g.prepare(&mut c);
+    c.normal_3f(0.0, 0.0, 1.0);
+    for i in 0..16 {
+        let d = 1.0f32 + 0.5 * i as f32;
+        mat4(
+            &mut c,
+            GL_FRONT,
+            GL_DIFFUSE,
+            0.05 * (i % 4 + 1) as f32,
+            0.1,
+            0.2,
+            1.0,
+        );
+        c.light_f(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 0.25);
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -d, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_atten_kc1_not_attenuated() {
+    let (mut c, mut g) = cells_setup("light_atten_kc1_not_attenuated");
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 1.0, 0.8, 0.5, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 0.0, 1.0);
+    g.prepare(&mut c);
+    c.normal_3f(0.0, 0.0, 1.0);
+    for i in 0..16 {
+        let d = 1.0f32 + 3.0 * (i / 4) as f32;
+        mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.6, 0.6, 0.6, 1.0);
+        let kc = if (i % 4) < 2 { 1.0 } else { 0.8 };
+        c.light_f(GL_LIGHT0, GL_CONSTANT_ATTENUATION, kc);
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -d, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_eight_lights_cells() {
+    let mut c = begin("light_eight_lights_cells", 64, 32);
+    let g = lc::grid(&mut c, 4, 2, 16);
+    c.enable(GL_LIGHTING);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 1.0, 1.0, 1.0, 1.0);
+    for i in 0..8u32 {
+        let l = GL_LIGHT0 + i;
+        let (a, b, d) = (
+            0.03 * (i + 1) as f32,
+            0.11 * (i % 3) as f32,
+            0.02 * (8 - i) as f32,
+        );
+        light4(&mut c, l, GL_DIFFUSE, a, b, d, 1.0);
+        light4(&mut c, l, GL_POSITION, 0.0, 0.0, 1.0, 0.0);
+    }
+    c.normal_3f(0.0, 0.0, 1.0);
+    for k in 0..8 {
+        c.enable(GL_LIGHT0 + k as u32);
+        g.cell(&mut c, k % 4, k / 4, (0.0, 0.0, -3.0, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_half_vector_infinite() {
+    let (mut c, mut g) = cells_setup("light_half_vector_infinite");
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 1.0, 1.0, 1.0, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 30.0);
+    g.prepare(&mut c);
+    for i in 0..16 {
+        let a = ((f64::from(i % 8) * 6.0) * PI / 180.0) as f32;
+        light4(
+            &mut c,
+            GL_LIGHT0,
+            GL_POSITION,
+            3.0 * a.sin(),
+            0.0,
+            3.0 * a.cos(),
+            0.0,
+        );
+        let b = if i < 8 { 0.0f32 } else { -0.1 };
+        c.normal_3f(b.sin(), 0.0, b.cos());
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -3.0, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_local_viewer_cells() {
+    let (mut c, mut g) = cells_setup("light_local_viewer_cells");
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 1.0, 1.0, 1.0, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 10.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 1.0, 0.0);
+    g.prepare(&mut c);
+    for i in 0..16 {
+        c.light_model_i(GL_LIGHT_MODEL_LOCAL_VIEWER, GLint::from(i >= 8));
+        let x = -3.0f32 + 0.85 * (i % 8) as f32;
+        c.normal_3f(0.0, 0.0, 1.0);
+        g.cell(&mut c, i % 4, i / 4, (x, 0.5, -2.0, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_nl_negative_no_specular() {
+    let (mut c, mut g) = cells_setup("light_nl_negative_no_specular");
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 1.0, 1.0, 1.0, 1.0);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.2, 0.0, 0.0, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 2.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 1.0, 0.0, -0.2, 0.0);
+    g.prepare(&mut c);
+    for i in 0..16 {
+        let a = (f64::from(i - 8) * 3.0 * PI / 180.0) as f32;
+        c.normal_3f(a.sin(), 0.0, a.cos());
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -3.0, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_normal_rescale_rotation() {
+    let mut c = begin("light_normal_rescale_rotation", 64, 64);
+    sphere_view(&mut c);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    c.enable(GL_RESCALE_NORMAL);
+    black_material(&mut c);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.8, 0.5, 0.6, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.5, 0.5, 0.5, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 12.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, -1.0, 1.0, 1.0, 0.0);
+    c.translate_f(0.0, 0.0, -3.0);
+    c.rotate_f(30.0, 0.0, 1.0, 0.0);
+    c.rotate_f(20.0, 1.0, 0.0, 0.0);
+    c.scale_f(3.0, 3.0, 3.0);
+    lc::sphere(&mut c, 1.0f32 / 3.0);
+    c.finish();
+}
+
+#[test]
+fn light_normal_zero() {
+    let mut c = begin("light_normal_zero", 64, 64);
+    let g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    mat4(&mut c, GL_FRONT, GL_EMISSION, 0.1, 0.0, 0.2, 1.0);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.5, 0.6, 0.4, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.3, 0.3, 0.3, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.6, 0.0, 0.8, 0.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 10.0);
+    light4(&mut c, GL_LIGHT0, GL_AMBIENT, 0.2, 0.3, 0.1, 1.0);
+    for i in 0..16 {
+        if (i / 4) & 1 != 0 {
+            c.enable(GL_NORMALIZE);
+        } else {
+            c.disable(GL_NORMALIZE);
+        }
+        if i % 2 != 0 {
+            c.normal_3f(0.0, 0.0, 0.0);
+        } else {
+            c.normal_3f(0.0, 0.0, 1.0);
+        }
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -3.0, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_pos_directional_translation_ignored() {
+    let mut c = warm_setup("light_pos_directional_translation_ignored");
+    c.translate_f(5.0, -7.0, 3.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, -1.0, 1.0, 1.0, 0.0);
+    let mut p = [0f32; 4];
+    c.get_light_fv(GL_LIGHT0, GL_POSITION, &mut p);
+    lc::print(&mut c, "position", &p, 4);
+    c.load_identity();
+    sphere_at3(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_pos_not_retransformed() {
+    let mut c = warm_setup("light_pos_not_retransformed");
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 1.0, 0.0, 1.0, 0.0);
+    c.translate_f(0.0, 0.0, -3.0);
+    c.rotate_f(90.0, 0.0, 1.0, 0.0);
+    let mut p = [0f32; 4];
+    c.get_light_fv(GL_LIGHT0, GL_POSITION, &mut p);
+    lc::print(&mut c, "position", &p, 4);
+    lc::sphere(&mut c, 1.0);
+    c.finish();
+}
+
+#[test]
+fn light_spot_exponent0_hard_edge() {
+    let (mut c, mut g) = cells_setup("light_spot_exponent0_hard_edge");
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.9, 0.8, 0.6, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 0.0, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_SPOT_DIRECTION, 0.0, 0.0, -1.0, 0.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 30.0);
+    g.prepare(&mut c);
+    for i in 0..16 {
+        let a = ((1.0 + 3.0 * f64::from(i)) * PI / 180.0) as f32;
+        c.normal_3f(0.0, 0.0, 1.0);
+        g.cell(
+            &mut c,
+            i % 4,
+            i / 4,
+            (2.0 * a.sin(), 0.0, -2.0 * a.cos(), 1.0),
+            false,
+        );
+    }
+    c.finish();
+}
+
+#[test]
+fn light_alpha_diffuse() {
+    let mut c = begin("light_alpha_diffuse", 64, 64);
+    let g = lc::grid(&mut c, 4, 4, 16);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    light4(&mut c, GL_LIGHT0, GL_DIFFUSE, 1.0, 1.0, 1.0, 0.0);
+    light4(&mut c, GL_LIGHT0, GL_AMBIENT, 0.1, 0.1, 0.1, 0.0);
+    model4(&mut c, GL_LIGHT_MODEL_AMBIENT, 0.2, 0.2, 0.2, 0.0);
+    mat4(&mut c, GL_FRONT, GL_AMBIENT, 0.2, 0.2, 0.2, 0.1);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.2, 0.2, 0.2, 0.2);
+    mat4(&mut c, GL_FRONT, GL_EMISSION, 0.0, 0.0, 0.0, 0.3);
+    for i in 0..16 {
+        let fi = i as f32;
+        mat4(
+            &mut c,
+            GL_FRONT,
+            GL_DIFFUSE,
+            0.5,
+            0.04 * fi,
+            0.6,
+            -0.2 + 0.1 * fi,
+        );
+        c.normal_3f(0.0, 0.0, 1.0);
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -3.0, 1.0), false);
+    }
+    c.finish();
+}
