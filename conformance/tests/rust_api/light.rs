@@ -1585,3 +1585,243 @@ fn light_alpha_diffuse() {
     }
     c.finish();
 }
+
+#[test]
+fn light_atten_combined() {
+    let (mut c, mut g) = cells_setup("light_atten_combined");
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 1.0, 0.8, 0.5, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 0.0, 1.0);
+    g.prepare(&mut c);
+    c.normal_3f(0.0, 0.0, 1.0);
+    for i in 0..16 {
+        let d = 0.5f32 + 0.5 * i as f32;
+        c.light_f(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 0.5);
+        c.light_f(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.2);
+        c.light_f(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.05);
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -d, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_atten_directional_ignored() {
+    let (mut c, mut g) = cells_setup("light_atten_directional_ignored");
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.9, 0.7, 0.3, 1.0);
+    g.prepare(&mut c);
+    for i in 0..16 {
+        let w = if i & 1 != 0 { 1.0 } else { 0.0 };
+        light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 1.0, w);
+        c.light_f(
+            GL_LIGHT0,
+            GL_CONSTANT_ATTENUATION,
+            0.5 + 0.5 * (i / 2) as f32,
+        );
+        c.light_f(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.1 * (i / 4) as f32);
+        c.light_f(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.05 * (i / 8) as f32);
+        c.normal_3f(0.0, 0.0, 1.0);
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -1.0, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_atten_w2() {
+    let (mut c, mut g) = cells_setup("light_atten_w2");
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.9, 0.9, 0.6, 1.0);
+    c.light_f(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 0.2);
+    c.light_f(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.15);
+    g.prepare(&mut c);
+    c.normal_3f(0.0, 0.0, 1.0);
+    for i in 0..16 {
+        if (i % 4) < 2 {
+            light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 4.0, 2.0);
+        } else {
+            light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 2.0, 1.0);
+        }
+        let z = -0.5f32 * (i / 4) as f32 - 0.7 * (i % 2) as f32;
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, z, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_cm_lighting_off() {
+    let mut c = begin("light_cm_lighting_off", 64, 32);
+    let g = lc::grid(&mut c, 2, 1, 32);
+    c.enable(GL_LIGHT0);
+    lc::flush_material(&mut c);
+    c.color_material(GL_FRONT_AND_BACK, GL_DIFFUSE);
+    c.enable(GL_COLOR_MATERIAL);
+    c.disable(GL_LIGHTING);
+    const COL: [f32; 4] = [0.9, 0.3, 0.1, 1.0];
+    g.cell_c(&mut c, 0, 0, (0.0, 0.0, -3.0, 1.0), false, Some(&COL));
+    let mut m = [0f32; 4];
+    c.get_material_fv(GL_FRONT, GL_DIFFUSE, &mut m);
+    lc::print(&mut c, "front diffuse after an unlit draw", &m, 4);
+    c.disable(GL_COLOR_MATERIAL);
+    c.color_4f(0.0, 0.0, 1.0, 1.0);
+    c.enable(GL_LIGHTING);
+    g.cell(&mut c, 1, 0, (0.0, 0.0, -3.0, 1.0), false);
+    c.finish();
+}
+
+#[test]
+fn light_off_color_clamp() {
+    const COL: [[f32; 4]; 16] = [
+        [1.7, -0.3, 0.5, 2.0],
+        [-1.0, -1.0, -1.0, -1.0],
+        [2.0, 2.0, 2.0, 2.0],
+        [0.25, 0.5, 0.75, 1.0],
+        [1.0001, 0.0, -0.0001, 0.5],
+        [0.6, 1e6, -1e6, 0.3],
+        [0.2, 0.4, 0.6, 0.8],
+        [3.0, 0.1, 0.1, 1.0],
+        [0.1, 3.0, 0.1, 1.0],
+        [0.1, 0.1, 3.0, 1.0],
+        [-0.5, 0.5, 1.5, 1.0],
+        [0.5, 0.5, 0.5, -2.0],
+        [0.9, 0.1, 0.4, 1.0],
+        [0.3, 0.9, 0.2, 1.0],
+        [0.7, 0.7, 0.1, 1.0],
+        [0.1, 0.6, 0.9, 1.0],
+    ];
+    let mut c = begin("light_off_color_clamp", 64, 64);
+    let g = lc::grid(&mut c, 4, 4, 16);
+    c.disable(GL_LIGHTING);
+    for (i, col) in COL.iter().enumerate() {
+        let i = i as i32;
+        c.color_4fv(col);
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -3.0, 1.0), false);
+    }
+    let mut cur = [0f32; 4];
+    c.color_4f(1.7, -0.3, 0.5, 2.0);
+    c.get_floatv(GL_CURRENT_COLOR, &mut cur);
+    lc::print(&mut c, "current colour (stored unclamped)", &cur, 4);
+    c.finish();
+}
+
+#[test]
+fn light_pow00_twoside_split() {
+    let (mut c, g) = cells_setup("light_pow00_twoside_split");
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 1.0, 0.0, 0.01, 0.0);
+    mat4(&mut c, GL_FRONT_AND_BACK, GL_SPECULAR, 1.0, 1.0, 1.0, 1.0);
+    mat4(&mut c, GL_FRONT_AND_BACK, GL_DIFFUSE, 0.0, 0.0, 0.3, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 0.0);
+    c.material_f(GL_BACK, GL_SHININESS, 10.0);
+    c.light_model_i(GL_LIGHT_MODEL_TWO_SIDE, 1);
+    for i in 0..16 {
+        let a = (PI * f64::from(i - 4) / 12.0) as f32;
+        c.normal_3f(a.cos(), 0.0, -a.sin());
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -3.0, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_sepspec_flat() {
+    let (mut c, g) = cells_setup("light_sepspec_flat");
+    mat4(&mut c, GL_FRONT, GL_EMISSION, -0.9, 0.0, 0.0, 1.0);
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.8, 0.3, 0.3, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.6, 0.6, 0.6, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 5.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 1.0, 0.0);
+    for i in 0..16 {
+        let cc = if (i / 4) & 1 != 0 {
+            GL_SEPARATE_SPECULAR_COLOR
+        } else {
+            GL_SINGLE_COLOR
+        };
+        c.light_model_i(GL_LIGHT_MODEL_COLOR_CONTROL, cc as GLint);
+        let a = (f64::from(i % 4) * 0.3 + f64::from(i / 8) * 0.15) as f32;
+        c.normal_3f(a.sin(), 0.0, a.cos());
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -3.0, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_shininess0_atten_quirk() {
+    let (mut c, mut g) = cells_setup("light_shininess0_atten_quirk");
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 8.0, 1.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 1.0, 1.0, 1.0, 1.0);
+    c.material_f(GL_FRONT, GL_SHININESS, 0.0);
+    g.prepare(&mut c);
+    for i in 0..16 {
+        c.light_f(
+            GL_LIGHT0,
+            GL_CONSTANT_ATTENUATION,
+            if i < 8 { 1.0 } else { 1.25 },
+        );
+        let a = (PI * 0.5 * f64::from(i % 8) / 8.0) as f32;
+        c.normal_3f(a.sin(), 0.0, a.cos());
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -2.0, 1.0), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_shininess0_twoside_both() {
+    let (mut c, g) = cells_setup("light_shininess0_twoside_both");
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 1.0, 0.0, 0.01, 0.0);
+    mat4(&mut c, GL_FRONT, GL_SPECULAR, 0.9, 0.6, 0.2, 1.0);
+    mat4(&mut c, GL_BACK, GL_SPECULAR, 0.2, 0.6, 0.9, 1.0);
+    c.material_f(GL_FRONT_AND_BACK, GL_SHININESS, 0.0);
+    c.light_model_i(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE as GLint);
+    for i in 0..16 {
+        let back = i >= 8;
+        let a = (PI * f64::from((i % 8) - 2) / 8.0) as f32;
+        let s = if back { -1.0f32 } else { 1.0 };
+        c.normal_3f(s * a.cos(), 0.0, -s * a.sin());
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -3.0, 1.0), back);
+    }
+    c.finish();
+}
+
+#[test]
+fn light_spot_direction_unnormalized() {
+    let (mut c, mut g) = cells_setup("light_spot_direction_unnormalized");
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.9, 0.8, 0.6, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 0.0, 1.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 50.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_EXPONENT, 4.0);
+    g.prepare(&mut c);
+    for i in 0..16 {
+        let z = if (i % 4) < 2 { -7.0 } else { -1.0 };
+        light4(&mut c, GL_LIGHT0, GL_SPOT_DIRECTION, 0.0, 0.0, z, 0.0);
+        let a = ((5.0 + 5.0 * f64::from(i / 4) + 2.5 * f64::from(i % 2)) * PI / 180.0) as f32;
+        c.normal_3f(0.0, 0.0, 1.0);
+        g.cell(
+            &mut c,
+            i % 4,
+            i / 4,
+            (2.0 * a.sin(), 0.0, -2.0 * a.cos(), 1.0),
+            false,
+        );
+    }
+    c.finish();
+}
+
+#[test]
+fn light_spot_directional() {
+    let (mut c, mut g) = cells_setup("light_spot_directional");
+    mat4(&mut c, GL_FRONT, GL_DIFFUSE, 0.9, 0.8, 0.6, 1.0);
+    light4(&mut c, GL_LIGHT0, GL_POSITION, 0.0, 0.0, 1.0, 0.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_CUTOFF, 40.0);
+    c.light_f(GL_LIGHT0, GL_SPOT_EXPONENT, 3.0);
+    g.prepare(&mut c);
+    for i in 0..16 {
+        let a = ((4.0 * f64::from(i) + 1.5) * PI / 180.0) as f32;
+        light4(
+            &mut c,
+            GL_LIGHT0,
+            GL_SPOT_DIRECTION,
+            a.sin(),
+            0.0,
+            -a.cos(),
+            0.0,
+        );
+        c.normal_3f(0.0, 0.0, 1.0);
+        g.cell(&mut c, i % 4, i / 4, (0.0, 0.0, -3.0, 1.0), false);
+    }
+    c.finish();
+}
