@@ -284,7 +284,7 @@ impl Context {
 }
 
 /// Set-up triangles buffered before they are rasterized (bounds the per-draw memory).
-const SETUP_CHUNK: usize = 2048;
+const SETUP_CHUNK: usize = 512;
 
 /// True when a vertex lies outside one of the six clip planes (§2.12).
 fn needs_clipping(v: &Vertex) -> bool {

@@ -175,35 +175,37 @@ fn mul_unorm8(a: u8, b: u8) -> u32 {
 /// Blending into an RGBA8 buffer. llvmpipe blends in the render target's 8-bit unorm
 /// precision: the source is first converted with lrintf(c·255), factors are 8-bit,
 /// products use [`mul_unorm8`] and the sum saturates.
+#[inline]
 fn blend_unorm8(s: [u8; 4], d: [u8; 4], sf: BlendFactor, df: BlendFactor) -> [u8; 4] {
-    let f = |fac: BlendFactor, k: usize| -> u8 {
-        let sat = s[3].min(255 - d[3]);
-        match fac {
-            BlendFactor::Zero => 0,
-            BlendFactor::One => 255,
-            BlendFactor::SrcColor => s[k],
-            BlendFactor::OneMinusSrcColor => 255 - s[k],
-            BlendFactor::DstColor => d[k],
-            BlendFactor::OneMinusDstColor => 255 - d[k],
-            BlendFactor::SrcAlpha => s[3],
-            BlendFactor::OneMinusSrcAlpha => 255 - s[3],
-            BlendFactor::DstAlpha => d[3],
-            BlendFactor::OneMinusDstAlpha => 255 - d[3],
-            BlendFactor::SrcAlphaSaturate => {
-                if k == 3 {
-                    255
-                } else {
-                    sat
-                }
-            }
-        }
-    };
+    let f = unorm8_factor(sf, s, d);
+    let g = unorm8_factor(df, s, d);
     let mut out = [0u8; 4];
     for k in 0..4 {
-        let v = mul_unorm8(s[k], f(sf, k)) + mul_unorm8(d[k], f(df, k));
+        let v = mul_unorm8(s[k], f[k]) + mul_unorm8(d[k], g[k]);
         out[k] = v.min(255) as u8;
     }
     out
+}
+
+/// The four 8-bit factors of `fac` (GL 2.1 table 4.2) for source `s` and destination `d`.
+#[inline]
+fn unorm8_factor(fac: BlendFactor, s: [u8; 4], d: [u8; 4]) -> [u8; 4] {
+    match fac {
+        BlendFactor::Zero => [0; 4],
+        BlendFactor::One => [255; 4],
+        BlendFactor::SrcColor => s,
+        BlendFactor::OneMinusSrcColor => s.map(|c| 255 - c),
+        BlendFactor::DstColor => d,
+        BlendFactor::OneMinusDstColor => d.map(|c| 255 - c),
+        BlendFactor::SrcAlpha => [s[3]; 4],
+        BlendFactor::OneMinusSrcAlpha => [255 - s[3]; 4],
+        BlendFactor::DstAlpha => [d[3]; 4],
+        BlendFactor::OneMinusDstAlpha => [255 - d[3]; 4],
+        BlendFactor::SrcAlphaSaturate => {
+            let sat = s[3].min(255 - d[3]);
+            [sat, sat, sat, 255]
+        }
+    }
 }
 
 /// Blending into a float buffer, in f32.
@@ -247,6 +249,59 @@ mod tests {
                 let exact = (a * b) as f64 / 255.0;
                 let got = mul_unorm8(a as u8, b as u8) as f64;
                 assert!((got - exact).abs() < 1.0, "{a}*{b}: {got} vs {exact}");
+            }
+        }
+    }
+
+    #[test]
+    fn unorm8_blend_factors_per_channel() {
+        use BlendFactor::*;
+        let all = [
+            Zero,
+            One,
+            SrcColor,
+            OneMinusSrcColor,
+            DstColor,
+            OneMinusDstColor,
+            SrcAlpha,
+            OneMinusSrcAlpha,
+            DstAlpha,
+            OneMinusDstAlpha,
+            SrcAlphaSaturate,
+        ];
+        // Table 4.2, channel by channel.
+        let factor = |fac: BlendFactor, s: [u8; 4], d: [u8; 4], k: usize| -> u8 {
+            match fac {
+                Zero => 0,
+                One => 255,
+                SrcColor => s[k],
+                OneMinusSrcColor => 255 - s[k],
+                DstColor => d[k],
+                OneMinusDstColor => 255 - d[k],
+                SrcAlpha => s[3],
+                OneMinusSrcAlpha => 255 - s[3],
+                DstAlpha => d[3],
+                OneMinusDstAlpha => 255 - d[3],
+                SrcAlphaSaturate if k == 3 => 255,
+                SrcAlphaSaturate => s[3].min(255 - d[3]),
+            }
+        };
+        let mut x = 0xdead_beefu32;
+        for _ in 0..2000 {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            let s = x.to_le_bytes();
+            let d = x.rotate_left(11).to_le_bytes();
+            for sf in all {
+                for df in all {
+                    let got = blend_unorm8(s, d, sf, df);
+                    for k in 0..4 {
+                        let v = mul_unorm8(s[k], factor(sf, s, d, k))
+                            + mul_unorm8(d[k], factor(df, s, d, k));
+                        assert_eq!(got[k] as u32, v.min(255), "{sf:?} {df:?}");
+                    }
+                }
             }
         }
     }

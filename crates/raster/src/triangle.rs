@@ -183,14 +183,6 @@ pub struct TriangleSetup {
     pub flat: bool,
     /// Window-space facing (GL 2.1 §3.5.1) from the snapped signed area and glFrontFace.
     pub front_facing: bool,
-    wx: [f64; 3],
-    wy: [f64; 3],
-    inv_den: f64,
-    dx20: f64,
-    dy20: f64,
-    dx10: f64,
-    dy10: f64,
-    inv_w: [f64; 3],
     /// llvmpipe's f32 depth plane in y-down space: (a0, dz/dx, dz/dy) about the pixel-centre
     /// origin, and the framebuffer height for the flip.
     zplane: [f32; 3],
@@ -198,7 +190,8 @@ pub struct TriangleSetup {
     wplane: [f32; 3],
     vplanes: [[f32; 3]; MAX_VARYINGS],
     fb_height: i32,
-    var: [[f32; MAX_VARYINGS]; 3],
+    /// The first vertex's varyings (used as they are when `flat`).
+    var0: [f32; MAX_VARYINGS],
     nv: usize,
 }
 
@@ -224,11 +217,6 @@ impl TriangleSetup {
             }
         }
         let (coverage, ccw) = Coverage::new(&xs, &ys)?;
-        let wx = [w[0].x as f64, w[1].x as f64, w[2].x as f64];
-        let wy = [w[0].y as f64, w[1].y as f64, w[2].y as f64];
-        let (dx10, dy10) = (wx[1] - wx[0], wy[1] - wy[0]);
-        let (dx20, dy20) = (wx[2] - wx[0], wy[2] - wy[0]);
-        let den = dx10 * dy20 - dx20 * dy10;
         let nv = nv.min(MAX_VARYINGS);
         // lp_setup_tri.c hands clockwise triangles to the set-up code as (v1, v0, v2).
         let o = if ccw {
@@ -236,48 +224,28 @@ impl TriangleSetup {
         } else {
             [w[1], w[0], w[2]]
         };
-        let zplane = depth_plane(o);
-        let wplane = plane(o, [o[0].inv_w, o[1].inv_w, o[2].inv_w]);
+        let g = PlaneGeometry::new(o);
+        let zplane = g.plane([o[0].z, o[1].z, o[2].z]);
+        let wplane = g.plane([o[0].inv_w, o[1].inv_w, o[2].inv_w]);
         let mut vplanes = [[0.0f32; 3]; MAX_VARYINGS];
         for (k, p) in vplanes.iter_mut().enumerate().take(nv.min(MAX_VARYINGS)) {
-            *p = plane(
-                o,
-                [
-                    o[0].var[k] * o[0].inv_w,
-                    o[1].var[k] * o[1].inv_w,
-                    o[2].var[k] * o[2].inv_w,
-                ],
-            );
+            *p = g.plane([
+                o[0].var[k] * o[0].inv_w,
+                o[1].var[k] * o[1].inv_w,
+                o[2].var[k] * o[2].inv_w,
+            ]);
         }
         Some(TriangleSetup {
             coverage,
             flat: false,
             front_facing: ccw == front_ccw,
-            wx,
-            wy,
-            inv_den: if den != 0.0 { 1.0 / den } else { 0.0 },
-            dx20,
-            dy20,
-            dx10,
-            dy10,
-            inv_w: [w[0].inv_w as f64, w[1].inv_w as f64, w[2].inv_w as f64],
             zplane,
             wplane,
             vplanes,
             fb_height: fb_height as i32,
-            var: [w[0].var, w[1].var, w[2].var],
+            var0: w[0].var,
             nv,
         })
-    }
-
-    /// Screen-space barycentrics (l0, l1, l2) at the centre of pixel (x, y).
-    #[inline]
-    fn barycentrics(&self, x: i32, y: i32) -> [f64; 3] {
-        let px = x as f64 + 0.5 - self.wx[0];
-        let py = y as f64 + 0.5 - self.wy[0];
-        let l1 = (px * self.dy20 - self.dx20 * py) * self.inv_den;
-        let l2 = (self.dx10 * py - px * self.dy10) * self.inv_den;
-        [1.0 - l1 - l2, l1, l2]
     }
 
     /// Window depth at the centre of pixel (x, y), linear in screen space, evaluated as
@@ -298,7 +266,7 @@ impl TriangleSetup {
     #[inline]
     pub fn varyings_at(&self, x: i32, y: i32, out: &mut [f32; MAX_VARYINGS]) {
         if self.flat {
-            out[..self.nv].copy_from_slice(&self.var[0][..self.nv]);
+            out[..self.nv].copy_from_slice(&self.var0[..self.nv]);
             return;
         }
         let (xf, yf) = (x as f32, (self.fb_height - 1 - y) as f32);
@@ -309,59 +277,54 @@ impl TriangleSetup {
         }
     }
 
-    /// The double-precision model of probes/ref_raster.c (perspective-correct barycentrics
-    /// from the unsnapped window positions at the pixel centre); within 1 LSB of llvmpipe.
-    #[inline]
-    pub fn varyings_at_f64(&self, x: i32, y: i32, out: &mut [f32; MAX_VARYINGS]) {
-        let l = self.barycentrics(x, y);
-        let mut q = [
-            l[0] * self.inv_w[0],
-            l[1] * self.inv_w[1],
-            l[2] * self.inv_w[2],
-        ];
-        let r = 1.0 / (q[0] + q[1] + q[2]);
-        for v in &mut q {
-            *v *= r;
-        }
-        for (k, o) in out.iter_mut().enumerate().take(self.nv) {
-            *o = (q[0] * self.var[0][k] as f64
-                + q[1] * self.var[1][k] as f64
-                + q[2] * self.var[2][k] as f64) as f32;
-        }
-    }
-
     /// Number of interpolated varyings.
     pub fn num_varyings(&self) -> usize {
         self.nv
     }
 }
 
-/// llvmpipe's depth plane (lp_state_setup.c init_args + calc_coef4) in f32, y-down space,
-/// for the vertices in the order the set-up code receives them.
-fn depth_plane(v: [&WindowVertex; 3]) -> [f32; 3] {
-    plane(v, [v[0].z, v[1].z, v[2].z])
+/// The per-triangle terms of llvmpipe's attribute planes (lp_state_setup.c init_args +
+/// calc_coef4) in f32, y-down space, for the vertices in the order the set-up code
+/// receives them.
+struct PlaneGeometry {
+    x0c: f32,
+    y0c: f32,
+    dy20_ooa: f32,
+    dy01_ooa: f32,
+    dx20_ooa: f32,
+    dx01_ooa: f32,
 }
 
-/// llvmpipe's plane of attribute values `a` (lp_state_setup.c init_args + calc_coef4) in
-/// f32, y-down space, about the pixel-centre origin: (a0, da/dx, da/dy).
-fn plane(v: [&WindowVertex; 3], a: [f32; 3]) -> [f32; 3] {
-    let (x0, y0) = (v[0].x, v[0].y_down);
-    let (x1, y1) = (v[1].x, v[1].y_down);
-    let (x2, y2) = (v[2].x, v[2].y_down);
-    let (x0c, y0c) = (x0 - 0.5, y0 - 0.5);
-    let (dx01, dy01) = (x0 - x1, y0 - y1);
-    let (dx20, dy20) = (x2 - x0, y2 - y0);
-    let e = dx01 * dy20;
-    let f = dy01 * dx20;
-    let ooa = 1.0 / (e - f);
-    let (dy20_ooa, dy01_ooa) = (dy20 * ooa, dy01 * ooa);
-    let (dx20_ooa, dx01_ooa) = (dx20 * ooa, dx01 * ooa);
-    let da01 = a[0] - a[1];
-    let da20 = a[2] - a[0];
-    let dadx = da01 * dy20_ooa - da20 * dy01_ooa;
-    let dady = da20 * dx01_ooa - da01 * dx20_ooa;
-    let attr_0 = a[0] - (dadx * x0c + dady * y0c);
-    [attr_0, dadx, dady]
+impl PlaneGeometry {
+    fn new(v: [&WindowVertex; 3]) -> Self {
+        let (x0, y0) = (v[0].x, v[0].y_down);
+        let (x1, y1) = (v[1].x, v[1].y_down);
+        let (x2, y2) = (v[2].x, v[2].y_down);
+        let (dx01, dy01) = (x0 - x1, y0 - y1);
+        let (dx20, dy20) = (x2 - x0, y2 - y0);
+        let e = dx01 * dy20;
+        let f = dy01 * dx20;
+        let ooa = 1.0 / (e - f);
+        PlaneGeometry {
+            x0c: x0 - 0.5,
+            y0c: y0 - 0.5,
+            dy20_ooa: dy20 * ooa,
+            dy01_ooa: dy01 * ooa,
+            dx20_ooa: dx20 * ooa,
+            dx01_ooa: dx01 * ooa,
+        }
+    }
+
+    /// The plane of attribute values `a` about the pixel-centre origin: (a0, da/dx, da/dy).
+    #[inline]
+    fn plane(&self, a: [f32; 3]) -> [f32; 3] {
+        let da01 = a[0] - a[1];
+        let da20 = a[2] - a[0];
+        let dadx = da01 * self.dy20_ooa - da20 * self.dy01_ooa;
+        let dady = da20 * self.dx01_ooa - da01 * self.dx20_ooa;
+        let attr_0 = a[0] - (dadx * self.x0c + dady * self.y0c);
+        [attr_0, dadx, dady]
+    }
 }
 
 /// Rasterizes a set-up triangle within `rect` (x0, y0, x1, y1; exclusive upper bounds,
@@ -387,7 +350,7 @@ pub fn rasterize_triangle(
     let nv = setup.nv;
     match sh.color_sum(front) {
         Some(cs) if setup.flat => {
-            let c = color_sum_of(&setup.var[0], cs);
+            let c = color_sum_of(&setup.var0, cs);
             shade_spans(t, ops, setup, rect, |_, _| c);
         }
         Some(ColorSum {
@@ -412,7 +375,7 @@ pub fn rasterize_triangle(
         }
         _ if setup.flat => {
             shade_spans(t, ops, setup, rect, |_, _| {
-                sh.shade(front, &setup.var[0][..nv])
+                sh.shade(front, &setup.var0[..nv])
             });
         }
         _ => {
@@ -834,17 +797,35 @@ mod tests {
         }
     }
 
+    /// The double-precision model of probes/ref_raster.c (perspective-correct barycentrics
+    /// from the unsnapped window positions at the pixel centre); within 1 LSB of llvmpipe.
+    fn model_f64(w: [&WindowVertex; 3], x: i32, y: i32) -> f32 {
+        let (wx, wy) = (w.map(|v| v.x as f64), w.map(|v| v.y as f64));
+        let (dx10, dy10) = (wx[1] - wx[0], wy[1] - wy[0]);
+        let (dx20, dy20) = (wx[2] - wx[0], wy[2] - wy[0]);
+        let inv_den = 1.0 / (dx10 * dy20 - dx20 * dy10);
+        let px = x as f64 + 0.5 - wx[0];
+        let py = y as f64 + 0.5 - wy[0];
+        let l1 = (px * dy20 - dx20 * py) * inv_den;
+        let l2 = (dx10 * py - px * dy10) * inv_den;
+        let l = [1.0 - l1 - l2, l1, l2];
+        let q: [f64; 3] = std::array::from_fn(|k| l[k] * w[k].inv_w as f64);
+        let r = 1.0 / (q[0] + q[1] + q[2]);
+        ((0..3).map(|k| q[k] * r * w[k].var[0] as f64).sum::<f64>()) as f32
+    }
+
     #[test]
     fn f32_planes_agree_with_the_f64_model() {
         let a = wv(3.25, 4.5, 1.0, 0.0);
         let b = wv(60.5, 10.0, 0.4, 1.0);
         let c = wv(20.0, 61.75, 1.7, 0.3);
         let s = TriangleSetup::new([&a, &b, &c], true, 1, 64).unwrap();
-        let (mut p, mut q) = ([0.0; MAX_VARYINGS], [0.0; MAX_VARYINGS]);
+        let mut p = [0.0; MAX_VARYINGS];
+        let mut q = [0.0f32; 1];
         let mut n = 0;
         s.coverage.for_each_pixel((0, 0, 64, 64), |x, y| {
             s.varyings_at(x, y, &mut p);
-            s.varyings_at_f64(x, y, &mut q);
+            q[0] = model_f64([&a, &b, &c], x, y);
             assert!(
                 (p[0] - q[0]).abs() < 1e-5,
                 "({x},{y}): {} vs {}",
