@@ -367,3 +367,161 @@ fn matrix_mode_texture_color() {
     c.print_matrix("modelview untouched", GL_MODELVIEW_MATRIX);
     c.finish();
 }
+
+#[test]
+fn errors_bad_enums() {
+    let mut c = begin("errors_bad_enums", 16, 16);
+    c.begin(0x1234);
+    c.errors("glBegin(0x1234)");
+    c.end();
+    c.errors("glEnd after failed glBegin");
+    c.enable(0x1234);
+    c.errors("glEnable(0x1234)");
+    c.disable(GL_LIGHT0 + 8);
+    c.errors("glDisable(GL_LIGHT8)");
+    c.shade_model(GL_LINE);
+    c.errors("glShadeModel(GL_LINE)");
+    c.depth_func(GL_FRONT);
+    c.errors("glDepthFunc(GL_FRONT)");
+    c.cull_face(GL_LEFT);
+    c.errors("glCullFace(GL_LEFT)");
+    c.front_face(GL_FRONT);
+    c.errors("glFrontFace(GL_FRONT)");
+    let mut v = [-3i32];
+    c.get_integerv(0x1234, &mut v);
+    c.errors("glGetIntegerv(0x1234)");
+    c.print(format!("value untouched: {}\n", v[0]));
+    c.matrix_mode(GL_FRONT);
+    c.errors("glMatrixMode(GL_FRONT)");
+    c.draw_arrays(0x99, 0, 3);
+    c.errors("glDrawArrays(0x99)");
+    // The C case passes a NULL index pointer: no index bytes.
+    c.draw_elements(GL_TRIANGLES, 3, GL_FLOAT, &[]);
+    c.errors("glDrawElements type GL_FLOAT");
+    c.enable_client_state(GL_LIGHT0);
+    c.errors("glEnableClientState(GL_LIGHT0)");
+    let on = c.is_enabled(0x1234);
+    c.print(format!("glIsEnabled(0x1234): {on}\n"));
+    c.errors("glIsEnabled(0x1234)");
+    let none = c.get_string(0x1234).is_none();
+    c.print(format!(
+        "glGetString(0x1234) is NULL: {}\n",
+        i32::from(none)
+    ));
+    c.errors("glGetString(0x1234)");
+    c.hint(GL_PERSPECTIVE_CORRECTION_HINT, GL_LESS);
+    c.errors("glHint bad mode");
+    c.polygon_mode(GL_FRONT, GL_TRIANGLES);
+    c.errors("glPolygonMode bad mode");
+    c.finish();
+}
+
+#[test]
+fn errors_negative_sizes() {
+    let mut c = begin("errors_negative_sizes", 16, 16);
+    let mut px = [0u8; 4];
+    c.viewport(0, 0, -1, 4);
+    c.errors("glViewport width -1");
+    c.scissor(0, 0, 4, -1);
+    c.errors("glScissor height -1");
+    c.line_width(0.0);
+    c.errors("glLineWidth(0)");
+    c.line_width(-1.0);
+    c.errors("glLineWidth(-1)");
+    c.point_size(0.0);
+    c.errors("glPointSize(0)");
+    c.point_size(-2.0);
+    c.errors("glPointSize(-2)");
+    c.draw_arrays(GL_TRIANGLES, 0, -1);
+    c.errors("glDrawArrays count -1");
+    c.draw_elements(GL_TRIANGLES, -1, GL_UNSIGNED_BYTE, &px);
+    c.errors("glDrawElements count -1");
+    c.read_pixels(0, 0, -1, 1, GL_RGBA, GL_UNSIGNED_BYTE, &mut px);
+    c.errors("glReadPixels width -1");
+    c.vertex_pointer(5, GL_FLOAT, 0, ArraySource::owned(&px));
+    c.errors("glVertexPointer size 5");
+    c.vertex_pointer(3, GL_FLOAT, -4, ArraySource::owned(&px));
+    c.errors("glVertexPointer stride -4");
+    c.color_pointer(2, GL_FLOAT, 0, ArraySource::owned(&px));
+    c.errors("glColorPointer size 2");
+    c.gen_lists(-1);
+    c.errors("glGenLists(-1)");
+    c.delete_lists(1, -1);
+    c.errors("glDeleteLists range -1");
+    let (mut lw, mut ps) = ([0f32], [0f32]);
+    c.get_floatv(GL_LINE_WIDTH, &mut lw);
+    c.get_floatv(GL_POINT_SIZE, &mut ps);
+    c.print(format!(
+        "line width {} point size {} (unchanged)\n",
+        g(lw[0].into(), 6),
+        g(ps[0].into(), 6)
+    ));
+    c.finish();
+}
+
+#[test]
+fn query_after_calls() {
+    let mut c = begin("query_after_calls", 32, 32);
+    c.color_4f(0.5, 0.25, 1.0, 0.75);
+    c.normal_3f(0.3, -2.0, 0.0);
+    c.depth_range(0.2, 0.9);
+    c.viewport(1, 2, 30, 28);
+    c.clear_color(0.1, 0.9, -0.5, 1.5);
+    let mut f = [0f32; 4];
+    let mut i = [0i32; 4];
+    let mut d = [0f64; 4];
+    let mut b = [0u8; 4];
+    c.get_floatv(GL_CURRENT_COLOR, &mut f);
+    c.print4f("color float", &f);
+    c.get_integerv(GL_CURRENT_COLOR, &mut i);
+    c.print4i("color int", &i);
+    c.get_doublev(GL_CURRENT_COLOR, &mut d);
+    let s = format!(
+        "color double: {} {} {} {}\n",
+        g(d[0], 9),
+        g(d[1], 9),
+        g(d[2], 9),
+        g(d[3], 9)
+    );
+    c.print(s);
+    c.get_booleanv(GL_CURRENT_COLOR, &mut b);
+    c.print(format!("color bool: {} {} {} {}\n", b[0], b[1], b[2], b[3]));
+    c.get_floatv(GL_CURRENT_NORMAL, &mut f);
+    let s = format!(
+        "normal float: {} {} {}\n",
+        g(f[0].into(), 6),
+        g(f[1].into(), 6),
+        g(f[2].into(), 6)
+    );
+    c.print(s);
+    c.get_integerv(GL_CURRENT_NORMAL, &mut i);
+    c.print(format!("normal int: {} {} {}\n", i[0], i[1], i[2]));
+    c.get_integerv(GL_DEPTH_RANGE, &mut i);
+    c.print(format!("depth range int: {} {}\n", i[0], i[1]));
+    c.get_doublev(GL_DEPTH_RANGE, &mut d);
+    let s = format!("depth range double: {} {}\n", g(d[0], 9), g(d[1], 9));
+    c.print(s);
+    c.get_floatv(GL_VIEWPORT, &mut f);
+    c.print4f("viewport float", &f);
+    c.get_booleanv(GL_VIEWPORT, &mut b);
+    c.print(format!(
+        "viewport bool: {} {} {} {}\n",
+        b[0], b[1], b[2], b[3]
+    ));
+    c.get_floatv(GL_COLOR_CLEAR_VALUE, &mut f);
+    c.print4f("clear colour (clamped on store?)", &f);
+    c.get_integerv(GL_COLOR_CLEAR_VALUE, &mut i);
+    c.print4i("clear colour int", &i);
+    c.shade_model(GL_FLAT);
+    c.get_integerv(GL_SHADE_MODEL, &mut i);
+    c.print(format!("GL_SHADE_MODEL: 0x{:04x}\n", i[0]));
+    c.line_width(3.5);
+    c.get_integerv(GL_LINE_WIDTH, &mut i);
+    c.print(format!("GL_LINE_WIDTH int: {}\n", i[0]));
+    c.begin(GL_POINTS);
+    c.color_3ub(10, 20, 30);
+    c.end();
+    c.get_floatv(GL_CURRENT_COLOR, &mut f);
+    c.print4f("colour set inside Begin/End", &f);
+    c.finish();
+}
