@@ -85,6 +85,26 @@ int main(int argc, char **argv)
     glDrawElements(GL_TRIANGLES, 3 * N, GL_UNSIGNED_INT, i32);
     glPopMatrix();
 
+    /* Client attribute stack: bogus pointers and enables inside push/pop, the arrays above after. */
+    glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+    glVertexPointer(2, GL_FLOAT, 0, i32);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glPopClientAttrib();
+    glPushMatrix();
+    glTranslatef(-0.9f, 0.0f, 0.5f);
+    glScalef(0.35f, 0.35f, 0.35f);
+    glDrawArrays(GL_TRIANGLE_FAN, 0, N + 2);
+    glPopMatrix();
+
+    /* glInterleavedArrays(GL_N3F_V3F): one quad, normals first. */
+    const GLfloat nv[] = {0, 0, 1, 1.2f, -0.5f, 0.4f,  0.5f, 0, 0.85f, 1.9f, -0.5f, 0.4f,
+                          0.5f, 0.5f, 0.7f, 1.9f, 0.3f, 0.4f,  0, 0.5f, 0.85f, 1.2f, 0.3f, 0.4f};
+    glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+    glInterleavedArrays(GL_N3F_V3F, 0, nv);
+    glColor3f(0.3f, 0.6f, 0.9f);
+    glDrawArrays(GL_QUADS, 0, 4);
+    glPopClientAttrib();
+
     glDisableClientState(GL_COLOR_ARRAY);
     glColor3f(0.9f, 0.9f, 0.9f);
     glPushMatrix();

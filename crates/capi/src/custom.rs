@@ -8,7 +8,7 @@ use gl::arrays::ClientMemory;
 use gl::*;
 
 use crate::entry::call;
-use crate::osmesa::{ClientArray, OsContext};
+use crate::osmesa::OsContext;
 
 use gl::api::query::{EXTENSIONS_C, RENDERER_C, VENDOR_C, VERSION_C};
 
@@ -64,21 +64,8 @@ pub unsafe fn glFinish() {
     call("glFinish", |c| flush(c, true))
 }
 
-fn array_of(c: &mut OsContext, array: GLenum) -> Option<&mut ClientArray> {
-    match array {
-        GL_VERTEX_ARRAY => Some(&mut c.vertex),
-        GL_NORMAL_ARRAY => Some(&mut c.normal),
-        GL_COLOR_ARRAY => Some(&mut c.color),
-        GL_SECONDARY_COLOR_ARRAY => Some(&mut c.secondary_color),
-        _ => None,
-    }
-}
-
 pub unsafe fn glEnableClientState(array: GLenum) {
     call("glEnableClientState", |c| {
-        if let Some(a) = array_of(c, array) {
-            a.enabled = true;
-        }
         c.core()?.enable_client_state(array);
         Ok(())
     })
@@ -86,45 +73,13 @@ pub unsafe fn glEnableClientState(array: GLenum) {
 
 pub unsafe fn glDisableClientState(array: GLenum) {
     call("glDisableClientState", |c| {
-        if let Some(a) = array_of(c, array) {
-            a.enabled = false;
-        }
         c.core()?.disable_client_state(array);
         Ok(())
     })
 }
 
-/// Records a pointer in the C layer (for the draw calls) when the core accepts it: the core
-/// validates size/type/stride; the C layer keeps the values the core keeps.
-fn set_pointer(
-    c: &mut OsContext,
-    array: GLenum,
-    size: GLint,
-    ty: GLenum,
-    stride: GLsizei,
-    p: *const c_void,
-) {
-    let valid_size = match array {
-        GL_VERTEX_ARRAY => (2..=4).contains(&size),
-        GL_COLOR_ARRAY => (3..=4).contains(&size),
-        _ => size == 3,
-    };
-    if valid_size && stride >= 0 && gl::arrays::type_size(ty) != 0 {
-        if let Some(a) = array_of(c, array) {
-            *a = ClientArray {
-                enabled: a.enabled,
-                addr: p as usize,
-                size,
-                ty,
-                stride,
-            };
-        }
-    }
-}
-
 pub unsafe fn glVertexPointer(size: GLint, type_: GLenum, stride: GLsizei, pointer: *const c_void) {
     call("glVertexPointer", |c| {
-        set_pointer(c, GL_VERTEX_ARRAY, size, type_, stride, pointer);
         c.core()?
             .vertex_pointer(size, type_, stride, ArraySource::Client(pointer as usize));
         Ok(())
@@ -133,7 +88,6 @@ pub unsafe fn glVertexPointer(size: GLint, type_: GLenum, stride: GLsizei, point
 
 pub unsafe fn glNormalPointer(type_: GLenum, stride: GLsizei, pointer: *const c_void) {
     call("glNormalPointer", |c| {
-        set_pointer(c, GL_NORMAL_ARRAY, 3, type_, stride, pointer);
         c.core()?
             .normal_pointer(type_, stride, ArraySource::Client(pointer as usize));
         Ok(())
@@ -142,7 +96,6 @@ pub unsafe fn glNormalPointer(type_: GLenum, stride: GLsizei, pointer: *const c_
 
 pub unsafe fn glColorPointer(size: GLint, type_: GLenum, stride: GLsizei, pointer: *const c_void) {
     call("glColorPointer", |c| {
-        set_pointer(c, GL_COLOR_ARRAY, size, type_, stride, pointer);
         c.core()?
             .color_pointer(size, type_, stride, ArraySource::Client(pointer as usize));
         Ok(())
@@ -156,7 +109,6 @@ pub unsafe fn glSecondaryColorPointer(
     pointer: *const c_void,
 ) {
     call("glSecondaryColorPointer", |c| {
-        set_pointer(c, GL_SECONDARY_COLOR_ARRAY, size, type_, stride, pointer);
         c.core()?.secondary_color_pointer(
             size,
             type_,
@@ -167,30 +119,34 @@ pub unsafe fn glSecondaryColorPointer(
     })
 }
 
-/// The caller's bytes of every enabled array, long enough for elements 0..=max. A null
-/// pointer on an enabled array is GL_INVALID_VALUE (nothing is drawn).
+/// The caller's bytes of every enabled client-memory array (the core's array state, GL 2.1
+/// §2.8), long enough for elements 0..=max. A null pointer on an enabled array is
+/// GL_INVALID_VALUE (nothing is drawn).
 ///
 /// # Safety
 /// Each enabled array's pointer addresses at least `bytes_needed(max)` readable bytes, as GL
 /// requires of the caller for the elements it draws.
-unsafe fn client_memory<'a>(c: &OsContext, max: usize) -> Result<ClientMemory<'a>, GLenum> {
-    let get = |a: &ClientArray| -> Result<Option<&'a [u8]>, GLenum> {
-        if !a.enabled {
-            return Ok(None);
+unsafe fn client_memory<'a>(c: &mut OsContext, max: usize) -> Result<ClientMemory<'a>, GLenum> {
+    let arrays = c.core()?.client_arrays();
+    let get = |a: &gl::arrays::ArrayPointer| -> Result<Option<&'a [u8]>, GLenum> {
+        match a.source {
+            ArraySource::Client(addr) if a.enabled => {
+                if addr == 0 {
+                    return Err(GL_INVALID_VALUE);
+                }
+                // SAFETY: see the function's contract.
+                Ok(Some(unsafe {
+                    std::slice::from_raw_parts(addr as *const u8, a.bytes_needed(max))
+                }))
+            }
+            _ => Ok(None),
         }
-        if a.addr == 0 {
-            return Err(GL_INVALID_VALUE);
-        }
-        // SAFETY: see the function's contract.
-        Ok(Some(unsafe {
-            std::slice::from_raw_parts(a.addr as *const u8, a.bytes_needed(max))
-        }))
     };
     Ok(ClientMemory {
-        vertex: get(&c.vertex)?,
-        normal: get(&c.normal)?,
-        color: get(&c.color)?,
-        secondary_color: get(&c.secondary_color)?,
+        vertex: get(&arrays.vertex)?,
+        normal: get(&arrays.normal)?,
+        color: get(&arrays.color)?,
+        secondary_color: get(&arrays.secondary_color)?,
     })
 }
 
@@ -474,23 +430,8 @@ pub unsafe fn glCallLists(n: GLsizei, type_: GLenum, lists: *const c_void) {
 
 pub unsafe fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) {
     call("glInterleavedArrays", |c| {
-        let core = c.core()?;
-        core.interleaved_arrays(format, stride, ArraySource::Client(pointer as usize));
-        // Mirror the arrays the core set (pointer, type, size, stride, enable) for draws.
-        let a = core.client_arrays().clone();
-        let mirror = |m: &mut ClientArray, p: &gl::arrays::ArrayPointer| {
-            *m = ClientArray {
-                enabled: p.enabled,
-                addr: p.source.address(),
-                size: p.size,
-                ty: p.ty,
-                stride: p.stride,
-            };
-        };
-        mirror(&mut c.vertex, &a.vertex);
-        mirror(&mut c.normal, &a.normal);
-        mirror(&mut c.color, &a.color);
-        mirror(&mut c.secondary_color, &a.secondary_color);
+        c.core()?
+            .interleaved_arrays(format, stride, ArraySource::Client(pointer as usize));
         Ok(())
     })
 }

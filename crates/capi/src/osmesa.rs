@@ -47,29 +47,6 @@ pub enum DepthFormat {
     S8,
 }
 
-/// A caller-side array pointer, kept so the draw calls can hand the core the caller's bytes.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct ClientArray {
-    pub enabled: bool,
-    pub addr: usize,
-    pub size: i32,
-    pub ty: GLenum,
-    pub stride: i32,
-}
-
-impl ClientArray {
-    /// Bytes needed to read elements 0..=max (GL 2.1 §2.8).
-    pub fn bytes_needed(&self, max: usize) -> usize {
-        let elem = self.size.max(0) as usize * gl::arrays::type_size(self.ty);
-        let stride = if self.stride > 0 {
-            self.stride as usize
-        } else {
-            elem
-        };
-        max * stride + elem
-    }
-}
-
 /// An OSMesa context: the core GL context plus the caller's buffer binding.
 pub struct OsContext {
     pub gl: Option<gl::Context>,
@@ -87,10 +64,6 @@ pub struct OsContext {
     pub depth_copy16: Vec<u16>,
     /// An error recorded by the C layer itself (GL allows several error flags, §2.5).
     pub error: GLenum,
-    pub vertex: ClientArray,
-    pub normal: ClientArray,
-    pub color: ClientArray,
-    pub secondary_color: ClientArray,
 }
 
 impl OsContext {
@@ -298,10 +271,6 @@ fn create(format: GLenum, depth: i32, stencil: i32, accum: i32) -> *mut OsContex
         depth_copy: None,
         depth_copy16: Vec::new(),
         error: GL_NO_ERROR,
-        vertex: ClientArray::default(),
-        normal: ClientArray::default(),
-        color: ClientArray::default(),
-        secondary_color: ClientArray::default(),
     }))
 }
 
