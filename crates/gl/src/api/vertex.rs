@@ -264,3 +264,36 @@ vector_only! {
     secondary_color_3f, secondary_color_3fv, GLfloat, [r, g, b];
     tex_coord_4f, tex_coord_4fv, GLfloat, [s0, t0, r0, q0];
 }
+
+impl Context {
+    /// glRectf (§2.10): the corners (x1,y1), (x2,y1), (x2,y2), (x1,y2) at z = 0. The spec
+    /// says GL_POLYGON; Mesa issues GL_QUADS (as the C ABI's glRect does), which decides the
+    /// split. Inside Begin/End: GL_INVALID_OPERATION.
+    pub fn rect_f(&mut self, x1: GLfloat, y1: GLfloat, x2: GLfloat, y2: GLfloat) {
+        if self.primitive.is_some() {
+            return self.set_error(GL_INVALID_OPERATION);
+        }
+        self.begin(GL_QUADS);
+        self.vertex_2f(x1, y1);
+        self.vertex_2f(x2, y1);
+        self.vertex_2f(x2, y2);
+        self.vertex_2f(x1, y2);
+        self.end();
+    }
+    /// glRectd.
+    pub fn rect_d(&mut self, x1: GLdouble, y1: GLdouble, x2: GLdouble, y2: GLdouble) {
+        self.rect_f(x1 as f32, y1 as f32, x2 as f32, y2 as f32);
+    }
+    /// glRecti.
+    pub fn rect_i(&mut self, x1: GLint, y1: GLint, x2: GLint, y2: GLint) {
+        self.rect_f(x1 as f32, y1 as f32, x2 as f32, y2 as f32);
+    }
+    /// glRects.
+    pub fn rect_s(&mut self, x1: GLshort, y1: GLshort, x2: GLshort, y2: GLshort) {
+        self.rect_f(x1 as f32, y1 as f32, x2 as f32, y2 as f32);
+    }
+    /// glRectfv.
+    pub fn rect_fv(&mut self, v1: &[GLfloat; 2], v2: &[GLfloat; 2]) {
+        self.rect_f(v1[0], v1[1], v2[0], v2[1]);
+    }
+}
