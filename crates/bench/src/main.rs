@@ -386,7 +386,7 @@ fn run(o: Options) -> Result<(), String> {
     );
     if !o.quick {
         info.notes.push(
-            "sweep caps: triangles up to 4.19M (sphere 1448×1448), resolution up to 4096²; expensive points may run fewer rounds (listed here)".into(),
+            "sweep caps: triangles up to 4.19M (sphere 1448×1448), resolution up to 4096²; a scene whose rounds would pass the time cap runs fewer (each such scene is listed below)".into(),
         );
     } else {
         info.notes
@@ -414,6 +414,12 @@ fn run(o: Options) -> Result<(), String> {
     let main = run_list(scenes::main_scenes(), &mut notes)?;
     let tris = run_list(scenes::triangle_sweep(o.quick), &mut notes)?;
     let res = run_list(scenes::resolution_sweep(o.quick), &mut notes)?;
+    if notes.is_empty() {
+        notes.push(format!(
+            "every scene ran all {} rounds (no time cap hit)",
+            info.rounds
+        ));
+    }
     info.notes.extend(notes);
     let first3 = |s: &str| s.split_whitespace().take(3).collect::<Vec<_>>().join(" ");
     info.notes.push(format!(
