@@ -273,7 +273,7 @@ impl RasterState {
 
     /// Viewport scale and translate for (x, y_up, y_down, z), in f32 as st/mesa computes them
     /// (depth terms from doubles: `_mesa_get_viewport_xform`).
-    fn viewport_xform(&self, fb_height: usize) -> ([f32; 4], [f32; 4]) {
+    pub(crate) fn viewport_xform(&self, fb_height: usize) -> ([f32; 4], [f32; 4]) {
         let vp = self.viewport;
         let (hw, hh) = (vp.width as f32 * 0.5, vp.height as f32 * 0.5);
         let (n, f) = self
@@ -292,28 +292,14 @@ impl RasterState {
     }
 
     fn viewport_transform(&self, v: &Vertex, fb_height: usize, fused: bool) -> WindowVertex {
-        let (scale, trans) = self.viewport_xform(fb_height);
-        let inv_w = 1.0 / v.clip[3];
-        let p = [
-            v.clip[0] * inv_w,
-            v.clip[1] * inv_w,
-            v.clip[1] * inv_w,
-            v.clip[2] * inv_w,
-        ];
-        let mut o = [0.0f32; 4];
-        for k in 0..4 {
-            o[k] = if fused {
-                fma_f32(p[k], scale[k], trans[k])
-            } else {
-                p[k] * scale[k] + trans[k]
-            };
-        }
+        let xform = self.viewport_xform(fb_height);
+        let p = window_position(v, &xform, fused);
         WindowVertex {
-            x: o[0],
-            y: o[1],
-            y_down: o[2],
-            z: o[3],
-            inv_w,
+            x: p.x,
+            y: p.y,
+            y_down: p.y_down,
+            z: p.z,
+            inv_w: p.inv_w,
             var: v.var,
         }
     }
@@ -337,5 +323,58 @@ impl RasterState {
             y1 = y1.min(s.y.saturating_add(s.height.max(0)));
         }
         (x0 < x1 && y0 < y1).then_some((x0, y0, x1, y1))
+    }
+}
+
+/// The window position of a vertex ([`WindowVertex`] without its varyings).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WindowPos {
+    pub x: f32,
+    pub y: f32,
+    pub y_down: f32,
+    pub z: f32,
+    pub inv_w: f32,
+}
+
+impl WindowVertex {
+    /// The position part.
+    #[inline]
+    pub fn pos(&self) -> WindowPos {
+        WindowPos {
+            x: self.x,
+            y: self.y,
+            y_down: self.y_down,
+            z: self.z,
+            inv_w: self.inv_w,
+        }
+    }
+}
+
+/// The viewport transform of [`RasterState::to_window`] (`fused`) or
+/// [`RasterState::to_window_clipped`] with a precomputed (scale, translate).
+#[inline]
+pub(crate) fn window_position(v: &Vertex, xform: &([f32; 4], [f32; 4]), fused: bool) -> WindowPos {
+    let (scale, trans) = xform;
+    let inv_w = 1.0 / v.clip[3];
+    let p = [
+        v.clip[0] * inv_w,
+        v.clip[1] * inv_w,
+        v.clip[1] * inv_w,
+        v.clip[2] * inv_w,
+    ];
+    let mut o = [0.0f32; 4];
+    for k in 0..4 {
+        o[k] = if fused {
+            fma_f32(p[k], scale[k], trans[k])
+        } else {
+            p[k] * scale[k] + trans[k]
+        };
+    }
+    WindowPos {
+        x: o[0],
+        y: o[1],
+        y_down: o[2],
+        z: o[3],
+        inv_w,
     }
 }

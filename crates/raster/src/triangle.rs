@@ -17,8 +17,8 @@ use crate::fragment::FragmentOps;
 use crate::line::rasterize_line;
 use crate::point::rasterize_point;
 use crate::{
-    fma_f32, fma_f32_product, ColorSum, CullFace, Framebuffer, PolygonMode, RasterState, Shader,
-    Target, Vertex, WindowVertex, MAX_VARYINGS,
+    fma_f32, fma_f32_product, window_position, ColorSum, CullFace, Framebuffer, PolygonMode,
+    RasterState, Shader, Target, Vertex, WindowPos, WindowVertex, MAX_VARYINGS,
 };
 
 /// Sub-pixel precision: 8 bits (llvmpipe FIXED_ORDER).
@@ -204,6 +204,26 @@ impl TriangleSetup {
         nv: usize,
         fb_height: usize,
     ) -> Option<TriangleSetup> {
+        Self::from_parts(
+            [w[0].pos(), w[1].pos(), w[2].pos()],
+            [&w[0].var, &w[1].var, &w[2].var],
+            front_ccw,
+            nv,
+            fb_height,
+            false,
+        )
+    }
+
+    /// [`TriangleSetup::new`] from window positions and the vertices' varyings; with `flat`
+    /// the varying planes are not computed (the first vertex's varyings are used as they are).
+    pub fn from_parts(
+        w: [WindowPos; 3],
+        var: [&[f32; MAX_VARYINGS]; 3],
+        front_ccw: bool,
+        nv: usize,
+        fb_height: usize,
+        flat: bool,
+    ) -> Option<TriangleSetup> {
         let mut xs = [0i64; 3];
         let mut ys = [0i64; 3];
         for k in 0..3 {
@@ -219,31 +239,33 @@ impl TriangleSetup {
         let (coverage, ccw) = Coverage::new(&xs, &ys)?;
         let nv = nv.min(MAX_VARYINGS);
         // lp_setup_tri.c hands clockwise triangles to the set-up code as (v1, v0, v2).
-        let o = if ccw {
-            [w[0], w[1], w[2]]
+        let (o, ov) = if ccw {
+            ([&w[0], &w[1], &w[2]], var)
         } else {
-            [w[1], w[0], w[2]]
+            ([&w[1], &w[0], &w[2]], [var[1], var[0], var[2]])
         };
         let g = PlaneGeometry::new(o);
         let zplane = g.plane([o[0].z, o[1].z, o[2].z]);
         let wplane = g.plane([o[0].inv_w, o[1].inv_w, o[2].inv_w]);
         let mut vplanes = [[0.0f32; 3]; MAX_VARYINGS];
-        for (k, p) in vplanes.iter_mut().enumerate().take(nv.min(MAX_VARYINGS)) {
-            *p = g.plane([
-                o[0].var[k] * o[0].inv_w,
-                o[1].var[k] * o[1].inv_w,
-                o[2].var[k] * o[2].inv_w,
-            ]);
+        if !flat {
+            for (k, p) in vplanes.iter_mut().enumerate().take(nv) {
+                *p = g.plane([
+                    ov[0][k] * o[0].inv_w,
+                    ov[1][k] * o[1].inv_w,
+                    ov[2][k] * o[2].inv_w,
+                ]);
+            }
         }
         Some(TriangleSetup {
             coverage,
-            flat: false,
+            flat,
             front_facing: ccw == front_ccw,
             zplane,
             wplane,
             vplanes,
             fb_height: fb_height as i32,
-            var0: w[0].var,
+            var0: *var[0],
             nv,
         })
     }
@@ -296,7 +318,7 @@ struct PlaneGeometry {
 }
 
 impl PlaneGeometry {
-    fn new(v: [&WindowVertex; 3]) -> Self {
+    fn new(v: [&WindowPos; 3]) -> Self {
         let (x0, y0) = (v[0].x, v[0].y_down);
         let (x1, y1) = (v[1].x, v[1].y_down);
         let (x2, y2) = (v[2].x, v[2].y_down);
@@ -617,7 +639,16 @@ fn for_each_setup(
     };
     if v.iter().all(|v| clip_mask(&v.clip) == 0) {
         // Inside the view volume: the clipper passes the triangle on unchanged.
-        emit(v.map(|v| st.to_window(v, fb_height)), &mut f);
+        let xform = st.viewport_xform(fb_height);
+        let pos = v.map(|v| window_position(v, &xform, true));
+        let var = v.map(|v| &v.var);
+        let setup =
+            TriangleSetup::from_parts(pos, var, st.front_ccw, nv, fb_height, st.flat_shading);
+        if let Some(s) = setup {
+            if !is_culled(st.cull, s.front_facing) {
+                f(s);
+            }
+        }
         return;
     }
     let Some(poly) = clip_triangle(v, nv) else {
