@@ -213,9 +213,36 @@ pub struct ColorSum {
 /// in f64 and the f64 sum is rounded once more to f32, which is the correctly rounded result
 /// unless the sum lands exactly on an f32 rounding midpoint; then the sum's exact error
 /// (TwoSum) decides the direction.
+///
+/// Built with the `fma` target feature (e.g. `-C target-cpu=native` on an FMA CPU) this is
+/// the hardware instruction, which gives the same correctly rounded result.
 #[inline]
 pub fn fma_f32(a: f32, b: f32, c: f32) -> f32 {
-    fma_f32_product(a as f64 * b as f64, c)
+    #[cfg(target_feature = "fma")]
+    {
+        a.mul_add(b, c)
+    }
+    #[cfg(not(target_feature = "fma"))]
+    {
+        fma_f32_product(a as f64 * b as f64, c)
+    }
+}
+
+/// An f32 attribute plane (a0, da/dx, da/dy) at pixel (x, y) as llvmpipe's fragment shader
+/// evaluates it: `fma(da/dy, y, fma(da/dx, x, a0))`. `row` must be `da/dy as f64 * y as f64`
+/// (the exact product, computed once per row by the emulated path).
+#[inline(always)]
+pub fn eval_plane(p: &[f32; 3], x: f32, y: f32, row: f64) -> f32 {
+    #[cfg(target_feature = "fma")]
+    {
+        let _ = row;
+        p[2].mul_add(y, p[1].mul_add(x, p[0]))
+    }
+    #[cfg(not(target_feature = "fma"))]
+    {
+        let _ = y;
+        fma_f32_product(row, fma_f32_product(p[1] as f64 * x as f64, p[0]))
+    }
 }
 
 /// [`fma_f32`] given the exact f64 product `p = a·b` of two f32 values (so that a product

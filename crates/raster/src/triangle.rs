@@ -17,7 +17,7 @@ use crate::fragment::FragmentOps;
 use crate::line::rasterize_line;
 use crate::point::rasterize_point;
 use crate::{
-    fma_f32, fma_f32_product, window_position, ColorSum, CullFace, Framebuffer, PolygonMode,
+    eval_plane, fma_f32, window_position, ColorSum, CullFace, Framebuffer, PolygonMode,
     RasterState, Shader, Target, Vertex, WindowPos, WindowVertex, MAX_VARYINGS,
 };
 
@@ -450,7 +450,8 @@ impl<const N: usize> PlaneSet<N> {
     }
 
     #[inline(always)]
-    fn eval(&mut self, yd: f64, xf: f64) -> [f32; N] {
+    fn eval(&mut self, yf: f32, xf: f32) -> [f32; N] {
+        let yd = yf as f64;
         if yd.to_bits() != self.row_yd.to_bits() {
             self.row_yd = yd;
             self.row_w = self.w[2] as f64 * yd;
@@ -458,8 +459,7 @@ impl<const N: usize> PlaneSet<N> {
                 *r = p[2] as f64 * yd;
             }
         }
-        let ev =
-            |p: &[f32; 3], row: f64| fma_f32_product(row, fma_f32_product(p[1] as f64 * xf, p[0]));
+        let ev = |p: &[f32; 3], row: f64| eval_plane(p, xf, yf, row);
         let oow = 1.0 / ev(&self.w, self.row_w);
         let mut out = [0.0f32; N];
         for ((o, p), r) in out
@@ -475,26 +475,25 @@ impl<const N: usize> PlaneSet<N> {
 }
 
 /// Walks the covered spans of `setup` within `rect`, computing each fragment's depth and
-/// running the fragment operations; `shade(yd, xf)` (y-down row and x of the pixel as f64)
-/// is called only when the colour is needed.
+/// running the fragment operations; `shade(yd, xf)` (y-down row and x of the pixel) is
+/// called only when the colour is needed.
 #[inline(always)]
 fn shade_spans(
     t: &mut Target,
     ops: &FragmentOps,
     setup: &TriangleSetup,
     rect: (i32, i32, i32, i32),
-    mut shade: impl FnMut(f64, f64) -> [f32; 4],
+    mut shade: impl FnMut(f32, f32) -> [f32; 4],
 ) {
-    let [a0, dzdx, dzdy] = setup.zplane;
-    let dzdx = dzdx as f64;
+    let zplane = setup.zplane;
     let h = setup.fb_height;
     setup.coverage.for_each_span(rect, |y, lo, hi| {
-        let yd = (h - 1 - y) as f32 as f64;
-        let zrow = dzdy as f64 * yd;
+        let yd = (h - 1 - y) as f32;
+        let zrow = zplane[2] as f64 * yd as f64;
         let base = t.index(0, y);
         for x in lo..=hi {
-            let xf = x as f32 as f64;
-            let z = ops.depth_fixed(fma_f32_product(zrow, fma_f32_product(dzdx * xf, a0)));
+            let xf = x as f32;
+            let z = ops.depth_fixed(eval_plane(&zplane, xf, yd, zrow));
             ops.process(t, base + x as usize, z, || shade(yd, xf));
         }
     });
