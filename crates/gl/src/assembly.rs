@@ -230,6 +230,11 @@ impl Context {
         // (possibly on several threads; the batch holds no other primitive type).
         let mut setups = Vec::new();
         let height = fb.height;
+        // Clip masks and window positions once per vertex, shared by its triangles.
+        let mut prepared = Vec::new();
+        if filled && !matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP) {
+            raster::triangle::prepare_vertices(&st, height, &verts, &mut prepared);
+        }
         let n = verts.len();
         decompose(mode, n, path, flat, first, &mut |p| {
             match p {
@@ -262,7 +267,20 @@ impl Context {
                         return;
                     }
                     if filled {
-                        raster::triangle::setup_triangles(&st, height, tri, &mut setups);
+                        let var = if flat {
+                            [&verts[pv].var; 3]
+                        } else {
+                            idx.map(|i| &verts[i].var)
+                        };
+                        let p = idx.map(|i| &prepared[i]);
+                        raster::triangle::setup_triangles_prepared(
+                            &st,
+                            height,
+                            tri,
+                            p,
+                            var,
+                            &mut setups,
+                        );
                         if setups.len() >= SETUP_CHUNK {
                             raster::triangle::rasterize_triangles(fb, &st, shader, &setups);
                             setups.clear();

@@ -616,6 +616,58 @@ pub fn setup_triangles(
     for_each_setup(st, fb_height, v, |s| out.push(s));
 }
 
+/// A vertex prepared once for all the triangles that share it: its clip mask and, when it
+/// is inside the view volume, its window position ([`RasterState::to_window`]).
+#[derive(Clone, Copy, Debug)]
+pub struct PreparedVertex {
+    pub inside: bool,
+    pub pos: WindowPos,
+}
+
+/// Prepares `verts` for [`setup_triangles_prepared`] (appends to `out`).
+pub fn prepare_vertices(
+    st: &RasterState,
+    fb_height: usize,
+    verts: &[Vertex],
+    out: &mut Vec<PreparedVertex>,
+) {
+    let xform = st.viewport_xform(fb_height);
+    out.extend(verts.iter().map(|v| PreparedVertex {
+        inside: clip_mask(&v.clip) == 0,
+        pos: window_position(v, &xform, true),
+    }));
+}
+
+/// [`setup_triangles`] with the vertices' prepared data: a triangle inside the view volume
+/// is set up from the prepared window positions and the varyings `var` (for flat shading
+/// the provoking vertex's, three times); others go through the clipper with `v` (whose
+/// varyings the caller has already made flat). Same set-ups as [`setup_triangles`].
+pub fn setup_triangles_prepared(
+    st: &RasterState,
+    fb_height: usize,
+    v: [&Vertex; 3],
+    p: [&PreparedVertex; 3],
+    var: [&[f32; MAX_VARYINGS]; 3],
+    out: &mut Vec<TriangleSetup>,
+) {
+    if st.cull == Some(CullFace::FrontAndBack) {
+        return;
+    }
+    if p.iter().all(|p| p.inside) {
+        let nv = st.num_varyings.min(MAX_VARYINGS);
+        let pos = [p[0].pos, p[1].pos, p[2].pos];
+        if let Some(s) =
+            TriangleSetup::from_parts(pos, var, st.front_ccw, nv, fb_height, st.flat_shading)
+        {
+            if !is_culled(st.cull, s.front_facing) {
+                out.push(s);
+            }
+        }
+        return;
+    }
+    setup_triangles(st, fb_height, v, out);
+}
+
 /// Calls `f` with the set-up of each visible triangle of the clipped fan.
 fn for_each_setup(
     st: &RasterState,
@@ -1051,6 +1103,75 @@ mod tests {
             let many = render(n);
             assert_eq!(one.color, many.color, "{n} threads");
             assert_eq!(one.depth, many.depth, "{n} threads");
+        }
+    }
+
+    #[test]
+    fn prepared_set_up_matches_set_up() {
+        let mut seed = 0x7f4a_7c15u32;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            (seed % 100_000) as f32 / 100_000.0
+        };
+        let verts: Vec<Vertex> = (0..600)
+            .map(|_| {
+                let w = 0.5 + 2.0 * rnd();
+                let mut var = [0.0; MAX_VARYINGS];
+                for a in var.iter_mut().take(7) {
+                    *a = rnd();
+                }
+                Vertex {
+                    clip: [
+                        (rnd() * 2.6 - 1.3) * w,
+                        (rnd() * 2.6 - 1.3) * w,
+                        (rnd() * 2.2 - 1.1) * w,
+                        w,
+                    ],
+                    var,
+                }
+            })
+            .collect();
+        for flat in [false, true] {
+            let st = RasterState {
+                viewport: crate::Rect {
+                    x: 3,
+                    y: -2,
+                    width: 90,
+                    height: 70,
+                },
+                num_varyings: 7,
+                flat_shading: flat,
+                cull: Some(CullFace::Back),
+                ..RasterState::default()
+            };
+            let mut prepared = Vec::new();
+            prepare_vertices(&st, 64, &verts, &mut prepared);
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            let mut clipped = 0;
+            for (c, t) in verts.chunks(3).enumerate() {
+                let v = [&t[0], &t[1], &t[2]];
+                let k = 3 * c;
+                let p = [&prepared[k], &prepared[k + 1], &prepared[k + 2]];
+                clipped += !p.iter().all(|p| p.inside) as usize;
+                setup_triangles(&st, 64, v, &mut a);
+                setup_triangles_prepared(&st, 64, v, p, [&t[0].var, &t[1].var, &t[2].var], &mut b);
+            }
+            assert!(clipped > 20 && a.len() > 50, "{clipped} {}", a.len());
+            assert_eq!(a.len(), b.len());
+            for (x, y) in a.iter().zip(&b) {
+                assert_eq!(x.coverage.edges, y.coverage.edges);
+                assert_eq!(x.coverage.bbox, y.coverage.bbox);
+                assert_eq!(x.front_facing, y.front_facing);
+                assert_eq!(x.flat, y.flat);
+                assert_eq!(x.zplane.map(f32::to_bits), y.zplane.map(f32::to_bits));
+                assert_eq!(x.wplane.map(f32::to_bits), y.wplane.map(f32::to_bits));
+                assert_eq!(x.var0.map(f32::to_bits), y.var0.map(f32::to_bits));
+                if !flat {
+                    assert_eq!(x.vplanes, y.vplanes);
+                }
+            }
         }
     }
 
