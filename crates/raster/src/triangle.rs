@@ -14,11 +14,12 @@
 
 use crate::clip::{clip_mask, clip_triangle, clip_triangle_edges, MAX_CLIPPED_VERTICES};
 use crate::fragment::FragmentOps;
+use crate::framebuffer::{float_to_unorm8, ColorRows};
 use crate::line::rasterize_line;
 use crate::point::rasterize_point;
 use crate::{
-    eval_plane, fma_f32, window_position, ColorSum, CullFace, Framebuffer, PolygonMode,
-    RasterState, Shader, Target, Vertex, WindowPos, WindowVertex, MAX_VARYINGS,
+    eval_plane, fma_f32, window_position, ColorSum, CompareFunc, CullFace, Framebuffer,
+    PolygonMode, RasterState, Shader, Target, Vertex, WindowPos, WindowVertex, MAX_VARYINGS,
 };
 
 /// Sub-pixel precision: 8 bits (llvmpipe FIXED_ORDER).
@@ -487,6 +488,28 @@ fn shade_spans(
 ) {
     let zplane = setup.zplane;
     let h = setup.fb_height;
+    // The common RGBA8 case (no alpha test, no blending, full colour mask, clamped colour)
+    // walks the span's depth and colour rows directly, with the depth function chosen once.
+    let plain = ops.alpha_test.is_none()
+        && ops.blend.is_none()
+        && ops.color_mask == [true; 4]
+        && ops.clamp
+        && matches!(t.color, ColorRows::Rgba8(_));
+    if plain {
+        let depth = match (ops.depth_func, t.depth.is_some()) {
+            (Some(f), true) => Some(f),
+            _ => None,
+        };
+        match depth {
+            None => plain_spans(t, ops, setup, rect, |_, _| true, &mut shade),
+            Some(CompareFunc::Less) => plain_spans(t, ops, setup, rect, |z, d| z < d, &mut shade),
+            Some(CompareFunc::Lequal) => {
+                plain_spans(t, ops, setup, rect, |z, d| z <= d, &mut shade)
+            }
+            Some(f) => plain_spans(t, ops, setup, rect, |z, d| f.test(z, d), &mut shade),
+        }
+        return;
+    }
     setup.coverage.for_each_span(rect, |y, lo, hi| {
         let yd = (h - 1 - y) as f32;
         let zrow = zplane[2] as f64 * yd as f64;
@@ -495,6 +518,66 @@ fn shade_spans(
             let xf = x as f32;
             let z = ops.depth_fixed(eval_plane(&zplane, xf, yd, zrow));
             ops.process(t, base + x as usize, z, || shade(yd, xf));
+        }
+    });
+}
+
+/// [`shade_spans`] for RGBA8 without alpha test, blending or colour mask: `pass(z, stored)`
+/// is the depth test (always true without one; the stored value is then unused), the depth
+/// is written when it passes and `depth_write` is set, the clamped colour converted with
+/// [`float_to_unorm8`] — what [`FragmentOps::process`] does for this state.
+#[inline(always)]
+fn plain_spans(
+    t: &mut Target,
+    ops: &FragmentOps,
+    setup: &TriangleSetup,
+    rect: (i32, i32, i32, i32),
+    pass: impl Fn(u32, u32) -> bool,
+    shade: &mut impl FnMut(f32, f32) -> [f32; 4],
+) {
+    let zplane = setup.zplane;
+    let h = setup.fb_height;
+    let write = ops.depth_write;
+    let width = t.width;
+    let row0 = t.row0;
+    let ColorRows::Rgba8(color) = &mut t.color else {
+        return;
+    };
+    let mut depth = t.depth.as_deref_mut();
+    setup.coverage.for_each_span(rect, |y, lo, hi| {
+        let yd = (h - 1 - y) as f32;
+        let zrow = zplane[2] as f64 * yd as f64;
+        let base = (y as usize - row0) * width;
+        let (a, b) = (base + lo as usize, base + hi as usize + 1);
+        let crow = &mut color[a..b];
+        let mut put = |i: usize, c: &mut [u8; 4]| {
+            let xf = (lo + i as i32) as f32;
+            let v = shade(yd, xf).map(|v| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) });
+            *c = [
+                float_to_unorm8(v[0]),
+                float_to_unorm8(v[1]),
+                float_to_unorm8(v[2]),
+                float_to_unorm8(v[3]),
+            ];
+        };
+        match depth.as_deref_mut() {
+            Some(d) => {
+                for (i, (dp, cp)) in d[a..b].iter_mut().zip(crow.iter_mut()).enumerate() {
+                    let xf = (lo + i as i32) as f32;
+                    let z = ops.depth_fixed(eval_plane(&zplane, xf, yd, zrow));
+                    if pass(z, *dp) {
+                        if write {
+                            *dp = z;
+                        }
+                        put(i, cp);
+                    }
+                }
+            }
+            None => {
+                for (i, cp) in crow.iter_mut().enumerate() {
+                    put(i, cp);
+                }
+            }
         }
     });
 }
@@ -1171,6 +1254,84 @@ mod tests {
                 if !flat {
                     assert_eq!(x.vplanes, y.vplanes);
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn plain_rgba8_spans_match_the_fragment_pipeline() {
+        // Blending with (ONE, ZERO) leaves the source unchanged but takes the general
+        // per-fragment path; without blending the plain span path runs.
+        let mut seed = 0x3c6e_f372u32;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            (seed % 100_000) as f32 / 100_000.0
+        };
+        let tris: Vec<[Vertex; 3]> = (0..300)
+            .map(|_| {
+                std::array::from_fn(|_| {
+                    let w = 0.5 + 2.0 * rnd();
+                    let mut var = [0.0; MAX_VARYINGS];
+                    for a in var.iter_mut().take(7) {
+                        *a = rnd() * 1.4 - 0.2;
+                    }
+                    Vertex {
+                        clip: [
+                            (rnd() * 2.4 - 1.2) * w,
+                            (rnd() * 2.4 - 1.2) * w,
+                            (rnd() * 2.0 - 1.0) * w,
+                            w,
+                        ],
+                        var,
+                    }
+                })
+            })
+            .collect();
+        for (depth_test, func) in [
+            (true, crate::CompareFunc::Less),
+            (true, crate::CompareFunc::Lequal),
+            (true, crate::CompareFunc::Greater),
+            (false, crate::CompareFunc::Less),
+        ] {
+            for shader in [true, false] {
+                let render = |blend: Option<(crate::BlendFactor, crate::BlendFactor)>| {
+                    let st = RasterState {
+                        viewport: crate::Rect {
+                            x: 0,
+                            y: 0,
+                            width: 80,
+                            height: 60,
+                        },
+                        depth_test,
+                        depth_func: func,
+                        blend,
+                        num_varyings: 7,
+                        ..RasterState::default()
+                    };
+                    let mut fb = Framebuffer::new(80, 60, crate::ColorFormat::Rgba8, 24, 0);
+                    fb.clear(
+                        &crate::framebuffer::ClearRequest {
+                            depth: Some(if func == crate::CompareFunc::Greater {
+                                0.0
+                            } else {
+                                1.0
+                            }),
+                            ..Default::default()
+                        },
+                        None,
+                        [true; 4],
+                    );
+                    for v in &tris {
+                        draw_triangle(&mut fb, &st, &Sum(shader), [&v[0], &v[1], &v[2]]);
+                    }
+                    fb
+                };
+                let plain = render(None);
+                let general = render(Some((crate::BlendFactor::One, crate::BlendFactor::Zero)));
+                assert_eq!(plain.color, general.color, "{func:?} {depth_test}");
+                assert_eq!(plain.depth, general.depth, "{func:?} {depth_test}");
             }
         }
     }
