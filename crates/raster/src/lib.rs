@@ -15,7 +15,9 @@
 //! fragment operations) and [`Framebuffer::clear`]. For a binning rasterizer the triangle
 //! path is split into [`triangle::setup_triangles`] (per triangle: clipping, viewport,
 //! snapping, culling, interpolation set-up) and [`triangle::rasterize_triangle`] (per pixel,
-//! within any rectangle), with [`fragment::FragmentOps`] derived once per draw.
+//! within any rectangle), with [`fragment::FragmentOps`] derived once per draw;
+//! [`triangle::rasterize_triangles`] runs a batch of set-ups on several threads
+//! (`FIXEDGL_THREADS` overrides the thread count).
 
 pub mod clip;
 pub mod fragment;

@@ -9,8 +9,11 @@
 //! * window positions snapped to 1/256 px: `X = rne((x_w − 0.5)·256)`, same for y (GL y up);
 //! * pixel (i, j) is sampled at (256i, 256j) with exact 64-bit integer edge functions;
 //! * a sample on an edge is covered for left edges and horizontal bottom edges;
-//! * varyings are interpolated perspective-correctly in f64 from the *unsnapped* float window
-//!   positions at the pixel centre; depth linearly in screen space.
+//! * depth and varyings come from llvmpipe's f32 planes of the *unsnapped* window positions,
+//!   evaluated with fused multiply-adds at the pixel (perspective-correct: a/w and 1/w planes);
+//!
+//! [`rasterize_triangles`] rasterizes a batch of set-ups in row bands on several threads;
+//! each pixel still sees its fragments in primitive order, so the result is deterministic.
 
 use crate::clip::{clip_mask, clip_triangle, clip_triangle_edges, MAX_CLIPPED_VERTICES};
 use crate::fragment::FragmentOps;
@@ -355,7 +358,7 @@ impl PlaneGeometry {
 /// each covered fragment and running the fragment operations.
 ///
 /// Span by span: the y terms of the depth and varying planes are computed once per row
-/// (exact f64 products, [`fma_f32_product`]), so every value is bit-identical to
+/// (exact f64 products, [`crate::fma_f32_product`]), so every value is bit-identical to
 /// [`TriangleSetup::depth_at`] / [`TriangleSetup::varyings_at`]. The depth test runs before
 /// any varying is evaluated (unless alpha testing needs the colour), and a colour-sum shader
 /// ([`Shader::color_sum`]) has only the varyings it reads interpolated, with no per-pixel
