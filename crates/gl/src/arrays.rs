@@ -489,7 +489,57 @@ impl Context {
                 _ => u32::from_ne_bytes([c[0], c[1], c[2], c[3]]) as usize,
             })
             .collect();
-        self.draw_indices(mode, idx.into_iter(), DrawPath::Indexed, mem);
+        if self.list_recording() {
+            return self.draw_indices(mode, idx.into_iter(), DrawPath::Indexed, mem);
+        }
+        self.draw_indexed_cached(mode, &idx, mem);
+    }
+
+    /// glDrawElements outside list compilation: each distinct element is transformed and lit
+    /// once and shared by every index naming it, as Mesa's draw module shades an index range
+    /// once. Per-vertex results do not depend on how often a vertex is used, so the image is
+    /// the same as processing every index.
+    fn draw_indexed_cached(&mut self, mode: GLenum, idx: &[usize], mem: &ClientMemory<'_>) {
+        let (Some(&lo), Some(&hi)) = (idx.iter().min(), idx.iter().max()) else {
+            return self.draw_attribs(mode, &[], DrawPath::Indexed);
+        };
+        // A dense table for the usual compact index ranges; sparse ones fall back to a map.
+        let dense = hi - lo < 4 * idx.len() + 1024;
+        let mut table: Vec<Option<raster::Vertex>> = if dense {
+            vec![None; hi - lo + 1]
+        } else {
+            Vec::new()
+        };
+        let mut map = std::collections::HashMap::new();
+        let mut verts = Vec::with_capacity(idx.len());
+        for &i in idx {
+            let slot = if dense {
+                table[i - lo]
+            } else {
+                map.get(&i).copied()
+            };
+            let v = match slot {
+                Some(v) => v,
+                None => {
+                    let a = {
+                        let Some(f) = self.fetch(mem) else { return };
+                        self.element_attribs(&f, i)
+                    };
+                    let Some(a) = a else {
+                        return self.set_error(GL_INVALID_OPERATION);
+                    };
+                    let v = self.process_vertex(&a);
+                    if dense {
+                        table[i - lo] = Some(v);
+                    } else {
+                        map.insert(i, v);
+                    }
+                    v
+                }
+            };
+            verts.push(v);
+        }
+        self.draw_batch(mode, verts, &[], DrawPath::Indexed);
     }
 
     /// glDrawElements with u32 indices (convenience).
