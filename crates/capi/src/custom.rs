@@ -50,8 +50,12 @@ fn flush(c: &mut OsContext, finish: bool) -> Result<(), GLenum> {
     } else {
         g.flush();
     }
-    if !inside {
+    // Mesa copies to the user buffer only when something was rendered since the last copy
+    // (conformance case osmesa_flush_semantics).
+    let generation = c.core()?.framebuffer_generation();
+    if !inside && generation != c.written_generation {
         c.write_user_buffer();
+        c.written_generation = generation;
     }
     Ok(())
 }

@@ -64,6 +64,8 @@ pub struct OsContext {
     pub depth_copy16: Vec<u16>,
     /// An error recorded by the C layer itself (GL allows several error flags, §2.5).
     pub error: GLenum,
+    /// The core's framebuffer generation last copied into the user buffer.
+    pub written_generation: u64,
 }
 
 impl OsContext {
@@ -271,6 +273,7 @@ fn create(format: GLenum, depth: i32, stencil: i32, accum: i32) -> *mut OsContex
         depth_copy: None,
         depth_copy16: Vec::new(),
         error: GL_NO_ERROR,
+        written_generation: 0,
     }))
 }
 

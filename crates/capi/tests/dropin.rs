@@ -310,24 +310,7 @@ fn osmesa_api_facts_match_mesa() {
     };
     let (a, b) = (keep(&theirs), keep(&ours));
     assert_eq!(a.len(), b.len(), "line count");
-    // Known differences owned by the core (crates/gl), reported to its owner: these lines must
-    // still differ (so the list is updated when the core is fixed).
-    const KNOWN: &[(&str, &str)] = &[
-        (
-            "float clear unclamped:",
-            "Mesa keeps glClearColor unclamped; a float buffer is cleared to (2, -1, ...)",
-        ),
-        (
-            "float clear clamped:",
-            "Mesa keeps glClearColor unclamped; a float buffer is cleared to (2, -1, ...)",
-        ),
-    ];
     for (x, y) in a.iter().zip(&b) {
-        if let Some((_, why)) = KNOWN.iter().find(|(k, _)| x.starts_with(k)) {
-            assert_ne!(x, y, "known difference fixed, remove it from KNOWN: {why}");
-            eprintln!("KNOWN DIFFERENCE ({why}): Mesa `{x}`, fixedgl `{y}`");
-            continue;
-        }
         assert_eq!(x, y, "Mesa vs fixedgl");
     }
 }

@@ -132,6 +132,16 @@ fn decompose<F: FnMut(Piece)>(
 }
 
 impl Context {
+    /// GL_CLAMP_FRAGMENT_COLOR in effect: TRUE, FALSE, or FIXED_ONLY (clamped for a
+    /// fixed-point colour buffer).
+    pub(crate) fn fragment_clamped(&self) -> bool {
+        match self.raster.clamp_fragment_color {
+            GL_FALSE_ENUM => false,
+            GL_TRUE_ENUM => true,
+            _ => matches!(self.fb.color, raster::framebuffer::ColorBuffer::Rgba8(_)),
+        }
+    }
+
     /// Snapshot of the rasterizer's state.
     pub(crate) fn raster_state(&self, num_varyings: usize) -> RasterState {
         let r = &self.raster;
@@ -171,11 +181,7 @@ impl Context {
             point_size: r.point_size,
             line_width: r.line_width,
             num_varyings,
-            clamp_fragment: match r.clamp_fragment_color {
-                GL_FALSE_ENUM => false,
-                GL_TRUE_ENUM => true,
-                _ => matches!(self.fb.color, raster::framebuffer::ColorBuffer::Rgba8(_)),
-            },
+            clamp_fragment: self.fragment_clamped(),
         }
     }
 
@@ -188,6 +194,7 @@ impl Context {
         edge_flags: &[bool],
         path: DrawPath,
     ) {
+        self.fb_generation += 1;
         let flat = self.lighting.shade_model == GL_FLAT;
         let first = self.raster.provoking_first;
         // A draw with any vertex outside the view volume goes through the draw module's clip

@@ -64,6 +64,9 @@ pub struct Context {
     /// GL_RED_BITS … GL_ALPHA_BITS as the window system reports them (OSMesa's user buffer
     /// format), when they differ from the colour buffer's storage.
     pub(crate) color_bits: Option<[u8; 4]>,
+    /// Counts draws and clears, so a window-system layer can tell whether the framebuffer
+    /// changed since it last copied it out (OSMesa writes the user buffer only then).
+    pub(crate) fb_generation: u64,
     pub(crate) attrib_stack: Vec<crate::api::attrib::AttribSnapshot>,
     pub(crate) client_attrib_stack: Vec<crate::api::attrib::ClientAttribSnapshot>,
 }
@@ -105,6 +108,7 @@ impl Context {
             lists: Default::default(),
             pending_draw: None,
             color_bits: None,
+            fb_generation: 0,
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
         }
@@ -136,6 +140,11 @@ impl Context {
             raster::framebuffer::ColorBuffer::RgbaF32(_) => ColorFormat::RgbaF32,
         };
         self.fb = Framebuffer::new(width, height, format, depth, stencil);
+    }
+
+    /// Changes whenever a draw or clear may have written the framebuffer.
+    pub fn framebuffer_generation(&self) -> u64 {
+        self.fb_generation
     }
 
     /// True between glBegin and glEnd.

@@ -115,7 +115,11 @@ impl Context {
             GL_DEPTH_FUNC => e(r.depth_func),
             GL_DEPTH_WRITEMASK => Some(Bool(vec![r.depth_mask])),
             GL_DEPTH_CLEAR_VALUE => Some(Norm(vec![r.clear_depth])),
-            GL_COLOR_CLEAR_VALUE => Some(Norm(v4(r.clear_color))),
+            GL_COLOR_CLEAR_VALUE => Some(Norm(v4(if self.fragment_clamped() {
+                r.clear_color.clamp(glam::Vec4::ZERO, glam::Vec4::ONE)
+            } else {
+                r.clear_color
+            }))),
             GL_STENCIL_CLEAR_VALUE => i(&[r.clear_stencil as i64]),
             GL_COLOR_WRITEMASK => Some(Bool(r.color_mask.to_vec())),
             GL_POINT_SIZE => f(&[r.point_size as f64]),

@@ -85,14 +85,14 @@ impl Context {
         self.raster.color_mask = [r != 0, g != 0, b != 0, a != 0];
     }
 
-    /// glClearColor: stored clamped to [0, 1], as Mesa 22.3.6 reports it.
+    /// glClearColor: stored unclamped (a float buffer clears to the raw values); glGet
+    /// returns it clamped while fragment colours are clamped, as Mesa's get.c does.
     pub fn clear_color(&mut self, r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
         record!(self, move |c: &mut Context| c.clear_color(r, g, b, a));
         if self.in_begin_end() {
             return;
         }
-        self.raster.clear_color =
-            glam::Vec4::new(r, g, b, a).clamp(glam::Vec4::ZERO, glam::Vec4::ONE);
+        self.raster.clear_color = glam::Vec4::new(r, g, b, a);
     }
 
     /// glClearDepth: clamps to [0, 1].
@@ -138,6 +138,7 @@ impl Context {
             height: r.scissor[3],
         });
         let cm = r.color_mask;
+        self.fb_generation += 1;
         self.fb.clear(&req, scissor, cm);
     }
 
