@@ -136,6 +136,8 @@ pub fn rasterized_gouraud() -> f32 {
         ctx.vertex_2f(p[0], p[1]);
     }
     ctx.end();
+    // glFlush: the triangle may still be waiting to merge with a following glBegin/glEnd.
+    ctx.flush();
     ctx.framebuffer().color_at(14, 4)[0]
 }
 
