@@ -105,18 +105,7 @@ impl Context {
             return v;
         }
         let lit = d.lighting.light(&mats, eye, n);
-        put(&mut v.var, gouraud::FRONT, &lit.front.to_array());
-        put(&mut v.var, gouraud::BACK, &lit.back.to_array());
-        put(
-            &mut v.var,
-            gouraud::FRONT_SECONDARY,
-            &lit.front_secondary.to_array(),
-        );
-        put(
-            &mut v.var,
-            gouraud::BACK_SECONDARY,
-            &lit.back_secondary.to_array(),
-        );
+        put_lit(&mut v.var, &lit);
         v
     }
 
@@ -140,18 +129,7 @@ impl Context {
                 set_material(&mut mats, faces, attrs, c);
             }
             let lit = setup.light(&mats, eye, n);
-            put(&mut v.var, gouraud::FRONT, &lit.front.to_array());
-            put(&mut v.var, gouraud::BACK, &lit.back.to_array());
-            put(
-                &mut v.var,
-                gouraud::FRONT_SECONDARY,
-                &lit.front_secondary.to_array(),
-            );
-            put(
-                &mut v.var,
-                gouraud::BACK_SECONDARY,
-                &lit.back_secondary.to_array(),
-            );
+            put_lit(&mut v.var, &lit);
         }
     }
 
@@ -202,6 +180,18 @@ impl Context {
 
 fn put(dst: &mut [f32], at: usize, v: &[f32]) {
     dst[at..at + v.len()].copy_from_slice(v);
+}
+
+/// Stores lit colours in the Gouraud varying layout.
+fn put_lit(dst: &mut [f32], lit: &lighting::LitColors) {
+    put(dst, gouraud::FRONT, &lit.front.to_array());
+    put(dst, gouraud::BACK, &lit.back.to_array());
+    put(
+        dst,
+        gouraud::FRONT_SECONDARY,
+        &lit.front_secondary.to_array(),
+    );
+    put(dst, gouraud::BACK_SECONDARY, &lit.back_secondary.to_array());
 }
 
 /// Flat and Gouraud shading: the interpolated primary colour of the facing side plus its
