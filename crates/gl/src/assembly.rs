@@ -167,6 +167,15 @@ impl Context {
             alpha_test: r
                 .alpha_test
                 .then(|| (compare_func(r.alpha_func), r.alpha_ref)),
+            stencil: (r.stencil_test && self.fb.stencil.is_some()).then(|| raster::StencilState {
+                func: compare_func(r.stencil_func),
+                reference: r.stencil_ref.clamp(0, 255) as u8,
+                value_mask: r.stencil_value_mask as u8,
+                fail: stencil_op(r.stencil_fail),
+                depth_fail: stencil_op(r.stencil_depth_fail),
+                depth_pass: stencil_op(r.stencil_depth_pass),
+                write_mask: r.stencil_write_mask as u8,
+            }),
             cull: r.cull_face.then_some(match r.cull_face_mode {
                 GL_FRONT => raster::CullFace::Front,
                 GL_BACK => raster::CullFace::Back,
@@ -336,6 +345,20 @@ pub(crate) fn compare_func(f: GLenum) -> raster::CompareFunc {
         GL_NOTEQUAL => Notequal,
         GL_GEQUAL => Gequal,
         _ => Always,
+    }
+}
+
+pub(crate) fn stencil_op(op: GLenum) -> raster::StencilOp {
+    use raster::StencilOp::*;
+    match op {
+        GL_ZERO => Zero,
+        GL_REPLACE => Replace,
+        GL_INCR => Incr,
+        GL_DECR => Decr,
+        GL_INVERT => Invert,
+        GL_INCR_WRAP => IncrWrap,
+        GL_DECR_WRAP => DecrWrap,
+        _ => Keep,
     }
 }
 

@@ -148,3 +148,42 @@ fn attrib_stack_limits() {
     c.pop_client_attrib();
     assert_eq!(c.is_enabled(GL_VERTEX_ARRAY), GL_TRUE);
 }
+
+#[test]
+fn stencil_test_and_operations() {
+    // GL 2.1 §4.1.5: draw a quad writing 5 where it covers, then draw only where stencil == 5.
+    let mut c = Context::new(8, 8);
+    c.clear_stencil(1);
+    c.clear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    c.enable(GL_STENCIL_TEST);
+    c.stencil_func(GL_ALWAYS, 5, 0xff);
+    c.stencil_op(GL_KEEP, GL_KEEP, GL_REPLACE);
+    c.color_mask(0, 0, 0, 0);
+    c.rect_f(-1.0, -1.0, 0.0, 0.0); // lower-left quarter
+    c.color_mask(1, 1, 1, 1);
+    c.stencil_func(GL_EQUAL, 5, 0xff);
+    c.stencil_op(GL_KEEP, GL_KEEP, GL_KEEP);
+    c.color_3f(1.0, 0.0, 0.0);
+    c.rect_f(-1.0, -1.0, 1.0, 1.0);
+    let mut px = [0u8; 8 * 8 * 4];
+    c.read_pixels(0, 0, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, &mut px);
+    let red = |x: usize, y: usize| px[(y * 8 + x) * 4] == 255;
+    assert!(red(1, 1) && red(3, 3), "inside the stencilled quarter");
+    assert!(!red(5, 5) && !red(1, 6), "outside it");
+    let mut st = [0u8; 64];
+    c.read_pixels(0, 0, 8, 8, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &mut st);
+    assert_eq!((st[0], st[63]), (5, 1));
+    // A partial write mask keeps the other bits, for draws and for glClear.
+    c.stencil_mask(0x0f);
+    c.clear_stencil(0xff);
+    c.clear(GL_STENCIL_BUFFER_BIT);
+    c.read_pixels(0, 0, 8, 8, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &mut st);
+    assert_eq!((st[0], st[63]), (0x0f, 0x0f));
+    c.stencil_op(GL_INCR, GL_INCR, GL_INCR);
+    assert_eq!(c.get_error(), GL_NO_ERROR);
+    c.stencil_op(GL_ADD, GL_KEEP, GL_KEEP);
+    assert_eq!(c.get_error(), GL_INVALID_ENUM);
+    let mut v = [0i32];
+    c.get_integerv(GL_STENCIL_WRITEMASK, &mut v);
+    assert_eq!(v[0], 0x0f);
+}

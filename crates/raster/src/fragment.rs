@@ -5,7 +5,24 @@
 //! [`RasterState::draw_region`]; everything after it lives in [`FragmentOps`].
 
 use crate::framebuffer::{depth_to_fixed, float_to_unorm8, ColorRows, Target};
-use crate::{BlendFactor, CompareFunc, Framebuffer, RasterState};
+use crate::{BlendFactor, CompareFunc, Framebuffer, RasterState, StencilOp, StencilState};
+
+impl StencilOp {
+    /// The new stencil value for `s` (clamping or wrapping as named; GL 2.1 §4.1.5).
+    #[inline]
+    pub fn apply(self, s: u8, reference: u8) -> u8 {
+        match self {
+            StencilOp::Keep => s,
+            StencilOp::Zero => 0,
+            StencilOp::Replace => reference,
+            StencilOp::Incr => s.saturating_add(1),
+            StencilOp::Decr => s.saturating_sub(1),
+            StencilOp::Invert => !s,
+            StencilOp::IncrWrap => s.wrapping_add(1),
+            StencilOp::DecrWrap => s.wrapping_sub(1),
+        }
+    }
+}
 
 impl CompareFunc {
     /// `a FUNC b` (GL 2.1 §4.1.4–4.1.5: the incoming value is on the left).
@@ -35,6 +52,8 @@ pub struct FragmentOps {
     /// Depth buffer bits (0: none).
     pub depth_bits: u32,
     pub alpha_test: Option<(CompareFunc, f32)>,
+    /// The stencil test when enabled and a stencil buffer exists.
+    pub stencil: Option<StencilState>,
     pub blend: Option<(BlendFactor, BlendFactor)>,
     pub color_mask: [bool; 4],
     pub clamp: bool,
@@ -49,6 +68,7 @@ impl FragmentOps {
             depth_write: depth_func.is_some() && st.depth_mask,
             depth_bits,
             alpha_test: st.alpha_test,
+            stencil: st.stencil.filter(|_| fb.stencil.is_some()),
             blend: st.blend,
             color_mask: st.color_mask,
             // Fixed-point colour buffers always clamp (GL 2.1 §4.1.8 / §3.13).
@@ -88,6 +108,9 @@ impl FragmentOps {
     /// depends on the colour).
     #[inline]
     pub fn process(&self, fb: &mut Target, idx: usize, z: u32, shade: impl FnOnce() -> [f32; 4]) {
+        if let Some(s) = self.stencil {
+            return self.process_stencil(fb, idx, z, s, shade);
+        }
         if self.alpha_test.is_none() {
             if !self.depth_test(fb, idx, z) {
                 return;
@@ -106,6 +129,51 @@ impl FragmentOps {
             }
             self.write_color(fb, idx, c);
         }
+    }
+
+    /// The fragment pipeline with the stencil test (GL 2.1 §4.1.4–4.1.6): alpha test, stencil
+    /// test (its fail operation), depth test (zfail / zpass operations), then the colour.
+    fn process_stencil(
+        &self,
+        fb: &mut Target,
+        idx: usize,
+        z: u32,
+        s: StencilState,
+        shade: impl FnOnce() -> [f32; 4],
+    ) {
+        let c = self.clamp_color(shade());
+        if let Some((func, reference)) = self.alpha_test {
+            if !func.test(c[3], reference) {
+                return;
+            }
+        }
+        let Some(sb) = fb.stencil.as_deref_mut() else {
+            return;
+        };
+        let old = sb[idx];
+        let write = |sb: &mut [u8], op: StencilOp| {
+            let new = op.apply(old, s.reference);
+            sb[idx] = (old & !s.write_mask) | (new & s.write_mask);
+        };
+        if !s.func.test(s.reference & s.value_mask, old & s.value_mask) {
+            return write(sb, s.fail);
+        }
+        let depth_pass = match (self.depth_func, fb.depth.as_deref_mut()) {
+            (Some(func), Some(db)) => {
+                let pass = func.test(z, db[idx]);
+                if pass && self.depth_write {
+                    db[idx] = z;
+                }
+                pass
+            }
+            _ => true,
+        };
+        let sb = fb.stencil.as_deref_mut().expect("checked above");
+        if !depth_pass {
+            return write(sb, s.depth_fail);
+        }
+        write(sb, s.depth_pass);
+        self.write_color(fb, idx, c);
     }
 
     #[inline]

@@ -296,6 +296,7 @@ pub struct Target<'a> {
     pub rows: usize,
     pub color: ColorRows<'a>,
     pub depth: Option<&'a mut [u32]>,
+    pub stencil: Option<&'a mut [u8]>,
 }
 
 impl Framebuffer {
@@ -310,6 +311,7 @@ impl Framebuffer {
                 ColorBuffer::RgbaF32(v) => ColorRows::RgbaF32(v),
             },
             depth: self.depth.as_mut().map(|d| d.values.as_mut_slice()),
+            stencil: self.stencil.as_deref_mut(),
         }
     }
 }
@@ -335,16 +337,23 @@ impl<'a> Target<'a> {
             None => Vec::new(),
         };
         depths.resize_with(colors.len(), || None);
+        let mut stencils: Vec<Option<&'a mut [u8]>> = match self.stencil {
+            Some(s) => s.chunks_mut(n.max(1)).map(Some).collect(),
+            None => Vec::new(),
+        };
+        stencils.resize_with(colors.len(), || None);
         colors
             .into_iter()
             .zip(depths)
+            .zip(stencils)
             .enumerate()
-            .map(|(i, (color, depth))| Target {
+            .map(|(i, ((color, depth), stencil))| Target {
                 width: w,
                 row0: row0 + i * rows,
                 rows: rows.min(total - i * rows),
                 color,
                 depth,
+                stencil,
             })
             .collect()
     }

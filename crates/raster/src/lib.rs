@@ -73,6 +73,32 @@ pub enum CullFace {
     FrontAndBack,
 }
 
+/// A stencil operation (glStencilOp, GL 2.1 §4.1.5 and GL 1.4's wrapping forms).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StencilOp {
+    Keep,
+    Zero,
+    Replace,
+    Incr,
+    Decr,
+    Invert,
+    IncrWrap,
+    DecrWrap,
+}
+
+/// The stencil test and its operations (GL 2.1 §4.1.5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StencilState {
+    pub func: CompareFunc,
+    /// Reference value, already clamped to [0, 255].
+    pub reference: u8,
+    pub value_mask: u8,
+    pub fail: StencilOp,
+    pub depth_fail: StencilOp,
+    pub depth_pass: StencilOp,
+    pub write_mask: u8,
+}
+
 /// Blend factors (GL 2.1 §4.1.8, table 4.2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum BlendFactor {
@@ -130,6 +156,8 @@ pub struct RasterState {
     pub scissor: Option<Rect>,
     /// GL_BLEND with glBlendFunc (src, dst), or None.
     pub blend: Option<(BlendFactor, BlendFactor)>,
+    /// GL_STENCIL_TEST with its function and operations, or None.
+    pub stencil: Option<StencilState>,
     /// GL_ALPHA_TEST with glAlphaFunc, or None.
     pub alpha_test: Option<(CompareFunc, f32)>,
     /// GL_CULL_FACE with glCullFace, or None.
@@ -172,6 +200,7 @@ impl Default for RasterState {
             scissor: None,
             blend: None,
             alpha_test: None,
+            stencil: None,
             cull: None,
             polygon_mode: [PolygonMode::Fill; 2],
             front_ccw: true,

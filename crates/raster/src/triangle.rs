@@ -494,6 +494,7 @@ fn shade_spans(
     // The common RGBA8 case (no alpha test, no blending, full colour mask, clamped colour)
     // walks the span's depth and colour rows directly, with the depth function chosen once.
     let plain = ops.alpha_test.is_none()
+        && ops.stencil.is_none()
         && ops.blend.is_none()
         && ops.color_mask == [true; 4]
         && ops.clamp

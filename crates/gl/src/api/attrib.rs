@@ -87,6 +87,7 @@ impl Context {
             r.scissor_test = sr.scissor_test;
             r.blend = sr.blend;
             r.alpha_test = sr.alpha_test;
+            r.stencil_test = sr.stencil_test;
             r.dither = sr.dither;
             r.color_sum = sr.color_sum;
             r.multisample = sr.multisample;
@@ -141,6 +142,14 @@ impl Context {
         }
         if m & GL_STENCIL_BUFFER_BIT != 0 {
             r.clear_stencil = sr.clear_stencil;
+            r.stencil_test = sr.stencil_test;
+            r.stencil_func = sr.stencil_func;
+            r.stencil_ref = sr.stencil_ref;
+            r.stencil_value_mask = sr.stencil_value_mask;
+            r.stencil_fail = sr.stencil_fail;
+            r.stencil_depth_fail = sr.stencil_depth_fail;
+            r.stencil_depth_pass = sr.stencil_depth_pass;
+            r.stencil_write_mask = sr.stencil_write_mask;
         }
         self.dirty |= dirty::LIGHTING;
     }

@@ -1,6 +1,6 @@
 //! glEnable / glDisable / glIsEnabled (GL 2.1 §2.13–4.1, table 6.x "enable" entries).
 //!
-//! Capabilities fixedgl does not implement (texturing, fog, stencil test, smoothing, stipple,
+//! Capabilities fixedgl does not implement (texturing, fog, smoothing, stipple,
 //! logic ops, user clip planes, polygon offset) are accepted and queryable but change nothing
 //! in rendering; docs/api-coverage.md lists them.
 
@@ -22,7 +22,6 @@ pub const UNIMPLEMENTED_CAPS: &[GLenum] = &[
     GL_TEXTURE_GEN_T,
     GL_TEXTURE_GEN_R,
     GL_TEXTURE_GEN_Q,
-    GL_STENCIL_TEST,
     GL_POINT_SMOOTH,
     GL_LINE_SMOOTH,
     GL_POLYGON_SMOOTH,
@@ -92,6 +91,7 @@ impl Context {
             GL_SCISSOR_TEST => r.scissor_test = on,
             GL_BLEND => r.blend = on,
             GL_ALPHA_TEST => r.alpha_test = on,
+            GL_STENCIL_TEST => r.stencil_test = on,
             GL_DITHER => r.dither = on,
             GL_COLOR_SUM => r.color_sum = on,
             GL_MULTISAMPLE => r.multisample = on,
@@ -149,6 +149,7 @@ impl Context {
             GL_SCISSOR_TEST => r.scissor_test,
             GL_BLEND => r.blend,
             GL_ALPHA_TEST => r.alpha_test,
+            GL_STENCIL_TEST => r.stencil_test,
             GL_DITHER => r.dither,
             GL_COLOR_SUM => r.color_sum,
             GL_MULTISAMPLE => r.multisample,

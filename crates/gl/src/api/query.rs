@@ -121,6 +121,13 @@ impl Context {
                 r.clear_color
             }))),
             GL_STENCIL_CLEAR_VALUE => i(&[r.clear_stencil as i64]),
+            GL_STENCIL_FUNC => e(r.stencil_func),
+            GL_STENCIL_REF => i(&[r.stencil_ref as i64]),
+            GL_STENCIL_VALUE_MASK => i(&[r.stencil_value_mask as i32 as i64]),
+            GL_STENCIL_WRITEMASK => i(&[r.stencil_write_mask as i32 as i64]),
+            GL_STENCIL_FAIL => e(r.stencil_fail),
+            GL_STENCIL_PASS_DEPTH_FAIL => e(r.stencil_depth_fail),
+            GL_STENCIL_PASS_DEPTH_PASS => e(r.stencil_depth_pass),
             GL_COLOR_WRITEMASK => Some(Bool(r.color_mask.to_vec())),
             GL_POINT_SIZE => f(&[r.point_size as f64]),
             GL_LINE_WIDTH => f(&[r.line_width as f64]),

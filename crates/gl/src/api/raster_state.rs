@@ -138,8 +138,33 @@ impl Context {
             height: r.scissor[3],
         });
         let cm = r.color_mask;
+        let stencil_mask = r.stencil_write_mask as u8;
+        let mut req = req;
+        // glStencilMask applies to glClear (§4.2.3): a partial mask keeps the other bits.
+        let masked_stencil = req.stencil.filter(|_| stencil_mask != 0xff);
+        if masked_stencil.is_some() {
+            req.stencil = None;
+        }
         self.fb_generation += 1;
         self.fb.clear(&req, scissor, cm);
+        if let (Some(v), Some(st)) = (masked_stencil, self.fb.stencil.as_mut()) {
+            let (w, h) = (self.fb.width as i64, self.fb.height as i64);
+            let (x0, y0, x1, y1) = match scissor {
+                Some(s) => (
+                    (s.x as i64).clamp(0, w),
+                    (s.y as i64).clamp(0, h),
+                    (s.x as i64 + s.width as i64).clamp(0, w),
+                    (s.y as i64 + s.height as i64).clamp(0, h),
+                ),
+                None => (0, 0, w, h),
+            };
+            for y in y0..y1 {
+                for x in x0..x1 {
+                    let s = &mut st[(y * w + x) as usize];
+                    *s = (*s & !stencil_mask) | (v & stencil_mask);
+                }
+            }
+        }
     }
 
     /// glCullFace.
@@ -213,6 +238,58 @@ impl Context {
         }
         self.raster.blend_src = src;
         self.raster.blend_dst = dst;
+    }
+
+    /// glStencilFunc (§4.1.5): the reference is clamped to [0, 2^s − 1] when used.
+    pub fn stencil_func(&mut self, func: GLenum, reference: GLint, mask: GLuint) {
+        record!(self, move |c: &mut Context| c
+            .stencil_func(func, reference, mask));
+        if self.in_begin_end() {
+            return;
+        }
+        if !is_compare_func(func) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.raster.stencil_func = func;
+        self.raster.stencil_ref = reference;
+        self.raster.stencil_value_mask = mask;
+    }
+
+    /// glStencilOp (§4.1.5, with GL 1.4's GL_INCR_WRAP / GL_DECR_WRAP).
+    pub fn stencil_op(&mut self, fail: GLenum, zfail: GLenum, zpass: GLenum) {
+        record!(self, move |c: &mut Context| c
+            .stencil_op(fail, zfail, zpass));
+        if self.in_begin_end() {
+            return;
+        }
+        let ok = |op: GLenum| {
+            matches!(
+                op,
+                GL_KEEP
+                    | GL_ZERO
+                    | GL_REPLACE
+                    | GL_INCR
+                    | GL_DECR
+                    | GL_INVERT
+                    | GL_INCR_WRAP
+                    | GL_DECR_WRAP
+            )
+        };
+        if !ok(fail) || !ok(zfail) || !ok(zpass) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.raster.stencil_fail = fail;
+        self.raster.stencil_depth_fail = zfail;
+        self.raster.stencil_depth_pass = zpass;
+    }
+
+    /// glStencilMask (§4.2.2).
+    pub fn stencil_mask(&mut self, mask: GLuint) {
+        record!(self, move |c: &mut Context| c.stencil_mask(mask));
+        if self.in_begin_end() {
+            return;
+        }
+        self.raster.stencil_write_mask = mask;
     }
 
     /// glAlphaFunc: the reference clamps to [0, 1].
