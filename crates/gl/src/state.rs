@@ -125,8 +125,20 @@ impl Default for LightingState {
     }
 }
 
-/// Which face bits and attributes glColorMaterial tracks (§2.14.3).
-pub fn color_material_bits(face: GLenum, mode: GLenum) -> (u8, u8) {
+impl LightingState {
+    /// Which face bits and attributes glColorMaterial names (§2.14.3).
+    pub fn color_material_bits(&self) -> (u8, u8) {
+        color_material_bits(self.color_material_face, self.color_material_mode)
+    }
+
+    /// The face bits and attributes tracked now: Some while GL_COLOR_MATERIAL is enabled.
+    pub fn tracked_material(&self) -> Option<(u8, u8)> {
+        self.color_material.then(|| self.color_material_bits())
+    }
+}
+
+/// Which face bits and attributes glColorMaterial(face, mode) names (§2.14.3).
+fn color_material_bits(face: GLenum, mode: GLenum) -> (u8, u8) {
     use mat_attr::*;
     let faces = match face {
         GL_FRONT => FACE_FRONT,

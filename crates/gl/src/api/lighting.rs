@@ -7,7 +7,7 @@ use crate::api::list::record;
 use crate::context::{dirty, Context, PendingMaterial};
 use crate::convert::{float_to_int, int_to_float};
 use crate::enums::*;
-use crate::state::{color_material_bits, mat_attr, set_material, FACE_BACK, FACE_FRONT};
+use crate::state::{mat_attr, set_material, FACE_BACK, FACE_FRONT};
 use crate::types::*;
 
 /// Pnames whose values are colours, converted with (2c+1)/(2^32−1) in the integer forms.
@@ -204,12 +204,7 @@ impl Context {
         } else {
             vec4(params)
         };
-        let tracked = self.lighting.color_material.then(|| {
-            color_material_bits(
-                self.lighting.color_material_face,
-                self.lighting.color_material_mode,
-            )
-        });
+        let tracked = self.lighting.tracked_material();
         for face in [FACE_FRONT, FACE_BACK] {
             if faces & face == 0 {
                 continue;
@@ -378,10 +373,7 @@ impl Context {
 
     /// Copies the current colour into the tracked material attributes.
     pub(crate) fn apply_color_material(&mut self) {
-        let (faces, attrs) = color_material_bits(
-            self.lighting.color_material_face,
-            self.lighting.color_material_mode,
-        );
+        let (faces, attrs) = self.lighting.color_material_bits();
         set_material(
             &mut self.lighting.material,
             faces,

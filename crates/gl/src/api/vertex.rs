@@ -10,7 +10,6 @@ use crate::assembly::{valid_mode, DrawPath, Primitive};
 use crate::context::{dirty, Context};
 use crate::convert::*;
 use crate::enums::*;
-use crate::state::color_material_bits;
 use crate::tnl::VertexAttribs;
 use crate::types::*;
 
@@ -90,10 +89,7 @@ impl Context {
         let changed = self.current.color != c;
         self.current.color = c;
         if changed && self.lighting.color_material {
-            let (faces, attrs) = color_material_bits(
-                self.lighting.color_material_face,
-                self.lighting.color_material_mode,
-            );
+            let (faces, attrs) = self.lighting.color_material_bits();
             crate::state::set_material(&mut self.lighting.material, faces, attrs, c);
             if self.primitive.is_none() {
                 self.pending_color_material = Some((faces, attrs, c));

@@ -8,7 +8,7 @@ use raster::{Shader, Vertex};
 
 use crate::context::Context;
 use crate::enums::*;
-use crate::state::{color_material_bits, set_material, Material};
+use crate::state::{set_material, Material};
 use lighting::{normalize, LightingSetup};
 
 /// Varying layout of the per-vertex (flat / Gouraud) path, ordered so that the common cases
@@ -54,12 +54,7 @@ impl Context {
         let color_sum = self.raster.color_sum;
         let normalize_on = self.lighting.normalize;
         let rescale_on = self.lighting.rescale_normal;
-        let cm = (self.lighting.color_material && a.color_varies).then(|| {
-            color_material_bits(
-                self.lighting.color_material_face,
-                self.lighting.color_material_mode,
-            )
-        });
+        let cm = self.lighting.tracked_material().filter(|_| a.color_varies);
         let mut mats = self.lighting.material;
         if let Some((faces, attrs)) = cm {
             set_material(&mut mats, faces, attrs, a.color);
@@ -112,12 +107,7 @@ impl Context {
     /// Replaces Phong varyings (eye position, normal, colour) by the colours lit at the vertex,
     /// for primitives that GL_WIN_phong_shading lights per vertex (points and lines).
     pub(crate) fn light_phong_vertices(&mut self, verts: &mut [Vertex]) {
-        let cm = self.lighting.color_material.then(|| {
-            color_material_bits(
-                self.lighting.color_material_face,
-                self.lighting.color_material_mode,
-            )
-        });
+        let cm = self.lighting.tracked_material();
         let base = self.lighting.material;
         let setup = &self.derived().lighting;
         for v in verts {
@@ -156,12 +146,7 @@ impl Context {
     /// The shader for the current state and how many varyings it reads.
     pub(crate) fn fragment_shader(&mut self) -> (Box<dyn Shader>, usize) {
         if self.phong_active() {
-            let color_material = self.lighting.color_material.then(|| {
-                color_material_bits(
-                    self.lighting.color_material_face,
-                    self.lighting.color_material_mode,
-                )
-            });
+            let color_material = self.lighting.tracked_material();
             let mats = self.lighting.material;
             let setup = self.derived().lighting.clone();
             (
