@@ -98,11 +98,14 @@ impl OsContext {
     /// Writes the framebuffer into the caller's buffer (Mesa's flush_front) and refreshes the
     /// OSMesaGetDepthBuffer copy if one was taken.
     pub fn write_user_buffer(&mut self) {
+        if let Some(g) = self.gl.as_mut() {
+            g.framebuffer();
+        }
         let Some(g) = self.gl.as_ref() else { return };
         if self.buffer.is_null() {
             return;
         }
-        let fb = g.framebuffer();
+        let fb = g.framebuffer_as_drawn();
         let (w, h) = (
             fb.width.min(self.width as usize),
             fb.height.min(self.height as usize),
@@ -204,7 +207,7 @@ impl OsContext {
 
     /// Copies the depth (and stencil) buffer into the private OSMesaGetDepthBuffer copy.
     pub fn take_depth_copy(&mut self) {
-        let Some(g) = self.gl.as_ref() else { return };
+        let Some(g) = self.gl.as_mut() else { return };
         let fb = g.framebuffer();
         let n = fb.width * fb.height;
         let depth = fb.depth.as_ref();
@@ -574,10 +577,10 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         if ctx.depth_copy.is_none() {
             ctx.take_depth_copy();
         }
-        let (w, h) = ctx
-            .gl
-            .as_ref()
-            .map_or((0, 0), |g| (g.framebuffer().width, g.framebuffer().height));
+        let (w, h) = ctx.gl.as_ref().map_or((0, 0), |g| {
+            let fb = g.framebuffer_as_drawn();
+            (fb.width, fb.height)
+        });
         if ctx.depth == DepthFormat::Z16 {
             put(
                 w as GLint,

@@ -504,22 +504,24 @@ impl Context {
             return self.draw_attribs(mode, &[], DrawPath::Indexed);
         };
         // A dense table for the usual compact index ranges; sparse ones fall back to a map.
+        // Each distinct element is processed once into `verts`; `elements` indexes it.
         let dense = hi - lo < 4 * idx.len() + 1024;
-        let mut table: Vec<Option<raster::Vertex>> = if dense {
-            vec![None; hi - lo + 1]
+        let mut table: Vec<u32> = if dense {
+            vec![u32::MAX; hi - lo + 1]
         } else {
             Vec::new()
         };
         let mut map = std::collections::HashMap::new();
-        let mut verts = Vec::with_capacity(idx.len());
+        let mut verts: Vec<raster::Vertex> = Vec::new();
+        let mut elements = Vec::with_capacity(idx.len());
         for &i in idx {
             let slot = if dense {
-                table[i - lo]
+                Some(table[i - lo]).filter(|&s| s != u32::MAX)
             } else {
                 map.get(&i).copied()
             };
-            let v = match slot {
-                Some(v) => v,
+            let slot = match slot {
+                Some(s) => s,
                 None => {
                     let a = {
                         let Some(f) = self.fetch(mem) else { return };
@@ -528,18 +530,19 @@ impl Context {
                     let Some(a) = a else {
                         return self.set_error(GL_INVALID_OPERATION);
                     };
-                    let v = self.process_vertex(&a);
+                    let s = verts.len() as u32;
+                    verts.push(self.process_vertex(&a));
                     if dense {
-                        table[i - lo] = Some(v);
+                        table[i - lo] = s;
                     } else {
-                        map.insert(i, v);
+                        map.insert(i, s);
                     }
-                    v
+                    s
                 }
             };
-            verts.push(v);
+            elements.push(slot);
         }
-        self.draw_batch(mode, verts, &[], DrawPath::Indexed);
+        self.draw_batch_elements(mode, verts, Some(&elements), &[], DrawPath::Indexed);
     }
 
     /// glDrawElements with u32 indices (convenience).

@@ -199,7 +199,21 @@ impl Context {
     pub(crate) fn draw_batch(
         &mut self,
         mode: GLenum,
+        verts: Vec<Vertex>,
+        edge_flags: &[bool],
+        path: DrawPath,
+    ) {
+        self.draw_batch_elements(mode, verts, None, edge_flags, path)
+    }
+
+    /// [`Context::draw_batch`] where the primitive's vertices are `elements` (indices into
+    /// `verts`, each processed vertex stored once); None: `verts` in order. `edge_flags` are
+    /// indexed by position in the primitive.
+    pub(crate) fn draw_batch_elements(
+        &mut self,
+        mode: GLenum,
         mut verts: Vec<Vertex>,
+        elements: Option<&[u32]>,
         edge_flags: &[bool],
         path: DrawPath,
     ) {
@@ -222,16 +236,34 @@ impl Context {
             // GL_WIN_phong_shading lights points and lines at their vertices.
             self.light_phong_vertices(&mut verts);
         }
-        let (shader, nvar) = if self.phong_active()
-            && !matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP)
-        {
+        let lines_or_points = matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP);
+        let phong = self.phong_active() && !lines_or_points;
+        let (shader, nvar) = if phong {
             self.fragment_shader()
         } else {
             self.gouraud_shader()
         };
         let st = self.raster_state(nvar);
         let filled = st.polygon_mode == [raster::PolygonMode::Fill; 2];
-        let shader: &dyn Shader = shader.as_ref();
+        // Filled triangles join the queue of set-ups waiting to be rasterized when they use
+        // the same state and shader; anything else is drawn after the queue.
+        let queued = filled && !lines_or_points;
+        let key = (!phong).then(|| self.gouraud_key());
+        let mut queue = match self.raster_queue.take() {
+            Some(q) if queued && key.is_some() && q.key == key && q.st == st => q,
+            q => {
+                if let Some(q) = q {
+                    self.rasterize_queue(q);
+                }
+                RasterQueue {
+                    st,
+                    key,
+                    shader,
+                    setups: std::mem::take(&mut self.spare_setups),
+                }
+            }
+        };
+        let shader: &dyn Shader = queue.shader.as_ref();
         let fb = &mut self.fb;
         // Flat shading copies the provoking vertex's varyings into the primitive's vertices.
         let flat_copy = |idx: &[usize], pv: usize, verts: &[Vertex]| -> [Vertex; 3] {
@@ -242,17 +274,34 @@ impl Context {
             }
             out
         };
-        // Filled triangles are set up in order and rasterized together at the end
-        // (possibly on several threads; the batch holds no other primitive type).
-        let mut setups = Vec::new();
+        // Filled triangles are set up in order and rasterized together when the queue is
+        // full or flushed (possibly on several threads; the queue holds no other primitive).
+        let setups = &mut queue.setups;
         let height = fb.height;
         // Clip masks and window positions once per vertex, shared by its triangles.
         let mut prepared = Vec::new();
         if filled && !matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP) {
             raster::triangle::prepare_vertices(&st, height, &verts, &mut prepared);
         }
-        let n = verts.len();
+        let n = elements.map_or(verts.len(), |e| e.len());
+        let vertex_of = |i: usize| elements.map_or(i, |e| e[i] as usize);
         decompose(mode, n, path, flat, first, &mut |p| {
+            // Positions in the primitive → vertices; edge flags stay by position.
+            let p = match p {
+                Piece::Point(i) => Piece::Point(vertex_of(i)),
+                Piece::Line(idx, pv) => Piece::Line(idx.map(vertex_of), vertex_of(pv)),
+                Piece::Triangle(idx, pv, b) => {
+                    let b = if edge_flags.is_empty() {
+                        b
+                    } else {
+                        let flagged = matches!(mode, GL_TRIANGLES | GL_QUADS | GL_POLYGON);
+                        std::array::from_fn(|k| {
+                            b[k] && (!flagged || edge_flags.get(idx[k]).copied().unwrap_or(true))
+                        })
+                    };
+                    Piece::Triangle(idx.map(vertex_of), vertex_of(pv), b)
+                }
+            };
             match p {
                 Piece::Point(i) => {
                     if finite(&verts[i]) {
@@ -272,16 +321,17 @@ impl Context {
                     }
                 }
                 Piece::Triangle(idx, pv, boundary) => {
+                    if !idx.iter().all(|&i| finite(&verts[i])) {
+                        return;
+                    }
                     let copy;
-                    let tri = if flat {
+                    let tri = if flat && !(filled && idx.iter().all(|&i| prepared[i].inside)) {
                         copy = flat_copy(&idx, pv, &verts);
                         [&copy[0], &copy[1], &copy[2]]
                     } else {
+                        // Unclipped filled triangles read only the prepared positions.
                         idx.map(|i| &verts[i])
                     };
-                    if !tri.iter().all(|v| finite(v)) {
-                        return;
-                    }
                     if filled {
                         let var = if flat {
                             [&verts[pv].var; 3]
@@ -290,35 +340,68 @@ impl Context {
                         };
                         let p = idx.map(|i| &prepared[i]);
                         raster::triangle::setup_triangles_prepared(
-                            &st,
-                            height,
-                            tri,
-                            p,
-                            var,
-                            &mut setups,
+                            &st, height, tri, p, var, setups,
                         );
                         if setups.len() >= SETUP_CHUNK {
-                            raster::triangle::rasterize_triangles(fb, &st, shader, &setups);
+                            raster::triangle::rasterize_triangles(fb, &st, shader, setups);
                             setups.clear();
                         }
                     } else {
-                        // Edge flags apply to independent triangles, quads and polygons (§2.6.2).
-                        let flagged = matches!(mode, GL_TRIANGLES | GL_QUADS | GL_POLYGON);
-                        let edges: [bool; 3] = std::array::from_fn(|k| {
-                            boundary[k]
-                                && (!flagged || edge_flags.get(idx[k]).copied().unwrap_or(true))
-                        });
-                        raster::triangle::draw_triangle_edges(fb, &st, shader, tri, edges);
+                        // Edge flags (folded into `boundary` above) apply to independent
+                        // triangles, quads and polygons (§2.6.2).
+                        raster::triangle::draw_triangle_edges(fb, &st, shader, tri, boundary);
                     }
                 }
             }
         });
-        raster::triangle::rasterize_triangles(fb, &st, shader, &setups);
+        if queued {
+            self.raster_queue = Some(queue);
+        } else {
+            self.spare_setups = queue.setups;
+        }
+    }
+
+    /// Which Gouraud shader the current state selects (two-sided, secondary colour).
+    fn gouraud_key(&self) -> (bool, bool) {
+        let l = &self.lighting;
+        let secondary = if l.lighting {
+            l.separate_specular
+        } else {
+            self.raster.color_sum
+        };
+        (l.lighting && l.two_side, secondary)
+    }
+
+    /// Rasterizes a queue of set-ups and keeps its buffer for the next.
+    fn rasterize_queue(&mut self, mut q: RasterQueue) {
+        raster::triangle::rasterize_triangles(&mut self.fb, &q.st, q.shader.as_ref(), &q.setups);
+        q.setups.clear();
+        self.spare_setups = q.setups;
+    }
+
+    /// Rasterizes the queued set-ups (part of Mesa's FLUSH_VERTICES here).
+    pub(crate) fn flush_raster_queue(&mut self) {
+        if let Some(q) = self.raster_queue.take() {
+            self.rasterize_queue(q);
+        }
     }
 }
 
+/// Filled triangles set up but not yet rasterized, with the state they were drawn in.
+/// Consecutive draws with the same raster state and Gouraud shader share one queue, so that
+/// many small glBegin/glEnd blocks are rasterized together (on several threads); every state
+/// change flushes it first ([`Context::flush_vertices`]).
+pub(crate) struct RasterQueue {
+    st: RasterState,
+    /// The Gouraud shader's (two-sided, secondary); None (Phong) never joins another draw.
+    key: Option<(bool, bool)>,
+    shader: Box<dyn Shader>,
+    setups: Vec<raster::triangle::TriangleSetup>,
+}
+
 /// Set-up triangles buffered before they are rasterized (bounds the per-draw memory).
-const SETUP_CHUNK: usize = 512;
+/// Set-ups rasterized at once (about 4.5 MB).
+const SETUP_CHUNK: usize = 8192;
 
 /// True when a vertex lies outside one of the six clip planes (§2.12).
 fn needs_clipping(v: &Vertex) -> bool {

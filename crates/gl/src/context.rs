@@ -61,6 +61,10 @@ pub struct Context {
     /// Independent primitives of consecutive glBegin/glEnd blocks, drawn at the next flush as
     /// one draw, as Mesa's vbo module merges them (mesa-behaviour.md §4.1 quad splits).
     pub(crate) pending_draw: Option<Primitive>,
+    /// Filled triangles set up but not yet rasterized (drawn at the next flush).
+    pub(crate) raster_queue: Option<crate::assembly::RasterQueue>,
+    /// The allocation of the last rasterized queue, reused by the next.
+    pub(crate) spare_setups: Vec<raster::triangle::TriangleSetup>,
     /// GL_RED_BITS … GL_ALPHA_BITS as the window system reports them (OSMesa's user buffer
     /// format), when they differ from the colour buffer's storage.
     pub(crate) color_bits: Option<[u8; 4]>,
@@ -107,6 +111,8 @@ impl Context {
             other_caps: Default::default(),
             lists: Default::default(),
             pending_draw: None,
+            raster_queue: None,
+            spare_setups: Vec::new(),
             color_bits: None,
             fb_generation: 0,
             attrib_stack: Vec::new(),
@@ -114,15 +120,31 @@ impl Context {
         }
     }
 
-    /// The framebuffer (colour, depth, stencil), bottom row first. Primitives of the last
-    /// glBegin/glEnd blocks may still be waiting to be merged: call [`Context::flush`] (or
-    /// any state-reading entry point) first.
-    pub fn framebuffer(&self) -> &Framebuffer {
+    /// The framebuffer (colour, depth, stencil), bottom row first, with every primitive drawn
+    /// so far rasterized (queued triangles and merged glBegin/glEnd blocks are flushed first;
+    /// inside glBegin/glEnd the open primitive is not drawn yet).
+    pub fn framebuffer(&mut self) -> &Framebuffer {
+        if self.primitive.is_none() {
+            self.flush_vertices();
+        }
         &self.fb
     }
 
-    /// Draws the primitives waiting to be merged (Mesa's FLUSH_VERTICES).
+    /// The framebuffer as rasterized so far, without drawing queued primitives (call
+    /// [`Context::framebuffer`] or [`Context::flush`] first to include them).
+    pub fn framebuffer_as_drawn(&self) -> &Framebuffer {
+        &self.fb
+    }
+
+    /// Draws the primitives waiting to be merged and rasterizes the queued triangles (Mesa's
+    /// FLUSH_VERTICES; called before any state changes).
     pub(crate) fn flush_vertices(&mut self) {
+        self.flush_pending_draw();
+        self.flush_raster_queue();
+    }
+
+    /// Draws the primitives waiting to be merged; their triangles may stay queued.
+    pub(crate) fn flush_pending_draw(&mut self) {
         if let Some(p) = self.pending_draw.take() {
             let path = crate::assembly::DrawPath::Sequential;
             self.draw_batch(p.mode, p.vertices, &p.edge_flags, path);

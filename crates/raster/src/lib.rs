@@ -24,6 +24,8 @@ pub mod fragment;
 pub mod framebuffer;
 pub mod line;
 pub mod point;
+#[cfg(simd_kernel)]
+mod simd;
 pub mod triangle;
 
 pub use framebuffer::{ColorFormat, Framebuffer, Target};

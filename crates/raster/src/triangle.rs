@@ -17,7 +17,7 @@
 
 use crate::clip::{clip_mask, clip_triangle, clip_triangle_edges, MAX_CLIPPED_VERTICES};
 use crate::fragment::FragmentOps;
-use crate::framebuffer::{float_to_unorm8, ColorRows};
+use crate::framebuffer::ColorRows;
 use crate::line::rasterize_line;
 use crate::point::rasterize_point;
 use crate::{
@@ -87,38 +87,60 @@ impl Coverage {
     /// Builds the edges of a convex polygon given in either winding; None when it has zero
     /// area. Returns the coverage and whether the input was counter-clockwise (y up).
     pub fn new(xs: &[i64], ys: &[i64]) -> Option<(Coverage, bool)> {
-        let n = xs.len();
-        debug_assert!(n == ys.len() && (3..=4).contains(&n));
-        let mut area2 = 0i128;
-        for i in 0..n {
-            let j = (i + 1) % n;
-            area2 += xs[i] as i128 * ys[j] as i128 - xs[j] as i128 * ys[i] as i128;
+        debug_assert!(xs.len() == ys.len());
+        match xs.len() {
+            3 => Self::of_polygon::<3>(xs, ys),
+            4 => Self::of_polygon::<4>(xs, ys),
+            _ => None,
         }
+    }
+
+    #[inline]
+    fn of_polygon<const N: usize>(xs: &[i64], ys: &[i64]) -> Option<(Coverage, bool)> {
+        let (xs, ys): (&[i64; N], &[i64; N]) = (xs.try_into().ok()?, ys.try_into().ok()?);
+        let area2: i128 = if N == 3 {
+            let (dx1, dy1) = ((xs[1] - xs[0]) as i128, (ys[1] - ys[0]) as i128);
+            let (dx2, dy2) = ((xs[2] - xs[0]) as i128, (ys[2] - ys[0]) as i128);
+            dx1 * dy2 - dx2 * dy1
+        } else {
+            (0..N)
+                .map(|i| {
+                    let j = (i + 1) % N;
+                    xs[i] as i128 * ys[j] as i128 - xs[j] as i128 * ys[i] as i128
+                })
+                .sum()
+        };
         if area2 == 0 {
             return None;
         }
         let ccw = area2 > 0;
         let mut edges = [Edge { a: 0, b: 0, c: -1 }; 4];
-        for (k, e) in edges.iter_mut().enumerate().take(n) {
+        for (k, e) in edges.iter_mut().enumerate().take(N) {
             let (i, j) = if ccw {
-                (k, (k + 1) % n)
+                (k, (k + 1) % N)
             } else {
-                ((n - k) % n, (2 * n - k - 1) % n)
+                ((N - k) % N, (2 * N - k - 1) % N)
             };
             *e = Edge::new(xs[i], ys[i], xs[j], ys[j]);
         }
-        let (minx, maxx) = (*xs.iter().min()?, *xs.iter().max()?);
-        let (miny, maxy) = (*ys.iter().min()?, *ys.iter().max()?);
+        let (mut minx, mut maxx, mut miny, mut maxy) = (xs[0], xs[0], ys[0], ys[0]);
+        for k in 1..N {
+            minx = minx.min(xs[k]);
+            maxx = maxx.max(xs[k]);
+            miny = miny.min(ys[k]);
+            maxy = maxy.max(ys[k]);
+        }
+        // ⌈min / 256⌉ and ⌊max / 256⌋ (arithmetic shifts floor).
         let bbox = (
-            minx.div_euclid(FIXED_ONE) as i32 + (minx.rem_euclid(FIXED_ONE) != 0) as i32,
-            miny.div_euclid(FIXED_ONE) as i32 + (miny.rem_euclid(FIXED_ONE) != 0) as i32,
-            maxx.div_euclid(FIXED_ONE) as i32,
-            maxy.div_euclid(FIXED_ONE) as i32,
+            ((minx + FIXED_ONE - 1) >> FIXED_ORDER) as i32,
+            ((miny + FIXED_ONE - 1) >> FIXED_ORDER) as i32,
+            (maxx >> FIXED_ORDER) as i32,
+            (maxy >> FIXED_ORDER) as i32,
         );
         Some((
             Coverage {
                 edges,
-                num_edges: n,
+                num_edges: N,
                 bbox,
             },
             ccw,
@@ -138,8 +160,12 @@ impl Coverage {
 
     /// Calls `f(y, x_lo, x_hi)` for the covered span (inclusive, non-empty) of every row
     /// inside `rect` (x0, y0, x1, y1; exclusive upper bounds), bottom row first.
+    ///
+    /// Narrow regions test each pixel with incrementally stepped edge functions; wider ones
+    /// solve each row's span bounds exactly, stepping the quotient and remainder of
+    /// `E(x0, y) / (a·256)` from row to row (one division per edge, not one per row).
     #[inline]
-    pub fn for_each_span(&self, rect: (i32, i32, i32, i32), mut f: impl FnMut(i32, i32, i32)) {
+    pub fn for_each_span(&self, rect: (i32, i32, i32, i32), f: impl FnMut(i32, i32, i32)) {
         let x0 = rect.0.max(self.bbox.0);
         let y0 = rect.1.max(self.bbox.1);
         let x1 = rect.2.min(self.bbox.2.saturating_add(1));
@@ -147,22 +173,123 @@ impl Coverage {
         if x0 >= x1 || y0 >= y1 {
             return;
         }
-        let edges = &self.edges[..self.num_edges];
+        let r = (x0, y0, x1, y1);
+        match (self.num_edges, x1 - x0 <= SCAN_MAX_WIDTH) {
+            (3, true) => self.scan_spans::<3>(r, f),
+            (3, false) => self.solve_spans::<3>(r, f),
+            (_, true) => self.scan_spans::<4>(r, f),
+            (_, false) => self.solve_spans::<4>(r, f),
+        }
+    }
+
+    /// Per-pixel edge tests over a narrow, non-empty region (the covered pixels of a row of
+    /// a convex polygon are contiguous: the span is the first to the last covered one).
+    #[inline(always)]
+    fn scan_spans<const N: usize>(
+        &self,
+        (x0, y0, x1, y1): (i32, i32, i32, i32),
+        mut f: impl FnMut(i32, i32, i32),
+    ) {
+        let e: [Edge; N] = std::array::from_fn(|k| self.edges[k]);
+        let step: [i64; N] = e.map(|e| e.a * FIXED_ONE);
+        let mut row: [i64; N] = e.map(|e| e.eval(x0 as i64 * FIXED_ONE, y0 as i64 * FIXED_ONE));
+        let row_step: [i64; N] = e.map(|e| e.b * FIXED_ONE);
         for y in y0..y1 {
-            // The covered span of this row, solved exactly from each edge function
-            // E(x) = E(x0) + a·256·(x − x0) ≥ 0.
-            let (mut lo, mut hi) = (x0 as i64, x1 as i64 - 1);
-            for e in edges {
-                let e0 = e.eval(x0 as i64 * FIXED_ONE, y as i64 * FIXED_ONE);
-                let step = e.a * FIXED_ONE;
-                if step > 0 {
-                    // x − x0 ≥ ceil(−e0 / step)
-                    lo = lo.max(x0 as i64 + div_ceil(-e0, step));
-                } else if step < 0 {
-                    // x − x0 ≤ floor(e0 / −step)
-                    hi = hi.min(x0 as i64 + e0.div_euclid(-step));
-                } else if e0 < 0 {
-                    hi = lo - 1;
+            let (mut lo, mut hi) = (x1, x0 - 1);
+            let mut v = row;
+            for x in x0..x1 {
+                if v.iter().all(|&v| v >= 0) {
+                    lo = lo.min(x);
+                    hi = x;
+                }
+                for k in 0..N {
+                    v[k] += step[k];
+                }
+            }
+            if lo <= hi {
+                f(y, lo, hi);
+            }
+            for k in 0..N {
+                row[k] += row_step[k];
+            }
+        }
+    }
+
+    /// Exact span bounds per row: for an edge with step `s = a·256 > 0` the span starts at
+    /// `x0 + ⌈−E(x0, y) / s⌉`, for `s < 0` it ends at `x0 + ⌊E(x0, y) / −s⌋`; both quotients
+    /// are carried from row to row with their remainders, as E grows by `b·256` per row.
+    #[inline(always)]
+    fn solve_spans<const N: usize>(
+        &self,
+        (x0, y0, x1, y1): (i32, i32, i32, i32),
+        mut f: impl FnMut(i32, i32, i32),
+    ) {
+        // Per edge: (kind, quotient, remainder, divisor, row quotient, row remainder).
+        // kind 1: lower bound, −1: upper bound, 0: constant in x (q holds E itself).
+        let mut st = [(0i8, 0i64, 0i64, 1i64, 0i64, 0i64); N];
+        for (k, s) in st.iter_mut().enumerate() {
+            let e = self.edges[k];
+            let e0 = e.eval(x0 as i64 * FIXED_ONE, y0 as i64 * FIXED_ONE);
+            let step = e.a * FIXED_ONE;
+            let d = e.b * FIXED_ONE;
+            *s = if step > 0 {
+                // N = −E; Q = ⌈N / s⌉, R = Q·s − N ∈ [0, s); N decreases by d per row.
+                let q = div_ceil(-e0, step);
+                (
+                    1,
+                    q,
+                    q * step + e0,
+                    step,
+                    d.div_euclid(step),
+                    d.rem_euclid(step),
+                )
+            } else if step < 0 {
+                // M = E; Q = ⌊M / s'⌋, R = M − Q·s' ∈ [0, s'); M increases by d per row.
+                let sp = -step;
+                (
+                    -1,
+                    e0.div_euclid(sp),
+                    e0.rem_euclid(sp),
+                    sp,
+                    d.div_euclid(sp),
+                    d.rem_euclid(sp),
+                )
+            } else {
+                (0, e0, 0, 1, d, 0)
+            };
+        }
+        let (xl, xh) = (x0 as i64, x1 as i64 - 1);
+        for y in y0..y1 {
+            let (mut lo, mut hi) = (xl, xh);
+            for s in st.iter_mut() {
+                let (kind, q, r, div, dq, dr) = *s;
+                match kind {
+                    1 => {
+                        lo = lo.max(xl.saturating_add(q));
+                        // N' = N − d: Q' = Q − dq (− 1 when R + dr ≥ s).
+                        let (mut q2, mut r2) = (q - dq, r + dr);
+                        if r2 >= div {
+                            q2 -= 1;
+                            r2 -= div;
+                        }
+                        (s.1, s.2) = (q2, r2);
+                    }
+                    -1 => {
+                        hi = hi.min(xl.saturating_add(q));
+                        // M' = M + d: Q' = Q + dq (+ 1 when R + dr ≥ s').
+                        let (mut q2, mut r2) = (q + dq, r + dr);
+                        if r2 >= div {
+                            q2 += 1;
+                            r2 -= div;
+                        }
+                        (s.1, s.2) = (q2, r2);
+                    }
+                    _ => {
+                        if q < 0 {
+                            hi = lo - 1;
+                        }
+                        s.1 = q + dq;
+                    }
                 }
             }
             if lo <= hi {
@@ -171,6 +298,10 @@ impl Coverage {
         }
     }
 }
+
+/// Regions at most this many pixels wide are scanned pixel by pixel
+/// ([`Coverage::for_each_span`]).
+const SCAN_MAX_WIDTH: i32 = 16;
 
 /// ⌈a / b⌉ for b > 0.
 #[inline]
@@ -374,30 +505,43 @@ pub fn rasterize_triangle(
     let rect = (rect.0, rect.1.max(rows.0), rect.2, rect.3.min(rows.1));
     let front = setup.front_facing;
     let nv = setup.nv;
+    let plain = is_plain(t, ops);
     match sh.color_sum(front) {
         Some(cs) if setup.flat => {
             let c = color_sum_of(&setup.var0, cs);
-            shade_spans(t, ops, setup, rect, |_, _| c);
+            if plain {
+                plain_spans(t, ops, setup, rect, &mut FlatLanes(c));
+            } else {
+                shade_spans(t, ops, setup, rect, |_, _| c);
+            }
         }
         Some(ColorSum {
             primary: p,
             secondary: None,
         }) if p + 4 <= nv => {
             let mut pl = PlaneSet::<4>::new(setup, [p, p + 1, p + 2, p + 3]);
-            shade_spans(t, ops, setup, rect, |yd, xf| {
-                let v = pl.eval(yd, xf);
-                [v[0], v[1], v[2], v[3]]
-            });
+            if plain {
+                plain_spans(t, ops, setup, rect, &mut pl);
+            } else {
+                shade_spans(t, ops, setup, rect, |yd, xf| {
+                    let v = pl.eval(yd, xf);
+                    [v[0], v[1], v[2], v[3]]
+                });
+            }
         }
         Some(ColorSum {
             primary: p,
             secondary: Some(s),
         }) if p + 4 <= nv && s + 3 <= nv => {
             let mut pl = PlaneSet::<7>::new(setup, [p, p + 1, p + 2, p + 3, s, s + 1, s + 2]);
-            shade_spans(t, ops, setup, rect, |yd, xf| {
-                let v = pl.eval(yd, xf);
-                [v[0] + v[4], v[1] + v[5], v[2] + v[6], v[3]]
-            });
+            if plain {
+                plain_spans(t, ops, setup, rect, &mut pl);
+            } else {
+                shade_spans(t, ops, setup, rect, |yd, xf| {
+                    let v = pl.eval(yd, xf);
+                    [v[0] + v[4], v[1] + v[5], v[2] + v[6], v[3]]
+                });
+            }
         }
         _ if setup.flat => {
             shade_spans(t, ops, setup, rect, |_, _| {
@@ -491,28 +635,8 @@ fn shade_spans(
 ) {
     let zplane = setup.zplane;
     let h = setup.fb_height;
-    // The common RGBA8 case (no alpha test, no blending, full colour mask, clamped colour)
-    // walks the span's depth and colour rows directly, with the depth function chosen once.
-    let plain = ops.alpha_test.is_none()
-        && ops.stencil.is_none()
-        && ops.blend.is_none()
-        && ops.color_mask == [true; 4]
-        && ops.clamp
-        && matches!(t.color, ColorRows::Rgba8(_));
-    if plain {
-        let depth = match (ops.depth_func, t.depth.is_some()) {
-            (Some(f), true) => Some(f),
-            _ => None,
-        };
-        match depth {
-            None => plain_spans(t, ops, setup, rect, |_, _| true, &mut shade),
-            Some(CompareFunc::Less) => plain_spans(t, ops, setup, rect, |z, d| z < d, &mut shade),
-            Some(CompareFunc::Lequal) => {
-                plain_spans(t, ops, setup, rect, |z, d| z <= d, &mut shade)
-            }
-            Some(f) => plain_spans(t, ops, setup, rect, |z, d| f.test(z, d), &mut shade),
-        }
-        return;
+    if is_plain(t, ops) {
+        return plain_spans(t, ops, setup, rect, &mut ScalarLanes(&mut shade));
     }
     setup.coverage.for_each_span(rect, |y, lo, hi| {
         let yd = (h - 1 - y) as f32;
@@ -526,22 +650,254 @@ fn shade_spans(
     });
 }
 
-/// [`shade_spans`] for RGBA8 without alpha test, blending or colour mask: `pass(z, stored)`
-/// is the depth test (always true without one; the stored value is then unused), the depth
-/// is written when it passes and `depth_write` is set, the clamped colour converted with
-/// [`float_to_unorm8`] — what [`FragmentOps::process`] does for this state.
+/// The common RGBA8 case: no alpha test, stencil, blending or colour mask, clamped colour.
+#[inline]
+fn is_plain(t: &Target, ops: &FragmentOps) -> bool {
+    ops.alpha_test.is_none()
+        && ops.stencil.is_none()
+        && ops.blend.is_none()
+        && ops.color_mask == [true; 4]
+        && ops.clamp
+        && matches!(t.color, ColorRows::Rgba8(_))
+}
+
+/// Pixels processed together by [`plain_spans`].
+const LANES: usize = 8;
+
+/// A fragment colour source for [`plain_spans`]: the unclamped RGBA of `LANES` pixels of
+/// one row (y-down row `yd`, pixel x coordinates `xf`), channel-major. `live` marks the
+/// pixels whose colour is used (the others may be skipped or computed anyway).
+trait LaneShader {
+    fn shade_lanes(
+        &mut self,
+        yd: f32,
+        xf: &[f32; LANES],
+        live: &[bool; LANES],
+    ) -> [[f32; LANES]; 4];
+
+    /// The same colours for the vector kernel, when it can compute them.
+    #[cfg(simd_kernel)]
+    fn simd_colors(&self) -> Option<crate::simd::Colors<'_>> {
+        None
+    }
+}
+
+/// A constant colour (flat shading).
+struct FlatLanes([f32; 4]);
+
+impl LaneShader for FlatLanes {
+    #[inline(always)]
+    fn shade_lanes(&mut self, _: f32, _: &[f32; LANES], _: &[bool; LANES]) -> [[f32; LANES]; 4] {
+        self.0.map(|c| [c; LANES])
+    }
+
+    #[cfg(simd_kernel)]
+    fn simd_colors(&self) -> Option<crate::simd::Colors<'_>> {
+        let c = self.0.map(|v| unorm_lane(v, 255.0));
+        Some(crate::simd::Colors::Flat(
+            c[0] | c[1] << 8 | c[2] << 16 | c[3] << 24,
+        ))
+    }
+}
+
+/// Any per-pixel shader, called for the live pixels only.
+struct ScalarLanes<'a, F: FnMut(f32, f32) -> [f32; 4]>(&'a mut F);
+
+impl<F: FnMut(f32, f32) -> [f32; 4]> LaneShader for ScalarLanes<'_, F> {
+    #[inline(always)]
+    fn shade_lanes(
+        &mut self,
+        yd: f32,
+        xf: &[f32; LANES],
+        live: &[bool; LANES],
+    ) -> [[f32; LANES]; 4] {
+        let mut out = [[0.0; LANES]; 4];
+        for k in 0..LANES {
+            if live[k] {
+                let c = (self.0)(yd, xf[k]);
+                for ch in 0..4 {
+                    out[ch][k] = c[ch];
+                }
+            }
+        }
+        out
+    }
+}
+
+impl<const N: usize> PlaneSet<N> {
+    /// [`PlaneSet::eval`] for `LANES` pixels of one row.
+    #[inline(always)]
+    fn eval_lanes(&mut self, yf: f32, xf: &[f32; LANES]) -> [[f32; LANES]; N] {
+        let yd = yf as f64;
+        if yd.to_bits() != self.row_yd.to_bits() {
+            self.row_yd = yd;
+            self.row_w = self.w[2] as f64 * yd;
+            for (r, p) in self.row_terms.iter_mut().zip(&self.planes).take(self.n) {
+                *r = p[2] as f64 * yd;
+            }
+        }
+        let oow: [f32; LANES] =
+            std::array::from_fn(|k| 1.0 / eval_plane(&self.w, xf[k], yf, self.row_w));
+        std::array::from_fn(|j| {
+            std::array::from_fn(|k| {
+                eval_plane(&self.planes[j], xf[k], yf, self.row_terms[j]) * oow[k]
+            })
+        })
+    }
+}
+
+impl LaneShader for PlaneSet<4> {
+    #[inline(always)]
+    fn shade_lanes(&mut self, yd: f32, xf: &[f32; LANES], _: &[bool; LANES]) -> [[f32; LANES]; 4] {
+        self.eval_lanes(yd, xf)
+    }
+
+    #[cfg(simd_kernel)]
+    fn simd_colors(&self) -> Option<crate::simd::Colors<'_>> {
+        Some(crate::simd::Colors::Persp {
+            w: &self.w,
+            planes: &self.planes,
+        })
+    }
+}
+
+impl LaneShader for PlaneSet<7> {
+    /// Primary plus secondary colour (GL 2.1 §3.9), alpha from the primary.
+    #[inline(always)]
+    fn shade_lanes(&mut self, yd: f32, xf: &[f32; LANES], _: &[bool; LANES]) -> [[f32; LANES]; 4] {
+        let v = self.eval_lanes(yd, xf);
+        [
+            std::array::from_fn(|k| v[0][k] + v[4][k]),
+            std::array::from_fn(|k| v[1][k] + v[5][k]),
+            std::array::from_fn(|k| v[2][k] + v[6][k]),
+            v[3],
+        ]
+    }
+
+    #[cfg(simd_kernel)]
+    fn simd_colors(&self) -> Option<crate::simd::Colors<'_>> {
+        Some(crate::simd::Colors::Persp {
+            w: &self.w,
+            planes: &self.planes,
+        })
+    }
+}
+
+/// `rne(clamp01(v)·scale)` with NaN → 0, for `scale` ≤ 2^24: what
+/// [`crate::framebuffer::float_to_unorm8`] (scale 255) and
+/// [`crate::framebuffer::depth_to_fixed`] (scale 2^bits − 1, bits ≤ 24) compute, in a form
+/// that vectorizes (no float → int conversion).
+#[inline(always)]
+fn unorm_lane(v: f32, scale: f32) -> u32 {
+    const TWO_23: f32 = 8_388_608.0;
+    // f32::max/min return the non-NaN operand: NaN → 0 (clamp would keep the NaN).
+    #[allow(clippy::manual_clamp)]
+    let x = v.max(0.0).min(1.0) * scale;
+    // Below 2^23, adding 2^23 rounds x half-to-even once and leaves the integer in the
+    // mantissa; from 2^23 on, f32 values are integers and the mantissa holds x − 2^23.
+    let big = x >= TWO_23;
+    let t = if big { x } else { x + TWO_23 };
+    (t.to_bits() - 0x4B00_0000) + if big { 0x80_0000 } else { 0 }
+}
+
+/// One group of `LANES` pixels of y-down row `yd` starting at pixel `x`, of which those in
+/// `live_x` (inclusive) are covered: depth test (and write), then colours where it passed;
+/// the other pixels are written back unchanged.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn plain_group(
+    c: &mut [[u8; 4]; LANES],
+    d: Option<&mut [u32; LANES]>,
+    live_x: (i32, i32),
+    x: i32,
+    yd: f32,
+    zplane: &[f32; 3],
+    zrow: f64,
+    ops: &FragmentOps,
+    pass: &impl Fn(u32, u32) -> bool,
+    shade: &mut impl LaneShader,
+) {
+    let bits = ops.depth_bits;
+    let xf: [f32; LANES] = std::array::from_fn(|k| (x + k as i32) as f32);
+    let live: [bool; LANES] = match d {
+        Some(d) => {
+            let z: [u32; LANES] = if bits <= 24 {
+                let scale = ((1u32 << bits) - 1) as f32;
+                std::array::from_fn(|k| unorm_lane(eval_plane(zplane, xf[k], yd, zrow), scale))
+            } else {
+                std::array::from_fn(|k| ops.depth_fixed(eval_plane(zplane, xf[k], yd, zrow)))
+            };
+            let live: [bool; LANES] = std::array::from_fn(|k| {
+                let xk = x + k as i32;
+                xk >= live_x.0 && xk <= live_x.1 && pass(z[k], d[k])
+            });
+            if ops.depth_write {
+                for k in 0..LANES {
+                    d[k] = if live[k] { z[k] } else { d[k] };
+                }
+            }
+            live
+        }
+        None => std::array::from_fn(|k| {
+            let xk = x + k as i32;
+            xk >= live_x.0 && xk <= live_x.1
+        }),
+    };
+    if !live.iter().any(|&l| l) {
+        return;
+    }
+    let v = shade.shade_lanes(yd, &xf, &live);
+    for k in 0..LANES {
+        let px = unorm_lane(v[0][k], 255.0)
+            | unorm_lane(v[1][k], 255.0) << 8
+            | unorm_lane(v[2][k], 255.0) << 16
+            | unorm_lane(v[3][k], 255.0) << 24;
+        let old = u32::from_le_bytes(c[k]);
+        c[k] = (if live[k] { px } else { old }).to_le_bytes();
+    }
+}
+
+/// [`shade_spans`] for the plain RGBA8 state ([`is_plain`]), `LANES` pixels at a time:
+/// depths computed and tested for all of them, colours computed for the group when any
+/// passes and stored where the test passed — the same values as [`FragmentOps::process`]
+/// (tested in `plain_rgba8_spans_match_the_fragment_pipeline`), without a branch per pixel.
 #[inline(always)]
 fn plain_spans(
     t: &mut Target,
     ops: &FragmentOps,
     setup: &TriangleSetup,
     rect: (i32, i32, i32, i32),
-    pass: impl Fn(u32, u32) -> bool,
-    shade: &mut impl FnMut(f32, f32) -> [f32; 4],
+    shade: &mut impl LaneShader,
 ) {
+    let depth = match (ops.depth_func, t.depth.is_some()) {
+        (Some(f), true) => Some(f),
+        _ => None,
+    };
+    match depth {
+        None => plain_spans_with(t, ops, setup, rect, |_, _| true, shade),
+        Some(CompareFunc::Less) => plain_spans_with(t, ops, setup, rect, |z, d| z < d, shade),
+        Some(CompareFunc::Lequal) => plain_spans_with(t, ops, setup, rect, |z, d| z <= d, shade),
+        Some(f) => plain_spans_with(t, ops, setup, rect, |z, d| f.test(z, d), shade),
+    }
+}
+
+/// [`plain_spans`] with the depth test `pass(z, stored)` (always true without one).
+#[inline(always)]
+fn plain_spans_with(
+    t: &mut Target,
+    ops: &FragmentOps,
+    setup: &TriangleSetup,
+    rect: (i32, i32, i32, i32),
+    pass: impl Fn(u32, u32) -> bool,
+    shade: &mut impl LaneShader,
+) {
+    #[cfg(simd_kernel)]
+    let (func, bits) = (
+        ops.depth_func.unwrap_or(CompareFunc::Always),
+        ops.depth_bits,
+    );
     let zplane = setup.zplane;
     let h = setup.fb_height;
-    let write = ops.depth_write;
     let width = t.width;
     let row0 = t.row0;
     let ColorRows::Rgba8(color) = &mut t.color else {
@@ -552,36 +908,76 @@ fn plain_spans(
         let yd = (h - 1 - y) as f32;
         let zrow = zplane[2] as f64 * yd as f64;
         let base = (y as usize - row0) * width;
-        let (a, b) = (base + lo as usize, base + hi as usize + 1);
-        let crow = &mut color[a..b];
-        let mut put = |i: usize, c: &mut [u8; 4]| {
-            let xf = (lo + i as i32) as f32;
-            let v = shade(yd, xf).map(|v| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) });
-            *c = [
-                float_to_unorm8(v[0]),
-                float_to_unorm8(v[1]),
-                float_to_unorm8(v[2]),
-                float_to_unorm8(v[3]),
-            ];
-        };
-        match depth.as_deref_mut() {
-            Some(d) => {
-                for (i, (dp, cp)) in d[a..b].iter_mut().zip(crow.iter_mut()).enumerate() {
-                    let xf = (lo + i as i32) as f32;
-                    let z = ops.depth_fixed(eval_plane(&zplane, xf, yd, zrow));
-                    if pass(z, *dp) {
-                        if write {
-                            *dp = z;
-                        }
-                        put(i, cp);
-                    }
-                }
+        let crow = &mut color[base..base + width];
+        let mut drow = depth.as_deref_mut().map(|d| &mut d[base..base + width]);
+        if width < LANES {
+            // Too narrow for a group in place: through a padded copy.
+            let mut c = [[0u8; 4]; LANES];
+            c[..width].copy_from_slice(crow);
+            let mut d = [0u32; LANES];
+            if let Some(dr) = drow.as_deref() {
+                d[..width].copy_from_slice(dr);
             }
-            None => {
-                for (i, cp) in crow.iter_mut().enumerate() {
-                    put(i, cp);
-                }
+            let dp = drow.is_some().then_some(&mut d);
+            plain_group(
+                &mut c,
+                dp,
+                (lo, hi),
+                0,
+                yd,
+                &zplane,
+                zrow,
+                ops,
+                &pass,
+                shade,
+            );
+            crow.copy_from_slice(&c[..width]);
+            if let Some(dr) = drow.as_deref_mut() {
+                dr.copy_from_slice(&d[..width]);
             }
+            return;
+        }
+        // Groups of the row in place; the last may start left of its first pixel so that it
+        // stays inside the row (its earlier pixels are not live).
+        let mut x = lo;
+        #[cfg(simd_kernel)]
+        if let (Some(colors), true) = (shade.simd_colors(), bits <= 24) {
+            let scale = ((1u32 << bits) - 1) as f32;
+            while x <= hi {
+                let start = (x as usize).min(width - LANES);
+                let c: &mut [[u8; 4]; LANES] =
+                    (&mut crow[start..start + LANES]).try_into().expect("group");
+                let d = drow.as_deref_mut().map(|d| {
+                    let d = <&mut [u32; LANES]>::try_from(&mut d[start..start + LANES]);
+                    (d.expect("group"), func, scale, ops.depth_write)
+                });
+                let xs = start as i32;
+                // SAFETY: cfg(simd_kernel) is set only when the build enables AVX2 and FMA.
+                unsafe { crate::simd::plain_group(c, d, (x, hi), xs, yd, &zplane, &colors) };
+                x = xs + LANES as i32;
+            }
+            return;
+        }
+        while x <= hi {
+            let start = (x as usize).min(width - LANES);
+            let c: &mut [[u8; 4]; LANES] =
+                (&mut crow[start..start + LANES]).try_into().expect("group");
+            let d = drow.as_deref_mut().map(|d| {
+                <&mut [u32; LANES]>::try_from(&mut d[start..start + LANES]).expect("group")
+            });
+            plain_group(
+                c,
+                d,
+                (x, hi),
+                start as i32,
+                yd,
+                &zplane,
+                zrow,
+                ops,
+                &pass,
+                shade,
+            );
+            x = start as i32 + LANES as i32;
         }
     });
 }
@@ -644,19 +1040,23 @@ pub fn rasterize_triangles_on(
             w * (y1 - y0 + 1).max(0) as i64
         })
         .sum();
-    if threads < 2 || work < PARALLEL_MIN_PIXELS || fb.height <= BAND_ROWS {
+    if work < PARALLEL_MIN_PIXELS || fb.height <= BAND_ROWS {
         let mut target = fb.target();
         for t in tris {
             rasterize_triangle(&mut target, &ops, t, sh, region);
         }
         return;
     }
+    // Band-major: each thread bins the triangles into its bands, then rasterizes band after
+    // band, so that a band's colour and depth rows stay in cache across the triangles.
+    let threads = if threads < 2 { 1 } else { threads };
     let mut groups: Vec<Vec<Target>> = (0..threads).map(|_| Vec::new()).collect();
     for (i, band) in fb.target().split_rows(BAND_ROWS).into_iter().enumerate() {
         groups[i % threads].push(band);
     }
     let run = |tid: usize, mut bands: Vec<Target>| {
-        for t in tris {
+        let mut bins: Vec<Vec<u32>> = vec![Vec::new(); bands.len()];
+        for (i, t) in tris.iter().enumerate() {
             let (y0, y1) = rows_of(t);
             if y0 > y1 {
                 continue;
@@ -665,11 +1065,20 @@ pub fn rasterize_triangles_on(
             // The first band of this thread at or after b0.
             let mut b = b0 + (tid + threads - b0 % threads) % threads;
             while b <= b1 {
-                rasterize_triangle(&mut bands[b / threads], &ops, t, sh, region);
+                bins[b / threads].push(i as u32);
                 b += threads;
             }
         }
+        for (band, bin) in bands.iter_mut().zip(&bins) {
+            for &i in bin {
+                rasterize_triangle(band, &ops, &tris[i as usize], sh, region);
+            }
+        }
     };
+    if threads == 1 {
+        let g = groups.pop().expect("one group");
+        return run(0, g);
+    }
     std::thread::scope(|s| {
         let mut it = groups.into_iter().enumerate();
         let (tid0, first) = it.next().expect("at least one group");
@@ -952,6 +1361,89 @@ fn is_tri_null(t: [&WindowVertex; 3]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The span bounds of every row solved with one division per edge and row (the
+    /// definition [`Coverage::for_each_span`] must reproduce).
+    fn spans_by_division(c: &Coverage, rect: (i32, i32, i32, i32)) -> Vec<(i32, i32, i32)> {
+        let x0 = rect.0.max(c.bbox.0);
+        let y0 = rect.1.max(c.bbox.1);
+        let x1 = rect.2.min(c.bbox.2.saturating_add(1));
+        let y1 = rect.3.min(c.bbox.3.saturating_add(1));
+        let mut out = Vec::new();
+        for y in y0..y1.max(y0) {
+            let (mut lo, mut hi) = (x0 as i64, x1 as i64 - 1);
+            for e in &c.edges[..c.num_edges] {
+                let e0 = e.eval(x0 as i64 * FIXED_ONE, y as i64 * FIXED_ONE);
+                let step = e.a * FIXED_ONE;
+                if step > 0 {
+                    lo = lo.max(x0 as i64 + div_ceil(-e0, step));
+                } else if step < 0 {
+                    hi = hi.min(x0 as i64 + e0.div_euclid(-step));
+                } else if e0 < 0 {
+                    hi = lo - 1;
+                }
+            }
+            if lo <= hi && x0 < x1 {
+                out.push((y, lo as i32, hi as i32));
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn spans_match_the_per_row_division() {
+        let mut seed = 0x9e37_79b9u32;
+        let mut rnd = move |m: u32| {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed % m
+        };
+        for case in 0..20_000 {
+            // Tiny to very wide polygons, in fixed point, some far outside the rectangle.
+            let scale = [3, 40, 600, 5000][case % 4] * FIXED_ONE as u32;
+            let n = if case % 5 == 0 { 4 } else { 3 };
+            let (cx, cy) = (rnd(300 * 256) as i64, rnd(300 * 256) as i64);
+            let (xs, ys): (Vec<i64>, Vec<i64>) = if n == 3 {
+                (0..3)
+                    .map(|_| {
+                        (
+                            cx + rnd(scale) as i64 - scale as i64 / 2,
+                            cy + rnd(scale) as i64 - scale as i64 / 2,
+                        )
+                    })
+                    .unzip()
+            } else {
+                // A parallelogram, as wide lines are.
+                let (dx, dy) = (rnd(scale) as i64, rnd(scale / 8 + 1) as i64);
+                let (ex, ey) = (rnd(64) as i64 - 32, rnd(600) as i64);
+                (
+                    vec![cx, cx + dx, cx + dx + ex, cx + ex],
+                    vec![cy, cy + dy, cy + dy + ey, cy + ey],
+                )
+            };
+            // Coordinates on coarse sub-pixel grids make remainders hit the divisor exactly.
+            let grid = 1i64 << rnd(10);
+            let xs: Vec<i64> = xs.iter().map(|v| v / grid * grid).collect();
+            let ys: Vec<i64> = ys.iter().map(|v| v / grid * grid).collect();
+            let Some((c, _)) = Coverage::new(&xs, &ys) else {
+                continue;
+            };
+            let rect = (
+                rnd(200) as i32 - 20,
+                rnd(200) as i32 - 20,
+                rnd(400) as i32,
+                rnd(400) as i32,
+            );
+            let mut got = Vec::new();
+            c.for_each_span(rect, |y, lo, hi| got.push((y, lo, hi)));
+            assert_eq!(
+                got,
+                spans_by_division(&c, rect),
+                "case {case}: {xs:?} {ys:?} {rect:?}"
+            );
+        }
+    }
 
     fn wv(x: f32, y: f32, iw: f32, c: f32) -> WindowVertex {
         let mut var = [0.0; MAX_VARYINGS];

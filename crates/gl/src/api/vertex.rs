@@ -40,7 +40,7 @@ impl Context {
         };
         if self.in_list_execution() {
             // Mesa draws compiled lists through its indexed path (mesa-behaviour.md §4.1).
-            self.flush_vertices();
+            self.flush_pending_draw();
             return self.draw_batch(p.mode, p.vertices, &p.edge_flags, DrawPath::Indexed);
         }
         // Independent primitives of consecutive blocks merge into one draw until the next
@@ -52,7 +52,7 @@ impl Context {
                 q.edge_flags.extend(p.edge_flags);
             }
             _ => {
-                self.flush_vertices();
+                self.flush_pending_draw();
                 if mergeable {
                     self.pending_draw = Some(p);
                 } else {
