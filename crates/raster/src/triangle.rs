@@ -1789,9 +1789,14 @@ mod tests {
             (true, crate::CompareFunc::Less),
             (true, crate::CompareFunc::Lequal),
             (true, crate::CompareFunc::Greater),
+            (true, crate::CompareFunc::Gequal),
+            (true, crate::CompareFunc::Equal),
+            (true, crate::CompareFunc::Notequal),
+            (true, crate::CompareFunc::Always),
+            (true, crate::CompareFunc::Never),
             (false, crate::CompareFunc::Less),
         ] {
-            for shader in [true, false] {
+            for (shader, flat) in [(true, false), (false, false), (true, true), (false, true)] {
                 let render = |blend: Option<(crate::BlendFactor, crate::BlendFactor)>| {
                     let st = RasterState {
                         viewport: crate::Rect {
@@ -1803,6 +1808,7 @@ mod tests {
                         depth_test,
                         depth_func: func,
                         blend,
+                        flat_shading: flat,
                         num_varyings: 7,
                         ..RasterState::default()
                     };
@@ -1822,12 +1828,20 @@ mod tests {
                     for v in &tris {
                         draw_triangle(&mut fb, &st, &Sum(shader), [&v[0], &v[1], &v[2]]);
                     }
+                    // The same triangles again with other colours: depth ties everywhere.
+                    for v in &tris {
+                        let v2 = v.map(|mut x| {
+                            x.var.iter_mut().for_each(|a| *a = 1.0 - *a);
+                            x
+                        });
+                        draw_triangle(&mut fb, &st, &Sum(shader), [&v2[0], &v2[1], &v2[2]]);
+                    }
                     fb
                 };
                 let plain = render(None);
                 let general = render(Some((crate::BlendFactor::One, crate::BlendFactor::Zero)));
-                assert_eq!(plain.color, general.color, "{func:?} {depth_test}");
-                assert_eq!(plain.depth, general.depth, "{func:?} {depth_test}");
+                assert_eq!(plain.color, general.color, "{func:?} {depth_test} {flat}");
+                assert_eq!(plain.depth, general.depth, "{func:?} {depth_test} {flat}");
             }
         }
     }
