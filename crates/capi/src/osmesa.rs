@@ -157,6 +157,13 @@ impl OsContext {
                     bpp * w,
                 )
             };
+            if let (ColorBuffer::Rgba8(v), OSMESA_RGBA, GL_UNSIGNED_BYTE) =
+                (&fb.color, self.format, self.ty)
+            {
+                // Same layout: the row as it is.
+                row.copy_from_slice(v[y * fb.width..y * fb.width + w].as_flattened());
+                continue;
+            }
             for x in 0..w {
                 let px = &mut row[x * bpp..(x + 1) * bpp];
                 let i = y * fb.width + x;

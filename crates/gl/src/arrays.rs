@@ -323,7 +323,19 @@ impl Context {
 
     /// The attributes of element `i`; None when an array is too short for it.
     fn element_attribs(&self, f: &Fetch<'_>, i: usize) -> Option<VertexAttribs> {
-        let a = &self.arrays;
+        element_attribs(&self.arrays, &self.current, f, i)
+    }
+}
+
+/// The attributes of element `i` of the enabled arrays (`current` for the others); None when
+/// an array is too short for it.
+fn element_attribs(
+    a: &ClientArrays,
+    current: &crate::state::Current,
+    f: &Fetch<'_>,
+    i: usize,
+) -> Option<VertexAttribs> {
+    {
         let fits = |p: &ArrayPointer, b: &[u8]| p.bytes_needed(i) <= b.len();
         if !fits(&a.vertex, f.vertex) {
             return None;
@@ -334,9 +346,9 @@ impl Context {
         }
         let mut attrs = VertexAttribs {
             position: pos,
-            normal: self.current.normal,
-            color: self.current.color,
-            secondary: self.current.secondary_color,
+            normal: current.normal,
+            color: current.color,
+            secondary: current.secondary_color,
             color_varies: false,
         };
         if let Some(b) = f.normal {
@@ -370,7 +382,9 @@ impl Context {
         }
         Some(attrs)
     }
+}
 
+impl Context {
     /// Processes the elements `indices` and draws them as `mode`. An element outside an
     /// array's data records GL_INVALID_OPERATION and draws nothing.
     fn draw_indices(
@@ -403,7 +417,8 @@ impl Context {
 
     /// Transforms, lights and draws vertices given with their attributes.
     pub(crate) fn draw_attribs(&mut self, mode: GLenum, attrs: &[VertexAttribs], path: DrawPath) {
-        let verts = attrs.iter().map(|a| self.process_vertex(a)).collect();
+        let mut verts = Vec::new();
+        self.process_vertices(attrs, &mut verts);
         self.draw_batch(mode, verts, &[], path);
     }
 
@@ -481,68 +496,87 @@ impl Context {
         if indices.len() < count * sz {
             return self.set_error(GL_INVALID_VALUE);
         }
-        let idx: Vec<usize> = indices[..count * sz]
-            .chunks_exact(sz)
-            .map(|c| match sz {
-                1 => c[0] as usize,
-                2 => u16::from_ne_bytes([c[0], c[1]]) as usize,
-                _ => u32::from_ne_bytes([c[0], c[1], c[2], c[3]]) as usize,
-            })
-            .collect();
+        let bytes = &indices[..count * sz];
+        let mut idx = std::mem::take(&mut self.scratch.indices);
+        match sz {
+            1 => idx.extend(bytes.iter().map(|&b| b as u32)),
+            2 => idx.extend(
+                bytes
+                    .chunks_exact(2)
+                    .map(|c| u16::from_ne_bytes([c[0], c[1]]) as u32),
+            ),
+            _ => idx.extend(
+                bytes
+                    .chunks_exact(4)
+                    .map(|c| u32::from_ne_bytes([c[0], c[1], c[2], c[3]])),
+            ),
+        }
         if self.list_recording() {
-            return self.draw_indices(mode, idx.into_iter(), DrawPath::Indexed, mem);
+            let it = idx.into_iter().map(|i| i as usize);
+            return self.draw_indices(mode, it, DrawPath::Indexed, mem);
         }
         self.draw_indexed_cached(mode, &idx, mem);
+        idx.clear();
+        self.scratch.indices = idx;
     }
 
     /// glDrawElements outside list compilation: each distinct element is transformed and lit
     /// once and shared by every index naming it, as Mesa's draw module shades an index range
     /// once. Per-vertex results do not depend on how often a vertex is used, so the image is
     /// the same as processing every index.
-    fn draw_indexed_cached(&mut self, mode: GLenum, idx: &[usize], mem: &ClientMemory<'_>) {
+    fn draw_indexed_cached(&mut self, mode: GLenum, idx: &[u32], mem: &ClientMemory<'_>) {
         let (Some(&lo), Some(&hi)) = (idx.iter().min(), idx.iter().max()) else {
             return self.draw_attribs(mode, &[], DrawPath::Indexed);
         };
-        // A dense table for the usual compact index ranges; sparse ones fall back to a map.
-        // Each distinct element is processed once into `verts`; `elements` indexes it.
+        let (lo, hi) = (lo as usize, hi as usize);
+        // Each distinct element gets a slot in first-use order (`unique`); `elements` holds
+        // the slot of every index. A dense table for the usual compact index ranges; sparse
+        // ones fall back to a map.
         let dense = hi - lo < 4 * idx.len() + 1024;
-        let mut table: Vec<u32> = if dense {
-            vec![u32::MAX; hi - lo + 1]
-        } else {
-            Vec::new()
-        };
+        let mut table = std::mem::take(&mut self.scratch.table);
+        if dense {
+            table.resize(hi - lo + 1, u32::MAX);
+        }
         let mut map = std::collections::HashMap::new();
-        let mut verts: Vec<raster::Vertex> = Vec::new();
-        let mut elements = Vec::with_capacity(idx.len());
+        let mut unique = std::mem::take(&mut self.scratch.unique);
+        let mut elements = std::mem::take(&mut self.scratch.elements);
         for &i in idx {
             let slot = if dense {
-                Some(table[i - lo]).filter(|&s| s != u32::MAX)
-            } else {
-                map.get(&i).copied()
-            };
-            let slot = match slot {
-                Some(s) => s,
-                None => {
-                    let a = {
-                        let Some(f) = self.fetch(mem) else { return };
-                        self.element_attribs(&f, i)
-                    };
-                    let Some(a) = a else {
-                        return self.set_error(GL_INVALID_OPERATION);
-                    };
-                    let s = verts.len() as u32;
-                    verts.push(self.process_vertex(&a));
-                    if dense {
-                        table[i - lo] = s;
-                    } else {
-                        map.insert(i, s);
-                    }
-                    s
+                let t = &mut table[i as usize - lo];
+                if *t == u32::MAX {
+                    *t = unique.len() as u32;
+                    unique.push(i);
                 }
+                *t
+            } else {
+                *map.entry(i).or_insert_with(|| {
+                    unique.push(i);
+                    unique.len() as u32 - 1
+                })
             };
             elements.push(slot);
         }
-        self.draw_batch_elements(mode, verts, Some(&elements), &[], DrawPath::Indexed);
+        table.clear();
+        self.scratch.table = table;
+        self.derived();
+        let mut verts = std::mem::take(&mut self.scratch.verts);
+        let ok = {
+            let Some(f) = self.fetch(mem) else { return };
+            let (arrays, current) = (&self.arrays, &self.current);
+            let prog = self.vertex_program_ref();
+            crate::tnl::map_vertices(&unique, &mut verts, |&i| {
+                element_attribs(arrays, current, &f, i as usize).map(|a| prog.run(&a))
+            })
+        };
+        unique.clear();
+        self.scratch.unique = unique;
+        if ok {
+            self.draw_batch_elements(mode, verts, Some(&elements), &[], DrawPath::Indexed);
+        } else {
+            self.set_error(GL_INVALID_OPERATION);
+        }
+        elements.clear();
+        self.scratch.elements = elements;
     }
 
     /// glDrawElements with u32 indices (convenience).

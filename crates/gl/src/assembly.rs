@@ -2,6 +2,7 @@
 //! and triangles, with the provoking vertex of table 2.12 and llvmpipe's quad and polygon
 //! splits (mesa-behaviour.md §4.1), then handed to the rasterizer.
 
+use raster::triangle::TriangleSetup;
 use raster::{RasterState, Shader, Vertex};
 
 use crate::context::Context;
@@ -265,24 +266,23 @@ impl Context {
         };
         let shader: &dyn Shader = queue.shader.as_ref();
         let fb = &mut self.fb;
-        // Flat shading copies the provoking vertex's varyings into the primitive's vertices.
-        let flat_copy = |idx: &[usize], pv: usize, verts: &[Vertex]| -> [Vertex; 3] {
-            let mut out = [Vertex::default(); 3];
-            for (o, &i) in out.iter_mut().zip(idx) {
-                *o = verts[i];
-                o.var = verts[pv].var;
-            }
-            out
-        };
-        // Filled triangles are set up in order and rasterized together when the queue is
-        // full or flushed (possibly on several threads; the queue holds no other primitive).
-        let setups = &mut queue.setups;
         let height = fb.height;
         // Clip masks and window positions once per vertex, shared by its triangles.
-        let mut prepared = Vec::new();
-        if filled && !matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP) {
+        let mut prepared = std::mem::take(&mut self.scratch.prepared);
+        if queued {
             raster::triangle::prepare_vertices(&st, height, &verts, &mut prepared);
         }
+        // Filled triangles are collected in windows and set up in order (in parallel parts
+        // for large windows), then rasterized; a small remainder waits in the queue for the
+        // next draw (the queue holds no other primitive).
+        let mut window = Window {
+            st: &st,
+            height,
+            verts: &verts,
+            prepared: &prepared,
+            flat,
+            pieces: std::mem::take(&mut self.scratch.pieces),
+        };
         let n = elements.map_or(verts.len(), |e| e.len());
         let vertex_of = |i: usize| elements.map_or(i, |e| e[i] as usize);
         decompose(mode, n, path, flat, first, &mut |p| {
@@ -320,33 +320,24 @@ impl Context {
                         raster::line::draw_line(fb, &st, shader, v);
                     }
                 }
+                Piece::Triangle(idx, pv, _) if queued => {
+                    window.pieces.push((idx, pv));
+                    if window.pieces.len() >= WINDOW {
+                        window.set_up(fb, shader, &mut queue.setups, true);
+                    }
+                }
                 Piece::Triangle(idx, pv, boundary) => {
                     if !idx.iter().all(|&i| finite(&verts[i])) {
                         return;
                     }
                     let copy;
-                    let tri = if flat && !(filled && idx.iter().all(|&i| prepared[i].inside)) {
+                    let tri = if flat {
                         copy = flat_copy(&idx, pv, &verts);
                         [&copy[0], &copy[1], &copy[2]]
                     } else {
-                        // Unclipped filled triangles read only the prepared positions.
                         idx.map(|i| &verts[i])
                     };
-                    if filled {
-                        let var = if flat {
-                            [&verts[pv].var; 3]
-                        } else {
-                            idx.map(|i| &verts[i].var)
-                        };
-                        let p = idx.map(|i| &prepared[i]);
-                        raster::triangle::setup_triangles_prepared(
-                            &st, height, tri, p, var, setups,
-                        );
-                        if setups.len() >= SETUP_CHUNK {
-                            raster::triangle::rasterize_triangles(fb, &st, shader, setups);
-                            setups.clear();
-                        }
-                    } else {
+                    {
                         // Edge flags (folded into `boundary` above) apply to independent
                         // triangles, quads and polygons (§2.6.2).
                         raster::triangle::draw_triangle_edges(fb, &st, shader, tri, boundary);
@@ -354,6 +345,15 @@ impl Context {
                 }
             }
         });
+        let last = window.pieces.len() >= PARALLEL_MIN_PIECES;
+        window.set_up(fb, shader, &mut queue.setups, last);
+        self.scratch.pieces = window.pieces;
+        prepared.clear();
+        self.scratch.prepared = prepared;
+        if verts.capacity() > self.scratch.verts.capacity() {
+            verts.clear();
+            self.scratch.verts = verts;
+        }
         if queued {
             self.raster_queue = Some(queue);
         } else {
@@ -384,6 +384,110 @@ impl Context {
         if let Some(q) = self.raster_queue.take() {
             self.rasterize_queue(q);
         }
+    }
+}
+
+/// Flat shading copies the provoking vertex's varyings into the primitive's vertices.
+fn flat_copy<const N: usize>(idx: &[usize; N], pv: usize, verts: &[Vertex]) -> [Vertex; N] {
+    std::array::from_fn(|k| Vertex {
+        clip: verts[idx[k]].clip,
+        var: verts[pv].var,
+    })
+}
+
+/// Triangles collected per window of a draw before set-up.
+const WINDOW: usize = 16 * 1024;
+/// A window of at least this many triangles is set up on the worker threads.
+const PARALLEL_MIN_PIECES: usize = 4096;
+
+/// Filled triangles of a draw (vertex indices, provoking vertex) waiting to be set up.
+struct Window<'a> {
+    st: &'a RasterState,
+    height: usize,
+    verts: &'a [Vertex],
+    prepared: &'a [raster::triangle::PreparedVertex],
+    flat: bool,
+    pieces: Vec<([usize; 3], usize)>,
+}
+
+impl Window<'_> {
+    /// Sets up one triangle (clipping it when needed), appending to `out`.
+    fn set_up_piece(&self, (idx, pv): ([usize; 3], usize), out: &mut Vec<TriangleSetup>) {
+        let v = self.verts;
+        if !idx.iter().all(|&i| finite(&v[i])) {
+            return;
+        }
+        let p = idx.map(|i| &self.prepared[i]);
+        let var = if self.flat {
+            [&v[pv].var; 3]
+        } else {
+            idx.map(|i| &v[i].var)
+        };
+        let (st, h) = (self.st, self.height);
+        if self.flat && !p.iter().all(|p| p.inside) {
+            let c = flat_copy(&idx, pv, v);
+            raster::triangle::setup_triangles_prepared(st, h, [&c[0], &c[1], &c[2]], p, var, out);
+        } else {
+            // Unclipped triangles read only the prepared positions.
+            let tri = idx.map(|i| &v[i]);
+            raster::triangle::setup_triangles_prepared(st, h, tri, p, var, out);
+        }
+    }
+
+    /// Sets up the collected triangles in order and rasterizes them. `parallel`: after the
+    /// queued set-ups, by the rasterizing threads themselves
+    /// ([`raster::triangle::set_up_and_rasterize`]); otherwise appended to `queue`
+    /// (rasterized whenever it fills).
+    fn set_up(
+        &mut self,
+        fb: &mut raster::Framebuffer,
+        shader: &dyn Shader,
+        queue: &mut Vec<TriangleSetup>,
+        parallel: bool,
+    ) {
+        let threads = raster::triangle::raster_threads();
+        if !parallel || threads < 2 {
+            for &piece in &self.pieces {
+                self.set_up_piece(piece, queue);
+                if queue.len() >= SETUP_CHUNK {
+                    raster::triangle::rasterize_triangles(fb, self.st, shader, queue);
+                    queue.clear();
+                }
+            }
+            self.pieces.clear();
+            return;
+        }
+        if !queue.is_empty() {
+            raster::triangle::rasterize_triangles(fb, self.st, shader, queue);
+            queue.clear();
+        }
+        // Rows a triangle may cover, from its prepared window positions (one row of margin
+        // for snapping); unknown for triangles that need clipping.
+        let h = self.height as f32;
+        let rows = |i: usize| {
+            let (idx, _) = self.pieces[i];
+            let p = idx.map(|k| &self.prepared[k]);
+            if !p.iter().all(|p| p.inside) {
+                return None;
+            }
+            let lo = p[0].pos.y_down.min(p[1].pos.y_down).min(p[2].pos.y_down);
+            let hi = p[0].pos.y_down.max(p[1].pos.y_down).max(p[2].pos.y_down);
+            // GL row y covers y_down ∈ [h−1−y, h−y]: rows from ⌊h−1−hi⌋ to ⌈h−lo⌉.
+            Some((
+                (h - 1.0 - hi).floor() as i32 - 1,
+                (h - lo).ceil() as i32 + 1,
+            ))
+        };
+        let pieces = &self.pieces;
+        raster::triangle::set_up_and_rasterize(
+            fb,
+            self.st,
+            shader,
+            pieces.len(),
+            rows,
+            |i, out| self.set_up_piece(pieces[i], out),
+        );
+        self.pieces.clear();
     }
 }
 

@@ -37,6 +37,18 @@ pub(crate) struct PendingMaterial {
     pub value: Vec4,
 }
 
+/// Buffers of the array-draw path, empty between draws.
+#[derive(Default)]
+pub(crate) struct Scratch {
+    pub indices: Vec<u32>,
+    pub table: Vec<u32>,
+    pub unique: Vec<u32>,
+    pub elements: Vec<u32>,
+    pub verts: Vec<raster::Vertex>,
+    pub prepared: Vec<raster::triangle::PreparedVertex>,
+    pub pieces: Vec<([usize; 3], usize)>,
+}
+
 /// A GL rendering context with its own framebuffer.
 pub struct Context {
     pub(crate) error: GLenum,
@@ -65,6 +77,9 @@ pub struct Context {
     pub(crate) raster_queue: Option<crate::assembly::RasterQueue>,
     /// The allocation of the last rasterized queue, reused by the next.
     pub(crate) spare_setups: Vec<raster::triangle::TriangleSetup>,
+    /// Per-draw buffers kept between draws (a fresh allocation of a large draw's buffers
+    /// costs more in page faults than the draw's arithmetic).
+    pub(crate) scratch: Scratch,
     /// GL_RED_BITS … GL_ALPHA_BITS as the window system reports them (OSMesa's user buffer
     /// format), when they differ from the colour buffer's storage.
     pub(crate) color_bits: Option<[u8; 4]>,
@@ -113,6 +128,7 @@ impl Context {
             pending_draw: None,
             raster_queue: None,
             spare_setups: Vec::new(),
+            scratch: Scratch::default(),
             color_bits: None,
             fb_generation: 0,
             attrib_stack: Vec::new(),

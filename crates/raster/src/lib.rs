@@ -34,7 +34,7 @@ pub use point::draw_point;
 pub use triangle::draw_triangle;
 
 /// Largest number of varyings a vertex carries.
-pub const MAX_VARYINGS: usize = 24;
+pub const MAX_VARYINGS: usize = 16;
 
 /// A vertex after transform and lighting: clip-space position plus varyings.
 #[derive(Clone, Copy, Debug, PartialEq)]

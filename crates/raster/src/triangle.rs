@@ -95,7 +95,7 @@ impl Coverage {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn of_polygon<const N: usize>(xs: &[i64], ys: &[i64]) -> Option<(Coverage, bool)> {
         let (xs, ys): (&[i64; N], &[i64; N]) = (xs.try_into().ok()?, ys.try_into().ok()?);
         let area2: i128 = if N == 3 {
@@ -371,7 +371,7 @@ impl TriangleSetup {
                 return None;
             }
         }
-        let (coverage, ccw) = Coverage::new(&xs, &ys)?;
+        let (coverage, ccw) = Coverage::of_polygon::<3>(&xs, &ys)?;
         let nv = nv.min(MAX_VARYINGS);
         // lp_setup_tri.c hands clockwise triangles to the set-up code as (v1, v0, v2).
         let (o, ov) = if ccw {
@@ -1001,6 +1001,19 @@ pub fn raster_threads() -> usize {
     })
 }
 
+/// The [`raster_threads`] worker threads that rasterization and the `gl` crate's parallel
+/// stages run on (created on first use).
+pub fn pool() -> &'static rayon::ThreadPool {
+    static POOL: std::sync::OnceLock<rayon::ThreadPool> = std::sync::OnceLock::new();
+    POOL.get_or_init(|| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(raster_threads())
+            .thread_name(|i| format!("fixedgl-{i}"))
+            .build()
+            .expect("fixedgl: cannot start worker threads")
+    })
+}
+
 /// Rasterizes set-up triangles (from [`setup_triangles`]) in order with the fragment
 /// operations of `st`. Large batches are rasterized on [`raster_threads`] threads, each
 /// owning disjoint bands of rows and walking the triangles in order, so every pixel sees
@@ -1079,12 +1092,92 @@ pub fn rasterize_triangles_on(
         let g = groups.pop().expect("one group");
         return run(0, g);
     }
-    std::thread::scope(|s| {
+    pool().in_place_scope(|s| {
         let mut it = groups.into_iter().enumerate();
         let (tid0, first) = it.next().expect("at least one group");
         for (tid, g) in it {
             let run = &run;
-            s.spawn(move || run(tid, g));
+            s.spawn(move |_| run(tid, g));
+        }
+        run(tid0, first);
+    });
+}
+
+/// Sets up and rasterizes `n` triangles in order, the set-up done by the rasterizing
+/// threads themselves: each thread owns bands of rows (as in [`rasterize_triangles`]), walks
+/// all triangles, and sets up (`set_up(i, out)`: appends the set-ups of triangle `i`, none
+/// when it is culled or clipped away) and rasterizes only those that reach its bands.
+/// `rows(i)`: a conservative range of GL rows (inclusive) that triangle `i` may cover, None
+/// when unknown. No set-up buffer is written: each set-up is rasterized while in cache.
+pub fn set_up_and_rasterize(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    n: usize,
+    rows: impl Fn(usize) -> Option<(i32, i32)> + Sync,
+    set_up: impl Fn(usize, &mut Vec<TriangleSetup>) + Sync,
+) {
+    let Some(region) = st.draw_region(fb) else {
+        return;
+    };
+    let ops = FragmentOps::new(st, fb);
+    let threads = raster_threads();
+    if threads < 2 || fb.height <= BAND_ROWS {
+        let mut target = fb.target();
+        let mut tmp = Vec::new();
+        for i in 0..n {
+            tmp.clear();
+            set_up(i, &mut tmp);
+            for t in &tmp {
+                rasterize_triangle(&mut target, &ops, t, sh, region);
+            }
+        }
+        return;
+    }
+    let mut groups: Vec<Vec<Target>> = (0..threads).map(|_| Vec::new()).collect();
+    for (i, band) in fb.target().split_rows(BAND_ROWS).into_iter().enumerate() {
+        groups[i % threads].push(band);
+    }
+    // Whether rows y0..=y1 reach a band of thread `tid`.
+    let reaches = |tid: usize, y0: i32, y1: i32| {
+        let (y0, y1) = (y0.max(region.1), y1.min(region.3 - 1));
+        if y0 > y1 {
+            return false;
+        }
+        let (b0, b1) = (y0 as usize / BAND_ROWS, y1 as usize / BAND_ROWS);
+        b1 - b0 + 1 >= threads || (b0..=b1).any(|b| b % threads == tid)
+    };
+    let run = |tid: usize, mut bands: Vec<Target>| {
+        let mut tmp = Vec::new();
+        for i in 0..n {
+            if let Some((y0, y1)) = rows(i) {
+                if !reaches(tid, y0, y1) {
+                    continue;
+                }
+            }
+            tmp.clear();
+            set_up(i, &mut tmp);
+            for t in &tmp {
+                let b = t.coverage.bbox;
+                let (y0, y1) = (b.1.max(region.1), b.3.min(region.3 - 1));
+                if y0 > y1 {
+                    continue;
+                }
+                let (b0, b1) = (y0 as usize / BAND_ROWS, y1 as usize / BAND_ROWS);
+                let mut b = b0 + (tid + threads - b0 % threads) % threads;
+                while b <= b1 {
+                    rasterize_triangle(&mut bands[b / threads], &ops, t, sh, region);
+                    b += threads;
+                }
+            }
+        }
+    };
+    pool().in_place_scope(|s| {
+        let mut it = groups.into_iter().enumerate();
+        let (tid0, first) = it.next().expect("at least one group");
+        for (tid, g) in it {
+            let run = &run;
+            s.spawn(move |_| run(tid, g));
         }
         run(tid0, first);
     });

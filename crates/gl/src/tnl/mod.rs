@@ -40,34 +40,77 @@ pub(crate) struct VertexAttribs {
     pub color_varies: bool,
 }
 
-impl Context {
-    /// True when the per-pixel Phong path is selected and lighting is on.
-    pub(crate) fn phong_active(&self) -> bool {
-        self.lighting.shade_model == GL_PHONG_WIN && self.lighting.lighting
-    }
+/// Below this many vertices a batch is processed on the calling thread alone.
+const PARALLEL_MIN_VERTICES: usize = 4096;
+/// Vertices per parallel task.
+const VERTEX_CHUNK: usize = 2048;
 
-    /// Transforms and lights one vertex (§2.11, §2.14).
-    pub(crate) fn process_vertex(&mut self, a: &VertexAttribs) -> Vertex {
-        let phong = self.phong_active();
-        let lighting_on = self.lighting.lighting;
-        let clamp = self.lighting.clamp_vertex_color;
-        let color_sum = self.raster.color_sum;
-        let normalize_on = self.lighting.normalize;
-        let rescale_on = self.lighting.rescale_normal;
-        let cm = self.lighting.tracked_material().filter(|_| a.color_varies);
-        let mut mats = self.lighting.material;
-        if let Some((faces, attrs)) = cm {
-            set_material(&mut mats, faces, attrs, a.color);
-        }
-        let d = self.derived();
+const _: () =
+    assert!(gouraud::COUNT <= raster::MAX_VARYINGS && phong::COUNT <= raster::MAX_VARYINGS);
+
+/// Appends `f(x)` for every `x` of `src` to `out` in order, on the worker threads when
+/// there are many (the results must depend on `x` alone). False, with `out` unchanged in
+/// length, when `f` fails for any element.
+pub(crate) fn map_vertices<T: Sync>(
+    src: &[T],
+    out: &mut Vec<Vertex>,
+    f: impl Fn(&T) -> Option<Vertex> + Sync,
+) -> bool {
+    let start = out.len();
+    out.resize(start + src.len(), Vertex::default());
+    let dst = &mut out[start..];
+    let ok = if src.len() < PARALLEL_MIN_VERTICES || raster::triangle::raster_threads() < 2 {
+        dst.iter_mut()
+            .zip(src)
+            .all(|(o, x)| f(x).map(|v| *o = v).is_some())
+    } else {
+        use rayon::prelude::*;
+        raster::triangle::pool().install(|| {
+            dst.par_chunks_mut(VERTEX_CHUNK)
+                .zip(src.par_chunks(VERTEX_CHUNK))
+                .all(|(o, x)| {
+                    o.iter_mut()
+                        .zip(x)
+                        .all(|(o, x)| f(x).map(|v| *o = v).is_some())
+                })
+        })
+    };
+    if !ok {
+        out.truncate(start);
+    }
+    ok
+}
+
+/// Per-vertex transform and lighting for one state (§2.11–2.14), specialised once per draw.
+pub(crate) struct VertexProgram<'a> {
+    d: &'a crate::context::Derived,
+    phong: bool,
+    lighting_on: bool,
+    clamp: bool,
+    color_sum: bool,
+    normalize_on: bool,
+    rescale_on: bool,
+    /// glColorMaterial's (faces, attributes) when enabled.
+    tracked: Option<(u8, u8)>,
+    mats: [Material; 2],
+}
+
+impl VertexProgram<'_> {
+    /// Transforms and lights one vertex.
+    pub(crate) fn run(&self, a: &VertexAttribs) -> Vertex {
+        let d = self.d;
         let mut v = Vertex {
             clip: (d.mvp * a.position).to_array(),
             ..Vertex::default()
         };
-        if !lighting_on {
+        if !self.lighting_on {
             let mut c = a.color;
-            let mut s = if color_sum { a.secondary } else { Vec4::ZERO };
-            if clamp {
+            let mut s = if self.color_sum {
+                a.secondary
+            } else {
+                Vec4::ZERO
+            };
+            if self.clamp {
                 c = c.clamp(Vec4::ZERO, Vec4::ONE);
                 s = s.clamp(Vec4::ZERO, Vec4::ONE);
             }
@@ -88,22 +131,69 @@ impl Context {
         // Eye-space position: V.xyz, not divided by V.w (mesa-behaviour.md §1.1).
         let eye = (d.modelview * a.position).truncate();
         let mut n = d.normal_matrix * a.normal;
-        if normalize_on {
+        if self.normalize_on {
             n = normalize(n);
-        } else if rescale_on {
+        } else if self.rescale_on {
             n *= d.rescale;
         }
-        if phong {
+        if self.phong {
             put(&mut v.var, phong::EYE, &eye.to_array());
             put(&mut v.var, phong::NORMAL, &n.to_array());
             put(&mut v.var, phong::COLOR, &a.color.to_array());
             return v;
         }
-        let lit = d.lighting.light(&mats, eye, n);
+        let lit = match self.tracked.filter(|_| a.color_varies) {
+            Some((faces, attrs)) => {
+                let mut mats = self.mats;
+                set_material(&mut mats, faces, attrs, a.color);
+                d.lighting.light(&mats, eye, n)
+            }
+            None => d.lighting.light(&self.mats, eye, n),
+        };
         put_lit(&mut v.var, &lit);
         v
     }
+}
 
+impl Context {
+    /// True when the per-pixel Phong path is selected and lighting is on.
+    pub(crate) fn phong_active(&self) -> bool {
+        self.lighting.shade_model == GL_PHONG_WIN && self.lighting.lighting
+    }
+
+    /// Transforms and lights one vertex (§2.11, §2.14).
+    pub(crate) fn process_vertex(&mut self, a: &VertexAttribs) -> Vertex {
+        self.vertex_program().run(a)
+    }
+
+    /// Transforms and lights `attrs` in order, appending to `out`.
+    pub(crate) fn process_vertices(&mut self, attrs: &[VertexAttribs], out: &mut Vec<Vertex>) {
+        let prog = self.vertex_program();
+        map_vertices(attrs, out, |a| Some(prog.run(a)));
+    }
+
+    /// The per-vertex program for the current state (derived state brought up to date).
+    pub(crate) fn vertex_program(&mut self) -> VertexProgram<'_> {
+        self.derived();
+        self.vertex_program_ref()
+    }
+
+    /// [`Context::vertex_program`] when the derived state is known to be up to date
+    /// (`derived()` called since the last state change).
+    pub(crate) fn vertex_program_ref(&self) -> VertexProgram<'_> {
+        let d = self.derived.as_ref().expect("derived state computed");
+        VertexProgram {
+            d,
+            phong: self.lighting.shade_model == GL_PHONG_WIN && self.lighting.lighting,
+            lighting_on: self.lighting.lighting,
+            clamp: self.lighting.clamp_vertex_color,
+            color_sum: self.raster.color_sum,
+            normalize_on: self.lighting.normalize,
+            rescale_on: self.lighting.rescale_normal,
+            tracked: self.lighting.tracked_material(),
+            mats: self.lighting.material,
+        }
+    }
     /// Replaces Phong varyings (eye position, normal, colour) by the colours lit at the vertex,
     /// for primitives that GL_WIN_phong_shading lights per vertex (points and lines).
     pub(crate) fn light_phong_vertices(&mut self, verts: &mut [Vertex]) {
