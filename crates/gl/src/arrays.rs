@@ -571,6 +571,7 @@ impl Context {
         unique.clear();
         self.scratch.unique = unique;
         if ok {
+            let verts = crate::assembly::DrawVertices::Processed(verts);
             self.draw_batch_elements(mode, verts, Some(&elements), &[], DrawPath::Indexed);
         } else {
             self.set_error(GL_INVALID_OPERATION);

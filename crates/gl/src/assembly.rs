@@ -5,6 +5,8 @@
 use raster::triangle::TriangleSetup;
 use raster::{RasterState, Shader, Vertex};
 
+use crate::tnl::VertexAttribs;
+
 use crate::context::Context;
 use crate::enums::*;
 use crate::types::*;
@@ -25,6 +27,19 @@ pub(crate) struct Primitive {
     pub vertices: Vec<Vertex>,
     /// glEdgeFlag of each vertex (empty: all true), for glPolygonMode GL_LINE / GL_POINT.
     pub edge_flags: Vec<bool>,
+    /// Vertices not yet transformed and lit, issued after `vertices` (see
+    /// [`Primitive::defer`]).
+    pub attribs: Vec<VertexAttribs>,
+    /// Vertices are kept as attributes and lit in batches when the primitive is drawn (or
+    /// earlier, when a glMaterial / colour-material change needs the earlier ones lit first:
+    /// [`Context::settle_vertices`]).
+    pub defer: bool,
+}
+
+/// The vertices of a draw: transformed and lit, or attributes still to be.
+pub(crate) enum DrawVertices {
+    Processed(Vec<Vertex>),
+    Deferred(Vec<VertexAttribs>),
 }
 
 /// True for the ten primitive modes of glBegin.
@@ -204,7 +219,7 @@ impl Context {
         edge_flags: &[bool],
         path: DrawPath,
     ) {
-        self.draw_batch_elements(mode, verts, None, edge_flags, path)
+        self.draw_batch_elements(mode, DrawVertices::Processed(verts), None, edge_flags, path)
     }
 
     /// [`Context::draw_batch`] where the primitive's vertices are `elements` (indices into
@@ -213,12 +228,25 @@ impl Context {
     pub(crate) fn draw_batch_elements(
         &mut self,
         mode: GLenum,
-        mut verts: Vec<Vertex>,
+        verts: DrawVertices,
         elements: Option<&[u32]>,
         edge_flags: &[bool],
         path: DrawPath,
     ) {
         self.fb_generation += 1;
+        let filled_tris = self.raster.polygon_mode == [GL_FILL; 2]
+            && !matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP);
+        let mut verts = match verts {
+            DrawVertices::Deferred(attrs) if filled_tris => {
+                return self.queue_deferred(mode, attrs, elements, path);
+            }
+            DrawVertices::Deferred(attrs) => {
+                let mut v = std::mem::take(&mut self.scratch.verts);
+                self.process_vertices(&attrs, &mut v);
+                v
+            }
+            DrawVertices::Processed(v) => v,
+        };
         let flat = self.lighting.shade_model == GL_FLAT;
         let first = self.raster.provoking_first;
         // A draw with any vertex outside the view volume goes through the draw module's clip
@@ -246,12 +274,132 @@ impl Context {
         };
         let st = self.raster_state(nvar);
         let filled = st.polygon_mode == [raster::PolygonMode::Fill; 2];
-        // Filled triangles join the queue of set-ups waiting to be rasterized when they use
-        // the same state and shader; anything else is drawn after the queue.
-        let queued = filled && !lines_or_points;
+        let n = elements.map_or(verts.len(), |e| e.len());
+        let vertex_of = |i: usize| elements.map_or(i, |e| e[i] as usize);
+        if filled && !lines_or_points {
+            // Filled triangles join the queue when it has the same state and shader.
+            let key = (!phong).then(|| self.gouraud_key());
+            let mut q = match self.raster_queue.take() {
+                Some(q) if key.is_some() && q.key == key && q.st == st => q,
+                q => {
+                    if let Some(q) = q {
+                        self.rasterize_queue(q);
+                    }
+                    RasterQueue {
+                        st,
+                        key,
+                        shader,
+                        height: self.fb.height,
+                        verts: Vec::new(),
+                        raw: Vec::new(),
+                        prepared: std::mem::take(&mut self.scratch.prepared),
+                        pieces: std::mem::take(&mut self.scratch.pieces),
+                    }
+                }
+            };
+            if !q.raw.is_empty() {
+                self.process_queue_raw(&mut q);
+            }
+            let base = q.verts.len();
+            if base == 0 {
+                std::mem::swap(&mut q.verts, &mut verts);
+            } else {
+                q.verts.extend_from_slice(&verts);
+            }
+            // Clip masks and window positions once per vertex, shared by its triangles.
+            raster::triangle::prepare_vertices(
+                &st,
+                self.fb.height,
+                &q.verts[base..],
+                &mut q.prepared,
+            );
+            let fb = &mut self.fb;
+            decompose(mode, n, path, flat, first, &mut |p| {
+                if let Piece::Triangle(idx, pv, _) = p {
+                    q.pieces
+                        .push((idx.map(|i| base + vertex_of(i)), base + vertex_of(pv)));
+                    if q.pieces.len() >= WINDOW {
+                        q.rasterize_pieces(fb);
+                    }
+                }
+            });
+            self.raster_queue = Some(q);
+            if self
+                .raster_queue
+                .as_ref()
+                .is_some_and(|q| q.verts.len() >= QUEUE_MAX_VERTICES)
+            {
+                self.flush_raster_queue();
+            }
+            self.recycle_vertices(verts);
+            return;
+        }
+        // Points, lines and unfilled polygons are drawn here, after the queued triangles.
+        self.flush_raster_queue();
+        let shader: &dyn Shader = shader.as_ref();
+        let fb = &mut self.fb;
+        decompose(mode, n, path, flat, first, &mut |p| match p {
+            Piece::Point(i) => {
+                let i = vertex_of(i);
+                if finite(&verts[i]) {
+                    raster::point::draw_point(fb, &st, shader, &verts[i]);
+                }
+            }
+            Piece::Line(idx, pv) => {
+                let (idx, pv) = (idx.map(vertex_of), vertex_of(pv));
+                let copy;
+                let v = if flat {
+                    copy = flat_copy(&idx, pv, &verts);
+                    [&copy[0], &copy[1]]
+                } else {
+                    idx.map(|i| &verts[i])
+                };
+                if v.iter().all(|v| finite(v)) {
+                    raster::line::draw_line(fb, &st, shader, v);
+                }
+            }
+            Piece::Triangle(pos, pv, boundary) => {
+                // Edge flags apply to independent triangles, quads and polygons (§2.6.2);
+                // they are indexed by position in the primitive.
+                let flagged = matches!(mode, GL_TRIANGLES | GL_QUADS | GL_POLYGON);
+                let edges: [bool; 3] = std::array::from_fn(|k| {
+                    boundary[k] && (!flagged || edge_flags.get(pos[k]).copied().unwrap_or(true))
+                });
+                let (idx, pv) = (pos.map(vertex_of), vertex_of(pv));
+                if !idx.iter().all(|&i| finite(&verts[i])) {
+                    return;
+                }
+                let copy;
+                let tri = if flat {
+                    copy = flat_copy(&idx, pv, &verts);
+                    [&copy[0], &copy[1], &copy[2]]
+                } else {
+                    idx.map(|i| &verts[i])
+                };
+                raster::triangle::draw_triangle_edges(fb, &st, shader, tri, edges);
+            }
+        });
+        self.recycle_vertices(verts);
+    }
+
+    /// Queues the filled triangles of a draw whose vertices are still to be lit: the
+    /// attributes join the queue's and are lit in one batch (on the worker threads) before
+    /// the queue is rasterized.
+    fn queue_deferred(
+        &mut self,
+        mode: GLenum,
+        attrs: Vec<VertexAttribs>,
+        elements: Option<&[u32]>,
+        path: DrawPath,
+    ) {
+        let flat = self.lighting.shade_model == GL_FLAT;
+        let first = self.raster.provoking_first;
+        let phong = self.phong_active();
+        let (shader, nvar) = self.fragment_shader();
+        let st = self.raster_state(nvar);
         let key = (!phong).then(|| self.gouraud_key());
-        let mut queue = match self.raster_queue.take() {
-            Some(q) if queued && key.is_some() && q.key == key && q.st == st => q,
+        let mut q = match self.raster_queue.take() {
+            Some(q) if key.is_some() && q.key == key && q.st == st => q,
             q => {
                 if let Some(q) = q {
                     self.rasterize_queue(q);
@@ -260,104 +408,74 @@ impl Context {
                     st,
                     key,
                     shader,
-                    setups: std::mem::take(&mut self.spare_setups),
+                    height: self.fb.height,
+                    verts: std::mem::take(&mut self.scratch.verts),
+                    raw: Vec::new(),
+                    prepared: std::mem::take(&mut self.scratch.prepared),
+                    pieces: std::mem::take(&mut self.scratch.pieces),
                 }
             }
         };
-        let shader: &dyn Shader = queue.shader.as_ref();
-        let fb = &mut self.fb;
-        let height = fb.height;
-        // Clip masks and window positions once per vertex, shared by its triangles.
-        let mut prepared = std::mem::take(&mut self.scratch.prepared);
-        if queued {
-            raster::triangle::prepare_vertices(&st, height, &verts, &mut prepared);
+        let base = q.verts.len() + q.raw.len();
+        let n = elements.map_or(attrs.len(), |e| e.len());
+        let vertex_of = |i: usize| base + elements.map_or(i, |e| e[i] as usize);
+        if q.raw.is_empty() {
+            q.raw = attrs;
+        } else {
+            q.raw.extend_from_slice(&attrs);
         }
-        // Filled triangles are collected in windows and set up in order (in parallel parts
-        // for large windows), then rasterized; a small remainder waits in the queue for the
-        // next draw (the queue holds no other primitive).
-        let mut window = Window {
-            st: &st,
-            height,
-            verts: &verts,
-            prepared: &prepared,
-            flat,
-            pieces: std::mem::take(&mut self.scratch.pieces),
-        };
-        let n = elements.map_or(verts.len(), |e| e.len());
-        let vertex_of = |i: usize| elements.map_or(i, |e| e[i] as usize);
         decompose(mode, n, path, flat, first, &mut |p| {
-            // Positions in the primitive → vertices; edge flags stay by position.
-            let p = match p {
-                Piece::Point(i) => Piece::Point(vertex_of(i)),
-                Piece::Line(idx, pv) => Piece::Line(idx.map(vertex_of), vertex_of(pv)),
-                Piece::Triangle(idx, pv, b) => {
-                    let b = if edge_flags.is_empty() {
-                        b
-                    } else {
-                        let flagged = matches!(mode, GL_TRIANGLES | GL_QUADS | GL_POLYGON);
-                        std::array::from_fn(|k| {
-                            b[k] && (!flagged || edge_flags.get(idx[k]).copied().unwrap_or(true))
-                        })
-                    };
-                    Piece::Triangle(idx.map(vertex_of), vertex_of(pv), b)
-                }
-            };
-            match p {
-                Piece::Point(i) => {
-                    if finite(&verts[i]) {
-                        raster::point::draw_point(fb, &st, shader, &verts[i]);
-                    }
-                }
-                Piece::Line(idx, pv) => {
-                    let copy;
-                    let v = if flat {
-                        copy = flat_copy(&idx, pv, &verts);
-                        [&copy[0], &copy[1]]
-                    } else {
-                        idx.map(|i| &verts[i])
-                    };
-                    if v.iter().all(|v| finite(v)) {
-                        raster::line::draw_line(fb, &st, shader, v);
-                    }
-                }
-                Piece::Triangle(idx, pv, _) if queued => {
-                    window.pieces.push((idx, pv));
-                    if window.pieces.len() >= WINDOW {
-                        window.set_up(fb, shader, &mut queue.setups, true);
-                    }
-                }
-                Piece::Triangle(idx, pv, boundary) => {
-                    if !idx.iter().all(|&i| finite(&verts[i])) {
-                        return;
-                    }
-                    let copy;
-                    let tri = if flat {
-                        copy = flat_copy(&idx, pv, &verts);
-                        [&copy[0], &copy[1], &copy[2]]
-                    } else {
-                        idx.map(|i| &verts[i])
-                    };
-                    {
-                        // Edge flags (folded into `boundary` above) apply to independent
-                        // triangles, quads and polygons (§2.6.2).
-                        raster::triangle::draw_triangle_edges(fb, &st, shader, tri, boundary);
-                    }
-                }
+            if let Piece::Triangle(idx, pv, _) = p {
+                q.pieces.push((idx.map(vertex_of), vertex_of(pv)));
             }
         });
-        let last = window.pieces.len() >= PARALLEL_MIN_PIECES;
-        window.set_up(fb, shader, &mut queue.setups, last);
-        self.scratch.pieces = window.pieces;
-        prepared.clear();
-        self.scratch.prepared = prepared;
+        let full = q.pieces.len() >= WINDOW || q.verts.len() + q.raw.len() >= QUEUE_MAX_VERTICES;
+        if full {
+            self.rasterize_queue(q);
+        } else {
+            self.raster_queue = Some(q);
+        }
+    }
+
+    /// Lights the queue's deferred vertices (with the current state, which is theirs: state
+    /// changes flush the queue, material changes call [`Context::settle_vertices`]).
+    fn process_queue_raw(&mut self, q: &mut RasterQueue) {
+        let start = q.verts.len();
+        let prog = self.vertex_program();
+        crate::tnl::map_vertices(&q.raw, &mut q.verts, |a| Some(prog.run(a)));
+        raster::triangle::prepare_vertices(&q.st, q.height, &q.verts[start..], &mut q.prepared);
+        q.raw.clear();
+    }
+
+    /// Lights every deferred vertex (queued and in the open primitive) before a change of
+    /// the material they were issued with.
+    pub(crate) fn settle_vertices(&mut self) {
+        if let Some(mut q) = self.raster_queue.take() {
+            if !q.raw.is_empty() {
+                self.process_queue_raw(&mut q);
+            }
+            self.raster_queue = Some(q);
+        }
+        if self
+            .primitive
+            .as_ref()
+            .is_some_and(|p| !p.attribs.is_empty())
+        {
+            let mut p = self.primitive.take().expect("checked above");
+            self.process_vertices(&p.attribs, &mut p.vertices);
+            p.attribs.clear();
+            p.defer = false;
+            self.primitive = Some(p);
+        } else if let Some(p) = self.primitive.as_mut() {
+            p.defer = false;
+        }
+    }
+
+    /// Keeps the larger vertex buffer for the next draw.
+    fn recycle_vertices(&mut self, mut verts: Vec<Vertex>) {
         if verts.capacity() > self.scratch.verts.capacity() {
             verts.clear();
             self.scratch.verts = verts;
-        }
-        if queued {
-            self.raster_queue = Some(queue);
-        } else {
-            self.spare_setups = queue.setups;
         }
     }
 
@@ -372,14 +490,19 @@ impl Context {
         (l.lighting && l.two_side, secondary)
     }
 
-    /// Rasterizes a queue of set-ups and keeps its buffer for the next.
+    /// Rasterizes a queue and keeps its buffers for the next.
     fn rasterize_queue(&mut self, mut q: RasterQueue) {
-        raster::triangle::rasterize_triangles(&mut self.fb, &q.st, q.shader.as_ref(), &q.setups);
-        q.setups.clear();
-        self.spare_setups = q.setups;
+        if !q.raw.is_empty() {
+            self.process_queue_raw(&mut q);
+        }
+        q.rasterize_pieces(&mut self.fb);
+        q.prepared.clear();
+        self.scratch.prepared = q.prepared;
+        self.scratch.pieces = q.pieces;
+        self.recycle_vertices(q.verts);
     }
 
-    /// Rasterizes the queued set-ups (part of Mesa's FLUSH_VERTICES here).
+    /// Rasterizes the queued triangles (part of Mesa's FLUSH_VERTICES here).
     pub(crate) fn flush_raster_queue(&mut self) {
         if let Some(q) = self.raster_queue.take() {
             self.rasterize_queue(q);
@@ -395,36 +518,51 @@ fn flat_copy<const N: usize>(idx: &[usize; N], pv: usize, verts: &[Vertex]) -> [
     })
 }
 
-/// Triangles collected per window of a draw before set-up.
+/// Queued triangles rasterized at once (about 0.5 MB of indices).
 const WINDOW: usize = 16 * 1024;
-/// A window of at least this many triangles is set up on the worker threads.
-const PARALLEL_MIN_PIECES: usize = 4096;
+/// A queue holding this many vertices is rasterized at the end of the draw.
+const QUEUE_MAX_VERTICES: usize = 256 * 1024;
+/// Below this many triangles a window is set up first and rasterized band by band
+/// ([`raster::triangle::rasterize_triangles`], best for few large triangles); otherwise the
+/// rasterizing threads set up what they draw ([`raster::triangle::set_up_and_rasterize`]).
+const FUSED_MIN_PIECES: usize = 1024;
 
-/// Filled triangles of a draw (vertex indices, provoking vertex) waiting to be set up.
-struct Window<'a> {
-    st: &'a RasterState,
+/// Filled triangles waiting to be set up and rasterized, with the state they were drawn in.
+/// Consecutive draws with the same raster state and Gouraud shader share one queue, so that
+/// many small glBegin/glEnd blocks are rasterized together (on several threads); every state
+/// change flushes it first ([`Context::flush_vertices`]).
+pub(crate) struct RasterQueue {
+    st: RasterState,
+    /// The Gouraud shader's (two-sided, secondary); None (Phong) never joins another draw.
+    key: Option<(bool, bool)>,
+    shader: Box<dyn Shader>,
+    /// The framebuffer height the positions were prepared for.
     height: usize,
-    verts: &'a [Vertex],
-    prepared: &'a [raster::triangle::PreparedVertex],
-    flat: bool,
+    /// Processed vertices of the queued draws, their clip masks and window positions.
+    verts: Vec<Vertex>,
+    /// Vertices still to be lit, numbered after `verts`.
+    raw: Vec<VertexAttribs>,
+    prepared: Vec<raster::triangle::PreparedVertex>,
+    /// Triangles not yet rasterized: vertex indices and provoking vertex.
     pieces: Vec<([usize; 3], usize)>,
 }
 
-impl Window<'_> {
+impl RasterQueue {
     /// Sets up one triangle (clipping it when needed), appending to `out`.
     fn set_up_piece(&self, (idx, pv): ([usize; 3], usize), out: &mut Vec<TriangleSetup>) {
-        let v = self.verts;
+        let v = &self.verts;
         if !idx.iter().all(|&i| finite(&v[i])) {
             return;
         }
         let p = idx.map(|i| &self.prepared[i]);
-        let var = if self.flat {
+        let flat = self.st.flat_shading;
+        let var = if flat {
             [&v[pv].var; 3]
         } else {
             idx.map(|i| &v[i].var)
         };
-        let (st, h) = (self.st, self.height);
-        if self.flat && !p.iter().all(|p| p.inside) {
+        let (st, h) = (&self.st, self.height);
+        if flat && !p.iter().all(|p| p.inside) {
             let c = flat_copy(&idx, pv, v);
             raster::triangle::setup_triangles_prepared(st, h, [&c[0], &c[1], &c[2]], p, var, out);
         } else {
@@ -434,36 +572,21 @@ impl Window<'_> {
         }
     }
 
-    /// Sets up the collected triangles in order and rasterizes them. `parallel`: after the
-    /// queued set-ups, by the rasterizing threads themselves
-    /// ([`raster::triangle::set_up_and_rasterize`]); otherwise appended to `queue`
-    /// (rasterized whenever it fills).
-    fn set_up(
-        &mut self,
-        fb: &mut raster::Framebuffer,
-        shader: &dyn Shader,
-        queue: &mut Vec<TriangleSetup>,
-        parallel: bool,
-    ) {
-        let threads = raster::triangle::raster_threads();
-        if !parallel || threads < 2 {
+    /// Sets up and rasterizes the pending triangles in order.
+    fn rasterize_pieces(&mut self, fb: &mut raster::Framebuffer) {
+        let shader = self.shader.as_ref();
+        if self.pieces.len() < FUSED_MIN_PIECES {
+            let mut setups = Vec::with_capacity(self.pieces.len());
             for &piece in &self.pieces {
-                self.set_up_piece(piece, queue);
-                if queue.len() >= SETUP_CHUNK {
-                    raster::triangle::rasterize_triangles(fb, self.st, shader, queue);
-                    queue.clear();
-                }
+                self.set_up_piece(piece, &mut setups);
             }
+            raster::triangle::rasterize_triangles(fb, &self.st, shader, &setups);
             self.pieces.clear();
             return;
         }
-        if !queue.is_empty() {
-            raster::triangle::rasterize_triangles(fb, self.st, shader, queue);
-            queue.clear();
-        }
         // Rows a triangle may cover, from its prepared window positions (one row of margin
         // for snapping); unknown for triangles that need clipping.
-        let h = self.height as f32;
+        let h = fb.height as f32;
         let rows = |i: usize| {
             let (idx, _) = self.pieces[i];
             let p = idx.map(|k| &self.prepared[k]);
@@ -481,7 +604,7 @@ impl Window<'_> {
         let pieces = &self.pieces;
         raster::triangle::set_up_and_rasterize(
             fb,
-            self.st,
+            &self.st,
             shader,
             pieces.len(),
             rows,
@@ -490,22 +613,6 @@ impl Window<'_> {
         self.pieces.clear();
     }
 }
-
-/// Filled triangles set up but not yet rasterized, with the state they were drawn in.
-/// Consecutive draws with the same raster state and Gouraud shader share one queue, so that
-/// many small glBegin/glEnd blocks are rasterized together (on several threads); every state
-/// change flushes it first ([`Context::flush_vertices`]).
-pub(crate) struct RasterQueue {
-    st: RasterState,
-    /// The Gouraud shader's (two-sided, secondary); None (Phong) never joins another draw.
-    key: Option<(bool, bool)>,
-    shader: Box<dyn Shader>,
-    setups: Vec<raster::triangle::TriangleSetup>,
-}
-
-/// Set-up triangles buffered before they are rasterized (bounds the per-draw memory).
-/// Set-ups rasterized at once (about 4.5 MB).
-const SETUP_CHUNK: usize = 8192;
 
 /// True when a vertex lies outside one of the six clip planes (§2.12).
 fn needs_clipping(v: &Vertex) -> bool {

@@ -75,8 +75,6 @@ pub struct Context {
     pub(crate) pending_draw: Option<Primitive>,
     /// Filled triangles set up but not yet rasterized (drawn at the next flush).
     pub(crate) raster_queue: Option<crate::assembly::RasterQueue>,
-    /// The allocation of the last rasterized queue, reused by the next.
-    pub(crate) spare_setups: Vec<raster::triangle::TriangleSetup>,
     /// Per-draw buffers kept between draws (a fresh allocation of a large draw's buffers
     /// costs more in page faults than the draw's arithmetic).
     pub(crate) scratch: Scratch,
@@ -127,7 +125,6 @@ impl Context {
             lists: Default::default(),
             pending_draw: None,
             raster_queue: None,
-            spare_setups: Vec::new(),
             scratch: Scratch::default(),
             color_bits: None,
             fb_generation: 0,
@@ -232,6 +229,7 @@ impl Context {
         if self.pending_materials.is_empty() && self.pending_color_material.is_none() {
             return;
         }
+        self.settle_vertices();
         for p in std::mem::take(&mut self.pending_materials) {
             set_material(&mut self.lighting.material, p.faces, p.attrs, p.value);
         }

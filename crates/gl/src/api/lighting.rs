@@ -217,6 +217,7 @@ impl Context {
                 continue;
             }
             if self.primitive.is_some() {
+                self.settle_vertices();
                 set_material(&mut self.lighting.material, face, attrs, value);
                 self.dirty |= dirty::LIGHTING;
             } else {

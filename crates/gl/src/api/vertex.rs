@@ -29,15 +29,33 @@ impl Context {
             mode,
             vertices: Vec::new(),
             edge_flags: Vec::new(),
+            attribs: Vec::new(),
+            // Strips, fans and polygons are lit in batches at glEnd or later (the
+            // independent primitives merge processed vertices: mesa-behaviour.md §4.1).
+            defer: matches!(
+                mode,
+                GL_TRIANGLE_STRIP | GL_TRIANGLE_FAN | GL_QUAD_STRIP | GL_POLYGON
+            ) && !self.in_list_execution(),
         });
     }
 
     /// glEnd: assembles and rasterizes the primitive.
     pub fn end(&mut self) {
         record!(self, move |c: &mut Context| c.end());
+        if self.primitive.is_none() {
+            return self.set_error(GL_INVALID_OPERATION);
+        }
+        if self.in_list_execution() {
+            self.settle_vertices();
+        }
         let Some(p) = self.primitive.take() else {
             return self.set_error(GL_INVALID_OPERATION);
         };
+        if p.defer {
+            self.flush_pending_draw();
+            let v = crate::assembly::DrawVertices::Deferred(p.attribs);
+            return self.draw_batch_elements(p.mode, v, None, &p.edge_flags, DrawPath::Sequential);
+        }
         if self.in_list_execution() {
             // Mesa draws compiled lists through its indexed path (mesa-behaviour.md §4.1).
             self.flush_pending_draw();
@@ -75,8 +93,15 @@ impl Context {
             secondary: self.current.secondary_color,
             color_varies: false,
         };
-        let v = self.process_vertex(&a);
         let flag = self.current.edge_flag;
+        if self.primitive.as_ref().is_some_and(|p| p.defer) {
+            if let Some(p) = self.primitive.as_mut() {
+                p.attribs.push(a);
+                p.edge_flags.push(flag);
+            }
+            return;
+        }
+        let v = self.process_vertex(&a);
         if let Some(p) = self.primitive.as_mut() {
             p.vertices.push(v);
             p.edge_flags.push(flag);
@@ -89,6 +114,7 @@ impl Context {
         let changed = self.current.color != c;
         self.current.color = c;
         if changed && self.lighting.color_material {
+            self.settle_vertices();
             let (faces, attrs) = self.lighting.color_material_bits();
             crate::state::set_material(&mut self.lighting.material, faces, attrs, c);
             if self.primitive.is_none() {
