@@ -190,6 +190,30 @@ fn read_component(bytes: &[u8], p: &ArrayPointer, i: usize, k: usize, normalized
     }
 }
 
+/// Components `0..n` of element `i` (n ≤ 4) into `out`, as [`read_component`] reads them;
+/// GL_FLOAT arrays (the usual case) without the per-component type dispatch.
+#[inline]
+fn read_components(
+    bytes: &[u8],
+    p: &ArrayPointer,
+    i: usize,
+    n: usize,
+    normalized: bool,
+    out: &mut [f32],
+) {
+    if p.ty == GL_FLOAT {
+        let off = i * p.effective_stride();
+        let b = &bytes[off..off + 4 * n];
+        for (o, c) in out.iter_mut().zip(b.chunks_exact(4)) {
+            *o = f32::from_ne_bytes([c[0], c[1], c[2], c[3]]);
+        }
+        return;
+    }
+    for (k, o) in out.iter_mut().enumerate().take(n) {
+        *o = read_component(bytes, p, i, k, normalized);
+    }
+}
+
 /// The resolved bytes of the enabled arrays for one draw.
 struct Fetch<'a> {
     vertex: &'a [u8],
@@ -340,10 +364,10 @@ fn element_attribs(
         if !fits(&a.vertex, f.vertex) {
             return None;
         }
-        let mut pos = Vec4::new(0.0, 0.0, 0.0, 1.0);
-        for k in 0..a.vertex.size as usize {
-            pos[k] = read_component(f.vertex, &a.vertex, i, k, false);
-        }
+        let mut pos = [0.0, 0.0, 0.0, 1.0];
+        let n = a.vertex.size as usize;
+        read_components(f.vertex, &a.vertex, i, n, false, &mut pos[..n]);
+        let pos = Vec4::from_array(pos);
         let mut attrs = VertexAttribs {
             position: pos,
             normal: current.normal,
@@ -355,9 +379,9 @@ fn element_attribs(
             if !fits(&a.normal, b) {
                 return None;
             }
-            attrs.normal = Vec3::from_array(std::array::from_fn(|k| {
-                read_component(b, &a.normal, i, k, true)
-            }));
+            let mut n = [0.0; 3];
+            read_components(b, &a.normal, i, 3, true, &mut n);
+            attrs.normal = Vec3::from_array(n);
         }
         if let Some(b) = f.color {
             if !fits(&a.color, b) {

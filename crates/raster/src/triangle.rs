@@ -323,21 +323,22 @@ pub struct TriangleSetup {
     zplane: [f32; 3],
     /// Planes of 1/w and of each varying premultiplied by 1/w (perspective_coef), f32.
     wplane: [f32; 3],
+    /// With `flat`: the first vertex's varyings as constant planes (v, 0, 0).
     vplanes: [[f32; 3]; MAX_VARYINGS],
     fb_height: i32,
-    /// The first vertex's varyings (used as they are when `flat`).
-    var0: [f32; MAX_VARYINGS],
     nv: usize,
 }
 
 impl TriangleSetup {
-    /// Sets up a triangle given in window coordinates on a framebuffer of `fb_height` rows.
-    /// None when it snaps to zero area or its coordinates are not finite / out of range.
+    /// Sets up a triangle given in window coordinates on a framebuffer of `fb_height` rows
+    /// (`flat`: see [`TriangleSetup::from_parts`]). None when it snaps to zero area, covers
+    /// no pixel centre, or its coordinates are not finite / out of range.
     pub fn new(
         w: [&WindowVertex; 3],
         front_ccw: bool,
         nv: usize,
         fb_height: usize,
+        flat: bool,
     ) -> Option<TriangleSetup> {
         Self::from_parts(
             [w[0].pos(), w[1].pos(), w[2].pos()],
@@ -345,7 +346,7 @@ impl TriangleSetup {
             front_ccw,
             nv,
             fb_height,
-            false,
+            flat,
         )
     }
 
@@ -372,6 +373,12 @@ impl TriangleSetup {
             }
         }
         let (coverage, ccw) = Coverage::of_polygon::<3>(&xs, &ys)?;
+        let b = coverage.bbox;
+        if b.0 > b.2 || b.1 > b.3 {
+            // No pixel centre inside the bounding box: nothing to rasterize (most of the
+            // triangles of a mesh finer than the pixel grid).
+            return None;
+        }
         let nv = nv.min(MAX_VARYINGS);
         // lp_setup_tri.c hands clockwise triangles to the set-up code as (v1, v0, v2).
         let (o, ov) = if ccw {
@@ -383,7 +390,11 @@ impl TriangleSetup {
         let zplane = g.plane([o[0].z, o[1].z, o[2].z]);
         let wplane = g.plane([o[0].inv_w, o[1].inv_w, o[2].inv_w]);
         let mut vplanes = [[0.0f32; 3]; MAX_VARYINGS];
-        if !flat {
+        if flat {
+            for (p, &v) in vplanes.iter_mut().zip(var[0].iter()).take(nv) {
+                *p = [v, 0.0, 0.0];
+            }
+        } else {
             for (k, p) in vplanes.iter_mut().enumerate().take(nv) {
                 *p = g.plane([
                     ov[0][k] * o[0].inv_w,
@@ -400,7 +411,6 @@ impl TriangleSetup {
             wplane,
             vplanes,
             fb_height: fb_height as i32,
-            var0: *var[0],
             nv,
         })
     }
@@ -423,7 +433,9 @@ impl TriangleSetup {
     #[inline]
     pub fn varyings_at(&self, x: i32, y: i32, out: &mut [f32; MAX_VARYINGS]) {
         if self.flat {
-            out[..self.nv].copy_from_slice(&self.var0[..self.nv]);
+            for (o, p) in out.iter_mut().zip(&self.vplanes).take(self.nv) {
+                *o = p[0];
+            }
             return;
         }
         let (xf, yf) = (x as f32, (self.fb_height - 1 - y) as f32);
@@ -432,6 +444,11 @@ impl TriangleSetup {
         for (o, p) in out.iter_mut().zip(&self.vplanes).take(self.nv) {
             *o = ev(p) * oow;
         }
+    }
+
+    /// The constant varyings of a flat triangle.
+    fn flat_values(&self) -> [f32; MAX_VARYINGS] {
+        self.vplanes.map(|p| p[0])
     }
 
     /// Number of interpolated varyings.
@@ -508,7 +525,7 @@ pub fn rasterize_triangle(
     let plain = is_plain(t, ops);
     match sh.color_sum(front) {
         Some(cs) if setup.flat => {
-            let c = color_sum_of(&setup.var0, cs);
+            let c = color_sum_of(&setup.flat_values(), cs);
             if plain {
                 plain_spans(t, ops, setup, rect, &mut FlatLanes(c));
             } else {
@@ -544,9 +561,8 @@ pub fn rasterize_triangle(
             }
         }
         _ if setup.flat => {
-            shade_spans(t, ops, setup, rect, |_, _| {
-                sh.shade(front, &setup.var0[..nv])
-            });
+            let flat = setup.flat_values();
+            shade_spans(t, ops, setup, rect, |_, _| sh.shade(front, &flat[..nv]));
         }
         _ => {
             let mut pl = PlaneSet::<MAX_VARYINGS>::new(setup, std::array::from_fn(|k| k));
@@ -1269,10 +1285,15 @@ fn for_each_setup(
     }
     let nv = st.num_varyings.min(MAX_VARYINGS);
     let emit = |w: [WindowVertex; 3], f: &mut dyn FnMut(TriangleSetup)| {
-        if let Some(mut s) = TriangleSetup::new([&w[0], &w[1], &w[2]], st.front_ccw, nv, fb_height)
-        {
+        let s = TriangleSetup::new(
+            [&w[0], &w[1], &w[2]],
+            st.front_ccw,
+            nv,
+            fb_height,
+            st.flat_shading,
+        );
+        if let Some(s) = s {
             if !is_culled(st.cull, s.front_facing) {
-                s.flat = st.flat_shading;
                 f(s);
             }
         }
@@ -1402,9 +1423,9 @@ pub fn draw_triangle_edges(
         let mode = st.polygon_mode[if front { 0 } else { 1 }];
         match mode {
             PolygonMode::Fill => {
-                if let Some(mut s) = TriangleSetup::new(tri, st.front_ccw, nv, height) {
+                let s = TriangleSetup::new(tri, st.front_ccw, nv, height, st.flat_shading);
+                if let Some(s) = s {
                     if !is_culled(st.cull, s.front_facing) {
-                        s.flat = st.flat_shading;
                         rasterize_triangle(&mut fb.target(), &ops, &s, sh, region);
                     }
                 }
@@ -1573,7 +1594,7 @@ mod tests {
         let a = wv(3.25, 4.5, 1.0, 0.0);
         let b = wv(60.5, 10.0, 0.4, 1.0);
         let c = wv(20.0, 61.75, 1.7, 0.3);
-        let s = TriangleSetup::new([&a, &b, &c], true, 1, 64).unwrap();
+        let s = TriangleSetup::new([&a, &b, &c], true, 1, 64, false).unwrap();
         let mut p = [0.0; MAX_VARYINGS];
         let mut q = [0.0f32; 1];
         let mut n = 0;
@@ -1839,8 +1860,7 @@ mod tests {
                 assert_eq!(x.flat, y.flat);
                 assert_eq!(x.zplane.map(f32::to_bits), y.zplane.map(f32::to_bits));
                 assert_eq!(x.wplane.map(f32::to_bits), y.wplane.map(f32::to_bits));
-                assert_eq!(x.var0.map(f32::to_bits), y.var0.map(f32::to_bits));
-                if !flat {
+                {
                     assert_eq!(x.vplanes, y.vplanes);
                 }
             }
