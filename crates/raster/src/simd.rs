@@ -35,20 +35,14 @@ fn plane(p: &[f32; 3], xf: __m256, yf: __m256) -> __m256 {
 }
 
 /// `rne(clamp01(v)·scale)`, NaN → 0, for scale ≤ 2^24 (triangle::unorm_lane per lane).
+/// cvtps2dq rounds half to even in the default MXCSR rounding mode, which Rust code never
+/// changes; the product is below 2^31, so the conversion is exact.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 fn unorm(v: __m256, scale: f32) -> __m256i {
-    const TWO_23: f32 = 8_388_608.0;
     // maxps returns its second operand when either is NaN: NaN → 0.
     let c = _mm256_min_ps(_mm256_max_ps(v, _mm256_setzero_ps()), _mm256_set1_ps(1.0));
-    let x = _mm256_mul_ps(c, _mm256_set1_ps(scale));
-    let big = _mm256_cmp_ps::<_CMP_GE_OQ>(x, _mm256_set1_ps(TWO_23));
-    let t = _mm256_blendv_ps(_mm256_add_ps(x, _mm256_set1_ps(TWO_23)), x, big);
-    let i = _mm256_sub_epi32(_mm256_castps_si256(t), _mm256_set1_epi32(0x4B00_0000));
-    _mm256_add_epi32(
-        i,
-        _mm256_and_si256(_mm256_castps_si256(big), _mm256_set1_epi32(0x80_0000)),
-    )
+    _mm256_cvtps_epi32(_mm256_mul_ps(c, _mm256_set1_ps(scale)))
 }
 
 /// The lanes where `pass(z, stored)` holds (values below 2^31: signed compares).
@@ -68,45 +62,36 @@ fn depth_pass(func: CompareFunc, z: __m256i, d: __m256i) -> __m256i {
     }
 }
 
-/// One group of eight pixels starting at pixel `x` of y-down row `yd`; the pixels in
-/// `live_x` (inclusive) are covered. `depth`: the stored values with the test function,
-/// the depth scale (2^bits − 1, bits ≤ 24) and whether passing fragments write depth.
-#[allow(clippy::too_many_arguments)]
+/// Depth state of a group: the test function, the depth scale (2^bits − 1, bits ≤ 24)
+/// and whether passing fragments write depth.
+pub(crate) type DepthState = (CompareFunc, f32, bool);
+
+/// The fragment work of one group, lanes at pixels `xi` of y-down rows `yf`, `live` the
+/// covered lanes, `stored` the depth values there (None: no depth buffer). None when no lane
+/// passes; else the passing lanes, the depth values to store and the packed colours.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-pub(crate) fn plain_group(
-    c: &mut [[u8; 4]; 8],
-    depth: Option<(&mut [u32; 8], CompareFunc, f32, bool)>,
-    live_x: (i32, i32),
-    x: i32,
-    yd: f32,
+fn shade_group(
+    xi: __m256i,
+    yf: __m256,
+    mut live: __m256i,
+    stored: Option<(__m256i, DepthState)>,
     zplane: &[f32; 3],
     colors: &Colors<'_>,
-) {
-    let lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    let xi = _mm256_add_epi32(_mm256_set1_epi32(x), lane);
+) -> Option<(__m256i, Option<__m256i>, __m256i)> {
     let xf = _mm256_cvtepi32_ps(xi);
-    let yf = _mm256_set1_ps(yd);
-    let mut live = _mm256_and_si256(
-        _mm256_cmpgt_epi32(xi, _mm256_set1_epi32(live_x.0 - 1)),
-        _mm256_cmpgt_epi32(_mm256_set1_epi32(live_x.1.saturating_add(1)), xi),
-    );
-    if let Some((d, func, scale, write)) = depth {
+    let mut new_depth = None;
+    if let Some((stored, (func, scale, write))) = stored {
         let z = unorm(plane(zplane, xf, yf), scale);
-        let dp = d.as_mut_ptr() as *mut __m256i;
-        // SAFETY: `d` is 8 u32 = 32 bytes; loadu/storeu have no alignment requirement.
-        let stored = unsafe { _mm256_loadu_si256(dp) };
         live = _mm256_and_si256(live, depth_pass(func, z, stored));
         if _mm256_testz_si256(live, live) != 0 {
-            return;
+            return None;
         }
         if write {
-            let nd = _mm256_blendv_epi8(stored, z, live);
-            // SAFETY: as the load above.
-            unsafe { _mm256_storeu_si256(dp, nd) };
+            new_depth = Some(_mm256_blendv_epi8(stored, z, live));
         }
     } else if _mm256_testz_si256(live, live) != 0 {
-        return;
+        return None;
     }
     let px = match colors {
         Colors::Flat(v) => _mm256_set1_epi32(*v as i32),
@@ -132,9 +117,161 @@ pub(crate) fn plain_group(
             )
         }
     };
+    Some((live, new_depth, px))
+}
+
+/// Lanes whose x (`xi`) lies in `lo..=hi` (per lane).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn in_range(xi: __m256i, lo: __m256i, hi: __m256i) -> __m256i {
+    let one = _mm256_set1_epi32(1);
+    _mm256_and_si256(
+        _mm256_cmpgt_epi32(xi, _mm256_sub_epi32(lo, one)),
+        _mm256_cmpgt_epi32(_mm256_add_epi32(hi, one), xi),
+    )
+}
+
+/// One group of eight pixels starting at pixel `x` of y-down row `yd`; the pixels in
+/// `live_x` (inclusive) are covered.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn plain_group(
+    c: &mut [[u8; 4]; 8],
+    depth: Option<(&mut [u32; 8], DepthState)>,
+    live_x: (i32, i32),
+    x: i32,
+    yd: f32,
+    zplane: &[f32; 3],
+    colors: &Colors<'_>,
+) {
+    let lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    let xi = _mm256_add_epi32(_mm256_set1_epi32(x), lane);
+    let live = in_range(
+        xi,
+        _mm256_set1_epi32(live_x.0),
+        _mm256_set1_epi32(live_x.1.min(i32::MAX - 1)),
+    );
+    let (dp, stored) = match depth {
+        Some((d, ds)) => {
+            let dp = d.as_mut_ptr() as *mut __m256i;
+            // SAFETY: `d` is 8 u32 = 32 bytes; loadu/storeu have no alignment requirement.
+            (Some(dp), Some((unsafe { _mm256_loadu_si256(dp) }, ds)))
+        }
+        None => (None, None),
+    };
+    let yf = _mm256_set1_ps(yd);
+    let Some((live, nd, px)) = shade_group(xi, yf, live, stored, zplane, colors) else {
+        return;
+    };
+    if let (Some(dp), Some(nd)) = (dp, nd) {
+        // SAFETY: as the load above.
+        unsafe { _mm256_storeu_si256(dp, nd) };
+    }
     let cp = c.as_mut_ptr() as *mut __m256i;
     // SAFETY: `c` is 8 × 4 bytes = 32 bytes; loadu/storeu have no alignment requirement.
     let old = unsafe { _mm256_loadu_si256(cp) };
     // SAFETY: as the load above.
     unsafe { _mm256_storeu_si256(cp, _mm256_blendv_epi8(old, px, live)) };
+}
+
+/// Four pixels starting at pixel `x` of two consecutive rows (lanes 0–3: `c0`/`d0` on y-down
+/// row `yd0` with covered pixels `live0`; lanes 4–7: the row below in GL terms, `c1`/`d1`,
+/// `yd1`, `live1`), for narrow triangles.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn plain_pair(
+    c: [&mut [[u8; 4]; 4]; 2],
+    depth: Option<([&mut [u32; 4]; 2], DepthState)>,
+    live: [(i32, i32); 2],
+    x: i32,
+    yd: [f32; 2],
+    zplane: &[f32; 3],
+    colors: &Colors<'_>,
+) {
+    let lane = _mm256_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3);
+    let xi = _mm256_add_epi32(_mm256_set1_epi32(x), lane);
+    let two = |a: i32, b: i32| _mm256_setr_epi32(a, a, a, a, b, b, b, b);
+    let live = in_range(
+        xi,
+        two(live[0].0, live[1].0),
+        two(live[0].1.min(i32::MAX - 1), live[1].1.min(i32::MAX - 1)),
+    );
+    let yf = _mm256_setr_ps(yd[0], yd[0], yd[0], yd[0], yd[1], yd[1], yd[1], yd[1]);
+    let (dp, stored) = match depth {
+        Some(([d0, d1], ds)) => {
+            let (p0, p1) = (
+                d0.as_mut_ptr() as *mut __m128i,
+                d1.as_mut_ptr() as *mut __m128i,
+            );
+            // SAFETY: each of `d0`, `d1` is 4 u32 = 16 bytes; unaligned loads.
+            let v = unsafe { _mm256_set_m128i(_mm_loadu_si128(p1), _mm_loadu_si128(p0)) };
+            (Some((p0, p1)), Some((v, ds)))
+        }
+        None => (None, None),
+    };
+    let Some((live, nd, px)) = shade_group(xi, yf, live, stored, zplane, colors) else {
+        return;
+    };
+    if let (Some((p0, p1)), Some(nd)) = (dp, nd) {
+        // SAFETY: as the loads above.
+        unsafe {
+            _mm_storeu_si128(p0, _mm256_castsi256_si128(nd));
+            _mm_storeu_si128(p1, _mm256_extracti128_si256::<1>(nd));
+        }
+    }
+    let [c0, c1] = c;
+    let (q0, q1) = (
+        c0.as_mut_ptr() as *mut __m128i,
+        c1.as_mut_ptr() as *mut __m128i,
+    );
+    // SAFETY: each of `c0`, `c1` is 4 × 4 bytes = 16 bytes; unaligned loads and stores.
+    unsafe {
+        let old = _mm256_set_m128i(_mm_loadu_si128(q1), _mm_loadu_si128(q0));
+        let v = _mm256_blendv_epi8(old, px, live);
+        _mm_storeu_si128(q0, _mm256_castsi256_si128(v));
+        _mm_storeu_si128(q1, _mm256_extracti128_si256::<1>(v));
+    }
+}
+
+/// The covered span of each row `y0..y1` of eight pixel centres from `x0`: lane l of edge k
+/// has the value `row[k] + l·step[k]`, growing by `row_step[k]` per row (all known to fit
+/// in i32); `f(y, lo, hi)` for each non-empty row, `width_mask` limiting the lanes.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn mask_rows<const N: usize>(
+    row: [i32; N],
+    step: [i32; N],
+    row_step: [i32; N],
+    width_mask: u32,
+    (x0, y0, y1): (i32, i32, i32),
+    f: &mut impl FnMut(i32, i32, i32),
+) {
+    let lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    let mut e: [__m256i; N] = std::array::from_fn(|k| {
+        _mm256_add_epi32(
+            _mm256_set1_epi32(row[k]),
+            _mm256_mullo_epi32(_mm256_set1_epi32(step[k]), lane),
+        )
+    });
+    let de: [__m256i; N] = std::array::from_fn(|k| _mm256_set1_epi32(row_step[k]));
+    let neg = _mm256_set1_epi32(-1);
+    for y in y0..y1 {
+        let mut all = _mm256_cmpgt_epi32(e[0], neg);
+        for ek in &e[1..] {
+            all = _mm256_and_si256(all, _mm256_cmpgt_epi32(*ek, neg));
+        }
+        let m = width_mask & _mm256_movemask_ps(_mm256_castsi256_ps(all)) as u32;
+        if m != 0 {
+            f(
+                y,
+                x0 + m.trailing_zeros() as i32,
+                x0 + 31 - m.leading_zeros() as i32,
+            );
+        }
+        for (ek, dk) in e.iter_mut().zip(&de) {
+            *ek = _mm256_add_epi32(*ek, *dk);
+        }
+    }
 }

@@ -165,7 +165,7 @@ impl Coverage {
     /// solve each row's span bounds exactly, stepping the quotient and remainder of
     /// `E(x0, y) / (a·256)` from row to row (one division per edge, not one per row).
     #[inline]
-    pub fn for_each_span(&self, rect: (i32, i32, i32, i32), f: impl FnMut(i32, i32, i32)) {
+    pub fn for_each_span(&self, rect: (i32, i32, i32, i32), mut f: impl FnMut(i32, i32, i32)) {
         let x0 = rect.0.max(self.bbox.0);
         let y0 = rect.1.max(self.bbox.1);
         let x1 = rect.2.min(self.bbox.2.saturating_add(1));
@@ -174,12 +174,55 @@ impl Coverage {
             return;
         }
         let r = (x0, y0, x1, y1);
+        // (Tiny regions are cheaper to scan pixel by pixel.)
+        #[cfg(simd_kernel)]
+        if x1 - x0 <= 8 && (x1 - x0) * (y1 - y0) >= 6 {
+            let done = match self.num_edges {
+                3 => self.mask_spans::<3>(r, &mut f),
+                _ => self.mask_spans::<4>(r, &mut f),
+            };
+            if done {
+                return;
+            }
+        }
         match (self.num_edges, x1 - x0 <= SCAN_MAX_WIDTH) {
             (3, true) => self.scan_spans::<3>(r, f),
             (3, false) => self.solve_spans::<3>(r, f),
             (_, true) => self.scan_spans::<4>(r, f),
             (_, false) => self.solve_spans::<4>(r, f),
         }
+    }
+
+    /// Per-pixel edge tests of a region at most eight pixels wide, eight lanes at a time,
+    /// when every edge value over it fits in i32 (false, nothing done, otherwise): each row's
+    /// covered pixels as a bit mask (first to last covered pixel: the polygon is convex).
+    #[cfg(simd_kernel)]
+    #[inline(always)]
+    fn mask_spans<const N: usize>(
+        &self,
+        (x0, y0, x1, y1): (i32, i32, i32, i32),
+        f: &mut impl FnMut(i32, i32, i32),
+    ) -> bool {
+        const LIMIT: i64 = 1 << 30;
+        let (w, h) = ((x1 - x0) as i64, (y1 - y0) as i64);
+        let mut row = [0i32; N];
+        let mut step = [0i32; N];
+        let mut row_step = [0i32; N];
+        for k in 0..N {
+            let e = self.edges[k];
+            let e0 = e.eval(x0 as i64 * FIXED_ONE, y0 as i64 * FIXED_ONE);
+            // |E| over the region ≤ |E(x0, y0)| + |a|·256·w + |b|·256·h.
+            if e0.abs() + (e.a.abs() * w + e.b.abs() * h) * FIXED_ONE >= LIMIT {
+                return false;
+            }
+            row[k] = e0 as i32;
+            step[k] = (e.a * FIXED_ONE) as i32;
+            row_step[k] = (e.b * FIXED_ONE) as i32;
+        }
+        let width_mask = 0xFFu32 >> (8 - (x1 - x0)) as u32;
+        // SAFETY: cfg(simd_kernel) is set only when the build enables AVX2 and FMA.
+        unsafe { crate::simd::mask_rows(row, step, row_step, width_mask, (x0, y0, y1), f) };
+        true
     }
 
     /// Per-pixel edge tests over a narrow, non-empty region (the covered pixels of a row of
@@ -360,24 +403,48 @@ impl TriangleSetup {
         fb_height: usize,
         flat: bool,
     ) -> Option<TriangleSetup> {
-        let mut xs = [0i64; 3];
-        let mut ys = [0i64; 3];
-        for k in 0..3 {
-            xs[k] = snap(w[k].x)?;
-            // llvmpipe snaps gallium's y-down coordinate; flip the fixed-point value so that
-            // sample row j_d maps to GL row H−1−j_d (identical to snapping y up whenever both
-            // floats are exact, which mesa-behaviour.md §4.2's model assumes).
-            ys[k] = (fb_height as i64 - 1) * FIXED_ONE - snap(w[k].y_down)?;
-            if !w[k].z.is_finite() || !w[k].inv_w.is_finite() {
-                return None;
-            }
-        }
+        let f = [
+            fixed_position(&w[0], fb_height)?,
+            fixed_position(&w[1], fb_height)?,
+            fixed_position(&w[2], fb_height)?,
+        ];
+        Self::from_fixed(f, w, var, front_ccw, nv, fb_height, flat)
+    }
+
+    /// [`TriangleSetup::from_parts`] with the vertices' snapped positions
+    /// ([`fixed_position`]) already computed.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub fn from_fixed(
+        f: [[i64; 2]; 3],
+        w: [WindowPos; 3],
+        var: [&[f32; MAX_VARYINGS]; 3],
+        front_ccw: bool,
+        nv: usize,
+        fb_height: usize,
+        flat: bool,
+    ) -> Option<TriangleSetup> {
+        let xs = [f[0][0], f[1][0], f[2][0]];
+        let ys = [f[0][1], f[1][1], f[2][1]];
         let (coverage, ccw) = Coverage::of_polygon::<3>(&xs, &ys)?;
         let b = coverage.bbox;
         if b.0 > b.2 || b.1 > b.3 {
             // No pixel centre inside the bounding box: nothing to rasterize (most of the
             // triangles of a mesh finer than the pixel grid).
             return None;
+        }
+        if (b.2 - b.0 + 1) as i64 * (b.3 - b.1 + 1) as i64 <= 4 {
+            // A few candidate pixels: skip the planes when none of them is covered.
+            let covered = (b.1..=b.3).any(|y| {
+                (b.0..=b.2).any(|x| {
+                    coverage.edges[..3]
+                        .iter()
+                        .all(|e| e.eval(x as i64 * FIXED_ONE, y as i64 * FIXED_ONE) >= 0)
+                })
+            });
+            if !covered {
+                return None;
+            }
         }
         let nv = nv.min(MAX_VARYINGS);
         // lp_setup_tri.c hands clockwise triangles to the set-up code as (v1, v0, v2).
@@ -455,6 +522,22 @@ impl TriangleSetup {
     pub fn num_varyings(&self) -> usize {
         self.nv
     }
+}
+
+/// A vertex's snapped fixed-point position (x, y up) as triangle set-up uses it; None when a
+/// coordinate is not finite or out of range (the vertex's triangles are not drawn).
+#[inline]
+pub fn fixed_position(w: &WindowPos, fb_height: usize) -> Option<[i64; 2]> {
+    if !w.z.is_finite() || !w.inv_w.is_finite() {
+        return None;
+    }
+    // llvmpipe snaps gallium's y-down coordinate; flip the fixed-point value so that sample
+    // row j_d maps to GL row H−1−j_d (identical to snapping y up whenever both floats are
+    // exact, which mesa-behaviour.md §4.2's model assumes).
+    Some([
+        snap(w.x)?,
+        (fb_height as i64 - 1) * FIXED_ONE - snap(w.y_down)?,
+    ])
 }
 
 /// The per-triangle terms of llvmpipe's attribute planes (lp_state_setup.c init_args +
@@ -908,10 +991,11 @@ fn plain_spans_with(
     shade: &mut impl LaneShader,
 ) {
     #[cfg(simd_kernel)]
-    let (func, bits) = (
-        ops.depth_func.unwrap_or(CompareFunc::Always),
-        ops.depth_bits,
-    );
+    if let (Some(colors), true, true) =
+        (shade.simd_colors(), ops.depth_bits <= 24, t.width >= LANES)
+    {
+        return simd_spans(t, ops, setup, rect, &colors);
+    }
     let zplane = setup.zplane;
     let h = setup.fb_height;
     let width = t.width;
@@ -956,24 +1040,6 @@ fn plain_spans_with(
         // Groups of the row in place; the last may start left of its first pixel so that it
         // stays inside the row (its earlier pixels are not live).
         let mut x = lo;
-        #[cfg(simd_kernel)]
-        if let (Some(colors), true) = (shade.simd_colors(), bits <= 24) {
-            let scale = ((1u32 << bits) - 1) as f32;
-            while x <= hi {
-                let start = (x as usize).min(width - LANES);
-                let c: &mut [[u8; 4]; LANES] =
-                    (&mut crow[start..start + LANES]).try_into().expect("group");
-                let d = drow.as_deref_mut().map(|d| {
-                    let d = <&mut [u32; LANES]>::try_from(&mut d[start..start + LANES]);
-                    (d.expect("group"), func, scale, ops.depth_write)
-                });
-                let xs = start as i32;
-                // SAFETY: cfg(simd_kernel) is set only when the build enables AVX2 and FMA.
-                unsafe { crate::simd::plain_group(c, d, (x, hi), xs, yd, &zplane, &colors) };
-                x = xs + LANES as i32;
-            }
-            return;
-        }
         while x <= hi {
             let start = (x as usize).min(width - LANES);
             let c: &mut [[u8; 4]; LANES] =
@@ -996,6 +1062,91 @@ fn plain_spans_with(
             x = start as i32 + LANES as i32;
         }
     });
+}
+
+/// [`plain_spans`] with the vector kernel (crate::simd): rows in groups of eight pixels on a
+/// fixed grid of the row (so that a group's loads meet an earlier group's stores at the same
+/// address), and triangles at most four pixels wide two rows at a time.
+#[cfg(simd_kernel)]
+fn simd_spans(
+    t: &mut Target,
+    ops: &FragmentOps,
+    setup: &TriangleSetup,
+    rect: (i32, i32, i32, i32),
+    colors: &crate::simd::Colors<'_>,
+) {
+    let ds: crate::simd::DepthState = (
+        ops.depth_func.unwrap_or(CompareFunc::Always),
+        ((1u32 << ops.depth_bits) - 1) as f32,
+        ops.depth_write,
+    );
+    let zplane = setup.zplane;
+    let h = setup.fb_height;
+    let (width, row0) = (t.width, t.row0);
+    let ColorRows::Rgba8(color) = &mut t.color else {
+        return;
+    };
+    let mut depth = t.depth.as_deref_mut();
+    // One row's span in groups of eight.
+    let row = |color: &mut [[u8; 4]], depth: Option<&mut [u32]>, y: i32, lo: i32, hi: i32| {
+        let base = (y as usize - row0) * width;
+        let crow = &mut color[base..base + width];
+        let mut drow = depth.map(|d| &mut d[base..base + width]);
+        let yd = (h - 1 - y) as f32;
+        let mut x = lo;
+        while x <= hi {
+            let start = (x as usize & !(LANES - 1)).min(width - LANES);
+            let c: &mut [[u8; 4]; LANES] =
+                (&mut crow[start..start + LANES]).try_into().expect("group");
+            let d = drow.as_deref_mut().map(|d| {
+                let d = <&mut [u32; LANES]>::try_from(&mut d[start..start + LANES]);
+                (d.expect("group"), ds)
+            });
+            let xs = start as i32;
+            // SAFETY: cfg(simd_kernel) is set only when the build enables AVX2 and FMA.
+            unsafe { crate::simd::plain_group(c, d, (x, hi), xs, yd, &zplane, colors) };
+            x = xs + LANES as i32;
+        }
+    };
+    let x0 = rect.0.max(setup.coverage.bbox.0);
+    let x1 = rect.2.min(setup.coverage.bbox.2.saturating_add(1)) - 1;
+    if x1 - x0 >= 4 {
+        setup.coverage.for_each_span(rect, |y, lo, hi| {
+            row(color, depth.as_deref_mut(), y, lo, hi)
+        });
+        return;
+    }
+    // Narrow: consecutive rows in pairs of four-pixel windows starting at `s`.
+    let s = (x0.max(0) as usize).min(width - 4);
+    let mut pending: Option<(i32, i32, i32)> = None;
+    setup.coverage.for_each_span(rect, |y, lo, hi| {
+        let Some((py, plo, phi)) = pending.take() else {
+            pending = Some((y, lo, hi));
+            return;
+        };
+        if y != py + 1 {
+            row(color, depth.as_deref_mut(), py, plo, phi);
+            pending = Some((y, lo, hi));
+            return;
+        }
+        let b0 = (py as usize - row0) * width;
+        let (r0, r1) = color[b0..b0 + 2 * width].split_at_mut(width);
+        let c0: &mut [[u8; 4]; 4] = (&mut r0[s..s + 4]).try_into().expect("window");
+        let c1: &mut [[u8; 4]; 4] = (&mut r1[s..s + 4]).try_into().expect("window");
+        let d = depth.as_deref_mut().map(|d| {
+            let (d0, d1) = d[b0..b0 + 2 * width].split_at_mut(width);
+            let d0: &mut [u32; 4] = (&mut d0[s..s + 4]).try_into().expect("window");
+            let d1: &mut [u32; 4] = (&mut d1[s..s + 4]).try_into().expect("window");
+            ([d0, d1], ds)
+        });
+        let yd = [(h - 1 - py) as f32, (h - 1 - y) as f32];
+        let live = [(plo, phi), (lo, hi)];
+        // SAFETY: cfg(simd_kernel) is set only when the build enables AVX2 and FMA.
+        unsafe { crate::simd::plain_pair([c0, c1], d, live, s as i32, yd, &zplane, colors) };
+    });
+    if let Some((py, plo, phi)) = pending {
+        row(color, depth, py, plo, phi);
+    }
 }
 
 /// Below this many bounding-box pixels a batch is rasterized on the calling thread alone.
@@ -1227,6 +1378,8 @@ pub fn setup_triangles(
 pub struct PreparedVertex {
     pub inside: bool,
     pub pos: WindowPos,
+    /// [`fixed_position`] of `pos`.
+    pub fixed: Option<[i64; 2]>,
 }
 
 /// Prepares `verts` for [`setup_triangles_prepared`] (appends to `out`).
@@ -1237,9 +1390,13 @@ pub fn prepare_vertices(
     out: &mut Vec<PreparedVertex>,
 ) {
     let xform = st.viewport_xform(fb_height);
-    out.extend(verts.iter().map(|v| PreparedVertex {
-        inside: clip_mask(&v.clip) == 0,
-        pos: window_position(v, &xform, true),
+    out.extend(verts.iter().map(|v| {
+        let pos = window_position(v, &xform, true);
+        PreparedVertex {
+            inside: clip_mask(&v.clip) == 0,
+            pos,
+            fixed: fixed_position(&pos, fb_height),
+        }
     }));
 }
 
@@ -1260,9 +1417,12 @@ pub fn setup_triangles_prepared(
     }
     if p.iter().all(|p| p.inside) {
         let nv = st.num_varyings.min(MAX_VARYINGS);
+        let (Some(f0), Some(f1), Some(f2)) = (p[0].fixed, p[1].fixed, p[2].fixed) else {
+            return;
+        };
         let pos = [p[0].pos, p[1].pos, p[2].pos];
-        if let Some(s) =
-            TriangleSetup::from_parts(pos, var, st.front_ccw, nv, fb_height, st.flat_shading)
+        let (fr, flat) = (st.front_ccw, st.flat_shading);
+        if let Some(s) = TriangleSetup::from_fixed([f0, f1, f2], pos, var, fr, nv, fb_height, flat)
         {
             if !is_culled(st.cull, s.front_facing) {
                 out.push(s);
@@ -1878,21 +2038,24 @@ mod tests {
             seed ^= seed << 5;
             (seed % 100_000) as f32 / 100_000.0
         };
-        let tris: Vec<[Vertex; 3]> = (0..300)
-            .map(|_| {
+        // Large triangles, and narrow ones (a few pixels: the vector kernel's row pairs).
+        let tris: Vec<[Vertex; 3]> = (0..600)
+            .map(|t| {
+                let (cx, cy) = (rnd() * 2.2 - 1.1, rnd() * 2.2 - 1.1);
+                let size = if t % 2 == 0 { 1.2 } else { 0.06 };
                 std::array::from_fn(|_| {
                     let w = 0.5 + 2.0 * rnd();
                     let mut var = [0.0; MAX_VARYINGS];
                     for a in var.iter_mut().take(7) {
                         *a = rnd() * 1.4 - 0.2;
                     }
+                    let (x, y) = if size > 1.0 {
+                        (rnd() * 2.4 - 1.2, rnd() * 2.4 - 1.2)
+                    } else {
+                        (cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size * 4.0)
+                    };
                     Vertex {
-                        clip: [
-                            (rnd() * 2.4 - 1.2) * w,
-                            (rnd() * 2.4 - 1.2) * w,
-                            (rnd() * 2.0 - 1.0) * w,
-                            w,
-                        ],
+                        clip: [x * w, y * w, (rnd() * 2.0 - 1.0) * w, w],
                         var,
                     }
                 })
