@@ -551,10 +551,13 @@ impl RasterQueue {
     /// Sets up one triangle (clipping it when needed), appending to `out`.
     fn set_up_piece(&self, (idx, pv): ([usize; 3], usize), out: &mut Vec<TriangleSetup>) {
         let v = &self.verts;
-        if !idx.iter().all(|&i| finite(&v[i])) {
+        let p = idx.map(|i| &self.prepared[i]);
+        // Triangles inside the view volume need no finiteness check here: a non-finite
+        // coordinate leaves the prepared vertex without a snapped position, and set-up
+        // drops the triangle.
+        if !p.iter().all(|p| p.inside) && !idx.iter().all(|&i| finite(&v[i])) {
             return;
         }
-        let p = idx.map(|i| &self.prepared[i]);
         let flat = self.st.flat_shading;
         let var = if flat {
             [&v[pv].var; 3]

@@ -1066,7 +1066,7 @@ fn plain_spans_with(
 
 /// [`plain_spans`] with the vector kernel (crate::simd): rows in groups of eight pixels on a
 /// fixed grid of the row (so that a group's loads meet an earlier group's stores at the same
-/// address), and triangles at most four pixels wide two rows at a time.
+/// address), and pairs of short spans of consecutive rows two rows at a time.
 #[cfg(simd_kernel)]
 fn simd_spans(
     t: &mut Target,
@@ -1108,27 +1108,21 @@ fn simd_spans(
             x = xs + LANES as i32;
         }
     };
-    let x0 = rect.0.max(setup.coverage.bbox.0);
-    let x1 = rect.2.min(setup.coverage.bbox.2.saturating_add(1)) - 1;
-    if x1 - x0 >= 4 {
-        setup.coverage.for_each_span(rect, |y, lo, hi| {
-            row(color, depth.as_deref_mut(), y, lo, hi)
-        });
-        return;
-    }
-    // Narrow: consecutive rows in pairs of four-pixel windows starting at `s`.
-    let s = (x0.max(0) as usize).min(width - 4);
+    // Two consecutive rows whose spans fit in one four-pixel window go together; other
+    // spans row by row.
     let mut pending: Option<(i32, i32, i32)> = None;
     setup.coverage.for_each_span(rect, |y, lo, hi| {
         let Some((py, plo, phi)) = pending.take() else {
             pending = Some((y, lo, hi));
             return;
         };
-        if y != py + 1 {
+        if y != py + 1 || hi.max(phi) - lo.min(plo) >= 4 {
             row(color, depth.as_deref_mut(), py, plo, phi);
             pending = Some((y, lo, hi));
             return;
         }
+        // lo..=hi and plo..=phi lie in s..s+4 (rows are at least eight pixels wide here).
+        let s = (lo.min(plo) as usize).min(width - 4);
         let b0 = (py as usize - row0) * width;
         let (r0, r1) = color[b0..b0 + 2 * width].split_at_mut(width);
         let c0: &mut [[u8; 4]; 4] = (&mut r0[s..s + 4]).try_into().expect("window");

@@ -57,28 +57,26 @@ pub(crate) fn map_vertices<T: Sync>(
     f: impl Fn(&T) -> Option<Vertex> + Sync,
 ) -> bool {
     let start = out.len();
-    out.resize(start + src.len(), Vertex::default());
-    let dst = &mut out[start..];
-    let ok = if src.len() < PARALLEL_MIN_VERTICES || raster::triangle::raster_threads() < 2 {
-        dst.iter_mut()
-            .zip(src)
-            .all(|(o, x)| f(x).map(|v| *o = v).is_some())
-    } else {
-        use rayon::prelude::*;
-        raster::triangle::pool().install(|| {
-            dst.par_chunks_mut(VERTEX_CHUNK)
-                .zip(src.par_chunks(VERTEX_CHUNK))
-                .all(|(o, x)| {
-                    o.iter_mut()
-                        .zip(x)
-                        .all(|(o, x)| f(x).map(|v| *o = v).is_some())
-                })
+    let failed = std::sync::atomic::AtomicBool::new(false);
+    let g = |x: &T| {
+        f(x).unwrap_or_else(|| {
+            failed.store(true, std::sync::atomic::Ordering::Relaxed);
+            Vertex::default()
         })
     };
-    if !ok {
-        out.truncate(start);
+    // Results are written in place (no zero-filled buffer first).
+    if src.len() < PARALLEL_MIN_VERTICES || raster::triangle::raster_threads() < 2 {
+        out.extend(src.iter().map(g));
+    } else {
+        use rayon::prelude::*;
+        raster::triangle::pool()
+            .install(|| out.par_extend(src.par_iter().with_min_len(VERTEX_CHUNK).map(g)));
     }
-    ok
+    if failed.into_inner() {
+        out.truncate(start);
+        return false;
+    }
+    true
 }
 
 /// Per-vertex transform and lighting for one state (§2.11–2.14), specialised once per draw.
