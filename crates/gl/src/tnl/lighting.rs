@@ -109,20 +109,121 @@ impl LightingSetup {
     /// transformed normal `n` and the materials `mat` (front, back; colour material already
     /// applied). Colours are clamped to [0, 1] when GL_CLAMP_VERTEX_COLOR is on.
     pub fn light(&self, mat: &[Material; 2], eye: Vec3, n: Vec3) -> LitColors {
-        let (front, front_secondary) = self.light_face(&mat[0], eye, n, false);
-        let (back, back_secondary) = if self.two_side {
-            self.light_face(&mat[1], eye, n, true)
+        if self.two_side {
+            let [(front, front_secondary), (back, back_secondary)] =
+                self.light_faces::<2>(mat, eye, n);
+            LitColors {
+                front,
+                front_secondary,
+                back,
+                back_secondary,
+            }
         } else {
-            (front, front_secondary)
-        };
-        LitColors {
-            front,
-            front_secondary,
-            back,
-            back_secondary,
+            let (front, front_secondary) = self.light_face(&mat[0], eye, n, false);
+            LitColors {
+                front,
+                front_secondary,
+                back: front,
+                back_secondary: front_secondary,
+            }
         }
     }
 
+    /// The primary and secondary colours of the front face and (with `F = 2`) the back face,
+    /// lit with the negated normal and the back material, for two-sided lighting: the
+    /// per-light terms that do not depend on the face (direction, attenuation, spot factor,
+    /// half vector) are computed once for both. The same arithmetic per face as
+    /// [`LightingSetup::light_face`] (tested equal).
+    fn light_faces<const F: usize>(
+        &self,
+        mat: &[Material; 2],
+        eye: Vec3,
+        n: Vec3,
+    ) -> [(Vec4, Vec3); F] {
+        // Scene colour: e_m + a_lm * a_m (STATE_LIGHTMODEL_SCENECOLOR).
+        let mut pri: [Vec3; F] = std::array::from_fn(|f| {
+            mat[f].emission.truncate() + self.model_ambient * mat[f].ambient.truncate()
+        });
+        let mut sec = [Vec3::ZERO; F];
+        let eye_dir = if self.local_viewer {
+            normalize(eye)
+        } else {
+            Vec3::ZERO
+        };
+        for l in &self.lights {
+            let (vp, dist) = if l.positional {
+                let d = l.pos - eye;
+                let len2 = d.dot(d);
+                let rsq = 1.0 / len2.sqrt();
+                (d * rsq, 1.0 / rsq)
+            } else {
+                (l.pos, 0.0)
+            };
+            let mut att = 1.0f32;
+            if l.attenuated {
+                att = 1.0 / (l.kc + l.kl * dist + l.kq * (dist * dist));
+            }
+            if let Some((dir, cos_cutoff, exponent)) = l.spot {
+                // Strict cone test and |s|^e (mesa-behaviour.md §1.4.3; the spec says ≥).
+                let s = -vp.dot(dir);
+                att *= if s > cos_cutoff {
+                    pow(s.abs(), exponent)
+                } else {
+                    0.0
+                };
+            }
+            let half = || {
+                if self.local_viewer {
+                    normalize(vp - eye_dir)
+                } else if l.positional {
+                    normalize(vp + Vec3::Z)
+                } else {
+                    l.half
+                }
+            };
+            let mut h = None;
+            for f in 0..F {
+                let m = &mat[f];
+                let sign = if f == 1 { -1.0 } else { 1.0 };
+                let nl = sign * n.dot(vp);
+                let spec = if nl <= 0.0 {
+                    0.0
+                } else if self.shininess_zero {
+                    // Mesa's degenerate LIT (§1.4.1): 1, or (N·L)^(N·L) for attenuated lights
+                    // and spots.
+                    if l.attenuated || l.spot.is_some() {
+                        pow(nl, nl)
+                    } else {
+                        1.0
+                    }
+                } else {
+                    let h = *h.get_or_insert_with(half);
+                    let nh = (sign * n.dot(h)).max(0.0);
+                    pow(nh, m.shininess)
+                };
+                let diff = nl.max(0.0);
+                pri[f] += l.ambient * m.ambient.truncate() * att;
+                pri[f] += l.diffuse * m.diffuse.truncate() * (diff * att);
+                let s = l.specular * m.specular.truncate() * (spec * att);
+                if self.separate_specular {
+                    sec[f] += s;
+                } else {
+                    pri[f] += s;
+                }
+            }
+        }
+        std::array::from_fn(|f| {
+            let mut out = pri[f].extend(mat[f].diffuse.w);
+            let mut s = sec[f];
+            if self.clamp {
+                out = out.clamp(Vec4::ZERO, Vec4::ONE);
+                s = s.clamp(Vec3::ZERO, Vec3::ONE);
+            }
+            (out, s)
+        })
+    }
+
+    /// One face: the front, or the back (negated normal) with `back`.
     fn light_face(&self, m: &Material, eye: Vec3, n: Vec3, back: bool) -> (Vec4, Vec3) {
         let sign = if back { -1.0 } else { 1.0 };
         // Scene colour: e_m + a_lm * a_m (STATE_LIGHTMODEL_SCENECOLOR).
@@ -260,6 +361,66 @@ mod tests {
         let n = Vec3::new(0.6, 0.0, 0.8);
         let c = s.light(&m, Vec3::new(0.0, 0.0, -2.0), n);
         assert!((c.front.x - 0.8f32.powf(0.8)).abs() < 1e-5, "{:?}", c.front);
+    }
+
+    #[test]
+    fn two_sided_lighting_matches_each_face_lit_alone() {
+        // light_faces::<2> shares the per-light terms between the faces; the colours must be
+        // bit-identical to lighting each face on its own.
+        let mut seed = 0x1234_5678u32;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            (seed % 100_000) as f32 / 50_000.0 - 1.0
+        };
+        for case in 0..400 {
+            let mut v = || Vec3::new(rnd(), rnd(), rnd());
+            let (a, b, c, d, e) = (v(), v(), v(), v(), v());
+            let (s, mut m) = setup(|st| {
+                st.two_side = true;
+                st.local_viewer = case % 3 == 0;
+                st.separate_specular = case % 2 == 0;
+                for (k, l) in st.lights.iter_mut().enumerate().take(4) {
+                    l.enabled = true;
+                    l.position = if (case + k) % 2 == 0 {
+                        a.extend(1.0) + Vec4::new(k as f32, 0.0, 0.0, 0.0)
+                    } else {
+                        b.extend(0.0) + Vec4::new(0.0, k as f32 * 0.1, 0.3, 0.0)
+                    };
+                    if (case + k) % 3 == 0 {
+                        l.spot_cutoff = 40.0 + 10.0 * k as f32;
+                        l.spot_direction = c;
+                        l.spot_exponent = 3.0;
+                    }
+                    if (case + k) % 4 == 1 {
+                        l.linear_attenuation = 0.3;
+                        l.quadratic_attenuation = 0.1;
+                    }
+                    l.specular = Vec4::new(0.9, 0.7, 0.5, 1.0);
+                }
+                if case % 7 == 0 {
+                    st.material[0].shininess = 0.0;
+                    st.material[1].shininess = 0.0;
+                } else {
+                    st.material[0].shininess = 12.0;
+                    st.material[1].shininess = 40.0;
+                }
+            });
+            m[0].specular = Vec4::new(0.6, 0.6, 0.6, 1.0);
+            m[1].diffuse = Vec4::new(0.2, 0.9, 0.4, 0.5);
+            let [f, k] = s.light_faces::<2>(&m, d * 3.0, e);
+            let front = s.light_face(&m[0], d * 3.0, e, false);
+            let back = s.light_face(&m[1], d * 3.0, e, true);
+            let bits = |c: (Vec4, Vec3)| {
+                (
+                    c.0.to_array().map(f32::to_bits),
+                    c.1.to_array().map(f32::to_bits),
+                )
+            };
+            assert_eq!(bits(f), bits(front), "case {case}");
+            assert_eq!(bits(k), bits(back), "case {case}");
+        }
     }
 
     #[test]
