@@ -2032,11 +2032,12 @@ mod tests {
             seed ^= seed << 5;
             (seed % 100_000) as f32 / 100_000.0
         };
-        // Large triangles, and narrow ones (a few pixels: the vector kernel's row pairs).
-        let tris: Vec<[Vertex; 3]> = (0..600)
+        // Large triangles, narrow ones (a few pixels wide: the vector kernel's row pairs) and
+        // tiny ones (a pixel or two).
+        let tris: Vec<[Vertex; 3]> = (0..900)
             .map(|t| {
                 let (cx, cy) = (rnd() * 2.2 - 1.1, rnd() * 2.2 - 1.1);
-                let size = if t % 2 == 0 { 1.2 } else { 0.06 };
+                let (size, tall) = [(1.2, 1.0), (0.06, 4.0), (0.05, 1.0)][t % 3];
                 std::array::from_fn(|_| {
                     let w = 0.5 + 2.0 * rnd();
                     let mut var = [0.0; MAX_VARYINGS];
@@ -2046,7 +2047,7 @@ mod tests {
                     let (x, y) = if size > 1.0 {
                         (rnd() * 2.4 - 1.2, rnd() * 2.4 - 1.2)
                     } else {
-                        (cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size * 4.0)
+                        (cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size * tall)
                     };
                     Vertex {
                         clip: [x * w, y * w, (rnd() * 2.0 - 1.0) * w, w],
