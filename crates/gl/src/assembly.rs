@@ -548,8 +548,8 @@ pub(crate) struct RasterQueue {
 }
 
 impl RasterQueue {
-    /// Sets up one triangle (clipping it when needed), appending to `out`.
-    fn set_up_piece(&self, (idx, pv): ([usize; 3], usize), out: &mut Vec<TriangleSetup>) {
+    /// Sets up one triangle (clipping it when needed), handing each set-up to `f`.
+    fn set_up_piece(&self, (idx, pv): ([usize; 3], usize), f: &mut dyn FnMut(&TriangleSetup)) {
         let v = &self.verts;
         let p = idx.map(|i| &self.prepared[i]);
         // Triangles inside the view volume need no finiteness check here: a non-finite
@@ -567,11 +567,11 @@ impl RasterQueue {
         let (st, h) = (&self.st, self.height);
         if flat && !p.iter().all(|p| p.inside) {
             let c = flat_copy(&idx, pv, v);
-            raster::triangle::setup_triangles_prepared(st, h, [&c[0], &c[1], &c[2]], p, var, out);
+            raster::triangle::each_setup_prepared(st, h, [&c[0], &c[1], &c[2]], p, var, f);
         } else {
             // Unclipped triangles read only the prepared positions.
             let tri = idx.map(|i| &v[i]);
-            raster::triangle::setup_triangles_prepared(st, h, tri, p, var, out);
+            raster::triangle::each_setup_prepared(st, h, tri, p, var, f);
         }
     }
 
@@ -581,7 +581,7 @@ impl RasterQueue {
         if self.pieces.len() < FUSED_MIN_PIECES {
             let mut setups = Vec::with_capacity(self.pieces.len());
             for &piece in &self.pieces {
-                self.set_up_piece(piece, &mut setups);
+                self.set_up_piece(piece, &mut |t| setups.push(t.clone()));
             }
             raster::triangle::rasterize_triangles(fb, &self.st, shader, &setups);
             self.pieces.clear();
@@ -605,14 +605,9 @@ impl RasterQueue {
             ))
         };
         let pieces = &self.pieces;
-        raster::triangle::set_up_and_rasterize(
-            fb,
-            &self.st,
-            shader,
-            pieces.len(),
-            rows,
-            |i, out| self.set_up_piece(pieces[i], out),
-        );
+        raster::triangle::set_up_and_rasterize(fb, &self.st, shader, pieces.len(), rows, |i, f| {
+            self.set_up_piece(pieces[i], f)
+        });
         self.pieces.clear();
     }
 }

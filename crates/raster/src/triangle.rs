@@ -1266,8 +1266,8 @@ pub fn rasterize_triangles_on(
 
 /// Sets up and rasterizes `n` triangles in order, the set-up done by the rasterizing
 /// threads themselves: each thread owns bands of rows (as in [`rasterize_triangles`]), walks
-/// all triangles, and sets up (`set_up(i, out)`: appends the set-ups of triangle `i`, none
-/// when it is culled or clipped away) and rasterizes only those that reach its bands.
+/// all triangles, and sets up (`set_up(i, f)`: calls `f` with each set-up of triangle `i`,
+/// none when it is culled or clipped away) and rasterizes only those that reach its bands.
 /// `rows(i)`: a conservative range of GL rows (inclusive) that triangle `i` may cover, None
 /// when unknown. No set-up buffer is written: each set-up is rasterized while in cache.
 pub fn set_up_and_rasterize(
@@ -1276,7 +1276,7 @@ pub fn set_up_and_rasterize(
     sh: &dyn Shader,
     n: usize,
     rows: impl Fn(usize) -> Option<(i32, i32)> + Sync,
-    set_up: impl Fn(usize, &mut Vec<TriangleSetup>) + Sync,
+    set_up: impl Fn(usize, &mut dyn FnMut(&TriangleSetup)) + Sync,
 ) {
     let Some(region) = st.draw_region(fb) else {
         return;
@@ -1285,13 +1285,10 @@ pub fn set_up_and_rasterize(
     let threads = raster_threads();
     if threads < 2 || fb.height <= BAND_ROWS {
         let mut target = fb.target();
-        let mut tmp = Vec::new();
         for i in 0..n {
-            tmp.clear();
-            set_up(i, &mut tmp);
-            for t in &tmp {
-                rasterize_triangle(&mut target, &ops, t, sh, region);
-            }
+            set_up(i, &mut |t| {
+                rasterize_triangle(&mut target, &ops, t, sh, region)
+            });
         }
         return;
     }
@@ -1309,20 +1306,17 @@ pub fn set_up_and_rasterize(
         b1 - b0 + 1 >= threads || (b0..=b1).any(|b| b % threads == tid)
     };
     let run = |tid: usize, mut bands: Vec<Target>| {
-        let mut tmp = Vec::new();
         for i in 0..n {
             if let Some((y0, y1)) = rows(i) {
                 if !reaches(tid, y0, y1) {
                     continue;
                 }
             }
-            tmp.clear();
-            set_up(i, &mut tmp);
-            for t in &tmp {
+            set_up(i, &mut |t| {
                 let b = t.coverage.bbox;
                 let (y0, y1) = (b.1.max(region.1), b.3.min(region.3 - 1));
                 if y0 > y1 {
-                    continue;
+                    return;
                 }
                 let (b0, b1) = (y0 as usize / BAND_ROWS, y1 as usize / BAND_ROWS);
                 let mut b = b0 + (tid + threads - b0 % threads) % threads;
@@ -1330,7 +1324,7 @@ pub fn set_up_and_rasterize(
                     rasterize_triangle(&mut bands[b / threads], &ops, t, sh, region);
                     b += threads;
                 }
-            }
+            });
         }
     };
     pool().in_place_scope(|s| {
@@ -1406,6 +1400,18 @@ pub fn setup_triangles_prepared(
     var: [&[f32; MAX_VARYINGS]; 3],
     out: &mut Vec<TriangleSetup>,
 ) {
+    each_setup_prepared(st, fb_height, v, p, var, &mut |s| out.push(s.clone()));
+}
+
+/// [`setup_triangles_prepared`] handing each set-up to `f` instead of storing it.
+pub fn each_setup_prepared(
+    st: &RasterState,
+    fb_height: usize,
+    v: [&Vertex; 3],
+    p: [&PreparedVertex; 3],
+    var: [&[f32; MAX_VARYINGS]; 3],
+    f: &mut dyn FnMut(&TriangleSetup),
+) {
     if st.cull == Some(CullFace::FrontAndBack) {
         return;
     }
@@ -1419,12 +1425,12 @@ pub fn setup_triangles_prepared(
         if let Some(s) = TriangleSetup::from_fixed([f0, f1, f2], pos, var, fr, nv, fb_height, flat)
         {
             if !is_culled(st.cull, s.front_facing) {
-                out.push(s);
+                f(&s);
             }
         }
         return;
     }
-    setup_triangles(st, fb_height, v, out);
+    for_each_setup(st, fb_height, v, |s| f(&s));
 }
 
 /// Calls `f` with the set-up of each visible triangle of the clipped fan.
