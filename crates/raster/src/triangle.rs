@@ -1278,11 +1278,23 @@ pub fn set_up_and_rasterize(
     rows: impl Fn(usize) -> Option<(i32, i32)> + Sync,
     set_up: impl Fn(usize, &mut dyn FnMut(&TriangleSetup)) + Sync,
 ) {
+    set_up_and_rasterize_on(fb, st, sh, n, rows, set_up, raster_threads());
+}
+
+/// [`set_up_and_rasterize`] on `threads` threads.
+pub fn set_up_and_rasterize_on(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    n: usize,
+    rows: impl Fn(usize) -> Option<(i32, i32)> + Sync,
+    set_up: impl Fn(usize, &mut dyn FnMut(&TriangleSetup)) + Sync,
+    threads: usize,
+) {
     let Some(region) = st.draw_region(fb) else {
         return;
     };
     let ops = FragmentOps::new(st, fb);
-    let threads = raster_threads();
     if threads < 2 || fb.height <= BAND_ROWS {
         let mut target = fb.target();
         for i in 0..n {
@@ -1956,6 +1968,27 @@ mod tests {
             let many = render(n);
             assert_eq!(one.color, many.color, "{n} threads");
             assert_eq!(one.depth, many.depth, "{n} threads");
+        }
+        // Set-up done by the rasterizing threads: the same image for any thread count, with
+        // the rows of some triangles known (a margin of a row) and of others not.
+        for n in [1, 2, 3] {
+            let mut fused = Framebuffer::new(200, 150, crate::ColorFormat::Rgba8, 24, 0);
+            fused.clear(
+                &crate::framebuffer::ClearRequest {
+                    depth: Some(1.0),
+                    ..Default::default()
+                },
+                None,
+                [true; 4],
+            );
+            let rows = |i: usize| {
+                let b = tris[i].coverage.bbox;
+                i.is_multiple_of(2).then_some((b.1 - 1, b.3 + 1))
+            };
+            let set_up = |i: usize, f: &mut dyn FnMut(&TriangleSetup)| f(&tris[i]);
+            set_up_and_rasterize_on(&mut fused, &st, &Sum(true), tris.len(), rows, set_up, n);
+            assert_eq!(one.color, fused.color, "fused, {n} threads");
+            assert_eq!(one.depth, fused.depth, "fused, {n} threads");
         }
     }
 
