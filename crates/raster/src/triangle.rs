@@ -1648,6 +1648,43 @@ fn is_tri_null(t: [&WindowVertex; 3]) -> bool {
 mod tests {
     use super::*;
 
+    /// xorshift32: the tests' reproducible random numbers.
+    fn xorshift(mut seed: u32) -> impl FnMut() -> u32 {
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed
+        }
+    }
+
+    /// Uniform in [0, 1) in steps of 10⁻⁵.
+    fn unit_random(seed: u32) -> impl FnMut() -> f32 {
+        let mut next = xorshift(seed);
+        move || (next() % 100_000) as f32 / 100_000.0
+    }
+
+    /// A clip-space vertex: w in [0.5, 2.5), x and y in ±xy·w, z in ±z·w, and seven
+    /// varyings `var(r)` of uniform r (drawn in the order w, varyings, x, y, z).
+    fn random_vertex(
+        rnd: &mut impl FnMut() -> f32,
+        var: impl Fn(f32) -> f32,
+        xy: f32,
+        z: f32,
+    ) -> Vertex {
+        let w = 0.5 + 2.0 * rnd();
+        let mut v = [0.0; MAX_VARYINGS];
+        for a in v.iter_mut().take(7) {
+            *a = var(rnd());
+        }
+        let mut coord = |h: f32| (rnd() * (2.0 * h) - h) * w;
+        let (x, y, z) = (coord(xy), coord(xy), coord(z));
+        Vertex {
+            clip: [x, y, z, w],
+            var: v,
+        }
+    }
+
     /// The span bounds of every row solved with one division per edge and row (the
     /// definition [`Coverage::for_each_span`] must reproduce).
     fn spans_by_division(c: &Coverage, rect: (i32, i32, i32, i32)) -> Vec<(i32, i32, i32)> {
@@ -1678,13 +1715,8 @@ mod tests {
 
     #[test]
     fn spans_match_the_per_row_division() {
-        let mut seed = 0x9e37_79b9u32;
-        let mut rnd = move |m: u32| {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            seed % m
-        };
+        let mut next = xorshift(0x9e37_79b9);
+        let mut rnd = move |m: u32| next() % m;
         for case in 0..20_000 {
             // Tiny to very wide polygons, in fixed point, some far outside the rectangle.
             let scale = [3, 40, 600, 5000][case % 4] * FIXED_ONE as u32;
@@ -1829,13 +1861,7 @@ mod tests {
 
     #[test]
     fn color_sum_path_matches_the_generic_shader_path() {
-        let mut seed = 0x9e37_79b9u32;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            (seed % 100_000) as f32 / 100_000.0
-        };
+        let mut rnd = unit_random(0x9e37_79b9u32);
         for flat in [false, true] {
             let mut st = RasterState {
                 viewport: crate::Rect {
@@ -1863,22 +1889,8 @@ mod tests {
                 );
             }
             for _ in 0..200 {
-                let v: [Vertex; 3] = std::array::from_fn(|_| {
-                    let w = 0.5 + 2.0 * rnd();
-                    let mut var = [0.0; MAX_VARYINGS];
-                    for a in var.iter_mut().take(7) {
-                        *a = rnd() * 0.7;
-                    }
-                    Vertex {
-                        clip: [
-                            (rnd() * 2.4 - 1.2) * w,
-                            (rnd() * 2.4 - 1.2) * w,
-                            (rnd() * 2.0 - 1.0) * w,
-                            w,
-                        ],
-                        var,
-                    }
-                });
+                let v: [Vertex; 3] =
+                    std::array::from_fn(|_| random_vertex(&mut rnd, |r| r * 0.7, 1.2, 1.0));
                 for (fb, announce) in fbs.iter_mut().zip([true, false]) {
                     draw_triangle(fb, &st, &Sum(announce), [&v[0], &v[1], &v[2]]);
                 }
@@ -1897,13 +1909,7 @@ mod tests {
 
     #[test]
     fn threaded_batches_match_one_thread() {
-        let mut seed = 0x2545_f491u32;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            (seed % 100_000) as f32 / 100_000.0
-        };
+        let mut rnd = unit_random(0x2545_f491u32);
         let st = RasterState {
             viewport: crate::Rect {
                 x: 0,
@@ -1917,22 +1923,8 @@ mod tests {
         };
         let mut tris = Vec::new();
         for _ in 0..300 {
-            let v: [Vertex; 3] = std::array::from_fn(|_| {
-                let w = 0.5 + 2.0 * rnd();
-                let mut var = [0.0; MAX_VARYINGS];
-                for a in var.iter_mut().take(7) {
-                    *a = rnd() * 0.7;
-                }
-                Vertex {
-                    clip: [
-                        (rnd() * 2.4 - 1.2) * w,
-                        (rnd() * 2.4 - 1.2) * w,
-                        (rnd() * 2.0 - 1.0) * w,
-                        w,
-                    ],
-                    var,
-                }
-            });
+            let v: [Vertex; 3] =
+                std::array::from_fn(|_| random_vertex(&mut rnd, |r| r * 0.7, 1.2, 1.0));
             setup_triangles(&st, 150, [&v[0], &v[1], &v[2]], &mut tris);
         }
         let render = |threads: usize| {
@@ -1994,30 +1986,9 @@ mod tests {
 
     #[test]
     fn prepared_set_up_matches_set_up() {
-        let mut seed = 0x7f4a_7c15u32;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            (seed % 100_000) as f32 / 100_000.0
-        };
+        let mut rnd = unit_random(0x7f4a_7c15u32);
         let verts: Vec<Vertex> = (0..600)
-            .map(|_| {
-                let w = 0.5 + 2.0 * rnd();
-                let mut var = [0.0; MAX_VARYINGS];
-                for a in var.iter_mut().take(7) {
-                    *a = rnd();
-                }
-                Vertex {
-                    clip: [
-                        (rnd() * 2.6 - 1.3) * w,
-                        (rnd() * 2.6 - 1.3) * w,
-                        (rnd() * 2.2 - 1.1) * w,
-                        w,
-                    ],
-                    var,
-                }
-            })
+            .map(|_| random_vertex(&mut rnd, |r| r, 1.3, 1.1))
             .collect();
         for flat in [false, true] {
             let st = RasterState {
@@ -2064,13 +2035,7 @@ mod tests {
     fn plain_rgba8_spans_match_the_fragment_pipeline() {
         // Blending with (ONE, ZERO) leaves the source unchanged but takes the general
         // per-fragment path; without blending the plain span path runs.
-        let mut seed = 0x3c6e_f372u32;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            (seed % 100_000) as f32 / 100_000.0
-        };
+        let mut rnd = unit_random(0x3c6e_f372u32);
         // Large triangles, narrow ones (a few pixels wide: the vector kernel's row pairs) and
         // tiny ones (a pixel or two).
         let tris: Vec<[Vertex; 3]> = (0..900)
