@@ -140,159 +140,148 @@ impl LightingSetup {
         eye: Vec3,
         n: Vec3,
     ) -> [(Vec4, Vec3); F] {
-        // Scene colour: e_m + a_lm * a_m (STATE_LIGHTMODEL_SCENECOLOR).
-        let mut pri: [Vec3; F] = std::array::from_fn(|f| {
-            mat[f].emission.truncate() + self.model_ambient * mat[f].ambient.truncate()
-        });
+        let mut pri: [Vec3; F] = std::array::from_fn(|f| self.scene_color(&mat[f]));
         let mut sec = [Vec3::ZERO; F];
-        let eye_dir = if self.local_viewer {
-            normalize(eye)
-        } else {
-            Vec3::ZERO
-        };
+        let eye_dir = self.eye_direction(eye);
         for l in &self.lights {
-            let (vp, dist) = if l.positional {
-                let d = l.pos - eye;
-                let len2 = d.dot(d);
-                let rsq = 1.0 / len2.sqrt();
-                (d * rsq, 1.0 / rsq)
-            } else {
-                (l.pos, 0.0)
-            };
-            let mut att = 1.0f32;
-            if l.attenuated {
-                att = 1.0 / (l.kc + l.kl * dist + l.kq * (dist * dist));
-            }
-            if let Some((dir, cos_cutoff, exponent)) = l.spot {
-                // Strict cone test and |s|^e (mesa-behaviour.md §1.4.3; the spec says ≥).
-                let s = -vp.dot(dir);
-                att *= if s > cos_cutoff {
-                    pow(s.abs(), exponent)
-                } else {
-                    0.0
-                };
-            }
-            let half = || {
-                if self.local_viewer {
-                    normalize(vp - eye_dir)
-                } else if l.positional {
-                    normalize(vp + Vec3::Z)
-                } else {
-                    l.half
-                }
-            };
+            let (vp, att) = l.direction_and_attenuation(eye);
             let mut h = None;
             for f in 0..F {
-                let m = &mat[f];
                 let sign = if f == 1 { -1.0 } else { 1.0 };
-                let nl = sign * n.dot(vp);
-                let spec = if nl <= 0.0 {
-                    0.0
-                } else if self.shininess_zero {
-                    // Mesa's degenerate LIT (§1.4.1): 1, or (N·L)^(N·L) for attenuated lights
-                    // and spots.
-                    if l.attenuated || l.spot.is_some() {
-                        pow(nl, nl)
-                    } else {
-                        1.0
-                    }
-                } else {
-                    let h = *h.get_or_insert_with(half);
-                    let nh = (sign * n.dot(h)).max(0.0);
-                    pow(nh, m.shininess)
-                };
-                let diff = nl.max(0.0);
-                pri[f] += l.ambient * m.ambient.truncate() * att;
-                pri[f] += l.diffuse * m.diffuse.truncate() * (diff * att);
-                let s = l.specular * m.specular.truncate() * (spec * att);
-                if self.separate_specular {
-                    sec[f] += s;
-                } else {
-                    pri[f] += s;
-                }
+                let half = || *h.get_or_insert_with(|| self.half_vector(l, vp, eye_dir));
+                self.add_light(l, &mat[f], n, sign, vp, att, half, &mut pri[f], &mut sec[f]);
             }
         }
-        std::array::from_fn(|f| {
-            let mut out = pri[f].extend(mat[f].diffuse.w);
-            let mut s = sec[f];
-            if self.clamp {
-                out = out.clamp(Vec4::ZERO, Vec4::ONE);
-                s = s.clamp(Vec3::ZERO, Vec3::ONE);
-            }
-            (out, s)
-        })
+        std::array::from_fn(|f| self.face_colors(pri[f], sec[f], &mat[f]))
     }
 
     /// One face: the front, or the back (negated normal) with `back`.
     fn light_face(&self, m: &Material, eye: Vec3, n: Vec3, back: bool) -> (Vec4, Vec3) {
         let sign = if back { -1.0 } else { 1.0 };
-        // Scene colour: e_m + a_lm * a_m (STATE_LIGHTMODEL_SCENECOLOR).
-        let mut pri = m.emission.truncate() + self.model_ambient * m.ambient.truncate();
+        let mut pri = self.scene_color(m);
         let mut sec = Vec3::ZERO;
-        let eye_dir = if self.local_viewer {
+        let eye_dir = self.eye_direction(eye);
+        for l in &self.lights {
+            let (vp, att) = l.direction_and_attenuation(eye);
+            let half = || self.half_vector(l, vp, eye_dir);
+            self.add_light(l, m, n, sign, vp, att, half, &mut pri, &mut sec);
+        }
+        self.face_colors(pri, sec, m)
+    }
+
+    /// Scene colour: e_m + a_lm * a_m (STATE_LIGHTMODEL_SCENECOLOR).
+    #[inline(always)]
+    fn scene_color(&self, m: &Material) -> Vec3 {
+        m.emission.truncate() + self.model_ambient * m.ambient.truncate()
+    }
+
+    /// The unit vector from the eye to the vertex with a local viewer (else unused).
+    #[inline(always)]
+    fn eye_direction(&self, eye: Vec3) -> Vec3 {
+        if self.local_viewer {
             normalize(eye)
         } else {
             Vec3::ZERO
+        }
+    }
+
+    /// The half vector of light `l` seen along `vp` (§2.14.1).
+    #[inline(always)]
+    fn half_vector(&self, l: &LightSetup, vp: Vec3, eye_dir: Vec3) -> Vec3 {
+        if self.local_viewer {
+            normalize(vp - eye_dir)
+        } else if l.positional {
+            normalize(vp + Vec3::Z)
+        } else {
+            l.half
+        }
+    }
+
+    /// Adds light `l`'s ambient, diffuse and specular terms for one face (`sign` −1: the back
+    /// face, negated normal) to its primary and secondary colours; `half()` gives the half
+    /// vector when the specular term needs it.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn add_light(
+        &self,
+        l: &LightSetup,
+        m: &Material,
+        n: Vec3,
+        sign: f32,
+        vp: Vec3,
+        att: f32,
+        half: impl FnOnce() -> Vec3,
+        pri: &mut Vec3,
+        sec: &mut Vec3,
+    ) {
+        let nl = sign * n.dot(vp);
+        let spec = if nl <= 0.0 {
+            0.0
+        } else if self.shininess_zero {
+            // Mesa's degenerate LIT (§1.4.1): 1, or (N·L)^(N·L) for attenuated lights and spots.
+            if l.attenuated || l.spot.is_some() {
+                pow(nl, nl)
+            } else {
+                1.0
+            }
+        } else {
+            let nh = (sign * n.dot(half())).max(0.0);
+            pow(nh, m.shininess)
         };
-        for l in &self.lights {
-            let (vp, dist) = if l.positional {
-                let d = l.pos - eye;
-                let len2 = d.dot(d);
-                let rsq = 1.0 / len2.sqrt();
-                (d * rsq, 1.0 / rsq)
-            } else {
-                (l.pos, 0.0)
-            };
-            let mut att = 1.0f32;
-            if l.attenuated {
-                att = 1.0 / (l.kc + l.kl * dist + l.kq * (dist * dist));
-            }
-            if let Some((dir, cos_cutoff, exponent)) = l.spot {
-                // Strict cone test and |s|^e (mesa-behaviour.md §1.4.3; the spec says ≥).
-                let s = -vp.dot(dir);
-                att *= if s > cos_cutoff {
-                    pow(s.abs(), exponent)
-                } else {
-                    0.0
-                };
-            }
-            let nl = sign * n.dot(vp);
-            let spec = if nl <= 0.0 {
-                0.0
-            } else if self.shininess_zero {
-                // Mesa's degenerate LIT (§1.4.1): 1, or (N·L)^(N·L) for attenuated lights and spots.
-                if l.attenuated || l.spot.is_some() {
-                    pow(nl, nl)
-                } else {
-                    1.0
-                }
-            } else {
-                let h = if self.local_viewer {
-                    normalize(vp - eye_dir)
-                } else if l.positional {
-                    normalize(vp + Vec3::Z)
-                } else {
-                    l.half
-                };
-                let nh = (sign * n.dot(h)).max(0.0);
-                pow(nh, m.shininess)
-            };
-            let diff = nl.max(0.0);
-            pri += l.ambient * m.ambient.truncate() * att;
-            pri += l.diffuse * m.diffuse.truncate() * (diff * att);
-            let s = l.specular * m.specular.truncate() * (spec * att);
-            if self.separate_specular {
-                sec += s;
-            } else {
-                pri += s;
-            }
+        let diff = nl.max(0.0);
+        *pri += l.ambient * m.ambient.truncate() * att;
+        *pri += l.diffuse * m.diffuse.truncate() * (diff * att);
+        let s = l.specular * m.specular.truncate() * (spec * att);
+        if self.separate_specular {
+            *sec += s;
+        } else {
+            *pri += s;
         }
-        let mut out = pri.extend(m.diffuse.w);
+    }
+
+    /// A face's colours: alpha from the material's diffuse alpha, clamped with
+    /// GL_CLAMP_VERTEX_COLOR.
+    #[inline(always)]
+    fn face_colors(&self, pri: Vec3, sec: Vec3, m: &Material) -> (Vec4, Vec3) {
+        let out = pri.extend(m.diffuse.w);
         if self.clamp {
-            out = out.clamp(Vec4::ZERO, Vec4::ONE);
-            sec = sec.clamp(Vec3::ZERO, Vec3::ONE);
+            (
+                out.clamp(Vec4::ZERO, Vec4::ONE),
+                sec.clamp(Vec3::ZERO, Vec3::ONE),
+            )
+        } else {
+            (out, sec)
         }
-        (out, sec)
+    }
+}
+
+impl LightSetup {
+    /// The unit direction from the vertex at `eye` to the light, and the light's attenuation
+    /// there: distance attenuation and the spot factor.
+    #[inline(always)]
+    fn direction_and_attenuation(&self, eye: Vec3) -> (Vec3, f32) {
+        let (vp, dist) = if self.positional {
+            let d = self.pos - eye;
+            let len2 = d.dot(d);
+            let rsq = 1.0 / len2.sqrt();
+            (d * rsq, 1.0 / rsq)
+        } else {
+            (self.pos, 0.0)
+        };
+        let mut att = 1.0f32;
+        if self.attenuated {
+            att = 1.0 / (self.kc + self.kl * dist + self.kq * (dist * dist));
+        }
+        if let Some((dir, cos_cutoff, exponent)) = self.spot {
+            // Strict cone test and |s|^e (mesa-behaviour.md §1.4.3; the spec says ≥).
+            let s = -vp.dot(dir);
+            att *= if s > cos_cutoff {
+                pow(s.abs(), exponent)
+            } else {
+                0.0
+            };
+        }
+        (vp, att)
     }
 }
 
