@@ -277,26 +277,7 @@ impl Context {
         let n = elements.map_or(verts.len(), |e| e.len());
         let vertex_of = |i: usize| elements.map_or(i, |e| e[i] as usize);
         if filled && !lines_or_points {
-            // Filled triangles join the queue when it has the same state and shader.
-            let key = (!phong).then(|| self.gouraud_key());
-            let mut q = match self.raster_queue.take() {
-                Some(q) if key.is_some() && q.key == key && q.st == st => q,
-                q => {
-                    if let Some(q) = q {
-                        self.rasterize_queue(q);
-                    }
-                    RasterQueue {
-                        st,
-                        key,
-                        shader,
-                        height: self.fb.height,
-                        verts: Vec::new(),
-                        raw: Vec::new(),
-                        prepared: std::mem::take(&mut self.scratch.prepared),
-                        pieces: std::mem::take(&mut self.scratch.pieces),
-                    }
-                }
-            };
+            let mut q = self.take_queue(st, phong, shader);
             if !q.raw.is_empty() {
                 self.process_queue_raw(&mut q);
             }
@@ -397,25 +378,7 @@ impl Context {
         let phong = self.phong_active();
         let (shader, nvar) = self.fragment_shader();
         let st = self.raster_state(nvar);
-        let key = (!phong).then(|| self.gouraud_key());
-        let mut q = match self.raster_queue.take() {
-            Some(q) if key.is_some() && q.key == key && q.st == st => q,
-            q => {
-                if let Some(q) = q {
-                    self.rasterize_queue(q);
-                }
-                RasterQueue {
-                    st,
-                    key,
-                    shader,
-                    height: self.fb.height,
-                    verts: std::mem::take(&mut self.scratch.verts),
-                    raw: Vec::new(),
-                    prepared: std::mem::take(&mut self.scratch.prepared),
-                    pieces: std::mem::take(&mut self.scratch.pieces),
-                }
-            }
-        };
+        let mut q = self.take_queue(st, phong, shader);
         let base = q.verts.len() + q.raw.len();
         let n = elements.map_or(attrs.len(), |e| e.len());
         let vertex_of = |i: usize| base + elements.map_or(i, |e| e[i] as usize);
@@ -479,15 +442,29 @@ impl Context {
         }
     }
 
-    /// Which Gouraud shader the current state selects (two-sided, secondary colour).
-    fn gouraud_key(&self) -> (bool, bool) {
-        let l = &self.lighting;
-        let secondary = if l.lighting {
-            l.separate_specular
-        } else {
-            self.raster.color_sum
-        };
-        (l.lighting && l.two_side, secondary)
+    /// The queue the filled triangles of a draw with raster state `st` join: the waiting one
+    /// when it has the same state and Gouraud shader, else a new one (the waiting one is
+    /// rasterized first). Phong (`phong`) draws never join another.
+    fn take_queue(&mut self, st: RasterState, phong: bool, shader: Box<dyn Shader>) -> RasterQueue {
+        let key = (!phong).then(|| self.gouraud_key());
+        match self.raster_queue.take() {
+            Some(q) if key.is_some() && q.key == key && q.st == st => q,
+            q => {
+                if let Some(q) = q {
+                    self.rasterize_queue(q);
+                }
+                RasterQueue {
+                    st,
+                    key,
+                    shader,
+                    height: self.fb.height,
+                    verts: std::mem::take(&mut self.scratch.verts),
+                    raw: Vec::new(),
+                    prepared: std::mem::take(&mut self.scratch.prepared),
+                    pieces: std::mem::take(&mut self.scratch.pieces),
+                }
+            }
+        }
     }
 
     /// Rasterizes a queue and keeps its buffers for the next.
@@ -587,21 +564,21 @@ impl RasterQueue {
             self.pieces.clear();
             return;
         }
-        // Rows a triangle may cover, from its prepared window positions (one row of margin
-        // for snapping); unknown for triangles that need clipping.
-        let h = fb.height as f32;
+        // Rows a triangle may cover: those of its snapped vertices' pixel centres (the rows of
+        // its coverage box); unknown for triangles that need clipping.
         let rows = |i: usize| {
             let (idx, _) = self.pieces[i];
             let p = idx.map(|k| &self.prepared[k]);
             if !p.iter().all(|p| p.inside) {
                 return None;
             }
-            let lo = p[0].pos.y_down.min(p[1].pos.y_down).min(p[2].pos.y_down);
-            let hi = p[0].pos.y_down.max(p[1].pos.y_down).max(p[2].pos.y_down);
-            // GL row y covers y_down ∈ [h−1−y, h−y]: rows from ⌊h−1−hi⌋ to ⌈h−lo⌉.
-            Some((
-                (h - 1.0 - hi).floor() as i32 - 1,
-                (h - lo).ceil() as i32 + 1,
+            let (Some(a), Some(b), Some(c)) = (p[0].fixed, p[1].fixed, p[2].fixed) else {
+                // Not drawn (a coordinate is not finite or out of range).
+                return Some((1, 0));
+            };
+            Some(raster::triangle::pixel_centres(
+                a[1].min(b[1]).min(c[1]),
+                a[1].max(b[1]).max(c[1]),
             ))
         };
         let pieces = &self.pieces;

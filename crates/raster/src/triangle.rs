@@ -130,13 +130,8 @@ impl Coverage {
             miny = miny.min(ys[k]);
             maxy = maxy.max(ys[k]);
         }
-        // ⌈min / 256⌉ and ⌊max / 256⌋ (arithmetic shifts floor).
-        let bbox = (
-            ((minx + FIXED_ONE - 1) >> FIXED_ORDER) as i32,
-            ((miny + FIXED_ONE - 1) >> FIXED_ORDER) as i32,
-            (maxx >> FIXED_ORDER) as i32,
-            (maxy >> FIXED_ORDER) as i32,
-        );
+        let ((x0, x1), (y0, y1)) = (pixel_centres(minx, maxx), pixel_centres(miny, maxy));
+        let bbox = (x0, y0, x1, y1);
         Some((
             Coverage {
                 edges,
@@ -345,6 +340,16 @@ impl Coverage {
 /// Regions at most this many pixels wide are scanned pixel by pixel
 /// ([`Coverage::for_each_span`]).
 const SCAN_MAX_WIDTH: i32 = 16;
+
+/// The pixel centres (rows or columns) a fixed-point range `lo..=hi` contains, inclusive:
+/// ⌈lo / 256⌉ to ⌊hi / 256⌋ (arithmetic shifts floor); empty when the first exceeds the last.
+#[inline]
+pub fn pixel_centres(lo: i64, hi: i64) -> (i32, i32) {
+    (
+        ((lo + FIXED_ONE - 1) >> FIXED_ORDER) as i32,
+        (hi >> FIXED_ORDER) as i32,
+    )
+}
 
 /// ⌈a / b⌉ for b > 0.
 #[inline]

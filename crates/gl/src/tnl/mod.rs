@@ -213,14 +213,7 @@ impl Context {
 
     /// The flat/Gouraud colour-sum shader, specialised on which varyings the state needs.
     pub(crate) fn gouraud_shader(&self) -> (Box<dyn Shader>, usize) {
-        let l = &self.lighting;
-        let two_sided = l.lighting && l.two_side;
-        let secondary = if l.lighting {
-            l.separate_specular
-        } else {
-            self.raster.color_sum
-        };
-        match (two_sided, secondary) {
+        match self.gouraud_key() {
             (false, false) => (
                 Box::new(GouraudShader::<false, false>),
                 gouraud::FRONT_SECONDARY,
@@ -229,6 +222,17 @@ impl Context {
             (true, false) => (Box::new(GouraudShader::<true, false>), gouraud::COUNT),
             (true, true) => (Box::new(GouraudShader::<true, true>), gouraud::COUNT),
         }
+    }
+
+    /// Which Gouraud shader the current state selects: (two-sided, secondary colour).
+    pub(crate) fn gouraud_key(&self) -> (bool, bool) {
+        let l = &self.lighting;
+        let secondary = if l.lighting {
+            l.separate_specular
+        } else {
+            self.raster.color_sum
+        };
+        (l.lighting && l.two_side, secondary)
     }
 
     /// The shader for the current state and how many varyings it reads.
