@@ -1387,7 +1387,7 @@ pub struct PreparedVertex {
     pub fixed: Option<[i64; 2]>,
 }
 
-/// Prepares `verts` for [`setup_triangles_prepared`] (appends to `out`).
+/// Prepares `verts` for [`each_setup_prepared`] (appends to `out`).
 pub fn prepare_vertices(
     st: &RasterState,
     fb_height: usize,
@@ -1405,22 +1405,11 @@ pub fn prepare_vertices(
     }));
 }
 
-/// [`setup_triangles`] with the vertices' prepared data: a triangle inside the view volume
-/// is set up from the prepared window positions and the varyings `var` (for flat shading
-/// the provoking vertex's, three times); others go through the clipper with `v` (whose
-/// varyings the caller has already made flat). Same set-ups as [`setup_triangles`].
-pub fn setup_triangles_prepared(
-    st: &RasterState,
-    fb_height: usize,
-    v: [&Vertex; 3],
-    p: [&PreparedVertex; 3],
-    var: [&[f32; MAX_VARYINGS]; 3],
-    out: &mut Vec<TriangleSetup>,
-) {
-    each_setup_prepared(st, fb_height, v, p, var, &mut |s| out.push(s.clone()));
-}
-
-/// [`setup_triangles_prepared`] handing each set-up to `f` instead of storing it.
+/// [`setup_triangles`] with the vertices' prepared data, handing each set-up to `f`: a
+/// triangle inside the view volume is set up from the prepared window positions and the
+/// varyings `var` (for flat shading the provoking vertex's, three times); others go through
+/// the clipper with `v` (whose varyings the caller has already made flat). Same set-ups as
+/// [`setup_triangles`].
 pub fn each_setup_prepared(
     st: &RasterState,
     fb_height: usize,
@@ -2018,7 +2007,8 @@ mod tests {
                 let p = [&prepared[k], &prepared[k + 1], &prepared[k + 2]];
                 clipped += !p.iter().all(|p| p.inside) as usize;
                 setup_triangles(&st, 64, v, &mut a);
-                setup_triangles_prepared(&st, 64, v, p, [&t[0].var, &t[1].var, &t[2].var], &mut b);
+                let var = [&t[0].var, &t[1].var, &t[2].var];
+                each_setup_prepared(&st, 64, v, p, var, &mut |s| b.push(s.clone()));
             }
             assert!(clipped > 20 && a.len() > 50, "{clipped} {}", a.len());
             assert_eq!(a.len(), b.len());
