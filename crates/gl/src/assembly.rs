@@ -2,7 +2,7 @@
 //! and triangles, with the provoking vertex of table 2.12 and llvmpipe's quad and polygon
 //! splits (mesa-behaviour.md §4.1), then handed to the rasterizer.
 
-use raster::triangle::TriangleSetup;
+use raster::triangle::{TriangleSetup, TriangleSink};
 use raster::{RasterState, Shader, Vertex};
 
 use crate::tnl::VertexAttribs;
@@ -526,7 +526,7 @@ pub(crate) struct RasterQueue {
 
 impl RasterQueue {
     /// Sets up one triangle (clipping it when needed), handing each set-up to `f`.
-    fn set_up_piece(&self, (idx, pv): ([usize; 3], usize), f: &mut dyn FnMut(&TriangleSetup)) {
+    fn set_up_piece(&self, (idx, pv): ([usize; 3], usize), f: &mut dyn TriangleSink) {
         let v = &self.verts;
         let p = idx.map(|i| &self.prepared[i]);
         // Triangles inside the view volume need no finiteness check here: a non-finite
@@ -558,7 +558,7 @@ impl RasterQueue {
         if self.pieces.len() < FUSED_MIN_PIECES {
             let mut setups = Vec::with_capacity(self.pieces.len());
             for &piece in &self.pieces {
-                self.set_up_piece(piece, &mut |t| setups.push(t.clone()));
+                self.set_up_piece(piece, &mut |t: &TriangleSetup| setups.push(t.clone()));
             }
             raster::triangle::rasterize_triangles(fb, &self.st, shader, &setups);
             self.pieces.clear();

@@ -26,6 +26,8 @@ pub mod line;
 pub mod point;
 #[cfg(simd_kernel)]
 mod simd;
+#[cfg(simd_kernel)]
+mod small;
 pub mod triangle;
 
 pub use framebuffer::{ColorFormat, Framebuffer, Target};

@@ -152,6 +152,23 @@ pub(crate) fn plain_group(
         _mm256_set1_epi32(live_x.0),
         _mm256_set1_epi32(live_x.1.min(i32::MAX - 1)),
     );
+    masked_group(c, depth, live, xi, _mm256_set1_ps(yd), zplane, colors);
+}
+
+/// [`plain_group`] with the covered lanes given as a mask (`xi`: the lanes' pixel x, `yf`:
+/// their y-down row).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn masked_group(
+    c: &mut [[u8; 4]; 8],
+    depth: Option<(&mut [u32; 8], DepthState)>,
+    live: __m256i,
+    xi: __m256i,
+    yf: __m256,
+    zplane: &[f32; 3],
+    colors: &Colors<'_>,
+) {
     let (dp, stored) = match depth {
         Some((d, ds)) => {
             let dp = d.as_mut_ptr() as *mut __m256i;
@@ -160,7 +177,6 @@ pub(crate) fn plain_group(
         }
         None => (None, None),
     };
-    let yf = _mm256_set1_ps(yd);
     let Some((live, nd, px)) = shade_group(xi, yf, live, stored, zplane, colors) else {
         return;
     };
@@ -199,6 +215,22 @@ pub(crate) fn plain_pair(
         two(live[0].1.min(i32::MAX - 1), live[1].1.min(i32::MAX - 1)),
     );
     let yf = _mm256_setr_ps(yd[0], yd[0], yd[0], yd[0], yd[1], yd[1], yd[1], yd[1]);
+    masked_pair(c, depth, live, xi, yf, zplane, colors);
+}
+
+/// [`plain_pair`] with the covered lanes given as a mask.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn masked_pair(
+    c: [&mut [[u8; 4]; 4]; 2],
+    depth: Option<([&mut [u32; 4]; 2], DepthState)>,
+    live: __m256i,
+    xi: __m256i,
+    yf: __m256,
+    zplane: &[f32; 3],
+    colors: &Colors<'_>,
+) {
     let (dp, stored) = match depth {
         Some(([d0, d1], ds)) => {
             let (p0, p1) = (
@@ -274,4 +306,216 @@ pub(crate) fn mask_rows<const N: usize>(
             *ek = _mm256_add_epi32(*ek, *dk);
         }
     }
+}
+
+/// A triangle's edge functions over a small box of pixels (columns `x0..x0 + w`, w ≤ 8),
+/// known to fit in i32 there: `e0[k]` is edge k at pixel (x0, y0), `sx`/`sy` its steps per
+/// pixel in x and y (GL rows, y up).
+pub(crate) struct BoxEdges {
+    pub x0: i32,
+    pub y0: i32,
+    pub w: i32,
+    pub e0: [i32; 3],
+    pub sx: [i32; 3],
+    pub sy: [i32; 3],
+}
+
+/// How [`box_masks`] and [`draw_box`] cover a box: boxes at most four pixels wide as 4×2
+/// blocks (two rows per group), others row by row; `s` is the first column of the window,
+/// `x0` clamped so that the window stays inside a row of `width` pixels.
+#[derive(Clone, Copy)]
+pub(crate) struct BoxLayout {
+    pub pairs: bool,
+    pub s: i32,
+}
+
+impl BoxLayout {
+    pub(crate) fn new(b: &BoxEdges, width: usize) -> BoxLayout {
+        let pairs = b.w <= 4;
+        let lanes = if pairs { 4 } else { 8 };
+        BoxLayout {
+            pairs,
+            s: b.x0.min(width as i32 - lanes),
+        }
+    }
+
+    /// Rows per group.
+    pub(crate) fn rows(self) -> i32 {
+        if self.pairs {
+            2
+        } else {
+            1
+        }
+    }
+}
+
+/// Per lane: the pixel's column and row offsets from (x0, y0) in a group starting at row y0.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn box_lanes(b: &BoxEdges, l: BoxLayout) -> (__m256i, __m256i) {
+    let (lx, ly) = if l.pairs {
+        (
+            _mm256_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3),
+            _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1),
+        )
+    } else {
+        (
+            _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
+            _mm256_setzero_si256(),
+        )
+    };
+    (_mm256_add_epi32(lx, _mm256_set1_epi32(l.s - b.x0)), ly)
+}
+
+/// The covered lanes of each group of rows `y_lo..y_hi` (at most eight groups) as bit masks
+/// (bit l: lane l), and whether any lane is covered.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn box_masks(b: &BoxEdges, l: BoxLayout, (y_lo, y_hi): (i32, i32)) -> ([u8; 8], bool) {
+    let (dx, dy) = box_lanes(b, l);
+    let neg = _mm256_set1_epi32(-1);
+    // Lanes inside the box's columns.
+    let inside = _mm256_and_si256(
+        _mm256_cmpgt_epi32(dx, neg),
+        _mm256_cmpgt_epi32(_mm256_set1_epi32(b.w), dx),
+    );
+    let rows = l.rows();
+    let edge = |k: usize| {
+        let lane = _mm256_add_epi32(
+            _mm256_mullo_epi32(dx, _mm256_set1_epi32(b.sx[k])),
+            _mm256_mullo_epi32(dy, _mm256_set1_epi32(b.sy[k])),
+        );
+        _mm256_add_epi32(lane, _mm256_set1_epi32(b.e0[k] + (y_lo - b.y0) * b.sy[k]))
+    };
+    let (mut e0, mut e1, mut e2) = (edge(0), edge(1), edge(2));
+    let (s0, s1, s2) = (
+        _mm256_set1_epi32(rows * b.sy[0]),
+        _mm256_set1_epi32(rows * b.sy[1]),
+        _mm256_set1_epi32(rows * b.sy[2]),
+    );
+    let groups = ((y_hi - y_lo + rows - 1) / rows).min(8) as usize;
+    let mut masks = [0u8; 8];
+    let mut any = 0u32;
+    for m in masks.iter_mut().take(groups) {
+        // Covered: every edge value ≥ 0, i.e. the sign bit of their OR clear.
+        let or = _mm256_or_si256(_mm256_or_si256(e0, e1), e2);
+        let all = _mm256_andnot_si256(or, inside);
+        let bits = _mm256_movemask_ps(_mm256_castsi256_ps(all)) as u32;
+        *m = bits as u8;
+        any |= bits;
+        e0 = _mm256_add_epi32(e0, s0);
+        e1 = _mm256_add_epi32(e1, s1);
+        e2 = _mm256_add_epi32(e2, s2);
+    }
+    if rows == 2 && (y_hi - y_lo) % 2 == 1 {
+        // The last group's second row lies outside the range.
+        masks[groups - 1] &= 0x0F;
+        any = masks.iter().fold(0, |a, &m| a | m as u32);
+    }
+    (masks, any != 0)
+}
+
+/// Draws the covered lanes (`masks`, from [`box_masks`] with the same rows) of rows
+/// `y_lo..y_hi` of a band (`color`/`depth`: its rows from GL row `row0`, `width` pixels each;
+/// the rows lie inside it) on a framebuffer `fb_height` rows high.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn draw_box(
+    color: &mut [[u8; 4]],
+    mut depth: Option<(&mut [u32], DepthState)>,
+    (width, row0, fb_height): (usize, usize, i32),
+    l: BoxLayout,
+    (y_lo, y_hi): (i32, i32),
+    masks: &[u8; 8],
+    zplane: &[f32; 3],
+    colors: &Colors<'_>,
+) {
+    let bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    let s = l.s as usize;
+    let mut y = y_lo;
+    for &m in masks {
+        if y >= y_hi {
+            break;
+        }
+        let row = y;
+        y += l.rows();
+        if m == 0 {
+            continue;
+        }
+        let live = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(m as i32), bit), bit);
+        let base = (row as usize - row0) * width + s;
+        let yd0 = (fb_height - 1 - row) as f32;
+        if !l.pairs {
+            let xi = _mm256_add_epi32(
+                _mm256_set1_epi32(l.s),
+                _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
+            );
+            let c: &mut [[u8; 4]; 8] = (&mut color[base..base + 8]).try_into().expect("group");
+            let d = depth.as_mut().map(|(d, ds)| {
+                let d: &mut [u32; 8] = (&mut d[base..base + 8]).try_into().expect("group");
+                (d, *ds)
+            });
+            masked_group(c, d, live, xi, _mm256_set1_ps(yd0), zplane, colors);
+            continue;
+        }
+        let xi = _mm256_add_epi32(
+            _mm256_set1_epi32(l.s),
+            _mm256_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3),
+        );
+        let yd1 = yd0 - 1.0;
+        let yf = _mm256_setr_ps(yd0, yd0, yd0, yd0, yd1, yd1, yd1, yd1);
+        // The second row: in the band when any of its lanes is live, else a scratch row.
+        let (mut cs, mut ds_) = ([[0u8; 4]; 4], [0u32; 4]);
+        if m & 0xF0 != 0 {
+            let (r0, r1) = color[base..base + width + 4].split_at_mut(width);
+            let c0: &mut [[u8; 4]; 4] = (&mut r0[..4]).try_into().expect("window");
+            let c1: &mut [[u8; 4]; 4] = (&mut r1[..4]).try_into().expect("window");
+            let d = depth.as_mut().map(|(d, ds)| {
+                let (d0, d1) = d[base..base + width + 4].split_at_mut(width);
+                let d0: &mut [u32; 4] = (&mut d0[..4]).try_into().expect("window");
+                let d1: &mut [u32; 4] = (&mut d1[..4]).try_into().expect("window");
+                ([d0, d1], *ds)
+            });
+            masked_pair([c0, c1], d, live, xi, yf, zplane, colors);
+        } else {
+            let c0: &mut [[u8; 4]; 4] = (&mut color[base..base + 4]).try_into().expect("window");
+            let d = depth.as_mut().map(|(d, ds)| {
+                let d0: &mut [u32; 4] = (&mut d[base..base + 4]).try_into().expect("window");
+                ([d0, &mut ds_], *ds)
+            });
+            masked_pair([c0, &mut cs], d, live, xi, yf, zplane, colors);
+        }
+    }
+}
+
+/// Eight attribute planes at once (triangle::PlaneGeometry::plane per lane, the same
+/// operations in the same order, unfused): `a[v]` holds the eight attributes of vertex v;
+/// returns (a0, da/dx, da/dy) per lane.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn planes8(a: [&[f32; 8]; 3], g: [f32; 6]) -> [[f32; 8]; 3] {
+    let (x0c, y0c) = (_mm256_set1_ps(g[0]), _mm256_set1_ps(g[1]));
+    let (dy20_ooa, dy01_ooa) = (_mm256_set1_ps(g[2]), _mm256_set1_ps(g[3]));
+    let (dx20_ooa, dx01_ooa) = (_mm256_set1_ps(g[4]), _mm256_set1_ps(g[5]));
+    // SAFETY: each `a[v]` is 8 f32 = 32 bytes; unaligned loads.
+    let (a0, a1, a2) = unsafe {
+        (
+            _mm256_loadu_ps(a[0].as_ptr()),
+            _mm256_loadu_ps(a[1].as_ptr()),
+            _mm256_loadu_ps(a[2].as_ptr()),
+        )
+    };
+    let da01 = _mm256_sub_ps(a0, a1);
+    let da20 = _mm256_sub_ps(a2, a0);
+    let dadx = _mm256_sub_ps(_mm256_mul_ps(da01, dy20_ooa), _mm256_mul_ps(da20, dy01_ooa));
+    let dady = _mm256_sub_ps(_mm256_mul_ps(da20, dx01_ooa), _mm256_mul_ps(da01, dx20_ooa));
+    let c = _mm256_add_ps(_mm256_mul_ps(dadx, x0c), _mm256_mul_ps(dady, y0c));
+    let attr0 = _mm256_sub_ps(a0, c);
+    let mut out = [[0.0f32; 8]; 3];
+    for (o, v) in out.iter_mut().zip([attr0, dadx, dady]) {
+        // SAFETY: `o` is 8 f32 = 32 bytes; unaligned store.
+        unsafe { _mm256_storeu_ps(o.as_mut_ptr(), v) };
+    }
+    out
 }

@@ -95,6 +95,12 @@ impl Coverage {
         }
     }
 
+    /// [`Coverage::new`] for a triangle.
+    #[inline(always)]
+    pub(crate) fn of_triangle(xs: &[i64; 3], ys: &[i64; 3]) -> Option<(Coverage, bool)> {
+        Self::of_polygon::<3>(xs, ys)
+    }
+
     #[inline(always)]
     fn of_polygon<const N: usize>(xs: &[i64], ys: &[i64]) -> Option<(Coverage, bool)> {
         let (xs, ys): (&[i64; N], &[i64; N]) = (xs.try_into().ok()?, ys.try_into().ok()?);
@@ -548,7 +554,7 @@ pub fn fixed_position(w: &WindowPos, fb_height: usize) -> Option<[i64; 2]> {
 /// The per-triangle terms of llvmpipe's attribute planes (lp_state_setup.c init_args +
 /// calc_coef4) in f32, y-down space, for the vertices in the order the set-up code
 /// receives them.
-struct PlaneGeometry {
+pub(crate) struct PlaneGeometry {
     x0c: f32,
     y0c: f32,
     dy20_ooa: f32,
@@ -558,7 +564,7 @@ struct PlaneGeometry {
 }
 
 impl PlaneGeometry {
-    fn new(v: [&WindowPos; 3]) -> Self {
+    pub(crate) fn new(v: [&WindowPos; 3]) -> Self {
         let (x0, y0) = (v[0].x, v[0].y_down);
         let (x1, y1) = (v[1].x, v[1].y_down);
         let (x2, y2) = (v[2].x, v[2].y_down);
@@ -579,13 +585,26 @@ impl PlaneGeometry {
 
     /// The plane of attribute values `a` about the pixel-centre origin: (a0, da/dx, da/dy).
     #[inline]
-    fn plane(&self, a: [f32; 3]) -> [f32; 3] {
+    pub(crate) fn plane(&self, a: [f32; 3]) -> [f32; 3] {
         let da01 = a[0] - a[1];
         let da20 = a[2] - a[0];
         let dadx = da01 * self.dy20_ooa - da20 * self.dy01_ooa;
         let dady = da20 * self.dx01_ooa - da01 * self.dx20_ooa;
         let attr_0 = a[0] - (dadx * self.x0c + dady * self.y0c);
         [attr_0, dadx, dady]
+    }
+
+    /// (x0c, y0c, dy20/a, dy01/a, dx20/a, dx01/a), for `simd::planes8`.
+    #[cfg(simd_kernel)]
+    pub(crate) fn terms(&self) -> [f32; 6] {
+        [
+            self.x0c,
+            self.y0c,
+            self.dy20_ooa,
+            self.dy01_ooa,
+            self.dx20_ooa,
+            self.dx01_ooa,
+        ]
     }
 }
 
@@ -664,7 +683,7 @@ pub fn rasterize_triangle(
 }
 
 /// The colour-sum shader's result for constant varyings.
-fn color_sum_of(v: &[f32; MAX_VARYINGS], cs: ColorSum) -> [f32; 4] {
+pub(crate) fn color_sum_of(v: &[f32; MAX_VARYINGS], cs: ColorSum) -> [f32; 4] {
     let p = cs.primary;
     match cs.secondary {
         Some(s) => [
@@ -892,7 +911,7 @@ impl LaneShader for PlaneSet<7> {
 /// [`crate::framebuffer::depth_to_fixed`] (scale 2^bits − 1, bits ≤ 24) compute, in a form
 /// that vectorizes (no float → int conversion).
 #[inline(always)]
-fn unorm_lane(v: f32, scale: f32) -> u32 {
+pub(crate) fn unorm_lane(v: f32, scale: f32) -> u32 {
     const TWO_23: f32 = 8_388_608.0;
     // f32::max/min return the non-NaN operand: NaN → 0 (clamp would keep the NaN).
     #[allow(clippy::manual_clamp)]
@@ -1269,19 +1288,117 @@ pub fn rasterize_triangles_on(
     });
 }
 
+/// Where [`each_setup_prepared`] hands its triangles: each set-up, and (when the receiver
+/// can draw them without one) unclipped triangles as they are.
+pub trait TriangleSink {
+    /// One set-up triangle, culling done.
+    fn set_up(&mut self, t: &TriangleSetup);
+
+    /// An unclipped triangle: the vertices' snapped positions, window positions and
+    /// varyings (flat shading: the provoking vertex's, three times). True when handled
+    /// (drawn, or nothing to draw); false: it is set up and passed to [`TriangleSink::set_up`].
+    fn unclipped(
+        &mut self,
+        f: [[i64; 2]; 3],
+        pos: [&WindowPos; 3],
+        var: [&[f32; MAX_VARYINGS]; 3],
+    ) -> bool {
+        let _ = (f, pos, var);
+        false
+    }
+}
+
+impl<F: FnMut(&TriangleSetup)> TriangleSink for F {
+    fn set_up(&mut self, t: &TriangleSetup) {
+        self(t)
+    }
+}
+
+/// One thread's bands of rows: bands `tid`, `tid + threads`, … of `band_rows` rows each.
+pub(crate) struct BandSet<'f> {
+    bands: Vec<Target<'f>>,
+    tid: usize,
+    threads: usize,
+    band_rows: usize,
+}
+
+impl<'f> BandSet<'f> {
+    /// This thread's bands that GL rows y0..=y1 (non-negative, y0 ≤ y1) reach.
+    #[inline(always)]
+    pub(crate) fn reached(&mut self, y0: i32, y1: i32) -> &mut [Target<'f>] {
+        if self.threads == 1 {
+            return &mut self.bands[..];
+        }
+        let (b0, b1) = (y0 as usize / self.band_rows, y1 as usize / self.band_rows);
+        let (first, k0, n) = if self.threads == 2 {
+            let first = b0 + ((self.tid ^ b0) & 1);
+            (
+                first,
+                first >> 1,
+                (b1.wrapping_sub(first) >> 1).wrapping_add(1),
+            )
+        } else {
+            let first = b0 + (self.tid + self.threads - b0 % self.threads) % self.threads;
+            let n = b1.wrapping_sub(first) / self.threads;
+            (first, first / self.threads, n.wrapping_add(1))
+        };
+        if first > b1 {
+            return &mut [];
+        }
+        &mut self.bands[k0..k0 + n]
+    }
+}
+
+/// The [`TriangleSink`] of one rasterizing thread of [`set_up_and_rasterize`].
+struct BandSink<'a, 'f> {
+    bands: BandSet<'f>,
+    region: (i32, i32, i32, i32),
+    ops: &'a FragmentOps,
+    sh: &'a dyn Shader,
+    #[cfg(simd_kernel)]
+    small: Option<&'a crate::small::SmallPath>,
+}
+
+impl TriangleSink for BandSink<'_, '_> {
+    fn set_up(&mut self, t: &TriangleSetup) {
+        let b = t.coverage.bbox;
+        let (y0, y1) = (b.1.max(self.region.1), b.3.min(self.region.3 - 1));
+        if y0 > y1 {
+            return;
+        }
+        for band in self.bands.reached(y0, y1) {
+            rasterize_triangle(band, self.ops, t, self.sh, self.region);
+        }
+    }
+
+    #[cfg(simd_kernel)]
+    fn unclipped(
+        &mut self,
+        f: [[i64; 2]; 3],
+        pos: [&WindowPos; 3],
+        var: [&[f32; MAX_VARYINGS]; 3],
+    ) -> bool {
+        match self.small {
+            Some(s) => s.draw(f, pos, var, &mut self.bands),
+            None => false,
+        }
+    }
+}
+
 /// Sets up and rasterizes `n` triangles in order, the set-up done by the rasterizing
 /// threads themselves: each thread owns bands of rows (as in [`rasterize_triangles`]), walks
-/// all triangles, and sets up (`set_up(i, f)`: calls `f` with each set-up of triangle `i`,
-/// none when it is culled or clipped away) and rasterizes only those that reach its bands.
+/// all triangles, and sets up (`set_up(i, sink)`: hands triangle `i` to `sink`, nothing when
+/// it is culled or clipped away) and rasterizes only those that reach its bands.
 /// `rows(i)`: a conservative range of GL rows (inclusive) that triangle `i` may cover, None
-/// when unknown. No set-up buffer is written: each set-up is rasterized while in cache.
+/// when unknown. No set-up buffer is written: each set-up is rasterized while in cache, and
+/// small unclipped triangles in the plain state are drawn without one (crate::small).
 pub fn set_up_and_rasterize(
     fb: &mut Framebuffer,
     st: &RasterState,
     sh: &dyn Shader,
     n: usize,
     rows: impl Fn(usize) -> Option<(i32, i32)> + Sync,
-    set_up: impl Fn(usize, &mut dyn FnMut(&TriangleSetup)) + Sync,
+    set_up: impl Fn(usize, &mut dyn TriangleSink) + Sync,
 ) {
     set_up_and_rasterize_on(fb, st, sh, n, rows, set_up, raster_threads());
 }
@@ -1293,57 +1410,72 @@ pub fn set_up_and_rasterize_on(
     sh: &dyn Shader,
     n: usize,
     rows: impl Fn(usize) -> Option<(i32, i32)> + Sync,
-    set_up: impl Fn(usize, &mut dyn FnMut(&TriangleSetup)) + Sync,
+    set_up: impl Fn(usize, &mut dyn TriangleSink) + Sync,
     threads: usize,
 ) {
     let Some(region) = st.draw_region(fb) else {
         return;
     };
     let ops = FragmentOps::new(st, fb);
-    if threads < 2 || fb.height <= BAND_ROWS {
-        let mut target = fb.target();
-        for i in 0..n {
-            set_up(i, &mut |t| {
-                rasterize_triangle(&mut target, &ops, t, sh, region)
-            });
-        }
-        return;
-    }
+    let fb_height = fb.height;
+    let threads = if threads < 2 || fb.height <= BAND_ROWS {
+        1
+    } else {
+        threads
+    };
+    let band_rows = if threads == 1 {
+        fb.height.max(1)
+    } else {
+        BAND_ROWS
+    };
     let mut groups: Vec<Vec<Target>> = (0..threads).map(|_| Vec::new()).collect();
-    for (i, band) in fb.target().split_rows(BAND_ROWS).into_iter().enumerate() {
+    for (i, band) in fb.target().split_rows(band_rows).into_iter().enumerate() {
         groups[i % threads].push(band);
     }
+    #[cfg(simd_kernel)]
+    let small = groups[0]
+        .first()
+        .and_then(|t| crate::small::SmallPath::new(st, &ops, sh, t, fb_height, region));
+    #[cfg(not(simd_kernel))]
+    let _ = fb_height;
     // Whether rows y0..=y1 reach a band of thread `tid`.
     let reaches = |tid: usize, y0: i32, y1: i32| {
         let (y0, y1) = (y0.max(region.1), y1.min(region.3 - 1));
         if y0 > y1 {
             return false;
         }
-        let (b0, b1) = (y0 as usize / BAND_ROWS, y1 as usize / BAND_ROWS);
+        let (b0, b1) = (y0 as usize / band_rows, y1 as usize / band_rows);
         b1 - b0 + 1 >= threads || (b0..=b1).any(|b| b % threads == tid)
     };
-    let run = |tid: usize, mut bands: Vec<Target>| {
+    let run = |tid: usize, bands: Vec<Target>| {
+        let mut sink = BandSink {
+            bands: BandSet {
+                bands,
+                tid,
+                threads,
+                band_rows,
+            },
+            region,
+            ops: &ops,
+            sh,
+            #[cfg(simd_kernel)]
+            small: small.as_ref(),
+        };
         for i in 0..n {
-            if let Some((y0, y1)) = rows(i) {
-                if !reaches(tid, y0, y1) {
-                    continue;
+            if threads > 1 {
+                if let Some((y0, y1)) = rows(i) {
+                    if !reaches(tid, y0, y1) {
+                        continue;
+                    }
                 }
             }
-            set_up(i, &mut |t| {
-                let b = t.coverage.bbox;
-                let (y0, y1) = (b.1.max(region.1), b.3.min(region.3 - 1));
-                if y0 > y1 {
-                    return;
-                }
-                let (b0, b1) = (y0 as usize / BAND_ROWS, y1 as usize / BAND_ROWS);
-                let mut b = b0 + (tid + threads - b0 % threads) % threads;
-                while b <= b1 {
-                    rasterize_triangle(&mut bands[b / threads], &ops, t, sh, region);
-                    b += threads;
-                }
-            });
+            set_up(i, &mut sink);
         }
     };
+    if threads == 1 {
+        let g = groups.pop().expect("one group");
+        return run(0, g);
+    }
     pool().in_place_scope(|s| {
         let mut it = groups.into_iter().enumerate();
         let (tid0, first) = it.next().expect("at least one group");
@@ -1409,14 +1541,14 @@ pub fn prepare_vertices(
 /// triangle inside the view volume is set up from the prepared window positions and the
 /// varyings `var` (for flat shading the provoking vertex's, three times); others go through
 /// the clipper with `v` (whose varyings the caller has already made flat). Same set-ups as
-/// [`setup_triangles`].
+/// [`setup_triangles`]; unclipped triangles are offered to [`TriangleSink::unclipped`] first.
 pub fn each_setup_prepared(
     st: &RasterState,
     fb_height: usize,
     v: [&Vertex; 3],
     p: [&PreparedVertex; 3],
     var: [&[f32; MAX_VARYINGS]; 3],
-    f: &mut dyn FnMut(&TriangleSetup),
+    sink: &mut dyn TriangleSink,
 ) {
     if st.cull == Some(CullFace::FrontAndBack) {
         return;
@@ -1426,17 +1558,20 @@ pub fn each_setup_prepared(
         let (Some(f0), Some(f1), Some(f2)) = (p[0].fixed, p[1].fixed, p[2].fixed) else {
             return;
         };
+        if sink.unclipped([f0, f1, f2], [&p[0].pos, &p[1].pos, &p[2].pos], var) {
+            return;
+        }
         let pos = [p[0].pos, p[1].pos, p[2].pos];
         let (fr, flat) = (st.front_ccw, st.flat_shading);
         if let Some(s) = TriangleSetup::from_fixed([f0, f1, f2], pos, var, fr, nv, fb_height, flat)
         {
             if !is_culled(st.cull, s.front_facing) {
-                f(&s);
+                sink.set_up(&s);
             }
         }
         return;
     }
-    for_each_setup(st, fb_height, v, |s| f(&s));
+    for_each_setup(st, fb_height, v, |s| sink.set_up(&s));
 }
 
 /// Calls `f` with the set-up of each visible triangle of the clipped fan.
@@ -1971,10 +2106,171 @@ mod tests {
                 let b = tris[i].coverage.bbox;
                 i.is_multiple_of(2).then_some((b.1 - 1, b.3 + 1))
             };
-            let set_up = |i: usize, f: &mut dyn FnMut(&TriangleSetup)| f(&tris[i]);
+            let set_up = |i: usize, f: &mut dyn TriangleSink| f.set_up(&tris[i]);
             set_up_and_rasterize_on(&mut fused, &st, &Sum(true), tris.len(), rows, set_up, n);
             assert_eq!(one.color, fused.color, "fused, {n} threads");
             assert_eq!(one.depth, fused.depth, "fused, {n} threads");
+        }
+    }
+
+    /// A colour-sum shader without a secondary colour whose primary colour depends on the
+    /// facing (as two-sided lighting's does): varyings 0–3 front, 3–6 back.
+    struct Primary;
+    impl Shader for Primary {
+        fn shade(&self, front: bool, v: &[f32]) -> [f32; 4] {
+            let p = if front { 0 } else { 3 };
+            [v[p], v[p + 1], v[p + 2], v[p + 3]]
+        }
+        fn color_sum(&self, front: bool) -> Option<ColorSum> {
+            Some(ColorSum {
+                primary: if front { 0 } else { 3 },
+                secondary: None,
+            })
+        }
+    }
+
+    #[test]
+    fn small_path_matches_the_general_path() {
+        // Unclipped triangles drawn from prepared vertices (crate::small under the vector
+        // kernel) against draw_triangle's set-up + rasterize_triangle, pixel for pixel.
+        let mut rnd = unit_random(0x5851_f42du32);
+        let sizes = [0.6, 1.5, 3.0, 4.5, 7.5, 9.0, 14.0, 40.0];
+        for (fw, fh) in [(83usize, 61usize), (8, 40)] {
+            let tris: Vec<[Vertex; 3]> = (0..700)
+                .map(|t| {
+                    let px = sizes[t % sizes.len()];
+                    let (sx, sy) = match t % 3 {
+                        0 => (px, px),
+                        1 => (px * 0.5, px * 2.0),
+                        _ => (px * 2.0, px * 0.4),
+                    };
+                    // Centres anywhere, some beyond the edges (clipped or scissored).
+                    let (cx, cy) = (rnd() * 2.3 - 1.15, rnd() * 2.3 - 1.15);
+                    std::array::from_fn(|_| {
+                        let w = 0.5 + 2.0 * rnd();
+                        let mut var = [0.0; MAX_VARYINGS];
+                        for a in var.iter_mut().take(7) {
+                            *a = rnd() * 1.4 - 0.2;
+                        }
+                        let x = cx + (rnd() - 0.5) * 2.0 * sx / fw as f32;
+                        let y = cy + (rnd() - 0.5) * 2.0 * sy / fh as f32;
+                        Vertex {
+                            clip: [x * w, y * w, (rnd() * 1.8 - 0.9) * w, w],
+                            var,
+                        }
+                    })
+                })
+                .collect();
+            let states = [
+                (true, CompareFunc::Less, None, true, None),
+                (true, CompareFunc::Lequal, Some(CullFace::Back), false, None),
+                (true, CompareFunc::Greater, None, true, Some((3, 2, 60, 30))),
+                (true, CompareFunc::Always, Some(CullFace::Front), true, None),
+                (false, CompareFunc::Less, None, false, Some((1, 5, 7, 33))),
+            ];
+            for (depth_test, func, cull, front_ccw, scissor) in states {
+                for flat in [false, true] {
+                    let st = RasterState {
+                        viewport: crate::Rect {
+                            x: 0,
+                            y: 0,
+                            width: fw as i32,
+                            height: fh as i32,
+                        },
+                        depth_test,
+                        depth_func: func,
+                        cull,
+                        front_ccw,
+                        scissor: scissor.map(|(x, y, width, height)| crate::Rect {
+                            x,
+                            y,
+                            width,
+                            height,
+                        }),
+                        flat_shading: flat,
+                        num_varyings: 7,
+                        ..RasterState::default()
+                    };
+                    // The triangles, then again with other colours (depth ties); flat
+                    // shading copies the provoking (last) vertex's varyings, as callers do.
+                    let verts: Vec<Vertex> = tris
+                        .iter()
+                        .chain(&tris)
+                        .enumerate()
+                        .flat_map(|(i, v)| {
+                            let mut v = *v;
+                            if i >= tris.len() {
+                                for x in v.iter_mut() {
+                                    x.var.iter_mut().for_each(|a| *a = 1.0 - *a);
+                                }
+                            }
+                            if flat {
+                                let pv = v[2].var;
+                                v.iter_mut().for_each(|x| x.var = pv);
+                            }
+                            v
+                        })
+                        .collect();
+                    let fresh = || {
+                        let mut fb = Framebuffer::new(fw, fh, crate::ColorFormat::Rgba8, 24, 0);
+                        let depth = if func == CompareFunc::Greater {
+                            0.0
+                        } else {
+                            1.0
+                        };
+                        fb.clear(
+                            &crate::framebuffer::ClearRequest {
+                                depth: Some(depth),
+                                ..Default::default()
+                            },
+                            None,
+                            [true; 4],
+                        );
+                        fb
+                    };
+                    let mut general = fresh();
+                    for v in verts.chunks(3) {
+                        draw_triangle(&mut general, &st, &Primary, [&v[0], &v[1], &v[2]]);
+                    }
+                    let mut prepared = Vec::new();
+                    prepare_vertices(&st, fh, &verts, &mut prepared);
+                    let small = prepared
+                        .chunks(3)
+                        .filter(|p| {
+                            let ys = p.iter().filter_map(|p| p.fixed.map(|f| f[1]));
+                            let (lo, hi) = (ys.clone().min(), ys.max());
+                            p.iter().all(|p| p.inside)
+                                && matches!((lo, hi), (Some(a), Some(b)) if b - a < 6 * 256)
+                        })
+                        .count();
+                    assert!(small > verts.len() / 3 / 4, "{small} small triangles");
+                    for threads in [1, 2, 3] {
+                        let mut fb = fresh();
+                        let set_up = |i: usize, sink: &mut dyn TriangleSink| {
+                            let v = [&verts[3 * i], &verts[3 * i + 1], &verts[3 * i + 2]];
+                            let p = [&prepared[3 * i], &prepared[3 * i + 1], &prepared[3 * i + 2]];
+                            let var = [&v[0].var, &v[1].var, &v[2].var];
+                            each_setup_prepared(&st, fh, v, p, var, sink);
+                        };
+                        let n = verts.len() / 3;
+                        set_up_and_rasterize_on(
+                            &mut fb,
+                            &st,
+                            &Primary,
+                            n,
+                            |_| None,
+                            set_up,
+                            threads,
+                        );
+                        let what = format!(
+                            "{fw}×{fh} {func:?} {depth_test} {cull:?} {front_ccw} {scissor:?} \
+                             flat {flat}, {threads} threads"
+                        );
+                        assert_eq!(fb.color, general.color, "{what}");
+                        assert_eq!(fb.depth, general.depth, "{what}");
+                    }
+                }
+            }
         }
     }
 
@@ -2008,7 +2304,9 @@ mod tests {
                 clipped += !p.iter().all(|p| p.inside) as usize;
                 setup_triangles(&st, 64, v, &mut a);
                 let var = [&t[0].var, &t[1].var, &t[2].var];
-                each_setup_prepared(&st, 64, v, p, var, &mut |s| b.push(s.clone()));
+                each_setup_prepared(&st, 64, v, p, var, &mut |s: &TriangleSetup| {
+                    b.push(s.clone())
+                });
             }
             assert!(clipped > 20 && a.len() > 50, "{clipped} {}", a.len());
             assert_eq!(a.len(), b.len());

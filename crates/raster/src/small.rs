@@ -1,0 +1,261 @@
+//! Small unclipped triangles drawn straight from their vertices' window positions, for the
+//! plain RGBA8 state with the vector kernel (§3.5.1 coverage, §3.5.1–2 interpolation,
+//! §4.1 depth test): edge functions over the triangle's box of pixels (at most 8 × 8, or
+//! 4 × 16) tested eight lanes at a time, the attribute planes computed only when a pixel is
+//! covered (eight attributes at once), and no `TriangleSetup` built or copied.
+//!
+//! Every value is computed with the operations of the general path
+//! (`TriangleSetup::from_fixed` and `rasterize_triangle` → `simd_spans`): the same edges, the
+//! same unfused plane arithmetic per lane, the same per-pixel kernel (`simd::shade_group`).
+//! Tested pixel for pixel against it in `triangle::tests::small_path_matches_the_general_path`.
+
+use crate::fragment::FragmentOps;
+use crate::framebuffer::{ColorRows, Target};
+use crate::simd::{self, BoxEdges, BoxLayout, Colors, DepthState};
+use crate::triangle::{
+    color_sum_of, is_culled, unorm_lane, BandSet, Coverage, PlaneGeometry, FIXED_ONE,
+};
+use crate::{ColorSum, CompareFunc, CullFace, RasterState, Shader, WindowPos, MAX_VARYINGS};
+
+/// What the small path needs of a batch's state, derived once per batch.
+pub(crate) struct SmallPath {
+    depth: DepthState,
+    /// The colour sum for back- (0) and front-facing (1) triangles.
+    color: [Option<ColorSum>; 2],
+    flat: bool,
+    nv: usize,
+    front_ccw: bool,
+    cull: Option<CullFace>,
+    fb_height: i32,
+    region: (i32, i32, i32, i32),
+}
+
+impl SmallPath {
+    /// None when the batch's state is not the plain one the vector kernel handles.
+    pub(crate) fn new(
+        st: &RasterState,
+        ops: &FragmentOps,
+        sh: &dyn Shader,
+        t: &Target,
+        fb_height: usize,
+        region: (i32, i32, i32, i32),
+    ) -> Option<SmallPath> {
+        let plain = ops.alpha_test.is_none()
+            && ops.stencil.is_none()
+            && ops.blend.is_none()
+            && ops.color_mask == [true; 4]
+            && ops.clamp
+            && matches!(t.color, ColorRows::Rgba8(_));
+        if !plain || ops.depth_bits > 24 || t.width < 8 {
+            return None;
+        }
+        Some(SmallPath {
+            depth: (
+                ops.depth_func.unwrap_or(CompareFunc::Always),
+                ((1u32 << ops.depth_bits) - 1) as f32,
+                ops.depth_write,
+            ),
+            color: [sh.color_sum(false), sh.color_sum(true)],
+            flat: st.flat_shading,
+            nv: st.num_varyings.min(MAX_VARYINGS),
+            front_ccw: st.front_ccw,
+            cull: st.cull,
+            fb_height: fb_height as i32,
+            region,
+        })
+    }
+
+    /// Draws the triangle with snapped positions `f`, window positions `pos` and varyings
+    /// `var` (for flat shading the provoking vertex's, three times) on the bands of `bands`
+    /// it reaches; true when done (drawn, or nothing to
+    /// draw), false when the triangle is not small or its colours are not a plain colour
+    /// sum (the caller sets it up the general way).
+    pub(crate) fn draw(
+        &self,
+        f: [[i64; 2]; 3],
+        pos: [&WindowPos; 3],
+        var: [&[f32; MAX_VARYINGS]; 3],
+        bands: &mut BandSet<'_>,
+    ) -> bool {
+        let xs = [f[0][0], f[1][0], f[2][0]];
+        let ys = [f[0][1], f[1][1], f[2][1]];
+        let Some((cov, ccw)) = Coverage::of_triangle(&xs, &ys) else {
+            return true;
+        };
+        let (b, r) = (cov.bbox, self.region);
+        let (x0, x1) = (b.0.max(r.0), b.2.min(r.2 - 1));
+        let (y0, y1) = (b.1.max(r.1), b.3.min(r.3 - 1));
+        if x0 > x1 || y0 > y1 {
+            return true;
+        }
+        let front = ccw == self.front_ccw;
+        if is_culled(self.cull, front) {
+            return true;
+        }
+        let (w, h) = (x1 - x0 + 1, y1 - y0 + 1);
+        if w > 8 || h > if w <= 4 { 16 } else { 8 } {
+            return false;
+        }
+        let Some(cs) = self.color[front as usize] else {
+            return false;
+        };
+        if !self.flat && (cs.secondary.is_some() || cs.primary + 4 > self.nv) {
+            return false;
+        }
+        let e = &cov.edges;
+        let (ox, oy) = (x0 as i64 * FIXED_ONE, y0 as i64 * FIXED_ONE);
+        let e0 = [e[0].eval(ox, oy), e[1].eval(ox, oy), e[2].eval(ox, oy)];
+        let sx = [e[0].a * FIXED_ONE, e[1].a * FIXED_ONE, e[2].a * FIXED_ONE];
+        let sy = [e[0].b * FIXED_ONE, e[1].b * FIXED_ONE, e[2].b * FIXED_ONE];
+        if w <= 2 && h <= 2 {
+            // At most four candidate pixels: nothing to do when none is covered (most of the
+            // triangles of a mesh finer than the pixel grid). Covered: all three edge values
+            // ≥ 0, i.e. the sign bit of their OR clear.
+            let at = |dx: i64, dy: i64| {
+                let v = |k: usize| e0[k] + dx * sx[k] + dy * sy[k];
+                v(0) | v(1) | v(2)
+            };
+            let (w1, h1) = (w == 2, h == 2);
+            let mut or_and = at(0, 0);
+            if w1 {
+                or_and &= at(1, 0);
+            }
+            if h1 {
+                or_and &= at(0, 1);
+                if w1 {
+                    or_and &= at(1, 1);
+                }
+            }
+            if or_and < 0 {
+                return true;
+            }
+        }
+        let mut be = BoxEdges {
+            x0,
+            y0,
+            w,
+            e0: [0; 3],
+            sx: [0; 3],
+            sy: [0; 3],
+        };
+        for k in 0..3 {
+            // |E| over the lanes' pixels (within 8 columns and h + 1 rows of the origin).
+            if e0[k].abs() + (sx[k].abs() * 16 + sy[k].abs() * (h as i64 + 2)) >= 1 << 30 {
+                return false;
+            }
+            be.e0[k] = e0[k] as i32;
+            be.sx[k] = sx[k] as i32;
+            be.sy[k] = sy[k] as i32;
+        }
+        let mut planes: Option<Planes> = None;
+        for t in bands.reached(y0, y1) {
+            let (lo, hi) = (
+                y0.max(t.row0 as i32),
+                (y1 + 1).min((t.row0 + t.rows) as i32),
+            );
+            if lo >= hi {
+                continue;
+            }
+            let layout = BoxLayout::new(&be, t.width);
+            // SAFETY: this module exists only when the build enables AVX2 and FMA.
+            let (masks, any) = unsafe { simd::box_masks(&be, layout, (lo, hi)) };
+            if !any {
+                continue;
+            }
+            let p = planes.get_or_insert_with(|| self.planes(ccw, pos, var, cs));
+            let colors = match &p.color {
+                PlaneColor::Flat(c) => Colors::Flat(*c),
+                PlaneColor::Persp { w, rgba } => Colors::Persp { w, planes: rgba },
+            };
+            let geometry = (t.width, t.row0, self.fb_height);
+            let ColorRows::Rgba8(color) = &mut t.color else {
+                return false;
+            };
+            let depth = t.depth.as_deref_mut().map(|d| (d, self.depth));
+            // SAFETY: as above.
+            unsafe {
+                simd::draw_box(
+                    color,
+                    depth,
+                    geometry,
+                    layout,
+                    (lo, hi),
+                    &masks,
+                    &p.z,
+                    &colors,
+                )
+            };
+        }
+        true
+    }
+
+    /// The depth plane and the colour source (TriangleSetup::from_fixed's planes for the
+    /// varyings `rasterize_triangle` reads).
+    fn planes(
+        &self,
+        ccw: bool,
+        pos: [&WindowPos; 3],
+        var: [&[f32; MAX_VARYINGS]; 3],
+        cs: ColorSum,
+    ) -> Planes {
+        // lp_setup_tri.c hands clockwise triangles to the set-up code as (v1, v0, v2).
+        let (o, ov) = if ccw {
+            (pos, var)
+        } else {
+            ([pos[1], pos[0], pos[2]], [var[1], var[0], var[2]])
+        };
+        let g = PlaneGeometry::new([o[0], o[1], o[2]]);
+        if self.flat {
+            let mut fv = [0.0f32; MAX_VARYINGS];
+            fv[..self.nv].copy_from_slice(&var[0][..self.nv]);
+            let c = color_sum_of(&fv, cs).map(|v| unorm_lane(v, 255.0));
+            return Planes {
+                z: g.plane([o[0].z, o[1].z, o[2].z]),
+                color: PlaneColor::Flat(c[0] | c[1] << 8 | c[2] << 16 | c[3] << 24),
+            };
+        }
+        #[inline(always)]
+        fn attributes(p: &WindowPos, v: &[f32; MAX_VARYINGS], c: usize) -> [f32; 8] {
+            let iw = p.inv_w;
+            [
+                p.z,
+                iw,
+                v[c] * iw,
+                v[c + 1] * iw,
+                v[c + 2] * iw,
+                v[c + 3] * iw,
+                0.0,
+                0.0,
+            ]
+        }
+        let p = cs.primary;
+        let a = [
+            attributes(o[0], ov[0], p),
+            attributes(o[1], ov[1], p),
+            attributes(o[2], ov[2], p),
+        ];
+        // SAFETY: as in `draw`.
+        let r = unsafe { simd::planes8([&a[0], &a[1], &a[2]], g.terms()) };
+        let plane = |k: usize| [r[0][k], r[1][k], r[2][k]];
+        Planes {
+            z: plane(0),
+            color: PlaneColor::Persp {
+                w: plane(1),
+                rgba: [plane(2), plane(3), plane(4), plane(5)],
+            },
+        }
+    }
+}
+
+/// A small triangle's planes: depth, then colour.
+struct Planes {
+    z: [f32; 3],
+    color: PlaneColor,
+}
+
+enum PlaneColor {
+    /// Packed RGBA8.
+    Flat(u32),
+    /// 1/w and the perspective RGBA planes.
+    Persp { w: [f32; 3], rgba: [[f32; 3]; 4] },
+}
