@@ -588,8 +588,20 @@ impl Context {
             let Some(f) = self.fetch(mem) else { return };
             let (arrays, current) = (&self.arrays, &self.current);
             let prog = self.vertex_program_ref();
-            crate::tnl::map_vertices(&unique, &mut verts, |&i| {
-                element_attribs(arrays, current, &f, i as usize).map(|a| prog.run(&a))
+            crate::tnl::map_vertices(&unique, &mut verts, |idx, out| {
+                let fetch = |i: u32| element_attribs(arrays, current, &f, i as usize);
+                let Some(first) = fetch(idx[0]) else {
+                    return false;
+                };
+                let mut a = [first; crate::tnl::lighting::BATCH];
+                for (a, &i) in a.iter_mut().zip(idx).skip(1) {
+                    let Some(x) = fetch(i) else {
+                        return false;
+                    };
+                    *a = x;
+                }
+                prog.run_batch(&a[..idx.len()], out);
+                true
             })
         };
         unique.clear();

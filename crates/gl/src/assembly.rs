@@ -405,7 +405,10 @@ impl Context {
     fn process_queue_raw(&mut self, q: &mut RasterQueue) {
         let start = q.verts.len();
         let prog = self.vertex_program();
-        crate::tnl::map_vertices(&q.raw, &mut q.verts, |a| Some(prog.run(a)));
+        crate::tnl::map_vertices(&q.raw, &mut q.verts, |a, o| {
+            prog.run_batch(a, o);
+            true
+        });
         raster::triangle::prepare_vertices(&q.st, q.height, &q.verts[start..], &mut q.prepared);
         q.raw.clear();
     }

@@ -1527,15 +1527,24 @@ pub fn prepare_vertices(
     out: &mut Vec<PreparedVertex>,
 ) {
     let xform = st.viewport_xform(fb_height);
-    out.extend(verts.iter().map(|v| {
+    let prepare = |v: &Vertex| {
         let pos = window_position(v, &xform, true);
         PreparedVertex {
             inside: clip_mask(&v.clip) == 0,
             pos,
             fixed: fixed_position(&pos, fb_height),
         }
-    }));
+    };
+    if verts.len() < PREPARE_PARALLEL_MIN || raster_threads() < 2 {
+        out.extend(verts.iter().map(prepare));
+    } else {
+        use rayon::prelude::*;
+        pool().install(|| out.par_extend(verts.par_iter().with_min_len(4096).map(prepare)));
+    }
 }
+
+/// Batches of at least this many vertices are prepared on the worker threads.
+const PREPARE_PARALLEL_MIN: usize = 16 * 1024;
 
 /// [`setup_triangles`] with the vertices' prepared data, handing each set-up to `f`: a
 /// triangle inside the view volume is set up from the prepared window positions and the

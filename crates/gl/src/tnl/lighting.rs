@@ -10,6 +10,9 @@ use glam::{Vec3, Vec4};
 
 use crate::state::{LightingState, Material};
 
+/// Vertices lit together by [`LightingSetup::light_front_batch`].
+pub const BATCH: usize = 8;
+
 /// One enabled light, pre-digested.
 #[derive(Clone, Copy, Debug)]
 struct LightSetup {
@@ -127,6 +130,151 @@ impl LightingSetup {
                 back_secondary: front_secondary,
             }
         }
+    }
+
+    /// [`LightingSetup::light_face`] for the front faces of [`BATCH`] vertices at once
+    /// (one-sided lighting), structure of arrays: the same operations in the same order per
+    /// lane (unfused, as the scalar path), so each result is bit-identical to lighting the
+    /// vertex alone (tested); the lane loops are what the compiler vectorizes. `pow` is the
+    /// same scalar function, called for the lanes that need it.
+    pub fn light_front_batch(
+        &self,
+        m: &Material,
+        eye: &[Vec3; BATCH],
+        n: &[Vec3; BATCH],
+    ) -> [(Vec4, Vec3); BATCH] {
+        type L = [f32; BATCH];
+        let soa =
+            |v: &[Vec3; BATCH]| -> [L; 3] { [v.map(|v| v.x), v.map(|v| v.y), v.map(|v| v.z)] };
+        let dot = |a: &[L; 3], b: &[L; 3]| -> L {
+            std::array::from_fn(|k| a[0][k] * b[0][k] + a[1][k] * b[1][k] + a[2][k] * b[2][k])
+        };
+        // normalize() per lane: v · (1 / sqrt(v·v)), zero vectors unchanged.
+        let normalize_lanes = |v: &mut [L; 3]| {
+            let len2 = dot(v, v);
+            for c in v.iter_mut() {
+                for k in 0..BATCH {
+                    let r = 1.0 / len2[k].sqrt();
+                    c[k] = if len2[k] != 0.0 { c[k] * r } else { c[k] };
+                }
+            }
+        };
+        let (e, nn) = (soa(eye), soa(n));
+        let scene = self.scene_color(m);
+        let mut pri = [[scene.x; BATCH], [scene.y; BATCH], [scene.z; BATCH]];
+        let mut sec = [[0.0f32; BATCH]; 3];
+        let eye_dir = if self.local_viewer {
+            let mut d = e;
+            normalize_lanes(&mut d);
+            d
+        } else {
+            [[0.0; BATCH]; 3]
+        };
+        let (ma, md, ms) = (
+            m.ambient.truncate(),
+            m.diffuse.truncate(),
+            m.specular.truncate(),
+        );
+        for l in &self.lights {
+            // direction_and_attenuation
+            let (vp, dist) = if l.positional {
+                let p = [l.pos.x, l.pos.y, l.pos.z];
+                let mut d: [L; 3] =
+                    std::array::from_fn(|c| std::array::from_fn(|k| p[c] - e[c][k]));
+                let len2 = dot(&d, &d);
+                let rsq: L = std::array::from_fn(|k| 1.0 / len2[k].sqrt());
+                for c in d.iter_mut() {
+                    for k in 0..BATCH {
+                        c[k] *= rsq[k];
+                    }
+                }
+                (d, rsq.map(|r| 1.0 / r))
+            } else {
+                (
+                    [[l.pos.x; BATCH], [l.pos.y; BATCH], [l.pos.z; BATCH]],
+                    [0.0; BATCH],
+                )
+            };
+            let mut att = [1.0f32; BATCH];
+            if l.attenuated {
+                att = dist.map(|d| 1.0 / (l.kc + l.kl * d + l.kq * (d * d)));
+            }
+            if let Some((dir, cos_cutoff, exponent)) = l.spot {
+                let dir = [[dir.x; BATCH], [dir.y; BATCH], [dir.z; BATCH]];
+                let sd = dot(&vp, &dir);
+                for k in 0..BATCH {
+                    let s = -sd[k];
+                    att[k] *= if s > cos_cutoff {
+                        pow(s.abs(), exponent)
+                    } else {
+                        0.0
+                    };
+                }
+            }
+            // add_light, front face (sign 1: 1·x = x).
+            let nl = dot(&nn, &vp);
+            let mut spec = [0.0f32; BATCH];
+            if self.shininess_zero {
+                for k in 0..BATCH {
+                    // add_light tests `nl <= 0.0`: NaN goes on.
+                    if nl[k] > 0.0 || nl[k].is_nan() {
+                        spec[k] = if l.attenuated || l.spot.is_some() {
+                            pow(nl[k], nl[k])
+                        } else {
+                            1.0
+                        };
+                    }
+                }
+            } else {
+                let h = if self.local_viewer {
+                    let mut h: [L; 3] =
+                        std::array::from_fn(|c| std::array::from_fn(|k| vp[c][k] - eye_dir[c][k]));
+                    normalize_lanes(&mut h);
+                    h
+                } else if l.positional {
+                    let z = [0.0, 0.0, 1.0];
+                    let mut h: [L; 3] =
+                        std::array::from_fn(|c| std::array::from_fn(|k| vp[c][k] + z[c]));
+                    normalize_lanes(&mut h);
+                    h
+                } else {
+                    [[l.half.x; BATCH], [l.half.y; BATCH], [l.half.z; BATCH]]
+                };
+                let nh = dot(&nn, &h);
+                for k in 0..BATCH {
+                    if nl[k] > 0.0 || nl[k].is_nan() {
+                        spec[k] = pow(nh[k].max(0.0), m.shininess);
+                    }
+                }
+            }
+            let (la, ld, lsp) = (l.ambient * ma, l.diffuse * md, l.specular * ms);
+            let (la, ld, lsp) = (la.to_array(), ld.to_array(), lsp.to_array());
+            let diff_att: L = std::array::from_fn(|k| nl[k].max(0.0) * att[k]);
+            let spec_att: L = std::array::from_fn(|k| spec[k] * att[k]);
+            // Ambient, diffuse, specular, summed in add_light's order.
+            if self.separate_specular {
+                for c in 0..3 {
+                    for k in 0..BATCH {
+                        pri[c][k] += la[c] * att[k];
+                        pri[c][k] += ld[c] * diff_att[k];
+                        sec[c][k] += lsp[c] * spec_att[k];
+                    }
+                }
+            } else {
+                for c in 0..3 {
+                    for k in 0..BATCH {
+                        pri[c][k] += la[c] * att[k];
+                        pri[c][k] += ld[c] * diff_att[k];
+                        pri[c][k] += lsp[c] * spec_att[k];
+                    }
+                }
+            }
+        }
+        std::array::from_fn(|k| {
+            let p = Vec3::new(pri[0][k], pri[1][k], pri[2][k]);
+            let s = Vec3::new(sec[0][k], sec[1][k], sec[2][k]);
+            self.face_colors(p, s, m)
+        })
     }
 
     /// The primary and secondary colours of the front face and (with `F = 2`) the back face,
@@ -409,6 +557,79 @@ mod tests {
             };
             assert_eq!(bits(f), bits(front), "case {case}");
             assert_eq!(bits(k), bits(back), "case {case}");
+        }
+    }
+
+    #[test]
+    fn batch_lighting_matches_each_vertex_lit_alone() {
+        // light_front_batch lights eight vertices in lanes; every colour must be
+        // bit-identical to light_face on the vertex alone, including degenerate inputs (zero
+        // normals, a vertex at a positional light, NaN and infinite coordinates).
+        let mut seed = 0x0bad_5eedu32;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            (seed % 100_000) as f32 / 50_000.0 - 1.0
+        };
+        for case in 0..300 {
+            let (a, b, c) = (
+                Vec3::new(rnd(), rnd(), rnd()),
+                Vec3::new(rnd(), rnd(), rnd()),
+                Vec3::new(rnd(), rnd(), rnd()),
+            );
+            let (s, mut m) = setup(|st| {
+                st.local_viewer = case % 3 == 0;
+                st.separate_specular = case % 2 == 0;
+                st.clamp_vertex_color = case % 5 != 0;
+                for (k, l) in st.lights.iter_mut().enumerate().take(1 + case % 8) {
+                    l.enabled = true;
+                    l.position = if (case + k) % 2 == 0 {
+                        a.extend(1.0) + Vec4::new(k as f32, 0.0, 0.0, 0.0)
+                    } else {
+                        b.extend(0.0) + Vec4::new(0.0, k as f32 * 0.1, 0.3, 0.0)
+                    };
+                    if (case + k) % 3 == 0 {
+                        l.spot_cutoff = 40.0 + 10.0 * k as f32;
+                        l.spot_direction = c;
+                        l.spot_exponent = [0.0, 3.0, 0.5][k % 3];
+                    }
+                    if (case + k) % 4 == 0 || k == 5 {
+                        l.linear_attenuation = 0.3;
+                        l.quadratic_attenuation = 0.1;
+                    }
+                    l.ambient = Vec4::new(0.1, 0.2, 0.05 * k as f32, 1.0);
+                    l.specular = Vec4::new(0.9, 0.7, 0.5, 1.0);
+                }
+                st.material[0].shininess = [0.0, 12.0, 1.0, 128.0][case % 4];
+            });
+            m[0].specular = Vec4::new(0.6, 0.6, 0.6, 1.0);
+            m[0].emission = Vec4::new(0.05, 0.0, 0.1, 1.0);
+            m[0].diffuse = Vec4::new(0.3, 0.9, 1.4, 0.5);
+            let mut eye = [Vec3::ZERO; BATCH];
+            let mut n = [Vec3::ZERO; BATCH];
+            for k in 0..BATCH {
+                eye[k] = Vec3::new(rnd(), rnd(), rnd()) * 3.0;
+                n[k] = Vec3::new(rnd(), rnd(), rnd());
+            }
+            match case % 6 {
+                0 => n[case % BATCH] = Vec3::ZERO,
+                1 => eye[case % BATCH] = a,
+                2 => eye[case % BATCH].y = f32::NAN,
+                3 => n[case % BATCH].x = f32::INFINITY,
+                _ => {}
+            }
+            let batch = s.light_front_batch(&m[0], &eye, &n);
+            let bits = |c: (Vec4, Vec3)| {
+                (
+                    c.0.to_array().map(f32::to_bits),
+                    c.1.to_array().map(f32::to_bits),
+                )
+            };
+            for k in 0..BATCH {
+                let alone = s.light_face(&m[0], eye[k], n[k], false);
+                assert_eq!(bits(batch[k]), bits(alone), "case {case} lane {k}");
+            }
         }
     }
 

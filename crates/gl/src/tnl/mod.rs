@@ -48,35 +48,38 @@ const VERTEX_CHUNK: usize = 2048;
 const _: () =
     assert!(gouraud::COUNT <= raster::MAX_VARYINGS && phong::COUNT <= raster::MAX_VARYINGS);
 
-/// Appends `f(x)` for every `x` of `src` to `out` in order, on the worker threads when
-/// there are many (the results must depend on `x` alone). False, with `out` unchanged in
-/// length, when `f` fails for any element.
+/// Appends the vertices `f` makes of `src` to `out` in order: `f(inputs, outputs)` fills
+/// one output per input for runs of up to [`lighting::BATCH`] inputs, on the worker threads
+/// when there are many (the results must depend on the inputs alone). False, with `out`
+/// unchanged in length, when `f` fails for any run.
 pub(crate) fn map_vertices<T: Sync>(
     src: &[T],
     out: &mut Vec<Vertex>,
-    f: impl Fn(&T) -> Option<Vertex> + Sync,
+    f: impl Fn(&[T], &mut [Vertex]) -> bool + Sync,
 ) -> bool {
     let start = out.len();
-    let failed = std::sync::atomic::AtomicBool::new(false);
-    let g = |x: &T| {
-        f(x).unwrap_or_else(|| {
-            failed.store(true, std::sync::atomic::Ordering::Relaxed);
-            Vertex::default()
-        })
+    out.resize(start + src.len(), Vertex::default());
+    let dst = &mut out[start..];
+    let runs = |s: &[T], d: &mut [Vertex]| {
+        s.chunks(lighting::BATCH)
+            .zip(d.chunks_mut(lighting::BATCH))
+            .fold(true, |ok, (s, d)| f(s, d) && ok)
     };
-    // Results are written in place (no zero-filled buffer first).
-    if src.len() < PARALLEL_MIN_VERTICES || raster::triangle::raster_threads() < 2 {
-        out.extend(src.iter().map(g));
+    let ok = if src.len() < PARALLEL_MIN_VERTICES || raster::triangle::raster_threads() < 2 {
+        runs(src, dst)
     } else {
         use rayon::prelude::*;
-        raster::triangle::pool()
-            .install(|| out.par_extend(src.par_iter().with_min_len(VERTEX_CHUNK).map(g)));
-    }
-    if failed.into_inner() {
+        raster::triangle::pool().install(|| {
+            src.par_chunks(VERTEX_CHUNK)
+                .zip(dst.par_chunks_mut(VERTEX_CHUNK))
+                .map(|(s, d)| runs(s, d))
+                .reduce(|| true, |a, b| a && b)
+        })
+    };
+    if !ok {
         out.truncate(start);
-        return false;
     }
-    true
+    ok
 }
 
 /// Per-vertex transform and lighting for one state (§2.11–2.14), specialised once per draw.
@@ -94,6 +97,56 @@ pub(crate) struct VertexProgram<'a> {
 }
 
 impl VertexProgram<'_> {
+    /// Transforms and lights `a` into `out` (same length): runs of [`lighting::BATCH`]
+    /// vertices lit one-sided with the material of the draw go through
+    /// [`lighting::LightingSetup::light_front_batch`], the rest through [`VertexProgram::run`]
+    /// (identical results).
+    pub(crate) fn run_batch(&self, a: &[VertexAttribs], out: &mut [Vertex]) {
+        let d = self.d;
+        let batch = a.len() == lighting::BATCH
+            && self.lighting_on
+            && !self.phong
+            && !d.lighting.two_side
+            && (self.tracked.is_none() || !a.iter().any(|a| a.color_varies));
+        if !batch {
+            for (o, a) in out.iter_mut().zip(a) {
+                *o = self.run(a);
+            }
+            return;
+        }
+        let mut eye = [Vec3::ZERO; lighting::BATCH];
+        let mut n = [Vec3::ZERO; lighting::BATCH];
+        for k in 0..lighting::BATCH {
+            out[k].clip = (d.mvp * a[k].position).to_array();
+            (eye[k], n[k]) = self.eye_and_normal(&a[k]);
+        }
+        let lit = d.lighting.light_front_batch(&self.mats[0], &eye, &n);
+        for (o, (front, front_secondary)) in out.iter_mut().zip(lit) {
+            let lit = lighting::LitColors {
+                front,
+                front_secondary,
+                back: front,
+                back_secondary: front_secondary,
+            };
+            put_lit(&mut o.var, &lit);
+        }
+    }
+
+    /// Eye-space position (V.xyz, not divided by V.w: mesa-behaviour.md §1.1) and the
+    /// transformed, normalized or rescaled normal.
+    #[inline(always)]
+    fn eye_and_normal(&self, a: &VertexAttribs) -> (Vec3, Vec3) {
+        let d = self.d;
+        let eye = (d.modelview * a.position).truncate();
+        let mut n = d.normal_matrix * a.normal;
+        if self.normalize_on {
+            n = normalize(n);
+        } else if self.rescale_on {
+            n *= d.rescale;
+        }
+        (eye, n)
+    }
+
     /// Transforms and lights one vertex.
     pub(crate) fn run(&self, a: &VertexAttribs) -> Vertex {
         let d = self.d;
@@ -126,14 +179,7 @@ impl VertexProgram<'_> {
             );
             return v;
         }
-        // Eye-space position: V.xyz, not divided by V.w (mesa-behaviour.md §1.1).
-        let eye = (d.modelview * a.position).truncate();
-        let mut n = d.normal_matrix * a.normal;
-        if self.normalize_on {
-            n = normalize(n);
-        } else if self.rescale_on {
-            n *= d.rescale;
-        }
+        let (eye, n) = self.eye_and_normal(a);
         if self.phong {
             put(&mut v.var, phong::EYE, &eye.to_array());
             put(&mut v.var, phong::NORMAL, &n.to_array());
@@ -167,7 +213,10 @@ impl Context {
     /// Transforms and lights `attrs` in order, appending to `out`.
     pub(crate) fn process_vertices(&mut self, attrs: &[VertexAttribs], out: &mut Vec<Vertex>) {
         let prog = self.vertex_program();
-        map_vertices(attrs, out, |a| Some(prog.run(a)));
+        map_vertices(attrs, out, |a, o| {
+            prog.run_batch(a, o);
+            true
+        });
     }
 
     /// The per-vertex program for the current state (derived state brought up to date).
