@@ -367,11 +367,18 @@ fn box_lanes(b: &BoxEdges, l: BoxLayout) -> (__m256i, __m256i) {
     (_mm256_add_epi32(lx, _mm256_set1_epi32(l.s - b.x0)), ly)
 }
 
-/// The covered lanes of each group of rows `y_lo..y_hi` (at most eight groups) as bit masks
-/// (bit l: lane l), and whether any lane is covered.
+/// Groups of rows a box may have.
+pub(crate) const BOX_GROUPS: usize = 16;
+
+/// The covered lanes of each group of rows `y_lo..y_hi` (at most [`BOX_GROUPS`] groups) as
+/// bit masks (bit l: lane l), and whether any lane is covered.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-pub(crate) fn box_masks(b: &BoxEdges, l: BoxLayout, (y_lo, y_hi): (i32, i32)) -> ([u8; 8], bool) {
+pub(crate) fn box_masks(
+    b: &BoxEdges,
+    l: BoxLayout,
+    (y_lo, y_hi): (i32, i32),
+) -> ([u8; BOX_GROUPS], bool) {
     let (dx, dy) = box_lanes(b, l);
     let neg = _mm256_set1_epi32(-1);
     // Lanes inside the box's columns.
@@ -393,8 +400,8 @@ pub(crate) fn box_masks(b: &BoxEdges, l: BoxLayout, (y_lo, y_hi): (i32, i32)) ->
         _mm256_set1_epi32(rows * b.sy[1]),
         _mm256_set1_epi32(rows * b.sy[2]),
     );
-    let groups = ((y_hi - y_lo + rows - 1) / rows).min(8) as usize;
-    let mut masks = [0u8; 8];
+    let groups = ((y_hi - y_lo + rows - 1) / rows).min(BOX_GROUPS as i32) as usize;
+    let mut masks = [0u8; BOX_GROUPS];
     let mut any = 0u32;
     for m in masks.iter_mut().take(groups) {
         // Covered: every edge value ≥ 0, i.e. the sign bit of their OR clear.
@@ -427,7 +434,7 @@ pub(crate) fn draw_box(
     (width, row0, fb_height): (usize, usize, i32),
     l: BoxLayout,
     (y_lo, y_hi): (i32, i32),
-    masks: &[u8; 8],
+    masks: &[u8; BOX_GROUPS],
     zplane: &[f32; 3],
     colors: &Colors<'_>,
 ) {

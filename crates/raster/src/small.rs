@@ -1,7 +1,7 @@
 //! Small unclipped triangles drawn straight from their vertices' window positions, for the
 //! plain RGBA8 state with the vector kernel (§3.5.1 coverage, §3.5.1–2 interpolation,
-//! §4.1 depth test): edge functions over the triangle's box of pixels (at most 8 × 8, or
-//! 4 × 16) tested eight lanes at a time, the attribute planes computed only when a pixel is
+//! §4.1 depth test): edge functions over the triangle's box of pixels (at most 16 × 16, or
+//! 4 × 32; in strips of eight columns) tested eight lanes at a time, the attribute planes computed only when a pixel is
 //! covered (eight attributes at once), and no `TriangleSetup` built or copied.
 //!
 //! Every value is computed with the operations of the general path
@@ -93,7 +93,7 @@ impl SmallPath {
             return true;
         }
         let (w, h) = (x1 - x0 + 1, y1 - y0 + 1);
-        if w > 8 || h > if w <= 4 { 16 } else { 8 } {
+        if w > 2 * MAX_STRIP || h > if w <= 4 { 32 } else { 16 } {
             return false;
         }
         let Some(cs) = self.color[front as usize] else {
@@ -130,22 +130,12 @@ impl SmallPath {
                 return true;
             }
         }
-        let mut be = BoxEdges {
-            x0,
-            y0,
-            w,
-            e0: [0; 3],
-            sx: [0; 3],
-            sy: [0; 3],
-        };
         for k in 0..3 {
-            // |E| over the lanes' pixels (within 8 columns and h + 1 rows of the origin).
-            if e0[k].abs() + (sx[k].abs() * 16 + sy[k].abs() * (h as i64 + 2)) >= 1 << 30 {
+            // |E| over the lanes' pixels (within w + 8 columns and h + 1 rows of the origin).
+            let reach = sx[k].abs() * (w as i64 + 8) + sy[k].abs() * (h as i64 + 2);
+            if e0[k].abs() + reach >= 1 << 30 {
                 return false;
             }
-            be.e0[k] = e0[k] as i32;
-            be.sx[k] = sx[k] as i32;
-            be.sy[k] = sy[k] as i32;
         }
         let mut planes: Option<Planes> = None;
         for t in bands.reached(y0, y1) {
@@ -156,35 +146,49 @@ impl SmallPath {
             if lo >= hi {
                 continue;
             }
-            let layout = BoxLayout::new(&be, t.width);
-            // SAFETY: this module exists only when the build enables AVX2 and FMA.
-            let (masks, any) = unsafe { simd::box_masks(&be, layout, (lo, hi)) };
-            if !any {
-                continue;
+            // Columns in strips of at most eight.
+            let mut sx0 = x0;
+            while sx0 <= x1 {
+                let dx = (sx0 - x0) as i64;
+                let be = BoxEdges {
+                    x0: sx0,
+                    y0,
+                    w: (x1 - sx0 + 1).min(MAX_STRIP),
+                    e0: [0, 1, 2].map(|k| (e0[k] + dx * sx[k]) as i32),
+                    sx: sx.map(|v| v as i32),
+                    sy: sy.map(|v| v as i32),
+                };
+                sx0 += MAX_STRIP;
+                let layout = BoxLayout::new(&be, t.width);
+                // SAFETY: this module exists only when the build enables AVX2 and FMA.
+                let (masks, any) = unsafe { simd::box_masks(&be, layout, (lo, hi)) };
+                if !any {
+                    continue;
+                }
+                let p = planes.get_or_insert_with(|| self.planes(ccw, pos, var, cs));
+                let colors = match &p.color {
+                    PlaneColor::Flat(c) => Colors::Flat(*c),
+                    PlaneColor::Persp { w, rgba } => Colors::Persp { w, planes: rgba },
+                };
+                let geometry = (t.width, t.row0, self.fb_height);
+                let ColorRows::Rgba8(color) = &mut t.color else {
+                    return false;
+                };
+                let depth = t.depth.as_deref_mut().map(|d| (d, self.depth));
+                // SAFETY: as above.
+                unsafe {
+                    simd::draw_box(
+                        color,
+                        depth,
+                        geometry,
+                        layout,
+                        (lo, hi),
+                        &masks,
+                        &p.z,
+                        &colors,
+                    )
+                };
             }
-            let p = planes.get_or_insert_with(|| self.planes(ccw, pos, var, cs));
-            let colors = match &p.color {
-                PlaneColor::Flat(c) => Colors::Flat(*c),
-                PlaneColor::Persp { w, rgba } => Colors::Persp { w, planes: rgba },
-            };
-            let geometry = (t.width, t.row0, self.fb_height);
-            let ColorRows::Rgba8(color) = &mut t.color else {
-                return false;
-            };
-            let depth = t.depth.as_deref_mut().map(|d| (d, self.depth));
-            // SAFETY: as above.
-            unsafe {
-                simd::draw_box(
-                    color,
-                    depth,
-                    geometry,
-                    layout,
-                    (lo, hi),
-                    &masks,
-                    &p.z,
-                    &colors,
-                )
-            };
         }
         true
     }
@@ -246,6 +250,9 @@ impl SmallPath {
         }
     }
 }
+
+/// Columns per strip of a box (the lanes of one row group).
+const MAX_STRIP: i32 = 8;
 
 /// A small triangle's planes: depth, then colour.
 struct Planes {

@@ -13,6 +13,60 @@ use crate::state::{LightingState, Material};
 /// Vertices lit together by [`LightingSetup::light_front_batch`].
 pub const BATCH: usize = 8;
 
+/// [`BATCH`] vectors, one array per component (structure of arrays).
+#[derive(Clone, Copy)]
+struct Lanes3 {
+    v: [[f32; BATCH]; 3],
+}
+
+// Lane loops index several arrays by the lane number.
+#[allow(clippy::needless_range_loop)]
+impl Lanes3 {
+    #[inline(always)]
+    fn of(v: &[Vec3; BATCH]) -> Lanes3 {
+        let mut l = Lanes3 {
+            v: [[0.0; BATCH]; 3],
+        };
+        for k in 0..BATCH {
+            l.v[0][k] = v[k].x;
+            l.v[1][k] = v[k].y;
+            l.v[2][k] = v[k].z;
+        }
+        l
+    }
+
+    #[inline(always)]
+    fn splat(v: Vec3) -> Lanes3 {
+        Lanes3 {
+            v: [[v.x; BATCH], [v.y; BATCH], [v.z; BATCH]],
+        }
+    }
+
+    /// Vec3::dot per lane: x·x' + y·y' + z·z', left to right.
+    #[inline(always)]
+    fn dot(&self, o: &Lanes3) -> [f32; BATCH] {
+        let mut d = [0.0f32; BATCH];
+        for k in 0..BATCH {
+            d[k] = self.v[0][k] * o.v[0][k] + self.v[1][k] * o.v[1][k] + self.v[2][k] * o.v[2][k];
+        }
+        d
+    }
+
+    /// [`normalize`] per lane.
+    #[inline(always)]
+    fn normalize(&mut self) {
+        let len2 = self.dot(self);
+        for k in 0..BATCH {
+            let r = 1.0 / len2[k].sqrt();
+            let keep = len2[k] == 0.0;
+            for c in 0..3 {
+                let x = self.v[c][k];
+                self.v[c][k] = if keep { x } else { x * r };
+            }
+        }
+    }
+}
+
 /// One enabled light, pre-digested.
 #[derive(Clone, Copy, Debug)]
 struct LightSetup {
@@ -135,40 +189,26 @@ impl LightingSetup {
     /// [`LightingSetup::light_face`] for the front faces of [`BATCH`] vertices at once
     /// (one-sided lighting), structure of arrays: the same operations in the same order per
     /// lane (unfused, as the scalar path), so each result is bit-identical to lighting the
-    /// vertex alone (tested); the lane loops are what the compiler vectorizes. `pow` is the
-    /// same scalar function, called for the lanes that need it.
+    /// vertex alone (tested); the lane loops are straight-line code the compiler vectorizes.
+    /// `pow` is the same scalar function, called per lane where needed.
+    #[allow(clippy::needless_range_loop)] // lane loops over several arrays
     pub fn light_front_batch(
         &self,
         m: &Material,
         eye: &[Vec3; BATCH],
         n: &[Vec3; BATCH],
     ) -> [(Vec4, Vec3); BATCH] {
-        type L = [f32; BATCH];
-        let soa =
-            |v: &[Vec3; BATCH]| -> [L; 3] { [v.map(|v| v.x), v.map(|v| v.y), v.map(|v| v.z)] };
-        let dot = |a: &[L; 3], b: &[L; 3]| -> L {
-            std::array::from_fn(|k| a[0][k] * b[0][k] + a[1][k] * b[1][k] + a[2][k] * b[2][k])
-        };
-        // normalize() per lane: v · (1 / sqrt(v·v)), zero vectors unchanged.
-        let normalize_lanes = |v: &mut [L; 3]| {
-            let len2 = dot(v, v);
-            for c in v.iter_mut() {
-                for k in 0..BATCH {
-                    let r = 1.0 / len2[k].sqrt();
-                    c[k] = if len2[k] != 0.0 { c[k] * r } else { c[k] };
-                }
-            }
-        };
-        let (e, nn) = (soa(eye), soa(n));
+        let e = Lanes3::of(eye);
+        let nn = Lanes3::of(n);
         let scene = self.scene_color(m);
-        let mut pri = [[scene.x; BATCH], [scene.y; BATCH], [scene.z; BATCH]];
-        let mut sec = [[0.0f32; BATCH]; 3];
+        let mut pri = Lanes3::splat(scene);
+        let mut sec = Lanes3::splat(Vec3::ZERO);
         let eye_dir = if self.local_viewer {
             let mut d = e;
-            normalize_lanes(&mut d);
+            d.normalize();
             d
         } else {
-            [[0.0; BATCH]; 3]
+            Lanes3::splat(Vec3::ZERO)
         };
         let (ma, md, ms) = (
             m.ambient.truncate(),
@@ -177,31 +217,32 @@ impl LightingSetup {
         );
         for l in &self.lights {
             // direction_and_attenuation
-            let (vp, dist) = if l.positional {
-                let p = [l.pos.x, l.pos.y, l.pos.z];
-                let mut d: [L; 3] =
-                    std::array::from_fn(|c| std::array::from_fn(|k| p[c] - e[c][k]));
-                let len2 = dot(&d, &d);
-                let rsq: L = std::array::from_fn(|k| 1.0 / len2[k].sqrt());
-                for c in d.iter_mut() {
+            let mut vp = Lanes3::splat(l.pos);
+            let mut att = [1.0f32; BATCH];
+            if l.positional {
+                for c in 0..3 {
                     for k in 0..BATCH {
-                        c[k] *= rsq[k];
+                        vp.v[c][k] -= e.v[c][k];
                     }
                 }
-                (d, rsq.map(|r| 1.0 / r))
-            } else {
-                (
-                    [[l.pos.x; BATCH], [l.pos.y; BATCH], [l.pos.z; BATCH]],
-                    [0.0; BATCH],
-                )
-            };
-            let mut att = [1.0f32; BATCH];
-            if l.attenuated {
-                att = dist.map(|d| 1.0 / (l.kc + l.kl * d + l.kq * (d * d)));
+                let len2 = vp.dot(&vp);
+                let mut dist = [0.0f32; BATCH];
+                for k in 0..BATCH {
+                    let rsq = 1.0 / len2[k].sqrt();
+                    for c in 0..3 {
+                        vp.v[c][k] *= rsq;
+                    }
+                    dist[k] = 1.0 / rsq;
+                }
+                if l.attenuated {
+                    for k in 0..BATCH {
+                        let d = dist[k];
+                        att[k] = 1.0 / (l.kc + l.kl * d + l.kq * (d * d));
+                    }
+                }
             }
             if let Some((dir, cos_cutoff, exponent)) = l.spot {
-                let dir = [[dir.x; BATCH], [dir.y; BATCH], [dir.z; BATCH]];
-                let sd = dot(&vp, &dir);
+                let sd = vp.dot(&Lanes3::splat(dir));
                 for k in 0..BATCH {
                     let s = -sd[k];
                     att[k] *= if s > cos_cutoff {
@@ -212,35 +253,43 @@ impl LightingSetup {
                 }
             }
             // add_light, front face (sign 1: 1·x = x).
-            let nl = dot(&nn, &vp);
+            let nl = nn.dot(&vp);
             let mut spec = [0.0f32; BATCH];
             if self.shininess_zero {
+                let v = if l.attenuated || l.spot.is_some() {
+                    None
+                } else {
+                    Some(1.0)
+                };
                 for k in 0..BATCH {
                     // add_light tests `nl <= 0.0`: NaN goes on.
                     if nl[k] > 0.0 || nl[k].is_nan() {
-                        spec[k] = if l.attenuated || l.spot.is_some() {
-                            pow(nl[k], nl[k])
-                        } else {
-                            1.0
-                        };
+                        spec[k] = v.unwrap_or_else(|| pow(nl[k], nl[k]));
                     }
                 }
             } else {
                 let h = if self.local_viewer {
-                    let mut h: [L; 3] =
-                        std::array::from_fn(|c| std::array::from_fn(|k| vp[c][k] - eye_dir[c][k]));
-                    normalize_lanes(&mut h);
+                    let mut h = vp;
+                    for c in 0..3 {
+                        for k in 0..BATCH {
+                            h.v[c][k] -= eye_dir.v[c][k];
+                        }
+                    }
+                    h.normalize();
                     h
                 } else if l.positional {
-                    let z = [0.0, 0.0, 1.0];
-                    let mut h: [L; 3] =
-                        std::array::from_fn(|c| std::array::from_fn(|k| vp[c][k] + z[c]));
-                    normalize_lanes(&mut h);
+                    let mut h = vp;
+                    for (c, z) in [0.0, 0.0, 1.0].into_iter().enumerate() {
+                        for k in 0..BATCH {
+                            h.v[c][k] += z;
+                        }
+                    }
+                    h.normalize();
                     h
                 } else {
-                    [[l.half.x; BATCH], [l.half.y; BATCH], [l.half.z; BATCH]]
+                    Lanes3::splat(l.half)
                 };
-                let nh = dot(&nn, &h);
+                let nh = nn.dot(&h);
                 for k in 0..BATCH {
                     if nl[k] > 0.0 || nl[k].is_nan() {
                         spec[k] = pow(nh[k].max(0.0), m.shininess);
@@ -249,30 +298,33 @@ impl LightingSetup {
             }
             let (la, ld, lsp) = (l.ambient * ma, l.diffuse * md, l.specular * ms);
             let (la, ld, lsp) = (la.to_array(), ld.to_array(), lsp.to_array());
-            let diff_att: L = std::array::from_fn(|k| nl[k].max(0.0) * att[k]);
-            let spec_att: L = std::array::from_fn(|k| spec[k] * att[k]);
+            let mut diff_att = [0.0f32; BATCH];
+            let mut spec_att = [0.0f32; BATCH];
+            for k in 0..BATCH {
+                diff_att[k] = nl[k].max(0.0) * att[k];
+                spec_att[k] = spec[k] * att[k];
+            }
             // Ambient, diffuse, specular, summed in add_light's order.
-            if self.separate_specular {
-                for c in 0..3 {
-                    for k in 0..BATCH {
-                        pri[c][k] += la[c] * att[k];
-                        pri[c][k] += ld[c] * diff_att[k];
-                        sec[c][k] += lsp[c] * spec_att[k];
-                    }
+            let spec_to = self.separate_specular;
+            for c in 0..3 {
+                for k in 0..BATCH {
+                    let p = pri.v[c][k] + la[c] * att[k];
+                    pri.v[c][k] = p + ld[c] * diff_att[k];
                 }
-            } else {
-                for c in 0..3 {
+                if spec_to {
                     for k in 0..BATCH {
-                        pri[c][k] += la[c] * att[k];
-                        pri[c][k] += ld[c] * diff_att[k];
-                        pri[c][k] += lsp[c] * spec_att[k];
+                        sec.v[c][k] += lsp[c] * spec_att[k];
+                    }
+                } else {
+                    for k in 0..BATCH {
+                        pri.v[c][k] += lsp[c] * spec_att[k];
                     }
                 }
             }
         }
         std::array::from_fn(|k| {
-            let p = Vec3::new(pri[0][k], pri[1][k], pri[2][k]);
-            let s = Vec3::new(sec[0][k], sec[1][k], sec[2][k]);
+            let p = Vec3::new(pri.v[0][k], pri.v[1][k], pri.v[2][k]);
+            let s = Vec3::new(sec.v[0][k], sec.v[1][k], sec.v[2][k]);
             self.face_colors(p, s, m)
         })
     }
