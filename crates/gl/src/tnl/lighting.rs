@@ -187,22 +187,37 @@ impl LightingSetup {
     }
 
     /// [`LightingSetup::light_face`] for the front faces of [`BATCH`] vertices at once
-    /// (one-sided lighting), structure of arrays: the same operations in the same order per
-    /// lane (unfused, as the scalar path), so each result is bit-identical to lighting the
-    /// vertex alone (tested); the lane loops are straight-line code the compiler vectorizes.
-    /// `pow` is the same scalar function, called per lane where needed.
-    #[allow(clippy::needless_range_loop)] // lane loops over several arrays
+    /// (one-sided lighting): [`LightingSetup::light_batch`] with one face.
     pub fn light_front_batch(
         &self,
         m: &Material,
         eye: &[Vec3; BATCH],
         n: &[Vec3; BATCH],
     ) -> [(Vec4, Vec3); BATCH] {
+        let [front] = self.light_batch::<1>(&[*m], eye, n);
+        front
+    }
+
+    /// The colours of [`BATCH`] vertices at once, per face: the front (`F = 1`), or the
+    /// front and the back (`F = 2`, two-sided lighting, the back with the negated normal and
+    /// `mats[1]`), as [`LightingSetup::light_faces`] computes them, structure of arrays:
+    /// the same operations in the same order per lane (unfused, as the scalar path), so each
+    /// result is bit-identical to lighting the vertex alone (tested); the lane loops are
+    /// straight-line code the compiler vectorizes. `pow` is the same scalar function, called
+    /// per lane where needed.
+    #[allow(clippy::needless_range_loop)] // lane loops over several arrays
+    #[inline(always)]
+    pub fn light_batch<const F: usize>(
+        &self,
+        mats: &[Material; F],
+        eye: &[Vec3; BATCH],
+        n: &[Vec3; BATCH],
+    ) -> [[(Vec4, Vec3); BATCH]; F] {
         let e = Lanes3::of(eye);
         let nn = Lanes3::of(n);
-        let scene = self.scene_color(m);
-        let mut pri = Lanes3::splat(scene);
-        let mut sec = Lanes3::splat(Vec3::ZERO);
+        let mut pri: [Lanes3; F] =
+            std::array::from_fn(|f| Lanes3::splat(self.scene_color(&mats[f])));
+        let mut sec = [Lanes3::splat(Vec3::ZERO); F];
         let eye_dir = if self.local_viewer {
             let mut d = e;
             d.normalize();
@@ -210,11 +225,6 @@ impl LightingSetup {
         } else {
             Lanes3::splat(Vec3::ZERO)
         };
-        let (ma, md, ms) = (
-            m.ambient.truncate(),
-            m.diffuse.truncate(),
-            m.specular.truncate(),
-        );
         for l in &self.lights {
             // direction_and_attenuation
             let mut vp = Lanes3::splat(l.pos);
@@ -245,6 +255,7 @@ impl LightingSetup {
                 let sd = vp.dot(&Lanes3::splat(dir));
                 for k in 0..BATCH {
                     let s = -sd[k];
+                    // The cone test first, then pow for the lanes inside.
                     att[k] *= if s > cos_cutoff {
                         pow(s.abs(), exponent)
                     } else {
@@ -252,21 +263,10 @@ impl LightingSetup {
                     };
                 }
             }
-            // add_light, front face (sign 1: 1·x = x).
-            let nl = nn.dot(&vp);
-            let mut spec = [0.0f32; BATCH];
-            if self.shininess_zero {
-                let v = if l.attenuated || l.spot.is_some() {
-                    None
-                } else {
-                    Some(1.0)
-                };
-                for k in 0..BATCH {
-                    // add_light tests `nl <= 0.0`: NaN goes on.
-                    if nl[k] > 0.0 || nl[k].is_nan() {
-                        spec[k] = v.unwrap_or_else(|| pow(nl[k], nl[k]));
-                    }
-                }
+            let n_vp = nn.dot(&vp);
+            // The half vector's N·H, shared by the faces (unused with shininess 0).
+            let n_h = if self.shininess_zero {
+                [0.0; BATCH]
             } else {
                 let h = if self.local_viewer {
                     let mut h = vp;
@@ -289,43 +289,76 @@ impl LightingSetup {
                 } else {
                     Lanes3::splat(l.half)
                 };
-                let nh = nn.dot(&h);
-                for k in 0..BATCH {
-                    if nl[k] > 0.0 || nl[k].is_nan() {
-                        spec[k] = pow(nh[k].max(0.0), m.shininess);
+                nn.dot(&h)
+            };
+            for f in 0..F {
+                // add_light for face f (sign −1: the back face, negated normal).
+                let m = &mats[f];
+                let sign = if f == 1 { -1.0 } else { 1.0 };
+                let mut nl = n_vp;
+                if f == 1 {
+                    for k in 0..BATCH {
+                        nl[k] = sign * n_vp[k];
                     }
                 }
-            }
-            let (la, ld, lsp) = (l.ambient * ma, l.diffuse * md, l.specular * ms);
-            let (la, ld, lsp) = (la.to_array(), ld.to_array(), lsp.to_array());
-            let mut diff_att = [0.0f32; BATCH];
-            let mut spec_att = [0.0f32; BATCH];
-            for k in 0..BATCH {
-                diff_att[k] = nl[k].max(0.0) * att[k];
-                spec_att[k] = spec[k] * att[k];
-            }
-            // Ambient, diffuse, specular, summed in add_light's order.
-            let spec_to = self.separate_specular;
-            for c in 0..3 {
-                for k in 0..BATCH {
-                    let p = pri.v[c][k] + la[c] * att[k];
-                    pri.v[c][k] = p + ld[c] * diff_att[k];
-                }
-                if spec_to {
+                let mut spec = [0.0f32; BATCH];
+                if self.shininess_zero {
+                    let v = if l.attenuated || l.spot.is_some() {
+                        None
+                    } else {
+                        Some(1.0)
+                    };
                     for k in 0..BATCH {
-                        sec.v[c][k] += lsp[c] * spec_att[k];
+                        // add_light tests `nl <= 0.0`: NaN goes on.
+                        if nl[k] > 0.0 || nl[k].is_nan() {
+                            spec[k] = v.unwrap_or_else(|| pow(nl[k], nl[k]));
+                        }
                     }
                 } else {
+                    let mut nh = n_h;
                     for k in 0..BATCH {
-                        pri.v[c][k] += lsp[c] * spec_att[k];
+                        nh[k] = if f == 1 { sign * n_h[k] } else { n_h[k] }.max(0.0);
+                    }
+                    for k in 0..BATCH {
+                        if nl[k] > 0.0 || nl[k].is_nan() {
+                            spec[k] = pow(nh[k], m.shininess);
+                        }
+                    }
+                }
+                let la = (l.ambient * m.ambient.truncate()).to_array();
+                let ld = (l.diffuse * m.diffuse.truncate()).to_array();
+                let lsp = (l.specular * m.specular.truncate()).to_array();
+                let mut diff_att = [0.0f32; BATCH];
+                let mut spec_att = [0.0f32; BATCH];
+                for k in 0..BATCH {
+                    diff_att[k] = nl[k].max(0.0) * att[k];
+                    spec_att[k] = spec[k] * att[k];
+                }
+                // Ambient, diffuse, specular, summed in add_light's order.
+                let (p, s) = (&mut pri[f], &mut sec[f]);
+                for c in 0..3 {
+                    for k in 0..BATCH {
+                        let v = p.v[c][k] + la[c] * att[k];
+                        p.v[c][k] = v + ld[c] * diff_att[k];
+                    }
+                    if self.separate_specular {
+                        for k in 0..BATCH {
+                            s.v[c][k] += lsp[c] * spec_att[k];
+                        }
+                    } else {
+                        for k in 0..BATCH {
+                            p.v[c][k] += lsp[c] * spec_att[k];
+                        }
                     }
                 }
             }
         }
-        std::array::from_fn(|k| {
-            let p = Vec3::new(pri.v[0][k], pri.v[1][k], pri.v[2][k]);
-            let s = Vec3::new(sec.v[0][k], sec.v[1][k], sec.v[2][k]);
-            self.face_colors(p, s, m)
+        std::array::from_fn(|f| {
+            std::array::from_fn(|k| {
+                let p = Vec3::new(pri[f].v[0][k], pri[f].v[1][k], pri[f].v[2][k]);
+                let s = Vec3::new(sec[f].v[0][k], sec[f].v[1][k], sec[f].v[2][k]);
+                self.face_colors(p, s, &mats[f])
+            })
         })
     }
 
@@ -658,6 +691,8 @@ mod tests {
             m[0].specular = Vec4::new(0.6, 0.6, 0.6, 1.0);
             m[0].emission = Vec4::new(0.05, 0.0, 0.1, 1.0);
             m[0].diffuse = Vec4::new(0.3, 0.9, 1.4, 0.5);
+            m[1].diffuse = Vec4::new(0.8, 0.1, 0.4, 1.0);
+            m[1].shininess = [0.0, 40.0, 5.0, 3.0][case % 4];
             let mut eye = [Vec3::ZERO; BATCH];
             let mut n = [Vec3::ZERO; BATCH];
             for k in 0..BATCH {
@@ -672,6 +707,7 @@ mod tests {
                 _ => {}
             }
             let batch = s.light_front_batch(&m[0], &eye, &n);
+            let [front2, back2] = s.light_batch::<2>(&m, &eye, &n);
             let bits = |c: (Vec4, Vec3)| {
                 (
                     c.0.to_array().map(f32::to_bits),
@@ -681,6 +717,10 @@ mod tests {
             for k in 0..BATCH {
                 let alone = s.light_face(&m[0], eye[k], n[k], false);
                 assert_eq!(bits(batch[k]), bits(alone), "case {case} lane {k}");
+                // Two-sided: both faces as light_faces::<2> gives them.
+                let [f, b] = s.light_faces::<2>(&m, eye[k], n[k]);
+                assert_eq!(bits(front2[k]), bits(f), "case {case} lane {k} front");
+                assert_eq!(bits(back2[k]), bits(b), "case {case} lane {k} back");
             }
         }
     }

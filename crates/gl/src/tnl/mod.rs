@@ -98,15 +98,14 @@ pub(crate) struct VertexProgram<'a> {
 
 impl VertexProgram<'_> {
     /// Transforms and lights `a` into `out` (same length): runs of [`lighting::BATCH`]
-    /// vertices lit one-sided with the material of the draw go through
-    /// [`lighting::LightingSetup::light_front_batch`], the rest through [`VertexProgram::run`]
+    /// vertices lit with the materials of the draw go through
+    /// [`lighting::LightingSetup::light_batch`], the rest through [`VertexProgram::run`]
     /// (identical results).
     pub(crate) fn run_batch(&self, a: &[VertexAttribs], out: &mut [Vertex]) {
         let d = self.d;
         let batch = a.len() == lighting::BATCH
             && self.lighting_on
             && !self.phong
-            && !d.lighting.two_side
             && (self.tracked.is_none() || !a.iter().any(|a| a.color_varies));
         if !batch {
             for (o, a) in out.iter_mut().zip(a) {
@@ -119,6 +118,19 @@ impl VertexProgram<'_> {
         for k in 0..lighting::BATCH {
             out[k].clip = (d.mvp * a[k].position).to_array();
             (eye[k], n[k]) = self.eye_and_normal(&a[k]);
+        }
+        if d.lighting.two_side {
+            let [front, back] = d.lighting.light_batch(&self.mats, &eye, &n);
+            for ((o, f), b) in out.iter_mut().zip(front).zip(back) {
+                let lit = lighting::LitColors {
+                    front: f.0,
+                    front_secondary: f.1,
+                    back: b.0,
+                    back_secondary: b.1,
+                };
+                put_lit(&mut o.var, &lit);
+            }
+            return;
         }
         let lit = d.lighting.light_front_batch(&self.mats[0], &eye, &n);
         for (o, (front, front_secondary)) in out.iter_mut().zip(lit) {
