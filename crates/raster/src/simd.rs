@@ -152,22 +152,20 @@ pub(crate) fn plain_group(
         _mm256_set1_epi32(live_x.0),
         _mm256_set1_epi32(live_x.1.min(i32::MAX - 1)),
     );
-    masked_group(c, depth, live, xi, _mm256_set1_ps(yd), zplane, colors);
+    let yf = _mm256_set1_ps(yd);
+    masked_group(c, depth, |stored| {
+        shade_group(xi, yf, live, stored, zplane, colors)
+    });
 }
 
-/// [`plain_group`] with the covered lanes given as a mask (`xi`: the lanes' pixel x, `yf`:
-/// their y-down row).
-#[allow(clippy::too_many_arguments)]
+/// [`plain_group`] with the fragment work given as `shade(stored depth)`
+/// ([`shade_group`]'s result).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 fn masked_group(
     c: &mut [[u8; 4]; 8],
     depth: Option<(&mut [u32; 8], DepthState)>,
-    live: __m256i,
-    xi: __m256i,
-    yf: __m256,
-    zplane: &[f32; 3],
-    colors: &Colors<'_>,
+    shade: impl FnOnce(Option<(__m256i, DepthState)>) -> Option<(__m256i, Option<__m256i>, __m256i)>,
 ) {
     let (dp, stored) = match depth {
         Some((d, ds)) => {
@@ -177,7 +175,7 @@ fn masked_group(
         }
         None => (None, None),
     };
-    let Some((live, nd, px)) = shade_group(xi, yf, live, stored, zplane, colors) else {
+    let Some((live, nd, px)) = shade(stored) else {
         return;
     };
     if let (Some(dp), Some(nd)) = (dp, nd) {
@@ -215,21 +213,18 @@ pub(crate) fn plain_pair(
         two(live[0].1.min(i32::MAX - 1), live[1].1.min(i32::MAX - 1)),
     );
     let yf = _mm256_setr_ps(yd[0], yd[0], yd[0], yd[0], yd[1], yd[1], yd[1], yd[1]);
-    masked_pair(c, depth, live, xi, yf, zplane, colors);
+    masked_pair(c, depth, |stored| {
+        shade_group(xi, yf, live, stored, zplane, colors)
+    });
 }
 
-/// [`plain_pair`] with the covered lanes given as a mask.
-#[allow(clippy::too_many_arguments)]
+/// [`plain_pair`] with the fragment work given as `shade(stored depth)`.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 fn masked_pair(
     c: [&mut [[u8; 4]; 4]; 2],
     depth: Option<([&mut [u32; 4]; 2], DepthState)>,
-    live: __m256i,
-    xi: __m256i,
-    yf: __m256,
-    zplane: &[f32; 3],
-    colors: &Colors<'_>,
+    shade: impl FnOnce(Option<(__m256i, DepthState)>) -> Option<(__m256i, Option<__m256i>, __m256i)>,
 ) {
     let (dp, stored) = match depth {
         Some(([d0, d1], ds)) => {
@@ -243,7 +238,7 @@ fn masked_pair(
         }
         None => (None, None),
     };
-    let Some((live, nd, px)) = shade_group(xi, yf, live, stored, zplane, colors) else {
+    let Some((live, nd, px)) = shade(stored) else {
         return;
     };
     if let (Some((p0, p1)), Some(nd)) = (dp, nd) {
@@ -422,6 +417,92 @@ pub(crate) fn box_masks(
     (masks, any != 0)
 }
 
+/// A box's planes with their x terms for the lanes' columns done once per box:
+/// `fma(da/dx, x, a0)` per plane, the inner half of [`plane`], so that each group adds only
+/// `fma(da/dy, y, ·)` (the same two fused operations per value as [`shade_group`]).
+struct BoxPlanes {
+    z: XTerms,
+    color: BoxColor,
+}
+
+/// A plane's x terms per lane and its da/dy.
+type XTerms = (__m256, __m256);
+
+// A temporary on the stack per box: boxing the large variant would cost an allocation.
+#[allow(clippy::large_enum_variant)]
+enum BoxColor {
+    /// Packed RGBA8.
+    Flat(__m256i),
+    /// The 1/w plane and the RGBA planes.
+    Persp { w: XTerms, rgba: [XTerms; 4] },
+}
+
+impl BoxPlanes {
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    fn new(zplane: &[f32; 3], colors: &Colors<'_>, xf: __m256) -> BoxPlanes {
+        let x_terms = |p: &[f32; 3]| {
+            (
+                _mm256_fmadd_ps(_mm256_set1_ps(p[1]), xf, _mm256_set1_ps(p[0])),
+                _mm256_set1_ps(p[2]),
+            )
+        };
+        BoxPlanes {
+            z: x_terms(zplane),
+            color: match colors {
+                Colors::Flat(v) => BoxColor::Flat(_mm256_set1_epi32(*v as i32)),
+                Colors::Persp { w, planes } => BoxColor::Persp {
+                    w: x_terms(w),
+                    rgba: [
+                        x_terms(&planes[0]),
+                        x_terms(&planes[1]),
+                        x_terms(&planes[2]),
+                        x_terms(&planes[3]),
+                    ],
+                },
+            },
+        }
+    }
+}
+
+/// [`shade_group`] for a box group (no secondary colour) on y-down rows `yf`.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn shade_box(
+    bp: &BoxPlanes,
+    yf: __m256,
+    mut live: __m256i,
+    stored: Option<(__m256i, DepthState)>,
+) -> Option<(__m256i, Option<__m256i>, __m256i)> {
+    let at = |(inner, dy): XTerms| _mm256_fmadd_ps(dy, yf, inner);
+    let mut new_depth = None;
+    if let Some((stored, (func, scale, write))) = stored {
+        let z = unorm(at(bp.z), scale);
+        live = _mm256_and_si256(live, depth_pass(func, z, stored));
+        if _mm256_testz_si256(live, live) != 0 {
+            return None;
+        }
+        if write {
+            new_depth = Some(_mm256_blendv_epi8(stored, z, live));
+        }
+    } else if _mm256_testz_si256(live, live) != 0 {
+        return None;
+    }
+    let px = match &bp.color {
+        BoxColor::Flat(v) => *v,
+        BoxColor::Persp { w, rgba: c } => {
+            let oow = _mm256_div_ps(_mm256_set1_ps(1.0), at(*w));
+            let ch = |k: usize| unorm(_mm256_mul_ps(at(c[k]), oow), 255.0);
+            let (r, g, b, a) = (ch(0), ch(1), ch(2), ch(3));
+            _mm256_or_si256(
+                _mm256_or_si256(r, _mm256_slli_epi32::<8>(g)),
+                _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a)),
+            )
+        }
+    };
+    Some((live, new_depth, px))
+}
+
 /// Draws the covered lanes (`masks`, from [`box_masks`] with the same rows) of rows
 /// `y_lo..y_hi` of a band (`color`/`depth`: its rows from GL row `row0`, `width` pixels each;
 /// the rows lie inside it) on a framebuffer `fb_height` rows high.
@@ -440,6 +521,13 @@ pub(crate) fn draw_box(
 ) {
     let bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
     let s = l.s as usize;
+    let lanes = if l.pairs {
+        _mm256_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3)
+    } else {
+        _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)
+    };
+    let xi = _mm256_add_epi32(_mm256_set1_epi32(l.s), lanes);
+    let bp = BoxPlanes::new(zplane, colors, _mm256_cvtepi32_ps(xi));
     let mut y = y_lo;
     for &m in masks {
         if y >= y_hi {
@@ -454,24 +542,18 @@ pub(crate) fn draw_box(
         let base = (row as usize - row0) * width + s;
         let yd0 = (fb_height - 1 - row) as f32;
         if !l.pairs {
-            let xi = _mm256_add_epi32(
-                _mm256_set1_epi32(l.s),
-                _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
-            );
             let c: &mut [[u8; 4]; 8] = (&mut color[base..base + 8]).try_into().expect("group");
             let d = depth.as_mut().map(|(d, ds)| {
                 let d: &mut [u32; 8] = (&mut d[base..base + 8]).try_into().expect("group");
                 (d, *ds)
             });
-            masked_group(c, d, live, xi, _mm256_set1_ps(yd0), zplane, colors);
+            let yf = _mm256_set1_ps(yd0);
+            masked_group(c, d, |stored| shade_box(&bp, yf, live, stored));
             continue;
         }
-        let xi = _mm256_add_epi32(
-            _mm256_set1_epi32(l.s),
-            _mm256_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3),
-        );
         let yd1 = yd0 - 1.0;
         let yf = _mm256_setr_ps(yd0, yd0, yd0, yd0, yd1, yd1, yd1, yd1);
+        let shade = |stored| shade_box(&bp, yf, live, stored);
         // The second row: in the band when any of its lanes is live, else a scratch row.
         let (mut cs, mut ds_) = ([[0u8; 4]; 4], [0u32; 4]);
         if m & 0xF0 != 0 {
@@ -484,14 +566,14 @@ pub(crate) fn draw_box(
                 let d1: &mut [u32; 4] = (&mut d1[..4]).try_into().expect("window");
                 ([d0, d1], *ds)
             });
-            masked_pair([c0, c1], d, live, xi, yf, zplane, colors);
+            masked_pair([c0, c1], d, shade);
         } else {
             let c0: &mut [[u8; 4]; 4] = (&mut color[base..base + 4]).try_into().expect("window");
             let d = depth.as_mut().map(|(d, ds)| {
                 let d0: &mut [u32; 4] = (&mut d[base..base + 4]).try_into().expect("window");
                 ([d0, &mut ds_], *ds)
             });
-            masked_pair([c0, &mut cs], d, live, xi, yf, zplane, colors);
+            masked_pair([c0, &mut cs], d, shade);
         }
     }
 }
