@@ -549,39 +549,50 @@ impl Context {
     /// once. Per-vertex results do not depend on how often a vertex is used, so the image is
     /// the same as processing every index.
     fn draw_indexed_cached(&mut self, mode: GLenum, idx: &[u32], mem: &ClientMemory<'_>) {
-        let (Some(&lo), Some(&hi)) = (idx.iter().min(), idx.iter().max()) else {
+        if idx.is_empty() {
             return self.draw_attribs(mode, &[], DrawPath::Indexed);
-        };
-        let (lo, hi) = (lo as usize, hi as usize);
-        // Each distinct element gets a slot in first-use order (`unique`); `elements` holds
-        // the slot of every index. A dense table for the usual compact index ranges; sparse
-        // ones fall back to a map.
-        let dense = hi - lo < 4 * idx.len() + 1024;
-        let mut table = std::mem::take(&mut self.scratch.table);
-        if dense {
-            table.resize(hi - lo + 1, u32::MAX);
         }
-        let mut map = std::collections::HashMap::new();
+        let (lo, hi) = idx
+            .iter()
+            .fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)));
+        let (lo, hi) = (lo as usize, hi as usize);
         let mut unique = std::mem::take(&mut self.scratch.unique);
         let mut elements = std::mem::take(&mut self.scratch.elements);
-        for &i in idx {
-            let slot = if dense {
-                let t = &mut table[i as usize - lo];
-                if *t == u32::MAX {
-                    *t = unique.len() as u32;
-                    unique.push(i);
-                }
-                *t
-            } else {
-                *map.entry(i).or_insert_with(|| {
-                    unique.push(i);
-                    unique.len() as u32 - 1
-                })
-            };
-            elements.push(slot);
+        if hi - lo < idx.len() {
+            // A range no longer than the index list (a mesh's usual case): every element of
+            // lo..=hi gets the slot i − lo, used or not (as Mesa's draw module shades the
+            // whole index range), with no first-use table.
+            unique.extend(lo as u32..=hi as u32);
+            elements.extend(idx.iter().map(|&i| i - lo as u32));
+        } else {
+            // Each distinct element gets a slot in first-use order (`unique`); `elements`
+            // holds the slot of every index. A dense table for compact index ranges; sparse
+            // ones fall back to a map.
+            let dense = hi - lo < 4 * idx.len() + 1024;
+            let mut table = std::mem::take(&mut self.scratch.table);
+            if dense {
+                table.resize(hi - lo + 1, u32::MAX);
+            }
+            let mut map = std::collections::HashMap::new();
+            for &i in idx {
+                let slot = if dense {
+                    let t = &mut table[i as usize - lo];
+                    if *t == u32::MAX {
+                        *t = unique.len() as u32;
+                        unique.push(i);
+                    }
+                    *t
+                } else {
+                    *map.entry(i).or_insert_with(|| {
+                        unique.push(i);
+                        unique.len() as u32 - 1
+                    })
+                };
+                elements.push(slot);
+            }
+            table.clear();
+            self.scratch.table = table;
         }
-        table.clear();
-        self.scratch.table = table;
         self.derived();
         let mut verts = std::mem::take(&mut self.scratch.verts);
         let ok = {
