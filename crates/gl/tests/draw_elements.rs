@@ -1,0 +1,115 @@
+//! glDrawElements transforms and lights each element once and draws through an element list
+//! (crates/gl/src/arrays.rs, `draw_indexed_cached`): an index range no longer than the index
+//! list is processed whole, unused elements included; wider ranges get one slot per distinct
+//! element. Either way the image must be that of the same triangles issued one vertex at a
+//! time with glBegin/glEnd.
+
+use gl::*;
+
+const W: usize = 64;
+
+/// Element `i` of a grid of `cols` × `rows` points with a varying normal.
+fn element(i: usize, cols: usize) -> ([f32; 3], [f32; 3]) {
+    let (c, r) = ((i % cols) as f32, (i / cols) as f32);
+    (
+        [-0.9 + 0.3 * c, -0.9 + 0.3 * r, 0.1 * c - 0.2],
+        [0.1 * c - 0.3, 0.4 - 0.1 * r, 1.0],
+    )
+}
+
+fn lit_context() -> Context {
+    let mut c = Context::new(W, W);
+    c.clear_color(0.0, 0.0, 0.0, 0.0);
+    c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    c.enable(GL_DEPTH_TEST);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    c.enable(GL_LIGHT1);
+    c.light_fv(GL_LIGHT0, GL_POSITION, &[0.3, 0.5, 1.0, 0.0]);
+    c.light_fv(GL_LIGHT1, GL_POSITION, &[-1.0, 0.5, 2.0, 1.0]);
+    c.light_fv(GL_LIGHT1, GL_SPECULAR, &[1.0, 1.0, 1.0, 1.0]);
+    c.material_fv(GL_FRONT, GL_SPECULAR, &[0.5, 0.5, 0.5, 1.0]);
+    c.material_f(GL_FRONT, GL_SHININESS, 20.0);
+    c
+}
+
+fn pixels(c: &mut Context) -> Vec<u8> {
+    let mut out = vec![0u8; W * W * 4];
+    c.read_pixels(
+        0,
+        0,
+        W as i32,
+        W as i32,
+        GL_RGBA,
+        GL_UNSIGNED_BYTE,
+        &mut out,
+    );
+    out
+}
+
+/// Draws `idx` (GL_TRIANGLES) over `n` elements both ways and compares; elements not in
+/// `idx` get a NaN position (never drawn, so they must not matter).
+fn compare(n: usize, cols: usize, idx: &[u32]) {
+    let used = |i: usize| idx.contains(&(i as u32));
+    let mut pos = Vec::new();
+    let mut nrm = Vec::new();
+    for i in 0..n {
+        let (p, q) = element(i, cols);
+        pos.extend(if used(i) { p } else { [f32::NAN; 3] });
+        nrm.extend(q);
+    }
+    let mut arrays = lit_context();
+    arrays.enable_client_state(GL_VERTEX_ARRAY);
+    arrays.enable_client_state(GL_NORMAL_ARRAY);
+    arrays.vertex_pointer(3, GL_FLOAT, 0, ArraySource::from_f32(&pos));
+    arrays.normal_pointer(GL_FLOAT, 0, ArraySource::from_f32(&nrm));
+    arrays.draw_elements_u32(GL_TRIANGLES, idx);
+    assert_eq!(arrays.get_error(), GL_NO_ERROR);
+    let mut immediate = lit_context();
+    immediate.begin(GL_TRIANGLES);
+    for &i in idx {
+        let (p, q) = element(i as usize, cols);
+        immediate.normal_3f(q[0], q[1], q[2]);
+        immediate.vertex_3f(p[0], p[1], p[2]);
+    }
+    immediate.end();
+    let (a, b) = (pixels(&mut arrays), pixels(&mut immediate));
+    assert!(
+        a.chunks(4).filter(|p| p[3] != 0).count() > 40,
+        "something drawn"
+    );
+    assert_eq!(a, b);
+}
+
+#[test]
+fn a_dense_range_with_unused_elements_draws_as_immediate_mode() {
+    // 7 × 7 grid, every other cell: elements 3.. used, some in between not.
+    let cols = 7;
+    let mut idx = Vec::new();
+    for r in 0..6u32 {
+        for c in (r % 2..6).step_by(2) {
+            let (a, b) = (r * 7 + c, r * 7 + c + 1);
+            idx.extend([a, b, a + 7, b, b + 7, a + 7]);
+        }
+    }
+    let (lo, hi) = (*idx.iter().min().unwrap(), *idx.iter().max().unwrap());
+    assert!(((hi - lo) as usize) < idx.len(), "the whole-range path");
+    assert!(
+        (lo..=hi).any(|i| !idx.contains(&i)),
+        "unused elements in the range"
+    );
+    compare(49, cols, &idx);
+}
+
+#[test]
+fn a_sparse_range_draws_as_immediate_mode() {
+    // A few triangles over a wide range (one slot per distinct element).
+    let cols = 7;
+    let idx: Vec<u32> = vec![0, 1, 8, 40, 41, 47, 8, 1, 9, 47, 41, 48];
+    let (lo, hi) = (*idx.iter().min().unwrap(), *idx.iter().max().unwrap());
+    assert!(
+        ((hi - lo) as usize) >= idx.len(),
+        "the first-use table path"
+    );
+    compare(49, cols, &idx);
+}
