@@ -302,16 +302,19 @@ impl LightingSetup {
                     }
                 }
                 let mut spec = [0.0f32; BATCH];
-                if self.shininess_zero {
-                    let v = if l.attenuated || l.spot.is_some() {
-                        None
-                    } else {
-                        Some(1.0)
-                    };
+                // add_light tests `nl <= 0.0`: NaN goes on.
+                if self.shininess_zero && !(l.attenuated || l.spot.is_some()) {
                     for k in 0..BATCH {
-                        // add_light tests `nl <= 0.0`: NaN goes on.
+                        spec[k] = if nl[k] > 0.0 || nl[k].is_nan() {
+                            1.0
+                        } else {
+                            0.0
+                        };
+                    }
+                } else if self.shininess_zero {
+                    for k in 0..BATCH {
                         if nl[k] > 0.0 || nl[k].is_nan() {
-                            spec[k] = v.unwrap_or_else(|| pow(nl[k], nl[k]));
+                            spec[k] = pow(nl[k], nl[k]);
                         }
                     }
                 } else {
