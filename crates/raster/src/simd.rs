@@ -6,7 +6,7 @@
 //! pixel. Compiled only when the build enables `avx2` and `fma` (.cargo/config.toml).
 //!
 //! Hot loop: the `unsafe` here are the unaligned 32-byte loads and stores of one group's
-//! colour and depth values; callers call [`plain_group`] in `unsafe` because it is a
+//! colour and depth values; callers call [`span_row`] in `unsafe` because it is a
 //! `#[target_feature]` function (sound: this module exists only when the build enables
 //! both features).
 
@@ -120,6 +120,143 @@ fn shade_group(
     Some((live, new_depth, px))
 }
 
+/// A triangle's planes as broadcast coefficient vectors (a0, da/dx, da/dy), built once per
+/// triangle for [`span_row`].
+pub(crate) struct SpanPlanes {
+    z: [__m256; 3],
+    color: SpanColor,
+}
+
+// A temporary on the stack per triangle: boxing the large variant would cost an allocation.
+#[allow(clippy::large_enum_variant)]
+enum SpanColor {
+    Flat(__m256i),
+    /// 1/w, RGBA, and optionally a secondary RGB.
+    Persp {
+        w: [__m256; 3],
+        rgba: [[__m256; 3]; 4],
+        secondary: Option<[[__m256; 3]; 3]>,
+    },
+}
+
+impl SpanPlanes {
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(crate) fn new(zplane: &[f32; 3], colors: &Colors<'_>) -> SpanPlanes {
+        let b = |p: &[f32; 3]| p.map(|v| _mm256_set1_ps(v));
+        SpanPlanes {
+            z: b(zplane),
+            color: match colors {
+                Colors::Flat(v) => SpanColor::Flat(_mm256_set1_epi32(*v as i32)),
+                Colors::Persp { w, planes } => SpanColor::Persp {
+                    w: b(w),
+                    rgba: [b(&planes[0]), b(&planes[1]), b(&planes[2]), b(&planes[3])],
+                    secondary: (planes.len() >= 7)
+                        .then(|| [b(&planes[4]), b(&planes[5]), b(&planes[6])]),
+                },
+            },
+        }
+    }
+}
+
+/// [`plane`] with broadcast coefficients.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn plane_v(p: &[__m256; 3], xf: __m256, yf: __m256) -> __m256 {
+    _mm256_fmadd_ps(p[2], yf, _mm256_fmadd_ps(p[1], xf, p[0]))
+}
+
+/// [`shade_group`] with the planes of [`SpanPlanes`] (the same operations per lane).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn shade_span_group(
+    xf: __m256,
+    yf: __m256,
+    mut live: __m256i,
+    stored: Option<(__m256i, DepthState)>,
+    sp: &SpanPlanes,
+) -> Option<(__m256i, Option<__m256i>, __m256i)> {
+    let mut new_depth = None;
+    if let Some((stored, (func, scale, write))) = stored {
+        let z = unorm(plane_v(&sp.z, xf, yf), scale);
+        live = _mm256_and_si256(live, depth_pass(func, z, stored));
+        if _mm256_testz_si256(live, live) != 0 {
+            return None;
+        }
+        if write {
+            new_depth = Some(_mm256_blendv_epi8(stored, z, live));
+        }
+    } else if _mm256_testz_si256(live, live) != 0 {
+        return None;
+    }
+    let px = match &sp.color {
+        SpanColor::Flat(v) => *v,
+        SpanColor::Persp { w, rgba, secondary } => {
+            let oow = _mm256_div_ps(_mm256_set1_ps(1.0), plane_v(w, xf, yf));
+            let ch = |p: &[__m256; 3]| _mm256_mul_ps(plane_v(p, xf, yf), oow);
+            let (mut r, mut g, mut b) = (ch(&rgba[0]), ch(&rgba[1]), ch(&rgba[2]));
+            let a = ch(&rgba[3]);
+            if let Some(s) = secondary {
+                r = _mm256_add_ps(r, ch(&s[0]));
+                g = _mm256_add_ps(g, ch(&s[1]));
+                b = _mm256_add_ps(b, ch(&s[2]));
+            }
+            let (r, g, b, a) = (
+                unorm(r, 255.0),
+                unorm(g, 255.0),
+                unorm(b, 255.0),
+                unorm(a, 255.0),
+            );
+            _mm256_or_si256(
+                _mm256_or_si256(r, _mm256_slli_epi32::<8>(g)),
+                _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a)),
+            )
+        }
+    };
+    Some((live, new_depth, px))
+}
+
+/// The covered span `lo..=hi` of one row (`c`/`d`: the row's colours and depths, at least
+/// eight pixels) on y-down row `yd`, in groups of eight on the row's grid of eight (the last
+/// group moved left to stay inside the row), with the planes' coefficients broadcast once
+/// per triangle.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn span_row(
+    c: &mut [[u8; 4]],
+    mut d: Option<&mut [u32]>,
+    ds: DepthState,
+    (lo, hi): (i32, i32),
+    yd: f32,
+    sp: &SpanPlanes,
+) {
+    let width = c.len();
+    let lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    let yf = _mm256_set1_ps(yd);
+    let vhi = _mm256_set1_epi32(hi.min(i32::MAX - 1));
+    let mut x = lo;
+    while x <= hi {
+        let start = (x as usize & !7).min(width - 8);
+        let xs = start as i32;
+        let xi = _mm256_add_epi32(_mm256_set1_epi32(xs), lane);
+        // Lanes left of x were drawn by the previous group (or are left of the span).
+        let live = if xs >= x && xs + 7 <= hi {
+            _mm256_set1_epi32(-1)
+        } else {
+            in_range(xi, _mm256_set1_epi32(x), vhi)
+        };
+        let xf = _mm256_cvtepi32_ps(xi);
+        let cg: &mut [[u8; 4]; 8] = (&mut c[start..start + 8]).try_into().expect("group");
+        let dg = d.as_deref_mut().map(|d| {
+            let d: &mut [u32; 8] = (&mut d[start..start + 8]).try_into().expect("group");
+            (d, ds)
+        });
+        masked_group(cg, dg, |stored| shade_span_group(xf, yf, live, stored, sp));
+        x = xs + 8;
+    }
+}
+
 /// Lanes whose x (`xi`) lies in `lo..=hi` (per lane).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
@@ -131,35 +268,8 @@ fn in_range(xi: __m256i, lo: __m256i, hi: __m256i) -> __m256i {
     )
 }
 
-/// One group of eight pixels starting at pixel `x` of y-down row `yd`; the pixels in
-/// `live_x` (inclusive) are covered.
-#[allow(clippy::too_many_arguments)]
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-pub(crate) fn plain_group(
-    c: &mut [[u8; 4]; 8],
-    depth: Option<(&mut [u32; 8], DepthState)>,
-    live_x: (i32, i32),
-    x: i32,
-    yd: f32,
-    zplane: &[f32; 3],
-    colors: &Colors<'_>,
-) {
-    let lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    let xi = _mm256_add_epi32(_mm256_set1_epi32(x), lane);
-    let live = in_range(
-        xi,
-        _mm256_set1_epi32(live_x.0),
-        _mm256_set1_epi32(live_x.1.min(i32::MAX - 1)),
-    );
-    let yf = _mm256_set1_ps(yd);
-    masked_group(c, depth, |stored| {
-        shade_group(xi, yf, live, stored, zplane, colors)
-    });
-}
-
-/// [`plain_group`] with the fragment work given as `shade(stored depth)`
-/// ([`shade_group`]'s result).
+/// Eight pixels (`c`, `depth`) with the fragment work given as `shade(stored depth)`
+/// ([`shade_group`]'s result): depth and colour stored where it passed.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 fn masked_group(

@@ -1111,26 +1111,16 @@ fn simd_spans(
         return;
     };
     let mut depth = t.depth.as_deref_mut();
+    // SAFETY: cfg(simd_kernel) is set only when the build enables AVX2 and FMA.
+    let sp = unsafe { crate::simd::SpanPlanes::new(&zplane, colors) };
     // One row's span in groups of eight.
     let row = |color: &mut [[u8; 4]], depth: Option<&mut [u32]>, y: i32, lo: i32, hi: i32| {
         let base = (y as usize - row0) * width;
         let crow = &mut color[base..base + width];
-        let mut drow = depth.map(|d| &mut d[base..base + width]);
+        let drow = depth.map(|d| &mut d[base..base + width]);
         let yd = (h - 1 - y) as f32;
-        let mut x = lo;
-        while x <= hi {
-            let start = (x as usize & !(LANES - 1)).min(width - LANES);
-            let c: &mut [[u8; 4]; LANES] =
-                (&mut crow[start..start + LANES]).try_into().expect("group");
-            let d = drow.as_deref_mut().map(|d| {
-                let d = <&mut [u32; LANES]>::try_from(&mut d[start..start + LANES]);
-                (d.expect("group"), ds)
-            });
-            let xs = start as i32;
-            // SAFETY: cfg(simd_kernel) is set only when the build enables AVX2 and FMA.
-            unsafe { crate::simd::plain_group(c, d, (x, hi), xs, yd, &zplane, colors) };
-            x = xs + LANES as i32;
-        }
+        // SAFETY: as above.
+        unsafe { crate::simd::span_row(crow, drow, ds, (lo, hi), yd, &sp) };
     };
     // Two consecutive rows whose spans fit in one four-pixel window go together; other
     // spans row by row.
