@@ -86,6 +86,9 @@ impl Framebuffer {
         let w = self.width;
         if let Some(c) = req.color {
             match &mut self.color {
+                ColorBuffer::Rgba8(v) if color_mask == [true; 4] && x0 == 0 && x1 == w => {
+                    fill(&mut v[y0 * w..y1 * w], c.map(float_to_unorm8));
+                }
                 ColorBuffer::Rgba8(v) => {
                     let b = c.map(float_to_unorm8);
                     for y in y0..y1 {
@@ -113,8 +116,12 @@ impl Framebuffer {
         }
         if let (Some(d), Some(db)) = (req.depth, self.depth.as_mut()) {
             let z = clear_depth_to_fixed(d, db.bits);
-            for y in y0..y1 {
-                db.values[y * w + x0..y * w + x1].fill(z);
+            if x0 == 0 && x1 == w {
+                fill(&mut db.values[y0 * w..y1 * w], z);
+            } else {
+                for y in y0..y1 {
+                    db.values[y * w + x0..y * w + x1].fill(z);
+                }
             }
         }
         if let (Some(s), Some(sb)) = (req.stencil, self.stencil.as_mut()) {
@@ -357,6 +364,18 @@ impl<'a> Target<'a> {
             })
             .collect()
     }
+}
+
+/// Sets every element of `v` to `x`, on the worker threads for large buffers (one thread
+/// does not saturate the memory bandwidth).
+fn fill<T: Copy + Send + Sync>(v: &mut [T], x: T) {
+    const CHUNK: usize = 256 * 1024;
+    if v.len() < 4 * CHUNK || crate::triangle::raster_threads() < 2 {
+        v.fill(x);
+        return;
+    }
+    use rayon::prelude::*;
+    crate::triangle::pool().install(|| v.par_chunks_mut(CHUNK).for_each(|c| c.fill(x)));
 }
 
 #[cfg(test)]
