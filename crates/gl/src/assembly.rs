@@ -295,15 +295,35 @@ impl Context {
                 &mut q.prepared,
             );
             let fb = &mut self.fb;
-            decompose(mode, n, path, flat, first, &mut |p| {
-                if let Piece::Triangle(idx, pv, _) = p {
-                    q.pieces
-                        .push((idx.map(|i| base + vertex_of(i)), base + vertex_of(pv)));
-                    if q.pieces.len() >= WINDOW {
-                        q.rasterize_pieces(fb);
+            match (mode, elements) {
+                (GL_TRIANGLES, Some(e)) => {
+                    // decompose's independent triangles, window by window without a call
+                    // per piece: (v0, v1, v2), provoking v0 or v2.
+                    let pv = if first { 0 } else { 2 };
+                    for tris in e[..e.len() / 3 * 3].chunks(3 * WINDOW) {
+                        let room = WINDOW.saturating_sub(q.pieces.len());
+                        let (now, later) = tris.split_at((3 * room).min(tris.len()));
+                        for part in [now, later] {
+                            q.pieces.extend(part.chunks_exact(3).map(|t| {
+                                let v = [t[0], t[1], t[2]].map(|i| base + i as usize);
+                                (v, v[pv])
+                            }));
+                            if q.pieces.len() >= WINDOW {
+                                q.rasterize_pieces(fb);
+                            }
+                        }
                     }
                 }
-            });
+                _ => decompose(mode, n, path, flat, first, &mut |p| {
+                    if let Piece::Triangle(idx, pv, _) = p {
+                        q.pieces
+                            .push((idx.map(|i| base + vertex_of(i)), base + vertex_of(pv)));
+                        if q.pieces.len() >= WINDOW {
+                            q.rasterize_pieces(fb);
+                        }
+                    }
+                }),
+            }
             self.raster_queue = Some(q);
             if self
                 .raster_queue
