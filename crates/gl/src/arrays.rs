@@ -359,8 +359,20 @@ fn element_attribs(
     f: &Fetch<'_>,
     i: usize,
 ) -> Option<VertexAttribs> {
+    element_attribs_with::<true>(a, current, f, i)
+}
+
+/// [`element_attribs`]; with `CHECK` false the caller has checked that every array holds
+/// element `i` (e.g. a larger element: [`ArrayPointer::bytes_needed`] grows with the index).
+#[inline(always)]
+fn element_attribs_with<const CHECK: bool>(
+    a: &ClientArrays,
+    current: &crate::state::Current,
+    f: &Fetch<'_>,
+    i: usize,
+) -> Option<VertexAttribs> {
     {
-        let fits = |p: &ArrayPointer, b: &[u8]| p.bytes_needed(i) <= b.len();
+        let fits = |p: &ArrayPointer, b: &[u8]| !CHECK || p.bytes_needed(i) <= b.len();
         if !fits(&a.vertex, f.vertex) {
             return None;
         }
@@ -598,22 +610,26 @@ impl Context {
         let ok = {
             let Some(f) = self.fetch(mem) else { return };
             let (arrays, current) = (&self.arrays, &self.current);
+            let all_fit = element_attribs(arrays, current, &f, hi).is_some();
             let prog = self.vertex_program_ref();
-            crate::tnl::map_vertices(&unique, &mut verts, |idx, out| {
-                let fetch = |i: u32| element_attribs(arrays, current, &f, i as usize);
-                let Some(first) = fetch(idx[0]) else {
-                    return false;
-                };
-                let mut a = [first; crate::tnl::lighting::BATCH];
-                for (a, &i) in a.iter_mut().zip(idx).skip(1) {
-                    let Some(x) = fetch(i) else {
+            all_fit
+                && crate::tnl::map_vertices(&unique, &mut verts, |idx, out| {
+                    // Every element fits when the largest does (`all_fit`).
+                    let fetch =
+                        |i: u32| element_attribs_with::<false>(arrays, current, &f, i as usize);
+                    let Some(first) = fetch(idx[0]) else {
                         return false;
                     };
-                    *a = x;
-                }
-                prog.run_batch(&a[..idx.len()], out);
-                true
-            })
+                    let mut a = [first; crate::tnl::lighting::BATCH];
+                    for (a, &i) in a.iter_mut().zip(idx).skip(1) {
+                        let Some(x) = fetch(i) else {
+                            return false;
+                        };
+                        *a = x;
+                    }
+                    prog.run_batch(&a[..idx.len()], out);
+                    true
+                })
         };
         unique.clear();
         self.scratch.unique = unique;

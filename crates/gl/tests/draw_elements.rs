@@ -113,3 +113,37 @@ fn a_sparse_range_draws_as_immediate_mode() {
     );
     compare(49, cols, &idx);
 }
+
+#[test]
+fn an_index_beyond_the_arrays_is_invalid_operation_and_draws_nothing() {
+    let cols = 7;
+    let mut pos = Vec::new();
+    let mut nrm = Vec::new();
+    for i in 0..49 {
+        let (p, q) = element(i, cols);
+        pos.extend(p);
+        nrm.extend(q);
+    }
+    // The normal array one element short: element 48 is beyond it.
+    nrm.truncate(48 * 3);
+    // Sparse index lists (first-use slots) and a dense one (the whole range).
+    let mut dense: Vec<u32> = (0..6u32)
+        .flat_map(|r| (0..6u32).flat_map(move |c| [r * 7 + c, r * 7 + c + 1, r * 7 + c + 7]))
+        .collect();
+    dense.extend([47, 48, 41]);
+    assert!(dense.len() > 48);
+    for idx in [
+        vec![0u32, 1, 8, 40, 47, 48],
+        vec![0, 1, 8, 8, 1, 9, 47, 48, 41],
+        dense,
+    ] {
+        let mut c = lit_context();
+        c.enable_client_state(GL_VERTEX_ARRAY);
+        c.enable_client_state(GL_NORMAL_ARRAY);
+        c.vertex_pointer(3, GL_FLOAT, 0, ArraySource::from_f32(&pos));
+        c.normal_pointer(GL_FLOAT, 0, ArraySource::from_f32(&nrm));
+        c.draw_elements_u32(GL_TRIANGLES, &idx);
+        assert_eq!(c.get_error(), GL_INVALID_OPERATION);
+        assert!(pixels(&mut c).chunks(4).all(|p| p[3] == 0), "nothing drawn");
+    }
+}
