@@ -505,24 +505,26 @@ pub(crate) fn box_masks(
         _mm256_set1_epi32(rows * b.sy[1]),
         _mm256_set1_epi32(rows * b.sy[2]),
     );
-    let groups = ((y_hi - y_lo + rows - 1) / rows).min(BOX_GROUPS as i32) as usize;
+    let n = y_hi - y_lo;
+    // Rows are 1 or 2 per group: no division.
+    let groups = (if l.pairs { (n + 1) >> 1 } else { n }).min(BOX_GROUPS as i32) as usize;
+    // The last group of an odd number of rows in pairs has no second row.
+    let last_mask = if l.pairs && n & 1 == 1 { 0x0F } else { 0xFF };
     let mut masks = [0u8; BOX_GROUPS];
     let mut any = 0u32;
-    for m in masks.iter_mut().take(groups) {
+    for (g, m) in masks.iter_mut().enumerate().take(groups) {
         // Covered: every edge value ≥ 0, i.e. the sign bit of their OR clear.
         let or = _mm256_or_si256(_mm256_or_si256(e0, e1), e2);
         let all = _mm256_andnot_si256(or, inside);
-        let bits = _mm256_movemask_ps(_mm256_castsi256_ps(all)) as u32;
+        let mut bits = _mm256_movemask_ps(_mm256_castsi256_ps(all)) as u32;
+        if g + 1 == groups {
+            bits &= last_mask;
+        }
         *m = bits as u8;
         any |= bits;
         e0 = _mm256_add_epi32(e0, s0);
         e1 = _mm256_add_epi32(e1, s1);
         e2 = _mm256_add_epi32(e2, s2);
-    }
-    if rows == 2 && (y_hi - y_lo) % 2 == 1 {
-        // The last group's second row lies outside the range.
-        masks[groups - 1] &= 0x0F;
-        any = masks.iter().fold(0, |a, &m| a | m as u32);
     }
     (masks, any != 0)
 }
