@@ -142,6 +142,39 @@ impl OsContext {
             }
             return;
         }
+        if let (ColorBuffer::Rgba8(v), OSMESA_RGBA, GL_UNSIGNED_BYTE) =
+            (&fb.color, self.format, self.ty)
+        {
+            // Same layout: row copies, on the worker threads for large buffers.
+            if h > 0 && w > 0 {
+                // SAFETY: the caller's buffer holds `height` rows of `stride` bytes
+                // (OSMesaMakeCurrent's contract, with OSMESA_ROW_LENGTH ≥ width when set); the
+                // slice ends with the last row's `w` pixels (1 ≤ h ≤ height, 4·w ≤ stride).
+                let dst = unsafe {
+                    let len = (self.height as usize - 1) * stride + bpp * w;
+                    std::slice::from_raw_parts_mut(self.buffer as *mut u8, len)
+                };
+                let (y_up, height, fw) = (self.y_up, self.height as usize, fb.width);
+                let copy_row = |(r, row): (usize, &mut [u8])| {
+                    // Buffer row r holds framebuffer row y.
+                    let y = if y_up { r } else { height - 1 - r };
+                    if y < h {
+                        row[..bpp * w].copy_from_slice(v[y * fw..y * fw + w].as_flattened());
+                    }
+                };
+                if h * w >= 1 << 20 && raster::triangle::raster_threads() >= 2 {
+                    use rayon::prelude::*;
+                    raster::triangle::pool()
+                        .install(|| dst.par_chunks_mut(stride).enumerate().for_each(copy_row));
+                } else {
+                    dst.chunks_mut(stride).enumerate().for_each(copy_row);
+                }
+            }
+            if self.depth_copy.is_some() {
+                self.take_depth_copy();
+            }
+            return;
+        }
         let comps = if self.format == OSMESA_RGB { 3 } else { 4 };
         for y in 0..h {
             let dst_row = if self.y_up {
@@ -157,13 +190,6 @@ impl OsContext {
                     bpp * w,
                 )
             };
-            if let (ColorBuffer::Rgba8(v), OSMESA_RGBA, GL_UNSIGNED_BYTE) =
-                (&fb.color, self.format, self.ty)
-            {
-                // Same layout: the row as it is.
-                row.copy_from_slice(v[y * fb.width..y * fb.width + w].as_flattened());
-                continue;
-            }
             for x in 0..w {
                 let px = &mut row[x * bpp..(x + 1) * bpp];
                 let i = y * fb.width + x;
