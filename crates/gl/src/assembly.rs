@@ -406,6 +406,10 @@ impl Context {
             q.raw = attrs;
         } else {
             q.raw.extend_from_slice(&attrs);
+            // The buffer goes back to the next glBegin.
+            let mut a = attrs;
+            a.clear();
+            self.scratch.attribs = a;
         }
         decompose(mode, n, path, flat, first, &mut |p| {
             if let Piece::Triangle(idx, pv, _) = p {

@@ -37,7 +37,7 @@ pub(crate) struct PendingMaterial {
     pub value: Vec4,
 }
 
-/// Buffers of the array-draw path, empty between draws.
+/// Buffers of the draw paths, empty between draws.
 #[derive(Default)]
 pub(crate) struct Scratch {
     pub indices: Vec<u32>,
@@ -47,6 +47,9 @@ pub(crate) struct Scratch {
     pub verts: Vec<raster::Vertex>,
     pub prepared: Vec<raster::triangle::PreparedVertex>,
     pub pieces: Vec<([usize; 3], usize)>,
+    /// A glBegin/glEnd primitive's attribute and edge-flag buffers, kept between primitives.
+    pub attribs: Vec<crate::tnl::VertexAttribs>,
+    pub edge_flags: Vec<bool>,
 }
 
 /// A GL rendering context with its own framebuffer.

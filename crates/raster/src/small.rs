@@ -12,9 +12,7 @@
 use crate::fragment::FragmentOps;
 use crate::framebuffer::{ColorRows, Target};
 use crate::simd::{self, BoxEdges, BoxLayout, Colors, DepthState};
-use crate::triangle::{
-    color_sum_of, is_culled, unorm_lane, BandSet, Coverage, PlaneGeometry, FIXED_ONE,
-};
+use crate::triangle::{is_culled, unorm_lane, BandSet, Coverage, PlaneGeometry, FIXED_ONE};
 use crate::{ColorSum, CompareFunc, CullFace, RasterState, Shader, WindowPos, MAX_VARYINGS};
 
 /// What the small path needs of a batch's state, derived once per batch.
@@ -210,12 +208,21 @@ impl SmallPath {
         };
         let g = PlaneGeometry::new([o[0], o[1], o[2]]);
         if self.flat {
-            let mut fv = [0.0f32; MAX_VARYINGS];
-            fv[..self.nv].copy_from_slice(&var[0][..self.nv]);
-            let c = color_sum_of(&fv, cs).map(|v| unorm_lane(v, 255.0));
+            // color_sum_of on the first vertex's varyings, those from nv on read as 0 (as
+            // TriangleSetup's flat planes hold them).
+            let v = var[0];
+            let at = |k: usize| if k < self.nv { v[k] } else { 0.0 };
+            let p = cs.primary;
+            let mut c = [at(p), at(p + 1), at(p + 2), at(p + 3)];
+            if let Some(s) = cs.secondary {
+                for (k, ck) in c.iter_mut().take(3).enumerate() {
+                    *ck += at(s + k);
+                }
+            }
+            let u = |v: f32| unorm_lane(v, 255.0);
             return Planes {
                 z: g.plane([o[0].z, o[1].z, o[2].z]),
-                color: PlaneColor::Flat(c[0] | c[1] << 8 | c[2] << 16 | c[3] << 24),
+                color: PlaneColor::Flat(u(c[0]) | u(c[1]) << 8 | u(c[2]) << 16 | u(c[3]) << 24),
             };
         }
         #[inline(always)]

@@ -683,7 +683,7 @@ pub fn rasterize_triangle(
 }
 
 /// The colour-sum shader's result for constant varyings.
-pub(crate) fn color_sum_of(v: &[f32; MAX_VARYINGS], cs: ColorSum) -> [f32; 4] {
+fn color_sum_of(v: &[f32; MAX_VARYINGS], cs: ColorSum) -> [f32; 4] {
     let p = cs.primary;
     match cs.secondary {
         Some(s) => [

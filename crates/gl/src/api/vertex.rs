@@ -28,8 +28,8 @@ impl Context {
         self.primitive = Some(Primitive {
             mode,
             vertices: Vec::new(),
-            edge_flags: Vec::new(),
-            attribs: Vec::new(),
+            edge_flags: std::mem::take(&mut self.scratch.edge_flags),
+            attribs: std::mem::take(&mut self.scratch.attribs),
             // Strips, fans and polygons are lit in batches at glEnd or later (the
             // independent primitives merge processed vertices: mesa-behaviour.md §4.1).
             defer: matches!(
@@ -54,7 +54,11 @@ impl Context {
         if p.defer {
             self.flush_pending_draw();
             let v = crate::assembly::DrawVertices::Deferred(p.attribs);
-            return self.draw_batch_elements(p.mode, v, None, &p.edge_flags, DrawPath::Sequential);
+            self.draw_batch_elements(p.mode, v, None, &p.edge_flags, DrawPath::Sequential);
+            let mut flags = p.edge_flags;
+            flags.clear();
+            self.scratch.edge_flags = flags;
+            return;
         }
         if self.in_list_execution() {
             // Mesa draws compiled lists through its indexed path (mesa-behaviour.md §4.1).
