@@ -26,14 +26,6 @@ pub(crate) enum Colors<'a> {
     },
 }
 
-/// `fma(p[2], y, fma(p[1], x, p[0]))` per lane (crate::eval_plane with the FMA unit).
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-fn plane(p: &[f32; 3], xf: __m256, yf: __m256) -> __m256 {
-    let inner = _mm256_fmadd_ps(_mm256_set1_ps(p[1]), xf, _mm256_set1_ps(p[0]));
-    _mm256_fmadd_ps(_mm256_set1_ps(p[2]), yf, inner)
-}
-
 /// `rne(clamp01(v)·scale)`, NaN → 0, for scale ≤ 2^24 (triangle::unorm_lane per lane).
 /// cvtps2dq rounds half to even in the default MXCSR rounding mode, which Rust code never
 /// changes; the product is below 2^31, so the conversion is exact.
@@ -65,60 +57,6 @@ fn depth_pass(func: CompareFunc, z: __m256i, d: __m256i) -> __m256i {
 /// Depth state of a group: the test function, the depth scale (2^bits − 1, bits ≤ 24)
 /// and whether passing fragments write depth.
 pub(crate) type DepthState = (CompareFunc, f32, bool);
-
-/// The fragment work of one group, lanes at pixels `xi` of y-down rows `yf`, `live` the
-/// covered lanes, `stored` the depth values there (None: no depth buffer). None when no lane
-/// passes; else the passing lanes, the depth values to store and the packed colours.
-#[inline]
-#[target_feature(enable = "avx2,fma")]
-fn shade_group(
-    xi: __m256i,
-    yf: __m256,
-    mut live: __m256i,
-    stored: Option<(__m256i, DepthState)>,
-    zplane: &[f32; 3],
-    colors: &Colors<'_>,
-) -> Option<(__m256i, Option<__m256i>, __m256i)> {
-    let xf = _mm256_cvtepi32_ps(xi);
-    let mut new_depth = None;
-    if let Some((stored, (func, scale, write))) = stored {
-        let z = unorm(plane(zplane, xf, yf), scale);
-        live = _mm256_and_si256(live, depth_pass(func, z, stored));
-        if _mm256_testz_si256(live, live) != 0 {
-            return None;
-        }
-        if write {
-            new_depth = Some(_mm256_blendv_epi8(stored, z, live));
-        }
-    } else if _mm256_testz_si256(live, live) != 0 {
-        return None;
-    }
-    let px = match colors {
-        Colors::Flat(v) => _mm256_set1_epi32(*v as i32),
-        Colors::Persp { w, planes } => {
-            let oow = _mm256_div_ps(_mm256_set1_ps(1.0), plane(w, xf, yf));
-            let ch = |k: usize| _mm256_mul_ps(plane(&planes[k], xf, yf), oow);
-            let (mut r, mut g, mut b) = (ch(0), ch(1), ch(2));
-            let a = ch(3);
-            if planes.len() >= 7 {
-                r = _mm256_add_ps(r, ch(4));
-                g = _mm256_add_ps(g, ch(5));
-                b = _mm256_add_ps(b, ch(6));
-            }
-            let (r, g, b, a) = (
-                unorm(r, 255.0),
-                unorm(g, 255.0),
-                unorm(b, 255.0),
-                unorm(a, 255.0),
-            );
-            _mm256_or_si256(
-                _mm256_or_si256(r, _mm256_slli_epi32::<8>(g)),
-                _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a)),
-            )
-        }
-    };
-    Some((live, new_depth, px))
-}
 
 /// A triangle's planes as broadcast coefficient vectors (a0, da/dx, da/dy), built once per
 /// triangle for [`span_row`].
@@ -166,7 +104,9 @@ fn plane_v(p: &[__m256; 3], xf: __m256, yf: __m256) -> __m256 {
     _mm256_fmadd_ps(p[2], yf, _mm256_fmadd_ps(p[1], xf, p[0]))
 }
 
-/// [`shade_group`] with the planes of [`SpanPlanes`] (the same operations per lane).
+/// The fragment work of one group: lanes at pixel columns `xf` of y-down rows `yf`, `live`
+/// the covered lanes, `stored` the depth values there (None: no depth buffer). None when no
+/// lane passes; else the passing lanes, the depth values to store and the packed colours.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 fn shade_span_group(
@@ -269,7 +209,7 @@ fn in_range(xi: __m256i, lo: __m256i, hi: __m256i) -> __m256i {
 }
 
 /// Eight pixels (`c`, `depth`) with the fragment work given as `shade(stored depth)`
-/// ([`shade_group`]'s result): depth and colour stored where it passed.
+/// ([`shade_span_group`]'s result): depth and colour stored where it passed.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 fn masked_group(
@@ -311,8 +251,7 @@ pub(crate) fn plain_pair(
     live: [(i32, i32); 2],
     x: i32,
     yd: [f32; 2],
-    zplane: &[f32; 3],
-    colors: &Colors<'_>,
+    sp: &SpanPlanes,
 ) {
     let lane = _mm256_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3);
     let xi = _mm256_add_epi32(_mm256_set1_epi32(x), lane);
@@ -323,8 +262,9 @@ pub(crate) fn plain_pair(
         two(live[0].1.min(i32::MAX - 1), live[1].1.min(i32::MAX - 1)),
     );
     let yf = _mm256_setr_ps(yd[0], yd[0], yd[0], yd[0], yd[1], yd[1], yd[1], yd[1]);
+    let xf = _mm256_cvtepi32_ps(xi);
     masked_pair(c, depth, |stored| {
-        shade_group(xi, yf, live, stored, zplane, colors)
+        shade_span_group(xf, yf, live, stored, sp)
     });
 }
 
@@ -531,7 +471,7 @@ pub(crate) fn box_masks(
 
 /// A box's planes with their x terms for the lanes' columns done once per box:
 /// `fma(da/dx, x, a0)` per plane, the inner half of [`plane`], so that each group adds only
-/// `fma(da/dy, y, ·)` (the same two fused operations per value as [`shade_group`]).
+/// `fma(da/dy, y, ·)` (the same two fused operations per value as [`shade_span_group`]).
 struct BoxPlanes {
     z: XTerms,
     color: BoxColor,
@@ -577,7 +517,7 @@ impl BoxPlanes {
     }
 }
 
-/// [`shade_group`] for a box group (no secondary colour) on y-down rows `yf`.
+/// [`shade_span_group`] for a box group (no secondary colour) on y-down rows `yf`.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 fn shade_box(

@@ -1,13 +1,14 @@
 //! Small unclipped triangles drawn straight from their vertices' window positions, for the
-//! plain RGBA8 state with the vector kernel (§3.5.1 coverage, §3.5.1–2 interpolation,
-//! §4.1 depth test): edge functions over the triangle's box of pixels (at most 16 × 16, or
-//! 4 × 32; in strips of eight columns) tested eight lanes at a time, the attribute planes computed only when a pixel is
-//! covered (eight attributes at once), and no `TriangleSetup` built or copied.
+//! plain RGBA8 state with the vector kernel (§3.5.1 coverage, §3.5.1–2 interpolation, §4.1
+//! depth test): edge functions over the triangle's box of pixels (at most 16 × 16, or 4 × 32,
+//! in strips of eight columns) tested eight lanes at a time, the attribute planes computed only
+//! when a pixel is covered (eight attributes at once), and no `TriangleSetup` built or copied.
 //!
 //! Every value is computed with the operations of the general path
 //! (`TriangleSetup::from_fixed` and `rasterize_triangle` → `simd_spans`): the same edges, the
-//! same unfused plane arithmetic per lane, the same per-pixel kernel (`simd::shade_group`).
-//! Tested pixel for pixel against it in `triangle::tests::small_path_matches_the_general_path`.
+//! same unfused plane arithmetic per lane, the same per-pixel operations (`simd::shade_box` as
+//! `simd::shade_span_group`). Tested pixel for pixel against it in
+//! `triangle::tests::small_path_matches_the_general_path`.
 
 use crate::fragment::FragmentOps;
 use crate::framebuffer::{ColorRows, Target};

@@ -1150,7 +1150,7 @@ fn simd_spans(
         let yd = [(h - 1 - py) as f32, (h - 1 - y) as f32];
         let live = [(plo, phi), (lo, hi)];
         // SAFETY: cfg(simd_kernel) is set only when the build enables AVX2 and FMA.
-        unsafe { crate::simd::plain_pair([c0, c1], d, live, s as i32, yd, &zplane, colors) };
+        unsafe { crate::simd::plain_pair([c0, c1], d, live, s as i32, yd, &sp) };
     });
     if let Some((py, plo, phi)) = pending {
         row(color, depth, py, plo, phi);
