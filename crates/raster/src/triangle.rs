@@ -1304,12 +1304,12 @@ impl<F: FnMut(&TriangleSetup)> TriangleSink for F {
     }
 }
 
-/// One thread's bands of rows: bands `tid`, `tid + threads`, … of `band_rows` rows each.
+/// One thread's bands of rows: bands `tid`, `tid + threads`, … of [`BAND_ROWS`] rows each
+/// (one band of all rows for one thread).
 pub(crate) struct BandSet<'f> {
     bands: Vec<Target<'f>>,
     tid: usize,
     threads: usize,
-    band_rows: usize,
 }
 
 impl<'f> BandSet<'f> {
@@ -1319,7 +1319,9 @@ impl<'f> BandSet<'f> {
         if self.threads == 1 {
             return &mut self.bands[..];
         }
-        let (b0, b1) = (y0 as usize / self.band_rows, y1 as usize / self.band_rows);
+        // Several threads: bands of BAND_ROWS rows, a power of two (no division).
+        let shift = BAND_ROWS.trailing_zeros();
+        let (b0, b1) = ((y0 as usize) >> shift, (y1 as usize) >> shift);
         let (first, k0, n) = if self.threads == 2 {
             let first = b0 + ((self.tid ^ b0) & 1);
             (
@@ -1434,7 +1436,13 @@ pub fn set_up_and_rasterize_on(
         if y0 > y1 {
             return false;
         }
-        let (b0, b1) = (y0 as usize / band_rows, y1 as usize / band_rows);
+        // Bands of BAND_ROWS rows, a power of two (no division); two threads own the even and
+        // the odd bands.
+        let shift = BAND_ROWS.trailing_zeros();
+        let (b0, b1) = ((y0 as usize) >> shift, (y1 as usize) >> shift);
+        if threads == 2 {
+            return b1 > b0 || b0 & 1 == tid;
+        }
         b1 - b0 + 1 >= threads || (b0..=b1).any(|b| b % threads == tid)
     };
     let run = |tid: usize, bands: Vec<Target>| {
@@ -1443,7 +1451,6 @@ pub fn set_up_and_rasterize_on(
                 bands,
                 tid,
                 threads,
-                band_rows,
             },
             region,
             ops: &ops,
