@@ -97,28 +97,27 @@ impl SpanPlanes {
     }
 }
 
-/// [`plane`] with broadcast coefficients.
+/// `fma(da/dy, y, fma(da/dx, x, a0))` per lane from broadcast coefficients (crate::eval_plane
+/// with the FMA unit).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 fn plane_v(p: &[__m256; 3], xf: __m256, yf: __m256) -> __m256 {
     _mm256_fmadd_ps(p[2], yf, _mm256_fmadd_ps(p[1], xf, p[0]))
 }
 
-/// The fragment work of one group: lanes at pixel columns `xf` of y-down rows `yf`, `live`
-/// the covered lanes, `stored` the depth values there (None: no depth buffer). None when no
-/// lane passes; else the passing lanes, the depth values to store and the packed colours.
+/// The depth test and write of one group: `z()` the lanes' window depths, `live` the covered
+/// lanes, `stored` the depth values there (None: no depth buffer). None when no lane passes;
+/// else the passing lanes and the depth values to store (with depth writes).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-fn shade_span_group(
-    xf: __m256,
-    yf: __m256,
+fn depth_stage(
     mut live: __m256i,
     stored: Option<(__m256i, DepthState)>,
-    sp: &SpanPlanes,
-) -> Option<(__m256i, Option<__m256i>, __m256i)> {
+    z: impl FnOnce() -> __m256,
+) -> Option<(__m256i, Option<__m256i>)> {
     let mut new_depth = None;
     if let Some((stored, (func, scale, write))) = stored {
-        let z = unorm(plane_v(&sp.z, xf, yf), scale);
+        let z = unorm(z(), scale);
         live = _mm256_and_si256(live, depth_pass(func, z, stored));
         if _mm256_testz_si256(live, live) != 0 {
             return None;
@@ -129,6 +128,38 @@ fn shade_span_group(
     } else if _mm256_testz_si256(live, live) != 0 {
         return None;
     }
+    Some((live, new_depth))
+}
+
+/// Unclamped RGBA per lane → packed RGBA8 (unorm8 per channel).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn pack_rgba8(r: __m256, g: __m256, b: __m256, a: __m256) -> __m256i {
+    let (r, g, b, a) = (
+        unorm(r, 255.0),
+        unorm(g, 255.0),
+        unorm(b, 255.0),
+        unorm(a, 255.0),
+    );
+    _mm256_or_si256(
+        _mm256_or_si256(r, _mm256_slli_epi32::<8>(g)),
+        _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a)),
+    )
+}
+
+/// The fragment work of one group: lanes at pixel columns `xf` of y-down rows `yf`, `live`
+/// the covered lanes, `stored` the depth values there (None: no depth buffer). None when no
+/// lane passes; else the passing lanes, the depth values to store and the packed colours.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn shade_span_group(
+    xf: __m256,
+    yf: __m256,
+    live: __m256i,
+    stored: Option<(__m256i, DepthState)>,
+    sp: &SpanPlanes,
+) -> Option<(__m256i, Option<__m256i>, __m256i)> {
+    let (live, new_depth) = depth_stage(live, stored, || plane_v(&sp.z, xf, yf))?;
     let px = match &sp.color {
         SpanColor::Flat(v) => *v,
         SpanColor::Persp { w, rgba, secondary } => {
@@ -141,16 +172,7 @@ fn shade_span_group(
                 g = _mm256_add_ps(g, ch(&s[1]));
                 b = _mm256_add_ps(b, ch(&s[2]));
             }
-            let (r, g, b, a) = (
-                unorm(r, 255.0),
-                unorm(g, 255.0),
-                unorm(b, 255.0),
-                unorm(a, 255.0),
-            );
-            _mm256_or_si256(
-                _mm256_or_si256(r, _mm256_slli_epi32::<8>(g)),
-                _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a)),
-            )
+            pack_rgba8(r, g, b, a)
         }
     };
     Some((live, new_depth, px))
@@ -470,7 +492,7 @@ pub(crate) fn box_masks(
 }
 
 /// A box's planes with their x terms for the lanes' columns done once per box:
-/// `fma(da/dx, x, a0)` per plane, the inner half of [`plane`], so that each group adds only
+/// `fma(da/dx, x, a0)` per plane, the inner half of [`plane_v`], so that each group adds only
 /// `fma(da/dy, y, ·)` (the same two fused operations per value as [`shade_span_group`]).
 struct BoxPlanes {
     z: XTerms,
@@ -523,33 +545,17 @@ impl BoxPlanes {
 fn shade_box(
     bp: &BoxPlanes,
     yf: __m256,
-    mut live: __m256i,
+    live: __m256i,
     stored: Option<(__m256i, DepthState)>,
 ) -> Option<(__m256i, Option<__m256i>, __m256i)> {
     let at = |(inner, dy): XTerms| _mm256_fmadd_ps(dy, yf, inner);
-    let mut new_depth = None;
-    if let Some((stored, (func, scale, write))) = stored {
-        let z = unorm(at(bp.z), scale);
-        live = _mm256_and_si256(live, depth_pass(func, z, stored));
-        if _mm256_testz_si256(live, live) != 0 {
-            return None;
-        }
-        if write {
-            new_depth = Some(_mm256_blendv_epi8(stored, z, live));
-        }
-    } else if _mm256_testz_si256(live, live) != 0 {
-        return None;
-    }
+    let (live, new_depth) = depth_stage(live, stored, || at(bp.z))?;
     let px = match &bp.color {
         BoxColor::Flat(v) => *v,
         BoxColor::Persp { w, rgba: c } => {
             let oow = _mm256_div_ps(_mm256_set1_ps(1.0), at(*w));
-            let ch = |k: usize| unorm(_mm256_mul_ps(at(c[k]), oow), 255.0);
-            let (r, g, b, a) = (ch(0), ch(1), ch(2), ch(3));
-            _mm256_or_si256(
-                _mm256_or_si256(r, _mm256_slli_epi32::<8>(g)),
-                _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a)),
-            )
+            let ch = |k: usize| _mm256_mul_ps(at(c[k]), oow);
+            pack_rgba8(ch(0), ch(1), ch(2), ch(3))
         }
     };
     Some((live, new_depth, px))
