@@ -13,7 +13,9 @@
 use crate::fragment::FragmentOps;
 use crate::framebuffer::{ColorRows, Target};
 use crate::simd::{self, BoxEdges, BoxLayout, Colors, DepthState};
-use crate::triangle::{is_culled, unorm_lane, BandSet, Coverage, PlaneGeometry, FIXED_ONE};
+use crate::triangle::{
+    any_covered, is_culled, unorm_lane, BandSet, Coverage, PlaneGeometry, FIXED_ONE,
+};
 use crate::{ColorSum, CompareFunc, CullFace, RasterState, Shader, WindowPos, MAX_VARYINGS};
 
 /// What the small path needs of a batch's state, derived once per batch.
@@ -106,28 +108,10 @@ impl SmallPath {
         let e0 = [e[0].eval(ox, oy), e[1].eval(ox, oy), e[2].eval(ox, oy)];
         let sx = [e[0].a * FIXED_ONE, e[1].a * FIXED_ONE, e[2].a * FIXED_ONE];
         let sy = [e[0].b * FIXED_ONE, e[1].b * FIXED_ONE, e[2].b * FIXED_ONE];
-        if w <= 2 && h <= 2 {
-            // At most four candidate pixels: nothing to do when none is covered (most of the
-            // triangles of a mesh finer than the pixel grid). Covered: all three edge values
-            // ≥ 0, i.e. the sign bit of their OR clear.
-            let at = |dx: i64, dy: i64| {
-                let v = |k: usize| e0[k] + dx * sx[k] + dy * sy[k];
-                v(0) | v(1) | v(2)
-            };
-            let (w1, h1) = (w == 2, h == 2);
-            let mut or_and = at(0, 0);
-            if w1 {
-                or_and &= at(1, 0);
-            }
-            if h1 {
-                or_and &= at(0, 1);
-                if w1 {
-                    or_and &= at(1, 1);
-                }
-            }
-            if or_and < 0 {
-                return true;
-            }
+        if w <= 2 && h <= 2 && !any_covered(e0, sx, sy, w, h) {
+            // At most four candidate pixels, none covered (most of the triangles of a mesh
+            // finer than the pixel grid).
+            return true;
         }
         for k in 0..3 {
             // |E| over the lanes' pixels (within w + 8 columns and h + 1 rows of the origin).

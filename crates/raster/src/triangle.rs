@@ -148,6 +148,18 @@ impl Coverage {
         ))
     }
 
+    /// Whether a triangle's edges (the first three) cover any pixel centre of the inclusive
+    /// box (x0, y0, x1, y1): [`any_covered`], for boxes of a few pixels.
+    #[inline]
+    pub(crate) fn covers_any_of(&self, (x0, y0, x1, y1): (i32, i32, i32, i32)) -> bool {
+        let e = &self.edges;
+        let (ox, oy) = (x0 as i64 * FIXED_ONE, y0 as i64 * FIXED_ONE);
+        let e0 = [e[0].eval(ox, oy), e[1].eval(ox, oy), e[2].eval(ox, oy)];
+        let sx = [e[0].a * FIXED_ONE, e[1].a * FIXED_ONE, e[2].a * FIXED_ONE];
+        let sy = [e[0].b * FIXED_ONE, e[1].b * FIXED_ONE, e[2].b * FIXED_ONE];
+        any_covered(e0, sx, sy, x1 - x0 + 1, y1 - y0 + 1)
+    }
+
     /// Calls `f(x, y)` for every covered pixel inside `rect` (x0, y0, x1, y1; exclusive
     /// upper bounds), row by row, with incremental integer edge stepping.
     #[inline]
@@ -343,6 +355,38 @@ impl Coverage {
     }
 }
 
+/// Whether any of the w × h pixel centres of a box is covered, tested one by one (for a few
+/// pixels): `e0` the three edge values at its first centre, `sx`/`sy` their steps per pixel.
+/// Covered: all three values ≥ 0, i.e. the sign bit of their OR clear; none is covered when
+/// the sign bit of the AND of those ORs is set.
+#[inline(always)]
+pub(crate) fn any_covered(e0: [i64; 3], sx: [i64; 3], sy: [i64; 3], w: i32, h: i32) -> bool {
+    let at = |dx: i64, dy: i64| {
+        let v = |k: usize| e0[k] + dx * sx[k] + dy * sy[k];
+        v(0) | v(1) | v(2)
+    };
+    let mut none = at(0, 0);
+    if w <= 2 && h <= 2 {
+        // The small path's tiny boxes, unrolled.
+        if w == 2 {
+            none &= at(1, 0);
+        }
+        if h == 2 {
+            none &= at(0, 1);
+            if w == 2 {
+                none &= at(1, 1);
+            }
+        }
+    } else {
+        for dy in 0..h as i64 {
+            for dx in 0..w as i64 {
+                none &= at(dx, dy);
+            }
+        }
+    }
+    none >= 0
+}
+
 /// Regions at most this many pixels wide are scanned pixel by pixel
 /// ([`Coverage::for_each_span`]).
 const SCAN_MAX_WIDTH: i32 = 16;
@@ -446,14 +490,7 @@ impl TriangleSetup {
         }
         if (b.2 - b.0 + 1) as i64 * (b.3 - b.1 + 1) as i64 <= 4 {
             // A few candidate pixels: skip the planes when none of them is covered.
-            let covered = (b.1..=b.3).any(|y| {
-                (b.0..=b.2).any(|x| {
-                    coverage.edges[..3]
-                        .iter()
-                        .all(|e| e.eval(x as i64 * FIXED_ONE, y as i64 * FIXED_ONE) >= 0)
-                })
-            });
-            if !covered {
+            if !coverage.covers_any_of(b) {
                 return None;
             }
         }
@@ -1249,12 +1286,8 @@ pub fn rasterize_triangles_on(
             if y0 > y1 {
                 continue;
             }
-            let (b0, b1) = (y0 as usize / BAND_ROWS, y1 as usize / BAND_ROWS);
-            // The first band of this thread at or after b0.
-            let mut b = b0 + (tid + threads - b0 % threads) % threads;
-            while b <= b1 {
-                bins[b / threads].push(i as u32);
-                b += threads;
+            for bin in &mut bins[owned_bands(tid, threads, y0, y1)] {
+                bin.push(i as u32);
             }
         }
         for (band, bin) in bands.iter_mut().zip(&bins) {
@@ -1304,6 +1337,35 @@ impl<F: FnMut(&TriangleSetup)> TriangleSink for F {
     }
 }
 
+/// With `threads` threads each owning every `threads`-th band of [`BAND_ROWS`] rows from band
+/// `tid`: the positions in thread `tid`'s own list of its bands that GL rows y0..=y1
+/// (non-negative, y0 ≤ y1) reach (empty when none). BAND_ROWS is a power of two (no division).
+#[inline(always)]
+fn owned_bands(tid: usize, threads: usize, y0: i32, y1: i32) -> std::ops::Range<usize> {
+    let shift = BAND_ROWS.trailing_zeros();
+    let (b0, b1) = ((y0 as usize) >> shift, (y1 as usize) >> shift);
+    // The first band of this thread at or after b0; two threads own the even and odd bands.
+    let first = if threads == 2 {
+        b0 + ((tid ^ b0) & 1)
+    } else {
+        b0 + (tid + threads - b0 % threads) % threads
+    };
+    if first > b1 {
+        return 0..0;
+    }
+    let k0 = if threads == 2 {
+        first >> 1
+    } else {
+        first / threads
+    };
+    let n = if threads == 2 {
+        ((b1 - first) >> 1) + 1
+    } else {
+        (b1 - first) / threads + 1
+    };
+    k0..k0 + n
+}
+
 /// One thread's bands of rows: bands `tid`, `tid + threads`, … of [`BAND_ROWS`] rows each
 /// (one band of all rows for one thread).
 pub(crate) struct BandSet<'f> {
@@ -1319,25 +1381,8 @@ impl<'f> BandSet<'f> {
         if self.threads == 1 {
             return &mut self.bands[..];
         }
-        // Several threads: bands of BAND_ROWS rows, a power of two (no division).
-        let shift = BAND_ROWS.trailing_zeros();
-        let (b0, b1) = ((y0 as usize) >> shift, (y1 as usize) >> shift);
-        let (first, k0, n) = if self.threads == 2 {
-            let first = b0 + ((self.tid ^ b0) & 1);
-            (
-                first,
-                first >> 1,
-                (b1.wrapping_sub(first) >> 1).wrapping_add(1),
-            )
-        } else {
-            let first = b0 + (self.tid + self.threads - b0 % self.threads) % self.threads;
-            let n = b1.wrapping_sub(first) / self.threads;
-            (first, first / self.threads, n.wrapping_add(1))
-        };
-        if first > b1 {
-            return &mut [];
-        }
-        &mut self.bands[k0..k0 + n]
+        let r = owned_bands(self.tid, self.threads, y0, y1);
+        &mut self.bands[r]
     }
 }
 
@@ -1436,14 +1481,7 @@ pub fn set_up_and_rasterize_on(
         if y0 > y1 {
             return false;
         }
-        // Bands of BAND_ROWS rows, a power of two (no division); two threads own the even and
-        // the odd bands.
-        let shift = BAND_ROWS.trailing_zeros();
-        let (b0, b1) = ((y0 as usize) >> shift, (y1 as usize) >> shift);
-        if threads == 2 {
-            return b1 > b0 || b0 & 1 == tid;
-        }
-        b1 - b0 + 1 >= threads || (b0..=b1).any(|b| b % threads == tid)
+        !owned_bands(tid, threads, y0, y1).is_empty()
     };
     let run = |tid: usize, bands: Vec<Target>| {
         let mut sink = BandSink {
