@@ -428,11 +428,7 @@ impl Context {
     /// changes flush the queue, material changes call [`Context::settle_vertices`]).
     fn process_queue_raw(&mut self, q: &mut RasterQueue) {
         let start = q.verts.len();
-        let prog = self.vertex_program();
-        crate::tnl::map_vertices(&q.raw, &mut q.verts, |a, o| {
-            prog.run_batch(a, o);
-            true
-        });
+        self.process_vertices(&q.raw, &mut q.verts);
         raster::triangle::prepare_vertices(&q.st, q.height, &q.verts[start..], &mut q.prepared);
         q.raw.clear();
     }

@@ -110,6 +110,26 @@ pub struct LitColors {
     pub back_secondary: Vec3,
 }
 
+impl LitColors {
+    /// Two-sided lighting's colours: (primary, secondary) of the front and of the back face.
+    pub fn two_sided(
+        (front, front_secondary): (Vec4, Vec3),
+        (back, back_secondary): (Vec4, Vec3),
+    ) -> Self {
+        LitColors {
+            front,
+            front_secondary,
+            back,
+            back_secondary,
+        }
+    }
+
+    /// One-sided lighting: the back colours are the front's.
+    pub fn one_sided(front: (Vec4, Vec3)) -> Self {
+        Self::two_sided(front, front)
+    }
+}
+
 impl LightingSetup {
     /// Derives the setup from API state (lights, light model; materials are read per call
     /// because colour material and glMaterial inside Begin/End change them per vertex).
@@ -167,22 +187,10 @@ impl LightingSetup {
     /// applied). Colours are clamped to [0, 1] when GL_CLAMP_VERTEX_COLOR is on.
     pub fn light(&self, mat: &[Material; 2], eye: Vec3, n: Vec3) -> LitColors {
         if self.two_side {
-            let [(front, front_secondary), (back, back_secondary)] =
-                self.light_faces::<2>(mat, eye, n);
-            LitColors {
-                front,
-                front_secondary,
-                back,
-                back_secondary,
-            }
+            let [front, back] = self.light_faces::<2>(mat, eye, n);
+            LitColors::two_sided(front, back)
         } else {
-            let (front, front_secondary) = self.light_face(&mat[0], eye, n, false);
-            LitColors {
-                front,
-                front_secondary,
-                back: front,
-                back_secondary: front_secondary,
-            }
+            LitColors::one_sided(self.light_face(&mat[0], eye, n, false))
         }
     }
 
@@ -588,17 +596,29 @@ mod tests {
         assert!((c.front.x - 0.8f32.powf(0.8)).abs() < 1e-5, "{:?}", c.front);
     }
 
-    #[test]
-    fn two_sided_lighting_matches_each_face_lit_alone() {
-        // light_faces::<2> shares the per-light terms between the faces; the colours must be
-        // bit-identical to lighting each face on its own.
-        let mut seed = 0x1234_5678u32;
-        let mut rnd = move || {
+    /// Xorshift values in [−1, 1), for the bit-identity tests.
+    fn unit_random(mut seed: u32) -> impl FnMut() -> f32 {
+        move || {
             seed ^= seed << 13;
             seed ^= seed >> 17;
             seed ^= seed << 5;
             (seed % 100_000) as f32 / 50_000.0 - 1.0
-        };
+        }
+    }
+
+    /// A face's colours as bits (for exact comparison).
+    fn bits(c: (Vec4, Vec3)) -> ([u32; 4], [u32; 3]) {
+        (
+            c.0.to_array().map(f32::to_bits),
+            c.1.to_array().map(f32::to_bits),
+        )
+    }
+
+    #[test]
+    fn two_sided_lighting_matches_each_face_lit_alone() {
+        // light_faces::<2> shares the per-light terms between the faces; the colours must be
+        // bit-identical to lighting each face on its own.
+        let mut rnd = unit_random(0x1234_5678u32);
         for case in 0..400 {
             let mut v = || Vec3::new(rnd(), rnd(), rnd());
             let (a, b, c, d, e) = (v(), v(), v(), v(), v());
@@ -637,12 +657,6 @@ mod tests {
             let [f, k] = s.light_faces::<2>(&m, d * 3.0, e);
             let front = s.light_face(&m[0], d * 3.0, e, false);
             let back = s.light_face(&m[1], d * 3.0, e, true);
-            let bits = |c: (Vec4, Vec3)| {
-                (
-                    c.0.to_array().map(f32::to_bits),
-                    c.1.to_array().map(f32::to_bits),
-                )
-            };
             assert_eq!(bits(f), bits(front), "case {case}");
             assert_eq!(bits(k), bits(back), "case {case}");
         }
@@ -653,13 +667,7 @@ mod tests {
         // light_front_batch lights eight vertices in lanes; every colour must be
         // bit-identical to light_face on the vertex alone, including degenerate inputs (zero
         // normals, a vertex at a positional light, NaN and infinite coordinates).
-        let mut seed = 0x0bad_5eedu32;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            (seed % 100_000) as f32 / 50_000.0 - 1.0
-        };
+        let mut rnd = unit_random(0x0bad_5eedu32);
         for case in 0..300 {
             let (a, b, c) = (
                 Vec3::new(rnd(), rnd(), rnd()),
@@ -711,12 +719,6 @@ mod tests {
             }
             let batch = s.light_front_batch(&m[0], &eye, &n);
             let [front2, back2] = s.light_batch::<2>(&m, &eye, &n);
-            let bits = |c: (Vec4, Vec3)| {
-                (
-                    c.0.to_array().map(f32::to_bits),
-                    c.1.to_array().map(f32::to_bits),
-                )
-            };
             for k in 0..BATCH {
                 let alone = s.light_face(&m[0], eye[k], n[k], false);
                 assert_eq!(bits(batch[k]), bits(alone), "case {case} lane {k}");

@@ -119,28 +119,15 @@ impl VertexProgram<'_> {
             out[k].clip = (d.mvp * a[k].position).to_array();
             (eye[k], n[k]) = self.eye_and_normal(&a[k]);
         }
-        if d.lighting.two_side {
+        let lit: [lighting::LitColors; lighting::BATCH] = if d.lighting.two_side {
             let [front, back] = d.lighting.light_batch(&self.mats, &eye, &n);
-            for ((o, f), b) in out.iter_mut().zip(front).zip(back) {
-                let lit = lighting::LitColors {
-                    front: f.0,
-                    front_secondary: f.1,
-                    back: b.0,
-                    back_secondary: b.1,
-                };
-                put_lit(&mut o.var, &lit);
-            }
-            return;
-        }
-        let lit = d.lighting.light_front_batch(&self.mats[0], &eye, &n);
-        for (o, (front, front_secondary)) in out.iter_mut().zip(lit) {
-            let lit = lighting::LitColors {
-                front,
-                front_secondary,
-                back: front,
-                back_secondary: front_secondary,
-            };
-            put_lit(&mut o.var, &lit);
+            std::array::from_fn(|k| lighting::LitColors::two_sided(front[k], back[k]))
+        } else {
+            let front = d.lighting.light_front_batch(&self.mats[0], &eye, &n);
+            front.map(lighting::LitColors::one_sided)
+        };
+        for (o, lit) in out.iter_mut().zip(&lit) {
+            put_lit(&mut o.var, lit);
         }
     }
 
