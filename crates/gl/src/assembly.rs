@@ -305,7 +305,7 @@ impl Context {
                         let (now, later) = tris.split_at((3 * room).min(tris.len()));
                         for part in [now, later] {
                             q.pieces.extend(part.chunks_exact(3).map(|t| {
-                                let v = [t[0], t[1], t[2]].map(|i| base + i as usize);
+                                let v = [t[0], t[1], t[2]].map(|i| (base + i as usize) as u32);
                                 (v, v[pv])
                             }));
                             if q.pieces.len() >= WINDOW {
@@ -316,8 +316,8 @@ impl Context {
                 }
                 _ => decompose(mode, n, path, flat, first, &mut |p| {
                     if let Piece::Triangle(idx, pv, _) = p {
-                        q.pieces
-                            .push((idx.map(|i| base + vertex_of(i)), base + vertex_of(pv)));
+                        let at = |i: usize| (base + vertex_of(i)) as u32;
+                        q.pieces.push((idx.map(at), at(pv)));
                         if q.pieces.len() >= WINDOW {
                             q.rasterize_pieces(fb);
                         }
@@ -413,7 +413,8 @@ impl Context {
         }
         decompose(mode, n, path, flat, first, &mut |p| {
             if let Piece::Triangle(idx, pv, _) = p {
-                q.pieces.push((idx.map(vertex_of), vertex_of(pv)));
+                let at = |i: usize| vertex_of(i) as u32;
+                q.pieces.push((idx.map(at), at(pv)));
             }
         });
         let full = q.pieces.len() >= WINDOW || q.verts.len() + q.raw.len() >= QUEUE_MAX_VERTICES;
@@ -543,19 +544,22 @@ pub(crate) struct RasterQueue {
     /// Vertices still to be lit, numbered after `verts`.
     raw: Vec<VertexAttribs>,
     prepared: Vec<raster::triangle::PreparedVertex>,
-    /// Triangles not yet rasterized: vertex indices and provoking vertex.
-    pieces: Vec<([usize; 3], usize)>,
+    /// Triangles not yet rasterized: vertex indices and provoking vertex (the queue holds
+    /// fewer than 2^32 vertices: one draw's count is a GLsizei, the queue's earlier draws
+    /// fewer than QUEUE_MAX_VERTICES).
+    pieces: Vec<raster::triangle::IndexedTriangle>,
 }
 
 impl RasterQueue {
     /// Sets up one triangle (clipping it when needed), handing each set-up to `f`.
-    fn set_up_piece(&self, (idx, pv): ([usize; 3], usize), f: &mut dyn TriangleSink) {
+    fn set_up_piece(&self, (idx, pv): raster::triangle::IndexedTriangle, f: &mut dyn TriangleSink) {
+        let (idx, pv) = (idx.map(|i| i as usize), pv as usize);
         let v = &self.verts;
         let p = idx.map(|i| &self.prepared[i]);
         // Triangles inside the view volume need no finiteness check here: a non-finite
         // coordinate leaves the prepared vertex without a snapped position, and set-up
         // drops the triangle.
-        if !p.iter().all(|p| p.inside) && !idx.iter().all(|&i| finite(&v[i])) {
+        if !p.iter().all(|p| p.inside()) && !idx.iter().all(|&i| finite(&v[i])) {
             return;
         }
         let flat = self.st.flat_shading;
@@ -565,7 +569,7 @@ impl RasterQueue {
             idx.map(|i| &v[i].var)
         };
         let (st, h) = (&self.st, self.height);
-        if flat && !p.iter().all(|p| p.inside) {
+        if flat && !p.iter().all(|p| p.inside()) {
             let c = flat_copy(&idx, pv, v);
             raster::triangle::each_setup_prepared(st, h, [&c[0], &c[1], &c[2]], p, var, f);
         } else {
@@ -587,27 +591,18 @@ impl RasterQueue {
             self.pieces.clear();
             return;
         }
-        // Rows a triangle may cover: those of its snapped vertices' pixel centres (the rows of
-        // its coverage box); unknown for triangles that need clipping.
-        let rows = |i: usize| {
-            let (idx, _) = self.pieces[i];
-            let p = idx.map(|k| &self.prepared[k]);
-            if !p.iter().all(|p| p.inside) {
-                return None;
-            }
-            let (Some(a), Some(b), Some(c)) = (p[0].fixed, p[1].fixed, p[2].fixed) else {
-                // Not drawn (a coordinate is not finite or out of range).
-                return Some((1, 0));
-            };
-            Some(raster::triangle::pixel_centres(
-                a[1].min(b[1]).min(c[1]),
-                a[1].max(b[1]).max(c[1]),
-            ))
-        };
+        // Triangles inside the view volume are read from the prepared vertices; the others
+        // (clipped) through set_up_piece.
         let pieces = &self.pieces;
-        raster::triangle::set_up_and_rasterize(fb, &self.st, shader, pieces.len(), rows, |i, f| {
-            self.set_up_piece(pieces[i], f)
-        });
+        raster::triangle::draw_pieces(
+            fb,
+            &self.st,
+            shader,
+            &self.verts,
+            &self.prepared,
+            pieces,
+            |i, f| self.set_up_piece(pieces[i], f),
+        );
         self.pieces.clear();
     }
 }

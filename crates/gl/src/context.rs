@@ -46,7 +46,7 @@ pub(crate) struct Scratch {
     pub elements: Vec<u32>,
     pub verts: Vec<raster::Vertex>,
     pub prepared: Vec<raster::triangle::PreparedVertex>,
-    pub pieces: Vec<([usize; 3], usize)>,
+    pub pieces: Vec<raster::triangle::IndexedTriangle>,
     /// A glBegin/glEnd primitive's attribute and edge-flag buffers, kept between primitives.
     pub attribs: Vec<crate::tnl::VertexAttribs>,
     pub edge_flags: Vec<bool>,

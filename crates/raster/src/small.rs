@@ -14,7 +14,7 @@ use crate::fragment::FragmentOps;
 use crate::framebuffer::{ColorRows, Target};
 use crate::simd::{self, BoxEdges, BoxLayout, Colors, DepthState};
 use crate::triangle::{
-    any_covered, is_culled, unorm_lane, BandSet, Coverage, PlaneGeometry, FIXED_ONE,
+    any_covered, is_culled, pixel_centres, unorm_lane, BandSet, Coverage, PlaneGeometry, FIXED_ONE,
 };
 use crate::{ColorSum, CompareFunc, CullFace, RasterState, Shader, WindowPos, MAX_VARYINGS};
 
@@ -80,45 +80,93 @@ impl SmallPath {
     ) -> bool {
         let xs = [f[0][0], f[1][0], f[2][0]];
         let ys = [f[0][1], f[1][1], f[2][1]];
-        let Some((cov, ccw)) = Coverage::of_triangle(&xs, &ys) else {
-            return true;
-        };
-        let (b, r) = (cov.bbox, self.region);
-        let (x0, x1) = (b.0.max(r.0), b.2.min(r.2 - 1));
-        let (y0, y1) = (b.1.max(r.1), b.3.min(r.3 - 1));
+        let (minx, maxx) = (xs[0].min(xs[1]).min(xs[2]), xs[0].max(xs[1]).max(xs[2]));
+        let (miny, maxy) = (ys[0].min(ys[1]).min(ys[2]), ys[0].max(ys[1]).max(ys[2]));
+        // Coverage::of_triangle's box of pixel centres, clipped to the region.
+        let ((bx0, bx1), (by0, by1)) = (pixel_centres(minx, maxx), pixel_centres(miny, maxy));
+        let r = self.region;
+        let (x0, x1) = (bx0.max(r.0), bx1.min(r.2 - 1));
+        let (y0, y1) = (by0.max(r.1), by1.min(r.3 - 1));
         if x0 > x1 || y0 > y1 {
-            return true;
-        }
-        let front = ccw == self.front_ccw;
-        if is_culled(self.cull, front) {
+            // No pixel centre (zero-area triangles included).
             return true;
         }
         let (w, h) = (x1 - x0 + 1, y1 - y0 + 1);
         if w > 2 * MAX_STRIP || h > if w <= 4 { 32 } else { 16 } {
             return false;
         }
+        let (ox, oy) = (x0 as i64 * FIXED_ONE, y0 as i64 * FIXED_ONE);
+        let edges = if w <= 2 && h <= 2 && maxx - minx < TINY && maxy - miny < TINY {
+            // A box of at most four centres: the edges in i32 about the first centre
+            // (|coordinate| < TINY there, as ox lies in minx..=maxx), the few centres tested
+            // before anything else.
+            let rx = xs.map(|x| (x - ox) as i32);
+            let ry = ys.map(|y| (y - oy) as i32);
+            let Some((e, ccw)) = tiny_edges(rx, ry) else {
+                return true;
+            };
+            let front = ccw == self.front_ccw;
+            if is_culled(self.cull, front) {
+                return true;
+            }
+            let at = |dx: i32, dy: i32| {
+                let v = |k: usize| e.0[k] + dx * e.1[k] + dy * e.2[k];
+                v(0) | v(1) | v(2)
+            };
+            let mut none = at(0, 0);
+            if w == 2 {
+                none &= at(1, 0);
+            }
+            if h == 2 {
+                none &= at(0, 1);
+                if w == 2 {
+                    none &= at(1, 1);
+                }
+            }
+            if none < 0 {
+                return true;
+            }
+            (e, ccw, front)
+        } else {
+            let Some((cov, ccw)) = Coverage::of_triangle(&xs, &ys) else {
+                return true;
+            };
+            let front = ccw == self.front_ccw;
+            if is_culled(self.cull, front) {
+                return true;
+            }
+            let e = &cov.edges;
+            let e0 = [e[0].eval(ox, oy), e[1].eval(ox, oy), e[2].eval(ox, oy)];
+            let sx = [e[0].a * FIXED_ONE, e[1].a * FIXED_ONE, e[2].a * FIXED_ONE];
+            let sy = [e[0].b * FIXED_ONE, e[1].b * FIXED_ONE, e[2].b * FIXED_ONE];
+            if w <= 2 && h <= 2 && !any_covered(e0, sx, sy, w, h) {
+                // At most four candidate pixels, none covered.
+                return true;
+            }
+            for k in 0..3 {
+                // |E| over the lanes' pixels (within w + 8 columns and h + 1 rows of the
+                // origin).
+                let reach = sx[k].abs() * (w as i64 + 8) + sy[k].abs() * (h as i64 + 2);
+                if e0[k].abs() + reach >= 1 << 30 {
+                    return false;
+                }
+            }
+            (
+                (
+                    e0.map(|v| v as i32),
+                    sx.map(|v| v as i32),
+                    sy.map(|v| v as i32),
+                ),
+                ccw,
+                front,
+            )
+        };
+        let ((e0, sx, sy), ccw, front) = edges;
         let Some(cs) = self.color[front as usize] else {
             return false;
         };
         if !self.flat && (cs.secondary.is_some() || cs.primary + 4 > self.nv) {
             return false;
-        }
-        let e = &cov.edges;
-        let (ox, oy) = (x0 as i64 * FIXED_ONE, y0 as i64 * FIXED_ONE);
-        let e0 = [e[0].eval(ox, oy), e[1].eval(ox, oy), e[2].eval(ox, oy)];
-        let sx = [e[0].a * FIXED_ONE, e[1].a * FIXED_ONE, e[2].a * FIXED_ONE];
-        let sy = [e[0].b * FIXED_ONE, e[1].b * FIXED_ONE, e[2].b * FIXED_ONE];
-        if w <= 2 && h <= 2 && !any_covered(e0, sx, sy, w, h) {
-            // At most four candidate pixels, none covered (most of the triangles of a mesh
-            // finer than the pixel grid).
-            return true;
-        }
-        for k in 0..3 {
-            // |E| over the lanes' pixels (within w + 8 columns and h + 1 rows of the origin).
-            let reach = sx[k].abs() * (w as i64 + 8) + sy[k].abs() * (h as i64 + 2);
-            if e0[k].abs() + reach >= 1 << 30 {
-                return false;
-            }
         }
         let mut planes: Option<Planes> = None;
         for t in bands.reached(y0, y1) {
@@ -132,14 +180,14 @@ impl SmallPath {
             // Columns in strips of at most eight.
             let mut sx0 = x0;
             while sx0 <= x1 {
-                let dx = (sx0 - x0) as i64;
+                let dx = sx0 - x0;
                 let be = BoxEdges {
                     x0: sx0,
                     y0,
                     w: (x1 - sx0 + 1).min(MAX_STRIP),
-                    e0: [0, 1, 2].map(|k| (e0[k] + dx * sx[k]) as i32),
-                    sx: sx.map(|v| v as i32),
-                    sy: sy.map(|v| v as i32),
+                    e0: [0, 1, 2].map(|k| e0[k] + dx * sx[k]),
+                    sx,
+                    sy,
                 };
                 sx0 += MAX_STRIP;
                 let layout = BoxLayout::new(&be, t.width);
@@ -242,6 +290,42 @@ impl SmallPath {
         }
     }
 }
+
+/// Triangles whose vertices span less than this (fixed point, 4 pixels) in x and in y, with
+/// at most 2 × 2 pixel centres, are tested in i32 ([`tiny_edges`]).
+const TINY: i64 = 4 * FIXED_ONE;
+
+/// The edges of a triangle with vertices (`rx`, `ry`) relative to a pixel centre, |value| <
+/// [`TINY`]: per edge (in Coverage::of_triangle's order) its value at the origin and its steps
+/// per pixel in x and y, and whether the triangle is counter-clockwise; None for zero area.
+/// Edge::new's arithmetic translated to the origin (E(X, Y) = dy·(xa − X) − dx·(ya − Y) − t),
+/// exact in i32 for such small values.
+#[inline(always)]
+fn tiny_edges(rx: [i32; 3], ry: [i32; 3]) -> Option<(BoxEdgeValues, bool)> {
+    let area2 = (rx[1] - rx[0]) * (ry[2] - ry[0]) - (rx[2] - rx[0]) * (ry[1] - ry[0]);
+    if area2 == 0 {
+        return None;
+    }
+    let ccw = area2 > 0;
+    // of_polygon's vertex pairs: counter-clockwise (0,1) (1,2) (2,0), else (0,2) (2,1) (1,0).
+    let pairs = if ccw {
+        [(0, 1), (1, 2), (2, 0)]
+    } else {
+        [(0, 2), (2, 1), (1, 0)]
+    };
+    let mut e = ([0; 3], [0; 3], [0; 3]);
+    for (k, (i, j)) in pairs.into_iter().enumerate() {
+        let (dx, dy) = (rx[j] - rx[i], ry[j] - ry[i]);
+        let tie_in = dy < 0 || (dy == 0 && dx > 0);
+        e.0[k] = dy * rx[i] - dx * ry[i] - if tie_in { 0 } else { 1 };
+        e.1[k] = -dy * FIXED_ONE as i32;
+        e.2[k] = dx * FIXED_ONE as i32;
+    }
+    Some((e, ccw))
+}
+
+/// Three edges' values at a box's first pixel centre and their steps per pixel in x and y.
+type BoxEdgeValues = ([i32; 3], [i32; 3], [i32; 3]);
 
 /// Columns per strip of a box (the lanes of one row group).
 const MAX_STRIP: i32 = 8;

@@ -1396,6 +1396,19 @@ struct BandSink<'a, 'f> {
     small: Option<&'a crate::small::SmallPath>,
 }
 
+impl BandSink<'_, '_> {
+    /// Whether GL rows y0..=y1 reach a band of this thread (inside the draw region).
+    #[inline(always)]
+    fn reaches(&self, y0: i32, y1: i32) -> bool {
+        let b = &self.bands;
+        if b.threads == 1 {
+            return true;
+        }
+        let (y0, y1) = (y0.max(self.region.1), y1.min(self.region.3 - 1));
+        y0 <= y1 && !owned_bands(b.tid, b.threads, y0, y1).is_empty()
+    }
+}
+
 impl TriangleSink for BandSink<'_, '_> {
     fn set_up(&mut self, t: &TriangleSetup) {
         let b = t.coverage.bbox;
@@ -1450,6 +1463,108 @@ pub fn set_up_and_rasterize_on(
     set_up: impl Fn(usize, &mut dyn TriangleSink) + Sync,
     threads: usize,
 ) {
+    on_band_threads(fb, st, sh, threads, |sink| {
+        for i in 0..n {
+            if let Some((y0, y1)) = rows(i) {
+                if !sink.reaches(y0, y1) {
+                    continue;
+                }
+            }
+            set_up(i, sink);
+        }
+    });
+}
+
+/// A queued triangle: its vertices' indices and its provoking vertex's.
+pub type IndexedTriangle = ([u32; 3], u32);
+
+/// Sets up and rasterizes the triangles `pieces` of the vertices `verts` (prepared as
+/// `prepared`, [`prepare_vertices`]) in order, as [`set_up_and_rasterize`] does with
+/// [`each_setup_prepared`] for each, but reading the prepared vertices directly: the rows a
+/// triangle reaches, its snapped positions and (small path) its drawing come from one
+/// look-up of its vertices. `clipped(i, sink)` sets up triangle `i` when a vertex of it lies
+/// outside the view volume (the caller's clipping path; its varyings already flat for flat
+/// shading).
+pub fn draw_pieces(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    verts: &[Vertex],
+    prepared: &[PreparedVertex],
+    pieces: &[IndexedTriangle],
+    clipped: impl Fn(usize, &mut dyn TriangleSink) + Sync,
+) {
+    draw_pieces_on(
+        fb,
+        st,
+        sh,
+        (verts, prepared, pieces),
+        clipped,
+        raster_threads(),
+    );
+}
+
+/// [`draw_pieces`] on `threads` threads.
+pub fn draw_pieces_on(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    (verts, prepared, pieces): (&[Vertex], &[PreparedVertex], &[IndexedTriangle]),
+    clipped: impl Fn(usize, &mut dyn TriangleSink) + Sync,
+    threads: usize,
+) {
+    if st.cull == Some(CullFace::FrontAndBack) {
+        return;
+    }
+    let (nv, fb_height) = (st.num_varyings.min(MAX_VARYINGS), fb.height);
+    let (front_ccw, flat) = (st.front_ccw, st.flat_shading);
+    on_band_threads(fb, st, sh, threads, |sink| {
+        for (i, &(idx, pv)) in pieces.iter().enumerate() {
+            let p = idx.map(|k| &prepared[k as usize]);
+            if !(p[0].inside() && p[1].inside() && p[2].inside()) {
+                clipped(i, sink);
+                continue;
+            }
+            let (Some(f0), Some(f1), Some(f2)) = (p[0].fixed(), p[1].fixed(), p[2].fixed()) else {
+                continue;
+            };
+            let f = [f0, f1, f2];
+            let (lo, hi) = (f0[1].min(f1[1]).min(f2[1]), f0[1].max(f1[1]).max(f2[1]));
+            let (y0, y1) = pixel_centres(lo, hi);
+            if !sink.reaches(y0, y1) {
+                continue;
+            }
+            let var = if flat {
+                [&verts[pv as usize].var; 3]
+            } else {
+                idx.map(|k| &verts[k as usize].var)
+            };
+            let pos = [&p[0].pos, &p[1].pos, &p[2].pos];
+            if sink.unclipped(f, pos, var) {
+                continue;
+            }
+            let pos = [p[0].pos, p[1].pos, p[2].pos];
+            if let Some(s) = TriangleSetup::from_fixed(f, pos, var, front_ccw, nv, fb_height, flat)
+            {
+                if !is_culled(st.cull, s.front_facing) {
+                    sink.set_up(&s);
+                }
+            }
+        }
+    });
+}
+
+/// Runs `body` on each of `threads` rasterizing threads (one when the framebuffer is
+/// shorter than two bands) with that thread's [`BandSink`]: each thread owns every
+/// `threads`-th band of [`BAND_ROWS`] rows and draws only there, so that every pixel sees
+/// its fragments in primitive order whatever the thread count.
+fn on_band_threads(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    threads: usize,
+    body: impl Fn(&mut BandSink<'_, '_>) + Sync,
+) {
     let Some(region) = st.draw_region(fb) else {
         return;
     };
@@ -1475,14 +1590,6 @@ pub fn set_up_and_rasterize_on(
         .and_then(|t| crate::small::SmallPath::new(st, &ops, sh, t, fb_height, region));
     #[cfg(not(simd_kernel))]
     let _ = fb_height;
-    // Whether rows y0..=y1 reach a band of thread `tid`.
-    let reaches = |tid: usize, y0: i32, y1: i32| {
-        let (y0, y1) = (y0.max(region.1), y1.min(region.3 - 1));
-        if y0 > y1 {
-            return false;
-        }
-        !owned_bands(tid, threads, y0, y1).is_empty()
-    };
     let run = |tid: usize, bands: Vec<Target>| {
         let mut sink = BandSink {
             bands: BandSet {
@@ -1496,16 +1603,7 @@ pub fn set_up_and_rasterize_on(
             #[cfg(simd_kernel)]
             small: small.as_ref(),
         };
-        for i in 0..n {
-            if threads > 1 {
-                if let Some((y0, y1)) = rows(i) {
-                    if !reaches(tid, y0, y1) {
-                        continue;
-                    }
-                }
-            }
-            set_up(i, &mut sink);
-        }
+        body(&mut sink);
     };
     if threads == 1 {
         let g = groups.pop().expect("one group");
@@ -1544,14 +1642,50 @@ pub fn setup_triangles(
     for_each_setup(st, fb_height, v, |s| out.push(s));
 }
 
-/// A vertex prepared once for all the triangles that share it: its clip mask and, when it
-/// is inside the view volume, its window position ([`RasterState::to_window`]).
+/// A vertex prepared once for all the triangles that share it: its window position and,
+/// when it is inside the view volume, its snapped position ([`fixed_position`]), packed in
+/// 28 bytes (the rasterizing threads read three per triangle).
 #[derive(Clone, Copy, Debug)]
 pub struct PreparedVertex {
-    pub inside: bool,
     pub pos: WindowPos,
-    /// [`fixed_position`] of `pos`.
-    pub fixed: Option<[i64; 2]>,
+    /// The snapped position (|value| < 2^30 + rows · 256), or [`OUTSIDE`] / [`UNSNAPPED`]
+    /// in the first component.
+    fixed: [i32; 2],
+}
+
+/// `PreparedVertex::fixed[0]` of a vertex outside the view volume.
+const OUTSIDE: i32 = i32::MIN;
+/// `PreparedVertex::fixed[0]` of a vertex inside the view volume without a snapped position
+/// (a coordinate not finite or out of range: triangles using it are not drawn).
+const UNSNAPPED: i32 = i32::MIN + 1;
+
+impl PreparedVertex {
+    /// Prepares `pos` (the window position of a vertex inside the view volume when
+    /// `inside`) on a framebuffer `fb_height` rows high.
+    #[inline]
+    pub fn new(inside: bool, pos: WindowPos, fb_height: usize) -> PreparedVertex {
+        let fixed = if !inside {
+            [OUTSIDE, 0]
+        } else {
+            fixed_position(&pos, fb_height)
+                .and_then(|[x, y]| Some([i32::try_from(x).ok()?, i32::try_from(y).ok()?]))
+                .unwrap_or([UNSNAPPED, 0])
+        };
+        PreparedVertex { pos, fixed }
+    }
+
+    /// Whether the vertex lies inside the view volume (no clip plane cuts it).
+    #[inline(always)]
+    pub fn inside(&self) -> bool {
+        self.fixed[0] != OUTSIDE
+    }
+
+    /// The snapped position of a vertex inside the view volume (None: not drawable, or
+    /// outside).
+    #[inline(always)]
+    pub fn fixed(&self) -> Option<[i64; 2]> {
+        (self.fixed[0] > UNSNAPPED).then(|| [self.fixed[0] as i64, self.fixed[1] as i64])
+    }
 }
 
 /// Prepares `verts` for [`each_setup_prepared`] (appends to `out`).
@@ -1563,12 +1697,11 @@ pub fn prepare_vertices(
 ) {
     let xform = st.viewport_xform(fb_height);
     let prepare = |v: &Vertex| {
-        let pos = window_position(v, &xform, true);
-        PreparedVertex {
-            inside: clip_mask(&v.clip) == 0,
-            pos,
-            fixed: fixed_position(&pos, fb_height),
-        }
+        PreparedVertex::new(
+            clip_mask(&v.clip) == 0,
+            window_position(v, &xform, true),
+            fb_height,
+        )
     };
     if verts.len() < PREPARE_PARALLEL_MIN || raster_threads() < 2 {
         out.extend(verts.iter().map(prepare));
@@ -1597,9 +1730,9 @@ pub fn each_setup_prepared(
     if st.cull == Some(CullFace::FrontAndBack) {
         return;
     }
-    if p.iter().all(|p| p.inside) {
+    if p.iter().all(|p| p.inside()) {
         let nv = st.num_varyings.min(MAX_VARYINGS);
-        let (Some(f0), Some(f1), Some(f2)) = (p[0].fixed, p[1].fixed, p[2].fixed) else {
+        let (Some(f0), Some(f1), Some(f2)) = (p[0].fixed(), p[1].fixed(), p[2].fixed()) else {
             return;
         };
         if sink.unclipped([f0, f1, f2], [&p[0].pos, &p[1].pos, &p[2].pos], var) {
@@ -2205,6 +2338,33 @@ mod tests {
                     })
                 })
                 .collect();
+            // Grid triangles with vertices on pixel centres (1 and 2 pixels apart, both
+            // diagonals), whose edges pass exactly through centres: the tie rule decides.
+            let mut tris = tris;
+            for (k, (gx, gy)) in (0..8).flat_map(|a| (0..6).map(move |b| (a, b))).enumerate() {
+                let step = 1 + (k % 2) as i32;
+                let mut corner = |dx: i32, dy: i32| {
+                    let (px, py) = (3 + gx * 2 + dx * step, 2 + gy * 2 + dy * step);
+                    let mut var = [0.0; MAX_VARYINGS];
+                    for a in var.iter_mut().take(7) {
+                        *a = rnd();
+                    }
+                    let wx = (px as f32 + 0.5) / fw as f32 * 2.0 - 1.0;
+                    let wy = (py as f32 + 0.5) / fh as f32 * 2.0 - 1.0;
+                    Vertex {
+                        clip: [wx, wy, rnd() * 1.8 - 0.9, 1.0],
+                        var,
+                    }
+                };
+                let (a, b, c, d) = (corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1));
+                if k % 4 < 2 {
+                    tris.push([a, b, c]);
+                    tris.push([a, c, d]);
+                } else {
+                    tris.push([a, b, d]);
+                    tris.push([b, c, d]);
+                }
+            }
             let states = [
                 (true, CompareFunc::Less, None, true, None),
                 (true, CompareFunc::Lequal, Some(CullFace::Back), false, None),
@@ -2281,9 +2441,9 @@ mod tests {
                     let small = prepared
                         .chunks(3)
                         .filter(|p| {
-                            let ys = p.iter().filter_map(|p| p.fixed.map(|f| f[1]));
+                            let ys = p.iter().filter_map(|p| p.fixed().map(|f| f[1]));
                             let (lo, hi) = (ys.clone().min(), ys.max());
-                            p.iter().all(|p| p.inside)
+                            p.iter().all(|p| p.inside())
                                 && matches!((lo, hi), (Some(a), Some(b)) if b - a < 6 * 256)
                         })
                         .count();
@@ -2312,6 +2472,22 @@ mod tests {
                         );
                         assert_eq!(fb.color, general.color, "{what}");
                         assert_eq!(fb.depth, general.depth, "{what}");
+                        // The same triangles as indexed pieces (provoking vertex: the first,
+                        // whose varyings flat shading reads above).
+                        let mut fb = fresh();
+                        let pieces: Vec<IndexedTriangle> = (0..n as u32)
+                            .map(|i| ([3 * i, 3 * i + 1, 3 * i + 2], 3 * i))
+                            .collect();
+                        draw_pieces_on(
+                            &mut fb,
+                            &st,
+                            &Primary,
+                            (&verts, &prepared, &pieces),
+                            set_up,
+                            threads,
+                        );
+                        assert_eq!(fb.color, general.color, "pieces, {what}");
+                        assert_eq!(fb.depth, general.depth, "pieces, {what}");
                     }
                 }
             }
@@ -2345,7 +2521,7 @@ mod tests {
                 let v = [&t[0], &t[1], &t[2]];
                 let k = 3 * c;
                 let p = [&prepared[k], &prepared[k + 1], &prepared[k + 2]];
-                clipped += !p.iter().all(|p| p.inside) as usize;
+                clipped += !p.iter().all(|p| p.inside()) as usize;
                 setup_triangles(&st, 64, v, &mut a);
                 let var = [&t[0].var, &t[1].var, &t[2].var];
                 each_setup_prepared(&st, 64, v, p, var, &mut |s: &TriangleSetup| {
