@@ -96,35 +96,36 @@ impl SmallPath {
             return false;
         }
         let (ox, oy) = (x0 as i64 * FIXED_ONE, y0 as i64 * FIXED_ONE);
-        let edges = if w <= 2 && h <= 2 && maxx - minx < TINY && maxy - miny < TINY {
-            // A box of at most four centres: the edges in i32 about the first centre
-            // (|coordinate| < TINY there, as ox lies in minx..=maxx), the few centres tested
-            // before anything else.
+        let edges = if maxx - minx < SPAN && maxy - miny < SPAN {
+            // The edges in i32 about the first centre (|coordinate| < SPAN there, as ox lies
+            // in minx..=maxx); boxes of at most four centres tested before anything else.
             let rx = xs.map(|x| (x - ox) as i32);
             let ry = ys.map(|y| (y - oy) as i32);
-            let Some((e, ccw)) = tiny_edges(rx, ry) else {
+            let Some((e, ccw)) = small_edges(rx, ry) else {
                 return true;
             };
             let front = ccw == self.front_ccw;
             if is_culled(self.cull, front) {
                 return true;
             }
-            let at = |dx: i32, dy: i32| {
-                let v = |k: usize| e.0[k] + dx * e.1[k] + dy * e.2[k];
-                v(0) | v(1) | v(2)
-            };
-            let mut none = at(0, 0);
-            if w == 2 {
-                none &= at(1, 0);
-            }
-            if h == 2 {
-                none &= at(0, 1);
+            if w <= 2 && h <= 2 {
+                let at = |dx: i32, dy: i32| {
+                    let v = |k: usize| e.0[k] + dx * e.1[k] + dy * e.2[k];
+                    v(0) | v(1) | v(2)
+                };
+                let mut none = at(0, 0);
                 if w == 2 {
-                    none &= at(1, 1);
+                    none &= at(1, 0);
                 }
-            }
-            if none < 0 {
-                return true;
+                if h == 2 {
+                    none &= at(0, 1);
+                    if w == 2 {
+                        none &= at(1, 1);
+                    }
+                }
+                if none < 0 {
+                    return true;
+                }
             }
             (e, ccw, front)
         } else {
@@ -291,17 +292,19 @@ impl SmallPath {
     }
 }
 
-/// Triangles whose vertices span less than this (fixed point, 4 pixels) in x and in y, with
-/// at most 2 × 2 pixel centres, are tested in i32 ([`tiny_edges`]).
-const TINY: i64 = 4 * FIXED_ONE;
+/// Triangles whose vertices span less than this (fixed point, 64 pixels) in x and in y
+/// have their edges computed in i32 ([`small_edges`]): coordinates about a pixel centre of
+/// the box below 2^14, edge values there below 2^29, steps per pixel below 2^22, so that
+/// every lane of a box (at most 24 columns and 34 rows from that centre) stays below 2^30.
+const SPAN: i64 = 64 * FIXED_ONE;
 
 /// The edges of a triangle with vertices (`rx`, `ry`) relative to a pixel centre, |value| <
-/// [`TINY`]: per edge (in Coverage::of_triangle's order) its value at the origin and its steps
+/// [`SPAN`]: per edge (in Coverage::of_triangle's order) its value at the origin and its steps
 /// per pixel in x and y, and whether the triangle is counter-clockwise; None for zero area.
 /// Edge::new's arithmetic translated to the origin (E(X, Y) = dy·(xa − X) − dx·(ya − Y) − t),
-/// exact in i32 for such small values.
+/// exact in i32 for such values.
 #[inline(always)]
-fn tiny_edges(rx: [i32; 3], ry: [i32; 3]) -> Option<(BoxEdgeValues, bool)> {
+fn small_edges(rx: [i32; 3], ry: [i32; 3]) -> Option<(BoxEdgeValues, bool)> {
     let area2 = (rx[1] - rx[0]) * (ry[2] - ry[0]) - (rx[2] - rx[0]) * (ry[1] - ry[0]);
     if area2 == 0 {
         return None;
