@@ -96,6 +96,8 @@ impl SmallPath {
             return false;
         }
         let (ox, oy) = (x0 as i64 * FIXED_ONE, y0 as i64 * FIXED_ONE);
+        // Boxes of at most 2 × 2 centres: the covered ones (bit dx + 2·dy).
+        let mut tiny = 0u32;
         let edges = if maxx - minx < SPAN && maxy - miny < SPAN {
             // The edges in i32 about the first centre (|coordinate| < SPAN there, as ox lies
             // in minx..=maxx); boxes of at most four centres tested before anything else.
@@ -109,23 +111,25 @@ impl SmallPath {
                 return true;
             }
             if w <= 2 && h <= 2 {
-                let at = |dx: i32, dy: i32| {
+                // Covered: every edge value ≥ 0, i.e. the sign bit of their OR clear.
+                let covers = |dx: i32, dy: i32| {
                     let v = |k: usize| e.0[k] + dx * e.1[k] + dy * e.2[k];
-                    v(0) | v(1) | v(2)
+                    ((v(0) | v(1) | v(2)) >= 0) as u32
                 };
-                let mut none = at(0, 0);
+                let mut bits = covers(0, 0);
                 if w == 2 {
-                    none &= at(1, 0);
+                    bits |= covers(1, 0) << 1;
                 }
                 if h == 2 {
-                    none &= at(0, 1);
+                    bits |= covers(0, 1) << 2;
                     if w == 2 {
-                        none &= at(1, 1);
+                        bits |= covers(1, 1) << 3;
                     }
                 }
-                if none < 0 {
+                if bits == 0 {
                     return true;
                 }
+                tiny = bits;
             }
             (e, ccw, front)
         } else {
@@ -168,6 +172,11 @@ impl SmallPath {
         };
         if !self.flat && (cs.secondary.is_some() || cs.primary + 4 > self.nv) {
             return false;
+        }
+        if tiny != 0 {
+            let p = self.planes(ccw, pos, var, cs);
+            self.draw_pixels((x0, y0), tiny, &p, bands);
+            return true;
         }
         let mut planes: Option<Planes> = None;
         for t in bands.reached(y0, y1) {
@@ -223,6 +232,55 @@ impl SmallPath {
             }
         }
         true
+    }
+
+    /// Draws the covered centres `bits` (bit dx + 2·dy: pixel (x0 + dx, y0 + dy)) of a box of
+    /// at most 2 × 2 one by one, with [`simd::draw_box`]'s per-pixel operations in scalar
+    /// form (the same fused multiply-adds, division, unorm conversions and depth test).
+    fn draw_pixels(
+        &self,
+        (x0, y0): (i32, i32),
+        mut bits: u32,
+        p: &Planes,
+        bands: &mut BandSet<'_>,
+    ) {
+        let (func, scale, write) = self.depth;
+        let at = |q: &[f32; 3], xf: f32, yd: f32| q[2].mul_add(yd, q[1].mul_add(xf, q[0]));
+        while bits != 0 {
+            let b = bits.trailing_zeros();
+            bits &= bits - 1;
+            let (x, y) = (x0 + (b & 1) as i32, y0 + (b >> 1) as i32);
+            let Some(t) = bands
+                .reached(y, y)
+                .iter_mut()
+                .find(|t| (t.row0..t.row0 + t.rows).contains(&(y as usize)))
+            else {
+                continue;
+            };
+            let o = (y as usize - t.row0) * t.width + x as usize;
+            let (xf, yd) = (x as f32, (self.fb_height - 1 - y) as f32);
+            if let Some(d) = t.depth.as_deref_mut() {
+                let z = unorm_lane(at(&p.z, xf, yd), scale);
+                if !func.test(z, d[o]) {
+                    continue;
+                }
+                if write {
+                    d[o] = z;
+                }
+            }
+            let px = match &p.color {
+                PlaneColor::Flat(c) => *c,
+                PlaneColor::Persp { w, rgba } => {
+                    let oow = 1.0 / at(w, xf, yd);
+                    let u = |k: usize| unorm_lane(at(&rgba[k], xf, yd) * oow, 255.0);
+                    u(0) | u(1) << 8 | u(2) << 16 | u(3) << 24
+                }
+            };
+            // (Always RGBA8: SmallPath::new requires it.)
+            if let ColorRows::Rgba8(color) = &mut t.color {
+                color[o] = px.to_le_bytes();
+            }
+        }
     }
 
     /// The depth plane and the colour source (TriangleSetup::from_fixed's planes for the
