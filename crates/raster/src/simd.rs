@@ -565,7 +565,7 @@ fn shade_box(
 /// `y_lo..y_hi` of a band (`color`/`depth`: its rows from GL row `row0`, `width` pixels each;
 /// the rows lie inside it) on a framebuffer `fb_height` rows high.
 #[allow(clippy::too_many_arguments)]
-#[inline]
+#[inline(never)]
 #[target_feature(enable = "avx2,fma")]
 pub(crate) fn draw_box(
     color: &mut [[u8; 4]],

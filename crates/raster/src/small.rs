@@ -15,6 +15,7 @@ use crate::framebuffer::{ColorRows, Target};
 use crate::simd::{self, BoxEdges, BoxLayout, Colors, DepthState};
 use crate::triangle::{
     any_covered, is_culled, pixel_centres, unorm_lane, BandSet, Coverage, PlaneGeometry, FIXED_ONE,
+    FIXED_ORDER,
 };
 use crate::{ColorSum, CompareFunc, CullFace, RasterState, Shader, WindowPos, MAX_VARYINGS};
 
@@ -73,17 +74,19 @@ impl SmallPath {
     /// sum (the caller sets it up the general way).
     pub(crate) fn draw(
         &self,
-        f: [[i64; 2]; 3],
+        t: &Snapped,
         pos: [&WindowPos; 3],
         var: [&[f32; MAX_VARYINGS]; 3],
         bands: &mut BandSet<'_>,
     ) -> bool {
-        let xs = [f[0][0], f[1][0], f[2][0]];
-        let ys = [f[0][1], f[1][1], f[2][1]];
+        let (xs, ys) = (t.xs, t.ys);
         let (minx, maxx) = (xs[0].min(xs[1]).min(xs[2]), xs[0].max(xs[1]).max(xs[2]));
-        let (miny, maxy) = (ys[0].min(ys[1]).min(ys[2]), ys[0].max(ys[1]).max(ys[2]));
+        let (miny, maxy) = (t.ylo, t.yhi);
         // Coverage::of_triangle's box of pixel centres, clipped to the region.
-        let ((bx0, bx1), (by0, by1)) = (pixel_centres(minx, maxx), pixel_centres(miny, maxy));
+        let ((bx0, bx1), (by0, by1)) = (
+            pixel_centres(minx as i64, maxx as i64),
+            pixel_centres(miny as i64, maxy as i64),
+        );
         let r = self.region;
         let (x0, x1) = (bx0.max(r.0), bx1.min(r.2 - 1));
         let (y0, y1) = (by0.max(r.1), by1.min(r.3 - 1));
@@ -95,14 +98,16 @@ impl SmallPath {
         if w > 2 * MAX_STRIP || h > if w <= 4 { 32 } else { 16 } {
             return false;
         }
-        let (ox, oy) = (x0 as i64 * FIXED_ONE, y0 as i64 * FIXED_ONE);
         // Boxes of at most 2 × 2 centres: the covered ones (bit dx + 2·dy).
         let mut tiny = 0u32;
-        let edges = if maxx - minx < SPAN && maxy - miny < SPAN {
-            // The edges in i32 about the first centre (|coordinate| < SPAN there, as ox lies
-            // in minx..=maxx); boxes of at most four centres tested before anything else.
-            let rx = xs.map(|x| (x - ox) as i32);
-            let ry = ys.map(|y| (y - oy) as i32);
+        let span = |lo: i32, hi: i32| (hi as i64 - lo as i64) < SPAN;
+        let edges = if span(minx, maxx) && span(miny, maxy) {
+            // The edges in i32 about the first centre (|coordinate| < SPAN there, as the
+            // centre lies in minx..=maxx × miny..=maxy); boxes of at most four centres tested
+            // before anything else.
+            let (ox, oy) = (x0 << FIXED_ORDER, y0 << FIXED_ORDER);
+            let rx = xs.map(|x| x - ox);
+            let ry = ys.map(|y| y - oy);
             let Some((e, ccw)) = small_edges(rx, ry) else {
                 return true;
             };
@@ -133,6 +138,8 @@ impl SmallPath {
             }
             (e, ccw, front)
         } else {
+            let (xs, ys) = (xs.map(|v| v as i64), ys.map(|v| v as i64));
+            let (ox, oy) = (x0 as i64 * FIXED_ONE, y0 as i64 * FIXED_ONE);
             let Some((cov, ccw)) = Coverage::of_triangle(&xs, &ys) else {
                 return true;
             };
@@ -387,6 +394,27 @@ fn small_edges(rx: [i32; 3], ry: [i32; 3]) -> Option<(BoxEdgeValues, bool)> {
 
 /// Three edges' values at a box's first pixel centre and their steps per pixel in x and y.
 type BoxEdgeValues = ([i32; 3], [i32; 3], [i32; 3]);
+
+/// A triangle's snapped vertex positions ([`crate::triangle::fixed_position`], all within
+/// i32) and the least and greatest of their y.
+pub(crate) struct Snapped {
+    pub xs: [i32; 3],
+    pub ys: [i32; 3],
+    pub ylo: i32,
+    pub yhi: i32,
+}
+
+impl Snapped {
+    #[inline(always)]
+    pub(crate) fn new(xs: [i32; 3], ys: [i32; 3]) -> Snapped {
+        Snapped {
+            xs,
+            ys,
+            ylo: ys[0].min(ys[1]).min(ys[2]),
+            yhi: ys[0].max(ys[1]).max(ys[2]),
+        }
+    }
+}
 
 /// Columns per strip of a box (the lanes of one row group).
 const MAX_STRIP: i32 = 8;

@@ -1428,10 +1428,17 @@ impl TriangleSink for BandSink<'_, '_> {
         pos: [&WindowPos; 3],
         var: [&[f32; MAX_VARYINGS]; 3],
     ) -> bool {
-        match self.small {
-            Some(s) => s.draw(f, pos, var, &mut self.bands),
-            None => false,
-        }
+        let Some(s) = self.small else {
+            return false;
+        };
+        let c = |k: usize, v: usize| i32::try_from(f[k][v]).ok();
+        let (Some(x0), Some(x1), Some(x2), Some(y0), Some(y1), Some(y2)) =
+            (c(0, 0), c(1, 0), c(2, 0), c(0, 1), c(1, 1), c(2, 1))
+        else {
+            return false;
+        };
+        let t = crate::small::Snapped::new([x0, x1, x2], [y0, y1, y2]);
+        s.draw(&t, pos, var, &mut self.bands)
     }
 }
 
@@ -1525,12 +1532,17 @@ pub fn draw_pieces_on(
                 clipped(i, sink);
                 continue;
             }
-            let (Some(f0), Some(f1), Some(f2)) = (p[0].fixed(), p[1].fixed(), p[2].fixed()) else {
+            let (Some(f0), Some(f1), Some(f2)) = (p[0].fixed32(), p[1].fixed32(), p[2].fixed32())
+            else {
                 continue;
             };
-            let f = [f0, f1, f2];
+            #[cfg(simd_kernel)]
+            let t = crate::small::Snapped::new([f0[0], f1[0], f2[0]], [f0[1], f1[1], f2[1]]);
+            #[cfg(simd_kernel)]
+            let (lo, hi) = (t.ylo, t.yhi);
+            #[cfg(not(simd_kernel))]
             let (lo, hi) = (f0[1].min(f1[1]).min(f2[1]), f0[1].max(f1[1]).max(f2[1]));
-            let (y0, y1) = pixel_centres(lo, hi);
+            let (y0, y1) = pixel_centres(lo as i64, hi as i64);
             if !sink.reaches(y0, y1) {
                 continue;
             }
@@ -1540,9 +1552,13 @@ pub fn draw_pieces_on(
                 idx.map(|k| &verts[k as usize].var)
             };
             let pos = [&p[0].pos, &p[1].pos, &p[2].pos];
-            if sink.unclipped(f, pos, var) {
-                continue;
+            #[cfg(simd_kernel)]
+            if let Some(s) = sink.small {
+                if s.draw(&t, pos, var, &mut sink.bands) {
+                    continue;
+                }
             }
+            let f = [f0, f1, f2].map(|v| v.map(|c| c as i64));
             let pos = [p[0].pos, p[1].pos, p[2].pos];
             if let Some(s) = TriangleSetup::from_fixed(f, pos, var, front_ccw, nv, fb_height, flat)
             {
@@ -1684,7 +1700,13 @@ impl PreparedVertex {
     /// outside).
     #[inline(always)]
     pub fn fixed(&self) -> Option<[i64; 2]> {
-        (self.fixed[0] > UNSNAPPED).then(|| [self.fixed[0] as i64, self.fixed[1] as i64])
+        self.fixed32().map(|[x, y]| [x as i64, y as i64])
+    }
+
+    /// [`PreparedVertex::fixed`] as stored.
+    #[inline(always)]
+    pub(crate) fn fixed32(&self) -> Option<[i32; 2]> {
+        (self.fixed[0] > UNSNAPPED).then_some(self.fixed)
     }
 }
 
