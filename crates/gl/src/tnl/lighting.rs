@@ -531,12 +531,11 @@ impl LightSetup {
 
 /// llvmpipe's pow: 0 for a zero base even with a zero exponent (gallivm `lp_build_pow`,
 /// mesa-behaviour.md §1.4.2; softpipe and the spec give pow(0, 0) = 1).
-/// `powf` itself is glibc's algorithm inlined (super::powf).
 fn pow(x: f32, y: f32) -> f32 {
     if x == 0.0 {
         0.0
     } else {
-        super::powf::fast(x, y).unwrap_or_else(|| x.powf(y))
+        x.powf(y)
     }
 }
 

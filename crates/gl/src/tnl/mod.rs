@@ -2,7 +2,6 @@
 //! varyings the rasterizer interpolates, and the fragment-stage shaders that consume them.
 
 pub mod lighting;
-mod powf;
 
 use glam::{Vec3, Vec4};
 use raster::{Shader, Vertex};
