@@ -636,6 +636,180 @@ pub(crate) fn draw_box(
     }
 }
 
+/// What [`reject8`] needs of a batch: the draw region (x0, y0, x1, y1; exclusive upper
+/// bounds), the rasterizing thread (`tid` of `threads`, 1 or 2; others reject by coverage
+/// only), the culled facing (true: clockwise-in-window triangles are front facing when
+/// `front_ccw` is false, …) as the small path tests it.
+pub(crate) struct RejectState {
+    pub region: (i32, i32, i32, i32),
+    pub tid: usize,
+    pub threads: usize,
+    pub front_ccw: bool,
+    pub cull: Option<crate::CullFace>,
+}
+
+/// For eight queued triangles (`idx`: their vertex indices into `prepared`, all known to be in
+/// bounds), the bit mask of those that certainly draw nothing on this thread: every vertex
+/// snapped and inside the view volume, and either no pixel centre in the box (clipped to the
+/// region), rows that miss this thread's bands, or, for triangles spanning under 64 pixels,
+/// zero area, culled, or (boxes of at most 2 × 2 centres) no covered centre. The same integer
+/// arithmetic as `SmallPath::draw` and `small_edges` (the clockwise edges as the reversed
+/// counter-clockwise ones: E' = −(E + t) − t'), eight triangles per lane group; the caller
+/// draws the others in order.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn reject8(
+    idx: &[[i32; 8]; 3],
+    prepared: &[crate::triangle::PreparedVertex],
+    rs: &RejectState,
+) -> u32 {
+    use crate::triangle::{PREPARED_FIXED_WORD, PREPARED_WORDS, UNSNAPPED};
+    let base = prepared.as_ptr() as *const i32;
+    let words = _mm256_set1_epi32(PREPARED_WORDS as i32);
+    let mut x = [_mm256_setzero_si256(); 3];
+    let mut y = [_mm256_setzero_si256(); 3];
+    for v in 0..3 {
+        // SAFETY: `idx[v]` is 8 i32 = 32 bytes; unaligned load.
+        let i = unsafe { _mm256_loadu_si256(idx[v].as_ptr() as *const __m256i) };
+        let w = _mm256_add_epi32(
+            _mm256_mullo_epi32(i, words),
+            _mm256_set1_epi32(PREPARED_FIXED_WORD as i32),
+        );
+        // SAFETY: every index is below prepared.len() (the caller checked), so each word
+        // offset addresses a snapped coordinate of `prepared` (repr(C), i32-aligned).
+        unsafe {
+            x[v] = _mm256_i32gather_epi32::<4>(base, w);
+            y[v] = _mm256_i32gather_epi32::<4>(base.add(1), w);
+        }
+    }
+    // Every vertex snapped and inside (OUTSIDE and UNSNAPPED are the two least i32).
+    let lim = _mm256_set1_epi32(UNSNAPPED);
+    let ok = _mm256_and_si256(
+        _mm256_and_si256(_mm256_cmpgt_epi32(x[0], lim), _mm256_cmpgt_epi32(x[1], lim)),
+        _mm256_cmpgt_epi32(x[2], lim),
+    );
+    let min3 = |a: &[__m256i; 3]| _mm256_min_epi32(_mm256_min_epi32(a[0], a[1]), a[2]);
+    let max3 = |a: &[__m256i; 3]| _mm256_max_epi32(_mm256_max_epi32(a[0], a[1]), a[2]);
+    let (minx, maxx, miny, maxy) = (min3(&x), max3(&x), min3(&y), max3(&y));
+    // pixel_centres: ⌈lo / 256⌉ to ⌊hi / 256⌋, clipped to the region.
+    let c255 = _mm256_set1_epi32(255);
+    let r = rs.region;
+    let x0 = _mm256_max_epi32(
+        _mm256_srai_epi32::<8>(_mm256_add_epi32(minx, c255)),
+        _mm256_set1_epi32(r.0),
+    );
+    let x1 = _mm256_min_epi32(_mm256_srai_epi32::<8>(maxx), _mm256_set1_epi32(r.2 - 1));
+    let y0 = _mm256_max_epi32(
+        _mm256_srai_epi32::<8>(_mm256_add_epi32(miny, c255)),
+        _mm256_set1_epi32(r.1),
+    );
+    let y1 = _mm256_min_epi32(_mm256_srai_epi32::<8>(maxy), _mm256_set1_epi32(r.3 - 1));
+    let empty = _mm256_or_si256(_mm256_cmpgt_epi32(x0, x1), _mm256_cmpgt_epi32(y0, y1));
+    let mut nothing = empty;
+    if rs.threads == 2 {
+        // owned_bands for two threads: the first band of this thread at or after b0.
+        let (b0, b1) = (_mm256_srai_epi32::<4>(y0), _mm256_srai_epi32::<4>(y1));
+        let tid = _mm256_set1_epi32(rs.tid as i32);
+        let first = _mm256_add_epi32(
+            b0,
+            _mm256_and_si256(_mm256_xor_si256(tid, b0), _mm256_set1_epi32(1)),
+        );
+        nothing = _mm256_or_si256(nothing, _mm256_cmpgt_epi32(first, b1));
+    }
+    // Spans under 64 pixels (differences wrap past 2^31 to negative values: excluded).
+    let span = _mm256_set1_epi32(64 << 8);
+    let neg = _mm256_set1_epi32(-1);
+    let under = |lo: __m256i, hi: __m256i| {
+        let d = _mm256_sub_epi32(hi, lo);
+        _mm256_and_si256(_mm256_cmpgt_epi32(span, d), _mm256_cmpgt_epi32(d, neg))
+    };
+    let small = _mm256_andnot_si256(
+        empty,
+        _mm256_and_si256(under(minx, maxx), under(miny, maxy)),
+    );
+    let (ox, oy) = (_mm256_slli_epi32::<8>(x0), _mm256_slli_epi32::<8>(y0));
+    let rx = x.map(|v| _mm256_sub_epi32(v, ox));
+    let ry = y.map(|v| _mm256_sub_epi32(v, oy));
+    let area2 = _mm256_sub_epi32(
+        _mm256_mullo_epi32(
+            _mm256_sub_epi32(rx[1], rx[0]),
+            _mm256_sub_epi32(ry[2], ry[0]),
+        ),
+        _mm256_mullo_epi32(
+            _mm256_sub_epi32(rx[2], rx[0]),
+            _mm256_sub_epi32(ry[1], ry[0]),
+        ),
+    );
+    let zero = _mm256_setzero_si256();
+    let ccw = _mm256_cmpgt_epi32(area2, zero);
+    let flat = _mm256_cmpeq_epi32(area2, zero);
+    // Front facing: ccw == front_ccw.
+    let front = if rs.front_ccw {
+        ccw
+    } else {
+        _mm256_xor_si256(ccw, neg)
+    };
+    let culled = match rs.cull {
+        None => zero,
+        Some(crate::CullFace::Front) => front,
+        Some(crate::CullFace::Back) => _mm256_xor_si256(front, neg),
+        Some(crate::CullFace::FrontAndBack) => neg,
+    };
+    let mut small_nothing = _mm256_or_si256(flat, culled);
+    // Boxes of at most 2 × 2 centres: any covered?
+    let one = _mm256_set1_epi32(1);
+    let w2 = _mm256_cmpeq_epi32(_mm256_sub_epi32(x1, x0), one);
+    let h2 = _mm256_cmpeq_epi32(_mm256_sub_epi32(y1, y0), one);
+    let tiny = _mm256_and_si256(
+        _mm256_cmpgt_epi32(_mm256_set1_epi32(2), _mm256_sub_epi32(x1, x0)),
+        _mm256_cmpgt_epi32(_mm256_set1_epi32(2), _mm256_sub_epi32(y1, y0)),
+    );
+    // s = ±1 as a sign mask: ccw lanes keep the edge, clockwise ones negate it.
+    let mut or00 = zero;
+    let mut or10 = zero;
+    let mut or01 = zero;
+    let mut or11 = zero;
+    for (i, j) in [(0usize, 1usize), (1, 2), (2, 0)] {
+        let dx = _mm256_sub_epi32(rx[j], rx[i]);
+        let dy = _mm256_sub_epi32(ry[j], ry[i]);
+        let raw = _mm256_sub_epi32(_mm256_mullo_epi32(dy, rx[i]), _mm256_mullo_epi32(dx, ry[i]));
+        // Tie rule of the counter-clockwise edge (dy < 0 || dy == 0 && dx > 0) and of the
+        // reversed one (dy > 0 || dy == 0 && dx < 0): t = 0 when the edge includes ties.
+        let dy0 = _mm256_cmpeq_epi32(dy, zero);
+        let tie_ccw = _mm256_or_si256(
+            _mm256_cmpgt_epi32(zero, dy),
+            _mm256_and_si256(dy0, _mm256_cmpgt_epi32(dx, zero)),
+        );
+        let tie_cw = _mm256_or_si256(
+            _mm256_cmpgt_epi32(dy, zero),
+            _mm256_and_si256(dy0, _mm256_cmpgt_epi32(zero, dx)),
+        );
+        let tie = _mm256_blendv_epi8(tie_cw, tie_ccw, ccw);
+        let t = _mm256_andnot_si256(tie, one);
+        // E = s·raw − t; steps a = −s·dy·256, b = s·dx·256.
+        let sraw = _mm256_blendv_epi8(_mm256_sub_epi32(zero, raw), raw, ccw);
+        let e = _mm256_sub_epi32(sraw, t);
+        let a = _mm256_slli_epi32::<8>(_mm256_blendv_epi8(dy, _mm256_sub_epi32(zero, dy), ccw));
+        let b = _mm256_slli_epi32::<8>(_mm256_blendv_epi8(_mm256_sub_epi32(zero, dx), dx, ccw));
+        or00 = _mm256_or_si256(or00, e);
+        or10 = _mm256_or_si256(or10, _mm256_add_epi32(e, a));
+        or01 = _mm256_or_si256(or01, _mm256_add_epi32(e, b));
+        or11 = _mm256_or_si256(or11, _mm256_add_epi32(_mm256_add_epi32(e, a), b));
+    }
+    // A candidate is covered when its OR is non-negative; those outside the box count as
+    // uncovered (sign forced).
+    let covered = |v: __m256i, valid: __m256i| _mm256_andnot_si256(v, valid);
+    let any = _mm256_or_si256(
+        _mm256_or_si256(covered(or00, neg), covered(or10, w2)),
+        _mm256_or_si256(covered(or01, h2), covered(or11, _mm256_and_si256(w2, h2))),
+    );
+    let uncovered = _mm256_andnot_si256(any, tiny);
+    small_nothing = _mm256_or_si256(small_nothing, _mm256_and_si256(uncovered, neg));
+    nothing = _mm256_or_si256(nothing, _mm256_and_si256(small, small_nothing));
+    let m = _mm256_and_si256(nothing, ok);
+    _mm256_movemask_ps(_mm256_castsi256_ps(m)) as u32
+}
+
 /// Eight attribute planes at once (triangle::PlaneGeometry::plane per lane, the same
 /// operations in the same order, unfused): `a[v]` holds the eight attributes of vertex v;
 /// returns (a0, da/dx, da/dy) per lane.

@@ -1526,7 +1526,43 @@ pub fn draw_pieces_on(
     let (nv, fb_height) = (st.num_varyings.min(MAX_VARYINGS), fb.height);
     let (front_ccw, flat) = (st.front_ccw, st.flat_shading);
     on_band_threads(fb, st, sh, threads, |sink| {
+        #[cfg(simd_kernel)]
+        let rs = crate::simd::RejectState {
+            region: sink.region,
+            tid: sink.bands.tid,
+            threads: sink.bands.threads,
+            front_ccw,
+            cull: st.cull,
+        };
+        // Batches of eight whose triangles certainly draw nothing here are skipped before
+        // any per-triangle work (simd::reject8); the rest are drawn in order.
+        #[cfg(simd_kernel)]
+        let gather_ok = prepared.len() < i32::MAX as usize / PREPARED_WORDS;
+        #[cfg_attr(not(simd_kernel), allow(unused_mut))]
+        let mut skip = 0u32;
         for (i, &(idx, pv)) in pieces.iter().enumerate() {
+            #[cfg(simd_kernel)]
+            if i % 8 == 0 {
+                skip = 0;
+                if gather_ok && i + 8 <= pieces.len() {
+                    let mut lanes = [[0i32; 8]; 3];
+                    let mut max = 0u32;
+                    for (l, &(t, _)) in pieces[i..i + 8].iter().enumerate() {
+                        for v in 0..3 {
+                            lanes[v][l] = t[v] as i32;
+                            max = max.max(t[v]);
+                        }
+                    }
+                    if (max as usize) < prepared.len() {
+                        // SAFETY: this module's vector kernel exists only when the build
+                        // enables AVX2 and FMA; every index is in bounds (checked above).
+                        skip = unsafe { crate::simd::reject8(&lanes, prepared, &rs) };
+                    }
+                }
+            }
+            if skip >> (i % 8) & 1 != 0 {
+                continue;
+            }
             let p = idx.map(|k| &prepared[k as usize]);
             if !(p[0].inside() && p[1].inside() && p[2].inside()) {
                 clipped(i, sink);
@@ -1660,8 +1696,10 @@ pub fn setup_triangles(
 
 /// A vertex prepared once for all the triangles that share it: its window position and,
 /// when it is inside the view volume, its snapped position ([`fixed_position`]), packed in
-/// 28 bytes (the rasterizing threads read three per triangle).
+/// 28 bytes (the rasterizing threads read three per triangle; `repr(C)` for the vector
+/// kernel's gathers, `simd::reject8`).
 #[derive(Clone, Copy, Debug)]
+#[repr(C)]
 pub struct PreparedVertex {
     pub pos: WindowPos,
     /// The snapped position (|value| < 2^30 + rows · 256), or [`OUTSIDE`] / [`UNSNAPPED`]
@@ -1673,7 +1711,11 @@ pub struct PreparedVertex {
 const OUTSIDE: i32 = i32::MIN;
 /// `PreparedVertex::fixed[0]` of a vertex inside the view volume without a snapped position
 /// (a coordinate not finite or out of range: triangles using it are not drawn).
-const UNSNAPPED: i32 = i32::MIN + 1;
+pub(crate) const UNSNAPPED: i32 = i32::MIN + 1;
+/// [`PreparedVertex`]'s size and the offset of its snapped position, in i32 words.
+pub(crate) const PREPARED_WORDS: usize = std::mem::size_of::<PreparedVertex>() / 4;
+pub(crate) const PREPARED_FIXED_WORD: usize = std::mem::offset_of!(PreparedVertex, fixed) / 4;
+const _: () = assert!(std::mem::size_of::<PreparedVertex>().is_multiple_of(4));
 
 impl PreparedVertex {
     /// Prepares `pos` (the window position of a vertex inside the view volume when
@@ -2379,12 +2421,14 @@ mod tests {
                     }
                 };
                 let (a, b, c, d) = (corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1));
-                if k % 4 < 2 {
-                    tris.push([a, b, c]);
-                    tris.push([a, c, d]);
+                // Both diagonals, and every other pair of cells clockwise.
+                let pair = if k % 4 < 2 {
+                    [[a, b, c], [a, c, d]]
                 } else {
-                    tris.push([a, b, d]);
-                    tris.push([b, c, d]);
+                    [[a, b, d], [b, c, d]]
+                };
+                for [p, q, r] in pair {
+                    tris.push(if k % 8 < 4 { [p, q, r] } else { [p, r, q] });
                 }
             }
             let states = [
