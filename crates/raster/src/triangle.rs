@@ -1540,11 +1540,16 @@ pub fn draw_pieces_on(
         let gather_ok = prepared.len() < i32::MAX as usize / PREPARED_WORDS;
         #[cfg_attr(not(simd_kernel), allow(unused_mut))]
         let mut skip = 0u32;
+        // Batches left untested after one that skipped nothing (meshes of large triangles).
+        #[cfg(simd_kernel)]
+        let mut rest = 0u32;
         for (i, &(idx, pv)) in pieces.iter().enumerate() {
             #[cfg(simd_kernel)]
             if i % 8 == 0 {
                 skip = 0;
-                if gather_ok && i + 8 <= pieces.len() {
+                if rest > 0 {
+                    rest -= 1;
+                } else if gather_ok && i + 8 <= pieces.len() {
                     let mut lanes = [[0i32; 8]; 3];
                     let mut max = 0u32;
                     for (l, &(t, _)) in pieces[i..i + 8].iter().enumerate() {
@@ -1557,6 +1562,9 @@ pub fn draw_pieces_on(
                         // SAFETY: this module's vector kernel exists only when the build
                         // enables AVX2 and FMA; every index is in bounds (checked above).
                         skip = unsafe { crate::simd::reject8(&lanes, prepared, &rs) };
+                        if skip == 0 {
+                            rest = 3;
+                        }
                     }
                 }
             }
