@@ -662,7 +662,7 @@ pub(crate) fn reject8(
     idx: &[[i32; 8]; 3],
     prepared: &[crate::triangle::PreparedVertex],
     rs: &RejectState,
-) -> u32 {
+) -> Reject8 {
     use crate::triangle::{PREPARED_FIXED_WORD, PREPARED_WORDS, UNSNAPPED};
     let base = prepared.as_ptr() as *const i32;
     let words = _mm256_set1_epi32(PREPARED_WORDS as i32);
@@ -806,8 +806,46 @@ pub(crate) fn reject8(
     let uncovered = _mm256_andnot_si256(any, tiny);
     small_nothing = _mm256_or_si256(small_nothing, _mm256_and_si256(uncovered, neg));
     nothing = _mm256_or_si256(nothing, _mm256_and_si256(small, small_nothing));
-    let m = _mm256_and_si256(nothing, ok);
-    _mm256_movemask_ps(_mm256_castsi256_ps(m)) as u32
+    let mask = |v: __m256i| _mm256_movemask_ps(_mm256_castsi256_ps(v)) as u32;
+    let skip = mask(_mm256_and_si256(nothing, ok));
+    // The lanes drawn as a 2 × 2 box: their covered centres, facing and box origin.
+    let known = mask(_mm256_and_si256(_mm256_and_si256(ok, small), tiny)) & !skip;
+    let (c00, c10) = (mask(covered(or00, neg)), mask(covered(or10, w2)));
+    let (c01, c11) = (
+        mask(covered(or01, h2)),
+        mask(covered(or11, _mm256_and_si256(w2, h2))),
+    );
+    let mut out = Reject8 {
+        skip,
+        known,
+        ccw: mask(ccw),
+        cover: [0; 8],
+        x0: [0; 8],
+        y0: [0; 8],
+    };
+    for (l, c) in out.cover.iter_mut().enumerate() {
+        *c = ((c00 >> l & 1) | (c10 >> l & 1) << 1 | (c01 >> l & 1) << 2 | (c11 >> l & 1) << 3)
+            as u8;
+    }
+    // SAFETY: `x0`, `y0` are 8 i32 = 32 bytes each; unaligned stores.
+    unsafe {
+        _mm256_storeu_si256(out.x0.as_mut_ptr() as *mut __m256i, x0);
+        _mm256_storeu_si256(out.y0.as_mut_ptr() as *mut __m256i, y0);
+    }
+    out
+}
+
+/// [`reject8`]'s result: `skip`, the lanes that draw nothing; `known`, lanes with a box of at
+/// most 2 × 2 centres (clipped to the region) from (`x0`, `y0`), every vertex inside, whose
+/// covered centres are `cover` (bit dx + 2·dy, as `SmallPath::draw_pixels` takes them) and
+/// whose winding is `ccw` (bit per lane).
+pub(crate) struct Reject8 {
+    pub skip: u32,
+    pub known: u32,
+    pub ccw: u32,
+    pub cover: [u8; 8],
+    pub x0: [i32; 8],
+    pub y0: [i32; 8],
 }
 
 /// Eight attribute planes at once (triangle::PlaneGeometry::plane per lane, the same

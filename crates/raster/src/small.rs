@@ -241,6 +241,29 @@ impl SmallPath {
         true
     }
 
+    /// [`SmallPath::draw`] for a triangle whose box of at most 2 × 2 centres from (x0, y0),
+    /// covered centres `bits` (non-zero) and winding are known (`simd::reject8`, the same
+    /// arithmetic), not culled: false when its colours are not a plain colour sum (the caller
+    /// draws it the general way).
+    pub(crate) fn draw_known(
+        &self,
+        (x0, y0, bits, ccw): (i32, i32, u32, bool),
+        pos: [&WindowPos; 3],
+        var: [&[f32; MAX_VARYINGS]; 3],
+        bands: &mut BandSet<'_>,
+    ) -> bool {
+        let front = ccw == self.front_ccw;
+        let Some(cs) = self.color[front as usize] else {
+            return false;
+        };
+        if !self.flat && (cs.secondary.is_some() || cs.primary + 4 > self.nv) {
+            return false;
+        }
+        let p = self.planes(ccw, pos, var, cs);
+        self.draw_pixels((x0, y0), bits, &p, bands);
+        true
+    }
+
     /// Draws the covered centres `bits` (bit dx + 2·dy: pixel (x0 + dx, y0 + dy)) of a box of
     /// at most 2 × 2 one by one, with [`simd::draw_box`]'s per-pixel operations in scalar
     /// form (the same fused multiply-adds, division, unorm conversions and depth test).

@@ -1540,6 +1540,8 @@ pub fn draw_pieces_on(
         let gather_ok = prepared.len() < i32::MAX as usize / PREPARED_WORDS;
         #[cfg_attr(not(simd_kernel), allow(unused_mut))]
         let mut skip = 0u32;
+        #[cfg(simd_kernel)]
+        let mut batch: Option<crate::simd::Reject8> = None;
         // Batches left untested after one that skipped nothing (meshes of large triangles).
         #[cfg(simd_kernel)]
         let mut rest = 0u32;
@@ -1547,6 +1549,7 @@ pub fn draw_pieces_on(
             #[cfg(simd_kernel)]
             if i % 8 == 0 {
                 skip = 0;
+                batch = None;
                 if rest > 0 {
                     rest -= 1;
                 } else if gather_ok && i + 8 <= pieces.len() {
@@ -1561,10 +1564,12 @@ pub fn draw_pieces_on(
                     if (max as usize) < prepared.len() {
                         // SAFETY: this module's vector kernel exists only when the build
                         // enables AVX2 and FMA; every index is in bounds (checked above).
-                        skip = unsafe { crate::simd::reject8(&lanes, prepared, &rs) };
+                        let r = unsafe { crate::simd::reject8(&lanes, prepared, &rs) };
+                        skip = r.skip;
                         if skip == 0 {
                             rest = 3;
                         }
+                        batch = Some(r);
                     }
                 }
             }
@@ -1572,6 +1577,22 @@ pub fn draw_pieces_on(
                 continue;
             }
             let p = idx.map(|k| &prepared[k as usize]);
+            #[cfg(simd_kernel)]
+            if let (Some(r), Some(s)) = (&batch, sink.small) {
+                let l = i % 8;
+                if r.known >> l & 1 != 0 {
+                    let var = if flat {
+                        [&verts[pv as usize].var; 3]
+                    } else {
+                        idx.map(|k| &verts[k as usize].var)
+                    };
+                    let pos = [&p[0].pos, &p[1].pos, &p[2].pos];
+                    let known = (r.x0[l], r.y0[l], r.cover[l] as u32, r.ccw >> l & 1 != 0);
+                    if s.draw_known(known, pos, var, &mut sink.bands) {
+                        continue;
+                    }
+                }
+            }
             if !(p[0].inside() && p[1].inside() && p[2].inside()) {
                 clipped(i, sink);
                 continue;
