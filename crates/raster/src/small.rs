@@ -276,12 +276,17 @@ impl SmallPath {
     ) {
         let (func, scale, write) = self.depth;
         let at = |q: &[f32; 3], xf: f32, yd: f32| q[2].mul_add(yd, q[1].mul_add(xf, q[0]));
+        // unorm_lane: rne(clamp01(v)·scale), NaN → 0 (one rounding instruction here;
+        // f32::max/min return the non-NaN operand, clamp would keep the NaN).
+        #[allow(clippy::manual_clamp)]
+        let unorm = |v: f32, scale: f32| (v.max(0.0).min(1.0) * scale).round_ties_even() as u32;
+        // The bands of this thread the box's rows (one or two) reach.
+        let ts = bands.reached(y0, y0 + (bits > 3) as i32);
         while bits != 0 {
             let b = bits.trailing_zeros();
             bits &= bits - 1;
             let (x, y) = (x0 + (b & 1) as i32, y0 + (b >> 1) as i32);
-            let Some(t) = bands
-                .reached(y, y)
+            let Some(t) = ts
                 .iter_mut()
                 .find(|t| (t.row0..t.row0 + t.rows).contains(&(y as usize)))
             else {
@@ -290,7 +295,7 @@ impl SmallPath {
             let o = (y as usize - t.row0) * t.width + x as usize;
             let (xf, yd) = (x as f32, (self.fb_height - 1 - y) as f32);
             if let Some(d) = t.depth.as_deref_mut() {
-                let z = unorm_lane(at(&p.z, xf, yd), scale);
+                let z = unorm(at(&p.z, xf, yd), scale);
                 if !func.test(z, d[o]) {
                     continue;
                 }
@@ -302,7 +307,7 @@ impl SmallPath {
                 PlaneColor::Flat(c) => *c,
                 PlaneColor::Persp { w, rgba } => {
                     let oow = 1.0 / at(w, xf, yd);
-                    let u = |k: usize| unorm_lane(at(&rgba[k], xf, yd) * oow, 255.0);
+                    let u = |k: usize| unorm(at(&rgba[k], xf, yd) * oow, 255.0);
                     u(0) | u(1) << 8 | u(2) << 16 | u(3) << 24
                 }
             };
