@@ -848,6 +848,41 @@ pub(crate) struct Reject8 {
     pub y0: [i32; 8],
 }
 
+/// The eight planes of [`planes8`] (z, 1/w, RGBA/w, two unused) at one pixel:
+/// `fma(da/dy, y, fma(da/dx, x, a0))` per lane, as [`draw_box`] evaluates each plane.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn planes8_at(r: &[[f32; 8]; 3], xf: f32, yd: f32) -> __m256 {
+    // SAFETY: each `r[k]` is 8 f32 = 32 bytes; unaligned loads.
+    let (a0, dx, dy) = unsafe {
+        (
+            _mm256_loadu_ps(r[0].as_ptr()),
+            _mm256_loadu_ps(r[1].as_ptr()),
+            _mm256_loadu_ps(r[2].as_ptr()),
+        )
+    };
+    _mm256_fmadd_ps(
+        dy,
+        _mm256_set1_ps(yd),
+        _mm256_fmadd_ps(dx, _mm256_set1_ps(xf), a0),
+    )
+}
+
+/// The packed RGBA8 colour of [`planes8_at`]'s values `v`: lanes 2–5 times 1/(lane 1), each
+/// `unorm` (clamped, ×255, round half to even), as [`draw_box`] computes a pixel's colour.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn planes8_color(v: __m256) -> u32 {
+    let w = _mm_cvtss_f32(_mm_movehdup_ps(_mm256_castps256_ps128(v)));
+    let c = _mm256_mul_ps(v, _mm256_set1_ps(1.0 / w));
+    let q = unorm(c, 255.0);
+    // Lanes 2–5 to 0–3, then 32 → 16 → 8 bits (the values are within 0–255).
+    let q = _mm256_permutevar8x32_epi32(q, _mm256_setr_epi32(2, 3, 4, 5, 0, 0, 0, 0));
+    let q = _mm256_castsi256_si128(q);
+    let q = _mm_packus_epi16(_mm_packus_epi32(q, q), _mm_setzero_si128());
+    _mm_cvtsi128_si32(q) as u32
+}
+
 /// Eight attribute planes at once (triangle::PlaneGeometry::plane per lane, the same
 /// operations in the same order, unfused): `a[v]` holds the eight attributes of vertex v;
 /// returns (a0, da/dx, da/dy) per lane.

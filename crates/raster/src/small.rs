@@ -181,7 +181,7 @@ impl SmallPath {
             return false;
         }
         if tiny != 0 {
-            let p = self.planes(ccw, pos, var, cs);
+            let p = self.planes(ccw, pos, var, cs, true);
             self.draw_pixels((x0, y0), tiny, &p, bands);
             return true;
         }
@@ -213,10 +213,11 @@ impl SmallPath {
                 if !any {
                     continue;
                 }
-                let p = planes.get_or_insert_with(|| self.planes(ccw, pos, var, cs));
+                let p = planes.get_or_insert_with(|| self.planes(ccw, pos, var, cs, false));
                 let colors = match &p.color {
                     PlaneColor::Flat(c) => Colors::Flat(*c),
                     PlaneColor::Persp { w, rgba } => Colors::Persp { w, planes: rgba },
+                    PlaneColor::Lanes(_) => unreachable!("planes(…, false) never returns lanes"),
                 };
                 let geometry = (t.width, t.row0, self.fb_height);
                 let ColorRows::Rgba8(color) = &mut t.color else {
@@ -259,7 +260,7 @@ impl SmallPath {
         if !self.flat && (cs.secondary.is_some() || cs.primary + 4 > self.nv) {
             return false;
         }
-        let p = self.planes(ccw, pos, var, cs);
+        let p = self.planes(ccw, pos, var, cs, true);
         self.draw_pixels((x0, y0), bits, &p, bands);
         true
     }
@@ -294,8 +295,18 @@ impl SmallPath {
             };
             let o = (y as usize - t.row0) * t.width + x as usize;
             let (xf, yd) = (x as f32, (self.fb_height - 1 - y) as f32);
+            // SAFETY: this module exists only when the build enables AVX2 and FMA.
+            let lanes = match &p.color {
+                PlaneColor::Lanes(r) => Some(unsafe { simd::planes8_at(r, xf, yd) }),
+                _ => None,
+            };
             if let Some(d) = t.depth.as_deref_mut() {
-                let z = unorm(at(&p.z, xf, yd), scale);
+                let zv = match lanes {
+                    // SAFETY: as above.
+                    Some(v) => unsafe { std::arch::x86_64::_mm256_cvtss_f32(v) },
+                    None => at(&p.z, xf, yd),
+                };
+                let z = unorm(zv, scale);
                 if !func.test(z, d[o]) {
                     continue;
                 }
@@ -305,6 +316,8 @@ impl SmallPath {
             }
             let px = match &p.color {
                 PlaneColor::Flat(c) => *c,
+                // SAFETY: as above.
+                PlaneColor::Lanes(_) => unsafe { simd::planes8_color(lanes.expect("lanes")) },
                 PlaneColor::Persp { w, rgba } => {
                     let oow = 1.0 / at(w, xf, yd);
                     let u = |k: usize| unorm(at(&rgba[k], xf, yd) * oow, 255.0);
@@ -319,13 +332,15 @@ impl SmallPath {
     }
 
     /// The depth plane and the colour source (TriangleSetup::from_fixed's planes for the
-    /// varyings `rasterize_triangle` reads).
+    /// varyings `rasterize_triangle` reads); with `lanes` (and Gouraud shading) the eight
+    /// planes as `simd::planes8` returns them, for `draw_pixels`.
     fn planes(
         &self,
         ccw: bool,
         pos: [&WindowPos; 3],
         var: [&[f32; MAX_VARYINGS]; 3],
         cs: ColorSum,
+        lanes: bool,
     ) -> Planes {
         // lp_setup_tri.c hands clockwise triangles to the set-up code as (v1, v0, v2).
         let (o, ov) = if ccw {
@@ -374,6 +389,12 @@ impl SmallPath {
         ];
         // SAFETY: as in `draw`.
         let r = unsafe { simd::planes8([&a[0], &a[1], &a[2]], g.terms()) };
+        if lanes {
+            return Planes {
+                z: [0.0; 3],
+                color: PlaneColor::Lanes(r),
+            };
+        }
         let plane = |k: usize| [r[0][k], r[1][k], r[2][k]];
         Planes {
             z: plane(0),
@@ -456,6 +477,8 @@ struct Planes {
 enum PlaneColor {
     /// Packed RGBA8.
     Flat(u32),
+    /// `simd::planes8`'s eight planes (z, 1/w, RGBA/w) as computed.
+    Lanes([[f32; 8]; 3]),
     /// 1/w and the perspective RGBA planes.
     Persp { w: [f32; 3], rgba: [[f32; 3]; 4] },
 }
