@@ -1594,6 +1594,11 @@ pub fn draw_pieces_on(
                 }
             }
             if !(p[0].inside() && p[1].inside() && p[2].inside()) {
+                if let Some((y0, y1)) = clipped_rows(p) {
+                    if !sink.reaches(y0, y1) {
+                        continue;
+                    }
+                }
                 clipped(i, sink);
                 continue;
             }
@@ -1633,6 +1638,23 @@ pub fn draw_pieces_on(
             }
         }
     });
+}
+
+/// Rows (GL, inclusive) that a triangle needing clipping may cover, when every vertex has
+/// w > 0: the clipped polygon lies inside the triangle, whose projection (w > 0 throughout)
+/// is the triangle of the projected vertices, so their window y bound it (two rows of margin
+/// for the clipped vertices' rounding). None when a w is not positive or a y is huge.
+#[inline]
+fn clipped_rows(p: [&PreparedVertex; 3]) -> Option<(i32, i32)> {
+    if !p
+        .iter()
+        .all(|v| v.pos.inv_w > 0.0 && v.pos.inv_w.is_finite())
+    {
+        return None;
+    }
+    let y = p.map(|v| v.pos.y);
+    let (lo, hi) = (y[0].min(y[1]).min(y[2]), y[0].max(y[1]).max(y[2]));
+    (lo > -1.0e7 && hi < 1.0e7).then(|| (lo.floor() as i32 - 2, hi.ceil() as i32 + 2))
 }
 
 /// Runs `body` on each of `threads` rasterizing threads (one when the framebuffer is
