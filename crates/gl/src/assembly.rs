@@ -525,7 +525,7 @@ const WINDOW: usize = 16 * 1024;
 const QUEUE_MAX_VERTICES: usize = 256 * 1024;
 /// Below this many triangles a window is set up first and rasterized band by band
 /// ([`raster::triangle::rasterize_triangles`], best for few large triangles); otherwise the
-/// rasterizing threads set up what they draw ([`raster::triangle::set_up_and_rasterize`]).
+/// rasterizing threads set up what they draw ([`raster::triangle::draw_pieces`]).
 const FUSED_MIN_PIECES: usize = 1024;
 
 /// Filled triangles waiting to be set up and rasterized, with the state they were drawn in.

@@ -181,7 +181,7 @@ impl SmallPath {
             return false;
         }
         if tiny != 0 {
-            let p = self.planes(ccw, pos, var, cs, true);
+            let p = self.pixel_planes(ccw, pos, var, cs);
             self.draw_pixels((x0, y0), tiny, &p, bands);
             return true;
         }
@@ -213,11 +213,10 @@ impl SmallPath {
                 if !any {
                     continue;
                 }
-                let p = planes.get_or_insert_with(|| self.planes(ccw, pos, var, cs, false));
+                let p = planes.get_or_insert_with(|| self.planes(ccw, pos, var, cs));
                 let colors = match &p.color {
                     PlaneColor::Flat(c) => Colors::Flat(*c),
                     PlaneColor::Persp { w, rgba } => Colors::Persp { w, planes: rgba },
-                    PlaneColor::Lanes(_) => unreachable!("planes(…, false) never returns lanes"),
                 };
                 let geometry = (t.width, t.row0, self.fb_height);
                 let ColorRows::Rgba8(color) = &mut t.color else {
@@ -260,7 +259,7 @@ impl SmallPath {
         if !self.flat && (cs.secondary.is_some() || cs.primary + 4 > self.nv) {
             return false;
         }
-        let p = self.planes(ccw, pos, var, cs, true);
+        let p = self.pixel_planes(ccw, pos, var, cs);
         self.draw_pixels((x0, y0), bits, &p, bands);
         true
     }
@@ -272,7 +271,7 @@ impl SmallPath {
         &self,
         (x0, y0): (i32, i32),
         mut bits: u32,
-        p: &Planes,
+        p: &PixelPlanes,
         bands: &mut BandSet<'_>,
     ) {
         let (func, scale, write) = self.depth;
@@ -295,17 +294,17 @@ impl SmallPath {
             };
             let o = (y as usize - t.row0) * t.width + x as usize;
             let (xf, yd) = (x as f32, (self.fb_height - 1 - y) as f32);
-            // SAFETY: this module exists only when the build enables AVX2 and FMA.
-            let lanes = match &p.color {
-                PlaneColor::Lanes(r) => Some(unsafe { simd::planes8_at(r, xf, yd) }),
-                _ => None,
+            // The depth at the pixel and, Gouraud, the eight planes' values there.
+            let (zv, lanes) = match p {
+                PixelPlanes::Lanes(r) => {
+                    // SAFETY: this module exists only when the build enables AVX2 and FMA.
+                    let v = unsafe { simd::planes8_at(r, xf, yd) };
+                    // SAFETY: as above.
+                    (unsafe { std::arch::x86_64::_mm256_cvtss_f32(v) }, Some(v))
+                }
+                PixelPlanes::Flat { z, .. } => (at(z, xf, yd), None),
             };
             if let Some(d) = t.depth.as_deref_mut() {
-                let zv = match lanes {
-                    // SAFETY: as above.
-                    Some(v) => unsafe { std::arch::x86_64::_mm256_cvtss_f32(v) },
-                    None => at(&p.z, xf, yd),
-                };
                 let z = unorm(zv, scale);
                 if !func.test(z, d[o]) {
                     continue;
@@ -314,15 +313,12 @@ impl SmallPath {
                     d[o] = z;
                 }
             }
-            let px = match &p.color {
-                PlaneColor::Flat(c) => *c,
+            let px = match (lanes, p) {
                 // SAFETY: as above.
-                PlaneColor::Lanes(_) => unsafe { simd::planes8_color(lanes.expect("lanes")) },
-                PlaneColor::Persp { w, rgba } => {
-                    let oow = 1.0 / at(w, xf, yd);
-                    let u = |k: usize| unorm(at(&rgba[k], xf, yd) * oow, 255.0);
-                    u(0) | u(1) << 8 | u(2) << 16 | u(3) << 24
-                }
+                (Some(v), _) => unsafe { simd::planes8_color(v) },
+                (None, PixelPlanes::Flat { c, .. }) => *c,
+                // (`lanes` is Some exactly for Lanes.)
+                (None, PixelPlanes::Lanes(_)) => 0,
             };
             // (Always RGBA8: SmallPath::new requires it.)
             if let ColorRows::Rgba8(color) = &mut t.color {
@@ -332,16 +328,42 @@ impl SmallPath {
     }
 
     /// The depth plane and the colour source (TriangleSetup::from_fixed's planes for the
-    /// varyings `rasterize_triangle` reads); with `lanes` (and Gouraud shading) the eight
-    /// planes as `simd::planes8` returns them, for `draw_pixels`.
+    /// varyings `rasterize_triangle` reads).
     fn planes(
         &self,
         ccw: bool,
         pos: [&WindowPos; 3],
         var: [&[f32; MAX_VARYINGS]; 3],
         cs: ColorSum,
-        lanes: bool,
     ) -> Planes {
+        match self.pixel_planes(ccw, pos, var, cs) {
+            PixelPlanes::Flat { z, c } => Planes {
+                z,
+                color: PlaneColor::Flat(c),
+            },
+            PixelPlanes::Lanes(r) => {
+                let plane = |k: usize| [r[0][k], r[1][k], r[2][k]];
+                Planes {
+                    z: plane(0),
+                    color: PlaneColor::Persp {
+                        w: plane(1),
+                        rgba: [plane(2), plane(3), plane(4), plane(5)],
+                    },
+                }
+            }
+        }
+    }
+
+    /// [`SmallPath::planes`] as computed: flat shading's planes, or the eight planes of
+    /// `simd::planes8` (z, 1/w, RGBA/w).
+    #[inline(always)]
+    fn pixel_planes(
+        &self,
+        ccw: bool,
+        pos: [&WindowPos; 3],
+        var: [&[f32; MAX_VARYINGS]; 3],
+        cs: ColorSum,
+    ) -> PixelPlanes {
         // lp_setup_tri.c hands clockwise triangles to the set-up code as (v1, v0, v2).
         let (o, ov) = if ccw {
             (pos, var)
@@ -362,9 +384,9 @@ impl SmallPath {
                 }
             }
             let u = |v: f32| unorm_lane(v, 255.0);
-            return Planes {
+            return PixelPlanes::Flat {
                 z: g.plane([o[0].z, o[1].z, o[2].z]),
-                color: PlaneColor::Flat(u(c[0]) | u(c[1]) << 8 | u(c[2]) << 16 | u(c[3]) << 24),
+                c: u(c[0]) | u(c[1]) << 8 | u(c[2]) << 16 | u(c[3]) << 24,
             };
         }
         #[inline(always)]
@@ -388,21 +410,7 @@ impl SmallPath {
             attributes(o[2], ov[2], p),
         ];
         // SAFETY: as in `draw`.
-        let r = unsafe { simd::planes8([&a[0], &a[1], &a[2]], g.terms()) };
-        if lanes {
-            return Planes {
-                z: [0.0; 3],
-                color: PlaneColor::Lanes(r),
-            };
-        }
-        let plane = |k: usize| [r[0][k], r[1][k], r[2][k]];
-        Planes {
-            z: plane(0),
-            color: PlaneColor::Persp {
-                w: plane(1),
-                rgba: [plane(2), plane(3), plane(4), plane(5)],
-            },
-        }
+        PixelPlanes::Lanes(unsafe { simd::planes8([&a[0], &a[1], &a[2]], g.terms()) })
     }
 }
 
@@ -468,6 +476,17 @@ impl Snapped {
 /// Columns per strip of a box (the lanes of one row group).
 const MAX_STRIP: i32 = 8;
 
+/// The planes `SmallPath::draw_pixels` evaluates: flat shading's, or `simd::planes8`'s eight
+/// (z, 1/w, RGBA/w) as computed.
+enum PixelPlanes {
+    /// The depth plane and the packed RGBA8 colour.
+    Flat {
+        z: [f32; 3],
+        c: u32,
+    },
+    Lanes([[f32; 8]; 3]),
+}
+
 /// A small triangle's planes: depth, then colour.
 struct Planes {
     z: [f32; 3],
@@ -477,8 +496,6 @@ struct Planes {
 enum PlaneColor {
     /// Packed RGBA8.
     Flat(u32),
-    /// `simd::planes8`'s eight planes (z, 1/w, RGBA/w) as computed.
-    Lanes([[f32; 8]; 3]),
     /// 1/w and the perspective RGBA planes.
     Persp { w: [f32; 3], rgba: [[f32; 3]; 4] },
 }

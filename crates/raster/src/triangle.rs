@@ -1386,7 +1386,7 @@ impl<'f> BandSet<'f> {
     }
 }
 
-/// The [`TriangleSink`] of one rasterizing thread of [`set_up_and_rasterize`].
+/// The [`TriangleSink`] of one rasterizing thread of [`set_up_and_rasterize`] and [`draw_pieces`].
 struct BandSink<'a, 'f> {
     bands: BandSet<'f>,
     region: (i32, i32, i32, i32),
