@@ -174,17 +174,12 @@ impl SmallPath {
             )
         };
         let ((e0, sx, sy), ccw, front) = edges;
-        let Some(cs) = self.color[front as usize] else {
+        if tiny != 0 {
+            return self.draw_known((x0, y0, tiny, ccw), pos, var, bands);
+        }
+        let Some(cs) = self.plain_color_sum(front) else {
             return false;
         };
-        if !self.flat && (cs.secondary.is_some() || cs.primary + 4 > self.nv) {
-            return false;
-        }
-        if tiny != 0 {
-            let p = self.pixel_planes(ccw, pos, var, cs);
-            self.draw_pixels((x0, y0), tiny, &p, bands);
-            return true;
-        }
         let mut planes: Option<Planes> = None;
         for t in bands.reached(y0, y1) {
             let (lo, hi) = (
@@ -241,6 +236,14 @@ impl SmallPath {
         true
     }
 
+    /// The colour sum of `front`-facing triangles when it is one the small path draws: a plain
+    /// RGBA primary within the interpolated varyings and no secondary colour (flat shading
+    /// takes any, summed once per triangle).
+    fn plain_color_sum(&self, front: bool) -> Option<ColorSum> {
+        let cs = self.color[front as usize]?;
+        (self.flat || (cs.secondary.is_none() && cs.primary + 4 <= self.nv)).then_some(cs)
+    }
+
     /// [`SmallPath::draw`] for a triangle whose box of at most 2 × 2 centres from (x0, y0),
     /// covered centres `bits` (non-zero) and winding are known (`simd::reject8`, the same
     /// arithmetic), not culled: false when its colours are not a plain colour sum (the caller
@@ -252,13 +255,9 @@ impl SmallPath {
         var: [&[f32; MAX_VARYINGS]; 3],
         bands: &mut BandSet<'_>,
     ) -> bool {
-        let front = ccw == self.front_ccw;
-        let Some(cs) = self.color[front as usize] else {
+        let Some(cs) = self.plain_color_sum(ccw == self.front_ccw) else {
             return false;
         };
-        if !self.flat && (cs.secondary.is_some() || cs.primary + 4 > self.nv) {
-            return false;
-        }
         let p = self.pixel_planes(ccw, pos, var, cs);
         self.draw_pixels((x0, y0), bits, &p, bands);
         true
@@ -294,15 +293,21 @@ impl SmallPath {
             };
             let o = (y as usize - t.row0) * t.width + x as usize;
             let (xf, yd) = (x as f32, (self.fb_height - 1 - y) as f32);
-            // The depth at the pixel and, Gouraud, the eight planes' values there.
-            let (zv, lanes) = match p {
+            // The depth at the pixel and its colour source: Gouraud, the eight planes' values
+            // there.
+            enum Colour {
+                Lanes(std::arch::x86_64::__m256),
+                Packed(u32),
+            }
+            let (zv, colour) = match p {
                 PixelPlanes::Lanes(r) => {
                     // SAFETY: this module exists only when the build enables AVX2 and FMA.
                     let v = unsafe { simd::planes8_at(r, xf, yd) };
                     // SAFETY: as above.
-                    (unsafe { std::arch::x86_64::_mm256_cvtss_f32(v) }, Some(v))
+                    let z = unsafe { std::arch::x86_64::_mm256_cvtss_f32(v) };
+                    (z, Colour::Lanes(v))
                 }
-                PixelPlanes::Flat { z, .. } => (at(z, xf, yd), None),
+                PixelPlanes::Flat { z, c } => (at(z, xf, yd), Colour::Packed(*c)),
             };
             if let Some(d) = t.depth.as_deref_mut() {
                 let z = unorm(zv, scale);
@@ -313,12 +318,10 @@ impl SmallPath {
                     d[o] = z;
                 }
             }
-            let px = match (lanes, p) {
+            let px = match colour {
                 // SAFETY: as above.
-                (Some(v), _) => unsafe { simd::planes8_color(v) },
-                (None, PixelPlanes::Flat { c, .. }) => *c,
-                // (`lanes` is Some exactly for Lanes.)
-                (None, PixelPlanes::Lanes(_)) => 0,
+                Colour::Lanes(v) => unsafe { simd::planes8_color(v) },
+                Colour::Packed(c) => c,
             };
             // (Always RGBA8: SmallPath::new requires it.)
             if let ColorRows::Rgba8(color) = &mut t.color {
