@@ -14,8 +14,7 @@ use crate::fragment::FragmentOps;
 use crate::framebuffer::{ColorRows, Target};
 use crate::simd::{self, BoxEdges, BoxLayout, Colors, DepthState};
 use crate::triangle::{
-    any_covered, is_culled, pixel_centres, unorm_lane, BandSet, Coverage, PlaneGeometry, FIXED_ONE,
-    FIXED_ORDER,
+    is_culled, pixel_centres, unorm_lane, BandSet, PlaneGeometry, FIXED_ONE, FIXED_ORDER,
 };
 use crate::{ColorSum, CompareFunc, CullFace, RasterState, Shader, WindowPos, MAX_VARYINGS};
 
@@ -67,11 +66,10 @@ impl SmallPath {
         })
     }
 
-    /// Draws the triangle with snapped positions `f`, window positions `pos` and varyings
+    /// Draws the triangle with snapped positions `t`, window positions `pos` and varyings
     /// `var` (for flat shading the provoking vertex's, three times) on the bands of `bands`
-    /// it reaches; true when done (drawn, or nothing to
-    /// draw), false when the triangle is not small or its colours are not a plain colour
-    /// sum (the caller sets it up the general way).
+    /// it reaches; true when done (drawn, or nothing to draw), false when the triangle is not
+    /// small or its colours are not a plain colour sum (the caller sets it up the general way).
     pub(crate) fn draw(
         &self,
         t: &Snapped,
@@ -82,7 +80,7 @@ impl SmallPath {
         let (xs, ys) = (t.xs, t.ys);
         let (minx, maxx) = (xs[0].min(xs[1]).min(xs[2]), xs[0].max(xs[1]).max(xs[2]));
         let (miny, maxy) = (t.ylo, t.yhi);
-        // Coverage::of_triangle's box of pixel centres, clipped to the region.
+        // Coverage::new's box of pixel centres, clipped to the region.
         let ((bx0, bx1), (by0, by1)) = (
             pixel_centres(minx as i64, maxx as i64),
             pixel_centres(miny as i64, maxy as i64),
@@ -98,85 +96,48 @@ impl SmallPath {
         if w > 2 * MAX_STRIP || h > if w <= 4 { 32 } else { 16 } {
             return false;
         }
-        // Boxes of at most 2 × 2 centres: the covered ones (bit dx + 2·dy).
-        let mut tiny = 0u32;
         let span = |lo: i32, hi: i32| (hi as i64 - lo as i64) < SPAN;
-        let edges = if span(minx, maxx) && span(miny, maxy) {
-            // The edges in i32 about the first centre (|coordinate| < SPAN there, as the
-            // centre lies in minx..=maxx × miny..=maxy); boxes of at most four centres tested
-            // before anything else.
-            let (ox, oy) = (x0 << FIXED_ORDER, y0 << FIXED_ORDER);
-            let rx = xs.map(|x| x - ox);
-            let ry = ys.map(|y| y - oy);
-            let Some((e, ccw)) = small_edges(rx, ry) else {
-                return true;
-            };
-            let front = ccw == self.front_ccw;
-            if is_culled(self.cull, front) {
-                return true;
-            }
-            if w <= 2 && h <= 2 {
-                // Covered: every edge value ≥ 0, i.e. the sign bit of their OR clear.
-                let covers = |dx: i32, dy: i32| {
-                    let v = |k: usize| e.0[k] + dx * e.1[k] + dy * e.2[k];
-                    ((v(0) | v(1) | v(2)) >= 0) as u32
-                };
-                let mut bits = covers(0, 0);
-                if w == 2 {
-                    bits |= covers(1, 0) << 1;
-                }
-                if h == 2 {
-                    bits |= covers(0, 1) << 2;
-                    if w == 2 {
-                        bits |= covers(1, 1) << 3;
-                    }
-                }
-                if bits == 0 {
-                    return true;
-                }
-                tiny = bits;
-            }
-            (e, ccw, front)
-        } else {
-            let (xs, ys) = (xs.map(|v| v as i64), ys.map(|v| v as i64));
-            let (ox, oy) = (x0 as i64 * FIXED_ONE, y0 as i64 * FIXED_ONE);
-            let Some((cov, ccw)) = Coverage::of_triangle(&xs, &ys) else {
-                return true;
-            };
-            let front = ccw == self.front_ccw;
-            if is_culled(self.cull, front) {
-                return true;
-            }
-            let e = &cov.edges;
-            let e0 = [e[0].eval(ox, oy), e[1].eval(ox, oy), e[2].eval(ox, oy)];
-            let sx = [e[0].a * FIXED_ONE, e[1].a * FIXED_ONE, e[2].a * FIXED_ONE];
-            let sy = [e[0].b * FIXED_ONE, e[1].b * FIXED_ONE, e[2].b * FIXED_ONE];
-            if w <= 2 && h <= 2 && !any_covered(e0, sx, sy, w, h) {
-                // At most four candidate pixels, none covered.
-                return true;
-            }
-            for k in 0..3 {
-                // |E| over the lanes' pixels (within w + 8 columns and h + 1 rows of the
-                // origin).
-                let reach = sx[k].abs() * (w as i64 + 8) + sy[k].abs() * (h as i64 + 2);
-                if e0[k].abs() + reach >= 1 << 30 {
-                    return false;
-                }
-            }
-            (
-                (
-                    e0.map(|v| v as i32),
-                    sx.map(|v| v as i32),
-                    sy.map(|v| v as i32),
-                ),
-                ccw,
-                front,
-            )
-        };
-        let ((e0, sx, sy), ccw, front) = edges;
-        if tiny != 0 {
-            return self.draw_known((x0, y0, tiny, ccw), pos, var, bands);
+        if !(span(minx, maxx) && span(miny, maxy)) {
+            // A box this small from vertices this far apart: the triangle reaches past
+            // the draw region (its box was clipped to it); the general path sets it up.
+            return false;
         }
+        // The edges in i32 about the first centre (|coordinate| < SPAN there, as the
+        // centre lies in minx..=maxx × miny..=maxy); boxes of at most four centres tested
+        // before anything else.
+        let (ox, oy) = (x0 << FIXED_ORDER, y0 << FIXED_ORDER);
+        let rx = xs.map(|x| x - ox);
+        let ry = ys.map(|y| y - oy);
+        let Some((e, ccw)) = small_edges(rx, ry) else {
+            return true;
+        };
+        let front = ccw == self.front_ccw;
+        if is_culled(self.cull, front) {
+            return true;
+        }
+        if w <= 2 && h <= 2 {
+            // The covered centres (bit dx + 2·dy). Covered: every edge value ≥ 0, i.e. the
+            // sign bit of their OR clear.
+            let covers = |dx: i32, dy: i32| {
+                let v = |k: usize| e.0[k] + dx * e.1[k] + dy * e.2[k];
+                ((v(0) | v(1) | v(2)) >= 0) as u32
+            };
+            let mut bits = covers(0, 0);
+            if w == 2 {
+                bits |= covers(1, 0) << 1;
+            }
+            if h == 2 {
+                bits |= covers(0, 1) << 2;
+                if w == 2 {
+                    bits |= covers(1, 1) << 3;
+                }
+            }
+            if bits == 0 {
+                return true;
+            }
+            return self.draw_known((x0, y0, bits, ccw), pos, var, bands);
+        }
+        let (e0, sx, sy) = e;
         let Some(cs) = self.plain_color_sum(front) else {
             return false;
         };
@@ -417,14 +378,15 @@ impl SmallPath {
     }
 }
 
-/// Triangles whose vertices span less than this (fixed point, 64 pixels) in x and in y
-/// have their edges computed in i32 ([`small_edges`]): coordinates about a pixel centre of
+/// The small path takes triangles whose vertices span less than this (fixed point, 64 pixels)
+/// in x and in y (a smaller span than any box it draws, unless the box was clipped to the
+/// draw region), their edges computed in i32 ([`small_edges`]): coordinates about a pixel centre of
 /// the box below 2^14, edge values there below 2^29, steps per pixel below 2^22, so that
 /// every lane of a box (at most 24 columns and 34 rows from that centre) stays below 2^30.
 const SPAN: i64 = 64 * FIXED_ONE;
 
 /// The edges of a triangle with vertices (`rx`, `ry`) relative to a pixel centre, |value| <
-/// [`SPAN`]: per edge (in Coverage::of_triangle's order) its value at the origin and its steps
+/// [`SPAN`]: per edge (in Coverage::new's order) its value at the origin and its steps
 /// per pixel in x and y, and whether the triangle is counter-clockwise; None for zero area.
 /// Edge::new's arithmetic translated to the origin (E(X, Y) = dy·(xa − X) − dx·(ya − Y) − t),
 /// exact in i32 for such values.

@@ -95,12 +95,6 @@ impl Coverage {
         }
     }
 
-    /// [`Coverage::new`] for a triangle.
-    #[inline(always)]
-    pub(crate) fn of_triangle(xs: &[i64; 3], ys: &[i64; 3]) -> Option<(Coverage, bool)> {
-        Self::of_polygon::<3>(xs, ys)
-    }
-
     #[inline(always)]
     fn of_polygon<const N: usize>(xs: &[i64], ys: &[i64]) -> Option<(Coverage, bool)> {
         let (xs, ys): (&[i64; N], &[i64; N]) = (xs.try_into().ok()?, ys.try_into().ok()?);
@@ -367,7 +361,7 @@ pub(crate) fn any_covered(e0: [i64; 3], sx: [i64; 3], sy: [i64; 3], w: i32, h: i
     };
     let mut none = at(0, 0);
     if w <= 2 && h <= 2 {
-        // The small path's tiny boxes, unrolled.
+        // Boxes of at most 2 × 2 centres, unrolled.
         if w == 2 {
             none &= at(1, 0);
         }
