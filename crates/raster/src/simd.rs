@@ -637,9 +637,9 @@ pub(crate) fn draw_box(
 }
 
 /// What [`reject8`] needs of a batch: the draw region (x0, y0, x1, y1; exclusive upper
-/// bounds), the rasterizing thread (`tid` of `threads`, 1 or 2; others reject by coverage
-/// only), the culled facing (true: clockwise-in-window triangles are front facing when
-/// `front_ccw` is false, …) as the small path tests it.
+/// bounds), the rasterizing thread (`tid` of `threads`; bands are tested for two threads
+/// only, other counts reject by box and coverage alone), and the facing rule and culled face
+/// as the small path tests them (front facing: counter-clockwise == `front_ccw`).
 pub(crate) struct RejectState {
     pub region: (i32, i32, i32, i32),
     pub tid: usize,
@@ -755,7 +755,7 @@ pub(crate) fn reject8(
         Some(crate::CullFace::Back) => _mm256_xor_si256(front, neg),
         Some(crate::CullFace::FrontAndBack) => neg,
     };
-    let mut small_nothing = _mm256_or_si256(flat, culled);
+    let small_nothing = _mm256_or_si256(flat, culled);
     // Boxes of at most 2 × 2 centres: any covered?
     let one = _mm256_set1_epi32(1);
     let w2 = _mm256_cmpeq_epi32(_mm256_sub_epi32(x1, x0), one);
@@ -804,7 +804,7 @@ pub(crate) fn reject8(
         _mm256_or_si256(covered(or01, h2), covered(or11, _mm256_and_si256(w2, h2))),
     );
     let uncovered = _mm256_andnot_si256(any, tiny);
-    small_nothing = _mm256_or_si256(small_nothing, _mm256_and_si256(uncovered, neg));
+    let small_nothing = _mm256_or_si256(small_nothing, uncovered);
     nothing = _mm256_or_si256(nothing, _mm256_and_si256(small, small_nothing));
     let mask = |v: __m256i| _mm256_movemask_ps(_mm256_castsi256_ps(v)) as u32;
     let skip = mask(_mm256_and_si256(nothing, ok));
