@@ -359,65 +359,54 @@ fn element_attribs(
     f: &Fetch<'_>,
     i: usize,
 ) -> Option<VertexAttribs> {
-    element_attribs_with::<true>(a, current, f, i)
+    let fits = |p: &ArrayPointer, b: Option<&[u8]>| b.is_none_or(|b| p.bytes_needed(i) <= b.len());
+    let all = fits(&a.vertex, Some(f.vertex))
+        && fits(&a.normal, f.normal)
+        && fits(&a.color, f.color)
+        && fits(&a.secondary_color, f.secondary);
+    all.then(|| element_attribs_in_bounds(a, current, f, i))
 }
 
-/// [`element_attribs`]; with `CHECK` false the caller has checked that every array holds
-/// element `i` (e.g. a larger element: [`ArrayPointer::bytes_needed`] grows with the index).
+/// [`element_attribs`] for an element every array holds (the caller has checked, e.g. a
+/// larger element: [`ArrayPointer::bytes_needed`] grows with the index).
 #[inline(always)]
-fn element_attribs_with<const CHECK: bool>(
+fn element_attribs_in_bounds(
     a: &ClientArrays,
     current: &crate::state::Current,
     f: &Fetch<'_>,
     i: usize,
-) -> Option<VertexAttribs> {
-    {
-        let fits = |p: &ArrayPointer, b: &[u8]| !CHECK || p.bytes_needed(i) <= b.len();
-        if !fits(&a.vertex, f.vertex) {
-            return None;
-        }
-        let mut pos = [0.0, 0.0, 0.0, 1.0];
-        let n = a.vertex.size as usize;
-        read_components(f.vertex, &a.vertex, i, n, false, &mut pos[..n]);
-        let pos = Vec4::from_array(pos);
-        let mut attrs = VertexAttribs {
-            position: pos,
-            normal: current.normal,
-            color: current.color,
-            secondary: current.secondary_color,
-            color_varies: false,
-        };
-        if let Some(b) = f.normal {
-            if !fits(&a.normal, b) {
-                return None;
-            }
-            let mut n = [0.0; 3];
-            read_components(b, &a.normal, i, 3, true, &mut n);
-            attrs.normal = Vec3::from_array(n);
-        }
-        if let Some(b) = f.color {
-            if !fits(&a.color, b) {
-                return None;
-            }
-            let mut c = Vec4::ONE;
-            for k in 0..a.color.size as usize {
-                c[k] = read_component(b, &a.color, i, k, true);
-            }
-            attrs.color = c;
-            attrs.color_varies = true;
-        }
-        if let Some(b) = f.secondary {
-            if !fits(&a.secondary_color, b) {
-                return None;
-            }
-            let mut c = Vec4::new(0.0, 0.0, 0.0, 1.0);
-            for k in 0..3 {
-                c[k] = read_component(b, &a.secondary_color, i, k, true);
-            }
-            attrs.secondary = c;
-        }
-        Some(attrs)
+) -> VertexAttribs {
+    let mut pos = [0.0, 0.0, 0.0, 1.0];
+    let n = a.vertex.size as usize;
+    read_components(f.vertex, &a.vertex, i, n, false, &mut pos[..n]);
+    let mut attrs = VertexAttribs {
+        position: Vec4::from_array(pos),
+        normal: current.normal,
+        color: current.color,
+        secondary: current.secondary_color,
+        color_varies: false,
+    };
+    if let Some(b) = f.normal {
+        let mut n = [0.0; 3];
+        read_components(b, &a.normal, i, 3, true, &mut n);
+        attrs.normal = Vec3::from_array(n);
     }
+    if let Some(b) = f.color {
+        let mut c = Vec4::ONE;
+        for k in 0..a.color.size as usize {
+            c[k] = read_component(b, &a.color, i, k, true);
+        }
+        attrs.color = c;
+        attrs.color_varies = true;
+    }
+    if let Some(b) = f.secondary {
+        let mut c = Vec4::new(0.0, 0.0, 0.0, 1.0);
+        for k in 0..3 {
+            c[k] = read_component(b, &a.secondary_color, i, k, true);
+        }
+        attrs.secondary = c;
+    }
+    attrs
 }
 
 impl Context {
@@ -614,19 +603,13 @@ impl Context {
             let prog = self.vertex_program_ref();
             all_fit
                 && crate::tnl::map_vertices(&unique, &mut verts, |idx, out| {
-                    // Every element fits when the largest does (`all_fit`).
-                    let fetch =
-                        |i: u32| element_attribs_with::<false>(arrays, current, &f, i as usize);
-                    let Some(first) = fetch(idx[0]) else {
-                        return false;
-                    };
-                    let mut a = [first; crate::tnl::lighting::BATCH];
-                    for (a, &i) in a.iter_mut().zip(idx).skip(1) {
-                        let Some(x) = fetch(i) else {
-                            return false;
-                        };
-                        *a = x;
-                    }
+                    // Every element fits when the largest does (`all_fit`); a short run
+                    // repeats its last element in the unused slots.
+                    let a: [VertexAttribs; crate::tnl::lighting::BATCH] =
+                        std::array::from_fn(|k| {
+                            let i = idx[k.min(idx.len() - 1)] as usize;
+                            element_attribs_in_bounds(arrays, current, &f, i)
+                        });
                     prog.run_batch(&a[..idx.len()], out);
                     true
                 })
