@@ -606,6 +606,34 @@ mod tests {
         }
     }
 
+    /// Light `k` of bit-identity test case `case`: enabled, positional near `a` or directional
+    /// along `b` (alternately), a spot along `c` with `spot_exponent` every third, attenuated
+    /// when `attenuated`, a coloured specular.
+    fn test_light(
+        l: &mut crate::state::Light,
+        (case, k): (usize, usize),
+        (a, b, c): (Vec3, Vec3, Vec3),
+        spot_exponent: f32,
+        attenuated: bool,
+    ) {
+        l.enabled = true;
+        l.position = if (case + k) % 2 == 0 {
+            a.extend(1.0) + Vec4::new(k as f32, 0.0, 0.0, 0.0)
+        } else {
+            b.extend(0.0) + Vec4::new(0.0, k as f32 * 0.1, 0.3, 0.0)
+        };
+        if (case + k) % 3 == 0 {
+            l.spot_cutoff = 40.0 + 10.0 * k as f32;
+            l.spot_direction = c;
+            l.spot_exponent = spot_exponent;
+        }
+        if attenuated {
+            l.linear_attenuation = 0.3;
+            l.quadratic_attenuation = 0.1;
+        }
+        l.specular = Vec4::new(0.9, 0.7, 0.5, 1.0);
+    }
+
     /// A face's colours as bits (for exact comparison).
     fn bits(c: (Vec4, Vec3)) -> ([u32; 4], [u32; 3]) {
         (
@@ -627,22 +655,7 @@ mod tests {
                 st.local_viewer = case % 3 == 0;
                 st.separate_specular = case % 2 == 0;
                 for (k, l) in st.lights.iter_mut().enumerate().take(4) {
-                    l.enabled = true;
-                    l.position = if (case + k) % 2 == 0 {
-                        a.extend(1.0) + Vec4::new(k as f32, 0.0, 0.0, 0.0)
-                    } else {
-                        b.extend(0.0) + Vec4::new(0.0, k as f32 * 0.1, 0.3, 0.0)
-                    };
-                    if (case + k) % 3 == 0 {
-                        l.spot_cutoff = 40.0 + 10.0 * k as f32;
-                        l.spot_direction = c;
-                        l.spot_exponent = 3.0;
-                    }
-                    if (case + k) % 4 == 1 {
-                        l.linear_attenuation = 0.3;
-                        l.quadratic_attenuation = 0.1;
-                    }
-                    l.specular = Vec4::new(0.9, 0.7, 0.5, 1.0);
+                    test_light(l, (case, k), (a, b, c), 3.0, (case + k) % 4 == 1);
                 }
                 if case % 7 == 0 {
                     st.material[0].shininess = 0.0;
@@ -679,23 +692,9 @@ mod tests {
                 st.separate_specular = case % 2 == 0;
                 st.clamp_vertex_color = case % 5 != 0;
                 for (k, l) in st.lights.iter_mut().enumerate().take(1 + case % 8) {
-                    l.enabled = true;
-                    l.position = if (case + k) % 2 == 0 {
-                        a.extend(1.0) + Vec4::new(k as f32, 0.0, 0.0, 0.0)
-                    } else {
-                        b.extend(0.0) + Vec4::new(0.0, k as f32 * 0.1, 0.3, 0.0)
-                    };
-                    if (case + k) % 3 == 0 {
-                        l.spot_cutoff = 40.0 + 10.0 * k as f32;
-                        l.spot_direction = c;
-                        l.spot_exponent = [0.0, 3.0, 0.5][k % 3];
-                    }
-                    if (case + k) % 4 == 0 || k == 5 {
-                        l.linear_attenuation = 0.3;
-                        l.quadratic_attenuation = 0.1;
-                    }
+                    let attenuated = (case + k) % 4 == 0 || k == 5;
+                    test_light(l, (case, k), (a, b, c), [0.0, 3.0, 0.5][k % 3], attenuated);
                     l.ambient = Vec4::new(0.1, 0.2, 0.05 * k as f32, 1.0);
-                    l.specular = Vec4::new(0.9, 0.7, 0.5, 1.0);
                 }
                 st.material[0].shininess = [0.0, 12.0, 1.0, 128.0][case % 4];
             });
