@@ -10,62 +10,23 @@ use glam::{Vec3, Vec4};
 
 use crate::state::{LightingState, Material};
 
+#[cfg(all(
+    target_arch = "x86_64",
+    target_feature = "avx2",
+    target_feature = "fma"
+))]
+mod lanes;
+
 /// Vertices lit together by [`LightingSetup::light_front_batch`].
 pub const BATCH: usize = 8;
 
-/// [`BATCH`] vectors, one array per component (structure of arrays).
-#[derive(Clone, Copy)]
-struct Lanes3 {
-    v: [[f32; BATCH]; 3],
-}
-
-// Lane loops index several arrays by the lane number.
-#[allow(clippy::needless_range_loop)]
-impl Lanes3 {
-    #[inline(always)]
-    fn of(v: &[Vec3; BATCH]) -> Lanes3 {
-        let mut l = Lanes3 {
-            v: [[0.0; BATCH]; 3],
-        };
-        for k in 0..BATCH {
-            l.v[0][k] = v[k].x;
-            l.v[1][k] = v[k].y;
-            l.v[2][k] = v[k].z;
-        }
-        l
-    }
-
-    #[inline(always)]
-    fn splat(v: Vec3) -> Lanes3 {
-        Lanes3 {
-            v: [[v.x; BATCH], [v.y; BATCH], [v.z; BATCH]],
-        }
-    }
-
-    /// Vec3::dot per lane: x·x' + y·y' + z·z', left to right.
-    #[inline(always)]
-    fn dot(&self, o: &Lanes3) -> [f32; BATCH] {
-        let mut d = [0.0f32; BATCH];
-        for k in 0..BATCH {
-            d[k] = self.v[0][k] * o.v[0][k] + self.v[1][k] * o.v[1][k] + self.v[2][k] * o.v[2][k];
-        }
-        d
-    }
-
-    /// [`normalize`] per lane.
-    #[inline(always)]
-    fn normalize(&mut self) {
-        let len2 = self.dot(self);
-        for k in 0..BATCH {
-            let r = 1.0 / len2[k].sqrt();
-            let keep = len2[k] == 0.0;
-            for c in 0..3 {
-                let x = self.v[c][k];
-                self.v[c][k] = if keep { x } else { x * r };
-            }
-        }
-    }
-}
+/// GL_MAX_LIGHTS: the length of `LightingState::lights`.
+#[cfg(all(
+    target_arch = "x86_64",
+    target_feature = "avx2",
+    target_feature = "fma"
+))]
+const MAX_LIGHTS: usize = 8;
 
 /// One enabled light, pre-digested.
 #[derive(Clone, Copy, Debug)]
@@ -208,169 +169,36 @@ impl LightingSetup {
 
     /// The colours of [`BATCH`] vertices at once, per face: the front (`F = 1`), or the
     /// front and the back (`F = 2`, two-sided lighting, the back with the negated normal and
-    /// `mats[1]`), as [`LightingSetup::light_faces`] computes them, structure of arrays:
-    /// the same operations in the same order per lane (unfused, as the scalar path), so each
-    /// result is bit-identical to lighting the vertex alone (tested); the lane loops are
-    /// straight-line code the compiler vectorizes. `pow` is the same scalar function, called
-    /// per lane where needed.
-    #[allow(clippy::needless_range_loop)] // lane loops over several arrays
-    #[inline(always)]
+    /// `mats[1]`), each bit-identical to [`LightingSetup::light_faces`] on the vertex alone
+    /// (tested): in AVX2 lanes (`lanes::light_batch`) when the build has AVX2 and FMA, else
+    /// vertex by vertex.
     pub fn light_batch<const F: usize>(
         &self,
         mats: &[Material; F],
         eye: &[Vec3; BATCH],
         n: &[Vec3; BATCH],
     ) -> [[(Vec4, Vec3); BATCH]; F] {
-        let e = Lanes3::of(eye);
-        let nn = Lanes3::of(n);
-        let mut pri: [Lanes3; F] =
-            std::array::from_fn(|f| Lanes3::splat(self.scene_color(&mats[f])));
-        let mut sec = [Lanes3::splat(Vec3::ZERO); F];
-        let eye_dir = if self.local_viewer {
-            let mut d = e;
-            d.normalize();
-            d
-        } else {
-            Lanes3::splat(Vec3::ZERO)
-        };
-        for l in &self.lights {
-            // direction_and_attenuation
-            let mut vp = Lanes3::splat(l.pos);
-            let mut att = [1.0f32; BATCH];
-            if l.positional {
-                for c in 0..3 {
-                    for k in 0..BATCH {
-                        vp.v[c][k] -= e.v[c][k];
-                    }
-                }
-                let len2 = vp.dot(&vp);
-                let mut dist = [0.0f32; BATCH];
-                for k in 0..BATCH {
-                    let rsq = 1.0 / len2[k].sqrt();
-                    for c in 0..3 {
-                        vp.v[c][k] *= rsq;
-                    }
-                    dist[k] = 1.0 / rsq;
-                }
-                if l.attenuated {
-                    for k in 0..BATCH {
-                        let d = dist[k];
-                        att[k] = 1.0 / (l.kc + l.kl * d + l.kq * (d * d));
-                    }
-                }
-            }
-            if let Some((dir, cos_cutoff, exponent)) = l.spot {
-                let sd = vp.dot(&Lanes3::splat(dir));
-                for k in 0..BATCH {
-                    let s = -sd[k];
-                    // The cone test first, then pow for the lanes inside.
-                    att[k] *= if s > cos_cutoff {
-                        pow(s.abs(), exponent)
-                    } else {
-                        0.0
-                    };
-                }
-            }
-            let n_vp = nn.dot(&vp);
-            // The half vector's N·H, shared by the faces (unused with shininess 0).
-            let n_h = if self.shininess_zero {
-                [0.0; BATCH]
-            } else {
-                let h = if self.local_viewer {
-                    let mut h = vp;
-                    for c in 0..3 {
-                        for k in 0..BATCH {
-                            h.v[c][k] -= eye_dir.v[c][k];
-                        }
-                    }
-                    h.normalize();
-                    h
-                } else if l.positional {
-                    let mut h = vp;
-                    for (c, z) in [0.0, 0.0, 1.0].into_iter().enumerate() {
-                        for k in 0..BATCH {
-                            h.v[c][k] += z;
-                        }
-                    }
-                    h.normalize();
-                    h
-                } else {
-                    Lanes3::splat(l.half)
-                };
-                nn.dot(&h)
-            };
-            for f in 0..F {
-                // add_light for face f (sign −1: the back face, negated normal).
-                let m = &mats[f];
-                let sign = if f == 1 { -1.0 } else { 1.0 };
-                let mut nl = n_vp;
-                if f == 1 {
-                    for k in 0..BATCH {
-                        nl[k] = sign * n_vp[k];
-                    }
-                }
-                let mut spec = [0.0f32; BATCH];
-                // add_light tests `nl <= 0.0`: NaN goes on.
-                if self.shininess_zero && !(l.attenuated || l.spot.is_some()) {
-                    for k in 0..BATCH {
-                        spec[k] = if nl[k] > 0.0 || nl[k].is_nan() {
-                            1.0
-                        } else {
-                            0.0
-                        };
-                    }
-                } else if self.shininess_zero {
-                    for k in 0..BATCH {
-                        if nl[k] > 0.0 || nl[k].is_nan() {
-                            spec[k] = pow(nl[k], nl[k]);
-                        }
-                    }
-                } else {
-                    let mut nh = n_h;
-                    for k in 0..BATCH {
-                        nh[k] = if f == 1 { sign * n_h[k] } else { n_h[k] }.max(0.0);
-                    }
-                    for k in 0..BATCH {
-                        if nl[k] > 0.0 || nl[k].is_nan() {
-                            spec[k] = pow(nh[k], m.shininess);
-                        }
-                    }
-                }
-                let la = (l.ambient * m.ambient.truncate()).to_array();
-                let ld = (l.diffuse * m.diffuse.truncate()).to_array();
-                let lsp = (l.specular * m.specular.truncate()).to_array();
-                let mut diff_att = [0.0f32; BATCH];
-                let mut spec_att = [0.0f32; BATCH];
-                for k in 0..BATCH {
-                    diff_att[k] = nl[k].max(0.0) * att[k];
-                    spec_att[k] = spec[k] * att[k];
-                }
-                // Ambient, diffuse, specular, summed in add_light's order.
-                let (p, s) = (&mut pri[f], &mut sec[f]);
-                for c in 0..3 {
-                    for k in 0..BATCH {
-                        let v = p.v[c][k] + la[c] * att[k];
-                        p.v[c][k] = v + ld[c] * diff_att[k];
-                    }
-                    if self.separate_specular {
-                        for k in 0..BATCH {
-                            s.v[c][k] += lsp[c] * spec_att[k];
-                        }
-                    } else {
-                        for k in 0..BATCH {
-                            p.v[c][k] += lsp[c] * spec_att[k];
-                        }
-                    }
-                }
-            }
+        #[cfg(all(
+            target_arch = "x86_64",
+            target_feature = "avx2",
+            target_feature = "fma"
+        ))]
+        {
+            // SAFETY: a `#[target_feature(enable = "avx2,fma")]` function, and this block is
+            // compiled only when the build enables both.
+            unsafe { lanes::light_batch(self, mats, eye, n) }
         }
-        std::array::from_fn(|f| {
-            std::array::from_fn(|k| {
-                let p = Vec3::new(pri[f].v[0][k], pri[f].v[1][k], pri[f].v[2][k]);
-                let s = Vec3::new(sec[f].v[0][k], sec[f].v[1][k], sec[f].v[2][k]);
-                self.face_colors(p, s, &mats[f])
-            })
-        })
+        #[cfg(not(all(
+            target_arch = "x86_64",
+            target_feature = "avx2",
+            target_feature = "fma"
+        )))]
+        {
+            let both = [mats[0], mats[F - 1]];
+            let lit: [[(Vec4, Vec3); F]; BATCH] =
+                std::array::from_fn(|k| self.light_faces::<F>(&both, eye[k], n[k]));
+            std::array::from_fn(|f| std::array::from_fn(|k| lit[k][f]))
+        }
     }
 
     /// The primary and secondary colours of the front face and (with `F = 2`) the back face,

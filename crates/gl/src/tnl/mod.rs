@@ -2,6 +2,12 @@
 //! varyings the rasterizer interpolates, and the fragment-stage shaders that consume them.
 
 pub mod lighting;
+#[cfg(all(
+    target_arch = "x86_64",
+    target_feature = "avx2",
+    target_feature = "fma"
+))]
+mod powf;
 
 use glam::{Vec3, Vec4};
 use raster::{Shader, Vertex};
