@@ -438,14 +438,15 @@ fn box_lanes(b: &BoxEdges, l: BoxLayout) -> (__m256i, __m256i) {
 pub(crate) const BOX_GROUPS: usize = 16;
 
 /// The covered lanes of each group of rows `y_lo..y_hi` (at most [`BOX_GROUPS`] groups) as
-/// bit masks (bit l: lane l), and whether any lane is covered.
+/// bit masks (bit l: lane l), group g in bits 8g..8g + 8 (kept in a register: a byte array
+/// read back whole right after its byte stores stalls the load); 0 when no lane is covered.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 pub(crate) fn box_masks(
     b: &BoxEdges,
     l: BoxLayout,
     (y_lo, y_hi): (i32, i32),
-) -> ([u8; BOX_GROUPS], bool) {
+) -> u128 {
     let (dx, dy) = box_lanes(b, l);
     let neg = _mm256_set1_epi32(-1);
     // Lanes inside the box's columns.
@@ -472,9 +473,8 @@ pub(crate) fn box_masks(
     let groups = (if l.pairs { (n + 1) >> 1 } else { n }).min(BOX_GROUPS as i32) as usize;
     // The last group of an odd number of rows in pairs has no second row.
     let last_mask = if l.pairs && n & 1 == 1 { 0x0F } else { 0xFF };
-    let mut masks = [0u8; BOX_GROUPS];
-    let mut any = 0u32;
-    for (g, m) in masks.iter_mut().enumerate().take(groups) {
+    let mut masks = 0u128;
+    for g in 0..groups {
         // Covered: every edge value ≥ 0, i.e. the sign bit of their OR clear.
         let or = _mm256_or_si256(_mm256_or_si256(e0, e1), e2);
         let all = _mm256_andnot_si256(or, inside);
@@ -482,13 +482,12 @@ pub(crate) fn box_masks(
         if g + 1 == groups {
             bits &= last_mask;
         }
-        *m = bits as u8;
-        any |= bits;
+        masks |= (bits as u128) << (8 * g);
         e0 = _mm256_add_epi32(e0, s0);
         e1 = _mm256_add_epi32(e1, s1);
         e2 = _mm256_add_epi32(e2, s2);
     }
-    (masks, any != 0)
+    masks
 }
 
 /// A box's planes with their x terms for the lanes' columns done once per box:
@@ -573,7 +572,7 @@ pub(crate) fn draw_box(
     (width, row0, fb_height): (usize, usize, i32),
     l: BoxLayout,
     (y_lo, y_hi): (i32, i32),
-    masks: &[u8; BOX_GROUPS],
+    masks: u128,
     zplane: &[f32; 3],
     colors: &Colors<'_>,
 ) {
@@ -587,7 +586,10 @@ pub(crate) fn draw_box(
     let xi = _mm256_add_epi32(_mm256_set1_epi32(l.s), lanes);
     let bp = BoxPlanes::new(zplane, colors, _mm256_cvtepi32_ps(xi));
     let mut y = y_lo;
-    for &m in masks {
+    let mut masks = masks;
+    while masks != 0 {
+        let m = masks as u8;
+        masks >>= 8;
         if y >= y_hi {
             break;
         }

@@ -165,8 +165,8 @@ impl SmallPath {
                 sx0 += MAX_STRIP;
                 let layout = BoxLayout::new(&be, t.width);
                 // SAFETY: this module exists only when the build enables AVX2 and FMA.
-                let (masks, any) = unsafe { simd::box_masks(&be, layout, (lo, hi)) };
-                if !any {
+                let masks = unsafe { simd::box_masks(&be, layout, (lo, hi)) };
+                if masks == 0 {
                     continue;
                 }
                 let p = planes.get_or_insert_with(|| self.planes(ccw, pos, var, cs));
@@ -187,7 +187,7 @@ impl SmallPath {
                         geometry,
                         layout,
                         (lo, hi),
-                        &masks,
+                        masks,
                         &p.z,
                         &colors,
                     )

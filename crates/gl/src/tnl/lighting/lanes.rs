@@ -204,19 +204,23 @@ impl PowList {
         self.n = n + bits.count_ones() as usize;
     }
 
-    /// Replaces the listed arguments `x` by the results: glibc's powf eight at a time
-    /// ([`crate::tnl::powf::fast8`]; entries past `n` are computed and dropped), the lanes
-    /// off its fast path through `super::pow`.
+    /// Replaces the listed arguments `x` by the results of `super::pow`: 0 for a zero base,
+    /// else glibc's powf eight at a time ([`crate::tnl::powf::fast8`]; entries past `n` are
+    /// computed and dropped), the lanes off its fast path through `super::pow` itself.
     #[target_feature(enable = "avx2,fma")]
     fn run(&mut self) {
         for g in (0..self.n).step_by(8) {
             let x: [f32; 8] = self.x[g..g + 8].try_into().unwrap();
             let y: [f32; 8] = self.y[g..g + 8].try_into().unwrap();
-            let (v, ok) = crate::tnl::powf::fast8(load(x), load(y));
-            let mut v = lanes(v);
-            if ok != 0xff {
+            let xv = load(x);
+            let zero = _mm256_cmp_ps::<_CMP_EQ_OQ>(xv, _mm256_setzero_ps());
+            let (v, ok) = crate::tnl::powf::fast8(xv, load(y));
+            let mut v = lanes(_mm256_andnot_ps(zero, v));
+            let listed = (0xffu32 >> 8usize.saturating_sub(self.n - g)) as u8;
+            let rest = listed & !(ok | _mm256_movemask_ps(zero) as u8);
+            if rest != 0 {
                 for l in 0..8 {
-                    if ok >> l & 1 == 0 {
+                    if rest >> l & 1 == 1 {
                         v[l] = super::pow(x[l], y[l]);
                     }
                 }
