@@ -90,6 +90,22 @@ impl Context {
             // Outside Begin/End a vertex has no effect (§2.6.3, "undefined"; Mesa ignores it).
             return;
         }
+        let flag = self.current.edge_flag;
+        if let Some(p) = self.primitive.as_mut().filter(|p| p.defer) {
+            // Room first, so that the attributes are written in place (built on the stack
+            // and copied, their 32-byte reads wait for the narrower stores: a forwarding stall).
+            p.attribs.reserve(1);
+            p.edge_flags.reserve(1);
+            p.attribs.push(VertexAttribs {
+                position,
+                normal: self.current.normal,
+                color: self.current.color,
+                secondary: self.current.secondary_color,
+                color_varies: false,
+            });
+            p.edge_flags.push(flag);
+            return;
+        }
         let a = VertexAttribs {
             position,
             normal: self.current.normal,
@@ -97,14 +113,6 @@ impl Context {
             secondary: self.current.secondary_color,
             color_varies: false,
         };
-        let flag = self.current.edge_flag;
-        if self.primitive.as_ref().is_some_and(|p| p.defer) {
-            if let Some(p) = self.primitive.as_mut() {
-                p.attribs.push(a);
-                p.edge_flags.push(flag);
-            }
-            return;
-        }
         let v = self.process_vertex(&a);
         if let Some(p) = self.primitive.as_mut() {
             p.vertices.push(v);
