@@ -473,6 +473,7 @@ pub(crate) fn box_masks(
     let groups = (if l.pairs { (n + 1) >> 1 } else { n }).min(BOX_GROUPS as i32) as usize;
     // The last group of an odd number of rows in pairs has no second row.
     let last_mask = if l.pairs && n & 1 == 1 { 0x0F } else { 0xFF };
+    // Group g's mask enters at the top and moves down a byte per group (constant shifts).
     let mut masks = 0u128;
     for g in 0..groups {
         // Covered: every edge value ≥ 0, i.e. the sign bit of their OR clear.
@@ -482,12 +483,15 @@ pub(crate) fn box_masks(
         if g + 1 == groups {
             bits &= last_mask;
         }
-        masks |= (bits as u128) << (8 * g);
+        masks = masks >> 8 | (bits as u128) << 120;
         e0 = _mm256_add_epi32(e0, s0);
         e1 = _mm256_add_epi32(e1, s1);
         e2 = _mm256_add_epi32(e2, s2);
     }
-    masks
+    if groups == 0 {
+        return 0;
+    }
+    masks >> (8 * (BOX_GROUPS - groups))
 }
 
 /// A box's planes with their x terms for the lanes' columns done once per box:
