@@ -821,18 +821,21 @@ pub(crate) fn reject8(
         mask(covered(or01, h2)),
         mask(covered(or11, _mm256_and_si256(w2, h2))),
     );
+    // Lane l's four bits at 4l, in a register (a byte array read back whole right after its
+    // byte stores stalls the load).
+    let mut cover = 0u32;
+    for l in 0..8 {
+        let c = (c00 >> l & 1) | (c10 >> l & 1) << 1 | (c01 >> l & 1) << 2 | (c11 >> l & 1) << 3;
+        cover |= c << (4 * l);
+    }
     let mut out = Reject8 {
         skip,
         known,
         ccw: mask(ccw),
-        cover: [0; 8],
+        cover,
         x0: [0; 8],
         y0: [0; 8],
     };
-    for (l, c) in out.cover.iter_mut().enumerate() {
-        *c = ((c00 >> l & 1) | (c10 >> l & 1) << 1 | (c01 >> l & 1) << 2 | (c11 >> l & 1) << 3)
-            as u8;
-    }
     // SAFETY: `x0`, `y0` are 8 i32 = 32 bytes each; unaligned stores.
     unsafe {
         _mm256_storeu_si256(out.x0.as_mut_ptr() as *mut __m256i, x0);
@@ -843,13 +846,14 @@ pub(crate) fn reject8(
 
 /// [`reject8`]'s result: `skip`, the lanes that draw nothing; `known`, lanes with a box of at
 /// most 2 × 2 centres (clipped to the region) from (`x0`, `y0`), every vertex inside, whose
-/// covered centres are `cover` (bit dx + 2·dy, as `SmallPath::draw_pixels` takes them) and
+/// covered centres are `cover`'s bits 4l..4l + 4 for lane l (bit dx + 2·dy, as
+/// `SmallPath::draw_pixels` takes them) and
 /// whose winding is `ccw` (bit per lane).
 pub(crate) struct Reject8 {
     pub skip: u32,
     pub known: u32,
     pub ccw: u32,
-    pub cover: [u8; 8],
+    pub cover: u32,
     pub x0: [i32; 8],
     pub y0: [i32; 8],
 }
