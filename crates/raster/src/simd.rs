@@ -442,11 +442,7 @@ pub(crate) const BOX_GROUPS: usize = 16;
 /// read back whole right after its byte stores stalls the load); 0 when no lane is covered.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-pub(crate) fn box_masks(
-    b: &BoxEdges,
-    l: BoxLayout,
-    (y_lo, y_hi): (i32, i32),
-) -> u128 {
+pub(crate) fn box_masks(b: &BoxEdges, l: BoxLayout, (y_lo, y_hi): (i32, i32)) -> u128 {
     let (dx, dy) = box_lanes(b, l);
     let neg = _mm256_set1_epi32(-1);
     // Lanes inside the box's columns.
