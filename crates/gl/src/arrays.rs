@@ -409,6 +409,68 @@ fn element_attribs_in_bounds(
     attrs
 }
 
+/// [`element_attribs_in_bounds`] for the common layout, checked once per draw: float vertex
+/// and normal arrays, no colour arrays. The same reads without the per-element type, size and
+/// array dispatch.
+struct FloatFetch<'a> {
+    vertex: &'a [u8],
+    stride: usize,
+    size: usize,
+    normal: Option<(&'a [u8], usize)>,
+    current: &'a crate::state::Current,
+}
+
+impl<'a> FloatFetch<'a> {
+    fn new(a: &ClientArrays, current: &'a crate::state::Current, f: &Fetch<'a>) -> Option<Self> {
+        let plain = a.vertex.ty == GL_FLOAT
+            && (2..=4).contains(&a.vertex.size)
+            && (f.normal.is_none() || a.normal.ty == GL_FLOAT)
+            && f.color.is_none()
+            && f.secondary.is_none();
+        plain.then(|| FloatFetch {
+            vertex: f.vertex,
+            stride: a.vertex.effective_stride(),
+            size: a.vertex.size as usize,
+            normal: f.normal.map(|b| (b, a.normal.effective_stride())),
+            current,
+        })
+    }
+
+    /// Element `i` (in bounds: the caller has checked).
+    #[inline(always)]
+    fn attribs(&self, i: usize) -> VertexAttribs {
+        #[inline(always)]
+        fn floats<const N: usize>(b: &[u8], off: usize, out: &mut [f32]) {
+            let b: &[u8] = &b[off..off + 4 * N];
+            for k in 0..N {
+                out[k] = f32::from_ne_bytes([b[4 * k], b[4 * k + 1], b[4 * k + 2], b[4 * k + 3]]);
+            }
+        }
+        let mut pos = [0.0, 0.0, 0.0, 1.0];
+        let off = i * self.stride;
+        match self.size {
+            2 => floats::<2>(self.vertex, off, &mut pos),
+            3 => floats::<3>(self.vertex, off, &mut pos),
+            _ => floats::<4>(self.vertex, off, &mut pos),
+        }
+        let normal = match self.normal {
+            Some((b, stride)) => {
+                let mut n = [0.0; 3];
+                floats::<3>(b, i * stride, &mut n);
+                Vec3::from_array(n)
+            }
+            None => self.current.normal,
+        };
+        VertexAttribs {
+            position: Vec4::from_array(pos),
+            normal,
+            color: self.current.color,
+            secondary: self.current.secondary_color,
+            color_varies: false,
+        }
+    }
+}
+
 impl Context {
     /// Processes the elements `indices` and draws them as `mode`. An element outside an
     /// array's data records GL_INVALID_OPERATION and draws nothing.
@@ -601,18 +663,31 @@ impl Context {
             let (arrays, current) = (&self.arrays, &self.current);
             let all_fit = element_attribs(arrays, current, &f, hi).is_some();
             let prog = self.vertex_program_ref();
+            // Every element fits when the largest does (`all_fit`); a short run repeats its
+            // last element in the unused slots.
+            #[inline(always)]
+            fn run(
+                prog: &crate::tnl::VertexProgram<'_>,
+                idx: &[u32],
+                out: &mut [raster::Vertex],
+                at: impl Fn(usize) -> VertexAttribs,
+            ) -> bool {
+                let a: [VertexAttribs; crate::tnl::lighting::BATCH] =
+                    std::array::from_fn(|k| at(idx[k.min(idx.len() - 1)] as usize));
+                prog.run_batch(&a[..idx.len()], out);
+                true
+            }
             all_fit
-                && crate::tnl::map_vertices(&unique, &mut verts, |idx, out| {
-                    // Every element fits when the largest does (`all_fit`); a short run
-                    // repeats its last element in the unused slots.
-                    let a: [VertexAttribs; crate::tnl::lighting::BATCH] =
-                        std::array::from_fn(|k| {
-                            let i = idx[k.min(idx.len() - 1)] as usize;
+                && match FloatFetch::new(arrays, current, &f) {
+                    Some(ff) => crate::tnl::map_vertices(&unique, &mut verts, |idx, out| {
+                        run(&prog, idx, out, |i| ff.attribs(i))
+                    }),
+                    None => crate::tnl::map_vertices(&unique, &mut verts, |idx, out| {
+                        run(&prog, idx, out, |i| {
                             element_attribs_in_bounds(arrays, current, &f, i)
-                        });
-                    prog.run_batch(&a[..idx.len()], out);
-                    true
-                })
+                        })
+                    }),
+                }
         };
         unique.clear();
         self.scratch.unique = unique;

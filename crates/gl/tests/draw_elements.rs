@@ -147,3 +147,71 @@ fn an_index_beyond_the_arrays_is_invalid_operation_and_draws_nothing() {
         assert!(pixels(&mut c).chunks(4).all(|p| p[3] == 0), "nothing drawn");
     }
 }
+
+#[test]
+fn interleaved_float_arrays_of_two_and_four_components_draw_as_immediate_mode() {
+    // Positions of 2 and 4 floats with the normal in the same interleaved buffer (strides
+    // above the element size), and normals from the current normal when the normal array is
+    // off: the float-array fetch's layouts, against glBegin/glEnd.
+    let cols = 7;
+    let mut idx = Vec::new();
+    for r in 0..6u32 {
+        for c in 0..6u32 {
+            let (a, b) = (r * 7 + c, r * 7 + c + 1);
+            idx.extend([a, b, a + 7, b, b + 7, a + 7]);
+        }
+    }
+    for (size, normals) in [(2usize, true), (4, true), (3, false)] {
+        // Element: position (size floats, w = 1.5 for four), then the normal; one float of
+        // padding.
+        let stride = size + 3 + 1;
+        let mut data = Vec::new();
+        for i in 0..49 {
+            let (p, q) = element(i, cols);
+            let pos = [p[0], p[1], p[2], 1.5];
+            data.extend(&pos[..size]);
+            data.extend(q);
+            data.push(f32::NAN);
+        }
+        let mut arrays = lit_context();
+        arrays.normal_3f(0.2, -0.3, 0.9);
+        arrays.enable_client_state(GL_VERTEX_ARRAY);
+        arrays.vertex_pointer(
+            size as i32,
+            GL_FLOAT,
+            4 * stride as i32,
+            ArraySource::from_f32(&data),
+        );
+        if normals {
+            arrays.enable_client_state(GL_NORMAL_ARRAY);
+            arrays.normal_pointer(
+                GL_FLOAT,
+                4 * stride as i32,
+                ArraySource::from_f32(&data[size..]),
+            );
+        }
+        arrays.draw_elements_u32(GL_TRIANGLES, &idx);
+        assert_eq!(arrays.get_error(), GL_NO_ERROR);
+        let mut immediate = lit_context();
+        immediate.normal_3f(0.2, -0.3, 0.9);
+        immediate.begin(GL_TRIANGLES);
+        for &i in &idx {
+            let (p, q) = element(i as usize, cols);
+            if normals {
+                immediate.normal_3f(q[0], q[1], q[2]);
+            }
+            match size {
+                2 => immediate.vertex_2f(p[0], p[1]),
+                3 => immediate.vertex_3f(p[0], p[1], p[2]),
+                _ => immediate.vertex_4f(p[0], p[1], p[2], 1.5),
+            }
+        }
+        immediate.end();
+        let (a, b) = (pixels(&mut arrays), pixels(&mut immediate));
+        assert!(
+            a.chunks(4).filter(|p| p[3] != 0).count() > 40,
+            "something drawn (size {size})"
+        );
+        assert_eq!(a, b, "size {size}, normal array {normals}");
+    }
+}
