@@ -194,15 +194,18 @@ unsafe fn index_bytes<'a>(
     }
     // SAFETY: `count` indices of `sz` bytes (GL's contract for client-side indices).
     let bytes = unsafe { std::slice::from_raw_parts(indices as *const u8, count as usize * sz) };
-    let max = bytes
-        .chunks_exact(sz)
-        .map(|b| match sz {
-            1 => b[0] as usize,
-            2 => u16::from_ne_bytes([b[0], b[1]]) as usize,
-            _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as usize,
-        })
-        .max()
-        .unwrap_or(0);
+    // One reduction per index type (vectorized; a size match per index was not).
+    let max = match sz {
+        1 => bytes.iter().copied().max().map_or(0, usize::from),
+        2 => bytes
+            .chunks_exact(2)
+            .map(|b| u16::from_ne_bytes([b[0], b[1]]))
+            .fold(0, u16::max) as usize,
+        _ => bytes
+            .chunks_exact(4)
+            .map(|b| u32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
+            .fold(0, u32::max) as usize,
+    };
     Ok((bytes, max))
 }
 
