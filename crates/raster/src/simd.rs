@@ -650,8 +650,8 @@ pub(crate) struct RejectState {
     pub cull: Option<crate::CullFace>,
 }
 
-/// For eight queued triangles (`idx`: their vertex indices into `prepared`, all known to be in
-/// bounds), the bit mask of those that certainly draw nothing on this thread: every vertex
+/// For eight queued triangles (`tris`: their vertex indices into `prepared`; None when one is
+/// not below `prepared.len()`), the bit mask of those that certainly draw nothing on this thread: every vertex
 /// snapped and inside the view volume, and either no pixel centre in the box (clipped to the
 /// region), rows that miss this thread's bands, or, for triangles spanning under 64 pixels,
 /// zero area, culled, or (boxes of at most 2 × 2 centres) no covered centre. The same integer
@@ -661,18 +661,42 @@ pub(crate) struct RejectState {
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 pub(crate) fn reject8(
-    idx: &[[i32; 8]; 3],
+    tris: &[crate::triangle::IndexedTriangle; 8],
     prepared: &[crate::triangle::PreparedVertex],
     rs: &RejectState,
-) -> Reject8 {
-    use crate::triangle::{PREPARED_FIXED_WORD, PREPARED_WORDS, UNSNAPPED};
+) -> Option<Reject8> {
+    use crate::triangle::{IndexedTriangle, PREPARED_FIXED_WORD, PREPARED_WORDS, UNSNAPPED};
+    // The triangles' vertex indices, lane by lane, gathered from the queue (no array of lanes
+    // written and read back whole: a store-forwarding stall).
+    let stride = (std::mem::size_of::<IndexedTriangle>() / 4) as i32;
+    let first = (std::mem::offset_of!(IndexedTriangle, 0) / 4) as i32;
+    let lane = _mm256_mullo_epi32(
+        _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
+        _mm256_set1_epi32(stride),
+    );
+    let tp = tris.as_ptr() as *const i32;
+    // SAFETY: lane l's offset addresses word `first + v` of `tris[l]` (v < 3: inside its
+    // [u32; 3]); `tris` holds eight triangles.
+    let idx: [__m256i; 3] = std::array::from_fn(|v| unsafe {
+        _mm256_i32gather_epi32::<4>(
+            tp,
+            _mm256_add_epi32(lane, _mm256_set1_epi32(first + v as i32)),
+        )
+    });
+    // Every index below prepared.len() (and i32::MAX / PREPARED_WORDS, the caller's check).
+    let m = _mm256_max_epu32(_mm256_max_epu32(idx[0], idx[1]), idx[2]);
+    let m = _mm_max_epu32(_mm256_castsi256_si128(m), _mm256_extracti128_si256::<1>(m));
+    let m = _mm_max_epu32(m, _mm_shuffle_epi32::<0b01_00_11_10>(m));
+    let m = _mm_max_epu32(m, _mm_shuffle_epi32::<0b10_11_00_01>(m));
+    if _mm_cvtsi128_si32(m) as u32 as usize >= prepared.len() {
+        return None;
+    }
     let base = prepared.as_ptr() as *const i32;
     let words = _mm256_set1_epi32(PREPARED_WORDS as i32);
     let mut x = [_mm256_setzero_si256(); 3];
     let mut y = [_mm256_setzero_si256(); 3];
     for v in 0..3 {
-        // SAFETY: `idx[v]` is 8 i32 = 32 bytes; unaligned load.
-        let i = unsafe { _mm256_loadu_si256(idx[v].as_ptr() as *const __m256i) };
+        let i = idx[v];
         let w = _mm256_add_epi32(
             _mm256_mullo_epi32(i, words),
             _mm256_set1_epi32(PREPARED_FIXED_WORD as i32),
@@ -837,7 +861,7 @@ pub(crate) fn reject8(
         _mm256_storeu_si256(out.x0.as_mut_ptr() as *mut __m256i, x0);
         _mm256_storeu_si256(out.y0.as_mut_ptr() as *mut __m256i, y0);
     }
-    out
+    Some(out)
 }
 
 /// [`reject8`]'s result: `skip`, the lanes that draw nothing; `known`, lanes with a box of at

@@ -1547,18 +1547,10 @@ pub fn draw_pieces_on(
                 if rest > 0 {
                     rest -= 1;
                 } else if gather_ok && i + 8 <= pieces.len() {
-                    let mut lanes = [[0i32; 8]; 3];
-                    let mut max = 0u32;
-                    for (l, &(t, _)) in pieces[i..i + 8].iter().enumerate() {
-                        for v in 0..3 {
-                            lanes[v][l] = t[v] as i32;
-                            max = max.max(t[v]);
-                        }
-                    }
-                    if (max as usize) < prepared.len() {
-                        // SAFETY: this module's vector kernel exists only when the build
-                        // enables AVX2 and FMA; every index is in bounds (checked above).
-                        let r = unsafe { crate::simd::reject8(&lanes, prepared, &rs) };
+                    let tris: &[IndexedTriangle; 8] = pieces[i..i + 8].try_into().expect("8");
+                    // SAFETY: this module's vector kernel exists only when the build enables
+                    // AVX2 and FMA; reject8 checks the indices against `prepared`.
+                    if let Some(r) = unsafe { crate::simd::reject8(tris, prepared, &rs) } {
                         skip = r.skip;
                         if skip == 0 {
                             rest = 3;
