@@ -734,7 +734,11 @@ pub(crate) fn reject8(
     let mut nothing = empty;
     if rs.threads == 2 {
         // owned_bands for two threads: the first band of this thread at or after b0.
-        let (b0, b1) = (_mm256_srai_epi32::<4>(y0), _mm256_srai_epi32::<4>(y1));
+        use crate::triangle::BAND_SHIFT;
+        let (b0, b1) = (
+            _mm256_srai_epi32::<BAND_SHIFT>(y0),
+            _mm256_srai_epi32::<BAND_SHIFT>(y1),
+        );
         let tid = _mm256_set1_epi32(rs.tid as i32);
         let first = _mm256_add_epi32(
             b0,

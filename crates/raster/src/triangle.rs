@@ -1192,7 +1192,9 @@ fn simd_spans(
 pub const PARALLEL_MIN_PIXELS: i64 = 32 * 1024;
 /// Rows per band when a batch is rasterized on several threads (bands are dealt to the
 /// threads round-robin).
-pub const BAND_ROWS: usize = 16;
+pub const BAND_ROWS: usize = 32;
+/// log2 of [`BAND_ROWS`].
+pub(crate) const BAND_SHIFT: i32 = BAND_ROWS.trailing_zeros() as i32;
 
 /// The number of threads batches are rasterized on (the machine's available parallelism,
 /// at most 8; the `FIXEDGL_THREADS` environment variable overrides it).
