@@ -745,6 +745,18 @@ pub(crate) fn reject8(
             _mm256_and_si256(_mm256_xor_si256(tid, b0), _mm256_set1_epi32(1)),
         );
         nothing = _mm256_or_si256(nothing, _mm256_cmpgt_epi32(first, b1));
+        // Every triangle of the batch off this thread's bands or empty (half the batches of
+        // a mesh of small triangles): the rest of the tests are not needed.
+        if _mm256_testc_si256(nothing, ok) != 0 {
+            return Some(Reject8 {
+                skip: _mm256_movemask_ps(_mm256_castsi256_ps(ok)) as u32,
+                known: 0,
+                ccw: 0,
+                cover: 0,
+                x0: [0; 8],
+                y0: [0; 8],
+            });
+        }
     }
     // Spans under 64 pixels (differences wrap past 2^31 to negative values: excluded).
     let span = _mm256_set1_epi32(64 << 8);
