@@ -462,12 +462,19 @@ mod tests {
         l.specular = Vec4::new(0.9, 0.7, 0.5, 1.0);
     }
 
-    /// A face's colours as bits (for exact comparison).
+    /// A face's colours as bits (for exact comparison), every NaN as one: Rust leaves the sign
+    /// and payload of a NaN result unspecified (which operand's NaN an addition keeps depends
+    /// on the compiler's operand order, and differs between optimisation levels), and the
+    /// rasterizer turns every NaN colour into 0.
     fn bits(c: (Vec4, Vec3)) -> ([u32; 4], [u32; 3]) {
-        (
-            c.0.to_array().map(f32::to_bits),
-            c.1.to_array().map(f32::to_bits),
-        )
+        let b = |x: f32| {
+            if x.is_nan() {
+                f32::NAN.to_bits()
+            } else {
+                x.to_bits()
+            }
+        };
+        (c.0.to_array().map(b), c.1.to_array().map(b))
     }
 
     #[test]
