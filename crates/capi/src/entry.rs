@@ -28,6 +28,10 @@ pub fn set_current(ctx: *mut OsContext) {
 /// Runs `f` on the current context. With no current context the call is a no-op returning the
 /// default value. An `Err(e)` from `f` records `e`; a panic records GL_INVALID_OPERATION and
 /// never unwinds into C.
+///
+/// Inlined into each entry point (glVertex3f and the like are called hundreds of thousands of
+/// times a frame); the panic report is out of line.
+#[inline(always)]
 pub fn call<R: Default, F: FnOnce(&mut OsContext) -> Result<R, GLenum>>(name: &str, f: F) -> R {
     let p = current();
     if p.is_null() {
@@ -44,20 +48,25 @@ pub fn call<R: Default, F: FnOnce(&mut OsContext) -> Result<R, GLenum>>(name: &s
             R::default()
         }
         Err(panic) => {
-            let msg = panic
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| panic.downcast_ref::<String>().cloned())
-                .unwrap_or_default();
-            if !quiet() {
-                eprintln!(
-                    "fixedgl: internal error in {name}: {msg}; GL_INVALID_OPERATION recorded"
-                );
-            }
-            record(p, GL_INVALID_OPERATION);
+            internal_error(p, name, panic);
             R::default()
         }
     }
+}
+
+/// A panic inside an entry point: reported on stderr, GL_INVALID_OPERATION recorded.
+#[cold]
+#[inline(never)]
+fn internal_error(p: *mut OsContext, name: &str, panic: Box<dyn std::any::Any + Send>) {
+    let msg = panic
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| panic.downcast_ref::<String>().cloned())
+        .unwrap_or_default();
+    if !quiet() {
+        eprintln!("fixedgl: internal error in {name}: {msg}; GL_INVALID_OPERATION recorded");
+    }
+    record(p, GL_INVALID_OPERATION);
 }
 
 fn record(p: *mut OsContext, e: GLenum) {
