@@ -20,14 +20,6 @@ mod lanes;
 /// Vertices lit together by [`LightingSetup::light_front_batch`].
 pub const BATCH: usize = 8;
 
-/// GL_MAX_LIGHTS: the length of `LightingState::lights`.
-#[cfg(all(
-    target_arch = "x86_64",
-    target_feature = "avx2",
-    target_feature = "fma"
-))]
-const MAX_LIGHTS: usize = 8;
-
 /// One enabled light, pre-digested.
 #[derive(Clone, Copy, Debug)]
 struct LightSetup {

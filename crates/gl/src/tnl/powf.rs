@@ -9,73 +9,45 @@
 
 use std::arch::x86_64::*;
 
-/// `log2` table: (1/c, log2 c) for the 16 sub-intervals of the mantissa (glibc 2.36
-/// `__powf_log2_data.tab`, read from libm.so).
-const LOG2_TAB: [(f64, f64); 16] = [
-    (
-        f64::from_bits(0x3ff661ec79f8f3be),
-        f64::from_bits(0xbfdefec65b963019),
-    ),
-    (
-        f64::from_bits(0x3ff571ed4aaf883d),
-        f64::from_bits(0xbfdb0b6832d4fca4),
-    ),
-    (
-        f64::from_bits(0x3ff49539f0f010b0),
-        f64::from_bits(0xbfd7418b0a1fb77b),
-    ),
-    (
-        f64::from_bits(0x3ff3c995b0b80385),
-        f64::from_bits(0xbfd39de91a6dcf7b),
-    ),
-    (
-        f64::from_bits(0x3ff30d190c8864a5),
-        f64::from_bits(0xbfd01d9bf3f2b631),
-    ),
-    (
-        f64::from_bits(0x3ff25e227b0b8ea0),
-        f64::from_bits(0xbfc97c1d1b3b7af0),
-    ),
-    (
-        f64::from_bits(0x3ff1bb4a4a1a343f),
-        f64::from_bits(0xbfc2f9e393af3c9f),
-    ),
-    (
-        f64::from_bits(0x3ff12358f08ae5ba),
-        f64::from_bits(0xbfb960cbbf788d5c),
-    ),
-    (
-        f64::from_bits(0x3ff0953f419900a7),
-        f64::from_bits(0xbfaa6f9db6475fce),
-    ),
-    (
-        f64::from_bits(0x3ff0000000000000),
-        f64::from_bits(0x0000000000000000),
-    ),
-    (
-        f64::from_bits(0x3fee608cfd9a47ac),
-        f64::from_bits(0x3fb338ca9f24f53d),
-    ),
-    (
-        f64::from_bits(0x3feca4b31f026aa0),
-        f64::from_bits(0x3fc476a9543891ba),
-    ),
-    (
-        f64::from_bits(0x3feb2036576afce6),
-        f64::from_bits(0x3fce840b4ac4e4d2),
-    ),
-    (
-        f64::from_bits(0x3fe9c2d163a1aa2d),
-        f64::from_bits(0x3fd40645f0c6651c),
-    ),
-    (
-        f64::from_bits(0x3fe886e6037841ed),
-        f64::from_bits(0x3fd88e9c2c1b9ff8),
-    ),
-    (
-        f64::from_bits(0x3fe767dcf5534862),
-        f64::from_bits(0x3fdce0a44eb17bcc),
-    ),
+/// `log2` table, the 1/c of the 16 sub-intervals of the mantissa (glibc 2.36
+/// `__powf_log2_data.tab`'s first column, read from libm.so; gathered by [`fast8`]).
+const LOG2_INVC: [f64; 16] = [
+    f64::from_bits(0x3ff661ec79f8f3be),
+    f64::from_bits(0x3ff571ed4aaf883d),
+    f64::from_bits(0x3ff49539f0f010b0),
+    f64::from_bits(0x3ff3c995b0b80385),
+    f64::from_bits(0x3ff30d190c8864a5),
+    f64::from_bits(0x3ff25e227b0b8ea0),
+    f64::from_bits(0x3ff1bb4a4a1a343f),
+    f64::from_bits(0x3ff12358f08ae5ba),
+    f64::from_bits(0x3ff0953f419900a7),
+    f64::from_bits(0x3ff0000000000000),
+    f64::from_bits(0x3fee608cfd9a47ac),
+    f64::from_bits(0x3feca4b31f026aa0),
+    f64::from_bits(0x3feb2036576afce6),
+    f64::from_bits(0x3fe9c2d163a1aa2d),
+    f64::from_bits(0x3fe886e6037841ed),
+    f64::from_bits(0x3fe767dcf5534862),
+];
+
+/// `log2` table, the log2 c of the same sub-intervals (its second column).
+const LOG2_LOGC: [f64; 16] = [
+    f64::from_bits(0xbfdefec65b963019),
+    f64::from_bits(0xbfdb0b6832d4fca4),
+    f64::from_bits(0xbfd7418b0a1fb77b),
+    f64::from_bits(0xbfd39de91a6dcf7b),
+    f64::from_bits(0xbfd01d9bf3f2b631),
+    f64::from_bits(0xbfc97c1d1b3b7af0),
+    f64::from_bits(0xbfc2f9e393af3c9f),
+    f64::from_bits(0xbfb960cbbf788d5c),
+    f64::from_bits(0xbfaa6f9db6475fce),
+    f64::from_bits(0x0000000000000000),
+    f64::from_bits(0x3fb338ca9f24f53d),
+    f64::from_bits(0x3fc476a9543891ba),
+    f64::from_bits(0x3fce840b4ac4e4d2),
+    f64::from_bits(0x3fd40645f0c6651c),
+    f64::from_bits(0x3fd88e9c2c1b9ff8),
+    f64::from_bits(0x3fdce0a44eb17bcc),
 ];
 
 /// `log2` polynomial (`__powf_log2_data.poly`).
@@ -132,21 +104,6 @@ const EXP2_POLY: [f64; 3] = [
     f64::from_bits(0x3fcebfce50fac4f3),
     f64::from_bits(0x3fe62e42ff0c52d6),
 ];
-
-/// The `1/c` column of [`LOG2_TAB`] (gathered by [`fast8`]).
-const LOG2_INVC: [f64; 16] = log2_column(0);
-/// The `log2 c` column of [`LOG2_TAB`].
-const LOG2_LOGC: [f64; 16] = log2_column(1);
-
-const fn log2_column(c: usize) -> [f64; 16] {
-    let mut t = [0.0; 16];
-    let mut i = 0;
-    while i < 16 {
-        t[i] = if c == 0 { LOG2_TAB[i].0 } else { LOG2_TAB[i].1 };
-        i += 1;
-    }
-    t
-}
 
 /// Four lanes of glibc's `powf` core in double: `y·log2 x` and `2^(y·log2 x)`, from the
 /// 32-bit lanes' `z` (mantissa in [0.7, 1.4)), `k` (exponent), table index `i` and `y`.

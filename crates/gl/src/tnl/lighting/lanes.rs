@@ -13,8 +13,11 @@ use std::arch::x86_64::*;
 
 use glam::{Vec3, Vec4};
 
-use super::{LightingSetup, BATCH, MAX_LIGHTS};
+use super::{LightingSetup, BATCH};
 use crate::state::Material;
+
+/// GL_MAX_LIGHTS: the length of `LightingState::lights`.
+const MAX_LIGHTS: usize = 8;
 
 /// Eight lanes of one value.
 type V8 = __m256;
@@ -107,33 +110,26 @@ fn lit(nl: V8) -> V8 {
 
 /// Lane indices of the set bits of each 8-bit mask, in order (`vpermps` indices that pack
 /// the lanes of a mask to the front).
-const COMPRESS: [[u8; 8]; 256] = {
-    let mut t = [[0u8; 8]; 256];
-    let mut m = 0;
-    while m < 256 {
-        let (mut n, mut l) = (0, 0);
-        while l < 8 {
-            if m >> l & 1 == 1 {
-                t[m][n] = l as u8;
-                n += 1;
-            }
-            l += 1;
-        }
-        m += 1;
-    }
-    t
-};
+const COMPRESS: [[u8; 8]; 256] = lane_tables(false);
 
 /// For each 8-bit mask, the rank of each set lane among the set lanes (`vpermps` indices
 /// that undo [`COMPRESS`]).
-const EXPAND: [[u8; 8]; 256] = {
+const EXPAND: [[u8; 8]; 256] = lane_tables(true);
+
+/// [`COMPRESS`] (`expand` false: row m's entry n is the n-th set lane) or [`EXPAND`] (true:
+/// row m's entry l is set lane l's rank).
+const fn lane_tables(expand: bool) -> [[u8; 8]; 256] {
     let mut t = [[0u8; 8]; 256];
     let mut m = 0;
     while m < 256 {
         let (mut n, mut l) = (0, 0);
         while l < 8 {
             if m >> l & 1 == 1 {
-                t[m][l] = n;
+                if expand {
+                    t[m][l] = n as u8;
+                } else {
+                    t[m][n] = l as u8;
+                }
                 n += 1;
             }
             l += 1;
@@ -141,7 +137,7 @@ const EXPAND: [[u8; 8]; 256] = {
         m += 1;
     }
     t
-};
+}
 
 /// `vpermps` indices from a table row.
 #[inline]
