@@ -379,13 +379,7 @@ fn element_attribs_in_bounds(
     let mut pos = [0.0, 0.0, 0.0, 1.0];
     let n = a.vertex.size as usize;
     read_components(f.vertex, &a.vertex, i, n, false, &mut pos[..n]);
-    let mut attrs = VertexAttribs {
-        position: Vec4::from_array(pos),
-        normal: current.normal,
-        color: current.color,
-        secondary: current.secondary_color,
-        color_varies: false,
-    };
+    let mut attrs = VertexAttribs::current(current, Vec4::from_array(pos));
     if let Some(b) = f.normal {
         let mut n = [0.0; 3];
         read_components(b, &a.normal, i, 3, true, &mut n);
@@ -453,21 +447,13 @@ impl<'a> FloatFetch<'a> {
             3 => floats::<3>(self.vertex, off, &mut pos),
             _ => floats::<4>(self.vertex, off, &mut pos),
         }
-        let normal = match self.normal {
-            Some((b, stride)) => {
-                let mut n = [0.0; 3];
-                floats::<3>(b, i * stride, &mut n);
-                Vec3::from_array(n)
-            }
-            None => self.current.normal,
-        };
-        VertexAttribs {
-            position: Vec4::from_array(pos),
-            normal,
-            color: self.current.color,
-            secondary: self.current.secondary_color,
-            color_varies: false,
+        let mut attrs = VertexAttribs::current(self.current, Vec4::from_array(pos));
+        if let Some((b, stride)) = self.normal {
+            let mut n = [0.0; 3];
+            floats::<3>(b, i * stride, &mut n);
+            attrs.normal = Vec3::from_array(n);
         }
+        attrs
     }
 }
 

@@ -96,24 +96,12 @@ impl Context {
             // and copied, their 32-byte reads wait for the narrower stores: a forwarding stall).
             p.attribs.reserve(1);
             p.edge_flags.reserve(1);
-            p.attribs.push(VertexAttribs {
-                position,
-                normal: self.current.normal,
-                color: self.current.color,
-                secondary: self.current.secondary_color,
-                color_varies: false,
-            });
+            p.attribs
+                .push(VertexAttribs::current(&self.current, position));
             p.edge_flags.push(flag);
             return;
         }
-        let a = VertexAttribs {
-            position,
-            normal: self.current.normal,
-            color: self.current.color,
-            secondary: self.current.secondary_color,
-            color_varies: false,
-        };
-        let v = self.process_vertex(&a);
+        let v = self.process_vertex(&VertexAttribs::current(&self.current, position));
         if let Some(p) = self.primitive.as_mut() {
             p.vertices.push(v);
             p.edge_flags.push(flag);

@@ -46,6 +46,21 @@ pub(crate) struct VertexAttribs {
     pub color_varies: bool,
 }
 
+impl VertexAttribs {
+    /// A vertex at `position` with the current normal and colours (glVertex; arrays replace
+    /// those they hold).
+    #[inline(always)]
+    pub(crate) fn current(current: &crate::state::Current, position: Vec4) -> Self {
+        VertexAttribs {
+            position,
+            normal: current.normal,
+            color: current.color,
+            secondary: current.secondary_color,
+            color_varies: false,
+        }
+    }
+}
+
 /// Below this many vertices a batch is processed on the calling thread alone.
 const PARALLEL_MIN_VERTICES: usize = 4096;
 /// Vertices per parallel task.
