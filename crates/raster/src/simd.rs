@@ -750,11 +750,7 @@ pub(crate) fn reject8(
         if _mm256_testc_si256(nothing, ok) != 0 {
             return Some(Reject8 {
                 skip: _mm256_movemask_ps(_mm256_castsi256_ps(ok)) as u32,
-                known: 0,
-                ccw: 0,
-                cover: 0,
-                x0: [0; 8],
-                y0: [0; 8],
+                ..Reject8::default()
             });
         }
     }
@@ -869,8 +865,7 @@ pub(crate) fn reject8(
         known,
         ccw: mask(ccw),
         cover,
-        x0: [0; 8],
-        y0: [0; 8],
+        ..Reject8::default()
     };
     // SAFETY: `x0`, `y0` are 8 i32 = 32 bytes each; unaligned stores.
     unsafe {
@@ -885,6 +880,7 @@ pub(crate) fn reject8(
 /// covered centres are `cover`'s bits 4l..4l + 4 for lane l (bit dx + 2·dy, as
 /// `SmallPath::draw_pixels` takes them) and
 /// whose winding is `ccw` (bit per lane).
+#[derive(Default)]
 pub(crate) struct Reject8 {
     pub skip: u32,
     pub known: u32,
