@@ -491,7 +491,7 @@ impl Context {
     /// Transforms, lights and draws vertices given with their attributes.
     pub(crate) fn draw_attribs(&mut self, mode: GLenum, attrs: &[VertexAttribs], path: DrawPath) {
         let mut verts = Vec::new();
-        self.process_vertices(attrs, &mut verts);
+        self.process_vertices(attrs, &mut verts, None);
         self.draw_batch(mode, verts, &[], path);
     }
 
@@ -665,10 +665,10 @@ impl Context {
             }
             all_fit
                 && match FloatFetch::new(arrays, current, &f) {
-                    Some(ff) => crate::tnl::map_vertices(&unique, &mut verts, |idx, out| {
+                    Some(ff) => crate::tnl::map_vertices(&unique, &mut verts, None, |idx, out| {
                         run(&prog, idx, out, |i| ff.attribs(i))
                     }),
-                    None => crate::tnl::map_vertices(&unique, &mut verts, |idx, out| {
+                    None => crate::tnl::map_vertices(&unique, &mut verts, None, |idx, out| {
                         run(&prog, idx, out, |i| {
                             element_attribs_in_bounds(arrays, current, &f, i)
                         })

@@ -242,7 +242,7 @@ impl Context {
             }
             DrawVertices::Deferred(attrs) => {
                 let mut v = std::mem::take(&mut self.scratch.verts);
-                self.process_vertices(&attrs, &mut v);
+                self.process_vertices(&attrs, &mut v, None);
                 v
             }
             DrawVertices::Processed(v) => v,
@@ -428,9 +428,8 @@ impl Context {
     /// Lights the queue's deferred vertices (with the current state, which is theirs: state
     /// changes flush the queue, material changes call [`Context::settle_vertices`]).
     fn process_queue_raw(&mut self, q: &mut RasterQueue) {
-        let start = q.verts.len();
-        self.process_vertices(&q.raw, &mut q.verts);
-        raster::triangle::prepare_vertices(&q.st, q.height, &q.verts[start..], &mut q.prepared);
+        let prep = raster::triangle::Preparer::new(&q.st, q.height);
+        self.process_vertices(&q.raw, &mut q.verts, Some((&mut q.prepared, &prep)));
         q.raw.clear();
     }
 
@@ -449,7 +448,7 @@ impl Context {
             .is_some_and(|p| !p.attribs.is_empty())
         {
             let mut p = self.primitive.take().expect("checked above");
-            self.process_vertices(&p.attribs, &mut p.vertices);
+            self.process_vertices(&p.attribs, &mut p.vertices, None);
             p.attribs.clear();
             p.defer = false;
             self.primitive = Some(p);

@@ -150,3 +150,51 @@ fn strips_differ_when_the_material_does() {
     });
     assert_ne!(same, changed);
 }
+
+/// A grid of `rows` strips of `2 · cols` vertices reaching past the left and right clip planes,
+/// drawn as strips (lit and prepared in one parallel batch when there are thousands of
+/// vertices) or as the same GL_TRIANGLES (lit as issued, prepared separately).
+fn draw_grid(as_strip: bool, rows: usize, cols: usize) -> Vec<u8> {
+    let mut c = Context::new(96, 96);
+    setup(&mut c);
+    c.enable(GL_DEPTH_TEST);
+    c.light_fv(GL_LIGHT0, GL_POSITION, &[0.2, 0.1, 1.0, 1.0]);
+    let at = |r: usize, k: usize| {
+        let x = -1.3 + 2.6 * k as f32 / (cols - 1) as f32;
+        let y = -1.0 + 2.0 * r as f32 / rows as f32;
+        let z = 0.4 * (x * 3.0).sin() * (y * 2.0).cos();
+        ([x, y, z], [x * 0.5, y * 0.5, 1.0])
+    };
+    let issue = |c: &mut Context, (p, n): ([f32; 3], [f32; 3])| {
+        c.normal_3f(n[0], n[1], n[2]);
+        c.vertex_3f(p[0], p[1], p[2]);
+    };
+    for r in 0..rows {
+        let strip: Vec<_> = (0..2 * cols).map(|i| at(r + i % 2, i / 2)).collect();
+        if as_strip {
+            c.begin(GL_TRIANGLE_STRIP);
+            strip.iter().for_each(|&v| issue(&mut c, v));
+        } else {
+            c.begin(GL_TRIANGLES);
+            for t in 0..strip.len() - 2 {
+                let order = if t.is_multiple_of(2) {
+                    [t, t + 1, t + 2]
+                } else {
+                    [t + 1, t, t + 2]
+                };
+                order.iter().for_each(|&i| issue(&mut c, strip[i]));
+            }
+        }
+        c.end();
+    }
+    c.to_image().into_raw()
+}
+
+#[test]
+fn a_large_strip_batch_matches_the_same_triangles() {
+    // 48 strips of 160 vertices: 7680 deferred vertices, lit when the image is read.
+    let strip = draw_grid(true, 48, 80);
+    let tris = draw_grid(false, 48, 80);
+    assert!(strip.chunks(4).filter(|p| p[3] != 0).count() > 96 * 96 / 2);
+    assert_eq!(strip, tris);
+}

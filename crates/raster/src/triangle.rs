@@ -1796,6 +1796,33 @@ impl PreparedVertex {
     }
 }
 
+/// [`prepare_vertices`]' step for one vertex, for a raster state and framebuffer height
+/// (for callers that prepare each vertex as they produce it).
+#[derive(Clone, Copy, Debug)]
+pub struct Preparer {
+    xform: ([f32; 4], [f32; 4]),
+    fb_height: usize,
+}
+
+impl Preparer {
+    pub fn new(st: &RasterState, fb_height: usize) -> Preparer {
+        Preparer {
+            xform: st.viewport_xform(fb_height),
+            fb_height,
+        }
+    }
+
+    /// The prepared form of `v`.
+    #[inline]
+    pub fn prepare(&self, v: &Vertex) -> PreparedVertex {
+        PreparedVertex::new(
+            clip_mask(&v.clip) == 0,
+            window_position(v, &self.xform, true),
+            self.fb_height,
+        )
+    }
+}
+
 /// Prepares `verts` for [`each_setup_prepared`] (appends to `out`).
 pub fn prepare_vertices(
     st: &RasterState,
@@ -1803,14 +1830,8 @@ pub fn prepare_vertices(
     verts: &[Vertex],
     out: &mut Vec<PreparedVertex>,
 ) {
-    let xform = st.viewport_xform(fb_height);
-    let prepare = |v: &Vertex| {
-        PreparedVertex::new(
-            clip_mask(&v.clip) == 0,
-            window_position(v, &xform, true),
-            fb_height,
-        )
-    };
+    let p = Preparer::new(st, fb_height);
+    let prepare = |v: &Vertex| p.prepare(v);
     if verts.len() < PREPARE_PARALLEL_MIN || raster_threads() < 2 {
         out.extend(verts.iter().map(prepare));
     } else {

@@ -10,6 +10,9 @@ pub mod lighting;
 mod powf;
 
 use glam::{Vec3, Vec4};
+use std::mem::MaybeUninit;
+
+use raster::triangle::{PreparedVertex, Preparer};
 use raster::{Shader, Vertex};
 
 use crate::context::Context;
@@ -71,34 +74,80 @@ const _: () =
 
 /// Appends the vertices `f` makes of `src` to `out` in order: `f(inputs, outputs)` fills
 /// one output per input for runs of up to [`lighting::BATCH`] inputs, on the worker threads
-/// when there are many (the results must depend on the inputs alone). False, with `out`
-/// unchanged in length, when `f` fails for any run.
+/// when there are many (the results must depend on the inputs alone). With `prepared`, each
+/// new vertex's [`PreparedVertex`] is appended there too, by the thread that made it (while
+/// the vertex is in its cache). False, with `out` and `prepared` unchanged in length, when
+/// `f` fails for any run.
 pub(crate) fn map_vertices<T: Sync>(
     src: &[T],
     out: &mut Vec<Vertex>,
+    prepared: Option<(&mut Vec<PreparedVertex>, &Preparer)>,
     f: impl Fn(&[T], &mut [Vertex]) -> bool + Sync,
 ) -> bool {
+    let n = src.len();
     let start = out.len();
-    out.resize(start + src.len(), Vertex::default());
-    let dst = &mut out[start..];
-    let runs = |s: &[T], d: &mut [Vertex]| {
-        s.chunks(lighting::BATCH)
-            .zip(d.chunks_mut(lighting::BATCH))
-            .fold(true, |ok, (s, d)| f(s, d) && ok)
+    out.reserve(n);
+    // The outputs are written into the vectors' spare capacity by the threads that make them
+    // (each first fills its own chunk with defaults); the calling thread writes none of them.
+    let dst = &mut out.spare_capacity_mut()[..n];
+    let (pstart, mut pdst, prep) = match prepared {
+        Some((p, prep)) => {
+            p.reserve(n);
+            let len = p.len();
+            (len, Some(p), Some(prep))
+        }
+        None => (0, None, None),
     };
-    let ok = if src.len() < PARALLEL_MIN_VERTICES || raster::triangle::raster_threads() < 2 {
-        runs(src, dst)
+    let pslots: &mut [MaybeUninit<PreparedVertex>] = match pdst {
+        Some(ref mut p) => &mut p.spare_capacity_mut()[..n],
+        None => &mut [],
+    };
+    let runs = |s: &[T], d: &mut [MaybeUninit<Vertex>], pd: &mut [MaybeUninit<PreparedVertex>]| {
+        for slot in d.iter_mut() {
+            slot.write(Vertex::default());
+        }
+        // SAFETY: every element of `d` was initialized just above, and MaybeUninit<Vertex>
+        // has Vertex's layout.
+        let d = unsafe { &mut *(d as *mut [MaybeUninit<Vertex>] as *mut [Vertex]) };
+        let ok = s
+            .chunks(lighting::BATCH)
+            .zip(d.chunks_mut(lighting::BATCH))
+            .fold(true, |ok, (s, d)| f(s, d) && ok);
+        if let Some(p) = prep {
+            for (slot, v) in pd.iter_mut().zip(d.iter()) {
+                slot.write(p.prepare(v));
+            }
+        }
+        ok
+    };
+    let ok = if n < PARALLEL_MIN_VERTICES || raster::triangle::raster_threads() < 2 {
+        runs(src, dst, pslots)
     } else {
         use rayon::prelude::*;
         raster::triangle::pool().install(|| {
-            src.par_chunks(VERTEX_CHUNK)
-                .zip(dst.par_chunks_mut(VERTEX_CHUNK))
-                .map(|(s, d)| runs(s, d))
-                .reduce(|| true, |a, b| a && b)
+            if prep.is_some() {
+                src.par_chunks(VERTEX_CHUNK)
+                    .zip(dst.par_chunks_mut(VERTEX_CHUNK))
+                    .zip(pslots.par_chunks_mut(VERTEX_CHUNK))
+                    .map(|((s, d), pd)| runs(s, d, pd))
+                    .reduce(|| true, |a, b| a && b)
+            } else {
+                src.par_chunks(VERTEX_CHUNK)
+                    .zip(dst.par_chunks_mut(VERTEX_CHUNK))
+                    .map(|(s, d)| runs(s, d, &mut []))
+                    .reduce(|| true, |a, b| a && b)
+            }
         })
     };
-    if !ok {
-        out.truncate(start);
+    if ok {
+        // SAFETY: `runs` initialized every one of the `n` slots after the old length: the
+        // chunks of `dst` it was given cover it, and it fills each chunk whole.
+        unsafe { out.set_len(start + n) };
+        if let Some(p) = pdst {
+            // SAFETY: with a preparer, `runs` got chunks covering `pslots` (`n` long, like
+            // `src`) and wrote one slot per vertex of its chunk.
+            unsafe { p.set_len(pstart + n) };
+        }
     }
     ok
 }
@@ -231,9 +280,14 @@ impl Context {
     }
 
     /// Transforms and lights `attrs` in order, appending to `out`.
-    pub(crate) fn process_vertices(&mut self, attrs: &[VertexAttribs], out: &mut Vec<Vertex>) {
+    pub(crate) fn process_vertices(
+        &mut self,
+        attrs: &[VertexAttribs],
+        out: &mut Vec<Vertex>,
+        prepared: Option<(&mut Vec<PreparedVertex>, &Preparer)>,
+    ) {
         let prog = self.vertex_program();
-        map_vertices(attrs, out, |a, o| {
+        map_vertices(attrs, out, prepared, |a, o| {
             prog.run_batch(a, o);
             true
         });
