@@ -57,6 +57,7 @@ enum Piece {
 
 /// Decomposes `n` vertices of `mode` (table 2.12; mesa-behaviour.md §4.1 splits), handing
 /// each piece to `out` in order.
+#[inline]
 fn decompose<F: FnMut(Piece)>(
     mode: GLenum,
     n: usize,
@@ -296,6 +297,15 @@ impl Context {
             );
             let fb = &mut self.fb;
             match (mode, elements) {
+                (GL_TRIANGLES, Some(e)) if e.len() / 3 >= FUSED_MIN_PIECES => {
+                    // Many independent triangles: the rasterizing threads read them from the
+                    // index list itself, after the triangles queued before them.
+                    if !q.pieces.is_empty() {
+                        q.rasterize_pieces(fb);
+                    }
+                    let pv = if first { 0 } else { 2 };
+                    q.rasterize_triples(fb, e, base as u32, pv);
+                }
                 (GL_TRIANGLES, Some(e)) => {
                     // decompose's independent triangles, window by window without a call
                     // per piece: (v0, v1, v2), provoking v0 or v2.
@@ -578,6 +588,27 @@ impl RasterQueue {
         }
     }
 
+    /// Sets up and rasterizes independent triangles given as index triples (each index plus
+    /// `base`; provoking vertex the `pv`-th), at least [`FUSED_MIN_PIECES`] of them.
+    fn rasterize_triples(
+        &self,
+        fb: &mut raster::Framebuffer,
+        elements: &[u32],
+        base: u32,
+        pv: usize,
+    ) {
+        let pieces = raster::triangle::Pieces::Triples { elements, base, pv };
+        raster::triangle::draw_pieces(
+            fb,
+            &self.st,
+            self.shader.as_ref(),
+            &self.verts,
+            &self.prepared,
+            pieces,
+            |i, f| self.set_up_piece(pieces.get(i), f),
+        );
+    }
+
     /// Sets up and rasterizes the pending triangles in order.
     fn rasterize_pieces(&mut self, fb: &mut raster::Framebuffer) {
         let shader = self.shader.as_ref();
@@ -599,7 +630,7 @@ impl RasterQueue {
             shader,
             &self.verts,
             &self.prepared,
-            pieces,
+            raster::triangle::Pieces::Indexed(pieces),
             |i, f| self.set_up_piece(pieces[i], f),
         );
         self.pieces.clear();

@@ -215,3 +215,63 @@ fn interleaved_float_arrays_of_two_and_four_components_draw_as_immediate_mode() 
         assert_eq!(a, b, "size {size}, normal array {normals}");
     }
 }
+
+/// A `cols` × `cols` grid of elements reaching past the view volume's sides, as GL_TRIANGLES
+/// indices (two per cell), with flat shading and the given provoking vertex, drawn with
+/// glDrawElements or issued one vertex at a time.
+fn flat_grid(cols: usize, provoking: GLenum, elements: bool) -> Vec<u8> {
+    let at = |i: usize| {
+        let (c, r) = ((i % cols) as f32, (i / cols) as f32);
+        let (x, y) = (
+            -1.2 + 2.4 * c / (cols - 1) as f32,
+            -1.1 + 2.2 * r / (cols - 1) as f32,
+        );
+        ([x, y, 0.3 * (4.0 * x).sin() * y], [x, 0.5 * y, 1.0])
+    };
+    let mut idx = Vec::new();
+    for r in 0..cols as u32 - 1 {
+        for c in 0..cols as u32 - 1 {
+            let (a, b) = (r * cols as u32 + c, r * cols as u32 + c + 1);
+            idx.extend([a, b, a + cols as u32, b, b + cols as u32, a + cols as u32]);
+        }
+    }
+    let mut ctx = lit_context();
+    ctx.shade_model(GL_FLAT);
+    ctx.provoking_vertex(provoking);
+    if elements {
+        let (pos, nrm): (Vec<_>, Vec<_>) = (0..cols * cols).map(at).unzip();
+        let (pos, nrm) = (pos.concat(), nrm.concat());
+        ctx.enable_client_state(GL_VERTEX_ARRAY);
+        ctx.enable_client_state(GL_NORMAL_ARRAY);
+        ctx.vertex_pointer(3, GL_FLOAT, 0, ArraySource::from_f32(&pos));
+        ctx.normal_pointer(GL_FLOAT, 0, ArraySource::from_f32(&nrm));
+        ctx.draw_elements_u32(GL_TRIANGLES, &idx);
+    } else {
+        ctx.begin(GL_TRIANGLES);
+        for &i in &idx {
+            let (p, n) = at(i as usize);
+            ctx.normal_3f(n[0], n[1], n[2]);
+            ctx.vertex_3f(p[0], p[1], p[2]);
+        }
+        ctx.end();
+    }
+    assert_eq!(ctx.get_error(), GL_NO_ERROR);
+    pixels(&mut ctx)
+}
+
+#[test]
+fn many_flat_triangles_draw_as_immediate_mode_with_either_provoking_vertex() {
+    // 40 × 40 elements: 3042 triangles, enough for the rasterizing threads to read them from
+    // the element list; some cross the clip planes.
+    for provoking in [GL_LAST_VERTEX_CONVENTION, GL_FIRST_VERTEX_CONVENTION] {
+        let a = flat_grid(40, provoking, true);
+        let b = flat_grid(40, provoking, false);
+        assert!(a.chunks(4).filter(|p| p[3] != 0).count() > W * W / 2);
+        assert_eq!(a, b, "provoking {provoking:#x}");
+    }
+    assert_ne!(
+        flat_grid(40, GL_LAST_VERTEX_CONVENTION, true),
+        flat_grid(40, GL_FIRST_VERTEX_CONVENTION, true),
+        "the provoking vertex shows"
+    );
+}

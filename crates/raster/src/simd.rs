@@ -650,7 +650,42 @@ pub(crate) struct RejectState {
     pub cull: Option<crate::CullFace>,
 }
 
-/// For eight queued triangles (`tris`: their vertex indices into `prepared`; None when one is
+/// Eight consecutive triangles' vertex indices where [`reject8`] gathers them: `stride`
+/// words apart, each triangle's three indices from word `first`, every index plus `add`.
+pub(crate) struct TriangleWords<'a> {
+    ptr: *const i32,
+    stride: i32,
+    first: i32,
+    add: u32,
+    _borrow: std::marker::PhantomData<&'a [u32]>,
+}
+
+impl<'a> TriangleWords<'a> {
+    /// Queued triangles.
+    pub(crate) fn indexed(t: &'a [crate::triangle::IndexedTriangle; 8]) -> Self {
+        use crate::triangle::IndexedTriangle;
+        TriangleWords {
+            ptr: t.as_ptr() as *const i32,
+            stride: (std::mem::size_of::<IndexedTriangle>() / 4) as i32,
+            first: (std::mem::offset_of!(IndexedTriangle, 0) / 4) as i32,
+            add: 0,
+            _borrow: std::marker::PhantomData,
+        }
+    }
+
+    /// Independent triangles as index triples, each index plus `add`.
+    pub(crate) fn triples(t: &'a [u32; 24], add: u32) -> Self {
+        TriangleWords {
+            ptr: t.as_ptr() as *const i32,
+            stride: 3,
+            first: 0,
+            add,
+            _borrow: std::marker::PhantomData,
+        }
+    }
+}
+
+/// For eight triangles (`tris`: their vertex indices into `prepared`; None when one is
 /// not below `prepared.len()`), the bit mask of those that certainly draw nothing on this thread: every vertex
 /// snapped and inside the view volume, and either no pixel centre in the box (clipped to the
 /// region), rows that miss this thread's bands, or, for triangles spanning under 64 pixels,
@@ -661,26 +696,27 @@ pub(crate) struct RejectState {
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 pub(crate) fn reject8(
-    tris: &[crate::triangle::IndexedTriangle; 8],
+    tris: TriangleWords<'_>,
     prepared: &[crate::triangle::PreparedVertex],
     rs: &RejectState,
 ) -> Option<Reject8> {
-    use crate::triangle::{IndexedTriangle, PREPARED_FIXED_WORD, PREPARED_WORDS, UNSNAPPED};
-    // The triangles' vertex indices, lane by lane, gathered from the queue (no array of lanes
-    // written and read back whole: a store-forwarding stall).
-    let stride = (std::mem::size_of::<IndexedTriangle>() / 4) as i32;
-    let first = (std::mem::offset_of!(IndexedTriangle, 0) / 4) as i32;
+    use crate::triangle::{PREPARED_FIXED_WORD, PREPARED_WORDS, UNSNAPPED};
+    // The triangles' vertex indices, lane by lane, gathered from where they are stored (no
+    // array of lanes written and read back whole: a store-forwarding stall).
     let lane = _mm256_mullo_epi32(
         _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
-        _mm256_set1_epi32(stride),
+        _mm256_set1_epi32(tris.stride),
     );
-    let tp = tris.as_ptr() as *const i32;
-    // SAFETY: lane l's offset addresses word `first + v` of `tris[l]` (v < 3: inside its
-    // [u32; 3]); `tris` holds eight triangles.
+    let add = _mm256_set1_epi32(tris.add as i32);
+    // SAFETY: lane l's offset addresses word `first + v` (v < 3) of triangle l, which
+    // TriangleWords' constructors guarantee lies in the eight triangles they borrow.
     let idx: [__m256i; 3] = std::array::from_fn(|v| unsafe {
-        _mm256_i32gather_epi32::<4>(
-            tp,
-            _mm256_add_epi32(lane, _mm256_set1_epi32(first + v as i32)),
+        _mm256_add_epi32(
+            _mm256_i32gather_epi32::<4>(
+                tris.ptr,
+                _mm256_add_epi32(lane, _mm256_set1_epi32(tris.first + v as i32)),
+            ),
+            add,
         )
     });
     // Every index below prepared.len() (and i32::MAX / PREPARED_WORDS, the caller's check).

@@ -1481,6 +1481,62 @@ pub fn set_up_and_rasterize_on(
 /// A queued triangle: its vertices' indices and its provoking vertex's.
 pub type IndexedTriangle = ([u32; 3], u32);
 
+/// The triangles [`draw_pieces`] draws, in order.
+#[derive(Clone, Copy, Debug)]
+pub enum Pieces<'a> {
+    /// Each triangle's vertex indices and provoking vertex.
+    Indexed(&'a [IndexedTriangle]),
+    /// Independent triangles (GL_TRIANGLES) read straight from an index list: triangle `i`
+    /// is `elements[3i..3i + 3]`, each index plus `base`, and its provoking vertex is the
+    /// triple's `pv`-th (0 or 2). A trailing partial triple is not drawn.
+    Triples {
+        elements: &'a [u32],
+        base: u32,
+        pv: usize,
+    },
+}
+
+impl Pieces<'_> {
+    /// The number of triangles.
+    pub fn len(&self) -> usize {
+        match self {
+            Pieces::Indexed(p) => p.len(),
+            Pieces::Triples { elements, .. } => elements.len() / 3,
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Triangle `i`.
+    #[inline(always)]
+    pub fn get(&self, i: usize) -> IndexedTriangle {
+        match *self {
+            Pieces::Indexed(p) => p[i],
+            Pieces::Triples { elements, base, pv } => {
+                let v = elements.as_chunks::<3>().0[i].map(|k| k.wrapping_add(base));
+                (v, if pv == 0 { v[0] } else { v[2] })
+            }
+        }
+    }
+
+    /// Triangles `i..i + 8` (all exist) where the vector kernel gathers their indices.
+    #[cfg(simd_kernel)]
+    #[inline(always)]
+    fn words8(&self, i: usize) -> crate::simd::TriangleWords<'_> {
+        match *self {
+            Pieces::Indexed(p) => {
+                crate::simd::TriangleWords::indexed(p[i..i + 8].try_into().expect("8"))
+            }
+            Pieces::Triples { elements, base, .. } => {
+                let t: &[u32; 24] = elements[3 * i..3 * i + 24].try_into().expect("24");
+                crate::simd::TriangleWords::triples(t, base)
+            }
+        }
+    }
+}
+
 /// Sets up and rasterizes the triangles `pieces` of the vertices `verts` (prepared as
 /// `prepared`, [`prepare_vertices`]) in order, as [`set_up_and_rasterize`] does with
 /// [`each_setup_prepared`] for each, but reading the prepared vertices directly: the rows a
@@ -1494,7 +1550,7 @@ pub fn draw_pieces(
     sh: &dyn Shader,
     verts: &[Vertex],
     prepared: &[PreparedVertex],
-    pieces: &[IndexedTriangle],
+    pieces: Pieces<'_>,
     clipped: impl Fn(usize, &mut dyn TriangleSink) + Sync,
 ) {
     draw_pieces_on(
@@ -1512,7 +1568,7 @@ pub fn draw_pieces_on(
     fb: &mut Framebuffer,
     st: &RasterState,
     sh: &dyn Shader,
-    (verts, prepared, pieces): (&[Vertex], &[PreparedVertex], &[IndexedTriangle]),
+    (verts, prepared, pieces): (&[Vertex], &[PreparedVertex], Pieces<'_>),
     clipped: impl Fn(usize, &mut dyn TriangleSink) + Sync,
     threads: usize,
 ) {
@@ -1541,15 +1597,17 @@ pub fn draw_pieces_on(
         // Batches left untested after one that skipped nothing (meshes of large triangles).
         #[cfg(simd_kernel)]
         let mut rest = 0u32;
-        for (i, &(idx, pv)) in pieces.iter().enumerate() {
+        let n = pieces.len();
+        for i in 0..n {
+            let (idx, pv) = pieces.get(i);
             #[cfg(simd_kernel)]
             if i % 8 == 0 {
                 skip = 0;
                 batch = None;
                 if rest > 0 {
                     rest -= 1;
-                } else if gather_ok && i + 8 <= pieces.len() {
-                    let tris: &[IndexedTriangle; 8] = pieces[i..i + 8].try_into().expect("8");
+                } else if gather_ok && i + 8 <= n {
+                    let tris = pieces.words8(i);
                     // SAFETY: this module's vector kernel exists only when the build enables
                     // AVX2 and FMA; reject8 checks the indices against `prepared`.
                     if let Some(r) = unsafe { crate::simd::reject8(tris, prepared, &rs) } {
@@ -2613,12 +2671,32 @@ mod tests {
                             &mut fb,
                             &st,
                             &Primary,
-                            (&verts, &prepared, &pieces),
+                            (&verts, &prepared, Pieces::Indexed(&pieces)),
                             set_up,
                             threads,
                         );
                         assert_eq!(fb.color, general.color, "pieces, {what}");
                         assert_eq!(fb.depth, general.depth, "pieces, {what}");
+                        // And as index triples, stored 5 too high with a base that wraps
+                        // them back (and a partial triple at the end, not drawn).
+                        let mut fb = fresh();
+                        let elements: Vec<u32> = (0..3 * n as u32 + 2).map(|k| k + 5).collect();
+                        let triples = Pieces::Triples {
+                            elements: &elements,
+                            base: 5u32.wrapping_neg(),
+                            pv: 0,
+                        };
+                        assert_eq!(triples.len(), n);
+                        draw_pieces_on(
+                            &mut fb,
+                            &st,
+                            &Primary,
+                            (&verts, &prepared, triples),
+                            set_up,
+                            threads,
+                        );
+                        assert_eq!(fb.color, general.color, "triples, {what}");
+                        assert_eq!(fb.depth, general.depth, "triples, {what}");
                     }
                 }
             }
