@@ -409,24 +409,25 @@ impl Context {
         let (shader, nvar) = self.fragment_shader();
         let st = self.raster_state(nvar);
         let mut q = self.take_queue(st, phong, shader);
-        let base = q.verts.len() + q.raw.len();
-        let n = elements.map_or(attrs.len(), |e| e.len());
-        let vertex_of = |i: usize| base + elements.map_or(i, |e| e[i] as usize);
-        if q.raw.is_empty() {
-            q.raw = attrs;
-        } else {
-            q.raw.extend_from_slice(&attrs);
-            // The buffer goes back to the next glBegin.
-            let mut a = attrs;
-            a.clear();
-            self.scratch.attribs = a;
-        }
+        // Each vertex's slot among the queue's raw vertices: one already waiting with the
+        // same attributes (the row two consecutive strips share), or a new one.
+        let mut slots = std::mem::take(&mut self.scratch.slots);
+        q.raw_index.add(&mut q.raw, &attrs, &mut slots);
+        let mut a = attrs;
+        a.clear();
+        // The buffer goes back to the next glBegin.
+        self.scratch.attribs = a;
+        let base = q.verts.len();
+        let n = elements.map_or(slots.len(), |e| e.len());
+        let vertex_of = |i: usize| base + slots[elements.map_or(i, |e| e[i] as usize)] as usize;
         decompose(mode, n, path, flat, first, &mut |p| {
             if let Piece::Triangle(idx, pv, _) = p {
                 let at = |i: usize| vertex_of(i) as u32;
                 q.pieces.push((idx.map(at), at(pv)));
             }
         });
+        slots.clear();
+        self.scratch.slots = slots;
         let full = q.pieces.len() >= WINDOW || q.verts.len() + q.raw.len() >= QUEUE_MAX_VERTICES;
         if full {
             self.rasterize_queue(q);
@@ -441,6 +442,7 @@ impl Context {
         let prep = raster::triangle::Preparer::new(&q.st, q.height);
         self.process_vertices(&q.raw, &mut q.verts, Some((&mut q.prepared, &prep)));
         q.raw.clear();
+        q.raw_index.clear();
     }
 
     /// Lights every deferred vertex (queued and in the open primitive) before a change of
@@ -493,6 +495,7 @@ impl Context {
                     height: self.fb.height,
                     verts: std::mem::take(&mut self.scratch.verts),
                     raw: Vec::new(),
+                    raw_index: std::mem::take(&mut self.scratch.raw_index),
                     prepared: std::mem::take(&mut self.scratch.prepared),
                     pieces: std::mem::take(&mut self.scratch.pieces),
                 }
@@ -508,6 +511,7 @@ impl Context {
         q.rasterize_pieces(&mut self.fb);
         q.prepared.clear();
         self.scratch.prepared = q.prepared;
+        self.scratch.raw_index = q.raw_index;
         self.scratch.pieces = q.pieces;
         self.recycle_vertices(q.verts);
     }
@@ -552,6 +556,8 @@ pub(crate) struct RasterQueue {
     verts: Vec<Vertex>,
     /// Vertices still to be lit, numbered after `verts`.
     raw: Vec<VertexAttribs>,
+    /// Finds a raw vertex by its attributes.
+    raw_index: RawIndex,
     prepared: Vec<raster::triangle::PreparedVertex>,
     /// Triangles not yet rasterized: vertex indices and provoking vertex (the queue holds
     /// fewer than 2^32 vertices: one draw's count is a GLsizei, the queue's earlier draws
@@ -634,6 +640,72 @@ impl RasterQueue {
             |i, f| self.set_up_piece(pieces[i], f),
         );
         self.pieces.clear();
+    }
+}
+
+/// A hash index of a queue's raw vertices by their attributes (bit for bit), so that a
+/// vertex issued again while the first is still waiting to be lit shares its slot: it would
+/// be transformed and lit to the same result, since every raw vertex of a queue is lit with
+/// the same state (state changes flush the queue, glMaterial lights what waits first).
+#[derive(Default)]
+pub(crate) struct RawIndex {
+    /// Open addressing: (raw slot + 1, the low bits of its hash) per entry, slot 0 for none;
+    /// empty until first used.
+    table: Vec<(u32, u32)>,
+    used: bool,
+}
+
+/// Entries of [`RawIndex::table`] (a power of two). The first half this many raw vertices
+/// of a queue are indexed; later ones are only appended.
+const RAW_INDEX_SIZE: usize = 32 * 1024;
+
+impl RawIndex {
+    /// Appends the vertices of `attrs` not already in `raw` to it, writing each vertex's slot
+    /// in `raw` to `slots`.
+    fn add(&mut self, raw: &mut Vec<VertexAttribs>, attrs: &[VertexAttribs], slots: &mut Vec<u32>) {
+        if self.table.is_empty() {
+            self.table = vec![(0, 0); RAW_INDEX_SIZE];
+        }
+        self.used = true;
+        slots.reserve(attrs.len());
+        raw.reserve(attrs.len());
+        let mask = RAW_INDEX_SIZE - 1;
+        for a in attrs {
+            if raw.len() >= RAW_INDEX_SIZE / 2 {
+                slots.push(raw.len() as u32);
+                raw.push(*a);
+                continue;
+            }
+            // Multiplicative hashing of position and normal (the words that differ between
+            // vertices), the table index from the product's high bits.
+            let (p, n) = (a.position, a.normal);
+            let h = [p.x, p.y, p.z, p.w, n.x, n.y, n.z]
+                .iter()
+                .fold(0u64, |h, &w| {
+                    (h.rotate_left(29) ^ w.to_bits() as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+                });
+            let (mut e, tag) = ((h >> 40) as usize & mask, h as u32);
+            let slot = loop {
+                match self.table[e] {
+                    (0, _) => {
+                        self.table[e] = (raw.len() as u32 + 1, tag);
+                        raw.push(*a);
+                        break raw.len() as u32 - 1;
+                    }
+                    (k, t) if t == tag && raw[k as usize - 1].bits() == a.bits() => break k - 1,
+                    _ => e = (e + 1) & mask,
+                }
+            };
+            slots.push(slot);
+        }
+    }
+
+    /// Forgets every entry (the raw vertices were lit).
+    fn clear(&mut self) {
+        if self.used {
+            self.table.fill((0, 0));
+            self.used = false;
+        }
     }
 }
 
@@ -756,5 +828,42 @@ mod tests {
             vec![([0, 1, 2], 2), ([0, 2, 3], 3)]
         );
         assert_eq!(tris(GL_TRIANGLES, 7, DrawPath::Sequential, false).len(), 2);
+    }
+}
+
+#[cfg(test)]
+mod raw_index_tests {
+    use super::*;
+    use glam::{Vec3, Vec4};
+
+    fn attribs(x: f32, red: f32) -> VertexAttribs {
+        VertexAttribs {
+            position: Vec4::new(x, 0.5, 0.0, 1.0),
+            normal: Vec3::Z,
+            color: Vec4::new(red, 0.0, 0.0, 1.0),
+            secondary: Vec4::ZERO,
+            color_varies: false,
+        }
+    }
+
+    #[test]
+    fn a_vertex_issued_again_shares_its_slot_until_the_index_is_cleared() {
+        let mut index = RawIndex::default();
+        let (mut raw, mut slots) = (Vec::new(), Vec::new());
+        let (a, b) = (attribs(0.25, 1.0), attribs(0.75, 1.0));
+        // Same position and normal as `a`, another colour; and -0.0 against 0.0.
+        let (a_red, zero, minus_zero) = (attribs(0.25, 0.5), attribs(0.0, 1.0), attribs(-0.0, 1.0));
+        index.add(&mut raw, &[a, b, a], &mut slots);
+        assert_eq!(slots, [0, 1, 0]);
+        slots.clear();
+        index.add(&mut raw, &[b, a_red, zero, minus_zero, a], &mut slots);
+        assert_eq!(slots, [1, 2, 3, 4, 0]);
+        assert_eq!(raw.len(), 5);
+        // After the raw vertices are lit the index starts again.
+        index.clear();
+        raw.clear();
+        slots.clear();
+        index.add(&mut raw, &[b, a], &mut slots);
+        assert_eq!(slots, [0, 1]);
     }
 }

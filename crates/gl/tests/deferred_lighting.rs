@@ -198,3 +198,51 @@ fn a_large_strip_batch_matches_the_same_triangles() {
     assert!(strip.chunks(4).filter(|p| p[3] != 0).count() > 96 * 96 / 2);
     assert_eq!(strip, tris);
 }
+
+/// Two overlapping strips over the same positions and normals, unlit, the second with
+/// other colours: as strips (a vertex issued again while the first waits to be lit shares
+/// its slot only when every attribute matches) or as the same GL_TRIANGLES.
+fn draw_recoloured(as_strip: bool) -> Vec<u8> {
+    let mut c = Context::new(48, 32);
+    c.clear_color(0.0, 0.0, 0.0, 0.0);
+    c.clear(GL_COLOR_BUFFER_BIT);
+    for strip in 0..2 {
+        let colour = |c: &mut Context, i: usize| {
+            let (_, _, col) = vertex(i);
+            if strip == 0 {
+                c.color_4f(col[0], col[1], col[2], 1.0);
+            } else {
+                c.color_4f(col[2], col[0], col[1], 1.0);
+            }
+        };
+        let issue = |c: &mut Context, i: usize| {
+            colour(c, i);
+            let (p, n, _) = vertex(i);
+            c.normal_3f(n[0], n[1], n[2]);
+            c.vertex_3f(p[0], p[1], p[2]);
+        };
+        if as_strip {
+            c.begin(GL_TRIANGLE_STRIP);
+            (0..N).for_each(|i| issue(&mut c, i));
+        } else {
+            c.begin(GL_TRIANGLES);
+            for t in 0..N - 2 {
+                let order = if t.is_multiple_of(2) {
+                    [t, t + 1, t + 2]
+                } else {
+                    [t + 1, t, t + 2]
+                };
+                order.iter().for_each(|&i| issue(&mut c, i));
+            }
+        }
+        c.end();
+    }
+    c.to_image().into_raw()
+}
+
+#[test]
+fn a_repeated_position_and_normal_with_another_colour_is_another_vertex() {
+    let (strips, tris) = (draw_recoloured(true), draw_recoloured(false));
+    assert!(strips.iter().any(|&b| b != 0), "nothing drawn");
+    assert_eq!(strips, tris);
+}

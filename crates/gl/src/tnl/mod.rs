@@ -50,6 +50,32 @@ pub(crate) struct VertexAttribs {
 }
 
 impl VertexAttribs {
+    /// Every attribute's bits (position, normal, colour, secondary colour, colour source),
+    /// for comparing vertices exactly.
+    #[inline(always)]
+    pub(crate) fn bits(&self) -> [u32; 16] {
+        let (p, n, c, s) = (self.position, self.normal, self.color, self.secondary);
+        let b = |v: f32| v.to_bits();
+        [
+            b(p.x),
+            b(p.y),
+            b(p.z),
+            b(p.w),
+            b(n.x),
+            b(n.y),
+            b(n.z),
+            b(c.x),
+            b(c.y),
+            b(c.z),
+            b(c.w),
+            b(s.x),
+            b(s.y),
+            b(s.z),
+            b(s.w),
+            self.color_varies as u32,
+        ]
+    }
+
     /// A vertex at `position` with the current normal and colours (glVertex; arrays replace
     /// those they hold).
     #[inline(always)]
