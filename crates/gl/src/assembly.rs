@@ -511,6 +511,7 @@ impl Context {
         q.rasterize_pieces(&mut self.fb);
         q.prepared.clear();
         self.scratch.prepared = q.prepared;
+        q.raw_index.clear();
         self.scratch.raw_index = q.raw_index;
         self.scratch.pieces = q.pieces;
         self.recycle_vertices(q.verts);
@@ -556,7 +557,7 @@ pub(crate) struct RasterQueue {
     verts: Vec<Vertex>,
     /// Vertices still to be lit, numbered after `verts`.
     raw: Vec<VertexAttribs>,
-    /// Finds a raw vertex by its attributes.
+    /// Finds the previous primitive's raw vertices again (shared rows of strips).
     raw_index: RawIndex,
     prepared: Vec<raster::triangle::PreparedVertex>,
     /// Triangles not yet rasterized: vertex indices and provoking vertex (the queue holds
@@ -643,69 +644,43 @@ impl RasterQueue {
     }
 }
 
-/// A hash index of a queue's raw vertices by their attributes (bit for bit), so that a
-/// vertex issued again while the first is still waiting to be lit shares its slot: it would
-/// be transformed and lit to the same result, since every raw vertex of a queue is lit with
-/// the same state (state changes flush the queue, glMaterial lights what waits first).
+/// Finds, for each vertex of a glBegin/glEnd primitive joining a queue, a raw vertex of the
+/// primitive queued just before with the same attributes (bit for bit) at the neighbouring
+/// position (the row two consecutive strips or quad strips share, as gluSphere and
+/// gluCylinder issue them), so that the vertex shares its slot: it would be transformed and
+/// lit to the same result, since every raw vertex of a queue is lit with the same state
+/// (state changes flush the queue, glMaterial lights what waits first).
 #[derive(Default)]
 pub(crate) struct RawIndex {
-    /// Open addressing: (raw slot + 1, the low bits of its hash) per entry, slot 0 for none;
-    /// empty until first used.
-    table: Vec<(u32, u32)>,
-    used: bool,
+    /// The previous primitive's vertex slots among the raw vertices.
+    prev: Vec<u32>,
 }
 
-/// Entries of [`RawIndex::table`] (a power of two). The first half this many raw vertices
-/// of a queue are indexed; later ones are only appended.
-const RAW_INDEX_SIZE: usize = 32 * 1024;
-
 impl RawIndex {
-    /// Appends the vertices of `attrs` not already in `raw` to it, writing each vertex's slot
+    /// Appends the vertices of `attrs` not found in `raw` to it, writing each vertex's slot
     /// in `raw` to `slots`.
     fn add(&mut self, raw: &mut Vec<VertexAttribs>, attrs: &[VertexAttribs], slots: &mut Vec<u32>) {
-        if self.table.is_empty() {
-            self.table = vec![(0, 0); RAW_INDEX_SIZE];
-        }
-        self.used = true;
         slots.reserve(attrs.len());
         raw.reserve(attrs.len());
-        let mask = RAW_INDEX_SIZE - 1;
-        for a in attrs {
-            if raw.len() >= RAW_INDEX_SIZE / 2 {
-                slots.push(raw.len() as u32);
-                raw.push(*a);
-                continue;
-            }
-            // Multiplicative hashing of position and normal (the words that differ between
-            // vertices), the table index from the product's high bits.
-            let (p, n) = (a.position, a.normal);
-            let h = [p.x, p.y, p.z, p.w, n.x, n.y, n.z]
-                .iter()
-                .fold(0u64, |h, &w| {
-                    (h.rotate_left(29) ^ w.to_bits() as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
-                });
-            let (mut e, tag) = ((h >> 40) as usize & mask, h as u32);
-            let slot = loop {
-                match self.table[e] {
-                    (0, _) => {
-                        self.table[e] = (raw.len() as u32 + 1, tag);
-                        raw.push(*a);
-                        break raw.len() as u32 - 1;
-                    }
-                    (k, t) if t == tag && raw[k as usize - 1].bits() == a.bits() => break k - 1,
-                    _ => e = (e + 1) & mask,
-                }
+        let prev = &self.prev;
+        for (i, a) in attrs.iter().enumerate() {
+            let same = |j: usize| {
+                let s = *prev.get(j)?;
+                raw[s as usize].same_bits(a).then_some(s)
             };
-            slots.push(slot);
+            let slot = same(i + 1).or_else(|| same(i.wrapping_sub(1)));
+            slots.push(slot.unwrap_or_else(|| {
+                raw.push(*a);
+                raw.len() as u32 - 1
+            }));
         }
+        self.prev.clear();
+        self.prev.extend_from_slice(slots);
     }
 
-    /// Forgets every entry (the raw vertices were lit).
+    /// Forgets the previous primitive (its raw vertices were lit).
     fn clear(&mut self) {
-        if self.used {
-            self.table.fill((0, 0));
-            self.used = false;
-        }
+        self.prev.clear();
     }
 }
 
@@ -847,23 +822,25 @@ mod raw_index_tests {
     }
 
     #[test]
-    fn a_vertex_issued_again_shares_its_slot_until_the_index_is_cleared() {
+    fn a_vertex_of_the_previous_primitive_shares_its_slot_until_the_index_is_cleared() {
         let mut index = RawIndex::default();
         let (mut raw, mut slots) = (Vec::new(), Vec::new());
-        let (a, b) = (attribs(0.25, 1.0), attribs(0.75, 1.0));
+        let (a, b, c) = (attribs(0.25, 1.0), attribs(0.75, 1.0), attribs(0.5, 1.0));
         // Same position and normal as `a`, another colour; and -0.0 against 0.0.
         let (a_red, zero, minus_zero) = (attribs(0.25, 0.5), attribs(0.0, 1.0), attribs(-0.0, 1.0));
-        index.add(&mut raw, &[a, b, a], &mut slots);
-        assert_eq!(slots, [0, 1, 0]);
+        // Within one primitive nothing is shared.
+        index.add(&mut raw, &[a, b, a, zero], &mut slots);
+        assert_eq!(slots, [0, 1, 2, 3]);
         slots.clear();
-        index.add(&mut raw, &[b, a_red, zero, minus_zero, a], &mut slots);
-        assert_eq!(slots, [1, 2, 3, 4, 0]);
-        assert_eq!(raw.len(), 5);
+        // The neighbours one before and one after in the previous primitive.
+        index.add(&mut raw, &[b, a_red, b, minus_zero, zero, c], &mut slots);
+        assert_eq!(slots, [1, 4, 1, 5, 3, 6]);
+        slots.clear();
+        assert_eq!(raw.len(), 7);
         // After the raw vertices are lit the index starts again.
         index.clear();
         raw.clear();
-        slots.clear();
-        index.add(&mut raw, &[b, a], &mut slots);
+        index.add(&mut raw, &[minus_zero, c], &mut slots);
         assert_eq!(slots, [0, 1]);
     }
 }

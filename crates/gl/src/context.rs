@@ -50,7 +50,7 @@ pub(crate) struct Scratch {
     /// A glBegin/glEnd primitive's attribute and edge-flag buffers, kept between primitives.
     pub attribs: Vec<crate::tnl::VertexAttribs>,
     pub edge_flags: Vec<bool>,
-    /// A raster queue's index of its raw vertices, and a draw's vertex slots in it.
+    /// A raster queue's look-up of its raw vertices, and a draw's vertex slots among them.
     pub raw_index: crate::assembly::RawIndex,
     pub slots: Vec<u32>,
 }

@@ -199,34 +199,32 @@ fn a_large_strip_batch_matches_the_same_triangles() {
     assert_eq!(strip, tris);
 }
 
-/// Two overlapping strips over the same positions and normals, unlit, the second with
-/// other colours: as strips (a vertex issued again while the first waits to be lit shares
-/// its slot only when every attribute matches) or as the same GL_TRIANGLES.
+/// Two overlapping strips over the same positions and normals, unlit, the second one vertex
+/// later (its vertex i at the first's vertex i + 1) and with other colours: as strips (a
+/// vertex shares the slot of the previous strip's neighbouring one only when every attribute
+/// matches) or as the same GL_TRIANGLES.
 fn draw_recoloured(as_strip: bool) -> Vec<u8> {
     let mut c = Context::new(48, 32);
     c.clear_color(0.0, 0.0, 0.0, 0.0);
     c.clear(GL_COLOR_BUFFER_BIT);
     for strip in 0..2 {
-        let colour = |c: &mut Context, i: usize| {
-            let (_, _, col) = vertex(i);
+        let issue = |c: &mut Context, i: usize| {
+            let (p, n, col) = vertex(i + strip);
             if strip == 0 {
                 c.color_4f(col[0], col[1], col[2], 1.0);
             } else {
                 c.color_4f(col[2], col[0], col[1], 1.0);
             }
-        };
-        let issue = |c: &mut Context, i: usize| {
-            colour(c, i);
-            let (p, n, _) = vertex(i);
             c.normal_3f(n[0], n[1], n[2]);
             c.vertex_3f(p[0], p[1], p[2]);
         };
+        let n = N - strip;
         if as_strip {
             c.begin(GL_TRIANGLE_STRIP);
-            (0..N).for_each(|i| issue(&mut c, i));
+            (0..n).for_each(|i| issue(&mut c, i));
         } else {
             c.begin(GL_TRIANGLES);
-            for t in 0..N - 2 {
+            for t in 0..n - 2 {
                 let order = if t.is_multiple_of(2) {
                     [t, t + 1, t + 2]
                 } else {

@@ -50,30 +50,15 @@ pub(crate) struct VertexAttribs {
 }
 
 impl VertexAttribs {
-    /// Every attribute's bits (position, normal, colour, secondary colour, colour source),
-    /// for comparing vertices exactly.
+    /// Whether every attribute has the same bits (position first, where vertices differ).
     #[inline(always)]
-    pub(crate) fn bits(&self) -> [u32; 16] {
-        let (p, n, c, s) = (self.position, self.normal, self.color, self.secondary);
-        let b = |v: f32| v.to_bits();
-        [
-            b(p.x),
-            b(p.y),
-            b(p.z),
-            b(p.w),
-            b(n.x),
-            b(n.y),
-            b(n.z),
-            b(c.x),
-            b(c.y),
-            b(c.z),
-            b(c.w),
-            b(s.x),
-            b(s.y),
-            b(s.z),
-            b(s.w),
-            self.color_varies as u32,
-        ]
+    pub(crate) fn same_bits(&self, o: &VertexAttribs) -> bool {
+        let b4 = |v: Vec4| v.to_array().map(f32::to_bits);
+        b4(self.position) == b4(o.position)
+            && self.normal.to_array().map(f32::to_bits) == o.normal.to_array().map(f32::to_bits)
+            && b4(self.color) == b4(o.color)
+            && b4(self.secondary) == b4(o.secondary)
+            && self.color_varies == o.color_varies
     }
 
     /// A vertex at `position` with the current normal and colours (glVertex; arrays replace
