@@ -644,6 +644,12 @@ impl Context {
         }
         self.derived();
         let mut verts = std::mem::take(&mut self.scratch.verts);
+        // Filled triangles are rasterized from prepared vertices: prepared as they are lit.
+        let filled_tris = self.raster.polygon_mode == [GL_FILL; 2]
+            && !matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP);
+        let prep = filled_tris
+            .then(|| raster::triangle::Preparer::new(&self.raster_state(0), self.fb.height));
+        let mut prepared = std::mem::take(&mut self.scratch.array_prepared);
         let ok = {
             let Some(f) = self.fetch(mem) else { return };
             let (arrays, current) = (&self.arrays, &self.current);
@@ -665,22 +671,36 @@ impl Context {
             }
             all_fit
                 && match FloatFetch::new(arrays, current, &f) {
-                    Some(ff) => crate::tnl::map_vertices(&unique, &mut verts, None, |idx, out| {
-                        run(&prog, idx, out, |i| ff.attribs(i))
-                    }),
-                    None => crate::tnl::map_vertices(&unique, &mut verts, None, |idx, out| {
-                        run(&prog, idx, out, |i| {
-                            element_attribs_in_bounds(arrays, current, &f, i)
+                    Some(ff) => {
+                        let p = prep.as_ref().map(|p| (&mut prepared, p));
+                        crate::tnl::map_vertices(&unique, &mut verts, p, |idx, out| {
+                            run(&prog, idx, out, |i| ff.attribs(i))
                         })
-                    }),
+                    }
+                    None => {
+                        let p = prep.as_ref().map(|p| (&mut prepared, p));
+                        crate::tnl::map_vertices(&unique, &mut verts, p, |idx, out| {
+                            run(&prog, idx, out, |i| {
+                                element_attribs_in_bounds(arrays, current, &f, i)
+                            })
+                        })
+                    }
                 }
         };
         unique.clear();
         self.scratch.unique = unique;
         if ok {
-            let verts = crate::assembly::DrawVertices::Processed(verts);
+            let verts = match prep {
+                Some(p) => crate::assembly::DrawVertices::Prepared(verts, prepared, p),
+                None => {
+                    self.scratch.array_prepared = prepared;
+                    crate::assembly::DrawVertices::Processed(verts)
+                }
+            };
             self.draw_batch_elements(mode, verts, Some(&elements), &[], DrawPath::Indexed);
         } else {
+            prepared.clear();
+            self.scratch.array_prepared = prepared;
             self.set_error(GL_INVALID_OPERATION);
         }
         elements.clear();

@@ -39,6 +39,13 @@ pub(crate) struct Primitive {
 /// The vertices of a draw: transformed and lit, or attributes still to be.
 pub(crate) enum DrawVertices {
     Processed(Vec<Vertex>),
+    /// Processed, and already prepared for rasterization with the given preparer (which the
+    /// draw's raster state and framebuffer must give).
+    Prepared(
+        Vec<Vertex>,
+        Vec<raster::triangle::PreparedVertex>,
+        raster::triangle::Preparer,
+    ),
     Deferred(Vec<VertexAttribs>),
 }
 
@@ -237,6 +244,7 @@ impl Context {
         self.fb_generation += 1;
         let filled_tris = self.raster.polygon_mode == [GL_FILL; 2]
             && !matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP);
+        let mut ready = None;
         let mut verts = match verts {
             DrawVertices::Deferred(attrs) if filled_tris => {
                 return self.queue_deferred(mode, attrs, elements, path);
@@ -247,6 +255,10 @@ impl Context {
                 v
             }
             DrawVertices::Processed(v) => v,
+            DrawVertices::Prepared(v, p, prep) => {
+                ready = Some((p, prep));
+                v
+            }
         };
         let flat = self.lighting.shade_model == GL_FLAT;
         let first = self.raster.provoking_first;
@@ -288,13 +300,26 @@ impl Context {
             } else {
                 q.verts.extend_from_slice(&verts);
             }
-            // Clip masks and window positions once per vertex, shared by its triangles.
-            raster::triangle::prepare_vertices(
-                &st,
-                self.fb.height,
-                &q.verts[base..],
-                &mut q.prepared,
-            );
+            // Clip masks and window positions once per vertex, shared by its triangles
+            // (computed with the vertices when the caller could).
+            let height = self.fb.height;
+            match ready {
+                Some((mut p, prep)) if prep == raster::triangle::Preparer::new(&st, height) => {
+                    if q.prepared.is_empty() {
+                        std::mem::swap(&mut q.prepared, &mut p);
+                    } else {
+                        q.prepared.extend_from_slice(&p);
+                    }
+                    p.clear();
+                    self.scratch.array_prepared = p;
+                }
+                _ => raster::triangle::prepare_vertices(
+                    &st,
+                    height,
+                    &q.verts[base..],
+                    &mut q.prepared,
+                ),
+            }
             let fb = &mut self.fb;
             match (mode, elements) {
                 (GL_TRIANGLES, Some(e)) if e.len() / 3 >= FUSED_MIN_PIECES => {

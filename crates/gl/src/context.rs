@@ -46,6 +46,8 @@ pub(crate) struct Scratch {
     pub elements: Vec<u32>,
     pub verts: Vec<raster::Vertex>,
     pub prepared: Vec<raster::triangle::PreparedVertex>,
+    /// glDrawElements' vertices prepared as they are lit.
+    pub array_prepared: Vec<raster::triangle::PreparedVertex>,
     pub pieces: Vec<raster::triangle::IndexedTriangle>,
     /// A glBegin/glEnd primitive's attribute and edge-flag buffers, kept between primitives.
     pub attribs: Vec<crate::tnl::VertexAttribs>,

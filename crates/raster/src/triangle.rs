@@ -1856,7 +1856,7 @@ impl PreparedVertex {
 
 /// [`prepare_vertices`]' step for one vertex, for a raster state and framebuffer height
 /// (for callers that prepare each vertex as they produce it).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Preparer {
     xform: ([f32; 4], [f32; 4]),
     fb_height: usize,
