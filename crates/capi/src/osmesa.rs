@@ -105,7 +105,10 @@ impl OsContext {
         if self.buffer.is_null() {
             return;
         }
-        let fb = g.framebuffer_as_drawn();
+        // framebuffer() above waited for the rasterizing threads.
+        let Some(fb) = g.framebuffer_as_drawn() else {
+            return;
+        };
         let (w, h) = (
             fb.width.min(self.width as usize),
             fb.height.min(self.height as usize),
@@ -610,8 +613,8 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         if ctx.depth_copy.is_none() {
             ctx.take_depth_copy();
         }
-        let (w, h) = ctx.gl.as_ref().map_or((0, 0), |g| {
-            let fb = g.framebuffer_as_drawn();
+        let (w, h) = ctx.gl.as_mut().map_or((0, 0), |g| {
+            let fb = g.framebuffer();
             (fb.width, fb.height)
         });
         if ctx.depth == DepthFormat::Z16 {

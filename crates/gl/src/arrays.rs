@@ -648,7 +648,7 @@ impl Context {
         let filled_tris = self.raster.polygon_mode == [GL_FILL; 2]
             && !matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP);
         let prep = filled_tris
-            .then(|| raster::triangle::Preparer::new(&self.raster_state(0), self.fb.height));
+            .then(|| raster::triangle::Preparer::new(&self.raster_state(0), self.fb.info().height));
         let mut prepared = std::mem::take(&mut self.scratch.array_prepared);
         let ok = {
             let Some(f) = self.fetch(mem) else { return };
@@ -659,7 +659,7 @@ impl Context {
             // last element in the unused slots.
             #[inline(always)]
             fn run(
-                prog: &crate::tnl::VertexProgram<'_>,
+                prog: &crate::tnl::VertexProgram,
                 idx: &[u32],
                 out: &mut [raster::Vertex],
                 at: impl Fn(usize) -> VertexAttribs,

@@ -162,7 +162,7 @@ impl Context {
         match self.raster.clamp_fragment_color {
             GL_FALSE_ENUM => false,
             GL_TRUE_ENUM => true,
-            _ => matches!(self.fb.color, raster::framebuffer::ColorBuffer::Rgba8(_)),
+            _ => self.fb.info().format == raster::ColorFormat::Rgba8,
         }
     }
 
@@ -180,7 +180,7 @@ impl Context {
             depth_range: (r.depth_range[0] as f32, r.depth_range[1] as f32),
             depth_range_f64: Some((r.depth_range[0], r.depth_range[1])),
             flat_shading: self.lighting.shade_model == GL_FLAT,
-            depth_test: r.depth_test && self.fb.depth.is_some(),
+            depth_test: r.depth_test && self.fb.info().depth_bits > 0,
             depth_func: compare_func(r.depth_func),
             depth_mask: r.depth_mask,
             color_mask: r.color_mask,
@@ -191,7 +191,7 @@ impl Context {
             alpha_test: r
                 .alpha_test
                 .then(|| (compare_func(r.alpha_func), r.alpha_ref)),
-            stencil: (r.stencil_test && self.fb.stencil.is_some()).then(|| raster::StencilState {
+            stencil: (r.stencil_test && self.fb.info().stencil).then(|| raster::StencilState {
                 func: compare_func(r.stencil_func),
                 reference: r.stencil_ref.clamp(0, 255) as u8,
                 value_mask: r.stencil_value_mask as u8,
@@ -302,7 +302,7 @@ impl Context {
             }
             // Clip masks and window positions once per vertex, shared by its triangles
             // (computed with the vertices when the caller could).
-            let height = self.fb.height;
+            let height = self.fb.info().height;
             match ready {
                 Some((mut p, prep)) if prep == raster::triangle::Preparer::new(&st, height) => {
                     if q.prepared.is_empty() {
@@ -320,7 +320,8 @@ impl Context {
                     &mut q.prepared,
                 ),
             }
-            let fb = &mut self.fb;
+            self.join_raster();
+            let fb = self.fb.get_mut();
             match (mode, elements) {
                 (GL_TRIANGLES, Some(e)) if e.len() / 3 >= FUSED_MIN_PIECES => {
                     // Many independent triangles: the rasterizing threads read them from the
@@ -373,7 +374,8 @@ impl Context {
         // Points, lines and unfilled polygons are drawn here, after the queued triangles.
         self.flush_raster_queue();
         let shader: &dyn Shader = shader.as_ref();
-        let fb = &mut self.fb;
+        self.join_raster();
+        let fb = self.fb.get_mut();
         decompose(mode, n, path, flat, first, &mut |p| match p {
             Piece::Point(i) => {
                 let i = vertex_of(i);
@@ -495,11 +497,8 @@ impl Context {
     }
 
     /// Keeps the larger vertex buffer for the next draw.
-    fn recycle_vertices(&mut self, mut verts: Vec<Vertex>) {
-        if verts.capacity() > self.scratch.verts.capacity() {
-            verts.clear();
-            self.scratch.verts = verts;
-        }
+    fn recycle_vertices(&mut self, verts: Vec<Vertex>) {
+        self.scratch.keep_vertices(verts);
     }
 
     /// The queue the filled triangles of a draw with raster state `st` join: the waiting one
@@ -517,9 +516,9 @@ impl Context {
                     st,
                     key,
                     shader,
-                    height: self.fb.height,
+                    height: self.fb.info().height,
                     verts: std::mem::take(&mut self.scratch.verts),
-                    raw: Vec::new(),
+                    raw: std::mem::take(&mut self.scratch.raw),
                     raw_index: std::mem::take(&mut self.scratch.raw_index),
                     prepared: std::mem::take(&mut self.scratch.prepared),
                     pieces: std::mem::take(&mut self.scratch.pieces),
@@ -528,18 +527,35 @@ impl Context {
         }
     }
 
-    /// Rasterizes a queue and keeps its buffers for the next.
+    /// Lights (with the current state, which is its vertices') and rasterizes a queue on the
+    /// worker threads, after the queue before it; returns at once (`crate::raster_job`).
     fn rasterize_queue(&mut self, mut q: RasterQueue) {
-        if !q.raw.is_empty() {
-            self.process_queue_raw(&mut q);
+        let prog = (!q.raw.is_empty()).then(|| self.vertex_program());
+        let (fb, scratch) = (&mut self.fb, &mut self.scratch);
+        fb.spawn(
+            |done| scratch.keep_queue_buffers(done),
+            move |fb| {
+                if let Some(prog) = prog {
+                    let prep = raster::triangle::Preparer::new(&q.st, q.height);
+                    let out = Some((&mut q.prepared, &prep));
+                    crate::tnl::map_vertices(&q.raw, &mut q.verts, out, |a, o| {
+                        prog.run_batch(a, o);
+                        true
+                    });
+                    q.raw.clear();
+                    q.raw_index.clear();
+                }
+                q.rasterize_pieces(fb);
+                q
+            },
+        );
+    }
+
+    /// Waits for the queue being rasterized on the worker threads, keeping its buffers.
+    pub(crate) fn join_raster(&mut self) {
+        if let Some(q) = self.fb.wait() {
+            self.scratch.keep_queue_buffers(q);
         }
-        q.rasterize_pieces(&mut self.fb);
-        q.prepared.clear();
-        self.scratch.prepared = q.prepared;
-        q.raw_index.clear();
-        self.scratch.raw_index = q.raw_index;
-        self.scratch.pieces = q.pieces;
-        self.recycle_vertices(q.verts);
     }
 
     /// Rasterizes the queued triangles (part of Mesa's FLUSH_VERTICES here).
@@ -592,6 +608,30 @@ pub(crate) struct RasterQueue {
 }
 
 impl RasterQueue {
+    /// The queue's buffers, emptied, for the next queue.
+    pub(crate) fn into_buffers(
+        mut self,
+    ) -> (
+        Vec<Vertex>,
+        Vec<VertexAttribs>,
+        RawIndex,
+        Vec<raster::triangle::PreparedVertex>,
+        Vec<raster::triangle::IndexedTriangle>,
+    ) {
+        self.verts.clear();
+        self.raw.clear();
+        self.raw_index.clear();
+        self.prepared.clear();
+        self.pieces.clear();
+        (
+            self.verts,
+            self.raw,
+            self.raw_index,
+            self.prepared,
+            self.pieces,
+        )
+    }
+
     /// Sets up one triangle (clipping it when needed), handing each set-up to `f`.
     fn set_up_piece(&self, (idx, pv): raster::triangle::IndexedTriangle, f: &mut dyn TriangleSink) {
         let (idx, pv) = (idx.map(|i| i as usize), pv as usize);

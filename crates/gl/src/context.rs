@@ -55,6 +55,28 @@ pub(crate) struct Scratch {
     /// A raster queue's look-up of its raw vertices, and a draw's vertex slots among them.
     pub raw_index: crate::assembly::RawIndex,
     pub slots: Vec<u32>,
+    /// A raster queue's vertices still to be lit.
+    pub raw: Vec<crate::tnl::VertexAttribs>,
+}
+
+impl Scratch {
+    /// Keeps the larger vertex buffer for the next draw.
+    pub(crate) fn keep_vertices(&mut self, mut verts: Vec<raster::Vertex>) {
+        if verts.capacity() > self.verts.capacity() {
+            verts.clear();
+            self.verts = verts;
+        }
+    }
+
+    /// Keeps a rasterized queue's buffers for the next queue.
+    pub(crate) fn keep_queue_buffers(&mut self, q: crate::assembly::RasterQueue) {
+        let (verts, raw, raw_index, prepared, pieces) = q.into_buffers();
+        self.keep_vertices(verts);
+        self.raw = raw;
+        self.raw_index = raw_index;
+        self.prepared = prepared;
+        self.pieces = pieces;
+    }
 }
 
 /// A GL rendering context with its own framebuffer.
@@ -65,9 +87,10 @@ pub struct Context {
     pub(crate) current: Current,
     pub(crate) raster: RasterControl,
     pub(crate) arrays: ClientArrays,
-    pub(crate) fb: Framebuffer,
+    /// The framebuffer, or the job rasterizing the glBegin/glEnd queue into it.
+    pub(crate) fb: crate::raster_job::FramebufferSlot<crate::assembly::RasterQueue>,
     pub(crate) dirty: u32,
-    pub(crate) derived: Option<Derived>,
+    pub(crate) derived: Option<std::sync::Arc<Derived>>,
     pub(crate) pending_materials: Vec<PendingMaterial>,
     /// A glColor with colour material enabled changed the tracked attributes; re-applied after
     /// pending glMaterial values at the next flush (mesa-behaviour.md §1.4.6).
@@ -121,7 +144,13 @@ impl Context {
             current: Current::default(),
             raster,
             arrays: ClientArrays::default(),
-            fb: Framebuffer::new(width, height, format, depth_bits, stencil_bits),
+            fb: crate::raster_job::FramebufferSlot::new(Framebuffer::new(
+                width,
+                height,
+                format,
+                depth_bits,
+                stencil_bits,
+            )),
             dirty: !0,
             derived: None,
             pending_materials: Vec::new(),
@@ -148,13 +177,15 @@ impl Context {
         if self.primitive.is_none() {
             self.flush_vertices();
         }
-        &self.fb
+        self.join_raster();
+        self.fb.get()
     }
 
     /// The framebuffer as rasterized so far, without drawing queued primitives (call
-    /// [`Context::framebuffer`] or [`Context::flush`] first to include them).
-    pub fn framebuffer_as_drawn(&self) -> &Framebuffer {
-        &self.fb
+    /// [`Context::framebuffer`] or [`Context::finish`] first to include them); None while
+    /// queued triangles are being rasterized on the worker threads (after a flush).
+    pub fn framebuffer_as_drawn(&self) -> Option<&Framebuffer> {
+        self.fb.idle()
     }
 
     /// Draws the primitives waiting to be merged and rasterizes the queued triangles (Mesa's
@@ -176,13 +207,11 @@ impl Context {
     /// kept, as OSMesaMakeCurrent does on a resize (mesa-behaviour.md §4.1).
     pub fn resize(&mut self, width: usize, height: usize) {
         self.flush_vertices();
-        let depth = self.fb.depth.as_ref().map_or(0, |d| d.bits);
-        let stencil = if self.fb.stencil.is_some() { 8 } else { 0 };
-        let format = match self.fb.color {
-            raster::framebuffer::ColorBuffer::Rgba8(_) => ColorFormat::Rgba8,
-            raster::framebuffer::ColorBuffer::RgbaF32(_) => ColorFormat::RgbaF32,
-        };
-        self.fb = Framebuffer::new(width, height, format, depth, stencil);
+        self.join_raster();
+        let i = *self.fb.info();
+        let stencil = if i.stencil { 8 } else { 0 };
+        let fb = Framebuffer::new(width, height, i.format, i.depth_bits, stencil);
+        self.fb.replace(fb);
     }
 
     /// Changes whenever a draw or clear may have written the framebuffer.
@@ -254,13 +283,17 @@ impl Context {
             let p = *self.transform.projection.top();
             let recompute_matrix = self.derived.is_none() || self.dirty & dirty::MATRIX != 0;
             let recompute_lighting = self.derived.is_none() || self.dirty & dirty::LIGHTING != 0;
-            let d = self.derived.get_or_insert_with(|| Derived {
-                mvp: Mat4::IDENTITY,
-                modelview: Mat4::IDENTITY,
-                normal_matrix: Mat3::IDENTITY,
-                rescale: 1.0,
-                lighting: LightingSetup::new(&self.lighting),
+            let d = self.derived.get_or_insert_with(|| {
+                std::sync::Arc::new(Derived {
+                    mvp: Mat4::IDENTITY,
+                    modelview: Mat4::IDENTITY,
+                    normal_matrix: Mat3::IDENTITY,
+                    rescale: 1.0,
+                    lighting: LightingSetup::new(&self.lighting),
+                })
             });
+            // A rasterizing job may still hold the previous state (copied then).
+            let d = std::sync::Arc::make_mut(d);
             if recompute_matrix {
                 d.mvp = p * mv;
                 d.modelview = mv;
@@ -280,16 +313,21 @@ impl Context {
         self.derived.as_ref().expect("derived state computed above")
     }
 
-    /// glFlush: rendering is synchronous, so there is nothing to wait for.
+    /// glFlush: draws what waits (Mesa's FLUSH_VERTICES); the glBegin/glEnd queue may still
+    /// be rasterizing on the worker threads when this returns.
     pub fn flush(&mut self) {
         if self.in_begin_end() {
             return;
         }
         self.flush_current();
+        self.flush_vertices();
     }
 
-    /// glFinish: as glFlush.
+    /// glFinish: as glFlush, then waits until the queued triangles are rasterized.
     pub fn finish(&mut self) {
         self.flush();
+        if !self.in_begin_end() {
+            self.join_raster();
+        }
     }
 }

@@ -12,6 +12,7 @@ pub(crate) mod assembly;
 pub mod context;
 pub mod convert;
 pub mod enums;
+pub(crate) mod raster_job;
 pub mod state;
 pub mod tnl;
 pub mod types;

@@ -219,7 +219,7 @@ impl Default for RasterState {
 
 /// Turns interpolated varyings into a fragment colour (the fixed-function "fragment program":
 /// colour sum for Gouraud, the lighting equation for per-pixel Phong).
-pub trait Shader: Sync {
+pub trait Shader: Send + Sync {
     /// `front_facing` is the window-space facing of the polygon (always true for points and
     /// lines); `var` holds the interpolated varyings, `num_varyings` long. Returns RGBA,
     /// unclamped.

@@ -82,8 +82,8 @@ impl Context {
         ) {
             return self.set_error(GL_INVALID_ENUM);
         }
-        if format == GL_DEPTH_COMPONENT && self.fb.depth.is_none()
-            || format == GL_STENCIL_INDEX && self.fb.stencil.is_none()
+        if format == GL_DEPTH_COMPONENT && self.fb.info().depth_bits == 0
+            || format == GL_STENCIL_INDEX && !self.fb.info().stencil
         {
             return self.set_error(GL_INVALID_OPERATION);
         }
@@ -96,7 +96,9 @@ impl Context {
         self.flush_current();
         let a = self.pack_alignment as usize;
         let row = (w as usize * nc * tb).div_ceil(a) * a;
-        let (fw, fh) = (self.fb.width as i64, self.fb.height as i64);
+        self.join_raster();
+        let fb = self.fb.get();
+        let (fw, fh) = (fb.width as i64, fb.height as i64);
         for j in 0..h as i64 {
             let fy = y as i64 + j;
             if fy < 0 || fy >= fh {
@@ -112,16 +114,16 @@ impl Context {
                 let mut raw_depth = None;
                 let comps: Vec<f32> = match format {
                     GL_DEPTH_COMPONENT => {
-                        let d = self.fb.depth.as_ref().expect("checked above");
+                        let d = fb.depth.as_ref().expect("checked above");
                         let max = ((1u64 << d.bits) - 1) as f64;
                         raw_depth = Some((d.values[idx], d.bits));
                         vec![(d.values[idx] as f64 / max) as f32]
                     }
                     GL_STENCIL_INDEX => {
-                        vec![self.fb.stencil.as_ref().expect("checked")[idx] as f32]
+                        vec![fb.stencil.as_ref().expect("checked")[idx] as f32]
                     }
                     _ => {
-                        vals = match &self.fb.color {
+                        vals = match &fb.color {
                             ColorBuffer::Rgba8(v) => v[idx].map(unorm8_to_float),
                             ColorBuffer::RgbaF32(v) => v[idx],
                         };
@@ -178,12 +180,14 @@ impl Context {
     /// as an RGBA8 write would).
     pub fn to_image(&mut self) -> image::RgbaImage {
         self.flush_vertices();
-        let (w, h) = (self.fb.width, self.fb.height);
+        self.join_raster();
+        let fb = self.fb.get();
+        let (w, h) = (fb.width, fb.height);
         let mut img = image::RgbaImage::new(w as u32, h as u32);
         for y in 0..h {
             for x in 0..w {
                 let i = y * w + x;
-                let px = match &self.fb.color {
+                let px = match &fb.color {
                     ColorBuffer::Rgba8(v) => v[i],
                     ColorBuffer::RgbaF32(v) => v[i].map(float_to_ubyte),
                 };

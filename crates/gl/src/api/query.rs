@@ -61,13 +61,13 @@ impl Context {
         let t = &self.transform;
         let a = &self.arrays;
         let c = &self.current;
-        let fb = &self.fb;
+        let fb = *self.fb.info();
         let i = |v: &[i64]| Some(Int(v.to_vec()));
         let e = |v: GLenum| Some(Int(vec![v as i64]));
         let f = |v: &[f64]| Some(Float(v.to_vec()));
-        let color_bits = self.color_bits.unwrap_or(match fb.color {
-            raster::framebuffer::ColorBuffer::Rgba8(_) => [8; 4],
-            raster::framebuffer::ColorBuffer::RgbaF32(_) => [32; 4],
+        let color_bits = self.color_bits.unwrap_or(match fb.format {
+            raster::ColorFormat::Rgba8 => [8; 4],
+            raster::ColorFormat::RgbaF32 => [32; 4],
         });
         match pname {
             GL_CURRENT_COLOR => Some(Norm(v4(c.color))),
@@ -145,8 +145,8 @@ impl Context {
             GL_GREEN_BITS => i(&[color_bits[1] as i64]),
             GL_BLUE_BITS => i(&[color_bits[2] as i64]),
             GL_ALPHA_BITS => i(&[color_bits[3] as i64]),
-            GL_DEPTH_BITS => i(&[fb.depth.as_ref().map_or(0, |d| d.bits as i64)]),
-            GL_STENCIL_BITS => i(&[if fb.stencil.is_some() { 8 } else { 0 }]),
+            GL_DEPTH_BITS => i(&[fb.depth_bits as i64]),
+            GL_STENCIL_BITS => i(&[if fb.stencil { 8 } else { 0 }]),
             GL_INDEX_BITS | GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS
             | GL_ACCUM_ALPHA_BITS | GL_AUX_BUFFERS | GL_SAMPLE_BUFFERS | GL_SAMPLES => i(&[0]),
             GL_SUBPIXEL_BITS => i(&[8]),

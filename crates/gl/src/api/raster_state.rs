@@ -146,9 +146,10 @@ impl Context {
             req.stencil = None;
         }
         self.fb_generation += 1;
-        self.fb.clear(&req, scissor, cm);
-        if let (Some(v), Some(st)) = (masked_stencil, self.fb.stencil.as_mut()) {
-            let (w, h) = (self.fb.width as i64, self.fb.height as i64);
+        let fb = self.fb.get_mut();
+        fb.clear(&req, scissor, cm);
+        let (w, h) = (fb.width as i64, fb.height as i64);
+        if let (Some(v), Some(st)) = (masked_stencil, fb.stencil.as_mut()) {
             let (x0, y0, x1, y1) = match scissor {
                 Some(s) => (
                     (s.x as i64).clamp(0, w),

@@ -164,8 +164,8 @@ pub(crate) fn map_vertices<T: Sync>(
 }
 
 /// Per-vertex transform and lighting for one state (§2.11–2.14), specialised once per draw.
-pub(crate) struct VertexProgram<'a> {
-    d: &'a crate::context::Derived,
+pub(crate) struct VertexProgram {
+    d: std::sync::Arc<crate::context::Derived>,
     phong: bool,
     lighting_on: bool,
     clamp: bool,
@@ -177,13 +177,13 @@ pub(crate) struct VertexProgram<'a> {
     mats: [Material; 2],
 }
 
-impl VertexProgram<'_> {
+impl VertexProgram {
     /// Transforms and lights `a` into `out` (same length): runs of [`lighting::BATCH`]
     /// vertices lit with the materials of the draw go through
     /// [`lighting::LightingSetup::light_batch`], the rest through [`VertexProgram::run`]
     /// (identical results).
     pub(crate) fn run_batch(&self, a: &[VertexAttribs], out: &mut [Vertex]) {
-        let d = self.d;
+        let d = &*self.d;
         let batch = a.len() == lighting::BATCH
             && self.lighting_on
             && !self.phong
@@ -216,7 +216,7 @@ impl VertexProgram<'_> {
     /// transformed, normalized or rescaled normal.
     #[inline(always)]
     fn eye_and_normal(&self, a: &VertexAttribs) -> (Vec3, Vec3) {
-        let d = self.d;
+        let d = &*self.d;
         let eye = (d.modelview * a.position).truncate();
         let mut n = d.normal_matrix * a.normal;
         if self.normalize_on {
@@ -229,7 +229,7 @@ impl VertexProgram<'_> {
 
     /// Transforms and lights one vertex.
     pub(crate) fn run(&self, a: &VertexAttribs) -> Vertex {
-        let d = self.d;
+        let d = &*self.d;
         let mut v = Vertex {
             clip: (d.mvp * a.position).to_array(),
             ..Vertex::default()
@@ -305,15 +305,15 @@ impl Context {
     }
 
     /// The per-vertex program for the current state (derived state brought up to date).
-    pub(crate) fn vertex_program(&mut self) -> VertexProgram<'_> {
+    pub(crate) fn vertex_program(&mut self) -> VertexProgram {
         self.derived();
         self.vertex_program_ref()
     }
 
     /// [`Context::vertex_program`] when the derived state is known to be up to date
     /// (`derived()` called since the last state change).
-    pub(crate) fn vertex_program_ref(&self) -> VertexProgram<'_> {
-        let d = self.derived.as_ref().expect("derived state computed");
+    pub(crate) fn vertex_program_ref(&self) -> VertexProgram {
+        let d = self.derived.clone().expect("derived state computed");
         VertexProgram {
             d,
             phong: self.lighting.shade_model == GL_PHONG_WIN && self.lighting.lighting,

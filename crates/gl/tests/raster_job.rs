@@ -1,0 +1,110 @@
+//! Full glBegin/glEnd raster queues are lit and rasterized on the worker threads while the
+//! caller goes on (crates/gl/src/raster_job.rs). Jobs must draw in issue order and every
+//! read of the framebuffer must see all of them, whatever runs when.
+
+use gl::*;
+
+const SIZE: usize = 64;
+/// Strips per layer; each strip has 2 · (SIZE + 1) vertices, so a layer is 8192 triangles and
+/// four layers take more than one raster queue window (16 K triangles).
+const ROWS: usize = 64;
+
+/// Layer `k`'s colour.
+fn colour(k: usize) -> [f32; 3] {
+    [
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [1.0, 1.0, 0.0],
+    ][k % 4]
+}
+
+/// Draws `layers` full-viewport grids of small triangles as strips, each in its own colour,
+/// without depth test (the last layer covers the others), with a state change after the
+/// second layer; `between(c)` runs after each strip's glEnd.
+fn draw_layers(c: &mut Context, layers: usize, between: &dyn Fn(&mut Context)) {
+    c.clear_color(0.0, 0.0, 0.0, 0.0);
+    c.clear(GL_COLOR_BUFFER_BIT);
+    for k in 0..layers {
+        if k == 2 {
+            // Flushes the queue (a new raster state): the job keeps the old one.
+            c.shade_model(GL_FLAT);
+        }
+        let [r, g, b] = colour(k);
+        c.color_3f(r, g, b);
+        for row in 0..ROWS {
+            let y = |j: usize| -1.0 + 2.0 * (row + j) as f32 / ROWS as f32;
+            c.begin(GL_TRIANGLE_STRIP);
+            for i in 0..=SIZE {
+                let x = -1.0 + 2.0 * i as f32 / SIZE as f32;
+                c.vertex_2f(x, y(0));
+                c.vertex_2f(x, y(1));
+            }
+            c.end();
+            between(c);
+        }
+    }
+}
+
+fn pixels(c: &mut Context) -> Vec<u8> {
+    let mut out = vec![0u8; SIZE * SIZE * 4];
+    c.read_pixels(
+        0,
+        0,
+        SIZE as GLsizei,
+        SIZE as GLsizei,
+        GL_RGBA,
+        GL_UNSIGNED_BYTE,
+        &mut out,
+    );
+    out
+}
+
+#[test]
+fn queued_windows_draw_in_order_and_reads_wait_for_them() {
+    for layers in 1..=4 {
+        let mut c = Context::new(SIZE, SIZE);
+        draw_layers(&mut c, layers, &|_| {});
+        // glReadPixels straight after the last glEnd, no glFinish.
+        let img = pixels(&mut c);
+        // Without depth test each pixel holds the last layer's colour (§4.1: fragments are
+        // written in primitive order); the grid covers every pixel centre.
+        let [r, g, b] = colour(layers - 1).map(|v| (v * 255.0) as u8);
+        for (i, px) in img.chunks(4).enumerate() {
+            assert_eq!(px, [r, g, b, 255], "layers {layers}, pixel {i}");
+        }
+        // The same draws waiting for the rasterizer after every strip.
+        let mut d = Context::new(SIZE, SIZE);
+        draw_layers(&mut d, layers, &|c| c.finish());
+        assert_eq!(pixels(&mut d), img);
+    }
+}
+
+#[test]
+fn a_flushed_context_can_be_dropped_or_resized_while_it_rasterizes() {
+    let mut c = Context::new(SIZE, SIZE);
+    draw_layers(&mut c, 3, &|_| {});
+    c.flush();
+    drop(c);
+    let mut c = Context::new(SIZE, SIZE);
+    draw_layers(&mut c, 3, &|_| {});
+    c.flush();
+    c.resize(8, 4);
+    let fb = c.framebuffer();
+    assert_eq!((fb.width, fb.height), (8, 4));
+    assert!(c.framebuffer_as_drawn().is_some());
+}
+
+#[test]
+fn glfinish_leaves_the_framebuffer_drawn_and_idle() {
+    let mut c = Context::new(SIZE, SIZE);
+    draw_layers(&mut c, 4, &|_| {});
+    c.finish();
+    let fb = c
+        .framebuffer_as_drawn()
+        .expect("glFinish waits for the rasterizer");
+    let raster::framebuffer::ColorBuffer::Rgba8(px) = &fb.color else {
+        panic!("RGBA8 buffer")
+    };
+    assert!(px.iter().all(|p| *p == [255, 255, 0, 255]));
+}
