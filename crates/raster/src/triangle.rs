@@ -1594,7 +1594,8 @@ pub fn draw_pieces_on(
         let mut skip = 0u32;
         #[cfg(simd_kernel)]
         let mut batch: Option<crate::simd::Reject8> = None;
-        // Batches left untested after one that skipped nothing (meshes of large triangles).
+        // Batches left untested after one that neither skipped nor drew a triangle (meshes of
+        // large triangles).
         #[cfg(simd_kernel)]
         let mut rest = 0u32;
         let n = pieces.len();
@@ -1612,7 +1613,7 @@ pub fn draw_pieces_on(
                     // AVX2 and FMA; reject8 checks the indices against `prepared`.
                     if let Some(r) = unsafe { crate::simd::reject8(tris, prepared, &rs) } {
                         skip = r.skip;
-                        if skip == 0 {
+                        if skip == 0 && r.known == 0 {
                             rest = 3;
                         }
                         batch = Some(r);
