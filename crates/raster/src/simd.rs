@@ -689,7 +689,8 @@ impl<'a> TriangleWords<'a> {
 /// not below `prepared.len()`), the bit mask of those that certainly draw nothing on this thread: every vertex
 /// snapped and inside the view volume, and either no pixel centre in the box (clipped to the
 /// region), rows that miss this thread's bands, or, for triangles spanning under 64 pixels,
-/// zero area, culled, or (boxes of at most 2 × 2 centres) no covered centre. The same integer
+/// zero area, culled, or (boxes of at most KNOWN_BOX × KNOWN_BOX centres) no covered centre;
+/// those boxes' covered centres for the others. The same integer
 /// arithmetic as `SmallPath::draw` and `small_edges` (the clockwise edges as the reversed
 /// counter-clockwise ones: E' = −(E + t) − t'), eight triangles per lane group; the caller
 /// draws the others in order.
@@ -830,20 +831,15 @@ pub(crate) fn reject8(
         Some(crate::CullFace::FrontAndBack) => neg,
     };
     let small_nothing = _mm256_or_si256(flat, culled);
-    // Boxes of at most 2 × 2 centres: any covered?
+    // Boxes of at most KNOWN_BOX × KNOWN_BOX centres: which are covered?
     let one = _mm256_set1_epi32(1);
-    let w2 = _mm256_cmpeq_epi32(_mm256_sub_epi32(x1, x0), one);
-    let h2 = _mm256_cmpeq_epi32(_mm256_sub_epi32(y1, y0), one);
-    let tiny = _mm256_and_si256(
-        _mm256_cmpgt_epi32(_mm256_set1_epi32(2), _mm256_sub_epi32(x1, x0)),
-        _mm256_cmpgt_epi32(_mm256_set1_epi32(2), _mm256_sub_epi32(y1, y0)),
-    );
+    let (bw, bh) = (_mm256_sub_epi32(x1, x0), _mm256_sub_epi32(y1, y0));
+    let kb = _mm256_set1_epi32(KNOWN_BOX as i32);
+    let tiny = _mm256_and_si256(_mm256_cmpgt_epi32(kb, bw), _mm256_cmpgt_epi32(kb, bh));
+    // Each edge's value at the box's first centre and its steps per pixel in x and y.
+    let mut edges = [(zero, zero, zero); 3];
     // s = ±1 as a sign mask: ccw lanes keep the edge, clockwise ones negate it.
-    let mut or00 = zero;
-    let mut or10 = zero;
-    let mut or01 = zero;
-    let mut or11 = zero;
-    for (i, j) in [(0usize, 1usize), (1, 2), (2, 0)] {
+    for (k, (i, j)) in [(0usize, 1usize), (1, 2), (2, 0)].into_iter().enumerate() {
         let dx = _mm256_sub_epi32(rx[j], rx[i]);
         let dy = _mm256_sub_epi32(ry[j], ry[i]);
         let raw = _mm256_sub_epi32(_mm256_mullo_epi32(dy, rx[i]), _mm256_mullo_epi32(dx, ry[i]));
@@ -865,63 +861,94 @@ pub(crate) fn reject8(
         let e = _mm256_sub_epi32(sraw, t);
         let a = _mm256_slli_epi32::<8>(_mm256_blendv_epi8(dy, _mm256_sub_epi32(zero, dy), ccw));
         let b = _mm256_slli_epi32::<8>(_mm256_blendv_epi8(_mm256_sub_epi32(zero, dx), dx, ccw));
-        or00 = _mm256_or_si256(or00, e);
-        or10 = _mm256_or_si256(or10, _mm256_add_epi32(e, a));
-        or01 = _mm256_or_si256(or01, _mm256_add_epi32(e, b));
-        or11 = _mm256_or_si256(or11, _mm256_add_epi32(_mm256_add_epi32(e, a), b));
+        edges[k] = (e, a, b);
     }
-    // A candidate is covered when its OR is non-negative; those outside the box count as
-    // uncovered (sign forced).
-    let covered = |v: __m256i, valid: __m256i| _mm256_andnot_si256(v, valid);
-    let any = _mm256_or_si256(
-        _mm256_or_si256(covered(or00, neg), covered(or10, w2)),
-        _mm256_or_si256(covered(or01, h2), covered(or11, _mm256_and_si256(w2, h2))),
-    );
-    let uncovered = _mm256_andnot_si256(any, tiny);
+    // Only 2 × 2 centres when no triangle that may be skipped or drawn here has a wider or
+    // taller box (meshes of the tiniest triangles).
+    let wide = _mm256_or_si256(_mm256_cmpgt_epi32(bw, one), _mm256_cmpgt_epi32(bh, one));
+    let words =
+        if _mm256_testz_si256(_mm256_and_si256(_mm256_and_si256(ok, small), wide), wide) != 0 {
+            box_cover::<2>(&edges, bw, bh)
+        } else {
+            box_cover::<KNOWN_BOX>(&edges, bw, bh)
+        };
+    let uncovered = _mm256_and_si256(_mm256_cmpeq_epi32(words, zero), tiny);
     let small_nothing = _mm256_or_si256(small_nothing, uncovered);
     nothing = _mm256_or_si256(nothing, _mm256_and_si256(small, small_nothing));
     let mask = |v: __m256i| _mm256_movemask_ps(_mm256_castsi256_ps(v)) as u32;
     let skip = mask(_mm256_and_si256(nothing, ok));
-    // The lanes drawn as a 2 × 2 box: their covered centres, facing and box origin.
+    // The lanes drawn as a small box: their covered centres, facing and box origin.
     let known = mask(_mm256_and_si256(_mm256_and_si256(ok, small), tiny)) & !skip;
-    let (c00, c10) = (mask(covered(or00, neg)), mask(covered(or10, w2)));
-    let (c01, c11) = (
-        mask(covered(or01, h2)),
-        mask(covered(or11, _mm256_and_si256(w2, h2))),
-    );
-    // Lane l's four bits at 4l, in a register (a byte array read back whole right after its
-    // byte stores stalls the load).
-    let mut cover = 0u32;
-    for l in 0..8 {
-        let c = (c00 >> l & 1) | (c10 >> l & 1) << 1 | (c01 >> l & 1) << 2 | (c11 >> l & 1) << 3;
-        cover |= c << (4 * l);
-    }
     let mut out = Reject8 {
         skip,
         known,
         ccw: mask(ccw),
-        cover,
         ..Reject8::default()
     };
-    // SAFETY: `x0`, `y0` are 8 i32 = 32 bytes each; unaligned stores.
+    // SAFETY: `cover`, `x0`, `y0` are 8 × 4 = 32 bytes each; unaligned stores.
     unsafe {
+        _mm256_storeu_si256(out.cover.as_mut_ptr() as *mut __m256i, words);
         _mm256_storeu_si256(out.x0.as_mut_ptr() as *mut __m256i, x0);
         _mm256_storeu_si256(out.y0.as_mut_ptr() as *mut __m256i, y0);
     }
     Some(out)
 }
 
+/// Per lane, the covered centres of the box of `bw + 1` × `bh + 1` centres, those of its
+/// first `N` × `N` (N ≤ [`KNOWN_BOX`]), as bits dx + KNOWN_BOX·dy of a word; `edges`: each
+/// edge's value at the first centre and its steps per pixel in x and y. Covered: the OR of
+/// the three values non-negative (sign bit clear).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn box_cover<const N: usize>(
+    edges: &[(__m256i, __m256i, __m256i); 3],
+    bw: __m256i,
+    bh: __m256i,
+) -> __m256i {
+    let zero = _mm256_setzero_si256();
+    // The OR of the three edge values at each centre dx + N·dy.
+    let mut or = [[zero; N]; N];
+    for &(e, a, b) in edges {
+        let mut row = e;
+        for or_row in or.iter_mut() {
+            let mut v = row;
+            for o in or_row.iter_mut() {
+                *o = _mm256_or_si256(*o, v);
+                v = _mm256_add_epi32(v, a);
+            }
+            row = _mm256_add_epi32(row, b);
+        }
+    }
+    // Centre (dx, dy) lies in the box when dx ≤ bw and dy ≤ bh.
+    let inside = |v: __m256i, d: usize| _mm256_cmpgt_epi32(v, _mm256_set1_epi32(d as i32 - 1));
+    let mut words = zero;
+    for (dy, or_row) in or.iter().enumerate() {
+        let in_row = inside(bh, dy);
+        for (dx, &o) in or_row.iter().enumerate() {
+            let valid = _mm256_and_si256(inside(bw, dx), in_row);
+            let covered = _mm256_srai_epi32::<31>(_mm256_andnot_si256(o, valid));
+            let bit = _mm256_set1_epi32(1 << (dx + KNOWN_BOX * dy));
+            words = _mm256_or_si256(words, _mm256_and_si256(covered, bit));
+        }
+    }
+    words
+}
+
+/// The largest box of pixel centres (in each direction) that [`reject8`] and
+/// `SmallPath::draw` hand to `SmallPath::draw_known` as covered centres.
+pub(crate) const KNOWN_BOX: usize = 4;
+
 /// [`reject8`]'s result: `skip`, the lanes that draw nothing; `known`, lanes with a box of at
-/// most 2 × 2 centres (clipped to the region) from (`x0`, `y0`), every vertex inside, whose
-/// covered centres are `cover`'s bits 4l..4l + 4 for lane l (bit dx + 2·dy, as
-/// `SmallPath::draw_pixels` takes them) and
-/// whose winding is `ccw` (bit per lane).
+/// most [`KNOWN_BOX`] × [`KNOWN_BOX`] centres (clipped to the region) from (`x0`, `y0`),
+/// every vertex inside, whose covered centres are the bits of `cover[l]` for lane l (bit
+/// dx + KNOWN_BOX·dy, as `SmallPath::draw_pixels` takes them) and whose winding is `ccw`
+/// (bit per lane).
 #[derive(Default)]
 pub(crate) struct Reject8 {
     pub skip: u32,
     pub known: u32,
     pub ccw: u32,
-    pub cover: u32,
+    pub cover: [u32; 8],
     pub x0: [i32; 8],
     pub y0: [i32; 8],
 }

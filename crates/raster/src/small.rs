@@ -12,7 +12,7 @@
 
 use crate::fragment::FragmentOps;
 use crate::framebuffer::{ColorRows, Target};
-use crate::simd::{self, BoxEdges, BoxLayout, Colors, DepthState};
+use crate::simd::{self, BoxEdges, BoxLayout, Colors, DepthState, KNOWN_BOX};
 use crate::triangle::{
     is_culled, pixel_centres, unorm_lane, BandSet, PlaneGeometry, FIXED_ONE, FIXED_ORDER,
 };
@@ -103,8 +103,8 @@ impl SmallPath {
             return false;
         }
         // The edges in i32 about the first centre (|coordinate| < SPAN there, as the
-        // centre lies in minx..=maxx × miny..=maxy); boxes of at most four centres tested
-        // before anything else.
+        // centre lies in minx..=maxx × miny..=maxy); boxes of at most KNOWN_BOX × KNOWN_BOX
+        // centres tested before anything else.
         let (ox, oy) = (x0 << FIXED_ORDER, y0 << FIXED_ORDER);
         let rx = xs.map(|x| x - ox);
         let ry = ys.map(|y| y - oy);
@@ -115,21 +115,17 @@ impl SmallPath {
         if is_culled(self.cull, front) {
             return true;
         }
-        if w <= 2 && h <= 2 {
-            // The covered centres (bit dx + 2·dy). Covered: every edge value ≥ 0, i.e. the
-            // sign bit of their OR clear.
+        if w <= KNOWN_BOX as i32 && h <= KNOWN_BOX as i32 {
+            // The covered centres (bit dx + KNOWN_BOX·dy). Covered: every edge value ≥ 0,
+            // i.e. the sign bit of their OR clear.
             let covers = |dx: i32, dy: i32| {
                 let v = |k: usize| e.0[k] + dx * e.1[k] + dy * e.2[k];
                 ((v(0) | v(1) | v(2)) >= 0) as u32
             };
-            let mut bits = covers(0, 0);
-            if w == 2 {
-                bits |= covers(1, 0) << 1;
-            }
-            if h == 2 {
-                bits |= covers(0, 1) << 2;
-                if w == 2 {
-                    bits |= covers(1, 1) << 3;
+            let mut bits = 0;
+            for dy in 0..h {
+                for dx in 0..w {
+                    bits |= covers(dx, dy) << (dx + KNOWN_BOX as i32 * dy);
                 }
             }
             if bits == 0 {
@@ -205,7 +201,8 @@ impl SmallPath {
         (self.flat || (cs.secondary.is_none() && cs.primary + 4 <= self.nv)).then_some(cs)
     }
 
-    /// [`SmallPath::draw`] for a triangle whose box of at most 2 × 2 centres from (x0, y0),
+    /// [`SmallPath::draw`] for a triangle whose box of at most [`KNOWN_BOX`] × [`KNOWN_BOX`]
+    /// centres from (x0, y0),
     /// covered centres `bits` (non-zero) and winding are known (`simd::reject8`, the same
     /// arithmetic), not culled: false when its colours are not a plain colour sum (the caller
     /// draws it the general way).
@@ -224,8 +221,8 @@ impl SmallPath {
         true
     }
 
-    /// Draws the covered centres `bits` (bit dx + 2·dy: pixel (x0 + dx, y0 + dy)) of a box of
-    /// at most 2 × 2 one by one, with [`simd::draw_box`]'s per-pixel operations in scalar
+    /// Draws the covered centres `bits` (bit dx + KNOWN_BOX·dy: pixel (x0 + dx, y0 + dy)) of
+    /// a box of at most [`KNOWN_BOX`] × [`KNOWN_BOX`] one by one, with [`simd::draw_box`]'s per-pixel operations in scalar
     /// form (the same fused multiply-adds, division, unorm conversions and depth test).
     fn draw_pixels(
         &self,
@@ -240,12 +237,14 @@ impl SmallPath {
         // f32::max/min return the non-NaN operand, clamp would keep the NaN).
         #[allow(clippy::manual_clamp)]
         let unorm = |v: f32, scale: f32| (v.max(0.0).min(1.0) * scale).round_ties_even() as u32;
-        // The bands of this thread the box's rows (one or two) reach.
-        let ts = bands.reached(y0, y0 + (bits > 3) as i32);
+        // The bands of this thread the box's rows reach (bits is non-zero).
+        let rows = (31 - bits.leading_zeros()) as i32 / KNOWN_BOX as i32;
+        let ts = bands.reached(y0, y0 + rows);
         while bits != 0 {
             let b = bits.trailing_zeros();
             bits &= bits - 1;
-            let (x, y) = (x0 + (b & 1) as i32, y0 + (b >> 1) as i32);
+            let k = KNOWN_BOX as u32;
+            let (x, y) = (x0 + (b % k) as i32, y0 + (b / k) as i32);
             let Some(t) = ts
                 .iter_mut()
                 .find(|t| (t.row0..t.row0 + t.rows).contains(&(y as usize)))

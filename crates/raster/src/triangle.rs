@@ -1634,12 +1634,7 @@ pub fn draw_pieces_on(
                         idx.map(|k| &verts[k as usize].var)
                     };
                     let pos = [&p[0].pos, &p[1].pos, &p[2].pos];
-                    let known = (
-                        r.x0[l],
-                        r.y0[l],
-                        r.cover >> (4 * l) & 15,
-                        r.ccw >> l & 1 != 0,
-                    );
+                    let known = (r.x0[l], r.y0[l], r.cover[l], r.ccw >> l & 1 != 0);
                     if s.draw_known(known, pos, var, &mut sink.bands) {
                         continue;
                     }
