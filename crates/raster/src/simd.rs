@@ -988,23 +988,28 @@ pub(crate) fn planes8_color(v: __m256) -> u32 {
     _mm_cvtsi128_si32(q) as u32
 }
 
-/// Eight attribute planes at once (triangle::PlaneGeometry::plane per lane, the same
-/// operations in the same order, unfused): `a[v]` holds the eight attributes of vertex v;
-/// returns (a0, da/dx, da/dy) per lane.
+/// A vertex's attributes as [`planes8`] takes them: z, `iw` (1/w), `rgba`·iw (each product
+/// rounded once, as the scalar product), 0, 0.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-pub(crate) fn planes8(a: [&[f32; 8]; 3], g: [f32; 6]) -> [[f32; 8]; 3] {
+pub(crate) fn attributes8(z: f32, iw: f32, rgba: &[f32; 4]) -> __m256 {
+    // SAFETY: `rgba` is 4 f32 = 16 bytes; unaligned load.
+    let c = _mm_mul_ps(unsafe { _mm_loadu_ps(rgba.as_ptr()) }, _mm_set1_ps(iw));
+    let zw = _mm_unpacklo_ps(_mm_set_ss(z), _mm_set_ss(iw));
+    // [z, iw, c0, c1] and [c2, c3, 0, 0].
+    _mm256_set_m128(_mm_movehl_ps(_mm_setzero_ps(), c), _mm_movelh_ps(zw, c))
+}
+
+/// Eight attribute planes at once (triangle::PlaneGeometry::plane per lane, the same
+/// operations in the same order, unfused): `a[v]` holds the eight attributes of vertex v
+/// ([`attributes8`]); returns (a0, da/dx, da/dy) per lane.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn planes8(a: [__m256; 3], g: [f32; 6]) -> [[f32; 8]; 3] {
     let (x0c, y0c) = (_mm256_set1_ps(g[0]), _mm256_set1_ps(g[1]));
     let (dy20_ooa, dy01_ooa) = (_mm256_set1_ps(g[2]), _mm256_set1_ps(g[3]));
     let (dx20_ooa, dx01_ooa) = (_mm256_set1_ps(g[4]), _mm256_set1_ps(g[5]));
-    // SAFETY: each `a[v]` is 8 f32 = 32 bytes; unaligned loads.
-    let (a0, a1, a2) = unsafe {
-        (
-            _mm256_loadu_ps(a[0].as_ptr()),
-            _mm256_loadu_ps(a[1].as_ptr()),
-            _mm256_loadu_ps(a[2].as_ptr()),
-        )
-    };
+    let [a0, a1, a2] = a;
     let da01 = _mm256_sub_ps(a0, a1);
     let da20 = _mm256_sub_ps(a2, a0);
     let dadx = _mm256_sub_ps(_mm256_mul_ps(da01, dy20_ooa), _mm256_mul_ps(da20, dy01_ooa));

@@ -352,28 +352,16 @@ impl SmallPath {
                 c: u(c[0]) | u(c[1]) << 8 | u(c[2]) << 16 | u(c[3]) << 24,
             };
         }
-        #[inline(always)]
-        fn attributes(p: &WindowPos, v: &[f32; MAX_VARYINGS], c: usize) -> [f32; 8] {
-            let iw = p.inv_w;
-            [
-                p.z,
-                iw,
-                v[c] * iw,
-                v[c + 1] * iw,
-                v[c + 2] * iw,
-                v[c + 3] * iw,
-                0.0,
-                0.0,
-            ]
-        }
         let p = cs.primary;
-        let a = [
-            attributes(o[0], ov[0], p),
-            attributes(o[1], ov[1], p),
-            attributes(o[2], ov[2], p),
-        ];
+        // The vertices' z, 1/w and RGBA/w (plain_color_sum checked p + 4 ≤ nv), built in
+        // registers (an array of scalar stores read back as a vector stalls the load).
+        let a = [0, 1, 2].map(|k| {
+            let rgba: &[f32; 4] = ov[k][p..p + 4].try_into().expect("four colour varyings");
+            // SAFETY: as in `draw`.
+            unsafe { simd::attributes8(o[k].z, o[k].inv_w, rgba) }
+        });
         // SAFETY: as in `draw`.
-        PixelPlanes::Lanes(unsafe { simd::planes8([&a[0], &a[1], &a[2]], g.terms()) })
+        PixelPlanes::Lanes(unsafe { simd::planes8(a, g.terms()) })
     }
 }
 
