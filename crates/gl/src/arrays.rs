@@ -575,13 +575,17 @@ impl Context {
             1 => idx.extend(bytes.iter().map(|&b| b as u32)),
             2 => idx.extend(
                 bytes
-                    .chunks_exact(2)
-                    .map(|c| u16::from_ne_bytes([c[0], c[1]]) as u32),
+                    .as_chunks::<2>()
+                    .0
+                    .iter()
+                    .map(|&c| u16::from_ne_bytes(c) as u32),
             ),
             _ => idx.extend(
                 bytes
-                    .chunks_exact(4)
-                    .map(|c| u32::from_ne_bytes([c[0], c[1], c[2], c[3]])),
+                    .as_chunks::<4>()
+                    .0
+                    .iter()
+                    .map(|&c| u32::from_ne_bytes(c)),
             ),
         }
         if self.list_recording() {
@@ -607,12 +611,16 @@ impl Context {
         let (lo, hi) = (lo as usize, hi as usize);
         let mut unique = std::mem::take(&mut self.scratch.unique);
         let mut elements = std::mem::take(&mut self.scratch.elements);
+        // The slots are the indices themselves (no copy of the index list).
+        let in_place = hi - lo < idx.len() && lo == 0;
         if hi - lo < idx.len() {
             // A range no longer than the index list (a mesh's usual case): every element of
             // lo..=hi gets the slot i − lo, used or not (as Mesa's draw module shades the
             // whole index range), with no first-use table.
             unique.extend(lo as u32..=hi as u32);
-            elements.extend(idx.iter().map(|&i| i - lo as u32));
+            if !in_place {
+                elements.extend(idx.iter().map(|&i| i - lo as u32));
+            }
         } else {
             // Each distinct element gets a slot in first-use order (`unique`); `elements`
             // holds the slot of every index. A dense table for compact index ranges; sparse
@@ -697,7 +705,8 @@ impl Context {
                     crate::assembly::DrawVertices::Processed(verts)
                 }
             };
-            self.draw_batch_elements(mode, verts, Some(&elements), &[], DrawPath::Indexed);
+            let slots = if in_place { idx } else { &elements[..] };
+            self.draw_batch_elements(mode, verts, Some(slots), &[], DrawPath::Indexed);
         } else {
             prepared.clear();
             self.scratch.array_prepared = prepared;

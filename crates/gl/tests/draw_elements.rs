@@ -102,6 +102,26 @@ fn a_dense_range_with_unused_elements_draws_as_immediate_mode() {
 }
 
 #[test]
+fn dense_ranges_from_zero_and_from_later_elements_draw_as_immediate_mode() {
+    // Whole-range path: slots are the indices themselves from element 0, or the index less
+    // the least one.
+    let cols = 7;
+    for first_row in [0u32, 1, 2] {
+        let mut idx = Vec::new();
+        for r in first_row..6 {
+            for c in 0..6 {
+                let (a, b) = (r * 7 + c, r * 7 + c + 1);
+                idx.extend([a, b, a + 7, b, b + 7, a + 7]);
+            }
+        }
+        let (lo, hi) = (*idx.iter().min().unwrap(), *idx.iter().max().unwrap());
+        assert_eq!(lo, first_row * 7);
+        assert!(((hi - lo) as usize) < idx.len(), "the whole-range path");
+        compare(49, cols, &idx);
+    }
+}
+
+#[test]
 fn a_sparse_range_draws_as_immediate_mode() {
     // A few triangles over a wide range (one slot per distinct element).
     let cols = 7;
