@@ -611,9 +611,10 @@ impl Context {
         let (lo, hi) = (lo as usize, hi as usize);
         let mut unique = std::mem::take(&mut self.scratch.unique);
         let mut elements = std::mem::take(&mut self.scratch.elements);
+        let whole_range = hi - lo < idx.len();
         // The slots are the indices themselves (no copy of the index list).
-        let in_place = hi - lo < idx.len() && lo == 0;
-        if hi - lo < idx.len() {
+        let in_place = whole_range && lo == 0;
+        if whole_range {
             // A range no longer than the index list (a mesh's usual case): every element of
             // lo..=hi gets the slot i − lo, used or not (as Mesa's draw module shades the
             // whole index range), with no first-use table.
@@ -653,9 +654,8 @@ impl Context {
         self.derived();
         let mut verts = std::mem::take(&mut self.scratch.verts);
         // Filled triangles are rasterized from prepared vertices: prepared as they are lit.
-        let filled_tris = self.raster.polygon_mode == [GL_FILL; 2]
-            && !matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP);
-        let prep = filled_tris
+        let prep = self
+            .fills_triangles(mode)
             .then(|| raster::triangle::Preparer::new(&self.raster_state(0), self.fb.info().height));
         let mut prepared = std::mem::take(&mut self.scratch.array_prepared);
         let ok = {

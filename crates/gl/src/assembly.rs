@@ -156,6 +156,13 @@ fn decompose<F: FnMut(Piece)>(
 }
 
 impl Context {
+    /// Whether `mode` draws filled triangles in the current polygon mode (they are
+    /// rasterized from prepared vertices).
+    pub(crate) fn fills_triangles(&self, mode: GLenum) -> bool {
+        self.raster.polygon_mode == [GL_FILL; 2]
+            && !matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP)
+    }
+
     /// GL_CLAMP_FRAGMENT_COLOR in effect: TRUE, FALSE, or FIXED_ONLY (clamped for a
     /// fixed-point colour buffer).
     pub(crate) fn fragment_clamped(&self) -> bool {
@@ -242,8 +249,7 @@ impl Context {
         path: DrawPath,
     ) {
         self.fb_generation += 1;
-        let filled_tris = self.raster.polygon_mode == [GL_FILL; 2]
-            && !matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP);
+        let filled_tris = self.fills_triangles(mode);
         let mut ready = None;
         let mut verts = match verts {
             DrawVertices::Deferred(attrs) if filled_tris => {
@@ -368,7 +374,7 @@ impl Context {
             {
                 self.flush_raster_queue();
             }
-            self.recycle_vertices(verts);
+            self.scratch.keep_vertices(verts);
             return;
         }
         // Points, lines and unfilled polygons are drawn here, after the queued triangles.
@@ -417,7 +423,7 @@ impl Context {
                 raster::triangle::draw_triangle_edges(fb, &st, shader, tri, edges);
             }
         });
-        self.recycle_vertices(verts);
+        self.scratch.keep_vertices(verts);
     }
 
     /// Queues the filled triangles of a draw whose vertices are still to be lit: the
@@ -466,10 +472,7 @@ impl Context {
     /// Lights the queue's deferred vertices (with the current state, which is theirs: state
     /// changes flush the queue, material changes call [`Context::settle_vertices`]).
     fn process_queue_raw(&mut self, q: &mut RasterQueue) {
-        let prep = raster::triangle::Preparer::new(&q.st, q.height);
-        self.process_vertices(&q.raw, &mut q.verts, Some((&mut q.prepared, &prep)));
-        q.raw.clear();
-        q.raw_index.clear();
+        q.light_raw(&self.vertex_program());
     }
 
     /// Lights every deferred vertex (queued and in the open primitive) before a change of
@@ -494,11 +497,6 @@ impl Context {
         } else if let Some(p) = self.primitive.as_mut() {
             p.defer = false;
         }
-    }
-
-    /// Keeps the larger vertex buffer for the next draw.
-    fn recycle_vertices(&mut self, verts: Vec<Vertex>) {
-        self.scratch.keep_vertices(verts);
     }
 
     /// The queue the filled triangles of a draw with raster state `st` join: the waiting one
@@ -533,17 +531,10 @@ impl Context {
         let prog = (!q.raw.is_empty()).then(|| self.vertex_program());
         let (fb, scratch) = (&mut self.fb, &mut self.scratch);
         fb.spawn(
-            |done| scratch.keep_queue_buffers(done),
+            |done| done.recycle_into(scratch),
             move |fb| {
                 if let Some(prog) = prog {
-                    let prep = raster::triangle::Preparer::new(&q.st, q.height);
-                    let out = Some((&mut q.prepared, &prep));
-                    crate::tnl::map_vertices(&q.raw, &mut q.verts, out, |a, o| {
-                        prog.run_batch(a, o);
-                        true
-                    });
-                    q.raw.clear();
-                    q.raw_index.clear();
+                    q.light_raw(&prog);
                 }
                 q.rasterize_pieces(fb);
                 q
@@ -554,7 +545,7 @@ impl Context {
     /// Waits for the queue being rasterized on the worker threads, keeping its buffers.
     pub(crate) fn join_raster(&mut self) {
         if let Some(q) = self.fb.wait() {
-            self.scratch.keep_queue_buffers(q);
+            q.recycle_into(&mut self.scratch);
         }
     }
 
@@ -608,28 +599,28 @@ pub(crate) struct RasterQueue {
 }
 
 impl RasterQueue {
-    /// The queue's buffers, emptied, for the next queue.
-    pub(crate) fn into_buffers(
-        mut self,
-    ) -> (
-        Vec<Vertex>,
-        Vec<VertexAttribs>,
-        RawIndex,
-        Vec<raster::triangle::PreparedVertex>,
-        Vec<raster::triangle::IndexedTriangle>,
-    ) {
-        self.verts.clear();
+    /// Hands the queue's buffers, emptied, to `s` for the next queue.
+    fn recycle_into(mut self, s: &mut crate::context::Scratch) {
         self.raw.clear();
         self.raw_index.clear();
         self.prepared.clear();
         self.pieces.clear();
-        (
-            self.verts,
-            self.raw,
-            self.raw_index,
-            self.prepared,
-            self.pieces,
-        )
+        s.keep_vertices(self.verts);
+        (s.raw, s.raw_index, s.prepared, s.pieces) =
+            (self.raw, self.raw_index, self.prepared, self.pieces);
+    }
+
+    /// Lights the raw vertices with `prog` (their state), appending them and their prepared
+    /// forms after the processed ones.
+    fn light_raw(&mut self, prog: &crate::tnl::VertexProgram) {
+        let prep = raster::triangle::Preparer::new(&self.st, self.height);
+        prog.light(
+            &self.raw,
+            &mut self.verts,
+            Some((&mut self.prepared, &prep)),
+        );
+        self.raw.clear();
+        self.raw_index.clear();
     }
 
     /// Sets up one triangle (clipping it when needed), handing each set-up to `f`.

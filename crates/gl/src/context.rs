@@ -67,16 +67,6 @@ impl Scratch {
             self.verts = verts;
         }
     }
-
-    /// Keeps a rasterized queue's buffers for the next queue.
-    pub(crate) fn keep_queue_buffers(&mut self, q: crate::assembly::RasterQueue) {
-        let (verts, raw, raw_index, prepared, pieces) = q.into_buffers();
-        self.keep_vertices(verts);
-        self.raw = raw;
-        self.raw_index = raw_index;
-        self.prepared = prepared;
-        self.pieces = pieces;
-    }
 }
 
 /// A GL rendering context with its own framebuffer.

@@ -202,10 +202,9 @@ impl SmallPath {
     }
 
     /// [`SmallPath::draw`] for a triangle whose box of at most [`KNOWN_BOX`] × [`KNOWN_BOX`]
-    /// centres from (x0, y0),
-    /// covered centres `bits` (non-zero) and winding are known (`simd::reject8`, the same
-    /// arithmetic), not culled: false when its colours are not a plain colour sum (the caller
-    /// draws it the general way).
+    /// centres from (x0, y0), covered centres `bits` (non-zero) and winding are known
+    /// (`simd::reject8`, the same arithmetic), not culled: false when its colours are not a
+    /// plain colour sum (the caller draws it the general way).
     pub(crate) fn draw_known(
         &self,
         (x0, y0, bits, ccw): (i32, i32, u32, bool),
@@ -222,8 +221,9 @@ impl SmallPath {
     }
 
     /// Draws the covered centres `bits` (bit dx + KNOWN_BOX·dy: pixel (x0 + dx, y0 + dy)) of
-    /// a box of at most [`KNOWN_BOX`] × [`KNOWN_BOX`] one by one, with [`simd::draw_box`]'s per-pixel operations in scalar
-    /// form (the same fused multiply-adds, division, unorm conversions and depth test).
+    /// a box of at most [`KNOWN_BOX`] × [`KNOWN_BOX`] one by one, with [`simd::draw_box`]'s
+    /// per-pixel operations in scalar form (the same fused multiply-adds, division, unorm
+    /// conversions and depth test).
     fn draw_pixels(
         &self,
         (x0, y0): (i32, i32),
@@ -238,12 +238,12 @@ impl SmallPath {
         #[allow(clippy::manual_clamp)]
         let unorm = |v: f32, scale: f32| (v.max(0.0).min(1.0) * scale).round_ties_even() as u32;
         // The bands of this thread the box's rows reach (bits is non-zero).
-        let rows = (31 - bits.leading_zeros()) as i32 / KNOWN_BOX as i32;
-        let ts = bands.reached(y0, y0 + rows);
+        let k = KNOWN_BOX as u32;
+        let rows = (31 - bits.leading_zeros()) / k;
+        let ts = bands.reached(y0, y0 + rows as i32);
         while bits != 0 {
             let b = bits.trailing_zeros();
             bits &= bits - 1;
-            let k = KNOWN_BOX as u32;
             let (x, y) = (x0 + (b % k) as i32, y0 + (b / k) as i32);
             let Some(t) = ts
                 .iter_mut()

@@ -227,6 +227,20 @@ impl VertexProgram {
         (eye, n)
     }
 
+    /// Transforms and lights `attrs` in order, appending to `out` (and, with a preparer,
+    /// each vertex's prepared form to its vector): [`map_vertices`] of [`Self::run_batch`].
+    pub(crate) fn light(
+        &self,
+        attrs: &[VertexAttribs],
+        out: &mut Vec<Vertex>,
+        prepared: Option<(&mut Vec<PreparedVertex>, &Preparer)>,
+    ) {
+        map_vertices(attrs, out, prepared, |a, o| {
+            self.run_batch(a, o);
+            true
+        });
+    }
+
     /// Transforms and lights one vertex.
     pub(crate) fn run(&self, a: &VertexAttribs) -> Vertex {
         let d = &*self.d;
@@ -297,11 +311,7 @@ impl Context {
         out: &mut Vec<Vertex>,
         prepared: Option<(&mut Vec<PreparedVertex>, &Preparer)>,
     ) {
-        let prog = self.vertex_program();
-        map_vertices(attrs, out, prepared, |a, o| {
-            prog.run_batch(a, o);
-            true
-        });
+        self.vertex_program().light(attrs, out, prepared);
     }
 
     /// The per-vertex program for the current state (derived state brought up to date).
