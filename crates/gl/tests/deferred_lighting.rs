@@ -19,6 +19,15 @@ fn setup(c: &mut Context) {
     c.material_f(GL_FRONT_AND_BACK, GL_SHININESS, 20.0);
 }
 
+/// Strip triangle `t` as GL_TRIANGLES vertices: (t, t+1, t+2), odd ones as (t+1, t, t+2).
+fn strip_triangle(t: usize) -> [usize; 3] {
+    if t.is_multiple_of(2) {
+        [t, t + 1, t + 2]
+    } else {
+        [t + 1, t, t + 2]
+    }
+}
+
 /// Vertex `i` of a zig-zag strip across the viewport, with a varying normal and colour.
 fn vertex(i: usize) -> ([f32; 3], [f32; 3], [f32; 4]) {
     let x = -0.9 + 1.8 * (i / 2) as f32 / (N / 2 - 1) as f32;
@@ -67,13 +76,7 @@ fn draw(
         } else {
             c.begin(GL_TRIANGLES);
             for t in 0..N - 2 {
-                // Strip triangle t: (t, t+1, t+2), odd ones as (t+1, t, t+2).
-                let order = if t.is_multiple_of(2) {
-                    [t, t + 1, t + 2]
-                } else {
-                    [t + 1, t, t + 2]
-                };
-                for i in order {
+                for i in strip_triangle(t) {
                     issue(&mut c, strip, i, between);
                 }
             }
@@ -177,12 +180,9 @@ fn draw_grid(as_strip: bool, rows: usize, cols: usize) -> Vec<u8> {
         } else {
             c.begin(GL_TRIANGLES);
             for t in 0..strip.len() - 2 {
-                let order = if t.is_multiple_of(2) {
-                    [t, t + 1, t + 2]
-                } else {
-                    [t + 1, t, t + 2]
-                };
-                order.iter().for_each(|&i| issue(&mut c, strip[i]));
+                strip_triangle(t)
+                    .into_iter()
+                    .for_each(|i| issue(&mut c, strip[i]));
             }
         }
         c.end();
@@ -225,12 +225,7 @@ fn draw_recoloured(as_strip: bool) -> Vec<u8> {
         } else {
             c.begin(GL_TRIANGLES);
             for t in 0..n - 2 {
-                let order = if t.is_multiple_of(2) {
-                    [t, t + 1, t + 2]
-                } else {
-                    [t + 1, t, t + 2]
-                };
-                order.iter().for_each(|&i| issue(&mut c, i));
+                strip_triangle(t).into_iter().for_each(|i| issue(&mut c, i));
             }
         }
         c.end();

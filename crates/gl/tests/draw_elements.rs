@@ -4,6 +4,8 @@
 //! element. Either way the image must be that of the same triangles issued one vertex at a
 //! time with glBegin/glEnd.
 
+mod common;
+
 use gl::*;
 
 const W: usize = 64;
@@ -34,17 +36,7 @@ fn lit_context() -> Context {
 }
 
 fn pixels(c: &mut Context) -> Vec<u8> {
-    let mut out = vec![0u8; W * W * 4];
-    c.read_pixels(
-        0,
-        0,
-        W as i32,
-        W as i32,
-        GL_RGBA,
-        GL_UNSIGNED_BYTE,
-        &mut out,
-    );
-    out
+    common::read_rgba(c, W, W)
 }
 
 /// Draws `idx` (GL_TRIANGLES) over `n` elements both ways and compares; elements not in

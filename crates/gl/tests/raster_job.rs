@@ -2,6 +2,8 @@
 //! caller goes on (crates/gl/src/raster_job.rs). Jobs must draw in issue order and every
 //! read of the framebuffer must see all of them, whatever runs when.
 
+mod common;
+
 use gl::*;
 
 const SIZE: usize = 64;
@@ -47,17 +49,7 @@ fn draw_layers(c: &mut Context, layers: usize, between: &dyn Fn(&mut Context)) {
 }
 
 fn pixels(c: &mut Context) -> Vec<u8> {
-    let mut out = vec![0u8; SIZE * SIZE * 4];
-    c.read_pixels(
-        0,
-        0,
-        SIZE as GLsizei,
-        SIZE as GLsizei,
-        GL_RGBA,
-        GL_UNSIGNED_BYTE,
-        &mut out,
-    );
-    out
+    common::read_rgba(c, SIZE, SIZE)
 }
 
 #[test]
