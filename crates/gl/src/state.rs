@@ -82,11 +82,14 @@ pub mod mat_attr {
 pub const FACE_FRONT: u8 = 1;
 pub const FACE_BACK: u8 = 2;
 
+/// GL_MAX_LIGHTS: lights GL_LIGHT0 … GL_LIGHT7.
+pub const MAX_LIGHTS: usize = 8;
+
 /// The lighting attribute group (table 6.9–6.11) minus the lights' enables.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LightingState {
     pub lighting: bool,
-    pub lights: [Light; 8],
+    pub lights: [Light; MAX_LIGHTS],
     /// Front (0) and back (1) materials.
     pub material: [Material; 2],
     pub model_ambient: Vec4,

@@ -685,15 +685,15 @@ impl<'a> TriangleWords<'a> {
     }
 }
 
-/// For eight triangles (`tris`: their vertex indices into `prepared`; None when one is
-/// not below `prepared.len()`), the bit mask of those that certainly draw nothing on this thread: every vertex
-/// snapped and inside the view volume, and either no pixel centre in the box (clipped to the
-/// region), rows that miss this thread's bands, or, for triangles spanning under 64 pixels,
-/// zero area, culled, or (boxes of at most KNOWN_BOX × KNOWN_BOX centres) no covered centre;
-/// those boxes' covered centres for the others. The same integer
-/// arithmetic as `SmallPath::draw` and `small_edges` (the clockwise edges as the reversed
-/// counter-clockwise ones: E' = −(E + t) − t'), eight triangles per lane group; the caller
-/// draws the others in order.
+/// For eight triangles (`tris`: their vertex indices into `prepared`; None when one is not
+/// below `prepared.len()`), the bit mask of those that certainly draw nothing on this
+/// thread: every vertex snapped and inside the view volume, and either no pixel centre in
+/// the box (clipped to the region), rows that miss this thread's bands, or, for triangles
+/// spanning under 64 pixels, zero area, culled, or (boxes of at most KNOWN_BOX × KNOWN_BOX
+/// centres) no covered centre; and those boxes' covered centres for the others. The same
+/// integer arithmetic as `SmallPath::draw` and `small_edges` (the clockwise edges as the
+/// reversed counter-clockwise ones: E' = −(E + t) − t'), eight triangles per lane group; the
+/// caller draws the others in order.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 pub(crate) fn reject8(

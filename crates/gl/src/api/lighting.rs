@@ -26,7 +26,7 @@ fn vec4(v: &[f32]) -> Vec4 {
 impl Context {
     fn light_index(&mut self, light: GLenum) -> Option<usize> {
         let i = light.wrapping_sub(GL_LIGHT0) as usize;
-        if i < 8 {
+        if i < crate::state::MAX_LIGHTS {
             Some(i)
         } else {
             self.set_error(GL_INVALID_ENUM);

@@ -94,7 +94,7 @@ impl Context {
             GL_VIEWPORT => i(&r.viewport.map(|v| v as i64)),
             GL_MAX_VIEWPORT_DIMS => i(&[16384, 16384]),
             GL_DEPTH_RANGE => Some(Norm(r.depth_range.to_vec())),
-            GL_MAX_LIGHTS => i(&[8]),
+            GL_MAX_LIGHTS => i(&[crate::state::MAX_LIGHTS as i64]),
             GL_MAX_CLIP_PLANES => i(&[8]),
             GL_SHADE_MODEL => e(l.shade_model),
             GL_LIGHT_MODEL_AMBIENT => Some(Norm(v4(l.model_ambient))),

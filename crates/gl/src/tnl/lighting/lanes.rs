@@ -14,10 +14,7 @@ use std::arch::x86_64::*;
 use glam::{Vec3, Vec4};
 
 use super::{LightingSetup, BATCH};
-use crate::state::Material;
-
-/// GL_MAX_LIGHTS: the length of `LightingState::lights`.
-const MAX_LIGHTS: usize = 8;
+use crate::state::{Material, MAX_LIGHTS};
 
 /// Eight lanes of one value.
 type V8 = __m256;
