@@ -333,36 +333,67 @@ impl<'a> Target<'a> {
     /// Splits the band into consecutive bands of `rows` rows each (the last may be shorter).
     pub fn split_rows(self, rows: usize) -> Vec<Target<'a>> {
         let rows = rows.max(1);
-        let n = self.width * rows;
-        let (w, row0, total) = (self.width, self.row0, self.rows);
-        let colors: Vec<ColorRows<'a>> = match self.color {
-            ColorRows::Rgba8(v) => v.chunks_mut(n.max(1)).map(ColorRows::Rgba8).collect(),
-            ColorRows::RgbaF32(v) => v.chunks_mut(n.max(1)).map(ColorRows::RgbaF32).collect(),
-        };
-        let mut depths: Vec<Option<&'a mut [u32]>> = match self.depth {
-            Some(d) => d.chunks_mut(n.max(1)).map(Some).collect(),
-            None => Vec::new(),
-        };
-        depths.resize_with(colors.len(), || None);
-        let mut stencils: Vec<Option<&'a mut [u8]>> = match self.stencil {
-            Some(s) => s.chunks_mut(n.max(1)).map(Some).collect(),
-            None => Vec::new(),
-        };
-        stencils.resize_with(colors.len(), || None);
-        colors
-            .into_iter()
-            .zip(depths)
-            .zip(stencils)
-            .enumerate()
-            .map(|(i, ((color, depth), stencil))| Target {
+        let total = self.rows;
+        self.split_at_rows((1..total.div_ceil(rows)).map(|k| k * rows))
+    }
+
+    /// Splits the band before each of the rows `cuts` (counted from the band's first row,
+    /// increasing, each inside the band): one band more than there are cuts.
+    pub fn split_at_rows(self, cuts: impl IntoIterator<Item = usize>) -> Vec<Target<'a>> {
+        let (w, total, first) = (self.width, self.rows, self.row0);
+        let mut out = Vec::new();
+        let mut rest = self;
+        for cut in cuts {
+            let at = cut.wrapping_sub(rest.row0 - first);
+            assert!(
+                at > 0 && at < rest.rows,
+                "split_at_rows: cuts increase inside the band"
+            );
+            let n = at * w;
+            let (color, color_rest) = match rest.color {
+                ColorRows::Rgba8(v) => {
+                    let (a, b) = v.split_at_mut(n);
+                    (ColorRows::Rgba8(a), ColorRows::Rgba8(b))
+                }
+                ColorRows::RgbaF32(v) => {
+                    let (a, b) = v.split_at_mut(n);
+                    (ColorRows::RgbaF32(a), ColorRows::RgbaF32(b))
+                }
+            };
+            let (depth, depth_rest) = match rest.depth {
+                Some(d) => {
+                    let (a, b) = d.split_at_mut(n);
+                    (Some(a), Some(b))
+                }
+                None => (None, None),
+            };
+            let (stencil, stencil_rest) = match rest.stencil {
+                Some(s) => {
+                    let (a, b) = s.split_at_mut(n);
+                    (Some(a), Some(b))
+                }
+                None => (None, None),
+            };
+            out.push(Target {
                 width: w,
-                row0: row0 + i * rows,
-                rows: rows.min(total - i * rows),
+                row0: rest.row0,
+                rows: at,
                 color,
                 depth,
                 stencil,
-            })
-            .collect()
+            });
+            rest = Target {
+                width: w,
+                row0: rest.row0 + at,
+                rows: rest.rows - at,
+                color: color_rest,
+                depth: depth_rest,
+                stencil: stencil_rest,
+            };
+        }
+        debug_assert_eq!(out.iter().map(|t| t.rows).sum::<usize>() + rest.rows, total);
+        out.push(rest);
+        out
     }
 }
 
@@ -381,6 +412,30 @@ fn fill<T: Copy + Send + Sync>(v: &mut [T], x: T) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn split_at_rows_cuts_each_buffer_at_the_same_rows() {
+        let mut fb = Framebuffer::new(3, 7, crate::ColorFormat::Rgba8, 16, 8);
+        let bands = fb.target().split_at_rows([2, 3, 6]);
+        let rows: Vec<(usize, usize)> = bands.iter().map(|b| (b.row0, b.rows)).collect();
+        assert_eq!(rows, [(0, 2), (2, 1), (3, 3), (6, 1)]);
+        for b in &bands {
+            let ColorRows::Rgba8(c) = &b.color else {
+                panic!("RGBA8 target");
+            };
+            assert_eq!(c.len(), 3 * b.rows);
+            assert_eq!(b.depth.as_ref().map(|d| d.len()), Some(3 * b.rows));
+            assert_eq!(b.stencil.as_ref().map(|s| s.len()), Some(3 * b.rows));
+        }
+        // split_rows is split_at_rows at every `rows` rows.
+        let rows: Vec<(usize, usize)> = fb
+            .target()
+            .split_rows(3)
+            .iter()
+            .map(|b| (b.row0, b.rows))
+            .collect();
+        assert_eq!(rows, [(0, 3), (3, 3), (6, 1)]);
+    }
 
     #[test]
     fn unorm_conversions_match_rne() {

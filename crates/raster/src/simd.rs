@@ -639,13 +639,12 @@ pub(crate) fn draw_box(
 }
 
 /// What [`reject8`] needs of a batch: the draw region (x0, y0, x1, y1; exclusive upper
-/// bounds), the rasterizing thread (`tid` of `threads`; bands are tested for two threads
-/// only, other counts reject by box and coverage alone), and the facing rule and culled face
-/// as the small path tests them (front facing: counter-clockwise == `front_ccw`).
+/// bounds), the rows the rasterizing thread owns (tested for runs of rows only: interleaved
+/// bands reject by box and coverage alone), and the facing rule and culled face as the small
+/// path tests them (front facing: counter-clockwise == `front_ccw`).
 pub(crate) struct RejectState {
     pub region: (i32, i32, i32, i32),
-    pub tid: usize,
-    pub threads: usize,
+    pub own: crate::triangle::Own,
     pub front_ccw: bool,
     pub cull: Option<crate::CullFace>,
 }
@@ -769,21 +768,17 @@ pub(crate) fn reject8(
     let y1 = _mm256_min_epi32(_mm256_srai_epi32::<8>(maxy), _mm256_set1_epi32(r.3 - 1));
     let empty = _mm256_or_si256(_mm256_cmpgt_epi32(x0, x1), _mm256_cmpgt_epi32(y0, y1));
     let mut nothing = empty;
-    if rs.threads == 2 {
-        // owned_bands for two threads: the first band of this thread at or after b0.
-        use crate::triangle::BAND_SHIFT;
-        let (b0, b1) = (
-            _mm256_srai_epi32::<BAND_SHIFT>(y0),
-            _mm256_srai_epi32::<BAND_SHIFT>(y1),
+    if let crate::triangle::Own::Rows(lo, hi) = rs.own {
+        // Off this thread's rows.
+        nothing = _mm256_or_si256(
+            nothing,
+            _mm256_or_si256(
+                _mm256_cmpgt_epi32(_mm256_set1_epi32(lo), y1),
+                _mm256_cmpgt_epi32(y0, _mm256_set1_epi32(hi)),
+            ),
         );
-        let tid = _mm256_set1_epi32(rs.tid as i32);
-        let first = _mm256_add_epi32(
-            b0,
-            _mm256_and_si256(_mm256_xor_si256(tid, b0), _mm256_set1_epi32(1)),
-        );
-        nothing = _mm256_or_si256(nothing, _mm256_cmpgt_epi32(first, b1));
-        // Every triangle of the batch off this thread's bands or empty (half the batches of
-        // a mesh of small triangles): the rest of the tests are not needed.
+        // Every triangle of the batch off this thread's rows or empty (about half the
+        // batches of a mesh of small triangles): the rest of the tests are not needed.
         if _mm256_testc_si256(nothing, ok) != 0 {
             return Some(Reject8 {
                 skip: _mm256_movemask_ps(_mm256_castsi256_ps(ok)) as u32,

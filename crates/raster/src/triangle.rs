@@ -1193,8 +1193,6 @@ pub const PARALLEL_MIN_PIXELS: i64 = 32 * 1024;
 /// Rows per band when a batch is rasterized on several threads (bands are dealt to the
 /// threads round-robin).
 pub const BAND_ROWS: usize = 32;
-/// log2 of [`BAND_ROWS`].
-pub(crate) const BAND_SHIFT: i32 = BAND_ROWS.trailing_zeros() as i32;
 
 /// The number of threads batches are rasterized on (the machine's available parallelism,
 /// at most 8; the `FIXEDGL_THREADS` environment variable overrides it).
@@ -1362,23 +1360,48 @@ fn owned_bands(tid: usize, threads: usize, y0: i32, y1: i32) -> std::ops::Range<
     k0..k0 + n
 }
 
-/// One thread's bands of rows: bands `tid`, `tid + threads`, … of [`BAND_ROWS`] rows each
-/// (one band of all rows for one thread).
+/// Which rows a rasterizing thread owns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Own {
+    /// Every row (one thread).
+    All,
+    /// Bands `tid`, `tid + threads`, … of [`BAND_ROWS`] rows each.
+    Interleaved { tid: usize, threads: usize },
+    /// GL rows `lo..=hi`, one band ([`balanced_cuts`]).
+    Rows(i32, i32),
+}
+
+/// One thread's bands of rows and which rows they are.
 pub(crate) struct BandSet<'f> {
     bands: Vec<Target<'f>>,
-    tid: usize,
-    threads: usize,
+    pub(crate) own: Own,
 }
 
 impl<'f> BandSet<'f> {
     /// This thread's bands that GL rows y0..=y1 (non-negative, y0 ≤ y1) reach.
     #[inline(always)]
     pub(crate) fn reached(&mut self, y0: i32, y1: i32) -> &mut [Target<'f>] {
-        if self.threads == 1 {
-            return &mut self.bands[..];
+        match self.own {
+            Own::All => &mut self.bands[..],
+            Own::Interleaved { tid, threads } => {
+                let r = owned_bands(tid, threads, y0, y1);
+                &mut self.bands[r]
+            }
+            Own::Rows(lo, hi) => {
+                let n = (y1 >= lo && y0 <= hi) as usize;
+                &mut self.bands[..n]
+            }
         }
-        let r = owned_bands(self.tid, self.threads, y0, y1);
-        &mut self.bands[r]
+    }
+
+    /// Whether GL rows y0..=y1 (y0 ≤ y1, non-negative) reach a band of this thread.
+    #[inline(always)]
+    fn reaches(&self, y0: i32, y1: i32) -> bool {
+        match self.own {
+            Own::All => true,
+            Own::Interleaved { tid, threads } => !owned_bands(tid, threads, y0, y1).is_empty(),
+            Own::Rows(lo, hi) => y1 >= lo && y0 <= hi,
+        }
     }
 }
 
@@ -1396,12 +1419,11 @@ impl BandSink<'_, '_> {
     /// Whether GL rows y0..=y1 reach a band of this thread (inside the draw region).
     #[inline(always)]
     fn reaches(&self, y0: i32, y1: i32) -> bool {
-        let b = &self.bands;
-        if b.threads == 1 {
+        if self.bands.own == Own::All {
             return true;
         }
         let (y0, y1) = (y0.max(self.region.1), y1.min(self.region.3 - 1));
-        y0 <= y1 && !owned_bands(b.tid, b.threads, y0, y1).is_empty()
+        y0 <= y1 && self.bands.reaches(y0, y1)
     }
 }
 
@@ -1466,7 +1488,7 @@ pub fn set_up_and_rasterize_on(
     set_up: impl Fn(usize, &mut dyn TriangleSink) + Sync,
     threads: usize,
 ) {
-    on_band_threads(fb, st, sh, threads, |sink| {
+    on_band_threads(fb, st, sh, threads, Layout::Interleaved, |sink| {
         for i in 0..n {
             if let Some((y0, y1)) = rows(i) {
                 if !sink.reaches(y0, y1) {
@@ -1577,12 +1599,23 @@ pub fn draw_pieces_on(
     }
     let (nv, fb_height) = (st.num_varyings.min(MAX_VARYINGS), fb.height);
     let (front_ccw, flat) = (st.front_ccw, st.flat_shading);
-    on_band_threads(fb, st, sh, threads, |sink| {
+    // Each window of triangles is cut into one run of rows per thread, of about equal work
+    // (fewer triangles reach two threads than with interleaved bands).
+    let layout = match (band_threads(threads, fb_height), st.draw_region(fb)) {
+        (t, Some(r)) if t > 1 => Layout::Cuts(balanced_cuts(
+            prepared,
+            &pieces,
+            fb_height,
+            (r.1, r.3 - 1),
+            t,
+        )),
+        _ => Layout::Interleaved,
+    };
+    on_band_threads(fb, st, sh, threads, layout, |sink| {
         #[cfg(simd_kernel)]
         let rs = crate::simd::RejectState {
             region: sink.region,
-            tid: sink.bands.tid,
-            threads: sink.bands.threads,
+            own: sink.bands.own,
             front_ccw,
             cull: st.cull,
         };
@@ -1704,15 +1737,34 @@ fn clipped_rows(p: [&PreparedVertex; 3]) -> Option<(i32, i32)> {
     (lo > -1.0e7 && hi < 1.0e7).then(|| (lo.floor() as i32 - 2, hi.ceil() as i32 + 2))
 }
 
-/// Runs `body` on each of `threads` rasterizing threads (one when the framebuffer is
-/// shorter than two bands) with that thread's [`BandSink`]: each thread owns every
-/// `threads`-th band of [`BAND_ROWS`] rows and draws only there, so that every pixel sees
-/// its fragments in primitive order whatever the thread count.
+/// The number of threads [`on_band_threads`] runs on for `threads` asked (one when the
+/// framebuffer is no taller than a band).
+fn band_threads(threads: usize, fb_height: usize) -> usize {
+    if threads < 2 || fb_height <= BAND_ROWS {
+        1
+    } else {
+        threads
+    }
+}
+
+/// How [`on_band_threads`] deals the rows to its threads.
+enum Layout {
+    /// Bands of [`BAND_ROWS`] rows dealt round-robin.
+    Interleaved,
+    /// Thread k owns rows `cuts[k - 1]..cuts[k]` (from 0, to the framebuffer's height):
+    /// one cut fewer than threads ([`balanced_cuts`]).
+    Cuts(Vec<usize>),
+}
+
+/// Runs `body` on each of `threads` rasterizing threads ([`band_threads`]) with that
+/// thread's [`BandSink`]: each thread owns its rows (`layout`) and draws only there, so that
+/// every pixel sees its fragments in primitive order whatever the thread count.
 fn on_band_threads(
     fb: &mut Framebuffer,
     st: &RasterState,
     sh: &dyn Shader,
     threads: usize,
+    layout: Layout,
     body: impl Fn(&mut BandSink<'_, '_>) + Sync,
 ) {
     let Some(region) = st.draw_region(fb) else {
@@ -1720,33 +1772,34 @@ fn on_band_threads(
     };
     let ops = FragmentOps::new(st, fb);
     let fb_height = fb.height;
-    let threads = if threads < 2 || fb.height <= BAND_ROWS {
-        1
-    } else {
-        threads
-    };
-    let band_rows = if threads == 1 {
-        fb.height.max(1)
-    } else {
-        BAND_ROWS
-    };
-    let mut groups: Vec<Vec<Target>> = (0..threads).map(|_| Vec::new()).collect();
-    for (i, band) in fb.target().split_rows(band_rows).into_iter().enumerate() {
-        groups[i % threads].push(band);
+    let threads = band_threads(threads, fb.height);
+    let mut groups: Vec<(Own, Vec<Target>)> = Vec::with_capacity(threads);
+    match layout {
+        _ if threads == 1 => groups.push((Own::All, vec![fb.target()])),
+        Layout::Interleaved => {
+            groups.extend((0..threads).map(|tid| (Own::Interleaved { tid, threads }, Vec::new())));
+            for (i, band) in fb.target().split_rows(BAND_ROWS).into_iter().enumerate() {
+                groups[i % threads].1.push(band);
+            }
+        }
+        Layout::Cuts(cuts) => {
+            debug_assert_eq!(cuts.len() + 1, threads);
+            for band in fb.target().split_at_rows(cuts) {
+                let rows = (band.row0 as i32, (band.row0 + band.rows) as i32 - 1);
+                groups.push((Own::Rows(rows.0, rows.1), vec![band]));
+            }
+        }
     }
     #[cfg(simd_kernel)]
     let small = groups[0]
+        .1
         .first()
         .and_then(|t| crate::small::SmallPath::new(st, &ops, sh, t, fb_height, region));
     #[cfg(not(simd_kernel))]
     let _ = fb_height;
-    let run = |tid: usize, bands: Vec<Target>| {
+    let run = |(own, bands): (Own, Vec<Target>)| {
         let mut sink = BandSink {
-            bands: BandSet {
-                bands,
-                tid,
-                threads,
-            },
+            bands: BandSet { bands, own },
             region,
             ops: &ops,
             sh,
@@ -1757,17 +1810,93 @@ fn on_band_threads(
     };
     if threads == 1 {
         let g = groups.pop().expect("one group");
-        return run(0, g);
+        return run(g);
     }
     pool().in_place_scope(|s| {
-        let mut it = groups.into_iter().enumerate();
-        let (tid0, first) = it.next().expect("at least one group");
-        for (tid, g) in it {
+        let mut it = groups.into_iter();
+        let first = it.next().expect("at least one group");
+        for g in it {
             let run = &run;
-            s.spawn(move |_| run(tid, g));
+            s.spawn(move |_| run(g));
         }
-        run(tid0, first);
+        run(first);
     });
+}
+
+/// Rows of a [`balanced_cuts`] bucket.
+const CUT_ROWS: usize = 4;
+/// Triangles [`balanced_cuts`] samples at most.
+const CUT_SAMPLES: usize = 4096;
+/// A triangle's cost in [`balanced_cuts`], in pixels, besides its pixels (set-up and walk).
+const TRIANGLE_PIXELS: u64 = 64;
+
+/// Where to cut a framebuffer `height` rows high (draw region rows `region`, GL rows
+/// inclusive) so that each of `threads` threads gets about the same work of drawing the
+/// triangles `pieces` of the vertices `prepared`: a sample of the triangles, each costing
+/// [`TRIANGLE_PIXELS`] plus its bounding box's pixels spread evenly over its rows; triangles
+/// without snapped positions (clipped or not drawable) are left out. `threads - 1` cuts,
+/// increasing, each inside 1..height.
+fn balanced_cuts(
+    prepared: &[PreparedVertex],
+    pieces: &Pieces<'_>,
+    height: usize,
+    region: (i32, i32),
+    threads: usize,
+) -> Vec<usize> {
+    let buckets = height.div_ceil(CUT_ROWS);
+    // Per bucket, the change of the cost per bucket from the one before (×256 for the shares).
+    let mut diff = vec![0i64; buckets + 1];
+    let n = pieces.len();
+    let step = n.div_ceil(CUT_SAMPLES).max(1);
+    for i in (0..n).step_by(step) {
+        let (idx, _) = pieces.get(i);
+        let [Some(a), Some(b), Some(c)] = idx.map(|k| prepared.get(k as usize)?.fixed32()) else {
+            continue;
+        };
+        let f = [a, b, c];
+        let (x0, x1) = (
+            f[0][0].min(f[1][0]).min(f[2][0]),
+            f[0][0].max(f[1][0]).max(f[2][0]),
+        );
+        let (y0, y1) = (
+            f[0][1].min(f[1][1]).min(f[2][1]),
+            f[0][1].max(f[1][1]).max(f[2][1]),
+        );
+        let (r0, r1) = (
+            (y0 >> FIXED_ORDER).max(region.0),
+            (y1 >> FIXED_ORDER).min(region.1),
+        );
+        if r0 > r1 {
+            continue;
+        }
+        let (b0, b1) = (r0 as usize / CUT_ROWS, r1 as usize / CUT_ROWS);
+        let cols = ((x1 as i64 - x0 as i64) >> FIXED_ORDER) as u64 + 1;
+        let cost = TRIANGLE_PIXELS + cols * (r1 - r0 + 1) as u64 / 2;
+        let share = (cost * 256 / (b1 - b0 + 1) as u64) as i64;
+        diff[b0] += share;
+        diff[b1 + 1] -= share;
+    }
+    let mut cost = Vec::with_capacity(buckets);
+    let mut c = 0i64;
+    for d in &diff[..buckets] {
+        c += d;
+        cost.push(c.max(0) as u64);
+    }
+    let total: u64 = cost.iter().sum();
+    let mut cuts = Vec::with_capacity(threads - 1);
+    let (mut sum, mut b) = (0u64, 0usize);
+    for k in 1..threads {
+        let goal = total * k as u64 / threads as u64;
+        while b < buckets && sum + cost[b] / 2 < goal {
+            sum += cost[b];
+            b += 1;
+        }
+        // At least one row per thread.
+        let lo = cuts.last().map_or(1, |&c: &usize| c + 1);
+        let hi = height - (threads - k);
+        cuts.push((b * CUT_ROWS).clamp(lo, hi));
+    }
+    cuts
 }
 
 /// Whether a triangle of the given facing is culled (glCullFace).
@@ -2487,6 +2616,79 @@ mod tests {
                 secondary: None,
             })
         }
+    }
+
+    #[test]
+    fn balanced_cuts_split_the_work_into_runs_of_rows() {
+        // 64 GL rows; equal small triangles, 36 a row in rows 0..16 and 4 a row above.
+        let (w, h) = (40usize, 64usize);
+        let st = RasterState {
+            viewport: crate::Rect {
+                x: 0,
+                y: 0,
+                width: w as i32,
+                height: h as i32,
+            },
+            ..RasterState::default()
+        };
+        let tri = |row: f32, col: f32| {
+            let at = |dx: f32, dy: f32| Vertex {
+                clip: [
+                    (col + dx) / w as f32 * 2.0 - 1.0,
+                    (row + dy) / h as f32 * 2.0 - 1.0,
+                    0.0,
+                    1.0,
+                ],
+                var: [0.0; MAX_VARYINGS],
+            };
+            [at(0.2, 0.2), at(1.8, 0.3), at(0.5, 1.7)]
+        };
+        let mut verts = Vec::new();
+        for r in 0..16 {
+            for c in 0..36 {
+                verts.extend(tri(r as f32, c as f32));
+            }
+        }
+        for r in 16..64 {
+            for c in 0..4 {
+                verts.extend(tri(r as f32, (9 * c) as f32));
+            }
+        }
+        let mut prepared = Vec::new();
+        prepare_vertices(&st, h, &verts, &mut prepared);
+        let pieces: Vec<IndexedTriangle> = (0..verts.len() as u32 / 3)
+            .map(|i| ([3 * i, 3 * i + 1, 3 * i + 2], 3 * i))
+            .collect();
+        // The triangles below a cut.
+        let rows_below = |r: usize| -> usize {
+            if r <= 16 {
+                36 * r
+            } else {
+                36 * 16 + 4 * (r - 16)
+            }
+        };
+        let total = rows_below(64);
+        for threads in [2usize, 3, 5] {
+            let cuts = balanced_cuts(&prepared, &Pieces::Indexed(&pieces), h, (0, 63), threads);
+            assert_eq!(cuts.len(), threads - 1);
+            assert!(cuts.windows(2).all(|c| c[0] < c[1]), "{cuts:?}");
+            assert!(cuts.iter().all(|&c| (1..h).contains(&c)), "{cuts:?}");
+            // Each run within a bucket of rows (4 rows of 36 triangles) of its share.
+            for (k, &c) in cuts.iter().enumerate() {
+                let goal = total * (k + 1) / threads;
+                let got = rows_below(c);
+                assert!(
+                    got.abs_diff(goal) <= 4 * 36,
+                    "{threads} threads: cuts {cuts:?}"
+                );
+            }
+        }
+        // The framebuffer is cut the same way when nothing is drawable.
+        let none = balanced_cuts(&[], &Pieces::Indexed(&[]), h, (0, 63), 4);
+        assert!(
+            none.windows(2).all(|c| c[0] < c[1]) && none.len() == 3,
+            "{none:?}"
+        );
     }
 
     #[test]
