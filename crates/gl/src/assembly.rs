@@ -2,8 +2,10 @@
 //! and triangles, with the provoking vertex of table 2.12 and llvmpipe's quad and polygon
 //! splits (mesa-behaviour.md §4.1), then handed to the rasterizer.
 
+use crate::raster_job::Ahead;
 use raster::triangle::{TriangleSetup, TriangleSink};
 use raster::{RasterState, Shader, Vertex};
+use std::sync::Arc;
 
 use crate::tnl::VertexAttribs;
 
@@ -520,6 +522,7 @@ impl Context {
                     raw_index: std::mem::take(&mut self.scratch.raw_index),
                     prepared: std::mem::take(&mut self.scratch.prepared),
                     pieces: std::mem::take(&mut self.scratch.pieces),
+                    lit: Vec::new(),
                 }
             }
         }
@@ -527,13 +530,25 @@ impl Context {
 
     /// Lights (with the current state, which is its vertices') and rasterizes a queue on the
     /// worker threads, after the queue before it; returns at once (`crate::raster_job`).
+    /// On several threads, chunks of its vertices are lit as soon as a thread is free (while
+    /// the queue before is still being rasterized), the rest by the job itself.
     fn rasterize_queue(&mut self, mut q: RasterQueue) {
         let prog = (!q.raw.is_empty()).then(|| self.vertex_program());
+        let (prog, ahead) = match prog {
+            Some(prog)
+                if q.raw.len() >= AHEAD_MIN_VERTICES && raster::triangle::raster_threads() > 1 =>
+            {
+                (None, Some(q.light_ahead(prog, &mut self.scratch.lit)))
+            }
+            prog => (prog, None),
+        };
         let (fb, scratch) = (&mut self.fb, &mut self.scratch);
         fb.spawn(
             |done| done.recycle_into(scratch),
             move |fb| {
-                if let Some(prog) = prog {
+                if let Some(a) = ahead {
+                    q.take_lit(a);
+                } else if let Some(prog) = prog {
                     q.light_raw(&prog);
                 }
                 q.rasterize_pieces(fb);
@@ -564,6 +579,11 @@ fn flat_copy<const N: usize>(idx: &[usize; N], pv: usize, verts: &[Vertex]) -> [
         var: verts[pv].var,
     })
 }
+
+/// A queue with this many vertices to light is lit ahead (`RasterQueue::light_ahead`).
+const AHEAD_MIN_VERTICES: usize = 2048;
+/// Vertices per chunk lit ahead.
+const AHEAD_CHUNK: usize = 1024;
 
 /// Queued triangles rasterized at once (about 0.5 MB of indices).
 const WINDOW: usize = 16 * 1024;
@@ -596,6 +616,17 @@ pub(crate) struct RasterQueue {
     /// fewer than 2^32 vertices: one draw's count is a GLsizei, the queue's earlier draws
     /// fewer than QUEUE_MAX_VERTICES).
     pieces: Vec<raster::triangle::IndexedTriangle>,
+    /// The buffers of the chunks lit ahead, to be reused.
+    lit: Vec<LitChunk>,
+}
+
+/// A chunk of a queue's raw vertices, lit, and their prepared forms.
+pub(crate) type LitChunk = (Vec<Vertex>, Vec<raster::triangle::PreparedVertex>);
+
+/// A queue's raw vertices being lit ahead, chunk by chunk.
+struct LitAhead {
+    raw: Arc<Vec<VertexAttribs>>,
+    chunks: Vec<Arc<Ahead<LitChunk>>>,
 }
 
 impl RasterQueue {
@@ -608,6 +639,50 @@ impl RasterQueue {
         s.keep_vertices(self.verts);
         (s.raw, s.raw_index, s.prepared, s.pieces) =
             (self.raw, self.raw_index, self.prepared, self.pieces);
+        s.lit.append(&mut self.lit);
+    }
+
+    /// Starts lighting the raw vertices with `prog` (their state) in chunks on the worker
+    /// threads (`crate::raster_job::Ahead`), into buffers from `bufs`.
+    fn light_ahead(
+        &mut self,
+        prog: crate::tnl::VertexProgram,
+        bufs: &mut Vec<LitChunk>,
+    ) -> LitAhead {
+        let prep = raster::triangle::Preparer::new(&self.st, self.height);
+        let raw = Arc::new(std::mem::take(&mut self.raw));
+        let prog = Arc::new(prog);
+        let n = raw.len();
+        let chunks = (0..n)
+            .step_by(AHEAD_CHUNK)
+            .map(|start| {
+                let (raw, prog) = (Arc::clone(&raw), Arc::clone(&prog));
+                let (mut v, mut p) = bufs.pop().unwrap_or_default();
+                let end = (start + AHEAD_CHUNK).min(n);
+                Ahead::spawn(move || {
+                    prog.light_here(&raw[start..end], &mut v, Some((&mut p, &prep)));
+                    (v, p)
+                })
+            })
+            .collect();
+        LitAhead { raw, chunks }
+    }
+
+    /// Appends the vertices lit ahead and their prepared forms after the processed ones (as
+    /// [`RasterQueue::light_raw`] does), lighting the chunks no thread has started.
+    fn take_lit(&mut self, a: LitAhead) {
+        for c in a.chunks {
+            let (mut v, mut p) = c.take();
+            self.verts.extend_from_slice(&v);
+            self.prepared.extend_from_slice(&p);
+            v.clear();
+            p.clear();
+            self.lit.push((v, p));
+        }
+        // Every chunk's work is done, and with it its share of the raw vertices.
+        self.raw = Arc::try_unwrap(a.raw).unwrap_or_default();
+        self.raw.clear();
+        self.raw_index.clear();
     }
 
     /// Lights the raw vertices with `prog` (their state), appending them and their prepared

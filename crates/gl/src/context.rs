@@ -57,6 +57,8 @@ pub(crate) struct Scratch {
     pub slots: Vec<u32>,
     /// A raster queue's vertices still to be lit.
     pub raw: Vec<crate::tnl::VertexAttribs>,
+    /// Buffers of raster queue vertices lit ahead.
+    pub lit: Vec<crate::assembly::LitChunk>,
 }
 
 impl Scratch {

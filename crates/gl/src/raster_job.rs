@@ -9,6 +9,7 @@ use raster::framebuffer::ColorBuffer;
 use raster::{ColorFormat, Framebuffer};
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::sync::mpsc::{sync_channel, Receiver};
+use std::sync::{Arc, Mutex, MutexGuard, PoisonError};
 
 /// What a job hands back: the framebuffer and the job's own output (the queue's buffers, to
 /// be reused), or the panic that stopped it.
@@ -149,6 +150,81 @@ impl<T> Drop for FramebufferSlot<T> {
     }
 }
 
+/// Work that the first idle worker thread does ahead of the job that needs its result, or
+/// that job itself when no thread has started it ([`Ahead::take`]): the next raster queue's
+/// lighting, done while the threads finish rasterizing the one before. The work must not
+/// wait for other worker-thread tasks (no rayon joins in it), so that a job waiting for it
+/// sees it finish.
+pub(crate) struct Ahead<T> {
+    state: Mutex<AheadState<T>>,
+}
+
+type AheadWork<T> = Box<dyn FnOnce() -> T + Send>;
+
+enum AheadState<T> {
+    Waiting(AheadWork<T>),
+    Running,
+    Done(std::thread::Result<T>),
+}
+
+impl<T: Send + 'static> Ahead<T> {
+    /// Queues `work` on the worker threads.
+    pub(crate) fn spawn(work: impl FnOnce() -> T + Send + 'static) -> Arc<Ahead<T>> {
+        let a = Arc::new(Ahead {
+            state: Mutex::new(AheadState::Waiting(Box::new(work))),
+        });
+        let b = Arc::clone(&a);
+        raster::triangle::pool().spawn(move || {
+            if let Some(w) = b.claim() {
+                let r = catch_unwind(AssertUnwindSafe(w));
+                *b.lock() = AheadState::Done(r);
+            }
+        });
+        a
+    }
+
+    fn lock(&self) -> MutexGuard<'_, AheadState<T>> {
+        self.state.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+
+    /// The work, when no thread has started it (it is then running).
+    fn claim(&self) -> Option<AheadWork<T>> {
+        let mut s = self.lock();
+        match std::mem::replace(&mut *s, AheadState::Running) {
+            AheadState::Waiting(w) => Some(w),
+            other => {
+                *s = other;
+                None
+            }
+        }
+    }
+
+    /// The work's result: the work is done here when no thread has started it, else waited
+    /// for (running other worker-thread tasks meanwhile, on a worker thread). Its panic
+    /// continues here.
+    pub(crate) fn take(self: Arc<Self>) -> T {
+        if let Some(w) = self.claim() {
+            return w();
+        }
+        loop {
+            {
+                let mut s = self.lock();
+                if let AheadState::Done(_) = *s {
+                    let AheadState::Done(r) = std::mem::replace(&mut *s, AheadState::Running)
+                    else {
+                        unreachable!("matched above")
+                    };
+                    return r.unwrap_or_else(|p| resume_unwind(p));
+                }
+            }
+            match rayon::yield_now() {
+                Some(rayon::Yield::Executed) => {}
+                _ => std::thread::yield_now(),
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -194,5 +270,43 @@ mod tests {
         let fb = s.get();
         assert_eq!((fb.width, fb.height, fb.stencil.is_some()), (4, 2, true));
         assert_eq!(s.wait(), None);
+    }
+
+    #[test]
+    fn ahead_work_is_done_once_by_a_worker_or_by_the_taker() {
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        let runs = Arc::new(AtomicUsize::new(0));
+        let aheads: Vec<_> = (0..64u64)
+            .map(|k| {
+                let runs = Arc::clone(&runs);
+                Ahead::spawn(move || {
+                    runs.fetch_add(1, Ordering::SeqCst);
+                    (0..1000 * k).sum::<u64>()
+                })
+            })
+            .collect();
+        // Taken in order, from a worker thread (as a raster job takes them) and from here.
+        let (tx, rx) = std::sync::mpsc::channel();
+        let mut it = aheads.into_iter();
+        let first: Vec<_> = it.by_ref().take(32).collect();
+        raster::triangle::pool().spawn(move || {
+            let sums: Vec<u64> = first.into_iter().map(Ahead::take).collect();
+            tx.send(sums).expect("receiver waits");
+        });
+        let rest: Vec<u64> = it.map(Ahead::take).collect();
+        let sums: Vec<u64> = rx.recv().expect("worker sends").into_iter().chain(rest).collect();
+        let want: Vec<u64> = (0..64u64).map(|k| (0..1000 * k).sum()).collect();
+        assert_eq!(sums, want);
+        assert_eq!(runs.load(Ordering::SeqCst), 64);
+    }
+
+    #[test]
+    fn a_panic_in_ahead_work_continues_in_the_taker() {
+        let a = Ahead::spawn(|| -> u32 { panic!("lighting failed") });
+        let b = Ahead::spawn(|| 7u32);
+        let r = catch_unwind(AssertUnwindSafe(|| a.take()));
+        let msg = r.expect_err("the work's panic reaches the taker");
+        assert_eq!(msg.downcast_ref::<&str>(), Some(&"lighting failed"));
+        assert_eq!(b.take(), 7);
     }
 }

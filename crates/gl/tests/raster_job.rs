@@ -100,3 +100,45 @@ fn glfinish_leaves_the_framebuffer_drawn_and_idle() {
     };
     assert!(px.iter().all(|p| *p == [255, 255, 0, 255]));
 }
+
+/// A lit, depth-tested dome of strips (normals and depth varying per vertex); `between(c)`
+/// runs after each strip's glEnd.
+fn draw_lit_dome(c: &mut Context, between: &dyn Fn(&mut Context)) {
+    c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    c.enable(GL_DEPTH_TEST);
+    c.enable(GL_LIGHTING);
+    c.enable(GL_LIGHT0);
+    c.light_fv(GL_LIGHT0, GL_POSITION, &[0.4, 0.7, 1.0, 0.0]);
+    c.material_fv(GL_FRONT_AND_BACK, GL_SPECULAR, &[0.8, 0.8, 0.8, 1.0]);
+    c.material_f(GL_FRONT_AND_BACK, GL_SHININESS, 20.0);
+    for row in 0..ROWS {
+        c.begin(GL_TRIANGLE_STRIP);
+        for i in 0..=SIZE {
+            for j in 0..2 {
+                let (x, y) = (
+                    -1.0 + 2.0 * i as f32 / SIZE as f32,
+                    -1.0 + 2.0 * (row + j) as f32 / ROWS as f32,
+                );
+                let z = (2.0 - x * x - y * y).max(0.0).sqrt();
+                c.normal_3f(x, y, z);
+                c.vertex_3f(x, y, -0.5 * z);
+            }
+        }
+        c.end();
+        between(c);
+    }
+}
+
+#[test]
+fn lit_queues_match_whether_lit_ahead_or_by_their_job() {
+    // Two thousand or more vertices waiting to be lit are lit ahead in chunks on the worker
+    // threads (with two or more); a queue flushed after every strip is lit by its job.
+    let mut c = Context::new(SIZE, SIZE);
+    draw_lit_dome(&mut c, &|_| {});
+    let ahead = pixels(&mut c);
+    let mut d = Context::new(SIZE, SIZE);
+    draw_lit_dome(&mut d, &|c| c.finish());
+    assert_eq!(pixels(&mut d), ahead);
+    let colours: std::collections::HashSet<&[u8]> = ahead.chunks(4).collect();
+    assert!(colours.len() > 200, "{} colours", colours.len());
+}

@@ -95,6 +95,17 @@ pub(crate) fn map_vertices<T: Sync>(
     prepared: Option<(&mut Vec<PreparedVertex>, &Preparer)>,
     f: impl Fn(&[T], &mut [Vertex]) -> bool + Sync,
 ) -> bool {
+    map_vertices_on(src, out, prepared, f, true)
+}
+
+/// [`map_vertices`], on the calling thread alone unless `parallel`.
+fn map_vertices_on<T: Sync>(
+    src: &[T],
+    out: &mut Vec<Vertex>,
+    prepared: Option<(&mut Vec<PreparedVertex>, &Preparer)>,
+    f: impl Fn(&[T], &mut [Vertex]) -> bool + Sync,
+    parallel: bool,
+) -> bool {
     let n = src.len();
     let start = out.len();
     out.reserve(n);
@@ -131,7 +142,7 @@ pub(crate) fn map_vertices<T: Sync>(
         }
         ok
     };
-    let ok = if n < PARALLEL_MIN_VERTICES || raster::triangle::raster_threads() < 2 {
+    let ok = if !parallel || n < PARALLEL_MIN_VERTICES || raster::triangle::raster_threads() < 2 {
         runs(src, dst, pslots)
     } else {
         use rayon::prelude::*;
@@ -239,6 +250,26 @@ impl VertexProgram {
             self.run_batch(a, o);
             true
         });
+    }
+
+    /// [`Self::light`] on the calling thread alone (for work that must not wait on other
+    /// worker-thread tasks: `crate::raster_job::Ahead`).
+    pub(crate) fn light_here(
+        &self,
+        attrs: &[VertexAttribs],
+        out: &mut Vec<Vertex>,
+        prepared: Option<(&mut Vec<PreparedVertex>, &Preparer)>,
+    ) {
+        map_vertices_on(
+            attrs,
+            out,
+            prepared,
+            |a, o| {
+                self.run_batch(a, o);
+                true
+            },
+            false,
+        );
     }
 
     /// Transforms and lights one vertex.
