@@ -294,7 +294,12 @@ mod tests {
             tx.send(sums).expect("receiver waits");
         });
         let rest: Vec<u64> = it.map(Ahead::take).collect();
-        let sums: Vec<u64> = rx.recv().expect("worker sends").into_iter().chain(rest).collect();
+        let sums: Vec<u64> = rx
+            .recv()
+            .expect("worker sends")
+            .into_iter()
+            .chain(rest)
+            .collect();
         let want: Vec<u64> = (0..64u64).map(|k| (0..1000 * k).sum()).collect();
         assert_eq!(sums, want);
         assert_eq!(runs.load(Ordering::SeqCst), 64);

@@ -638,6 +638,53 @@ pub(crate) fn draw_box(
     }
 }
 
+/// The greatest of the depth values `depth` (rows of `width` ≥ 8 values from GL row `row0`)
+/// in columns x0..=x1 (at most 16, inside the rows) of rows y0..=y1 (y0 ≤ y1, inside).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn box_depth_max(
+    depth: &[u32],
+    (width, row0): (usize, usize),
+    (x0, x1, y0, y1): (i32, i32, i32, i32),
+) -> u32 {
+    let w = width as i32;
+    let lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    // Up to two windows of eight columns, each inside the row, with the lanes of the box.
+    let window = |c: i32| {
+        let s = c.min(w - 8);
+        let col = _mm256_add_epi32(lanes, _mm256_set1_epi32(s));
+        let m = _mm256_and_si256(
+            _mm256_cmpgt_epi32(col, _mm256_set1_epi32(c - 1)),
+            _mm256_cmpgt_epi32(_mm256_set1_epi32(x1.min(c + 7) + 1), col),
+        );
+        (s as usize, m)
+    };
+    let (s0, m0) = window(x0);
+    let second = (x0 + 8 <= x1).then(|| window(x0 + 8));
+    let mut acc = _mm256_setzero_si256();
+    let mut o = (y0 as usize - row0) * width;
+    for _ in y0..=y1 {
+        let v: &[u32; 8] = depth[o + s0..o + s0 + 8].try_into().expect("window");
+        // SAFETY: `v` is 8 u32 = 32 bytes; unaligned load.
+        let v = unsafe { _mm256_loadu_si256(v.as_ptr() as *const __m256i) };
+        acc = _mm256_max_epu32(acc, _mm256_and_si256(v, m0));
+        if let Some((s1, m1)) = second {
+            let v: &[u32; 8] = depth[o + s1..o + s1 + 8].try_into().expect("window");
+            // SAFETY: as above.
+            let v = unsafe { _mm256_loadu_si256(v.as_ptr() as *const __m256i) };
+            acc = _mm256_max_epu32(acc, _mm256_and_si256(v, m1));
+        }
+        o += width;
+    }
+    let m = _mm_max_epu32(
+        _mm256_castsi256_si128(acc),
+        _mm256_extracti128_si256::<1>(acc),
+    );
+    let m = _mm_max_epu32(m, _mm_shuffle_epi32::<0b01_00_11_10>(m));
+    let m = _mm_max_epu32(m, _mm_shuffle_epi32::<0b10_11_00_01>(m));
+    _mm_cvtsi128_si32(m) as u32
+}
+
 /// What [`reject8`] needs of a batch: the draw region (x0, y0, x1, y1; exclusive upper
 /// bounds), the rows the rasterizing thread owns (tested for runs of rows only: interleaved
 /// bands reject by box and coverage alone), and the facing rule and culled face as the small

@@ -137,6 +137,9 @@ impl SmallPath {
         let Some(cs) = self.plain_color_sum(front) else {
             return false;
         };
+        if self.occluded((ccw, front), pos, (x0, x1, y0, y1), bands) {
+            return true;
+        }
         let mut planes: Option<Planes> = None;
         for t in bands.reached(y0, y1) {
             let (lo, hi) = (
@@ -165,7 +168,8 @@ impl SmallPath {
                 if masks == 0 {
                     continue;
                 }
-                let p = planes.get_or_insert_with(|| self.planes(ccw, pos, var, cs));
+                let p = planes
+                    .get_or_insert_with(|| Self::planes(self.pixel_planes(ccw, pos, var, cs)));
                 let colors = match &p.color {
                     PlaneColor::Flat(c) => Colors::Flat(*c),
                     PlaneColor::Persp { w, rgba } => Colors::Persp { w, planes: rgba },
@@ -215,9 +219,45 @@ impl SmallPath {
         let Some(cs) = self.plain_color_sum(ccw == self.front_ccw) else {
             return false;
         };
+        let rows = (31 - bits.leading_zeros()) as i32 / KNOWN_BOX as i32;
+        let k = KNOWN_BOX as i32 - 1;
+        let front = ccw == self.front_ccw;
+        if self.occluded((ccw, front), pos, (x0, x0 + k, y0, y0 + rows), bands) {
+            return true;
+        }
         let p = self.pixel_planes(ccw, pos, var, cs);
         self.draw_pixels((x0, y0), bits, &p, bands);
         true
+    }
+
+    /// Whether every pixel of columns x0..=x1 and rows y0..=y1 of this thread's band that the
+    /// triangle with window positions `pos` and winding and facing (`ccw`, `front`) covers
+    /// fails the depth test ([`EarlyDepth`]; false without one, or when the test is skipped).
+    #[inline]
+    fn occluded(
+        &self,
+        (ccw, front): (bool, bool),
+        pos: [&WindowPos; 3],
+        b: (i32, i32, i32, i32),
+        bands: &mut BandSet<'_>,
+    ) -> bool {
+        let (Some(early), [band]) = bands.early_depth_and_band() else {
+            return false;
+        };
+        if !early.worth_testing(front) {
+            return false;
+        }
+        // The depth plane as pixel_planes computes it.
+        let o = if ccw { pos } else { [pos[1], pos[0], pos[2]] };
+        let z = PlaneGeometry::new(o).plane([o[0].z, o[1].z, o[2].z]);
+        let hit = least_depth(&z, b, self.fb_height, self.depth.1)
+            .is_some_and(|lo| early.fails(band, b, lo));
+        early.record(front, hit);
+        #[cfg(test)]
+        if hit {
+            EARLY_HITS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        }
+        hit
     }
 
     /// Draws the covered centres `bits` (bit dx + KNOWN_BOX·dy: pixel (x0 + dx, y0 + dy)) of
@@ -291,15 +331,9 @@ impl SmallPath {
     }
 
     /// The depth plane and the colour source (TriangleSetup::from_fixed's planes for the
-    /// varyings `rasterize_triangle` reads).
-    fn planes(
-        &self,
-        ccw: bool,
-        pos: [&WindowPos; 3],
-        var: [&[f32; MAX_VARYINGS]; 3],
-        cs: ColorSum,
-    ) -> Planes {
-        match self.pixel_planes(ccw, pos, var, cs) {
+    /// varyings `rasterize_triangle` reads) of [`SmallPath::pixel_planes`]' planes.
+    fn planes(p: PixelPlanes) -> Planes {
+        match p {
             PixelPlanes::Flat { z, c } => Planes {
                 z,
                 color: PlaneColor::Flat(c),
@@ -317,7 +351,7 @@ impl SmallPath {
         }
     }
 
-    /// [`SmallPath::planes`] as computed: flat shading's planes, or the eight planes of
+    /// A triangle's planes as computed: flat shading's planes, or the eight planes of
     /// `simd::planes8` (z, 1/w, RGBA/w).
     #[inline(always)]
     fn pixel_planes(
@@ -421,6 +455,123 @@ impl Snapped {
             ys,
             ylo: ys[0].min(ys[1]).min(ys[2]),
             yhi: ys[0].max(ys[1]).max(ys[2]),
+        }
+    }
+}
+
+/// The least depth value, as stored (`unorm` with `scale`), that the depth plane `z` (a0,
+/// dz/dx, dz/dy, evaluated at pixel (x, y) as fma(dz/dy, H − 1 − y, fma(dz/dx, x, a0)) on a
+/// framebuffer H = `fb_height` rows high) can give a pixel of columns x0..=x1 and rows
+/// y0..=y1; None when the plane is not finite there. The affine plane is least at a corner
+/// of the box; each pixel's two fused roundings are within 2^-23·S of the exact value (S: the
+/// sum of the terms' magnitudes), so the least corner value as computed, less 2^-20·S (which
+/// also covers this subtraction's and S's own roundings and an ulp in each coefficient), is
+/// below every pixel's value, and
+/// `unorm` never decreases.
+#[inline(always)]
+fn least_depth(
+    z: &[f32; 3],
+    (x0, x1, y0, y1): (i32, i32, i32, i32),
+    fb_height: i32,
+    scale: f32,
+) -> Option<u32> {
+    let [a0, dx, dy] = *z;
+    let (xa, xb) = (x0 as f32, x1 as f32);
+    let (ya, yb) = ((fb_height - 1 - y0) as f32, (fb_height - 1 - y1) as f32);
+    let at = |x: f32, y: f32| dy.mul_add(y, dx.mul_add(x, a0));
+    let lo = at(xa, ya).min(at(xb, ya)).min(at(xa, yb)).min(at(xb, yb));
+    let size = a0.abs() + dx.abs() * xa.max(xb) + dy.abs() * ya.abs().max(yb.abs());
+    let l = lo - size * (1.0 / (1u32 << 20) as f32);
+    if !l.is_finite() {
+        return None;
+    }
+    // As draw_pixel's unorm.
+    #[allow(clippy::manual_clamp)]
+    let u = (l.max(0.0).min(1.0) * scale).round_ties_even() as u32;
+    Some(u)
+}
+
+/// The depth test of a batch under which a triangle can be found to draw nothing before
+/// it is drawn: GL_LESS or GL_LEQUAL, where a fragment whose depth is at least (GL_LESS) or
+/// above (GL_LEQUAL) every value stored under its triangle's box fails (an early depth
+/// rejection: exact, as its fragments would all fail and have no other effect in the small
+/// path's state).
+pub(crate) struct EarlyDepth {
+    /// GL_LESS, else GL_LEQUAL.
+    strict: bool,
+    /// Per facing (back, front), how well the test has paid lately: up by
+    /// [`EARLY_HIT`] for a triangle found to draw nothing, down by one for one not.
+    score: [i32; 2],
+    /// Tests counted, to try one in [`EARLY_PROBE`] of a facing whose score is low.
+    tick: u32,
+}
+
+/// Triangles the early depth test found to draw nothing (for tests).
+#[cfg(test)]
+pub(crate) static EARLY_HITS: std::sync::atomic::AtomicUsize =
+    std::sync::atomic::AtomicUsize::new(0);
+
+/// [`EarlyDepth`]'s score: a hit (saving a set-up and its box's pixels, about ten times the
+/// test) counts this much, a miss one; below [`EARLY_LOW`] only one in [`EARLY_PROBE`]
+/// triangles of that facing is tested.
+const EARLY_HIT: i32 = 8;
+const EARLY_LOW: i32 = -32;
+const EARLY_PROBE: u32 = 16;
+const EARLY_CAP: i32 = 64;
+
+impl EarlyDepth {
+    /// The test of the small path's batch `s` drawing in `band`, when it has one.
+    pub(crate) fn new(s: &SmallPath, band: &Target<'_>) -> Option<EarlyDepth> {
+        band.depth.as_ref()?;
+        match s.depth.0 {
+            CompareFunc::Less => Some(true),
+            CompareFunc::Lequal => Some(false),
+            _ => None,
+        }
+        .map(|strict| EarlyDepth {
+            strict,
+            score: [0; 2],
+            tick: 0,
+        })
+    }
+
+    /// Whether to test a triangle of this facing.
+    #[inline]
+    fn worth_testing(&mut self, front: bool) -> bool {
+        self.tick = self.tick.wrapping_add(1);
+        self.score[front as usize] >= EARLY_LOW || self.tick.is_multiple_of(EARLY_PROBE)
+    }
+
+    #[inline]
+    fn record(&mut self, front: bool, hit: bool) {
+        let s = &mut self.score[front as usize];
+        *s = if hit {
+            (*s + EARLY_HIT).min(EARLY_CAP)
+        } else {
+            (*s - 1).max(-EARLY_CAP)
+        };
+    }
+
+    /// Whether a fragment of depth `lo` or more fails against every value stored in columns
+    /// x0..=x1 of `band`'s rows among y0..=y1.
+    #[inline]
+    fn fails(&self, band: &Target<'_>, (x0, x1, y0, y1): (i32, i32, i32, i32), lo: u32) -> bool {
+        let Some(d) = band.depth.as_deref() else {
+            return false;
+        };
+        let (r0, r1) = (
+            y0.max(band.row0 as i32),
+            y1.min((band.row0 + band.rows) as i32 - 1),
+        );
+        if r0 > r1 {
+            return false;
+        }
+        // SAFETY: this module exists only when the build enables AVX2 and FMA.
+        let most = unsafe { simd::box_depth_max(d, (band.width, band.row0), (x0, x1, r0, r1)) };
+        if self.strict {
+            lo >= most
+        } else {
+            lo > most
         }
     }
 }

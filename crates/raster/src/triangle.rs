@@ -1375,6 +1375,20 @@ pub(crate) enum Own {
 pub(crate) struct BandSet<'f> {
     bands: Vec<Target<'f>>,
     pub(crate) own: Own,
+    /// The small path's early depth rejection, for a thread with one band
+    /// ([`crate::small::EarlyDepth`]).
+    #[cfg(simd_kernel)]
+    pub(crate) early_depth: Option<crate::small::EarlyDepth>,
+}
+
+impl<'f> BandSet<'f> {
+    /// The early depth test and the thread's bands.
+    #[cfg(simd_kernel)]
+    pub(crate) fn early_depth_and_band(
+        &mut self,
+    ) -> (Option<&mut crate::small::EarlyDepth>, &[Target<'f>]) {
+        (self.early_depth.as_mut(), &self.bands)
+    }
 }
 
 impl<'f> BandSet<'f> {
@@ -1488,7 +1502,7 @@ pub fn set_up_and_rasterize_on(
     set_up: impl Fn(usize, &mut dyn TriangleSink) + Sync,
     threads: usize,
 ) {
-    on_band_threads(fb, st, sh, threads, Layout::Interleaved, |sink| {
+    on_band_threads(fb, st, sh, threads, Layout::Interleaved, false, |sink| {
         for i in 0..n {
             if let Some((y0, y1)) = rows(i) {
                 if !sink.reaches(y0, y1) {
@@ -1611,7 +1625,7 @@ pub fn draw_pieces_on(
         )),
         _ => Layout::Interleaved,
     };
-    on_band_threads(fb, st, sh, threads, layout, |sink| {
+    on_band_threads(fb, st, sh, threads, layout, true, |sink| {
         #[cfg(simd_kernel)]
         let rs = crate::simd::RejectState {
             region: sink.region,
@@ -1765,8 +1779,11 @@ fn on_band_threads(
     sh: &dyn Shader,
     threads: usize,
     layout: Layout,
+    early_depth: bool,
     body: impl Fn(&mut BandSink<'_, '_>) + Sync,
 ) {
+    #[cfg(not(simd_kernel))]
+    let _ = early_depth;
     let Some(region) = st.draw_region(fb) else {
         return;
     };
@@ -1798,8 +1815,18 @@ fn on_band_threads(
     #[cfg(not(simd_kernel))]
     let _ = fb_height;
     let run = |(own, bands): (Own, Vec<Target>)| {
+        #[cfg(simd_kernel)]
+        let early_depth = match (small.as_ref(), &bands[..]) {
+            (Some(s), [band]) if early_depth => crate::small::EarlyDepth::new(s, band),
+            _ => None,
+        };
         let mut sink = BandSink {
-            bands: BandSet { bands, own },
+            bands: BandSet {
+                bands,
+                own,
+                #[cfg(simd_kernel)]
+                early_depth,
+            },
             region,
             ops: &ops,
             sh,
@@ -2689,6 +2716,117 @@ mod tests {
             none.windows(2).all(|c| c[0] < c[1]) && none.len() == 3,
             "{none:?}"
         );
+    }
+
+    #[test]
+    #[cfg(simd_kernel)]
+    fn early_depth_rejection_matches_the_general_path() {
+        // A layer of small triangles at depth ±0.3 about 0.0, then small triangles anywhere
+        // in depth (behind the layer, in front, through it; some with steep depth slopes),
+        // then the layer again, drawn from prepared vertices (crate::small's early depth
+        // test) and the general way.
+        let (fw, fh) = (70usize, 50usize);
+        let mut rnd = unit_random(0x2545_f491u32);
+        let small = |cz: f32, dz: f32, r: &mut dyn FnMut() -> f32| -> [Vertex; 3] {
+            let (cx, cy) = (r() * 2.1 - 1.05, r() * 2.1 - 1.05);
+            std::array::from_fn(|_| {
+                let mut var = [0.0; MAX_VARYINGS];
+                for a in var.iter_mut().take(7) {
+                    *a = r();
+                }
+                Vertex {
+                    clip: [
+                        cx + (r() - 0.5) * 12.0 / fw as f32,
+                        cy + (r() - 0.5) * 12.0 / fh as f32,
+                        cz + (r() - 0.5) * dz,
+                        1.0,
+                    ],
+                    var,
+                }
+            })
+        };
+        let mut tris: Vec<[Vertex; 3]> = (0..3000).map(|_| small(0.0, 0.6, &mut rnd)).collect();
+        for k in 0..3000 {
+            let (cz, dz) = match k % 4 {
+                0 => (0.5, 0.2),
+                1 => (-0.5, 0.2),
+                2 => (0.0, 0.4),
+                _ => (0.3, 1.6),
+            };
+            let mut r2 = unit_random(k as u32 + 7);
+            tris.push(small(cz, dz, &mut r2));
+        }
+        // The layer again in other colours: depth ties, which GL_LEQUAL draws (not rejected).
+        let again: Vec<[Vertex; 3]> = tris[..3000]
+            .iter()
+            .map(|t| {
+                t.map(|mut v| {
+                    v.var.iter_mut().for_each(|a| *a = 1.0 - *a);
+                    v
+                })
+            })
+            .collect();
+        tris.extend(again);
+        let verts: Vec<Vertex> = tris.iter().flatten().copied().collect();
+        let n = tris.len();
+        for func in [CompareFunc::Less, CompareFunc::Lequal] {
+            let st = RasterState {
+                viewport: crate::Rect {
+                    x: 0,
+                    y: 0,
+                    width: fw as i32,
+                    height: fh as i32,
+                },
+                depth_test: true,
+                depth_func: func,
+                num_varyings: 7,
+                ..RasterState::default()
+            };
+            let fresh = || {
+                let mut fb = Framebuffer::new(fw, fh, crate::ColorFormat::Rgba8, 24, 0);
+                fb.clear(
+                    &crate::framebuffer::ClearRequest {
+                        depth: Some(1.0),
+                        ..Default::default()
+                    },
+                    None,
+                    [true; 4],
+                );
+                fb
+            };
+            let mut general = fresh();
+            for v in verts.chunks(3) {
+                draw_triangle(&mut general, &st, &Primary, [&v[0], &v[1], &v[2]]);
+            }
+            let mut prepared = Vec::new();
+            prepare_vertices(&st, fh, &verts, &mut prepared);
+            let pieces: Vec<IndexedTriangle> = (0..n as u32)
+                .map(|i| ([3 * i, 3 * i + 1, 3 * i + 2], 3 * i))
+                .collect();
+            for threads in [1, 2, 3] {
+                let hits = crate::small::EARLY_HITS.load(std::sync::atomic::Ordering::Relaxed);
+                let mut fb = fresh();
+                let set_up = |i: usize, sink: &mut dyn TriangleSink| {
+                    let v = [&verts[3 * i], &verts[3 * i + 1], &verts[3 * i + 2]];
+                    let p = [&prepared[3 * i], &prepared[3 * i + 1], &prepared[3 * i + 2]];
+                    let var = [&v[0].var, &v[1].var, &v[2].var];
+                    each_setup_prepared(&st, fh, v, p, var, sink);
+                };
+                draw_pieces_on(
+                    &mut fb,
+                    &st,
+                    &Primary,
+                    (&verts, &prepared, Pieces::Indexed(&pieces)),
+                    set_up,
+                    threads,
+                );
+                assert_eq!(fb.color, general.color, "{func:?}, {threads} threads");
+                assert_eq!(fb.depth, general.depth, "{func:?}, {threads} threads");
+                // (Other tests may count too: at least this many were this test's.)
+                let now = crate::small::EARLY_HITS.load(std::sync::atomic::Ordering::Relaxed);
+                assert!(now - hits > 20, "{} triangles rejected early", now - hits);
+            }
+        }
     }
 
     #[test]
