@@ -137,7 +137,8 @@ impl SmallPath {
         let Some(cs) = self.plain_color_sum(front) else {
             return false;
         };
-        if self.occluded((ccw, front), pos, (x0, x1, y0, y1), bands) {
+        let g = Self::geometry(ccw, pos);
+        if self.occluded((ccw, front), pos, &g, (x0, x1, y0, y1), bands) {
             return true;
         }
         let mut planes: Option<Planes> = None;
@@ -169,7 +170,7 @@ impl SmallPath {
                     continue;
                 }
                 let p = planes
-                    .get_or_insert_with(|| Self::planes(self.pixel_planes(ccw, pos, var, cs)));
+                    .get_or_insert_with(|| Self::planes(self.pixel_planes(ccw, pos, var, cs, &g)));
                 let colors = match &p.color {
                     PlaneColor::Flat(c) => Colors::Flat(*c),
                     PlaneColor::Persp { w, rgba } => Colors::Persp { w, planes: rgba },
@@ -219,25 +220,22 @@ impl SmallPath {
         let Some(cs) = self.plain_color_sum(ccw == self.front_ccw) else {
             return false;
         };
-        let rows = (31 - bits.leading_zeros()) as i32 / KNOWN_BOX as i32;
-        let k = KNOWN_BOX as i32 - 1;
-        let front = ccw == self.front_ccw;
-        if self.occluded((ccw, front), pos, (x0, x0 + k, y0, y0 + rows), bands) {
-            return true;
-        }
-        let p = self.pixel_planes(ccw, pos, var, cs);
+        // (No early depth test: such a box has too few pixels for it to pay.)
+        let p = self.pixel_planes(ccw, pos, var, cs, &Self::geometry(ccw, pos));
         self.draw_pixels((x0, y0), bits, &p, bands);
         true
     }
 
     /// Whether every pixel of columns x0..=x1 and rows y0..=y1 of this thread's band that the
-    /// triangle with window positions `pos` and winding and facing (`ccw`, `front`) covers
-    /// fails the depth test ([`EarlyDepth`]; false without one, or when the test is skipped).
-    #[inline]
+    /// triangle with window positions `pos`, winding and facing (`ccw`, `front`) and
+    /// [`SmallPath::geometry`] `g` covers fails the depth test ([`EarlyDepth`]; false
+    /// without one, or when the test is skipped).
+    #[inline(always)]
     fn occluded(
         &self,
         (ccw, front): (bool, bool),
         pos: [&WindowPos; 3],
+        g: &PlaneGeometry,
         b: (i32, i32, i32, i32),
         bands: &mut BandSet<'_>,
     ) -> bool {
@@ -249,7 +247,7 @@ impl SmallPath {
         }
         // The depth plane as pixel_planes computes it.
         let o = if ccw { pos } else { [pos[1], pos[0], pos[2]] };
-        let z = PlaneGeometry::new(o).plane([o[0].z, o[1].z, o[2].z]);
+        let z = g.plane([o[0].z, o[1].z, o[2].z]);
         let hit = least_depth(&z, b, self.fb_height, self.depth.1)
             .is_some_and(|lo| early.fails(band, b, lo));
         early.record(front, hit);
@@ -351,8 +349,15 @@ impl SmallPath {
         }
     }
 
-    /// A triangle's planes as computed: flat shading's planes, or the eight planes of
-    /// `simd::planes8` (z, 1/w, RGBA/w).
+    /// The plane geometry of a triangle of winding `ccw` (lp_setup_tri.c hands clockwise
+    /// triangles to the set-up code as (v1, v0, v2)).
+    #[inline(always)]
+    fn geometry(ccw: bool, pos: [&WindowPos; 3]) -> PlaneGeometry {
+        PlaneGeometry::new(if ccw { pos } else { [pos[1], pos[0], pos[2]] })
+    }
+
+    /// A triangle's planes as computed, with its [`SmallPath::geometry`] `g`: flat shading's
+    /// planes, or the eight planes of `simd::planes8` (z, 1/w, RGBA/w).
     #[inline(always)]
     fn pixel_planes(
         &self,
@@ -360,14 +365,13 @@ impl SmallPath {
         pos: [&WindowPos; 3],
         var: [&[f32; MAX_VARYINGS]; 3],
         cs: ColorSum,
+        g: &PlaneGeometry,
     ) -> PixelPlanes {
-        // lp_setup_tri.c hands clockwise triangles to the set-up code as (v1, v0, v2).
         let (o, ov) = if ccw {
             (pos, var)
         } else {
             ([pos[1], pos[0], pos[2]], [var[1], var[0], var[2]])
         };
-        let g = PlaneGeometry::new([o[0], o[1], o[2]]);
         if self.flat {
             // color_sum_of on the first vertex's varyings, those from nv on read as 0 (as
             // TriangleSetup's flat planes hold them).

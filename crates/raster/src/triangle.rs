@@ -2736,8 +2736,8 @@ mod tests {
                 }
                 Vertex {
                     clip: [
-                        cx + (r() - 0.5) * 12.0 / fw as f32,
-                        cy + (r() - 0.5) * 12.0 / fh as f32,
+                        cx + (r() - 0.5) * 24.0 / fw as f32,
+                        cy + (r() - 0.5) * 24.0 / fh as f32,
                         cz + (r() - 0.5) * dz,
                         1.0,
                     ],
@@ -2824,7 +2824,7 @@ mod tests {
                 assert_eq!(fb.depth, general.depth, "{func:?}, {threads} threads");
                 // (Other tests may count too: at least this many were this test's.)
                 let now = crate::small::EARLY_HITS.load(std::sync::atomic::Ordering::Relaxed);
-                assert!(now - hits > 20, "{} triangles rejected early", now - hits);
+                assert!(now - hits > 500, "{} triangles rejected early", now - hits);
             }
         }
     }
