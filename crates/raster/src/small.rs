@@ -558,7 +558,7 @@ impl EarlyDepth {
 
     /// Whether a fragment of depth `lo` or more fails against every value stored in columns
     /// x0..=x1 of `band`'s rows among y0..=y1.
-    #[inline]
+    #[inline(always)]
     fn fails(&self, band: &Target<'_>, (x0, x1, y0, y1): (i32, i32, i32, i32), lo: u32) -> bool {
         let Some(d) = band.depth.as_deref() else {
             return false;
@@ -570,13 +570,20 @@ impl EarlyDepth {
         if r0 > r1 {
             return false;
         }
-        // SAFETY: this module exists only when the build enables AVX2 and FMA.
-        let most = unsafe { simd::box_depth_max(d, (band.width, band.row0), (x0, x1, r0, r1)) };
-        if self.strict {
-            lo >= most
-        } else {
-            lo > most
+        let fails = |stored: u32| {
+            if self.strict {
+                lo >= stored
+            } else {
+                lo > stored
+            }
+        };
+        // The value at the box's centre first: most triangles that draw are found there.
+        let (xc, yc) = ((x0 + x1) >> 1, (r0 + r1) >> 1);
+        if !fails(d[(yc as usize - band.row0) * band.width + xc as usize]) {
+            return false;
         }
+        // SAFETY: this module exists only when the build enables AVX2 and FMA.
+        fails(unsafe { simd::box_depth_max(d, (band.width, band.row0), (x0, x1, r0, r1)) })
     }
 }
 
