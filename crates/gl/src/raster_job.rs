@@ -209,12 +209,9 @@ impl<T: Send + 'static> Ahead<T> {
         loop {
             {
                 let mut s = self.lock();
-                if let AheadState::Done(_) = *s {
-                    let AheadState::Done(r) = std::mem::replace(&mut *s, AheadState::Running)
-                    else {
-                        unreachable!("matched above")
-                    };
-                    return r.unwrap_or_else(|p| resume_unwind(p));
+                match std::mem::replace(&mut *s, AheadState::Running) {
+                    AheadState::Done(r) => return r.unwrap_or_else(|p| resume_unwind(p)),
+                    other => *s = other,
                 }
             }
             match rayon::yield_now() {

@@ -2683,9 +2683,7 @@ mod tests {
         }
         let mut prepared = Vec::new();
         prepare_vertices(&st, h, &verts, &mut prepared);
-        let pieces: Vec<IndexedTriangle> = (0..verts.len() as u32 / 3)
-            .map(|i| ([3 * i, 3 * i + 1, 3 * i + 2], 3 * i))
-            .collect();
+        let pieces = consecutive_pieces(verts.len() / 3);
         // The triangles below a cut.
         let rows_below = |r: usize| -> usize {
             if r <= 16 {
@@ -2716,6 +2714,42 @@ mod tests {
             none.windows(2).all(|c| c[0] < c[1]) && none.len() == 3,
             "{none:?}"
         );
+    }
+
+    /// A framebuffer of RGBA8 and 24 depth bits, depth cleared to `depth`.
+    fn cleared(fw: usize, fh: usize, depth: f64) -> Framebuffer {
+        let mut fb = Framebuffer::new(fw, fh, crate::ColorFormat::Rgba8, 24, 0);
+        fb.clear(
+            &crate::framebuffer::ClearRequest {
+                depth: Some(depth),
+                ..Default::default()
+            },
+            None,
+            [true; 4],
+        );
+        fb
+    }
+
+    /// Triangle i of `n` as vertices 3i, 3i + 1, 3i + 2, provoking vertex 3i.
+    fn consecutive_pieces(n: usize) -> Vec<IndexedTriangle> {
+        (0..n as u32)
+            .map(|i| ([3 * i, 3 * i + 1, 3 * i + 2], 3 * i))
+            .collect()
+    }
+
+    /// Sets up triangle i of `verts` (consecutive triples, prepared as `prepared`).
+    fn set_up_consecutive<'a>(
+        st: &'a RasterState,
+        fh: usize,
+        verts: &'a [Vertex],
+        prepared: &'a [PreparedVertex],
+    ) -> impl Fn(usize, &mut dyn TriangleSink) + Sync + Copy + 'a {
+        move |i, sink| {
+            let v = [&verts[3 * i], &verts[3 * i + 1], &verts[3 * i + 2]];
+            let p = [&prepared[3 * i], &prepared[3 * i + 1], &prepared[3 * i + 2]];
+            let var = [&v[0].var, &v[1].var, &v[2].var];
+            each_setup_prepared(st, fh, v, p, var, sink);
+        }
     }
 
     #[test]
@@ -2782,36 +2816,17 @@ mod tests {
                 num_varyings: 7,
                 ..RasterState::default()
             };
-            let fresh = || {
-                let mut fb = Framebuffer::new(fw, fh, crate::ColorFormat::Rgba8, 24, 0);
-                fb.clear(
-                    &crate::framebuffer::ClearRequest {
-                        depth: Some(1.0),
-                        ..Default::default()
-                    },
-                    None,
-                    [true; 4],
-                );
-                fb
-            };
-            let mut general = fresh();
+            let mut general = cleared(fw, fh, 1.0);
             for v in verts.chunks(3) {
                 draw_triangle(&mut general, &st, &Primary, [&v[0], &v[1], &v[2]]);
             }
             let mut prepared = Vec::new();
             prepare_vertices(&st, fh, &verts, &mut prepared);
-            let pieces: Vec<IndexedTriangle> = (0..n as u32)
-                .map(|i| ([3 * i, 3 * i + 1, 3 * i + 2], 3 * i))
-                .collect();
+            let pieces = consecutive_pieces(n);
+            let set_up = set_up_consecutive(&st, fh, &verts, &prepared);
             for threads in [1, 2, 3] {
                 let hits = crate::small::EARLY_HITS.load(std::sync::atomic::Ordering::Relaxed);
-                let mut fb = fresh();
-                let set_up = |i: usize, sink: &mut dyn TriangleSink| {
-                    let v = [&verts[3 * i], &verts[3 * i + 1], &verts[3 * i + 2]];
-                    let p = [&prepared[3 * i], &prepared[3 * i + 1], &prepared[3 * i + 2]];
-                    let var = [&v[0].var, &v[1].var, &v[2].var];
-                    each_setup_prepared(&st, fh, v, p, var, sink);
-                };
+                let mut fb = cleared(fw, fh, 1.0);
                 draw_pieces_on(
                     &mut fb,
                     &st,
@@ -2940,23 +2955,12 @@ mod tests {
                             v
                         })
                         .collect();
-                    let fresh = || {
-                        let mut fb = Framebuffer::new(fw, fh, crate::ColorFormat::Rgba8, 24, 0);
-                        let depth = if func == CompareFunc::Greater {
-                            0.0
-                        } else {
-                            1.0
-                        };
-                        fb.clear(
-                            &crate::framebuffer::ClearRequest {
-                                depth: Some(depth),
-                                ..Default::default()
-                            },
-                            None,
-                            [true; 4],
-                        );
-                        fb
+                    let depth = if func == CompareFunc::Greater {
+                        0.0
+                    } else {
+                        1.0
                     };
+                    let fresh = || cleared(fw, fh, depth);
                     let mut general = fresh();
                     for v in verts.chunks(3) {
                         draw_triangle(&mut general, &st, &Primary, [&v[0], &v[1], &v[2]]);
@@ -2973,14 +2977,9 @@ mod tests {
                         })
                         .count();
                     assert!(small > verts.len() / 3 / 4, "{small} small triangles");
+                    let set_up = set_up_consecutive(&st, fh, &verts, &prepared);
                     for threads in [1, 2, 3] {
                         let mut fb = fresh();
-                        let set_up = |i: usize, sink: &mut dyn TriangleSink| {
-                            let v = [&verts[3 * i], &verts[3 * i + 1], &verts[3 * i + 2]];
-                            let p = [&prepared[3 * i], &prepared[3 * i + 1], &prepared[3 * i + 2]];
-                            let var = [&v[0].var, &v[1].var, &v[2].var];
-                            each_setup_prepared(&st, fh, v, p, var, sink);
-                        };
                         let n = verts.len() / 3;
                         set_up_and_rasterize_on(
                             &mut fb,
@@ -3000,9 +2999,7 @@ mod tests {
                         // The same triangles as indexed pieces (provoking vertex: the first,
                         // whose varyings flat shading reads above).
                         let mut fb = fresh();
-                        let pieces: Vec<IndexedTriangle> = (0..n as u32)
-                            .map(|i| ([3 * i, 3 * i + 1, 3 * i + 2], 3 * i))
-                            .collect();
+                        let pieces = consecutive_pieces(n);
                         draw_pieces_on(
                             &mut fb,
                             &st,
