@@ -495,20 +495,14 @@ pub(crate) fn box_masks(b: &BoxEdges, l: BoxLayout, (y_lo, y_hi): (i32, i32)) ->
 /// `fma(da/dy, y, ·)` (the same two fused operations per value as [`shade_span_group`]).
 struct BoxPlanes {
     z: XTerms,
-    color: BoxColor,
+    /// Packed RGBA8 (flat shading; unused otherwise).
+    flat: __m256i,
+    /// The 1/w plane, then the RGBA planes (perspective colours; unused for flat shading).
+    persp: [XTerms; 5],
 }
 
 /// A plane's x terms per lane and its da/dy.
 type XTerms = (__m256, __m256);
-
-// A temporary on the stack per box: boxing the large variant would cost an allocation.
-#[allow(clippy::large_enum_variant)]
-enum BoxColor {
-    /// Packed RGBA8.
-    Flat(__m256i),
-    /// The 1/w plane and the RGBA planes.
-    Persp { w: XTerms, rgba: [XTerms; 4] },
-}
 
 impl BoxPlanes {
     #[inline]
@@ -520,45 +514,73 @@ impl BoxPlanes {
                 _mm256_set1_ps(p[2]),
             )
         };
+        let none = (_mm256_setzero_ps(), _mm256_setzero_ps());
+        let (flat, persp) = match colors {
+            Colors::Flat(v) => (_mm256_set1_epi32(*v as i32), [none; 5]),
+            Colors::Persp { w, planes } => (
+                _mm256_setzero_si256(),
+                [
+                    x_terms(w),
+                    x_terms(&planes[0]),
+                    x_terms(&planes[1]),
+                    x_terms(&planes[2]),
+                    x_terms(&planes[3]),
+                ],
+            ),
+        };
         BoxPlanes {
             z: x_terms(zplane),
-            color: match colors {
-                Colors::Flat(v) => BoxColor::Flat(_mm256_set1_epi32(*v as i32)),
-                Colors::Persp { w, planes } => BoxColor::Persp {
-                    w: x_terms(w),
-                    rgba: [
-                        x_terms(&planes[0]),
-                        x_terms(&planes[1]),
-                        x_terms(&planes[2]),
-                        x_terms(&planes[3]),
-                    ],
-                },
-            },
+            flat,
+            persp,
         }
     }
 }
 
-/// [`shade_span_group`] for a box group (no secondary colour) on y-down rows `yf`.
+/// [`shade_span_group`] for a box group (no secondary colour) on y-down rows `yf`, with
+/// perspective colours (`PERSP`) or flat shading's.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-fn shade_box(
+fn shade_box<const MODE: u8, const PERSP: bool>(
     bp: &BoxPlanes,
     yf: __m256,
     live: __m256i,
     stored: Option<(__m256i, DepthState)>,
 ) -> Option<(__m256i, Option<__m256i>, __m256i)> {
     let at = |(inner, dy): XTerms| _mm256_fmadd_ps(dy, yf, inner);
-    let (live, new_depth) = depth_stage(live, stored, || at(bp.z))?;
-    let px = match &bp.color {
-        BoxColor::Flat(v) => *v,
-        BoxColor::Persp { w, rgba: c } => {
-            let oow = _mm256_div_ps(_mm256_set1_ps(1.0), at(*w));
-            let ch = |k: usize| _mm256_mul_ps(at(c[k]), oow);
-            pack_rgba8(ch(0), ch(1), ch(2), ch(3))
+    let (live, new_depth) = match (MODE, stored) {
+        // depth_stage with the test of the mode written out.
+        (BOX_LESS | BOX_LEQUAL, Some((d, (_, scale, _)))) => {
+            let z = unorm(at(bp.z), scale);
+            let pass = if MODE == BOX_LESS {
+                _mm256_cmpgt_epi32(d, z)
+            } else {
+                _mm256_xor_si256(_mm256_cmpgt_epi32(z, d), _mm256_set1_epi32(-1))
+            };
+            let live = _mm256_and_si256(live, pass);
+            if _mm256_testz_si256(live, live) != 0 {
+                return None;
+            }
+            (live, Some(_mm256_blendv_epi8(d, z, live)))
         }
+        _ => depth_stage(live, stored, || at(bp.z))?,
+    };
+    let px = if PERSP {
+        let c = &bp.persp;
+        let oow = _mm256_div_ps(_mm256_set1_ps(1.0), at(c[0]));
+        let ch = |k: usize| _mm256_mul_ps(at(c[k]), oow);
+        pack_rgba8(ch(1), ch(2), ch(3), ch(4))
+    } else {
+        bp.flat
     };
     Some((live, new_depth, px))
 }
+
+/// [`draw_box`]'s depth modes, chosen once per box: no depth buffer, GL_LESS or GL_LEQUAL
+/// with depth writes (the common states, their test folded into the loop), any other.
+const BOX_NO_DEPTH: u8 = 0;
+const BOX_LESS: u8 = 1;
+const BOX_LEQUAL: u8 = 2;
+const BOX_ANY_DEPTH: u8 = 3;
 
 /// Draws the covered lanes (`masks`, from [`box_masks`] with the same rows) of rows
 /// `y_lo..y_hi` of a band (`color`/`depth`: its rows from GL row `row0`, `width` pixels each;
@@ -568,13 +590,54 @@ fn shade_box(
 #[target_feature(enable = "avx2,fma")]
 pub(crate) fn draw_box(
     color: &mut [[u8; 4]],
-    mut depth: Option<(&mut [u32], DepthState)>,
-    (width, row0, fb_height): (usize, usize, i32),
+    depth: Option<(&mut [u32], DepthState)>,
+    geometry: (usize, usize, i32),
     l: BoxLayout,
-    (y_lo, y_hi): (i32, i32),
+    rows: (i32, i32),
     masks: u128,
     zplane: &[f32; 3],
     colors: &Colors<'_>,
+) {
+    let persp = matches!(colors, Colors::Persp { .. });
+    let mode = match &depth {
+        None => BOX_NO_DEPTH,
+        Some((_, (CompareFunc::Less, _, true))) => BOX_LESS,
+        Some((_, (CompareFunc::Lequal, _, true))) => BOX_LEQUAL,
+        Some(_) => BOX_ANY_DEPTH,
+    };
+    let a = (color, depth, geometry, l, rows, masks, zplane, colors);
+    match (mode, persp) {
+        (BOX_NO_DEPTH, true) => box_kernel::<BOX_NO_DEPTH, true>(a),
+        (BOX_LESS, true) => box_kernel::<BOX_LESS, true>(a),
+        (BOX_LEQUAL, true) => box_kernel::<BOX_LEQUAL, true>(a),
+        (_, true) => box_kernel::<BOX_ANY_DEPTH, true>(a),
+        (BOX_NO_DEPTH, false) => box_kernel::<BOX_NO_DEPTH, false>(a),
+        (BOX_LESS, false) => box_kernel::<BOX_LESS, false>(a),
+        (BOX_LEQUAL, false) => box_kernel::<BOX_LEQUAL, false>(a),
+        (_, false) => box_kernel::<BOX_ANY_DEPTH, false>(a),
+    }
+}
+
+/// [`draw_box`]'s arguments.
+type BoxArgs<'a, 'b> = (
+    &'a mut [[u8; 4]],
+    Option<(&'a mut [u32], DepthState)>,
+    (usize, usize, i32),
+    BoxLayout,
+    (i32, i32),
+    u128,
+    &'b [f32; 3],
+    &'b Colors<'b>,
+);
+
+/// [`draw_box`] for depth mode `MODE` and perspective (`PERSP`) or flat colours.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn box_kernel<const MODE: u8, const PERSP: bool>(
+    (color, depth, (width, row0, fb_height), l, (y_lo, y_hi), masks, zplane, colors): BoxArgs<
+        '_,
+        '_,
+    >,
 ) {
     let bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
     let s = l.s as usize;
@@ -585,6 +648,19 @@ pub(crate) fn draw_box(
     };
     let xi = _mm256_add_epi32(_mm256_set1_epi32(l.s), lanes);
     let bp = BoxPlanes::new(zplane, colors, _mm256_cvtepi32_ps(xi));
+    // The depth buffer and state, the test folded in for the common modes.
+    let (mut dbuf, ds): (&mut [u32], DepthState) = match depth {
+        Some((d, ds)) if MODE != BOX_NO_DEPTH => (d, ds),
+        _ => (&mut [], (CompareFunc::Always, 0.0, false)),
+    };
+    // Every 8-lane row group lies inside the band: rows y_lo..y_hi from row0 and columns
+    // s..s + 8 of `width` (checked once here, so that the groups need no bounds checks).
+    let groups_inside = !l.pairs
+        && y_lo >= row0 as i32
+        && y_lo <= y_hi
+        && s + 8 <= width
+        && (y_hi as usize - row0) * width <= color.len()
+        && (MODE == BOX_NO_DEPTH || (y_hi as usize - row0) * width <= dbuf.len());
     let mut y = y_lo;
     let mut masks = masks;
     while masks != 0 {
@@ -601,37 +677,54 @@ pub(crate) fn draw_box(
         let live = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(m as i32), bit), bit);
         let base = (row as usize - row0) * width + s;
         let yd0 = (fb_height - 1 - row) as f32;
-        if !l.pairs {
-            let c: &mut [[u8; 4]; 8] = (&mut color[base..base + 8]).try_into().expect("group");
-            let d = depth.as_mut().map(|(d, ds)| {
-                let d: &mut [u32; 8] = (&mut d[base..base + 8]).try_into().expect("group");
-                (d, *ds)
+        if groups_inside {
+            // SAFETY: base + 8 ≤ (y_hi − row0)·width ≤ the buffers' lengths (checked above).
+            let c = unsafe { &mut *(color.as_mut_ptr().add(base) as *mut [[u8; 4]; 8]) };
+            let d = (MODE != BOX_NO_DEPTH).then(|| {
+                // SAFETY: as above.
+                let d = unsafe { &mut *(dbuf.as_mut_ptr().add(base) as *mut [u32; 8]) };
+                (d, ds)
             });
             let yf = _mm256_set1_ps(yd0);
-            masked_group(c, d, |stored| shade_box(&bp, yf, live, stored));
+            masked_group(c, d, |stored| {
+                shade_box::<MODE, PERSP>(&bp, yf, live, stored)
+            });
+            continue;
+        }
+        let depth = (MODE != BOX_NO_DEPTH).then_some(&mut dbuf);
+        if !l.pairs {
+            let c: &mut [[u8; 4]; 8] = (&mut color[base..base + 8]).try_into().expect("group");
+            let d = depth.map(|d| {
+                let d: &mut [u32; 8] = (&mut d[base..base + 8]).try_into().expect("group");
+                (d, ds)
+            });
+            let yf = _mm256_set1_ps(yd0);
+            masked_group(c, d, |stored| {
+                shade_box::<MODE, PERSP>(&bp, yf, live, stored)
+            });
             continue;
         }
         let yd1 = yd0 - 1.0;
         let yf = _mm256_setr_ps(yd0, yd0, yd0, yd0, yd1, yd1, yd1, yd1);
-        let shade = |stored| shade_box(&bp, yf, live, stored);
+        let shade = |stored| shade_box::<MODE, PERSP>(&bp, yf, live, stored);
         // The second row: in the band when any of its lanes is live, else a scratch row.
         let (mut cs, mut ds_) = ([[0u8; 4]; 4], [0u32; 4]);
         if m & 0xF0 != 0 {
             let (r0, r1) = color[base..base + width + 4].split_at_mut(width);
             let c0: &mut [[u8; 4]; 4] = (&mut r0[..4]).try_into().expect("window");
             let c1: &mut [[u8; 4]; 4] = (&mut r1[..4]).try_into().expect("window");
-            let d = depth.as_mut().map(|(d, ds)| {
+            let d = depth.map(|d| {
                 let (d0, d1) = d[base..base + width + 4].split_at_mut(width);
                 let d0: &mut [u32; 4] = (&mut d0[..4]).try_into().expect("window");
                 let d1: &mut [u32; 4] = (&mut d1[..4]).try_into().expect("window");
-                ([d0, d1], *ds)
+                ([d0, d1], ds)
             });
             masked_pair([c0, c1], d, shade);
         } else {
             let c0: &mut [[u8; 4]; 4] = (&mut color[base..base + 4]).try_into().expect("window");
-            let d = depth.as_mut().map(|(d, ds)| {
+            let d = depth.map(|d| {
                 let d0: &mut [u32; 4] = (&mut d[base..base + 4]).try_into().expect("window");
-                ([d0, &mut ds_], *ds)
+                ([d0, &mut ds_], ds)
             });
             masked_pair([c0, &mut cs], d, shade);
         }
