@@ -1427,6 +1427,99 @@ struct BandSink<'a, 'f> {
     sh: &'a dyn Shader,
     #[cfg(simd_kernel)]
     small: Option<&'a crate::small::SmallPath>,
+    /// Where threads done with their rows ask for some of this thread's (runs of rows).
+    handoff: Option<&'a Handoff<'f>>,
+}
+
+/// Rows handed from a rasterizing thread still drawing to one done with its own (runs of
+/// rows, [`Layout::Cuts`]): the giver stops before triangle `start` at a row cut and hands
+/// the rows above it, with every triangle before `start` drawn there, to the taker, which
+/// draws the triangles from `start` on there. Each row still sees every triangle in order.
+struct Handoff<'f> {
+    /// A thread is waiting for rows.
+    wanted: std::sync::atomic::AtomicBool,
+    /// Rows handed over and not yet taken: (first triangle, the rows, their band).
+    slot: std::sync::Mutex<Option<(usize, Own, Target<'f>)>>,
+    /// Runs of rows being drawn or handed over and not yet taken.
+    running: std::sync::atomic::AtomicUsize,
+}
+
+/// A thread hands rows over only with at least this many triangles left to draw.
+const HANDOFF_MIN_TRIANGLES: usize = 1024;
+/// The least rows each side of a handed-over cut keeps.
+const HANDOFF_MIN_ROWS: i32 = 16;
+
+impl<'f> Handoff<'f> {
+    /// Called by a thread done with its run of rows: rows handed over to it, or None once
+    /// no thread has any left to draw. Meanwhile the thread runs other pool work (lighting
+    /// ahead) or yields.
+    fn done_and_wait(&self) -> Option<(usize, Own, Target<'f>)> {
+        use std::sync::atomic::Ordering::{AcqRel, Acquire, Release};
+        self.running.fetch_sub(1, AcqRel);
+        loop {
+            if let Some(w) = self.take() {
+                return Some(w);
+            }
+            if self.running.load(Acquire) == 0 {
+                // (Rows are handed over only while counted in `running`.)
+                return self.take();
+            }
+            self.wanted.store(true, Release);
+            match rayon::yield_now() {
+                Some(rayon::Yield::Executed) => {}
+                _ => std::thread::yield_now(),
+            }
+        }
+    }
+
+    fn take(&self) -> Option<(usize, Own, Target<'f>)> {
+        self.slot
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .take()
+    }
+}
+
+impl BandSink<'_, '_> {
+    /// Whether a thread waits for rows (cheap: tested every eight triangles).
+    #[inline(always)]
+    fn rows_wanted(&self) -> bool {
+        self.handoff
+            .is_some_and(|h| h.wanted.load(std::sync::atomic::Ordering::Relaxed))
+    }
+
+    /// Hands this thread's rows from GL row `cut` up to a waiting thread, which draws the
+    /// triangles from `start` on there (every triangle before `start` drawn); true when
+    /// handed over (the thread's rows end below `cut`).
+    fn hand_off(&mut self, start: usize, cut: i32) -> bool {
+        use std::sync::atomic::Ordering::{AcqRel, Relaxed};
+        let (Some(h), Own::Rows(lo, hi)) = (self.handoff, self.bands.own) else {
+            return false;
+        };
+        if !(lo + HANDOFF_MIN_ROWS..=hi + 1 - HANDOFF_MIN_ROWS).contains(&cut)
+            || self.bands.bands.len() != 1
+        {
+            return false;
+        }
+        let mut slot = h
+            .slot
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        if slot.is_some() || !h.wanted.swap(false, AcqRel) {
+            return false;
+        }
+        let band = self.bands.bands.pop().expect("one band");
+        let at = cut as usize - band.row0;
+        let mut parts = band.split_at_rows([at]).into_iter();
+        let (below, above) = (parts.next().expect("two"), parts.next().expect("two"));
+        self.bands.bands.push(below);
+        self.bands.own = Own::Rows(lo, cut - 1);
+        h.running.fetch_add(1, Relaxed);
+        *slot = Some((start, Own::Rows(cut, hi), above));
+        #[cfg(test)]
+        tests::HANDOFFS.fetch_add(1, Relaxed);
+        true
+    }
 }
 
 impl BandSink<'_, '_> {
@@ -1502,16 +1595,24 @@ pub fn set_up_and_rasterize_on(
     set_up: impl Fn(usize, &mut dyn TriangleSink) + Sync,
     threads: usize,
 ) {
-    on_band_threads(fb, st, sh, threads, Layout::Interleaved, false, |sink| {
-        for i in 0..n {
-            if let Some((y0, y1)) = rows(i) {
-                if !sink.reaches(y0, y1) {
-                    continue;
+    on_band_threads(
+        fb,
+        st,
+        sh,
+        threads,
+        Layout::Interleaved,
+        false,
+        |sink, _| {
+            for i in 0..n {
+                if let Some((y0, y1)) = rows(i) {
+                    if !sink.reaches(y0, y1) {
+                        continue;
+                    }
                 }
+                set_up(i, sink);
             }
-            set_up(i, sink);
-        }
-    });
+        },
+    );
 }
 
 /// A queued triangle: its vertices' indices and its provoking vertex's.
@@ -1616,18 +1717,24 @@ pub fn draw_pieces_on(
     // Each window of triangles is cut into one run of rows per thread, of about equal work
     // (fewer triangles reach two threads than with interleaved bands).
     let layout = match (band_threads(threads, fb_height), st.draw_region(fb)) {
+        #[cfg(test)]
+        (t, Some(_)) if t > 1 && tests::FORCED_CUT.get() > 0 => {
+            let c = tests::FORCED_CUT.get().min(fb_height - t);
+            Layout::Cuts((0..t - 1).map(|k| c + k).collect())
+        }
         (t, Some(r)) if t > 1 => Layout::Cuts(balanced_cuts(
             prepared,
             &pieces,
+            0..pieces.len(),
             fb_height,
             (r.1, r.3 - 1),
             t,
         )),
         _ => Layout::Interleaved,
     };
-    on_band_threads(fb, st, sh, threads, layout, true, |sink| {
+    on_band_threads(fb, st, sh, threads, layout, true, |sink, start| {
         #[cfg(simd_kernel)]
-        let rs = crate::simd::RejectState {
+        let mut rs = crate::simd::RejectState {
             region: sink.region,
             own: sink.bands.own,
             front_ccw,
@@ -1646,7 +1753,28 @@ pub fn draw_pieces_on(
         #[cfg(simd_kernel)]
         let mut rest = 0u32;
         let n = pieces.len();
-        for i in 0..n {
+        // No rows handed over before this triangle (after a cut that was not taken).
+        let mut next_offer = start;
+        for i in start..n {
+            // A thread done with its rows takes some of these (start is a multiple of 8).
+            if i % 8 == 0 && i >= next_offer && n - i >= HANDOFF_MIN_TRIANGLES && sink.rows_wanted()
+            {
+                next_offer = n;
+                if let Own::Rows(lo, hi) = sink.bands.own {
+                    if hi - lo + 1 >= 2 * HANDOFF_MIN_ROWS {
+                        let cut = balanced_cuts(prepared, &pieces, i..n, fb_height, (lo, hi), 2)[0];
+                        if sink.hand_off(i, cut as i32) {
+                            #[cfg(simd_kernel)]
+                            {
+                                rs.own = sink.bands.own;
+                            }
+                            next_offer = i;
+                        } else {
+                            next_offer = i + HANDOFF_MIN_TRIANGLES;
+                        }
+                    }
+                }
+            }
             let (idx, pv) = pieces.get(i);
             #[cfg(simd_kernel)]
             if i % 8 == 0 {
@@ -1780,7 +1908,7 @@ fn on_band_threads(
     threads: usize,
     layout: Layout,
     early_depth: bool,
-    body: impl Fn(&mut BandSink<'_, '_>) + Sync,
+    body: impl Fn(&mut BandSink<'_, '_>, usize) + Sync,
 ) {
     #[cfg(not(simd_kernel))]
     let _ = early_depth;
@@ -1791,6 +1919,7 @@ fn on_band_threads(
     let fb_height = fb.height;
     let threads = band_threads(threads, fb.height);
     let mut groups: Vec<(Own, Vec<Target>)> = Vec::with_capacity(threads);
+    let runs_of_rows = threads > 1 && matches!(layout, Layout::Cuts(_));
     match layout {
         _ if threads == 1 => groups.push((Own::All, vec![fb.target()])),
         Layout::Interleaved => {
@@ -1814,26 +1943,41 @@ fn on_band_threads(
         .and_then(|t| crate::small::SmallPath::new(st, &ops, sh, t, fb_height, region));
     #[cfg(not(simd_kernel))]
     let _ = fb_height;
-    let run = |(own, bands): (Own, Vec<Target>)| {
-        #[cfg(simd_kernel)]
-        let early_depth = match (small.as_ref(), &bands[..]) {
-            (Some(s), [band]) if early_depth => crate::small::EarlyDepth::new(s, band),
-            _ => None,
-        };
-        let mut sink = BandSink {
-            bands: BandSet {
-                bands,
-                own,
-                #[cfg(simd_kernel)]
-                early_depth,
-            },
-            region,
-            ops: &ops,
-            sh,
+    // Runs of rows hand rows over to the threads done first.
+    let handoff = runs_of_rows.then(|| Handoff {
+        wanted: false.into(),
+        slot: std::sync::Mutex::new(None),
+        running: groups.len().into(),
+    });
+    let run = |group| {
+        let (own, bands): (Own, Vec<_>) = group;
+        let mut work = Some((0, own, bands));
+        while let Some((start, own, bands)) = work.take() {
             #[cfg(simd_kernel)]
-            small: small.as_ref(),
-        };
-        body(&mut sink);
+            let early_depth = match (small.as_ref(), &bands[..]) {
+                (Some(s), [band]) if early_depth => crate::small::EarlyDepth::new(s, band),
+                _ => None,
+            };
+            let mut sink = BandSink {
+                bands: BandSet {
+                    bands,
+                    own,
+                    #[cfg(simd_kernel)]
+                    early_depth,
+                },
+                region,
+                ops: &ops,
+                sh,
+                #[cfg(simd_kernel)]
+                small: small.as_ref(),
+                handoff: handoff.as_ref(),
+            };
+            body(&mut sink, start);
+            work = handoff
+                .as_ref()
+                .and_then(|h| h.done_and_wait())
+                .map(|(start, own, band)| (start, own, vec![band]));
+        }
     };
     if threads == 1 {
         let g = groups.pop().expect("one group");
@@ -1866,6 +2010,7 @@ const TRIANGLE_PIXELS: u64 = 64;
 fn balanced_cuts(
     prepared: &[PreparedVertex],
     pieces: &Pieces<'_>,
+    range: std::ops::Range<usize>,
     height: usize,
     region: (i32, i32),
     threads: usize,
@@ -1873,9 +2018,8 @@ fn balanced_cuts(
     let buckets = height.div_ceil(CUT_ROWS);
     // Per bucket, the change of the cost per bucket from the one before (×256 for the shares).
     let mut diff = vec![0i64; buckets + 1];
-    let n = pieces.len();
-    let step = n.div_ceil(CUT_SAMPLES).max(1);
-    for i in (0..n).step_by(step) {
+    let step = range.len().div_ceil(CUT_SAMPLES).max(1);
+    for i in range.step_by(step) {
         let (idx, _) = pieces.get(i);
         let [Some(a), Some(b), Some(c)] = idx.map(|k| prepared.get(k as usize)?.fixed32()) else {
             continue;
@@ -2694,7 +2838,14 @@ mod tests {
         };
         let total = rows_below(64);
         for threads in [2usize, 3, 5] {
-            let cuts = balanced_cuts(&prepared, &Pieces::Indexed(&pieces), h, (0, 63), threads);
+            let cuts = balanced_cuts(
+                &prepared,
+                &Pieces::Indexed(&pieces),
+                0..pieces.len(),
+                h,
+                (0, 63),
+                threads,
+            );
             assert_eq!(cuts.len(), threads - 1);
             assert!(cuts.windows(2).all(|c| c[0] < c[1]), "{cuts:?}");
             assert!(cuts.iter().all(|&c| (1..h).contains(&c)), "{cuts:?}");
@@ -2709,7 +2860,7 @@ mod tests {
             }
         }
         // The framebuffer is cut the same way when nothing is drawable.
-        let none = balanced_cuts(&[], &Pieces::Indexed(&[]), h, (0, 63), 4);
+        let none = balanced_cuts(&[], &Pieces::Indexed(&[]), 0..0, h, (0, 63), 4);
         assert!(
             none.windows(2).all(|c| c[0] < c[1]) && none.len() == 3,
             "{none:?}"
@@ -2749,6 +2900,95 @@ mod tests {
             let p = [&prepared[3 * i], &prepared[3 * i + 1], &prepared[3 * i + 2]];
             let var = [&v[0].var, &v[1].var, &v[2].var];
             each_setup_prepared(st, fh, v, p, var, sink);
+        }
+    }
+
+    thread_local! {
+        /// A cut draw_pieces_on uses instead of balanced_cuts' (0: none), on this thread.
+        pub(super) static FORCED_CUT: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+    }
+    /// Rows handed over between rasterizing threads (Handoff), by every test.
+    pub(super) static HANDOFFS: std::sync::atomic::AtomicUsize =
+        std::sync::atomic::AtomicUsize::new(0);
+
+    #[test]
+    fn handed_over_rows_match_the_general_path() {
+        // Every triangle in rows 90..250 of a 64 × 256 framebuffer, the first run of rows
+        // cut at row 8: its thread is done at once and asks for rows, which the others hand
+        // over (several times); the picture is drawing's in order, with 2 and 3 threads.
+        let (fw, fh) = (64usize, 256usize);
+        let mut rnd = unit_random(0x1b87_3593u32);
+        let verts: Vec<Vertex> = (0..6000)
+            .flat_map(|_| {
+                let (cx, cy) = (rnd() * 1.8 - 0.9, rnd() * 1.2 - 0.3);
+                let z = rnd() * 1.6 - 0.8;
+                let mut r = || rnd();
+                let tri: [Vertex; 3] = std::array::from_fn(|_| {
+                    let mut var = [0.0; MAX_VARYINGS];
+                    for a in var.iter_mut().take(7) {
+                        *a = r();
+                    }
+                    Vertex {
+                        clip: [
+                            cx + (r() - 0.5) * 20.0 / fw as f32,
+                            cy + (r() - 0.5) * 20.0 / fh as f32,
+                            z + (r() - 0.5) * 0.2,
+                            1.0,
+                        ],
+                        var,
+                    }
+                });
+                tri
+            })
+            .collect();
+        let n = verts.len() / 3;
+        for func in [CompareFunc::Less, CompareFunc::Always] {
+            let st = RasterState {
+                viewport: crate::Rect {
+                    x: 0,
+                    y: 0,
+                    width: fw as i32,
+                    height: fh as i32,
+                },
+                depth_test: true,
+                depth_func: func,
+                num_varyings: 7,
+                ..RasterState::default()
+            };
+            let mut general = cleared(fw, fh, 1.0);
+            for v in verts.chunks(3) {
+                draw_triangle(&mut general, &st, &Primary, [&v[0], &v[1], &v[2]]);
+            }
+            let mut prepared = Vec::new();
+            prepare_vertices(&st, fh, &verts, &mut prepared);
+            let pieces = consecutive_pieces(n);
+            let set_up = set_up_consecutive(&st, fh, &verts, &prepared);
+            for threads in [2, 3] {
+                // A thread done with its rows asks for more as soon as it is: the others
+                // nearly always have rows left then; tried a few times to be sure of one.
+                let mut handed = 0;
+                for _ in 0..5 {
+                    let before = HANDOFFS.load(std::sync::atomic::Ordering::Relaxed);
+                    let mut fb = cleared(fw, fh, 1.0);
+                    FORCED_CUT.set(8);
+                    draw_pieces_on(
+                        &mut fb,
+                        &st,
+                        &Primary,
+                        (&verts, &prepared, Pieces::Indexed(&pieces)),
+                        set_up,
+                        threads,
+                    );
+                    FORCED_CUT.set(0);
+                    assert_eq!(fb.color, general.color, "{func:?}, {threads} threads");
+                    assert_eq!(fb.depth, general.depth, "{func:?}, {threads} threads");
+                    handed += HANDOFFS.load(std::sync::atomic::Ordering::Relaxed) - before;
+                    if handed > 0 {
+                        break;
+                    }
+                }
+                assert!(handed > 0, "no rows handed over, {threads} threads");
+            }
         }
     }
 
