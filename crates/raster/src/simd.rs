@@ -661,6 +661,57 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
         && s + 8 <= width
         && (y_hi as usize - row0) * width <= color.len()
         && (MODE == BOX_NO_DEPTH || (y_hi as usize - row0) * width <= dbuf.len());
+    if groups_inside {
+        // Row by row with pointers stepping a row at a time (the common case).
+        let base = (y_lo as usize - row0) * width + s;
+        // SAFETY: base + 8 ≤ (y_hi − row0)·width ≤ the buffers' lengths (checked above);
+        // the pointers step a row per group and are used for groups y_lo..y_hi only.
+        let (mut cp, mut dp) = unsafe {
+            (
+                color.as_mut_ptr().add(base) as *mut __m256i,
+                if MODE == BOX_NO_DEPTH {
+                    std::ptr::null_mut()
+                } else {
+                    dbuf.as_mut_ptr().add(base) as *mut __m256i
+                },
+            )
+        };
+        let mut yd = (fb_height - 1 - y_lo) as f32;
+        let mut masks = masks;
+        for _ in y_lo..y_hi {
+            if masks == 0 {
+                break;
+            }
+            let m = masks as u8;
+            masks >>= 8;
+            if m != 0 {
+                let live =
+                    _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(m as i32), bit), bit);
+                let yf = _mm256_set1_ps(yd);
+                // SAFETY: this group's eight depth values (see above); unaligned load.
+                let stored =
+                    (MODE != BOX_NO_DEPTH).then(|| (unsafe { _mm256_loadu_si256(dp) }, ds));
+                if let Some((live, nd, px)) = shade_box::<MODE, PERSP>(&bp, yf, live, stored) {
+                    // SAFETY: this group's eight depth and colour values (see above);
+                    // unaligned loads and stores.
+                    unsafe {
+                        if let Some(nd) = nd {
+                            _mm256_storeu_si256(dp, nd);
+                        }
+                        let old = _mm256_loadu_si256(cp);
+                        _mm256_storeu_si256(cp, _mm256_blendv_epi8(old, px, live));
+                    }
+                }
+            }
+            // (Integer-valued below 2^24: exact.)
+            yd -= 1.0;
+            cp = cp.cast::<[u8; 4]>().wrapping_add(width).cast();
+            if MODE != BOX_NO_DEPTH {
+                dp = dp.cast::<u32>().wrapping_add(width).cast();
+            }
+        }
+        return;
+    }
     let mut y = y_lo;
     let mut masks = masks;
     while masks != 0 {
@@ -677,20 +728,6 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
         let live = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(m as i32), bit), bit);
         let base = (row as usize - row0) * width + s;
         let yd0 = (fb_height - 1 - row) as f32;
-        if groups_inside {
-            // SAFETY: base + 8 ≤ (y_hi − row0)·width ≤ the buffers' lengths (checked above).
-            let c = unsafe { &mut *(color.as_mut_ptr().add(base) as *mut [[u8; 4]; 8]) };
-            let d = (MODE != BOX_NO_DEPTH).then(|| {
-                // SAFETY: as above.
-                let d = unsafe { &mut *(dbuf.as_mut_ptr().add(base) as *mut [u32; 8]) };
-                (d, ds)
-            });
-            let yf = _mm256_set1_ps(yd0);
-            masked_group(c, d, |stored| {
-                shade_box::<MODE, PERSP>(&bp, yf, live, stored)
-            });
-            continue;
-        }
         let depth = (MODE != BOX_NO_DEPTH).then_some(&mut dbuf);
         if !l.pairs {
             let c: &mut [[u8; 4]; 8] = (&mut color[base..base + 8]).try_into().expect("group");
