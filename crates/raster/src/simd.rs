@@ -790,21 +790,28 @@ pub(crate) fn box_depth_max(
         (s as usize, m)
     };
     let (s0, m0) = window(x0);
-    let second = (x0 + 8 <= x1).then(|| window(x0 + 8));
+    let (s1, m1) = window(if x0 + 8 <= x1 { x0 + 8 } else { x0 });
     let mut acc = _mm256_setzero_si256();
-    let mut o = (y0 as usize - row0) * width;
-    for _ in y0..=y1 {
-        let v: &[u32; 8] = depth[o + s0..o + s0 + 8].try_into().expect("window");
-        // SAFETY: `v` is 8 u32 = 32 bytes; unaligned load.
-        let v = unsafe { _mm256_loadu_si256(v.as_ptr() as *const __m256i) };
-        acc = _mm256_max_epu32(acc, _mm256_and_si256(v, m0));
-        if let Some((s1, m1)) = second {
-            let v: &[u32; 8] = depth[o + s1..o + s1 + 8].try_into().expect("window");
-            // SAFETY: as above.
-            let v = unsafe { _mm256_loadu_si256(v.as_ptr() as *const __m256i) };
-            acc = _mm256_max_epu32(acc, _mm256_and_si256(v, m1));
-        }
-        o += width;
+    // The rows' windows, checked once: rows y0..=y1 of the buffer, windows inside a row.
+    assert!(y0 >= row0 as i32 && y1 >= y0, "box_depth_max: rows inside");
+    let first = (y0 as usize - row0) * width;
+    let rows = (y1 - y0 + 1) as usize;
+    assert!(
+        s0.max(s1) + 8 <= width && first + rows * width <= depth.len(),
+        "box_depth_max: the box lies inside the rows"
+    );
+    let mut p = depth[first..].as_ptr();
+    for _ in 0..rows {
+        // SAFETY: both windows of this row lie in `depth` (checked above); unaligned loads.
+        let (v0, v1) = unsafe {
+            (
+                _mm256_loadu_si256(p.add(s0) as *const __m256i),
+                _mm256_loadu_si256(p.add(s1) as *const __m256i),
+            )
+        };
+        acc = _mm256_max_epu32(acc, _mm256_and_si256(v0, m0));
+        acc = _mm256_max_epu32(acc, _mm256_and_si256(v1, m1));
+        p = p.wrapping_add(width);
     }
     let m = _mm_max_epu32(
         _mm256_castsi256_si128(acc),
