@@ -582,7 +582,7 @@ const BOX_LESS: u8 = 1;
 const BOX_LEQUAL: u8 = 2;
 const BOX_ANY_DEPTH: u8 = 3;
 
-/// Draws the covered lanes (`masks`, from [`box_masks`] with the same rows) of rows
+/// Draws the covered lanes (`cover`: masks from [`box_masks`] with the same rows, or the edges) of rows
 /// `y_lo..y_hi` of a band (`color`/`depth`: its rows from GL row `row0`, `width` pixels each;
 /// the rows lie inside it) on a framebuffer `fb_height` rows high.
 #[allow(clippy::too_many_arguments)]
@@ -594,7 +594,7 @@ pub(crate) fn draw_box(
     geometry: (usize, usize, i32),
     l: BoxLayout,
     rows: (i32, i32),
-    masks: u128,
+    cover: Cover<'_>,
     zplane: &[f32; 3],
     colors: &Colors<'_>,
 ) {
@@ -605,7 +605,7 @@ pub(crate) fn draw_box(
         Some((_, (CompareFunc::Lequal, _, true))) => BOX_LEQUAL,
         Some(_) => BOX_ANY_DEPTH,
     };
-    let a = (color, depth, geometry, l, rows, masks, zplane, colors);
+    let a = (color, depth, geometry, l, rows, cover, zplane, colors);
     match (mode, persp) {
         (BOX_NO_DEPTH, true) => box_kernel::<BOX_NO_DEPTH, true>(a),
         (BOX_LESS, true) => box_kernel::<BOX_LESS, true>(a),
@@ -618,6 +618,14 @@ pub(crate) fn draw_box(
     }
 }
 
+/// Which lanes of a box [`draw_box`] draws: masks from [`box_masks`] with the same rows,
+/// or the edges themselves (tested group by group, as `box_masks` tests them).
+#[derive(Clone, Copy)]
+pub(crate) enum Cover<'a> {
+    Masks(u128),
+    Edges(&'a BoxEdges),
+}
+
 /// [`draw_box`]'s arguments.
 type BoxArgs<'a, 'b> = (
     &'a mut [[u8; 4]],
@@ -625,7 +633,7 @@ type BoxArgs<'a, 'b> = (
     (usize, usize, i32),
     BoxLayout,
     (i32, i32),
-    u128,
+    Cover<'b>,
     &'b [f32; 3],
     &'b Colors<'b>,
 );
@@ -634,7 +642,7 @@ type BoxArgs<'a, 'b> = (
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 fn box_kernel<const MODE: u8, const PERSP: bool>(
-    (color, depth, (width, row0, fb_height), l, (y_lo, y_hi), masks, zplane, colors): BoxArgs<
+    (color, depth, (width, row0, fb_height), l, (y_lo, y_hi), cover, zplane, colors): BoxArgs<
         '_,
         '_,
     >,
@@ -661,6 +669,11 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
         && s + 8 <= width
         && (y_hi as usize - row0) * width <= color.len()
         && (MODE == BOX_NO_DEPTH || (y_hi as usize - row0) * width <= dbuf.len());
+    let masks = match cover {
+        Cover::Masks(m) => m,
+        Cover::Edges(b) if !groups_inside => box_masks(b, l, (y_lo, y_hi)),
+        Cover::Edges(_) => 0,
+    };
     if groups_inside {
         // Row by row with pointers stepping a row at a time (the common case).
         let base = (y_lo as usize - row0) * width + s;
@@ -678,15 +691,49 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
         };
         let mut yd = (fb_height - 1 - y_lo) as f32;
         let mut masks = masks;
-        for _ in y_lo..y_hi {
-            if masks == 0 {
-                break;
+        // With the edges: box_masks' edge values and columns, one row per group.
+        let edges = match cover {
+            Cover::Edges(b) => {
+                let (dx, _) = box_lanes(b, l);
+                let inside = _mm256_and_si256(
+                    _mm256_cmpgt_epi32(dx, _mm256_set1_epi32(-1)),
+                    _mm256_cmpgt_epi32(_mm256_set1_epi32(b.w), dx),
+                );
+                let e = [0, 1, 2].map(|k| {
+                    _mm256_add_epi32(
+                        _mm256_mullo_epi32(dx, _mm256_set1_epi32(b.sx[k])),
+                        _mm256_set1_epi32(b.e0[k] + (y_lo - b.y0) * b.sy[k]),
+                    )
+                });
+                Some((inside, e, b.sy.map(|v| _mm256_set1_epi32(v))))
             }
-            let m = masks as u8;
-            masks >>= 8;
-            if m != 0 {
-                let live =
-                    _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(m as i32), bit), bit);
+            Cover::Masks(_) => None,
+        };
+        let (inside, mut e, step) = edges.unwrap_or((
+            _mm256_setzero_si256(),
+            [_mm256_setzero_si256(); 3],
+            [_mm256_setzero_si256(); 3],
+        ));
+        for _ in y_lo..y_hi.min(y_lo + BOX_GROUPS as i32) {
+            let live = if edges.is_some() {
+                // Covered: every edge value ≥ 0, i.e. the sign bit of their OR clear.
+                let or = _mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]);
+                for k in 0..3 {
+                    e[k] = _mm256_add_epi32(e[k], step[k]);
+                }
+                let live = _mm256_srai_epi32::<31>(_mm256_andnot_si256(or, inside));
+                (_mm256_testz_si256(live, live) == 0).then_some(live)
+            } else {
+                if masks == 0 {
+                    break;
+                }
+                let m = masks as u8;
+                masks >>= 8;
+                (m != 0).then(|| {
+                    _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(m as i32), bit), bit)
+                })
+            };
+            if let Some(live) = live {
                 let yf = _mm256_set1_ps(yd);
                 // SAFETY: this group's eight depth values (see above); unaligned load.
                 let stored =

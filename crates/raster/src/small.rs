@@ -12,7 +12,7 @@
 
 use crate::fragment::FragmentOps;
 use crate::framebuffer::{ColorRows, Target};
-use crate::simd::{self, BoxEdges, BoxLayout, Colors, DepthState, KNOWN_BOX};
+use crate::simd::{self, BoxEdges, BoxLayout, Colors, Cover, DepthState, KNOWN_BOX};
 use crate::triangle::{
     is_culled, pixel_centres, unorm_lane, BandSet, PlaneGeometry, FIXED_ONE, FIXED_ORDER,
 };
@@ -164,11 +164,18 @@ impl SmallPath {
                 };
                 sx0 += MAX_STRIP;
                 let layout = BoxLayout::new(&be, t.width);
-                // SAFETY: this module exists only when the build enables AVX2 and FMA.
-                let masks = unsafe { simd::box_masks(&be, layout, (lo, hi)) };
-                if masks == 0 {
-                    continue;
-                }
+                // Pairs of rows through their masks (an empty strip skipped); rows through
+                // the edges, tested as the strip is drawn.
+                let cover = if layout.pairs {
+                    // SAFETY: this module exists only when the build enables AVX2 and FMA.
+                    let masks = unsafe { simd::box_masks(&be, layout, (lo, hi)) };
+                    if masks == 0 {
+                        continue;
+                    }
+                    Cover::Masks(masks)
+                } else {
+                    Cover::Edges(&be)
+                };
                 let p = planes
                     .get_or_insert_with(|| Self::planes(self.pixel_planes(ccw, pos, var, cs, &g)));
                 let colors = match &p.color {
@@ -188,7 +195,7 @@ impl SmallPath {
                         geometry,
                         layout,
                         (lo, hi),
-                        masks,
+                        cover,
                         &p.z,
                         &colors,
                     )
