@@ -1997,7 +1997,7 @@ fn on_band_threads(
 /// Rows of a [`balanced_cuts`] bucket.
 const CUT_ROWS: usize = 4;
 /// Triangles [`balanced_cuts`] samples at most.
-const CUT_SAMPLES: usize = 4096;
+const CUT_SAMPLES: usize = 1024;
 /// A triangle's cost in [`balanced_cuts`], in pixels, besides its pixels (set-up and walk).
 const TRIANGLE_PIXELS: u64 = 64;
 
