@@ -582,9 +582,9 @@ const BOX_LESS: u8 = 1;
 const BOX_LEQUAL: u8 = 2;
 const BOX_ANY_DEPTH: u8 = 3;
 
-/// Draws the covered lanes (`cover`: masks from [`box_masks`] with the same rows, or the edges) of rows
-/// `y_lo..y_hi` of a band (`color`/`depth`: its rows from GL row `row0`, `width` pixels each;
-/// the rows lie inside it) on a framebuffer `fb_height` rows high.
+/// Draws the covered lanes (`cover`: masks from [`box_masks`] with the same rows, or the
+/// edges) of rows `y_lo..y_hi` of a band (`color`/`depth`: its rows from GL row `row0`,
+/// `width` pixels each; the rows lie inside it) on a framebuffer `fb_height` rows high.
 #[allow(clippy::too_many_arguments)]
 #[inline(never)]
 #[target_feature(enable = "avx2,fma")]
