@@ -85,6 +85,7 @@ impl Context {
     }
 
     /// Issues a vertex with the current attributes (glVertex4f's core).
+    #[inline]
     pub(crate) fn emit_vertex(&mut self, position: Vec4) {
         if self.primitive.is_none() {
             // Outside Begin/End a vertex has no effect (§2.6.3, "undefined"; Mesa ignores it).
@@ -125,18 +126,21 @@ impl Context {
     }
 
     /// glVertex4f; the other glVertex forms convert to it.
+    #[inline]
     pub fn vertex_4f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
         record!(self, move |c: &mut Context| c.vertex_4f(x, y, z, w));
         self.emit_vertex(Vec4::new(x, y, z, w));
     }
 
     /// glNormal3f; the other glNormal forms convert to it. Stored unnormalized.
+    #[inline]
     pub fn normal_3f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat) {
         record!(self, move |c: &mut Context| c.normal_3f(x, y, z));
         self.current.normal = Vec3::new(x, y, z);
     }
 
     /// glColor4f; the other glColor forms convert to it.
+    #[inline]
     pub fn color_4f(&mut self, r: GLfloat, g: GLfloat, b: GLfloat, a: GLfloat) {
         record!(self, move |c: &mut Context| c.color_4f(r, g, b, a));
         self.set_current_color(Vec4::new(r, g, b, a));
@@ -169,10 +173,12 @@ macro_rules! attrib_family {
             $(
                 #[doc = concat!("The GL entry point `", stringify!($name), "` (converts to `", stringify!($target), "`).")]
                 #[allow(clippy::redundant_closure_call)]
+                #[inline]
                 pub fn $name(&mut self, $($a: $t),+) {
                     self.$target($($conv($a)),+ $(, $fill)*);
                 }
                 #[doc = concat!("The vector form of `", stringify!($name), "`.")]
+                #[inline]
                 pub fn $namev(&mut self, v: &[$t; attrib_family!(@count $($a)+)]) {
                     let [$($a),+] = *v;
                     self.$name($($a),+);
@@ -190,6 +196,7 @@ macro_rules! vector_only {
         impl Context {
             $(
                 #[doc = concat!("The vector form of `", stringify!($target), "`.")]
+                #[inline]
                 pub fn $namev(&mut self, v: &[$t; attrib_family!(@count $($a)+)]) {
                     let [$($a),+] = *v;
                     self.$target($($a),+);
