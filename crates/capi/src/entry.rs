@@ -3,7 +3,7 @@
 
 use std::cell::Cell;
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{fence, AtomicBool, AtomicPtr, AtomicUsize, Ordering};
 use std::sync::Mutex;
 
 use gl::{GLenum, GL_INVALID_OPERATION, GL_INVALID_VALUE};
@@ -15,14 +15,105 @@ thread_local! {
     static CURRENT: Cell<*mut OsContext> = const { Cell::new(std::ptr::null_mut()) };
 }
 
+/// The threads with a current context, as (thread, context), kept with `CURRENT`: while exactly
+/// one thread has one (nearly every program) its entry points find it through `SOLE_*` without
+/// the thread-local look-up (`__tls_get_addr` in a shared library, once per glVertex call).
+static HOLDERS: Mutex<Vec<(usize, usize)>> = Mutex::new(Vec::new());
+/// That one thread (0 when none or several have a context) and its context, published as a
+/// sequence lock: `SOLE_SEQ` is odd while they change, and a reader that sees it change uses
+/// the thread-local instead.
+static SOLE_SEQ: AtomicUsize = AtomicUsize::new(0);
+static SOLE_THREAD: AtomicUsize = AtomicUsize::new(0);
+static SOLE_CTX: AtomicPtr<OsContext> = AtomicPtr::new(std::ptr::null_mut());
+
+/// Removes a thread's entry from `HOLDERS` when it exits with a context current (its thread
+/// identity may be reused by a later thread).
+struct HolderExit;
+
+impl Drop for HolderExit {
+    fn drop(&mut self) {
+        update_holders(|h| h.retain(|&(t, _)| t != thread_key()));
+    }
+}
+
+thread_local! {
+    static HOLDER_EXIT: HolderExit = const { HolderExit };
+}
+
+/// A non-zero identity of the calling thread, unique among live threads, read without a
+/// thread-local look-up.
+#[inline(always)]
+fn thread_key() -> usize {
+    #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
+    {
+        let tp: usize;
+        // SAFETY: on x86-64 Linux (glibc and musl alike, as the TLS ABI requires) the word at
+        // %fs:0 is the thread pointer itself, the address of the thread's control block; the
+        // read has no side effects.
+        unsafe {
+            std::arch::asm!("mov {}, qword ptr fs:[0]", out(reg) tp, options(nostack, readonly, preserves_flags, pure));
+        }
+        tp
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_os = "linux")))]
+    {
+        extern "C" {
+            fn pthread_self() -> usize;
+        }
+        // SAFETY: pthread_self has no preconditions and always succeeds.
+        unsafe { pthread_self() }
+    }
+}
+
+/// Changes `HOLDERS` with `f` and publishes the sole holder, if any.
+fn update_holders(f: impl FnOnce(&mut Vec<(usize, usize)>)) {
+    let mut h = HOLDERS.lock().unwrap_or_else(|e| e.into_inner());
+    f(&mut h);
+    let (t, c) = match h.as_slice() {
+        [(t, c)] => (*t, *c as *mut OsContext),
+        _ => (0, std::ptr::null_mut()),
+    };
+    // Writers are serialised by the lock.
+    SOLE_SEQ.fetch_add(1, Ordering::Relaxed);
+    fence(Ordering::Release);
+    SOLE_THREAD.store(t, Ordering::Relaxed);
+    SOLE_CTX.store(c, Ordering::Relaxed);
+    SOLE_SEQ.fetch_add(1, Ordering::Release);
+}
+
 /// The current context of this thread, or null.
+#[inline(always)]
 pub fn current() -> *mut OsContext {
+    let seq = SOLE_SEQ.load(Ordering::Acquire);
+    if seq & 1 == 0 && SOLE_THREAD.load(Ordering::Relaxed) == thread_key() {
+        let c = SOLE_CTX.load(Ordering::Relaxed);
+        fence(Ordering::Acquire);
+        if SOLE_SEQ.load(Ordering::Relaxed) == seq {
+            return c;
+        }
+    }
     CURRENT.with(|c| c.get())
 }
 
 /// Makes `ctx` (or nothing) current on this thread.
 pub fn set_current(ctx: *mut OsContext) {
     CURRENT.with(|c| c.set(ctx));
+    if !ctx.is_null() {
+        // Registers the clean-up at thread exit.
+        HOLDER_EXIT.with(|_| {});
+    }
+    let me = thread_key();
+    update_holders(|h| {
+        h.retain(|&(t, _)| t != me);
+        if !ctx.is_null() {
+            h.push((me, ctx as usize));
+        }
+    });
+}
+
+/// Forgets `ctx` as any thread's current context for the fast path (OSMesaDestroyContext).
+pub fn forget_context(ctx: *mut OsContext) {
+    update_holders(|h| h.retain(|&(_, c)| c != ctx as usize));
 }
 
 /// Runs `f` on the current context. With no current context the call is a no-op returning the
@@ -221,5 +312,44 @@ impl<T> FromSmokePtr for *const T {
 impl<T> FromSmokePtr for *mut T {
     fn from_addr(a: usize) -> Self {
         a as *mut T
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A context pointer for the bookkeeping only (never dereferenced here).
+    fn fake(n: usize) -> *mut OsContext {
+        (n * 64) as *mut OsContext
+    }
+
+    #[test]
+    fn each_thread_finds_only_its_own_current_context() {
+        // One thread with a context (the fast path), a second thread with none, then with
+        // its own (the thread-local path), then gone without releasing it.
+        let a = fake(1);
+        set_current(a);
+        assert_eq!(current(), a);
+        std::thread::spawn(|| assert!(current().is_null(), "another thread's context"))
+            .join()
+            .unwrap();
+        std::thread::spawn(|| {
+            let b = fake(2);
+            set_current(b);
+            assert_eq!(current(), b);
+            // Exits with b current.
+        })
+        .join()
+        .unwrap();
+        assert_eq!(current(), a);
+        // The exited thread's entry is gone: a new thread (perhaps with its identity) has none.
+        std::thread::spawn(|| assert!(current().is_null(), "an exited thread's context"))
+            .join()
+            .unwrap();
+        forget_context(a);
+        assert_eq!(current(), a, "the thread-local still holds it");
+        set_current(std::ptr::null_mut());
+        assert!(current().is_null());
     }
 }

@@ -416,6 +416,7 @@ pub unsafe extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
     if entry::current() == ctx {
         entry::set_current(std::ptr::null_mut());
     }
+    entry::forget_context(ctx);
     guard((), || {
         // SAFETY: `ctx` came from Box::into_raw in `create` and is destroyed once.
         drop(unsafe { Box::from_raw(ctx) });
