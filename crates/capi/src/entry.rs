@@ -65,8 +65,34 @@ fn thread_key() -> usize {
     }
 }
 
+/// Set in a child process after fork(): the fast path is off for good there (other threads'
+/// entries are stale and `HOLDERS` may have been locked by a thread that no longer exists).
+static FORKED: AtomicBool = AtomicBool::new(false);
+
+/// pthread_atfork's child handler: turns the fast path off (async-signal-safe: atomic stores).
+extern "C" fn forked_child() {
+    FORKED.store(true, Ordering::SeqCst);
+    SOLE_THREAD.store(0, Ordering::SeqCst);
+}
+
 /// Changes `HOLDERS` with `f` and publishes the sole holder, if any.
 fn update_holders(f: impl FnOnce(&mut Vec<(usize, usize)>)) {
+    static AT_FORK: std::sync::Once = std::sync::Once::new();
+    AT_FORK.call_once(|| {
+        extern "C" {
+            fn pthread_atfork(
+                prepare: Option<extern "C" fn()>,
+                parent: Option<extern "C" fn()>,
+                child: Option<extern "C" fn()>,
+            ) -> i32;
+        }
+        // SAFETY: registers a handler that only stores to atomics; the handlers stay valid for
+        // the life of the process (the library is never unloaded while in use).
+        unsafe { pthread_atfork(None, None, Some(forked_child)) };
+    });
+    if FORKED.load(Ordering::SeqCst) {
+        return;
+    }
     let mut h = HOLDERS.lock().unwrap_or_else(|e| e.into_inner());
     f(&mut h);
     let (t, c) = match h.as_slice() {
@@ -98,14 +124,13 @@ pub fn current() -> *mut OsContext {
 /// Makes `ctx` (or nothing) current on this thread.
 pub fn set_current(ctx: *mut OsContext) {
     CURRENT.with(|c| c.set(ctx));
-    if !ctx.is_null() {
-        // Registers the clean-up at thread exit.
-        HOLDER_EXIT.with(|_| {});
-    }
+    // Registers the clean-up at thread exit; a thread already exiting (its thread-locals being
+    // destroyed) is left to the thread-local alone.
+    let listed = !ctx.is_null() && HOLDER_EXIT.try_with(|_| {}).is_ok();
     let me = thread_key();
     update_holders(|h| {
         h.retain(|&(t, _)| t != me);
-        if !ctx.is_null() {
+        if listed {
             h.push((me, ctx as usize));
         }
     });

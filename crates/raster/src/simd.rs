@@ -665,7 +665,7 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
     // s..s + 8 of `width` (checked once here, so that the groups need no bounds checks).
     let groups_inside = !l.pairs
         && y_lo >= row0 as i32
-        && y_lo <= y_hi
+        && y_lo < y_hi
         && s + 8 <= width
         && (y_hi as usize - row0) * width <= color.len()
         && (MODE == BOX_NO_DEPTH || (y_hi as usize - row0) * width <= dbuf.len());

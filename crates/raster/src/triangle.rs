@@ -1442,6 +1442,22 @@ struct Handoff<'f> {
     slot: std::sync::Mutex<Option<(usize, Own, Target<'f>)>>,
     /// Runs of rows being drawn or handed over and not yet taken.
     running: std::sync::atomic::AtomicUsize,
+    /// A run panicked: nobody waits for rows any more (the panic continues in the caller).
+    aborted: std::sync::atomic::AtomicBool,
+}
+
+/// Held while a run of rows is drawn: a panic in it counts the run done and stops the
+/// waiting, so that the other threads finish and the panic reaches the caller.
+struct RunUnwind<'h, 'f>(Option<&'h Handoff<'f>>);
+
+impl Drop for RunUnwind<'_, '_> {
+    fn drop(&mut self) {
+        use std::sync::atomic::Ordering::{AcqRel, Release};
+        if let (Some(h), true) = (self.0, std::thread::panicking()) {
+            h.aborted.store(true, Release);
+            h.running.fetch_sub(1, AcqRel);
+        }
+    }
 }
 
 /// A thread hands rows over only with at least this many triangles left to draw.
@@ -1457,26 +1473,27 @@ impl<'f> Handoff<'f> {
         use std::sync::atomic::Ordering::{AcqRel, Acquire, Release};
         self.running.fetch_sub(1, AcqRel);
         loop {
-            if let Some(w) = self.take() {
-                return Some(w);
-            }
-            if self.running.load(Acquire) == 0 {
+            {
+                // Under the slot's lock, as rows are handed over: asks only while the slot is
+                // empty, so no rows are handed over to nobody.
+                let mut slot = self
+                    .slot
+                    .lock()
+                    .unwrap_or_else(std::sync::PoisonError::into_inner);
+                if let Some(w) = slot.take() {
+                    return Some(w);
+                }
                 // (Rows are handed over only while counted in `running`.)
-                return self.take();
+                if self.running.load(Acquire) == 0 || self.aborted.load(Acquire) {
+                    return None;
+                }
+                self.wanted.store(true, Release);
             }
-            self.wanted.store(true, Release);
             match rayon::yield_now() {
                 Some(rayon::Yield::Executed) => {}
                 _ => std::thread::yield_now(),
             }
         }
-    }
-
-    fn take(&self) -> Option<(usize, Own, Target<'f>)> {
-        self.slot
-            .lock()
-            .unwrap_or_else(std::sync::PoisonError::into_inner)
-            .take()
     }
 }
 
@@ -1948,6 +1965,7 @@ fn on_band_threads(
         wanted: false.into(),
         slot: std::sync::Mutex::new(None),
         running: groups.len().into(),
+        aborted: false.into(),
     });
     let run = |group| {
         let (own, bands): (Own, Vec<_>) = group;
@@ -1972,7 +1990,9 @@ fn on_band_threads(
                 small: small.as_ref(),
                 handoff: handoff.as_ref(),
             };
+            let unwind = RunUnwind(handoff.as_ref());
             body(&mut sink, start);
+            drop(unwind);
             work = handoff
                 .as_ref()
                 .and_then(|h| h.done_and_wait())
@@ -2990,6 +3010,63 @@ mod tests {
                 assert!(handed > 0, "no rows handed over, {threads} threads");
             }
         }
+    }
+
+    #[test]
+    fn a_panic_while_rows_are_handed_over_reaches_the_caller() {
+        // As above, with one triangle reaching past the view volume whose clipping panics (as a
+        // bug would): the draw ends with the panic on the calling thread instead of hanging in
+        // threads waiting for rows; tried from another thread with a time limit.
+        let (fw, fh) = (64usize, 256usize);
+        let mut rnd = unit_random(0x68e3_1da4u32);
+        let mut verts: Vec<Vertex> = (0..3 * 6000)
+            .map(|k| {
+                let t = k / 3;
+                let (cx, cy) = ((t % 61) as f32 / 34.0 - 0.9, (t % 47) as f32 / 40.0 - 0.3);
+                let mut var = [0.0; MAX_VARYINGS];
+                var[..4].iter_mut().for_each(|a| *a = rnd());
+                Vertex {
+                    clip: [cx + rnd() * 0.3, cy + rnd() * 0.1, rnd() - 0.5, 1.0],
+                    var,
+                }
+            })
+            .collect();
+        verts[3 * 3000].clip[0] = 3.0;
+        let st = RasterState {
+            viewport: crate::Rect {
+                x: 0,
+                y: 0,
+                width: fw as i32,
+                height: fh as i32,
+            },
+            depth_test: true,
+            depth_func: CompareFunc::Less,
+            num_varyings: 4,
+            ..RasterState::default()
+        };
+        let mut prepared = Vec::new();
+        prepare_vertices(&st, fh, &verts, &mut prepared);
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let pieces = consecutive_pieces(verts.len() / 3);
+            let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                let mut fb = cleared(fw, fh, 1.0);
+                FORCED_CUT.set(8);
+                draw_pieces_on(
+                    &mut fb,
+                    &st,
+                    &Primary,
+                    (&verts, &prepared, Pieces::Indexed(&pieces)),
+                    |i, _| panic!("clipping triangle {i}"),
+                    2,
+                );
+            }));
+            let _ = tx.send(r.is_err());
+        });
+        let panicked = rx
+            .recv_timeout(std::time::Duration::from_secs(60))
+            .expect("the draw hung after a panic");
+        assert!(panicked, "the panic did not reach the caller");
     }
 
     #[test]
