@@ -1505,25 +1505,33 @@ impl BandSink<'_, '_> {
             .is_some_and(|h| h.wanted.load(std::sync::atomic::Ordering::Relaxed))
     }
 
-    /// Hands this thread's rows from GL row `cut` up to a waiting thread, which draws the
-    /// triangles from `start` on there (every triangle before `start` drawn); true when
-    /// handed over (the thread's rows end below `cut`).
-    fn hand_off(&mut self, start: usize, cut: i32) -> bool {
+    /// With a thread waiting for rows, at triangle `start` of `n`: hands this thread's rows
+    /// from GL row `cut(lo, hi)` up (its rows lo..=hi, both sides at least
+    /// [`HANDOFF_MIN_ROWS`]) to that thread, which draws the triangles from `start` on there
+    /// (every triangle before `start` is drawn). Returns the triangle from which to offer
+    /// rows again: `start` after a hand-over, [`HANDOFF_MIN_TRIANGLES`] later after a cut not
+    /// taken, `n` (never) when the run is too short to cut.
+    fn offer_rows(&mut self, start: usize, n: usize, cut: impl FnOnce(i32, i32) -> usize) -> usize {
         use std::sync::atomic::Ordering::{AcqRel, Relaxed};
-        let (Some(h), Own::Rows(lo, hi)) = (self.handoff, self.bands.own) else {
-            return false;
+        let (Some(h), Own::Rows(lo, hi), 1) =
+            (self.handoff, self.bands.own, self.bands.bands.len())
+        else {
+            return n;
         };
-        if !(lo + HANDOFF_MIN_ROWS..=hi + 1 - HANDOFF_MIN_ROWS).contains(&cut)
-            || self.bands.bands.len() != 1
-        {
-            return false;
+        if hi - lo + 1 < 2 * HANDOFF_MIN_ROWS {
+            return n;
+        }
+        let not_taken = start + HANDOFF_MIN_TRIANGLES;
+        let cut = cut(lo, hi) as i32;
+        if !(lo + HANDOFF_MIN_ROWS..=hi + 1 - HANDOFF_MIN_ROWS).contains(&cut) {
+            return not_taken;
         }
         let mut slot = h
             .slot
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner);
         if slot.is_some() || !h.wanted.swap(false, AcqRel) {
-            return false;
+            return not_taken;
         }
         let band = self.bands.bands.pop().expect("one band");
         let at = cut as usize - band.row0;
@@ -1535,7 +1543,7 @@ impl BandSink<'_, '_> {
         *slot = Some((start, Own::Rows(cut, hi), above));
         #[cfg(test)]
         tests::HANDOFFS.fetch_add(1, Relaxed);
-        true
+        start
     }
 }
 
@@ -1776,20 +1784,12 @@ pub fn draw_pieces_on(
             // A thread done with its rows takes some of these (start is a multiple of 8).
             if i % 8 == 0 && i >= next_offer && n - i >= HANDOFF_MIN_TRIANGLES && sink.rows_wanted()
             {
-                next_offer = n;
-                if let Own::Rows(lo, hi) = sink.bands.own {
-                    if hi - lo + 1 >= 2 * HANDOFF_MIN_ROWS {
-                        let cut = balanced_cuts(prepared, &pieces, i..n, fb_height, (lo, hi), 2)[0];
-                        if sink.hand_off(i, cut as i32) {
-                            #[cfg(simd_kernel)]
-                            {
-                                rs.own = sink.bands.own;
-                            }
-                            next_offer = i;
-                        } else {
-                            next_offer = i + HANDOFF_MIN_TRIANGLES;
-                        }
-                    }
+                next_offer = sink.offer_rows(i, n, |lo, hi| {
+                    balanced_cuts(prepared, &pieces, i..n, fb_height, (lo, hi), 2)[0]
+                });
+                #[cfg(simd_kernel)]
+                {
+                    rs.own = sink.bands.own;
                 }
             }
             let (idx, pv) = pieces.get(i);
