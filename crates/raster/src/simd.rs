@@ -434,6 +434,31 @@ fn box_lanes(b: &BoxEdges, l: BoxLayout) -> (__m256i, __m256i) {
     (_mm256_add_epi32(lx, _mm256_set1_epi32(l.s - b.x0)), ly)
 }
 
+/// A box's lanes for testing coverage group by group from row `y_lo`: the lanes inside its
+/// columns, each edge's values in the first group's lanes, and their steps per group.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn box_edge_groups(b: &BoxEdges, l: BoxLayout, y_lo: i32) -> (__m256i, [__m256i; 3], [__m256i; 3]) {
+    let (dx, dy) = box_lanes(b, l);
+    let inside = _mm256_and_si256(
+        _mm256_cmpgt_epi32(dx, _mm256_set1_epi32(-1)),
+        _mm256_cmpgt_epi32(_mm256_set1_epi32(b.w), dx),
+    );
+    let edge = |k: usize| {
+        let lane = _mm256_add_epi32(
+            _mm256_mullo_epi32(dx, _mm256_set1_epi32(b.sx[k])),
+            _mm256_mullo_epi32(dy, _mm256_set1_epi32(b.sy[k])),
+        );
+        _mm256_add_epi32(lane, _mm256_set1_epi32(b.e0[k] + (y_lo - b.y0) * b.sy[k]))
+    };
+    let step = |k: usize| _mm256_set1_epi32(l.rows() * b.sy[k]);
+    (
+        inside,
+        [edge(0), edge(1), edge(2)],
+        [step(0), step(1), step(2)],
+    )
+}
+
 /// Groups of rows a box may have.
 pub(crate) const BOX_GROUPS: usize = 16;
 
@@ -443,27 +468,7 @@ pub(crate) const BOX_GROUPS: usize = 16;
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 pub(crate) fn box_masks(b: &BoxEdges, l: BoxLayout, (y_lo, y_hi): (i32, i32)) -> u128 {
-    let (dx, dy) = box_lanes(b, l);
-    let neg = _mm256_set1_epi32(-1);
-    // Lanes inside the box's columns.
-    let inside = _mm256_and_si256(
-        _mm256_cmpgt_epi32(dx, neg),
-        _mm256_cmpgt_epi32(_mm256_set1_epi32(b.w), dx),
-    );
-    let rows = l.rows();
-    let edge = |k: usize| {
-        let lane = _mm256_add_epi32(
-            _mm256_mullo_epi32(dx, _mm256_set1_epi32(b.sx[k])),
-            _mm256_mullo_epi32(dy, _mm256_set1_epi32(b.sy[k])),
-        );
-        _mm256_add_epi32(lane, _mm256_set1_epi32(b.e0[k] + (y_lo - b.y0) * b.sy[k]))
-    };
-    let (mut e0, mut e1, mut e2) = (edge(0), edge(1), edge(2));
-    let (s0, s1, s2) = (
-        _mm256_set1_epi32(rows * b.sy[0]),
-        _mm256_set1_epi32(rows * b.sy[1]),
-        _mm256_set1_epi32(rows * b.sy[2]),
-    );
+    let (inside, [mut e0, mut e1, mut e2], [s0, s1, s2]) = box_edge_groups(b, l, y_lo);
     let n = y_hi - y_lo;
     // Rows are 1 or 2 per group: no division.
     let groups = (if l.pairs { (n + 1) >> 1 } else { n }).min(BOX_GROUPS as i32) as usize;
@@ -691,22 +696,9 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
         };
         let mut yd = (fb_height - 1 - y_lo) as f32;
         let mut masks = masks;
-        // With the edges: box_masks' edge values and columns, one row per group.
+        // With the edges: box_masks' lanes, one row per group.
         let edges = match cover {
-            Cover::Edges(b) => {
-                let (dx, _) = box_lanes(b, l);
-                let inside = _mm256_and_si256(
-                    _mm256_cmpgt_epi32(dx, _mm256_set1_epi32(-1)),
-                    _mm256_cmpgt_epi32(_mm256_set1_epi32(b.w), dx),
-                );
-                let e = [0, 1, 2].map(|k| {
-                    _mm256_add_epi32(
-                        _mm256_mullo_epi32(dx, _mm256_set1_epi32(b.sx[k])),
-                        _mm256_set1_epi32(b.e0[k] + (y_lo - b.y0) * b.sy[k]),
-                    )
-                });
-                Some((inside, e, b.sy.map(|v| _mm256_set1_epi32(v))))
-            }
+            Cover::Edges(b) => Some(box_edge_groups(b, l, y_lo)),
             Cover::Masks(_) => None,
         };
         let (inside, mut e, step) = edges.unwrap_or((
