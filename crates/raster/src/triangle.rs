@@ -2901,6 +2901,32 @@ mod tests {
         fb
     }
 
+    /// The state of a `fw` × `fh` viewport testing depth with `func`, `nv` varyings.
+    fn depth_tested(fw: usize, fh: usize, func: CompareFunc, nv: usize) -> RasterState {
+        RasterState {
+            viewport: crate::Rect {
+                x: 0,
+                y: 0,
+                width: fw as i32,
+                height: fh as i32,
+            },
+            depth_test: true,
+            depth_func: func,
+            num_varyings: nv,
+            ..RasterState::default()
+        }
+    }
+
+    /// `verts` (consecutive triples) drawn one by one the general way (`draw_triangle`) on
+    /// a `fw` × `fh` framebuffer cleared to depth 1.
+    fn drawn_in_order(st: &RasterState, fw: usize, fh: usize, verts: &[Vertex]) -> Framebuffer {
+        let mut fb = cleared(fw, fh, 1.0);
+        for v in verts.chunks(3) {
+            draw_triangle(&mut fb, st, &Primary, [&v[0], &v[1], &v[2]]);
+        }
+        fb
+    }
+
     /// Triangle i of `n` as vertices 3i, 3i + 1, 3i + 2, provoking vertex 3i.
     fn consecutive_pieces(n: usize) -> Vec<IndexedTriangle> {
         (0..n as u32)
@@ -2963,22 +2989,8 @@ mod tests {
             .collect();
         let n = verts.len() / 3;
         for func in [CompareFunc::Less, CompareFunc::Always] {
-            let st = RasterState {
-                viewport: crate::Rect {
-                    x: 0,
-                    y: 0,
-                    width: fw as i32,
-                    height: fh as i32,
-                },
-                depth_test: true,
-                depth_func: func,
-                num_varyings: 7,
-                ..RasterState::default()
-            };
-            let mut general = cleared(fw, fh, 1.0);
-            for v in verts.chunks(3) {
-                draw_triangle(&mut general, &st, &Primary, [&v[0], &v[1], &v[2]]);
-            }
+            let st = depth_tested(fw, fh, func, 7);
+            let general = drawn_in_order(&st, fw, fh, &verts);
             let mut prepared = Vec::new();
             prepare_vertices(&st, fh, &verts, &mut prepared);
             let pieces = consecutive_pieces(n);
@@ -3032,18 +3044,7 @@ mod tests {
             })
             .collect();
         verts[3 * 3000].clip[0] = 3.0;
-        let st = RasterState {
-            viewport: crate::Rect {
-                x: 0,
-                y: 0,
-                width: fw as i32,
-                height: fh as i32,
-            },
-            depth_test: true,
-            depth_func: CompareFunc::Less,
-            num_varyings: 4,
-            ..RasterState::default()
-        };
+        let st = depth_tested(fw, fh, CompareFunc::Less, 4);
         let mut prepared = Vec::new();
         prepare_vertices(&st, fh, &verts, &mut prepared);
         let (tx, rx) = std::sync::mpsc::channel();
@@ -3121,22 +3122,8 @@ mod tests {
         let verts: Vec<Vertex> = tris.iter().flatten().copied().collect();
         let n = tris.len();
         for func in [CompareFunc::Less, CompareFunc::Lequal] {
-            let st = RasterState {
-                viewport: crate::Rect {
-                    x: 0,
-                    y: 0,
-                    width: fw as i32,
-                    height: fh as i32,
-                },
-                depth_test: true,
-                depth_func: func,
-                num_varyings: 7,
-                ..RasterState::default()
-            };
-            let mut general = cleared(fw, fh, 1.0);
-            for v in verts.chunks(3) {
-                draw_triangle(&mut general, &st, &Primary, [&v[0], &v[1], &v[2]]);
-            }
+            let st = depth_tested(fw, fh, func, 7);
+            let general = drawn_in_order(&st, fw, fh, &verts);
             let mut prepared = Vec::new();
             prepare_vertices(&st, fh, &verts, &mut prepared);
             let pieces = consecutive_pieces(n);
