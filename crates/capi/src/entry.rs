@@ -51,7 +51,11 @@ fn thread_key() -> usize {
         // %fs:0 is the thread pointer itself, the address of the thread's control block; the
         // read has no side effects.
         unsafe {
-            std::arch::asm!("mov {}, qword ptr fs:[0]", out(reg) tp, options(nostack, readonly, preserves_flags, pure));
+            std::arch::asm!(
+                "mov {}, qword ptr fs:[0]",
+                out(reg) tp,
+                options(nostack, readonly, preserves_flags, pure)
+            );
         }
         tp
     }
