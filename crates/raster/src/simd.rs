@@ -445,10 +445,11 @@ fn box_edge_groups(b: &BoxEdges, l: BoxLayout, y_lo: i32) -> (__m256i, [__m256i;
         _mm256_cmpgt_epi32(_mm256_set1_epi32(b.w), dx),
     );
     let edge = |k: usize| {
-        let lane = _mm256_add_epi32(
-            _mm256_mullo_epi32(dx, _mm256_set1_epi32(b.sx[k])),
-            _mm256_mullo_epi32(dy, _mm256_set1_epi32(b.sy[k])),
-        );
+        let mut lane = _mm256_mullo_epi32(dx, _mm256_set1_epi32(b.sx[k]));
+        // (Rows one per group: every lane's row offset is 0.)
+        if l.pairs {
+            lane = _mm256_add_epi32(lane, _mm256_mullo_epi32(dy, _mm256_set1_epi32(b.sy[k])));
+        }
         _mm256_add_epi32(lane, _mm256_set1_epi32(b.e0[k] + (y_lo - b.y0) * b.sy[k]))
     };
     let step = |k: usize| _mm256_set1_epi32(l.rows() * b.sy[k]);
