@@ -387,9 +387,10 @@ pub(crate) struct BoxEdges {
     pub sy: [i32; 3],
 }
 
-/// How [`box_masks`] and [`draw_box`] cover a box: boxes at most four pixels wide as 4×2
-/// blocks (two rows per group), others row by row; `s` is the first column of the window,
-/// `x0` clamped so that the window stays inside a row of `width` pixels.
+/// How [`box_masks`] and [`draw_box`] cover a box: boxes at most four pixels wide and
+/// [`BOX_GROUPS`] pairs of rows high as 4×2 blocks (two rows per group), others row by row;
+/// `s` is the first column of the window, `x0` clamped so that the window stays inside a row
+/// of `width` pixels.
 #[derive(Clone, Copy)]
 pub(crate) struct BoxLayout {
     pub pairs: bool,
@@ -397,8 +398,8 @@ pub(crate) struct BoxLayout {
 }
 
 impl BoxLayout {
-    pub(crate) fn new(b: &BoxEdges, width: usize) -> BoxLayout {
-        let pairs = b.w <= 4;
+    pub(crate) fn new(b: &BoxEdges, rows: i32, width: usize) -> BoxLayout {
+        let pairs = b.w <= 4 && rows <= 2 * BOX_GROUPS as i32;
         let lanes = if pairs { 4 } else { 8 };
         BoxLayout {
             pairs,
@@ -675,11 +676,6 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
         && s + 8 <= width
         && (y_hi as usize - row0) * width <= color.len()
         && (MODE == BOX_NO_DEPTH || (y_hi as usize - row0) * width <= dbuf.len());
-    let masks = match cover {
-        Cover::Masks(m) => m,
-        Cover::Edges(b) if !groups_inside => box_masks(b, l, (y_lo, y_hi)),
-        Cover::Edges(_) => 0,
-    };
     if groups_inside {
         // Row by row with pointers stepping a row at a time (the common case).
         let base = (y_lo as usize - row0) * width + s;
@@ -696,18 +692,17 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
             )
         };
         let mut yd = (fb_height - 1 - y_lo) as f32;
-        let mut masks = masks;
-        // With the edges: box_masks' lanes, one row per group.
-        let edges = match cover {
-            Cover::Edges(b) => Some(box_edge_groups(b, l, y_lo)),
-            Cover::Masks(_) => None,
+        // With the edges: box_masks' lanes, one row per group (any number of rows).
+        let (edges, mut masks, y_end) = match cover {
+            Cover::Edges(b) => (Some(box_edge_groups(b, l, y_lo)), 0, y_hi),
+            Cover::Masks(m) => (None, m, y_hi.min(y_lo + BOX_GROUPS as i32)),
         };
         let (inside, mut e, step) = edges.unwrap_or((
             _mm256_setzero_si256(),
             [_mm256_setzero_si256(); 3],
             [_mm256_setzero_si256(); 3],
         ));
-        for _ in y_lo..y_hi.min(y_lo + BOX_GROUPS as i32) {
+        for _ in y_lo..y_end {
             let live = if edges.is_some() {
                 // Covered: every edge value ≥ 0, i.e. the sign bit of their OR clear.
                 let or = _mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]);
@@ -752,58 +747,71 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
         }
         return;
     }
-    let mut y = y_lo;
-    let mut masks = masks;
-    while masks != 0 {
-        let m = masks as u8;
-        masks >>= 8;
-        if y >= y_hi {
-            break;
-        }
-        let row = y;
-        y += l.rows();
-        if m == 0 {
-            continue;
-        }
-        let live = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(m as i32), bit), bit);
-        let base = (row as usize - row0) * width + s;
-        let yd0 = (fb_height - 1 - row) as f32;
-        let depth = (MODE != BOX_NO_DEPTH).then_some(&mut dbuf);
-        if !l.pairs {
-            let c: &mut [[u8; 4]; 8] = (&mut color[base..base + 8]).try_into().expect("group");
-            let d = depth.map(|d| {
-                let d: &mut [u32; 8] = (&mut d[base..base + 8]).try_into().expect("group");
-                (d, ds)
-            });
-            let yf = _mm256_set1_ps(yd0);
-            masked_group(c, d, |stored| {
-                shade_box::<MODE, PERSP>(&bp, yf, live, stored)
-            });
-            continue;
-        }
-        let yd1 = yd0 - 1.0;
-        let yf = _mm256_setr_ps(yd0, yd0, yd0, yd0, yd1, yd1, yd1, yd1);
-        let shade = |stored| shade_box::<MODE, PERSP>(&bp, yf, live, stored);
-        // The second row: in the band when any of its lanes is live, else a scratch row.
-        let (mut cs, mut ds_) = ([[0u8; 4]; 4], [0u32; 4]);
-        if m & 0xF0 != 0 {
-            let (r0, r1) = color[base..base + width + 4].split_at_mut(width);
-            let c0: &mut [[u8; 4]; 4] = (&mut r0[..4]).try_into().expect("window");
-            let c1: &mut [[u8; 4]; 4] = (&mut r1[..4]).try_into().expect("window");
-            let d = depth.map(|d| {
-                let (d0, d1) = d[base..base + width + 4].split_at_mut(width);
-                let d0: &mut [u32; 4] = (&mut d0[..4]).try_into().expect("window");
-                let d1: &mut [u32; 4] = (&mut d1[..4]).try_into().expect("window");
-                ([d0, d1], ds)
-            });
-            masked_pair([c0, c1], d, shade);
-        } else {
-            let c0: &mut [[u8; 4]; 4] = (&mut color[base..base + 4]).try_into().expect("window");
-            let d = depth.map(|d| {
-                let d0: &mut [u32; 4] = (&mut d[base..base + 4]).try_into().expect("window");
-                ([d0, &mut ds_], ds)
-            });
-            masked_pair([c0, &mut cs], d, shade);
+    // Otherwise through masks, at most BOX_GROUPS groups at a time.
+    let chunk = BOX_GROUPS as i32 * l.rows();
+    let mut next = y_lo;
+    while next < y_hi {
+        let (mut y, y_hi) = match cover {
+            Cover::Masks(_) => (next, y_hi),
+            Cover::Edges(_) => (next, y_hi.min(next + chunk)),
+        };
+        next = y_hi;
+        let mut masks = match cover {
+            Cover::Masks(m) => m,
+            Cover::Edges(b) => box_masks(b, l, (y, y_hi)),
+        };
+        while masks != 0 {
+            let m = masks as u8;
+            masks >>= 8;
+            if y >= y_hi {
+                break;
+            }
+            let row = y;
+            y += l.rows();
+            if m == 0 {
+                continue;
+            }
+            let live = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(m as i32), bit), bit);
+            let base = (row as usize - row0) * width + s;
+            let yd0 = (fb_height - 1 - row) as f32;
+            let depth = (MODE != BOX_NO_DEPTH).then_some(&mut dbuf);
+            if !l.pairs {
+                let c: &mut [[u8; 4]; 8] = (&mut color[base..base + 8]).try_into().expect("group");
+                let d = depth.map(|d| {
+                    let d: &mut [u32; 8] = (&mut d[base..base + 8]).try_into().expect("group");
+                    (d, ds)
+                });
+                let yf = _mm256_set1_ps(yd0);
+                masked_group(c, d, |stored| {
+                    shade_box::<MODE, PERSP>(&bp, yf, live, stored)
+                });
+                continue;
+            }
+            let yd1 = yd0 - 1.0;
+            let yf = _mm256_setr_ps(yd0, yd0, yd0, yd0, yd1, yd1, yd1, yd1);
+            let shade = |stored| shade_box::<MODE, PERSP>(&bp, yf, live, stored);
+            // The second row: in the band when any of its lanes is live, else a scratch row.
+            let (mut cs, mut ds_) = ([[0u8; 4]; 4], [0u32; 4]);
+            if m & 0xF0 != 0 {
+                let (r0, r1) = color[base..base + width + 4].split_at_mut(width);
+                let c0: &mut [[u8; 4]; 4] = (&mut r0[..4]).try_into().expect("window");
+                let c1: &mut [[u8; 4]; 4] = (&mut r1[..4]).try_into().expect("window");
+                let d = depth.map(|d| {
+                    let (d0, d1) = d[base..base + width + 4].split_at_mut(width);
+                    let d0: &mut [u32; 4] = (&mut d0[..4]).try_into().expect("window");
+                    let d1: &mut [u32; 4] = (&mut d1[..4]).try_into().expect("window");
+                    ([d0, d1], ds)
+                });
+                masked_pair([c0, c1], d, shade);
+            } else {
+                let c0: &mut [[u8; 4]; 4] =
+                    (&mut color[base..base + 4]).try_into().expect("window");
+                let d = depth.map(|d| {
+                    let d0: &mut [u32; 4] = (&mut d[base..base + 4]).try_into().expect("window");
+                    ([d0, &mut ds_], ds)
+                });
+                masked_pair([c0, &mut cs], d, shade);
+            }
         }
     }
 }

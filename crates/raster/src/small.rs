@@ -1,7 +1,7 @@
 //! Small unclipped triangles drawn straight from their vertices' window positions, for the
 //! plain RGBA8 state with the vector kernel (§3.5.1 coverage, §3.5.1–2 interpolation, §4.1
-//! depth test): edge functions over the triangle's box of pixels (at most 16 × 16, or 4 × 32,
-//! in strips of eight columns) tested eight lanes at a time, the attribute planes computed only
+//! depth test): edge functions over the triangle's box of pixels (at most 64 × 64, in strips
+//! of eight columns) tested eight lanes at a time, the attribute planes computed only
 //! when a pixel is covered (eight attributes at once), and no `TriangleSetup` built or copied.
 //!
 //! Every value is computed with the operations of the general path
@@ -93,7 +93,7 @@ impl SmallPath {
             return true;
         }
         let (w, h) = (x1 - x0 + 1, y1 - y0 + 1);
-        if w > 2 * MAX_STRIP || h > if w <= 4 { 32 } else { 16 } {
+        if w > MAX_BOX || h > MAX_BOX {
             return false;
         }
         let span = |lo: i32, hi: i32| (hi as i64 - lo as i64) < SPAN;
@@ -163,7 +163,7 @@ impl SmallPath {
                     sy,
                 };
                 sx0 += MAX_STRIP;
-                let layout = BoxLayout::new(&be, t.width);
+                let layout = BoxLayout::new(&be, hi - lo, t.width);
                 // Pairs of rows through their masks (an empty strip skipped); rows through
                 // the edges, tested as the strip is drawn.
                 let cover = if layout.pairs {
@@ -414,7 +414,8 @@ impl SmallPath {
 /// in x and in y (a smaller span than any box it draws, unless the box was clipped to the
 /// draw region), their edges computed in i32 ([`small_edges`]): coordinates about a pixel centre of
 /// the box below 2^14, edge values there below 2^29, steps per pixel below 2^22, so that
-/// every lane of a box (at most 24 columns and 34 rows from that centre) stays below 2^30.
+/// every lane of a box (at most 71 columns and 65 rows from that centre, counting a window
+/// moved left and the step past the last row) stays below 2^29 + 136·2^22 < 2^31.
 const SPAN: i64 = 64 * FIXED_ONE;
 
 /// The edges of a triangle with vertices (`rx`, `ry`) relative to a pixel centre, |value| <
@@ -589,13 +590,27 @@ impl EarlyDepth {
         if !fails(d[(yc as usize - band.row0) * band.width + xc as usize]) {
             return false;
         }
-        // SAFETY: this module exists only when the build enables AVX2 and FMA.
-        fails(unsafe { simd::box_depth_max(d, (band.width, band.row0), (x0, x1, r0, r1)) })
+        // In windows of at most 16 columns (box_depth_max's), each of which must fail.
+        let mut c = x0;
+        loop {
+            let c1 = x1.min(c + 15);
+            // SAFETY: this module exists only when the build enables AVX2 and FMA.
+            let max = unsafe { simd::box_depth_max(d, (band.width, band.row0), (c, c1, r0, r1)) };
+            if !fails(max) {
+                return false;
+            }
+            if c1 == x1 {
+                return true;
+            }
+            c = c1 + 1;
+        }
     }
 }
 
 /// Columns per strip of a box (the lanes of one row group).
 const MAX_STRIP: i32 = 8;
+/// The widest and tallest box the small path draws (in strips of [`MAX_STRIP`] columns).
+const MAX_BOX: i32 = 64;
 
 /// The planes `SmallPath::draw_pixels` evaluates: flat shading's, or `simd::planes8`'s eight
 /// (z, 1/w, RGBA/w) as computed.

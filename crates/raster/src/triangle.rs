@@ -3079,8 +3079,11 @@ mod tests {
         // test) and the general way.
         let (fw, fh) = (70usize, 50usize);
         let mut rnd = unit_random(0x2545_f491u32);
-        let small = |cz: f32, dz: f32, r: &mut dyn FnMut() -> f32| -> [Vertex; 3] {
-            let (cx, cy) = (r() * 2.1 - 1.05, r() * 2.1 - 1.05);
+        let triangle = |(cz, dz): (f32, f32),
+                        (reach, size): (f32, f32),
+                        r: &mut dyn FnMut() -> f32|
+         -> [Vertex; 3] {
+            let (cx, cy) = ((r() * 2.0 - 1.0) * reach, (r() * 2.0 - 1.0) * reach);
             std::array::from_fn(|_| {
                 let mut var = [0.0; MAX_VARYINGS];
                 for a in var.iter_mut().take(7) {
@@ -3088,8 +3091,8 @@ mod tests {
                 }
                 Vertex {
                     clip: [
-                        cx + (r() - 0.5) * 24.0 / fw as f32,
-                        cy + (r() - 0.5) * 24.0 / fh as f32,
+                        cx + (r() - 0.5) * size / fw as f32,
+                        cy + (r() - 0.5) * size / fh as f32,
                         cz + (r() - 0.5) * dz,
                         1.0,
                     ],
@@ -3097,6 +3100,8 @@ mod tests {
                 }
             })
         };
+        let small =
+            |cz: f32, dz: f32, r: &mut dyn FnMut() -> f32| triangle((cz, dz), (1.05, 24.0), r);
         let mut tris: Vec<[Vertex; 3]> = (0..3000).map(|_| small(0.0, 0.6, &mut rnd)).collect();
         for k in 0..3000 {
             let (cz, dz) = match k % 4 {
@@ -3119,6 +3124,36 @@ mod tests {
             })
             .collect();
         tris.extend(again);
+        // First, in front of all that: a quad over columns 0..35, then triangles 30 pixels
+        // wide across its right edge, hidden at their box's centre and in its first 16
+        // columns but not in the rest (the early test looks at windows of 16 columns).
+        let at = |x: f32, y: f32, z: f32| Vertex {
+            clip: [x / fw as f32 * 2.0 - 1.0, y / fh as f32 * 2.0 - 1.0, z, 1.0],
+            var: [0.25; MAX_VARYINGS],
+        };
+        let mut front = vec![
+            [
+                at(0.0, 0.0, -0.6),
+                at(35.0, 0.0, -0.6),
+                at(35.0, 50.0, -0.6),
+            ],
+            [
+                at(0.0, 0.0, -0.6),
+                at(35.0, 50.0, -0.6),
+                at(0.0, 50.0, -0.6),
+            ],
+        ];
+        for k in 0..40 {
+            let y = 2.0 + k as f32;
+            let mut v = [
+                at(15.3, y, -0.45),
+                at(45.6, y + 2.2, -0.4),
+                at(28.1, y + 6.7, -0.5),
+            ];
+            v[k % 3].var = [0.9; MAX_VARYINGS];
+            front.push(v);
+        }
+        tris.splice(0..0, front);
         let verts: Vec<Vertex> = tris.iter().flatten().copied().collect();
         let n = tris.len();
         for func in [CompareFunc::Less, CompareFunc::Lequal] {
@@ -3153,8 +3188,8 @@ mod tests {
         // Unclipped triangles drawn from prepared vertices (crate::small under the vector
         // kernel) against draw_triangle's set-up + rasterize_triangle, pixel for pixel.
         let mut rnd = unit_random(0x5851_f42du32);
-        let sizes = [0.6, 1.5, 3.0, 4.5, 7.5, 9.0, 14.0, 40.0];
-        for (fw, fh) in [(83usize, 61usize), (8, 40)] {
+        let sizes = [0.6, 1.5, 3.0, 4.5, 7.5, 9.0, 14.0, 40.0, 22.0, 58.0];
+        for (fw, fh) in [(83usize, 61usize), (8, 40), (150, 140)] {
             let tris: Vec<[Vertex; 3]> = (0..700)
                 .map(|t| {
                     let px = sizes[t % sizes.len()];
@@ -3281,6 +3316,23 @@ mod tests {
                         })
                         .count();
                     assert!(small > verts.len() / 3 / 4, "{small} small triangles");
+                    // Boxes wider than 16 or taller than 32 pixels (more strips, row chunks).
+                    let big = prepared
+                        .chunks(3)
+                        .filter(|p| {
+                            let f: Vec<[i64; 2]> = p.iter().filter_map(|p| p.fixed()).collect();
+                            let span = |k: usize| {
+                                let v = f.iter().map(|f| f[k]);
+                                v.clone().max().unwrap_or(0) - v.min().unwrap_or(0)
+                            };
+                            p.iter().all(|p| p.inside())
+                                && f.len() == 3
+                                && (span(0) > 17 * 256 || span(1) > 33 * 256)
+                        })
+                        .count();
+                    if fw == 150 {
+                        assert!(big > 20, "{big} large unclipped triangles");
+                    }
                     let set_up = set_up_consecutive(&st, fh, &verts, &prepared);
                     for threads in [1, 2, 3] {
                         let mut fb = fresh();
