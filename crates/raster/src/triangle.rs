@@ -1780,7 +1780,8 @@ pub fn draw_pieces_on(
         let n = pieces.len();
         // No rows handed over before this triangle (after a cut that was not taken).
         let mut next_offer = start;
-        for i in start..n {
+        let mut left = start..n;
+        while let Some(i) = left.next() {
             // A thread done with its rows takes some of these (start is a multiple of 8).
             if i % 8 == 0 && i >= next_offer && n - i >= HANDOFF_MIN_TRIANGLES && sink.rows_wanted()
             {
@@ -1792,7 +1793,6 @@ pub fn draw_pieces_on(
                     rs.own = sink.bands.own;
                 }
             }
-            let (idx, pv) = pieces.get(i);
             #[cfg(simd_kernel)]
             if i % 8 == 0 {
                 skip = 0;
@@ -1805,6 +1805,11 @@ pub fn draw_pieces_on(
                     // AVX2 and FMA; reject8 checks the indices against `prepared`.
                     if let Some(r) = unsafe { crate::simd::reject8(tris, prepared, &rs) } {
                         skip = r.skip;
+                        if skip == 0xFF {
+                            // None of the eight draws here.
+                            left = i + 8..n;
+                            continue;
+                        }
                         if skip == 0 && r.known == 0 {
                             rest = 3;
                         }
@@ -1815,6 +1820,7 @@ pub fn draw_pieces_on(
             if skip >> (i % 8) & 1 != 0 {
                 continue;
             }
+            let (idx, pv) = pieces.get(i);
             let p = idx.map(|k| &prepared[k as usize]);
             #[cfg(simd_kernel)]
             if let (Some(r), Some(s)) = (&batch, sink.small) {
