@@ -461,7 +461,7 @@ fn box_edge_groups(b: &BoxEdges, l: BoxLayout, y_lo: i32) -> (__m256i, [__m256i;
     )
 }
 
-/// Groups of rows a box may have.
+/// Groups of rows [`box_masks`] covers in one call (a box drawn through its edges may have more).
 pub(crate) const BOX_GROUPS: usize = 16;
 
 /// The covered lanes of each group of rows `y_lo..y_hi` (at most [`BOX_GROUPS`] groups) as
