@@ -138,6 +138,7 @@ impl SmallPath {
             return false;
         };
         let g = Self::geometry(ccw, pos);
+        prefetch_beside(bands.reached(y0, y1), (x0, x1, y0, y1));
         if self.occluded((ccw, front), pos, &g, (x0, x1, y0, y1), bands) {
             return true;
         }
@@ -634,4 +635,41 @@ enum PlaneColor {
     Flat(u32),
     /// 1/w and the perspective RGBA planes.
     Persp { w: [f32; 3], rgba: [[f32; 3]; 4] },
+}
+
+/// Asks for the depth and colour lines 16 pixels left and right of a box's rows (x0..=x1,
+/// y0..=y1) in the bands `ts`, which the next triangles of a strip will touch.
+#[inline(always)]
+fn prefetch_beside(ts: &[Target<'_>], (x0, x1, y0, y1): (i32, i32, i32, i32)) {
+    use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+    for t in ts {
+        let (lo, hi) = (y0.max(t.row0 as i32), y1.min((t.row0 + t.rows) as i32 - 1));
+        if lo > hi {
+            continue;
+        }
+        let ColorRows::Rgba8(c) = &t.color else {
+            continue;
+        };
+        let (l, r) = (
+            (x0 - 16).max(0) as usize,
+            (x1 + 16).min(t.width as i32 - 1) as usize,
+        );
+        let first = (lo as usize - t.row0) * t.width;
+        let mut cp = c.as_ptr().wrapping_add(first);
+        let mut dp = t.depth.as_deref().map(|d| d.as_ptr().wrapping_add(first));
+        for _ in lo..=hi {
+            // SAFETY: a prefetch has no effect but on the cache, whatever its address (these
+            // lie in the band's rows: columns l and r of rows lo..=hi).
+            unsafe {
+                _mm_prefetch::<_MM_HINT_T0>(cp.wrapping_add(l).cast());
+                _mm_prefetch::<_MM_HINT_T0>(cp.wrapping_add(r).cast());
+                if let Some(d) = dp {
+                    _mm_prefetch::<_MM_HINT_T0>(d.wrapping_add(l).cast());
+                    _mm_prefetch::<_MM_HINT_T0>(d.wrapping_add(r).cast());
+                }
+            }
+            cp = cp.wrapping_add(t.width);
+            dp = dp.map(|d| d.wrapping_add(t.width));
+        }
+    }
 }
