@@ -114,6 +114,10 @@ pub fn clip_triangle_edges(v: [&Vertex; 3], nv: usize, edges: [bool; 3]) -> Opti
         clip_mask(&v[1].clip),
         clip_mask(&v[2].clip),
     ];
+    if masks[0] & masks[1] & masks[2] != 0 {
+        // Outside one plane with every vertex (before the polygon is built).
+        return None;
+    }
     let mut poly = ClippedPolygon {
         verts: [Vertex::default(); MAX_CLIPPED_VERTICES],
         len: 3,
@@ -129,9 +133,6 @@ pub fn clip_triangle_edges(v: [&Vertex; 3], nv: usize, edges: [bool; 3]) -> Opti
     let any = masks[0] | masks[1] | masks[2];
     if any == 0 {
         return Some(poly);
-    }
-    if masks[0] & masks[1] & masks[2] != 0 {
-        return None;
     }
     poly.clipped = true;
     let mut scratch = [Vertex::default(); MAX_CLIPPED_VERTICES + 1];

@@ -1839,12 +1839,6 @@ pub fn draw_pieces_on(
                 }
             }
             if !(p[0].inside() && p[1].inside() && p[2].inside()) {
-                // Outside one clip plane with all three vertices: the clipper drops it
-                // (clip_triangle's first test), so it is not handed to set-up.
-                let m = idx.map(|k| crate::clip::clip_mask(&verts[k as usize].clip));
-                if m[0] & m[1] & m[2] != 0 {
-                    continue;
-                }
                 if let Some((y0, y1)) = clipped_rows(p) {
                     if !sink.reaches(y0, y1) {
                         continue;
