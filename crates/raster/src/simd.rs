@@ -751,19 +751,19 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
     let chunk = BOX_GROUPS as i32 * l.rows();
     let mut next = y_lo;
     while next < y_hi {
-        let (mut y, y_hi) = match cover {
-            Cover::Masks(_) => (next, y_hi),
-            Cover::Edges(_) => (next, y_hi.min(next + chunk)),
+        let (end, mut masks) = match cover {
+            Cover::Masks(m) => (y_hi, m),
+            Cover::Edges(b) => {
+                let end = y_hi.min(next + chunk);
+                (end, box_masks(b, l, (next, end)))
+            }
         };
-        next = y_hi;
-        let mut masks = match cover {
-            Cover::Masks(m) => m,
-            Cover::Edges(b) => box_masks(b, l, (y, y_hi)),
-        };
+        let mut y = next;
+        next = end;
         while masks != 0 {
             let m = masks as u8;
             masks >>= 8;
-            if y >= y_hi {
+            if y >= end {
                 break;
             }
             let row = y;

@@ -93,13 +93,11 @@ impl SmallPath {
             return true;
         }
         let (w, h) = (x1 - x0 + 1, y1 - y0 + 1);
-        if w > MAX_BOX || h > MAX_BOX {
-            return false;
-        }
+        // Vertices under SPAN apart, which bounds the box to 64 × 64 centres. Others are not
+        // small, or reach past the draw region (their box was clipped to it): the general
+        // path sets them up.
         let span = |lo: i32, hi: i32| (hi as i64 - lo as i64) < SPAN;
         if !(span(minx, maxx) && span(miny, maxy)) {
-            // A box this small from vertices this far apart: the triangle reaches past
-            // the draw region (its box was clipped to it); the general path sets it up.
             return false;
         }
         // The edges in i32 about the first centre (|coordinate| < SPAN there, as the
@@ -610,8 +608,6 @@ impl EarlyDepth {
 
 /// Columns per strip of a box (the lanes of one row group).
 const MAX_STRIP: i32 = 8;
-/// The widest and tallest box the small path draws (in strips of [`MAX_STRIP`] columns).
-const MAX_BOX: i32 = 64;
 
 /// The planes `SmallPath::draw_pixels` evaluates: flat shading's, or `simd::planes8`'s eight
 /// (z, 1/w, RGBA/w) as computed.
