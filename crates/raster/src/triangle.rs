@@ -1121,7 +1121,9 @@ fn plain_spans_with(
 
 /// [`plain_spans`] with the vector kernel (crate::simd): rows in groups of eight pixels on a
 /// fixed grid of the row (so that a group's loads meet an earlier group's stores at the same
-/// address), and pairs of short spans of consecutive rows two rows at a time.
+/// address), and pairs of short spans of consecutive rows two rows at a time. The spans are
+/// collected [`SPAN_CHUNK`] rows at a time and drawn by [`draw_spans`], so that the planes'
+/// broadcast coefficients are loaded once per chunk rather than once per row.
 #[cfg(simd_kernel)]
 fn simd_spans(
     t: &mut Target,
@@ -1135,40 +1137,66 @@ fn simd_spans(
         ((1u32 << ops.depth_bits) - 1) as f32,
         ops.depth_write,
     );
-    let zplane = setup.zplane;
+    // SAFETY: cfg(simd_kernel) is set only when the build enables AVX2 and FMA.
+    let sp = unsafe { crate::simd::SpanPlanes::new(&setup.zplane, colors) };
     let h = setup.fb_height;
+    let mut spans = [(0, 0, 0); SPAN_CHUNK];
+    let mut n = 0;
+    setup.coverage.for_each_span(rect, |y, lo, hi| {
+        spans[n] = (y, lo, hi);
+        n += 1;
+        if n == SPAN_CHUNK {
+            draw_spans(t, ds, &sp, h, &spans);
+            n = 0;
+        }
+    });
+    draw_spans(t, ds, &sp, h, &spans[..n]);
+}
+
+/// Rows [`simd_spans`] collects before drawing them.
+#[cfg(simd_kernel)]
+const SPAN_CHUNK: usize = 64;
+
+/// Draws [`simd_spans`]' spans `(y, lo, hi)` (consecutive rows, bottom row first) of a
+/// framebuffer `h` rows high: two consecutive rows whose spans fit in one four-pixel window
+/// together, other spans row by row, asking for the lines of the span [`PREFETCH_ROWS`]
+/// ahead first.
+#[cfg(simd_kernel)]
+#[inline(never)]
+fn draw_spans(
+    t: &mut Target,
+    ds: crate::simd::DepthState,
+    sp: &crate::simd::SpanPlanes,
+    h: i32,
+    spans: &[(i32, i32, i32)],
+) {
     let (width, row0) = (t.width, t.row0);
     let ColorRows::Rgba8(color) = &mut t.color else {
         return;
     };
     let mut depth = t.depth.as_deref_mut();
-    // SAFETY: cfg(simd_kernel) is set only when the build enables AVX2 and FMA.
-    let sp = unsafe { crate::simd::SpanPlanes::new(&zplane, colors) };
-    // One row's span in groups of eight.
-    let row = |color: &mut [[u8; 4]], depth: Option<&mut [u32]>, y: i32, lo: i32, hi: i32| {
-        let base = (y as usize - row0) * width;
-        let crow = &mut color[base..base + width];
-        let drow = depth.map(|d| &mut d[base..base + width]);
-        let yd = (h - 1 - y) as f32;
-        // SAFETY: as above.
-        unsafe { crate::simd::span_row(crow, drow, ds, (lo, hi), yd, &sp) };
-    };
-    // Two consecutive rows whose spans fit in one four-pixel window go together; other
-    // spans row by row.
-    let mut pending: Option<(i32, i32, i32)> = None;
-    setup.coverage.for_each_span(rect, |y, lo, hi| {
-        let Some((py, plo, phi)) = pending.take() else {
-            pending = Some((y, lo, hi));
-            return;
-        };
-        if y != py + 1 || hi.max(phi) - lo.min(plo) >= 4 {
-            row(color, depth.as_deref_mut(), py, plo, phi);
-            pending = Some((y, lo, hi));
-            return;
+    let mut i = 0;
+    while i < spans.len() {
+        let (y, lo, hi) = spans[i];
+        if let Some(&(ya, loa, hia)) = spans.get(i + PREFETCH_ROWS) {
+            prefetch_span(color, depth.as_deref(), (width, row0), ya, loa, hia);
         }
-        // lo..=hi and plo..=phi lie in s..s+4 (rows are at least eight pixels wide here).
-        let s = (lo.min(plo) as usize).min(width - 4);
-        let b0 = (py as usize - row0) * width;
+        let pair = spans
+            .get(i + 1)
+            .filter(|&&(y1, lo1, hi1)| y1 == y + 1 && hi.max(hi1) - lo.min(lo1) < 4);
+        let Some(&(y1, lo1, hi1)) = pair else {
+            let base = (y as usize - row0) * width;
+            let crow = &mut color[base..base + width];
+            let drow = depth.as_deref_mut().map(|d| &mut d[base..base + width]);
+            let yd = (h - 1 - y) as f32;
+            // SAFETY: cfg(simd_kernel) is set only when the build enables AVX2 and FMA.
+            unsafe { crate::simd::span_row(crow, drow, ds, (lo, hi), yd, sp) };
+            i += 1;
+            continue;
+        };
+        // lo..=hi and lo1..=hi1 lie in s..s+4 (rows are at least eight pixels wide here).
+        let s = (lo.min(lo1) as usize).min(width - 4);
+        let b0 = (y as usize - row0) * width;
         let (r0, r1) = color[b0..b0 + 2 * width].split_at_mut(width);
         let c0: &mut [[u8; 4]; 4] = (&mut r0[s..s + 4]).try_into().expect("window");
         let c1: &mut [[u8; 4]; 4] = (&mut r1[s..s + 4]).try_into().expect("window");
@@ -1178,13 +1206,60 @@ fn simd_spans(
             let d1: &mut [u32; 4] = (&mut d1[s..s + 4]).try_into().expect("window");
             ([d0, d1], ds)
         });
-        let yd = [(h - 1 - py) as f32, (h - 1 - y) as f32];
-        let live = [(plo, phi), (lo, hi)];
+        let yd = [(h - 1 - y) as f32, (h - 1 - y1) as f32];
+        let live = [(lo, hi), (lo1, hi1)];
         // SAFETY: cfg(simd_kernel) is set only when the build enables AVX2 and FMA.
-        unsafe { crate::simd::plain_pair([c0, c1], d, live, s as i32, yd, &sp) };
-    });
-    if let Some((py, plo, phi)) = pending {
-        row(color, depth, py, plo, phi);
+        unsafe { crate::simd::plain_pair([c0, c1], d, live, s as i32, yd, sp) };
+        i += 2;
+    }
+}
+
+/// Spans [`draw_spans`] looks ahead to ask for the depth and colour lines of: spans are drawn
+/// bottom row first, and every row of a row-major framebuffer lies on its own pages, where
+/// the hardware prefetchers do not follow.
+#[cfg(simd_kernel)]
+const PREFETCH_ROWS: usize = 3;
+/// The widest span (pixels less one) [`draw_spans`] prefetches: along longer spans the
+/// hardware prefetchers keep up, and rows ahead of them would not stay in L1.
+#[cfg(simd_kernel)]
+const PREFETCH_SPAN: i32 = 128;
+
+/// Asks for the depth and colour lines of columns `lo - 8..=hi + 8` of row `y` of a band
+/// (`width`, first row `row0`), when the span is at most [`PREFETCH_SPAN`] wide.
+#[cfg(simd_kernel)]
+#[inline(always)]
+fn prefetch_span(
+    color: &[[u8; 4]],
+    depth: Option<&[u32]>,
+    (width, row0): (usize, usize),
+    y: i32,
+    lo: i32,
+    hi: i32,
+) {
+    use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+    if hi - lo > PREFETCH_SPAN {
+        return;
+    }
+    let base = (y as usize - row0) * width;
+    let (l, r) = (
+        (lo - 8).max(0) as usize,
+        (hi + 8).min(width as i32 - 1) as usize,
+    );
+    // Every 16 pixels from l, and r (the last line when the steps passed it).
+    let mut x = l;
+    loop {
+        // SAFETY: a prefetch has no effect but on the cache, whatever its address (these
+        // lie in the band: row y, columns l..=r).
+        unsafe {
+            _mm_prefetch::<_MM_HINT_T0>(color.as_ptr().wrapping_add(base + x).cast());
+            if let Some(d) = depth {
+                _mm_prefetch::<_MM_HINT_T0>(d.as_ptr().wrapping_add(base + x).cast());
+            }
+        }
+        if x == r {
+            break;
+        }
+        x = (x + 16).min(r);
     }
 }
 
