@@ -131,6 +131,46 @@ fn depth_stage(
     Some((live, new_depth))
 }
 
+/// [`depth_stage`] for depth mode `MODE` ([`depth_mode`]): the test of GL_LESS and
+/// GL_LEQUAL with depth writes written out, any other through `depth_stage`.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn depth_stage_of<const MODE: u8>(
+    live: __m256i,
+    stored: Option<(__m256i, DepthState)>,
+    z: impl FnOnce() -> __m256,
+) -> Option<(__m256i, Option<__m256i>)> {
+    match (MODE, stored) {
+        (BOX_LESS | BOX_LEQUAL, Some((d, (_, scale, _)))) => {
+            let z = unorm(z(), scale);
+            let pass = if MODE == BOX_LESS {
+                _mm256_cmpgt_epi32(d, z)
+            } else {
+                _mm256_xor_si256(_mm256_cmpgt_epi32(z, d), _mm256_set1_epi32(-1))
+            };
+            let live = _mm256_and_si256(live, pass);
+            if _mm256_testz_si256(live, live) != 0 {
+                return None;
+            }
+            Some((live, Some(_mm256_blendv_epi8(d, z, live))))
+        }
+        _ => depth_stage(live, stored, z),
+    }
+}
+
+/// The depth mode of a depth buffer's state (None: no depth buffer), chosen once per box or
+/// per triangle: no depth buffer, GL_LESS or GL_LEQUAL with depth writes (the common states,
+/// their test folded into the loops), any other.
+#[inline]
+pub(crate) fn depth_mode(depth: Option<DepthState>) -> u8 {
+    match depth {
+        None => BOX_NO_DEPTH,
+        Some((CompareFunc::Less, _, true)) => BOX_LESS,
+        Some((CompareFunc::Lequal, _, true)) => BOX_LEQUAL,
+        Some(_) => BOX_ANY_DEPTH,
+    }
+}
+
 /// Unclamped RGBA per lane → packed RGBA8 (unorm8 per channel).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
@@ -152,14 +192,14 @@ fn pack_rgba8(r: __m256, g: __m256, b: __m256, a: __m256) -> __m256i {
 /// lane passes; else the passing lanes, the depth values to store and the packed colours.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-fn shade_span_group(
+fn shade_span_group<const MODE: u8>(
     xf: __m256,
     yf: __m256,
     live: __m256i,
     stored: Option<(__m256i, DepthState)>,
     sp: &SpanPlanes,
 ) -> Option<(__m256i, Option<__m256i>, __m256i)> {
-    let (live, new_depth) = depth_stage(live, stored, || plane_v(&sp.z, xf, yf))?;
+    let (live, new_depth) = depth_stage_of::<MODE>(live, stored, || plane_v(&sp.z, xf, yf))?;
     let px = match &sp.color {
         SpanColor::Flat(v) => *v,
         SpanColor::Persp { w, rgba, secondary } => {
@@ -185,7 +225,7 @@ fn shade_span_group(
 #[allow(clippy::too_many_arguments)]
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-pub(crate) fn span_row(
+pub(crate) fn span_row<const MODE: u8>(
     c: &mut [[u8; 4]],
     mut d: Option<&mut [u32]>,
     ds: DepthState,
@@ -214,7 +254,9 @@ pub(crate) fn span_row(
             let d: &mut [u32; 8] = (&mut d[start..start + 8]).try_into().expect("group");
             (d, ds)
         });
-        masked_group(cg, dg, |stored| shade_span_group(xf, yf, live, stored, sp));
+        masked_group(cg, dg, |stored| {
+            shade_span_group::<MODE>(xf, yf, live, stored, sp)
+        });
         x = xs + 8;
     }
 }
@@ -286,7 +328,7 @@ pub(crate) fn plain_pair(
     let yf = _mm256_setr_ps(yd[0], yd[0], yd[0], yd[0], yd[1], yd[1], yd[1], yd[1]);
     let xf = _mm256_cvtepi32_ps(xi);
     masked_pair(c, depth, |stored| {
-        shade_span_group(xf, yf, live, stored, sp)
+        shade_span_group::<BOX_ANY_DEPTH>(xf, yf, live, stored, sp)
     });
 }
 
@@ -554,23 +596,7 @@ fn shade_box<const MODE: u8, const PERSP: bool>(
     stored: Option<(__m256i, DepthState)>,
 ) -> Option<(__m256i, Option<__m256i>, __m256i)> {
     let at = |(inner, dy): XTerms| _mm256_fmadd_ps(dy, yf, inner);
-    let (live, new_depth) = match (MODE, stored) {
-        // depth_stage with the test of the mode written out.
-        (BOX_LESS | BOX_LEQUAL, Some((d, (_, scale, _)))) => {
-            let z = unorm(at(bp.z), scale);
-            let pass = if MODE == BOX_LESS {
-                _mm256_cmpgt_epi32(d, z)
-            } else {
-                _mm256_xor_si256(_mm256_cmpgt_epi32(z, d), _mm256_set1_epi32(-1))
-            };
-            let live = _mm256_and_si256(live, pass);
-            if _mm256_testz_si256(live, live) != 0 {
-                return None;
-            }
-            (live, Some(_mm256_blendv_epi8(d, z, live)))
-        }
-        _ => depth_stage(live, stored, || at(bp.z))?,
-    };
+    let (live, new_depth) = depth_stage_of::<MODE>(live, stored, || at(bp.z))?;
     let px = if PERSP {
         let c = &bp.persp;
         let oow = _mm256_div_ps(_mm256_set1_ps(1.0), at(c[0]));
@@ -582,12 +608,11 @@ fn shade_box<const MODE: u8, const PERSP: bool>(
     Some((live, new_depth, px))
 }
 
-/// [`draw_box`]'s depth modes, chosen once per box: no depth buffer, GL_LESS or GL_LEQUAL
-/// with depth writes (the common states, their test folded into the loop), any other.
-const BOX_NO_DEPTH: u8 = 0;
-const BOX_LESS: u8 = 1;
-const BOX_LEQUAL: u8 = 2;
-const BOX_ANY_DEPTH: u8 = 3;
+/// [`depth_mode`]'s depth modes (of [`draw_box`] and [`span_row`]).
+pub(crate) const BOX_NO_DEPTH: u8 = 0;
+pub(crate) const BOX_LESS: u8 = 1;
+pub(crate) const BOX_LEQUAL: u8 = 2;
+pub(crate) const BOX_ANY_DEPTH: u8 = 3;
 
 /// Draws the covered lanes (`cover`: masks from [`box_masks`] with the same rows, or the
 /// edges) of rows `y_lo..y_hi` of a band (`color`/`depth`: its rows from GL row `row0`,
@@ -606,12 +631,7 @@ pub(crate) fn draw_box(
     colors: &Colors<'_>,
 ) {
     let persp = matches!(colors, Colors::Persp { .. });
-    let mode = match &depth {
-        None => BOX_NO_DEPTH,
-        Some((_, (CompareFunc::Less, _, true))) => BOX_LESS,
-        Some((_, (CompareFunc::Lequal, _, true))) => BOX_LEQUAL,
-        Some(_) => BOX_ANY_DEPTH,
-    };
+    let mode = depth_mode(depth.as_ref().map(|d| d.1));
     let a = (color, depth, geometry, l, rows, cover, zplane, colors);
     match (mode, persp) {
         (BOX_NO_DEPTH, true) => box_kernel::<BOX_NO_DEPTH, true>(a),

@@ -1140,17 +1140,24 @@ fn simd_spans(
     // SAFETY: cfg(simd_kernel) is set only when the build enables AVX2 and FMA.
     let sp = unsafe { crate::simd::SpanPlanes::new(&setup.zplane, colors) };
     let h = setup.fb_height;
+    use crate::simd::{BOX_ANY_DEPTH, BOX_LEQUAL, BOX_LESS, BOX_NO_DEPTH};
+    let draw = match crate::simd::depth_mode(t.depth.is_some().then_some(ds)) {
+        BOX_NO_DEPTH => draw_spans::<BOX_NO_DEPTH>,
+        BOX_LESS => draw_spans::<BOX_LESS>,
+        BOX_LEQUAL => draw_spans::<BOX_LEQUAL>,
+        _ => draw_spans::<BOX_ANY_DEPTH>,
+    };
     let mut spans = [(0, 0, 0); SPAN_CHUNK];
     let mut n = 0;
     setup.coverage.for_each_span(rect, |y, lo, hi| {
         spans[n] = (y, lo, hi);
         n += 1;
         if n == SPAN_CHUNK {
-            draw_spans(t, ds, &sp, h, &spans);
+            draw(t, ds, &sp, h, &spans);
             n = 0;
         }
     });
-    draw_spans(t, ds, &sp, h, &spans[..n]);
+    draw(t, ds, &sp, h, &spans[..n]);
 }
 
 /// Rows [`simd_spans`] collects before drawing them.
@@ -1158,12 +1165,13 @@ fn simd_spans(
 const SPAN_CHUNK: usize = 64;
 
 /// Draws [`simd_spans`]' spans `(y, lo, hi)` (consecutive rows, bottom row first) of a
-/// framebuffer `h` rows high: two consecutive rows whose spans fit in one four-pixel window
-/// together, other spans row by row, asking for the lines of the span [`PREFETCH_ROWS`]
+/// framebuffer `h` rows high, for the depth mode `MODE` of `ds` (`simd::depth_mode`): two
+/// consecutive rows whose spans fit in one four-pixel window together, other spans row by
+/// row, asking for the lines of the span [`PREFETCH_ROWS`]
 /// ahead first.
 #[cfg(simd_kernel)]
 #[inline(never)]
-fn draw_spans(
+fn draw_spans<const MODE: u8>(
     t: &mut Target,
     ds: crate::simd::DepthState,
     sp: &crate::simd::SpanPlanes,
@@ -1190,7 +1198,7 @@ fn draw_spans(
             let drow = depth.as_deref_mut().map(|d| &mut d[base..base + width]);
             let yd = (h - 1 - y) as f32;
             // SAFETY: cfg(simd_kernel) is set only when the build enables AVX2 and FMA.
-            unsafe { crate::simd::span_row(crow, drow, ds, (lo, hi), yd, sp) };
+            unsafe { crate::simd::span_row::<MODE>(crow, drow, ds, (lo, hi), yd, sp) };
             i += 1;
             continue;
         };
