@@ -106,7 +106,7 @@ impl SmallPath {
         let (ox, oy) = (x0 << FIXED_ORDER, y0 << FIXED_ORDER);
         let rx = xs.map(|x| x - ox);
         let ry = ys.map(|y| y - oy);
-        let Some((e, ccw)) = small_edges(rx, ry) else {
+        let Some(ccw) = winding(rx, ry) else {
             return true;
         };
         let front = ccw == self.front_ccw;
@@ -114,6 +114,7 @@ impl SmallPath {
             return true;
         }
         if w <= KNOWN_BOX as i32 && h <= KNOWN_BOX as i32 {
+            let e = small_edges(rx, ry, ccw);
             // The covered centres (bit dx + KNOWN_BOX·dy). Covered: every edge value ≥ 0,
             // i.e. the sign bit of their OR clear.
             let covers = |dx: i32, dy: i32| {
@@ -131,15 +132,15 @@ impl SmallPath {
             }
             return self.draw_known((x0, y0, bits, ccw), pos, var, bands);
         }
-        let (e0, sx, sy) = e;
         let Some(cs) = self.plain_color_sum(front) else {
             return false;
         };
         let g = Self::geometry(ccw, pos);
-        prefetch_beside(bands.reached(y0, y1), (x0, x1, y0, y1));
         if self.occluded((ccw, front), pos, &g, (x0, x1, y0, y1), bands) {
             return true;
         }
+        let (e0, sx, sy) = small_edges(rx, ry, ccw);
+        prefetch_beside(bands.reached(y0, y1), (x0, x1, y0, y1));
         let mut planes: Option<Planes> = None;
         for t in bands.reached(y0, y1) {
             let (lo, hi) = (
@@ -417,18 +418,20 @@ impl SmallPath {
 /// moved left and the step past the last row) stays below 2^29 + 136·2^22 < 2^31.
 const SPAN: i64 = 64 * FIXED_ONE;
 
-/// The edges of a triangle with vertices (`rx`, `ry`) relative to a pixel centre, |value| <
-/// [`SPAN`]: per edge (in Coverage::new's order) its value at the origin and its steps
-/// per pixel in x and y, and whether the triangle is counter-clockwise; None for zero area.
-/// Edge::new's arithmetic translated to the origin (E(X, Y) = dy·(xa − X) − dx·(ya − Y) − t),
-/// exact in i32 for such values.
+/// Whether the triangle with vertices (`rx`, `ry`) relative to a pixel centre, |value| <
+/// [`SPAN`], is counter-clockwise; None for zero area (exact in i32 for such values).
 #[inline(always)]
-fn small_edges(rx: [i32; 3], ry: [i32; 3]) -> Option<(BoxEdgeValues, bool)> {
+fn winding(rx: [i32; 3], ry: [i32; 3]) -> Option<bool> {
     let area2 = (rx[1] - rx[0]) * (ry[2] - ry[0]) - (rx[2] - rx[0]) * (ry[1] - ry[0]);
-    if area2 == 0 {
-        return None;
-    }
-    let ccw = area2 > 0;
+    (area2 != 0).then_some(area2 > 0)
+}
+
+/// The edges of a triangle with vertices (`rx`, `ry`) relative to a pixel centre, |value| <
+/// [`SPAN`], and winding `ccw` ([`winding`]): per edge (in Coverage::new's order) its value
+/// at the origin and its steps per pixel in x and y. Edge::new's arithmetic translated to
+/// the origin (E(X, Y) = dy·(xa − X) − dx·(ya − Y) − t), exact in i32 for such values.
+#[inline(always)]
+fn small_edges(rx: [i32; 3], ry: [i32; 3], ccw: bool) -> BoxEdgeValues {
     // of_polygon's vertex pairs: counter-clockwise (0,1) (1,2) (2,0), else (0,2) (2,1) (1,0).
     let pairs = if ccw {
         [(0, 1), (1, 2), (2, 0)]
@@ -443,7 +446,7 @@ fn small_edges(rx: [i32; 3], ry: [i32; 3]) -> Option<(BoxEdgeValues, bool)> {
         e.1[k] = -dy * FIXED_ONE as i32;
         e.2[k] = dx * FIXED_ONE as i32;
     }
-    Some((e, ccw))
+    e
 }
 
 /// Three edges' values at a box's first pixel centre and their steps per pixel in x and y.
