@@ -2759,49 +2759,80 @@ mod tests {
 
     #[test]
     fn color_sum_path_matches_the_generic_shader_path() {
+        use crate::CompareFunc::{Greater, Lequal, Less};
         let mut rnd = unit_random(0x9e37_79b9u32);
-        for flat in [false, true] {
-            let mut st = RasterState {
-                viewport: crate::Rect {
+        // (fb width, height, depth bits, depth test, function, depth writes): the vector
+        // span path's depth modes (none, GL_LESS and GL_LEQUAL with writes, any other), and
+        // a framebuffer tall enough for spans of more than one chunk of SPAN_CHUNK rows.
+        let cases = [
+            (64, 48, 24, true, Lequal, true),
+            (160, 150, 24, true, Less, true),
+            (160, 150, 24, true, Lequal, true),
+            (160, 150, 24, true, Less, false),
+            (160, 150, 24, true, Greater, true),
+            (160, 150, 0, false, Less, true),
+        ];
+        for (w, h, bits, test, func, write) in cases {
+            for flat in [false, true] {
+                let mut st = RasterState {
+                    viewport: crate::Rect {
+                        x: 0,
+                        y: 0,
+                        width: w,
+                        height: h,
+                    },
+                    depth_test: test,
+                    num_varyings: 7,
+                    flat_shading: flat,
+                    ..RasterState::default()
+                };
+                st.depth_func = func;
+                st.depth_mask = write;
+                let mut fbs = [true, false].map(|_| {
+                    Framebuffer::new(w as usize, h as usize, crate::ColorFormat::Rgba8, bits, 0)
+                });
+                for fb in &mut fbs {
+                    fb.clear(
+                        &crate::framebuffer::ClearRequest {
+                            depth: Some(if func == Greater { 0.0 } else { 1.0 }),
+                            ..Default::default()
+                        },
+                        None,
+                        [true; 4],
+                    );
+                }
+                let mut tall = 0;
+                for _ in 0..200 {
+                    let v: [Vertex; 3] =
+                        std::array::from_fn(|_| random_vertex(&mut rnd, |r| r * 0.7, 1.2, 1.0));
+                    let ys = v.map(|v| (v.clip[1] / v.clip[3]).clamp(-1.0, 1.0));
+                    let rows = (ys[0].max(ys[1]).max(ys[2]) - ys[0].min(ys[1]).min(ys[2]))
+                        * h as f32
+                        / 2.0;
+                    tall += (rows > 70.0) as usize;
+                    // The same triangle again in other colours: its depths tie with the
+                    // first's (GL_LESS keeps the first, GL_LEQUAL the second).
+                    let again = v.map(|mut v| {
+                        v.var.iter_mut().for_each(|a| *a = 0.9 - *a);
+                        v
+                    });
+                    for (fb, announce) in fbs.iter_mut().zip([true, false]) {
+                        draw_triangle(fb, &st, &Sum(announce), [&v[0], &v[1], &v[2]]);
+                        draw_triangle(fb, &st, &Sum(announce), [&again[0], &again[1], &again[2]]);
+                    }
+                }
+                let what = format!("{w}×{h}, depth {bits} {test} {func:?} {write}, flat {flat}");
+                assert_eq!(fbs[0].color, fbs[1].color, "{what}");
+                assert_eq!(fbs[0].depth, fbs[1].depth, "{what}");
+                let lit = fbs[0].read_rgba8(crate::Rect {
                     x: 0,
                     y: 0,
-                    width: 64,
-                    height: 48,
-                },
-                depth_test: true,
-                num_varyings: 7,
-                flat_shading: flat,
-                ..RasterState::default()
-            };
-            st.depth_func = crate::CompareFunc::Lequal;
-            let mut fbs =
-                [true, false].map(|_| Framebuffer::new(64, 48, crate::ColorFormat::Rgba8, 24, 0));
-            for fb in &mut fbs {
-                fb.clear(
-                    &crate::framebuffer::ClearRequest {
-                        depth: Some(1.0),
-                        ..Default::default()
-                    },
-                    None,
-                    [true; 4],
-                );
+                    width: w,
+                    height: h,
+                });
+                assert!(lit.iter().filter(|p| p[3] > 0).count() > 1000, "{what}");
+                assert!(h < 100 || tall > 20, "{what}: {tall} tall triangles");
             }
-            for _ in 0..200 {
-                let v: [Vertex; 3] =
-                    std::array::from_fn(|_| random_vertex(&mut rnd, |r| r * 0.7, 1.2, 1.0));
-                for (fb, announce) in fbs.iter_mut().zip([true, false]) {
-                    draw_triangle(fb, &st, &Sum(announce), [&v[0], &v[1], &v[2]]);
-                }
-            }
-            assert_eq!(fbs[0].color, fbs[1].color, "flat {flat}");
-            assert_eq!(fbs[0].depth, fbs[1].depth, "flat {flat}");
-            let lit = fbs[0].read_rgba8(crate::Rect {
-                x: 0,
-                y: 0,
-                width: 64,
-                height: 48,
-            });
-            assert!(lit.iter().filter(|p| p[3] > 0).count() > 1000);
         }
     }
 
