@@ -1167,8 +1167,8 @@ const SPAN_CHUNK: usize = 64;
 /// Draws [`simd_spans`]' spans `(y, lo, hi)` (consecutive rows, bottom row first) of a
 /// framebuffer `h` rows high, for the depth mode `MODE` of `ds` (`simd::depth_mode`): two
 /// consecutive rows whose spans fit in one four-pixel window together, other spans row by
-/// row, asking for the lines of the span [`PREFETCH_ROWS`]
-/// ahead first.
+/// row, each after asking for the lines of the span [`PREFETCH_ROWS`] ahead. (Two rows that
+/// would pair but fall in two chunks are drawn one by one: the same pixels.)
 #[cfg(simd_kernel)]
 #[inline(never)]
 fn draw_spans<const MODE: u8>(
