@@ -570,6 +570,11 @@ impl Context {
             return self.set_error(GL_INVALID_VALUE);
         }
         let bytes = &indices[..count * sz];
+        // GL_UNSIGNED_INT indices at an aligned address are read in place (a large index
+        // list copied on the calling thread would be a serial part of every draw).
+        if let (4, Ok(idx)) = (sz, bytemuck::try_cast_slice::<u8, u32>(bytes)) {
+            return self.draw_u32_indices(mode, idx, mem);
+        }
         let mut idx = std::mem::take(&mut self.scratch.indices);
         match sz {
             1 => idx.extend(bytes.iter().map(|&b| b as u32)),
@@ -588,13 +593,19 @@ impl Context {
                     .map(|&c| u32::from_ne_bytes(c)),
             ),
         }
-        if self.list_recording() {
-            let it = idx.into_iter().map(|i| i as usize);
-            return self.draw_indices(mode, it, DrawPath::Indexed, mem);
-        }
-        self.draw_indexed_cached(mode, &idx, mem);
+        self.draw_u32_indices(mode, &idx, mem);
         idx.clear();
         self.scratch.indices = idx;
+    }
+
+    /// [`Context::draw_elements_client`] once the indices are u32 (mode, count and type
+    /// checked).
+    fn draw_u32_indices(&mut self, mode: GLenum, idx: &[u32], mem: &ClientMemory<'_>) {
+        if self.list_recording() {
+            let it = idx.iter().map(|&i| i as usize);
+            return self.draw_indices(mode, it, DrawPath::Indexed, mem);
+        }
+        self.draw_indexed_cached(mode, idx, mem);
     }
 
     /// glDrawElements outside list compilation: each distinct element is transformed and lit
@@ -718,8 +729,8 @@ impl Context {
 
     /// glDrawElements with u32 indices (convenience).
     pub fn draw_elements_u32(&mut self, mode: GLenum, indices: &[u32]) {
-        let bytes: Vec<u8> = indices.iter().flat_map(|i| i.to_ne_bytes()).collect();
-        self.draw_elements(mode, indices.len() as GLsizei, GL_UNSIGNED_INT, &bytes)
+        let bytes: &[u8] = bytemuck::cast_slice(indices);
+        self.draw_elements(mode, indices.len() as GLsizei, GL_UNSIGNED_INT, bytes)
     }
 
     /// glArrayElement with context-owned arrays.

@@ -50,13 +50,40 @@ fn compare(n: usize, cols: usize, idx: &[u32]) {
         pos.extend(if used(i) { p } else { [f32::NAN; 3] });
         nrm.extend(q);
     }
-    let mut arrays = lit_context();
-    arrays.enable_client_state(GL_VERTEX_ARRAY);
-    arrays.enable_client_state(GL_NORMAL_ARRAY);
-    arrays.vertex_pointer(3, GL_FLOAT, 0, ArraySource::from_f32(&pos));
-    arrays.normal_pointer(GL_FLOAT, 0, ArraySource::from_f32(&nrm));
+    let with_arrays = || {
+        let mut c = lit_context();
+        c.enable_client_state(GL_VERTEX_ARRAY);
+        c.enable_client_state(GL_NORMAL_ARRAY);
+        c.vertex_pointer(3, GL_FLOAT, 0, ArraySource::from_f32(&pos));
+        c.normal_pointer(GL_FLOAT, 0, ArraySource::from_f32(&nrm));
+        c
+    };
+    // The indices read in place (aligned u32) and copied (the same bytes one to three bytes
+    // past a multiple of four).
+    let mut arrays = with_arrays();
     arrays.draw_elements_u32(GL_TRIANGLES, idx);
     assert_eq!(arrays.get_error(), GL_NO_ERROR);
+    let mut bytes = vec![0u8; 3 + 4 * idx.len()];
+    let off = (1..4)
+        .find(|k| !(bytes.as_ptr() as usize + k).is_multiple_of(4))
+        .expect("an unaligned offset");
+    for (k, i) in idx.iter().enumerate() {
+        bytes[off + 4 * k..off + 4 * k + 4].copy_from_slice(&i.to_ne_bytes());
+    }
+    let unaligned = &bytes[off..off + 4 * idx.len()];
+    let mut copied = with_arrays();
+    copied.draw_elements(
+        GL_TRIANGLES,
+        idx.len() as GLsizei,
+        GL_UNSIGNED_INT,
+        unaligned,
+    );
+    assert_eq!(copied.get_error(), GL_NO_ERROR);
+    assert_eq!(
+        pixels(&mut arrays),
+        pixels(&mut copied),
+        "in place and copied"
+    );
     let mut immediate = lit_context();
     immediate.begin(GL_TRIANGLES);
     for &i in idx {
