@@ -616,9 +616,21 @@ impl Context {
         if idx.is_empty() {
             return self.draw_attribs(mode, &[], DrawPath::Indexed);
         }
-        let (lo, hi) = idx
-            .iter()
-            .fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)));
+        let range = |idx: &[u32]| {
+            idx.iter()
+                .fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)))
+        };
+        // (A long index list is scanned on the worker threads: a serial part of the draw.)
+        let (lo, hi) = if idx.len() >= 1 << 18 && raster::triangle::raster_threads() > 1 {
+            use rayon::prelude::*;
+            raster::triangle::pool().install(|| {
+                idx.par_chunks(1 << 16)
+                    .map(range)
+                    .reduce(|| (u32::MAX, 0), |a, b| (a.0.min(b.0), a.1.max(b.1)))
+            })
+        } else {
+            range(idx)
+        };
         let (lo, hi) = (lo as usize, hi as usize);
         let mut unique = std::mem::take(&mut self.scratch.unique);
         let mut elements = std::mem::take(&mut self.scratch.elements);
