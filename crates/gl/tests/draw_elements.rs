@@ -42,7 +42,13 @@ fn pixels(c: &mut Context) -> Vec<u8> {
 /// Draws `idx` (GL_TRIANGLES) over `n` elements both ways and compares; elements not in
 /// `idx` get a NaN position (never drawn, so they must not matter).
 fn compare(n: usize, cols: usize, idx: &[u32]) {
-    let used = |i: usize| idx.contains(&(i as u32));
+    let mut is_used = vec![false; n];
+    for &i in idx {
+        if let Some(u) = is_used.get_mut(i as usize) {
+            *u = true;
+        }
+    }
+    let used = |i: usize| is_used[i];
     let mut pos = Vec::new();
     let mut nrm = Vec::new();
     for i in 0..n {
@@ -141,6 +147,23 @@ fn dense_ranges_from_zero_and_from_later_elements_draw_as_immediate_mode() {
 }
 
 #[test]
+fn a_long_index_list_draws_as_immediate_mode() {
+    // More than 2^18 indices: their range is found on the worker threads. The first row of
+    // the 300 × 300 grid is not used, so the least index is 300.
+    let cols = 300;
+    let mut idx = Vec::new();
+    for r in 1..299u32 {
+        for c in 0..299u32 {
+            let (a, b) = (r * 300 + c, r * 300 + c + 1);
+            idx.extend([a, b, a + 300, b, b + 300, a + 300]);
+        }
+    }
+    assert!(idx.len() >= 1 << 18);
+    assert_eq!(idx.iter().min(), Some(&300));
+    compare(300 * 300, cols, &idx);
+}
+
+#[test]
 fn a_sparse_range_draws_as_immediate_mode() {
     // A few triangles over a wide range (one slot per distinct element).
     let cols = 7;
@@ -169,12 +192,19 @@ fn an_index_beyond_the_arrays_is_invalid_operation_and_draws_nothing() {
     let mut dense: Vec<u32> = (0..6u32)
         .flat_map(|r| (0..6u32).flat_map(move |c| [r * 7 + c, r * 7 + c + 1, r * 7 + c + 7]))
         .collect();
+    // A list of more than 2^18 indices (its range found on the worker threads) with the
+    // element beyond the arrays in its first triangle only.
+    let mut long = vec![47u32, 48, 41];
+    while long.len() < 1 << 18 {
+        long.extend_from_slice(&dense);
+    }
     dense.extend([47, 48, 41]);
     assert!(dense.len() > 48);
     for idx in [
         vec![0u32, 1, 8, 40, 47, 48],
         vec![0, 1, 8, 8, 1, 9, 47, 48, 41],
         dense,
+        long,
     ] {
         let mut c = lit_context();
         c.enable_client_state(GL_VERTEX_ARRAY);
