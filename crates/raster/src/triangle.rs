@@ -1592,9 +1592,13 @@ impl BandSink<'_, '_> {
     /// from GL row `cut(lo, hi)` up (its rows lo..=hi, both sides at least
     /// [`HANDOFF_MIN_ROWS`]) to that thread, which draws the triangles from `start` on there
     /// (every triangle before `start` is drawn). Returns the triangle from which to offer
-    /// rows again: `start` after a hand-over, [`HANDOFF_MIN_TRIANGLES`] later after a cut not
-    /// taken, `n` (never) when the run is too short to cut.
-    fn offer_rows(&mut self, start: usize, n: usize, cut: impl FnOnce(i32, i32) -> usize) -> usize {
+    /// rows again: `start` after a hand-over, `gap` later after a cut not taken, `n` (never)
+    /// when the run is too short to cut.
+    fn offer_rows(
+        &mut self,
+        (start, n, gap): (usize, usize, usize),
+        cut: impl FnOnce(i32, i32) -> usize,
+    ) -> usize {
         use std::sync::atomic::Ordering::{AcqRel, Relaxed};
         let (Some(h), Own::Rows(lo, hi), 1) =
             (self.handoff, self.bands.own, self.bands.bands.len())
@@ -1604,7 +1608,7 @@ impl BandSink<'_, '_> {
         if hi - lo + 1 < 2 * HANDOFF_MIN_ROWS {
             return n;
         }
-        let not_taken = start + HANDOFF_MIN_TRIANGLES;
+        let not_taken = start + gap;
         let cut = cut(lo, hi) as i32;
         if !(lo + HANDOFF_MIN_ROWS..=hi + 1 - HANDOFF_MIN_ROWS).contains(&cut) {
             return not_taken;
@@ -1861,16 +1865,25 @@ pub fn draw_pieces_on(
         #[cfg(simd_kernel)]
         let mut rest = 0u32;
         let n = pieces.len();
-        // No rows handed over before this triangle (after a cut that was not taken).
+        // No rows handed over before this triangle (after a cut that was not taken), and the
+        // triangles to the next offer after one more is not taken: doubled after each, so
+        // that a thread walking a long tail of triangles outside its rows (whose cuts are
+        // never taken: no work there) does not sample the tail again every 1024 triangles.
         let mut next_offer = start;
+        let mut offer_gap = HANDOFF_MIN_TRIANGLES;
         let mut left = start..n;
         while let Some(i) = left.next() {
             // A thread done with its rows takes some of these (start is a multiple of 8).
             if i % 8 == 0 && i >= next_offer && n - i >= HANDOFF_MIN_TRIANGLES && sink.rows_wanted()
             {
-                next_offer = sink.offer_rows(i, n, |lo, hi| {
+                next_offer = sink.offer_rows((i, n, offer_gap), |lo, hi| {
                     balanced_cuts(prepared, &pieces, i..n, fb_height, (lo, hi), 2)[0]
                 });
+                offer_gap = if next_offer == i {
+                    HANDOFF_MIN_TRIANGLES
+                } else {
+                    offer_gap.saturating_mul(2)
+                };
                 #[cfg(simd_kernel)]
                 {
                     rs.own = sink.bands.own;
