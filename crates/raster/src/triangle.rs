@@ -2105,15 +2105,24 @@ fn on_band_threads(
         let g = groups.pop().expect("one group");
         return run(g);
     }
-    pool().in_place_scope(|s| {
+    /// Runs the first group on this thread and the others on the pool.
+    fn spread<'s, G: Send + 's>(
+        s: &rayon::Scope<'s>,
+        groups: Vec<G>,
+        run: &'s (impl Fn(G) + Sync),
+    ) {
         let mut it = groups.into_iter();
         let first = it.next().expect("at least one group");
         for g in it {
-            let run = &run;
             s.spawn(move |_| run(g));
         }
         run(first);
-    });
+    }
+    if pool().current_thread_index().is_some() {
+        pool().in_place_scope(|s| spread(s, groups, &run));
+    } else {
+        pool().install(|| rayon::in_place_scope(|s| spread(s, groups, &run)));
+    }
 }
 
 /// Rows of a [`balanced_cuts`] bucket.
