@@ -542,24 +542,37 @@ impl Context {
             }
             prog => (prog, None),
         };
-        let (fb, scratch) = (&mut self.fb, &mut self.scratch);
-        fb.spawn(
-            |done| done.recycle_into(scratch),
-            move |fb| {
-                if let Some(a) = ahead {
-                    q.take_lit(a);
-                } else if let Some(prog) = prog {
-                    q.light_raw(&prog);
+        self.spawn_framebuffer_job(move |fb| {
+            if let Some(a) = ahead {
+                q.take_lit(a);
+            } else if let Some(prog) = prog {
+                q.light_raw(&prog);
+            }
+            q.rasterize_pieces(fb);
+            Some(q)
+        });
+    }
+
+    /// Runs `job` with the framebuffer on the worker threads after the job before it (whose
+    /// queue, if it drew one, is recycled first); returns at once.
+    pub(crate) fn spawn_framebuffer_job(
+        &mut self,
+        job: impl FnOnce(&mut raster::framebuffer::Framebuffer) -> Option<RasterQueue> + Send + 'static,
+    ) {
+        let scratch = &mut self.scratch;
+        self.fb.spawn(
+            |done| {
+                if let Some(q) = done {
+                    q.recycle_into(scratch)
                 }
-                q.rasterize_pieces(fb);
-                q
             },
+            job,
         );
     }
 
     /// Waits for the queue being rasterized on the worker threads, keeping its buffers.
     pub(crate) fn join_raster(&mut self) {
-        if let Some(q) = self.fb.wait() {
+        if let Some(Some(q)) = self.fb.wait() {
             q.recycle_into(&mut self.scratch);
         }
     }

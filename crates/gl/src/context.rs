@@ -80,7 +80,7 @@ pub struct Context {
     pub(crate) raster: RasterControl,
     pub(crate) arrays: ClientArrays,
     /// The framebuffer, or the job rasterizing the glBegin/glEnd queue into it.
-    pub(crate) fb: crate::raster_job::FramebufferSlot<crate::assembly::RasterQueue>,
+    pub(crate) fb: crate::raster_job::FramebufferSlot<Option<crate::assembly::RasterQueue>>,
     pub(crate) dirty: u32,
     pub(crate) derived: Option<std::sync::Arc<Derived>>,
     pub(crate) pending_materials: Vec<PendingMaterial>,

@@ -142,3 +142,60 @@ fn lit_queues_match_whether_lit_ahead_or_by_their_job() {
     let colours: std::collections::HashSet<&[u8]> = ahead.chunks(4).collect();
     assert!(colours.len() > 200, "{} colours", colours.len());
 }
+
+/// Two layers of strips (queued, not waited for), a scissored glClear under a colour mask,
+/// then a third layer over the rows below `rows`; `between(c)` runs after each step.
+fn layers_clear_layer(c: &mut Context, rows: usize, between: &dyn Fn(&mut Context)) {
+    draw_layers(c, 2, &|_| {});
+    between(c);
+    c.clear_color(1.0, 0.0, 1.0, 1.0);
+    c.enable(GL_SCISSOR_TEST);
+    c.scissor(8, 16, 20, 30);
+    c.color_mask(GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE);
+    c.clear(GL_COLOR_BUFFER_BIT);
+    c.disable(GL_SCISSOR_TEST);
+    c.color_mask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    between(c);
+    c.color_3f(0.0, 0.0, 1.0);
+    for row in 0..rows {
+        let y = |j: usize| -1.0 + 2.0 * (row + j) as f32 / ROWS as f32;
+        c.begin(GL_TRIANGLE_STRIP);
+        for i in 0..=SIZE {
+            let x = -1.0 + 2.0 * i as f32 / SIZE as f32;
+            c.vertex_2f(x, y(0));
+            c.vertex_2f(x, y(1));
+        }
+        c.end();
+    }
+    between(c);
+}
+
+#[test]
+fn a_clear_is_drawn_after_the_queues_before_it_and_before_those_after() {
+    // glClear is a job on the worker threads like a raster queue: it must come after the
+    // queued layers and before the strips issued after it, whatever runs when.
+    let rows = 20;
+    let mut c = Context::new(SIZE, SIZE);
+    layers_clear_layer(&mut c, rows, &|_| {});
+    let img = pixels(&mut c);
+    // §4.2.3: inside the scissor box the clear writes red, blue and alpha (green masked
+    // off, kept from the second layer: green); outside it the second layer stays; the third
+    // layer (blue) covers the rows below `rows` (a row of the grid is one pixel row).
+    for y in 0..SIZE {
+        for x in 0..SIZE {
+            let inside = (8..28).contains(&x) && (16..46).contains(&y);
+            let want = if y < rows {
+                [0, 0, 255, 255]
+            } else if inside {
+                [255, 255, 255, 255]
+            } else {
+                [0, 255, 0, 255]
+            };
+            let i = 4 * (y * SIZE + x);
+            assert_eq!(img[i..i + 4], want, "pixel ({x}, {y})");
+        }
+    }
+    let mut d = Context::new(SIZE, SIZE);
+    layers_clear_layer(&mut d, rows, &|c| c.finish());
+    assert_eq!(pixels(&mut d), img);
+}

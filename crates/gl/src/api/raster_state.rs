@@ -146,26 +146,12 @@ impl Context {
             req.stencil = None;
         }
         self.fb_generation += 1;
-        let fb = self.fb.get_mut();
-        fb.clear(&req, scissor, cm);
-        let (w, h) = (fb.width as i64, fb.height as i64);
-        if let (Some(v), Some(st)) = (masked_stencil, fb.stencil.as_mut()) {
-            let (x0, y0, x1, y1) = match scissor {
-                Some(s) => (
-                    (s.x as i64).clamp(0, w),
-                    (s.y as i64).clamp(0, h),
-                    (s.x as i64 + s.width as i64).clamp(0, w),
-                    (s.y as i64 + s.height as i64).clamp(0, h),
-                ),
-                None => (0, 0, w, h),
-            };
-            for y in y0..y1 {
-                for x in x0..x1 {
-                    let s = &mut st[(y * w + x) as usize];
-                    *s = (*s & !stencil_mask) | (v & stencil_mask);
-                }
-            }
-        }
+        // A job on the worker threads after the queue before it (`crate::raster_job`), so
+        // that the application issues the next vertices meanwhile.
+        self.spawn_framebuffer_job(move |fb| {
+            clear_framebuffer(fb, &req, scissor, cm, masked_stencil, stencil_mask);
+            None
+        });
     }
 
     /// glCullFace.
@@ -427,5 +413,37 @@ impl Context {
     /// glPixelStoref.
     pub fn pixel_store_f(&mut self, pname: GLenum, param: GLfloat) {
         self.pixel_store_i(pname, param.round() as GLint);
+    }
+}
+
+/// glClear's work on the framebuffer (`Context::clear` checked the call and captured the
+/// state): `req` inside `scissor` under the colour mask `cm`, then a stencil value cleared
+/// under a partial glStencilMask, which keeps the other bits (§4.2.3).
+fn clear_framebuffer(
+    fb: &mut raster::framebuffer::Framebuffer,
+    req: &ClearRequest,
+    scissor: Option<raster::Rect>,
+    cm: [bool; 4],
+    masked_stencil: Option<u8>,
+    stencil_mask: u8,
+) {
+    fb.clear(req, scissor, cm);
+    let (w, h) = (fb.width as i64, fb.height as i64);
+    if let (Some(v), Some(st)) = (masked_stencil, fb.stencil.as_mut()) {
+        let (x0, y0, x1, y1) = match scissor {
+            Some(s) => (
+                (s.x as i64).clamp(0, w),
+                (s.y as i64).clamp(0, h),
+                (s.x as i64 + s.width as i64).clamp(0, w),
+                (s.y as i64 + s.height as i64).clamp(0, h),
+            ),
+            None => (0, 0, w, h),
+        };
+        for y in y0..y1 {
+            for x in x0..x1 {
+                let s = &mut st[(y * w + x) as usize];
+                *s = (*s & !stencil_mask) | (v & stencil_mask);
+            }
+        }
     }
 }
