@@ -1377,15 +1377,33 @@ pub fn rasterize_triangles_on(
         let g = groups.pop().expect("one group");
         return run(0, g);
     }
-    pool().in_place_scope(|s| {
-        let mut it = groups.into_iter().enumerate();
-        let (tid0, first) = it.next().expect("at least one group");
-        for (tid, g) in it {
-            let run = &run;
-            s.spawn(move |_| run(tid, g));
+    let groups: Vec<_> = groups.into_iter().enumerate().collect();
+    run_groups(groups, &|(tid, g)| run(tid, g));
+}
+
+/// Runs `run` on each group, on the worker threads: from a worker thread, the first group
+/// there and the others on the other workers; from a thread outside the pool, all of them on
+/// the workers while the calling thread blocks. (A worker woken while the calling thread
+/// stays busy was often queued on the calling thread's CPU and waited there for
+/// milliseconds while the other CPU idled: docs/performance-log.md, twelfth pass.)
+fn run_groups<G: Send>(groups: Vec<G>, run: &(impl Fn(G) + Sync)) {
+    fn spread<'s, G: Send + 's>(
+        s: &rayon::Scope<'s>,
+        groups: Vec<G>,
+        run: &'s (impl Fn(G) + Sync),
+    ) {
+        let mut it = groups.into_iter();
+        let first = it.next().expect("at least one group");
+        for g in it {
+            s.spawn(move |_| run(g));
         }
-        run(tid0, first);
-    });
+        run(first);
+    }
+    if pool().current_thread_index().is_some() {
+        pool().in_place_scope(|s| spread(s, groups, run));
+    } else {
+        pool().install(|| rayon::in_place_scope(|s| spread(s, groups, run)));
+    }
 }
 
 /// Where [`each_setup_prepared`] hands its triangles: each set-up, and (when the receiver
@@ -2105,24 +2123,7 @@ fn on_band_threads(
         let g = groups.pop().expect("one group");
         return run(g);
     }
-    /// Runs the first group on this thread and the others on the pool.
-    fn spread<'s, G: Send + 's>(
-        s: &rayon::Scope<'s>,
-        groups: Vec<G>,
-        run: &'s (impl Fn(G) + Sync),
-    ) {
-        let mut it = groups.into_iter();
-        let first = it.next().expect("at least one group");
-        for g in it {
-            s.spawn(move |_| run(g));
-        }
-        run(first);
-    }
-    if pool().current_thread_index().is_some() {
-        pool().in_place_scope(|s| spread(s, groups, &run));
-    } else {
-        pool().install(|| rayon::in_place_scope(|s| spread(s, groups, &run)));
-    }
+    run_groups(groups, &run);
 }
 
 /// Rows of a [`balanced_cuts`] bucket.
