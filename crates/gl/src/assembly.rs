@@ -157,6 +157,47 @@ fn decompose<F: FnMut(Piece)>(
     }
 }
 
+/// [`decompose`]'s triangles of a triangle strip or a quad strip whose vertices have the
+/// slots `slots` (offset by `base`), appended to `pieces` in one pass over the slots (no call
+/// per piece); false for the other modes. Provoking vertex: the first of each strip
+/// triangle with `first` (glProvokingVertex), else its last; a quad's last vertex for quad
+/// strips.
+fn strip_pieces(
+    mode: GLenum,
+    slots: &[u32],
+    base: u32,
+    first: bool,
+    pieces: &mut Vec<raster::triangle::IndexedTriangle>,
+) -> bool {
+    let b = base;
+    match mode {
+        GL_TRIANGLE_STRIP => {
+            // (i, i+1, i+2), odd ones (i+1, i, i+2).
+            pieces.extend(slots.windows(3).enumerate().map(|(i, w)| {
+                let (v0, v1) = if i % 2 == 0 {
+                    (w[0], w[1])
+                } else {
+                    (w[1], w[0])
+                };
+                let pv = if first { w[0] } else { w[2] };
+                ([v0 + b, v1 + b, w[2] + b], pv + b)
+            }));
+        }
+        GL_QUAD_STRIP => {
+            // Per quad (s0, s1, s2, s3): (s0, s1, s3) and (s2, s0, s3), provoking s3.
+            let quads = slots.len().saturating_sub(2) / 2;
+            pieces.reserve(2 * quads);
+            for w in slots.windows(4).step_by(2).take(quads) {
+                let (s0, s1, s2, s3) = (w[0] + b, w[1] + b, w[2] + b, w[3] + b);
+                pieces.push(([s0, s1, s3], s3));
+                pieces.push(([s2, s0, s3], s3));
+            }
+        }
+        _ => return false,
+    }
+    true
+}
+
 impl Context {
     /// Whether `mode` draws filled triangles in the current polygon mode (they are
     /// rasterized from prepared vertices).
@@ -454,13 +495,17 @@ impl Context {
         self.scratch.attribs = a;
         let base = q.verts.len();
         let n = elements.map_or(slots.len(), |e| e.len());
-        let vertex_of = |i: usize| base + slots[elements.map_or(i, |e| e[i] as usize)] as usize;
-        decompose(mode, n, path, flat, first, &mut |p| {
-            if let Piece::Triangle(idx, pv, _) = p {
-                let at = |i: usize| vertex_of(i) as u32;
-                q.pieces.push((idx.map(at), at(pv)));
-            }
-        });
+        let strip =
+            elements.is_none() && strip_pieces(mode, &slots, base as u32, first, &mut q.pieces);
+        if !strip {
+            let vertex_of = |i: usize| base + slots[elements.map_or(i, |e| e[i] as usize)] as usize;
+            decompose(mode, n, path, flat, first, &mut |p| {
+                if let Piece::Triangle(idx, pv, _) = p {
+                    let at = |i: usize| vertex_of(i) as u32;
+                    q.pieces.push((idx.map(at), at(pv)));
+                }
+            });
+        }
         slots.clear();
         self.scratch.slots = slots;
         let full = q.pieces.len() >= WINDOW || q.verts.len() + q.raw.len() >= QUEUE_MAX_VERTICES;
@@ -926,6 +971,36 @@ mod tests {
                 ([4, 2, 5], 5)
             ]
         );
+    }
+
+    #[test]
+    fn strip_pieces_match_decompose() {
+        // Slots that are not the identity, a base, both provoking conventions, and strips too
+        // short for a triangle.
+        for mode in [GL_TRIANGLE_STRIP, GL_QUAD_STRIP] {
+            for first in [false, true] {
+                for n in 0..12usize {
+                    let slots: Vec<u32> = (0..n as u32).map(|i| 3 * i + 7).collect();
+                    let mut want = Vec::new();
+                    decompose(mode, n, DrawPath::Sequential, false, first, &mut |p| {
+                        if let Piece::Triangle(t, pv, _) = p {
+                            let at = |i: usize| slots[i] + 100;
+                            want.push((t.map(at), at(pv)));
+                        }
+                    });
+                    let mut got = vec![([0, 0, 0], 0)];
+                    assert!(strip_pieces(mode, &slots, 100, first, &mut got));
+                    assert_eq!(got[1..], want[..], "mode {mode:#x}, first {first}, n {n}");
+                }
+            }
+        }
+        assert!(!strip_pieces(
+            GL_TRIANGLE_FAN,
+            &[0, 1, 2],
+            0,
+            false,
+            &mut Vec::new()
+        ));
     }
 
     #[test]

@@ -37,6 +37,14 @@ impl DisplayLists {
         self.compiling.is_some() && self.executing == 0
     }
 
+    /// [`DisplayLists::record`] of `cmd`, boxed here, out of line: the entry points' common
+    /// path (no list being compiled) keeps no room or spills for it.
+    #[cold]
+    #[inline(never)]
+    pub fn record_cold(&mut self, cmd: impl Fn(&mut Context) + Send + Sync + 'static) -> bool {
+        self.record(Box::new(cmd))
+    }
+
     /// Stores `cmd`; returns true when the list is GL_COMPILE (the call must not execute now).
     pub fn record(&mut self, cmd: Command) -> bool {
         match &mut self.compiling {
@@ -53,7 +61,7 @@ impl DisplayLists {
 /// the entry point in GL_COMPILE mode.
 macro_rules! record {
     ($self:ident, $cmd:expr) => {
-        if $self.lists.recording() && $self.lists.record(Box::new($cmd)) {
+        if $self.lists.recording() && $self.lists.record_cold($cmd) {
             return;
         }
     };
