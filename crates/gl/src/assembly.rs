@@ -27,8 +27,12 @@ pub(crate) enum DrawPath {
 pub(crate) struct Primitive {
     pub mode: GLenum,
     pub vertices: Vec<Vertex>,
-    /// glEdgeFlag of each vertex (empty: all true), for glPolygonMode GL_LINE / GL_POINT.
+    /// glEdgeFlag of each vertex (empty: all true), for glPolygonMode GL_LINE / GL_POINT;
+    /// kept only when `flagged`.
     pub edge_flags: Vec<bool>,
+    /// The mode's edges take edge flags: independent triangles, quads and polygons
+    /// (§2.6.2; strips and fans have none).
+    pub flagged: bool,
     /// Vertices not yet transformed and lit, issued after `vertices` (see
     /// [`Primitive::defer`]).
     pub attribs: Vec<VertexAttribs>,

@@ -27,6 +27,8 @@ pub(crate) struct DisplayLists {
     compiling: Option<(GLuint, GLenum, Vec<Command>)>,
     /// glCallList nesting depth (commands run from a list are not recorded again).
     executing: usize,
+    /// `compiling.is_some() && executing == 0`, kept with them (tested by every entry point).
+    recording: bool,
     pub base: GLuint,
 }
 
@@ -34,7 +36,16 @@ impl DisplayLists {
     /// True when the current call must be recorded.
     #[inline]
     pub fn recording(&self) -> bool {
-        self.compiling.is_some() && self.executing == 0
+        debug_assert_eq!(
+            self.recording,
+            self.compiling.is_some() && self.executing == 0
+        );
+        self.recording
+    }
+
+    /// Refreshes `recording` after `compiling` or `executing` changed.
+    fn update_recording(&mut self) {
+        self.recording = self.compiling.is_some() && self.executing == 0;
     }
 
     /// [`DisplayLists::record`] of `cmd`, boxed here, out of line: the entry points' common
@@ -145,6 +156,7 @@ impl Context {
         }
         self.flush_current();
         self.lists.compiling = Some((list, mode, Vec::new()));
+        self.lists.update_recording();
     }
 
     /// glEndList.
@@ -155,6 +167,7 @@ impl Context {
         let Some((name, _, cmds)) = self.lists.compiling.take() else {
             return self.set_error(GL_INVALID_OPERATION);
         };
+        self.lists.update_recording();
         self.lists.lists.insert(name, Arc::new(cmds));
     }
 
@@ -168,10 +181,12 @@ impl Context {
             return;
         };
         self.lists.executing += 1;
+        self.lists.update_recording();
         for cmd in cmds.iter() {
             cmd(self);
         }
         self.lists.executing -= 1;
+        self.lists.update_recording();
     }
 
     /// glCallLists: `ty` is one of the GL_BYTE … GL_4_BYTES name types; names are offset

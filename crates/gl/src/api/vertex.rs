@@ -29,6 +29,7 @@ impl Context {
             mode,
             vertices: Vec::new(),
             edge_flags: std::mem::take(&mut self.scratch.edge_flags),
+            flagged: matches!(mode, GL_TRIANGLES | GL_QUADS | GL_POLYGON),
             attribs: std::mem::take(&mut self.scratch.attribs),
             // Strips, fans and polygons are lit in batches at glEnd or later (the
             // independent primitives merge processed vertices: mesa-behaviour.md §4.1).
@@ -96,16 +97,19 @@ impl Context {
             // Room first, so that the attributes are written in place (built on the stack
             // and copied, their 32-byte reads wait for the narrower stores: a forwarding stall).
             p.attribs.reserve(1);
-            p.edge_flags.reserve(1);
             p.attribs
                 .push(VertexAttribs::current(&self.current, position));
-            p.edge_flags.push(flag);
+            if p.flagged {
+                p.edge_flags.push(flag);
+            }
             return;
         }
         let v = self.process_vertex(&VertexAttribs::current(&self.current, position));
         if let Some(p) = self.primitive.as_mut() {
             p.vertices.push(v);
-            p.edge_flags.push(flag);
+            if p.flagged {
+                p.edge_flags.push(flag);
+            }
         }
     }
 
