@@ -35,17 +35,22 @@ fn draw_layers(c: &mut Context, layers: usize, between: &dyn Fn(&mut Context)) {
         let [r, g, b] = colour(k);
         c.color_3f(r, g, b);
         for row in 0..ROWS {
-            let y = |j: usize| -1.0 + 2.0 * (row + j) as f32 / ROWS as f32;
-            c.begin(GL_TRIANGLE_STRIP);
-            for i in 0..=SIZE {
-                let x = -1.0 + 2.0 * i as f32 / SIZE as f32;
-                c.vertex_2f(x, y(0));
-                c.vertex_2f(x, y(1));
-            }
-            c.end();
+            grid_row(c, row);
             between(c);
         }
     }
+}
+
+/// Row `row` of the full-viewport grid as one strip (a pixel row high at SIZE = ROWS).
+fn grid_row(c: &mut Context, row: usize) {
+    let y = |j: usize| -1.0 + 2.0 * (row + j) as f32 / ROWS as f32;
+    c.begin(GL_TRIANGLE_STRIP);
+    for i in 0..=SIZE {
+        let x = -1.0 + 2.0 * i as f32 / SIZE as f32;
+        c.vertex_2f(x, y(0));
+        c.vertex_2f(x, y(1));
+    }
+    c.end();
 }
 
 fn pixels(c: &mut Context) -> Vec<u8> {
@@ -158,14 +163,7 @@ fn layers_clear_layer(c: &mut Context, rows: usize, between: &dyn Fn(&mut Contex
     between(c);
     c.color_3f(0.0, 0.0, 1.0);
     for row in 0..rows {
-        let y = |j: usize| -1.0 + 2.0 * (row + j) as f32 / ROWS as f32;
-        c.begin(GL_TRIANGLE_STRIP);
-        for i in 0..=SIZE {
-            let x = -1.0 + 2.0 * i as f32 / SIZE as f32;
-            c.vertex_2f(x, y(0));
-            c.vertex_2f(x, y(1));
-        }
-        c.end();
+        grid_row(c, row);
     }
     between(c);
 }
