@@ -206,6 +206,7 @@ impl<T: Send + 'static> Ahead<T> {
         if let Some(w) = self.claim() {
             return w();
         }
+        let _spinning = raster::triangle::Spinning::start();
         loop {
             {
                 let mut s = self.lock();

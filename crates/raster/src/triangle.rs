@@ -1561,6 +1561,33 @@ impl Drop for RunUnwind<'_, '_> {
     }
 }
 
+/// Threads spinning while they wait for another worker's work (rows to take over, or a
+/// lighting chunk another thread runs): see [`workers_waiting`].
+static SPINNING: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// Whether a worker thread is spinning while it waits for another worker's work. The
+/// application thread tests it at glEnd and yields its CPU when one is: with more threads
+/// than CPUs, the worker being waited for may be queued behind it on its CPU.
+pub fn workers_waiting() -> bool {
+    SPINNING.load(std::sync::atomic::Ordering::Relaxed) > 0
+}
+
+/// Counts the calling thread in [`workers_waiting`] while the guard lives.
+pub struct Spinning(());
+
+impl Spinning {
+    pub fn start() -> Spinning {
+        SPINNING.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        Spinning(())
+    }
+}
+
+impl Drop for Spinning {
+    fn drop(&mut self) {
+        SPINNING.fetch_sub(1, std::sync::atomic::Ordering::Relaxed);
+    }
+}
+
 /// A thread hands rows over only with at least this many triangles left to draw.
 const HANDOFF_MIN_TRIANGLES: usize = 1024;
 /// The least rows each side of a handed-over cut keeps.
@@ -1573,6 +1600,7 @@ impl<'f> Handoff<'f> {
     fn done_and_wait(&self) -> Option<(usize, Own, Target<'f>)> {
         use std::sync::atomic::Ordering::{AcqRel, Acquire, Release};
         self.running.fetch_sub(1, AcqRel);
+        let _spinning = Spinning::start();
         loop {
             {
                 // Under the slot's lock, as rows are handed over: asks only while the slot is
