@@ -28,11 +28,8 @@ pub(crate) struct Primitive {
     pub mode: GLenum,
     pub vertices: Vec<Vertex>,
     /// glEdgeFlag of each vertex (empty: all true), for glPolygonMode GL_LINE / GL_POINT;
-    /// kept only when `flagged`.
+    /// kept only when the mode [`takes_edge_flags`].
     pub edge_flags: Vec<bool>,
-    /// The mode's edges take edge flags: independent triangles, quads and polygons
-    /// (§2.6.2; strips and fans have none).
-    pub flagged: bool,
     /// Vertices not yet transformed and lit, issued after `vertices` (see
     /// [`Primitive::defer`]).
     pub attribs: Vec<VertexAttribs>,
@@ -161,19 +158,24 @@ fn decompose<F: FnMut(Piece)>(
     }
 }
 
+/// Whether the edges of `mode`'s polygons take edge flags: independent triangles, quads and
+/// polygons (§2.6.2; strips and fans have none).
+pub(crate) fn takes_edge_flags(mode: GLenum) -> bool {
+    matches!(mode, GL_TRIANGLES | GL_QUADS | GL_POLYGON)
+}
+
 /// [`decompose`]'s triangles of a triangle strip or a quad strip whose vertices have the
-/// slots `slots` (offset by `base`), appended to `pieces` in one pass over the slots (no call
+/// slots `slots` (offset by `b`), appended to `pieces` in one pass over the slots (no call
 /// per piece); false for the other modes. Provoking vertex: the first of each strip
 /// triangle with `first` (glProvokingVertex), else its last; a quad's last vertex for quad
 /// strips.
 fn strip_pieces(
     mode: GLenum,
     slots: &[u32],
-    base: u32,
+    b: u32,
     first: bool,
     pieces: &mut Vec<raster::triangle::IndexedTriangle>,
 ) -> bool {
-    let b = base;
     match mode {
         GL_TRIANGLE_STRIP => {
             // (i, i+1, i+2), odd ones (i+1, i, i+2).
@@ -450,9 +452,8 @@ impl Context {
                 }
             }
             Piece::Triangle(pos, pv, boundary) => {
-                // Edge flags apply to independent triangles, quads and polygons (§2.6.2);
-                // they are indexed by position in the primitive.
-                let flagged = matches!(mode, GL_TRIANGLES | GL_QUADS | GL_POLYGON);
+                // Edge flags are indexed by position in the primitive.
+                let flagged = takes_edge_flags(mode);
                 let edges: [bool; 3] = std::array::from_fn(|k| {
                     boundary[k] && (!flagged || edge_flags.get(pos[k]).copied().unwrap_or(true))
                 });

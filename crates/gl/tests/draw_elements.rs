@@ -19,6 +19,19 @@ fn element(i: usize, cols: usize) -> ([f32; 3], [f32; 3]) {
     )
 }
 
+/// The two triangles of cell (r, c) of a grid of `stride` elements a row, as
+/// glBegin(GL_TRIANGLES) would issue them.
+fn cell(stride: u32, r: u32, c: u32) -> [u32; 6] {
+    let (a, b) = (r * stride + c, r * stride + c + 1);
+    [a, b, a + stride, b, b + stride, a + stride]
+}
+
+/// [`cell`]'s triangles of columns 0..cols of rows `rows`, row by row.
+fn cells(rows: std::ops::Range<u32>, cols: u32, stride: u32) -> Vec<u32> {
+    rows.flat_map(|r| (0..cols).flat_map(move |c| cell(stride, r, c)))
+        .collect()
+}
+
 fn lit_context() -> Context {
     let mut c = Context::new(W, W);
     c.clear_color(0.0, 0.0, 0.0, 0.0);
@@ -113,8 +126,7 @@ fn a_dense_range_with_unused_elements_draws_as_immediate_mode() {
     let mut idx = Vec::new();
     for r in 0..6u32 {
         for c in (r % 2..6).step_by(2) {
-            let (a, b) = (r * 7 + c, r * 7 + c + 1);
-            idx.extend([a, b, a + 7, b, b + 7, a + 7]);
+            idx.extend(cell(7, r, c));
         }
     }
     let (lo, hi) = (*idx.iter().min().unwrap(), *idx.iter().max().unwrap());
@@ -132,13 +144,7 @@ fn dense_ranges_from_zero_and_from_later_elements_draw_as_immediate_mode() {
     // the least one.
     let cols = 7;
     for first_row in [0u32, 1, 2] {
-        let mut idx = Vec::new();
-        for r in first_row..6 {
-            for c in 0..6 {
-                let (a, b) = (r * 7 + c, r * 7 + c + 1);
-                idx.extend([a, b, a + 7, b, b + 7, a + 7]);
-            }
-        }
+        let idx = cells(first_row..6, 6, 7);
         let (lo, hi) = (*idx.iter().min().unwrap(), *idx.iter().max().unwrap());
         assert_eq!(lo, first_row * 7);
         assert!(((hi - lo) as usize) < idx.len(), "the whole-range path");
@@ -151,13 +157,7 @@ fn a_long_index_list_draws_as_immediate_mode() {
     // More than 2^18 indices: their range is found on the worker threads. The first row of
     // the 300 × 300 grid is not used, so the least index is 300.
     let cols = 300;
-    let mut idx = Vec::new();
-    for r in 1..299u32 {
-        for c in 0..299u32 {
-            let (a, b) = (r * 300 + c, r * 300 + c + 1);
-            idx.extend([a, b, a + 300, b, b + 300, a + 300]);
-        }
-    }
+    let idx = cells(1..299, 299, 300);
     assert!(idx.len() >= 1 << 18);
     assert_eq!(idx.iter().min(), Some(&300));
     compare(300 * 300, cols, &idx);
@@ -223,13 +223,7 @@ fn interleaved_float_arrays_of_two_and_four_components_draw_as_immediate_mode() 
     // above the element size), and normals from the current normal when the normal array is
     // off: the float-array fetch's layouts, against glBegin/glEnd.
     let cols = 7;
-    let mut idx = Vec::new();
-    for r in 0..6u32 {
-        for c in 0..6u32 {
-            let (a, b) = (r * 7 + c, r * 7 + c + 1);
-            idx.extend([a, b, a + 7, b, b + 7, a + 7]);
-        }
-    }
+    let idx = cells(0..6, 6, 7);
     for (size, normals) in [(2usize, true), (4, true), (3, false)] {
         // Element: position (size floats, w = 1.5 for four), then the normal; one float of
         // padding.
@@ -297,13 +291,7 @@ fn flat_grid(cols: usize, provoking: GLenum, elements: bool) -> Vec<u8> {
         );
         ([x, y, 0.3 * (4.0 * x).sin() * y], [x, 0.5 * y, 1.0])
     };
-    let mut idx = Vec::new();
-    for r in 0..cols as u32 - 1 {
-        for c in 0..cols as u32 - 1 {
-            let (a, b) = (r * cols as u32 + c, r * cols as u32 + c + 1);
-            idx.extend([a, b, a + cols as u32, b, b + cols as u32, a + cols as u32]);
-        }
-    }
+    let idx = cells(0..cols as u32 - 1, cols as u32 - 1, cols as u32);
     let mut ctx = lit_context();
     ctx.shade_model(GL_FLAT);
     ctx.provoking_vertex(provoking);

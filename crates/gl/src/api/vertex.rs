@@ -29,7 +29,6 @@ impl Context {
             mode,
             vertices: Vec::new(),
             edge_flags: std::mem::take(&mut self.scratch.edge_flags),
-            flagged: matches!(mode, GL_TRIANGLES | GL_QUADS | GL_POLYGON),
             attribs: std::mem::take(&mut self.scratch.attribs),
             // Strips, fans and polygons are lit in batches at glEnd or later (the
             // independent primitives merge processed vertices: mesa-behaviour.md §4.1).
@@ -103,7 +102,7 @@ impl Context {
             p.attribs.reserve(1);
             p.attribs
                 .push(VertexAttribs::current(&self.current, position));
-            if p.flagged {
+            if crate::assembly::takes_edge_flags(p.mode) {
                 p.edge_flags.push(flag);
             }
             return;
@@ -111,7 +110,7 @@ impl Context {
         let v = self.process_vertex(&VertexAttribs::current(&self.current, position));
         if let Some(p) = self.primitive.as_mut() {
             p.vertices.push(v);
-            if p.flagged {
+            if crate::assembly::takes_edge_flags(p.mode) {
                 p.edge_flags.push(flag);
             }
         }
