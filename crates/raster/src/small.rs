@@ -137,10 +137,11 @@ impl SmallPath {
         };
         let g = Self::geometry(ccw, pos);
         if self.occluded((ccw, front), pos, &g, (x0, x1, y0, y1), bands) {
+            prefetch_beside(bands.reached(y0, y1), (x0, x1, y0, y1), false);
             return true;
         }
         let (e0, sx, sy) = small_edges(rx, ry, ccw);
-        prefetch_beside(bands.reached(y0, y1), (x0, x1, y0, y1));
+        prefetch_beside(bands.reached(y0, y1), (x0, x1, y0, y1), true);
         let mut planes: Option<Planes> = None;
         for t in bands.reached(y0, y1) {
             let (lo, hi) = (
@@ -636,10 +637,11 @@ enum PlaneColor {
     Persp { w: [f32; 3], rgba: [[f32; 3]; 4] },
 }
 
-/// Asks for the depth and colour lines 16 pixels left and right of a box's rows (x0..=x1,
-/// y0..=y1) in the bands `ts`, which the next triangles of a strip will touch.
+/// Asks for the depth lines (and with `color` the colour lines) 16 pixels left and right of a
+/// box's rows (x0..=x1, y0..=y1) in the bands `ts`, which the next triangles of a strip will
+/// touch: drawn, or read by the early depth test (a triangle it rejected asks for depth only).
 #[inline(always)]
-fn prefetch_beside(ts: &[Target<'_>], (x0, x1, y0, y1): (i32, i32, i32, i32)) {
+fn prefetch_beside(ts: &[Target<'_>], (x0, x1, y0, y1): (i32, i32, i32, i32), color: bool) {
     use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
     for t in ts {
         let (lo, hi) = (y0.max(t.row0 as i32), y1.min((t.row0 + t.rows) as i32 - 1));
@@ -660,8 +662,10 @@ fn prefetch_beside(ts: &[Target<'_>], (x0, x1, y0, y1): (i32, i32, i32, i32)) {
             // SAFETY: a prefetch has no effect but on the cache, whatever its address (these
             // lie in the band's rows: columns l and r of rows lo..=hi).
             unsafe {
-                _mm_prefetch::<_MM_HINT_T0>(cp.wrapping_add(l).cast());
-                _mm_prefetch::<_MM_HINT_T0>(cp.wrapping_add(r).cast());
+                if color {
+                    _mm_prefetch::<_MM_HINT_T0>(cp.wrapping_add(l).cast());
+                    _mm_prefetch::<_MM_HINT_T0>(cp.wrapping_add(r).cast());
+                }
                 if let Some(d) = dp {
                     _mm_prefetch::<_MM_HINT_T0>(d.wrapping_add(l).cast());
                     _mm_prefetch::<_MM_HINT_T0>(d.wrapping_add(r).cast());
