@@ -26,6 +26,8 @@ const MAX_BATCH_FRAMES: usize = 64;
 struct Options {
     quick: bool,
     scene: Option<String>,
+    /// Only the scenes this many pixels wide (`--width`).
+    width: Option<usize>,
     write: bool,
     rounds: Option<usize>,
     build_dropin: bool,
@@ -33,8 +35,9 @@ struct Options {
     save_images: Option<PathBuf>,
 }
 
-const USAGE: &str = "usage: cargo run --release -p bench -- [--quick] [--scene ID] [--no-write] [--rounds N] [--no-dropin-build] [--mesa PATH] [--save-images DIR]\n\
+const USAGE: &str = "usage: cargo run --release -p bench -- [--quick] [--scene ID] [--width W] [--no-write] [--rounds N] [--no-dropin-build] [--mesa PATH] [--save-images DIR]\n\
   --scene ID   1, 2, 3, 4, 5, 6 (6a+6b), 6a, 6b, 7 (both sweeps), 7t or 7r; implies --no-write\n\
+  --width W    only the scenes W pixels wide (e.g. --scene 7r --width 4096); implies --no-write\n\
   --mesa PATH  Mesa's libOSMesa.so.8 (default /usr/lib/x86_64-linux-gnu/libOSMesa.so.8)\n\
   --save-images DIR  write each scene's checked read-backs as PNG (scene-ID-WxH-{mesa,fixedgl,rust}.png)";
 
@@ -42,6 +45,7 @@ fn parse_args(args: &[String]) -> Result<Options, String> {
     let mut o = Options {
         quick: false,
         scene: None,
+        width: None,
         write: true,
         rounds: None,
         build_dropin: true,
@@ -57,6 +61,11 @@ fn parse_args(args: &[String]) -> Result<Options, String> {
             "--scene" => {
                 let id = it.next().ok_or("--scene needs an id")?;
                 o.scene = Some(id.clone());
+                o.write = false;
+            }
+            "--width" => {
+                let w = it.next().and_then(|w| w.parse().ok());
+                o.width = Some(w.ok_or("--width needs a number of pixels")?);
                 o.write = false;
             }
             "--rounds" => {
@@ -393,23 +402,25 @@ fn run(o: Options) -> Result<(), String> {
             .push("quick sweep: triangles up to 524k, resolution up to 2048²".into());
     }
 
-    let run_list =
-        |list: Vec<Scene>, notes: &mut Vec<String>| -> Result<Vec<SceneResult>, String> {
-            let mut out = Vec::new();
-            for s in list.iter().filter(|s| selected(&s.id, &o.scene)) {
-                let r = run_scene(
-                    s,
-                    &impls,
-                    o.save_images.as_deref(),
-                    info.rounds,
-                    budget_s,
-                    notes,
-                )?;
-                print_result(&r);
-                out.push(r);
-            }
-            Ok(out)
-        };
+    let run_list = |list: Vec<Scene>,
+                    notes: &mut Vec<String>|
+     -> Result<Vec<SceneResult>, String> {
+        let mut out = Vec::new();
+        let picked = |s: &&Scene| selected(&s.id, &o.scene) && o.width.is_none_or(|w| w == s.width);
+        for s in list.iter().filter(picked) {
+            let r = run_scene(
+                s,
+                &impls,
+                o.save_images.as_deref(),
+                info.rounds,
+                budget_s,
+                notes,
+            )?;
+            print_result(&r);
+            out.push(r);
+        }
+        Ok(out)
+    };
     let mut notes = Vec::new();
     let main = run_list(scenes::main_scenes(), &mut notes)?;
     let tris = run_list(scenes::triangle_sweep(o.quick), &mut notes)?;
@@ -446,7 +457,7 @@ fn run(o: Options) -> Result<(), String> {
     }
     println!("total {:.0} s", info.total_secs);
     if !o.write {
-        println!("--no-write (or --scene): docs/ left unchanged");
+        println!("--no-write (or --scene, --width): docs/ left unchanged");
         return Ok(());
     }
 
@@ -524,6 +535,9 @@ mod tests {
         assert!(parse_args(&args(&["--rounds", "0"])).is_err());
         assert!(parse_args(&args(&["--bogus"])).is_err());
         assert!(parse_args(&args(&["--scene"])).is_err());
+        let o = parse_args(&args(&["--width", "4096"])).unwrap();
+        assert!(o.width == Some(4096) && !o.write);
+        assert!(parse_args(&args(&["--width", "wide"])).is_err());
     }
 
     #[test]
