@@ -175,16 +175,28 @@ pub(crate) fn depth_mode(depth: Option<DepthState>) -> u8 {
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 fn pack_rgba8(r: __m256, g: __m256, b: __m256, a: __m256) -> __m256i {
-    let (r, g, b, a) = (
-        unorm(r, 255.0),
-        unorm(g, 255.0),
-        unorm(b, 255.0),
-        unorm(a, 255.0),
+    // unorm(c, 255) per channel with the clamp moved after the rounding: rne(c·255)
+    // saturated to 0..=255 equals rne(clamp01(c)·255) (the product of a clamped c is the
+    // clamped product, and rounding is monotonic), so the packs' saturation clamps. minps
+    // returns its second operand when either is NaN: NaN stays NaN, converts to i32::MIN and
+    // saturates to 0 (unorm's NaN → 0); values above 256 (beyond i32 too) become 256 → 255.
+    let q = |c: __m256| {
+        _mm256_cvtps_epi32(_mm256_min_ps(
+            _mm256_set1_ps(256.0),
+            _mm256_mul_ps(c, _mm256_set1_ps(255.0)),
+        ))
+    };
+    // Per 128-bit half (pixels 0–3, then 4–7): r0..r3 g0..g3 b0..b3 a0..a3 as u8 after the
+    // saturating packs (i32 → u16 clamps below 0; values ≤ 256 fit i16 for the next), then
+    // gathered pixel by pixel.
+    let rg = _mm256_packus_epi32(q(r), q(g));
+    let ba = _mm256_packus_epi32(q(b), q(a));
+    let bytes = _mm256_packus_epi16(rg, ba);
+    let order = _mm256_setr_epi8(
+        0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15, //
+        0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15,
     );
-    _mm256_or_si256(
-        _mm256_or_si256(r, _mm256_slli_epi32::<8>(g)),
-        _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a)),
-    )
+    _mm256_shuffle_epi8(bytes, order)
 }
 
 /// The fragment work of one group: lanes at pixel columns `xf` of y-down rows `yf`, `live`
@@ -700,69 +712,38 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
         // Row by row with pointers stepping a row at a time (the common case).
         let base = (y_lo as usize - row0) * width + s;
         // SAFETY: base + 8 ≤ (y_hi − row0)·width ≤ the buffers' lengths (checked above);
-        // the pointers step a row per group and are used for groups y_lo..y_hi only.
-        let (mut cp, mut dp) = unsafe {
-            (
-                color.as_mut_ptr().add(base) as *mut __m256i,
-                if MODE == BOX_NO_DEPTH {
-                    std::ptr::null_mut()
-                } else {
-                    dbuf.as_mut_ptr().add(base) as *mut __m256i
-                },
-            )
-        };
-        let mut yd = (fb_height - 1 - y_lo) as f32;
-        // With the edges: box_masks' lanes, one row per group (any number of rows).
-        let (edges, mut masks, y_end) = match cover {
-            Cover::Edges(b) => (Some(box_edge_groups(b, l, y_lo)), 0, y_hi),
-            Cover::Masks(m) => (None, m, y_hi.min(y_lo + BOX_GROUPS as i32)),
-        };
-        let (inside, mut e, step) = edges.unwrap_or((
-            _mm256_setzero_si256(),
-            [_mm256_setzero_si256(); 3],
-            [_mm256_setzero_si256(); 3],
-        ));
-        for _ in y_lo..y_end {
-            let live = if edges.is_some() {
-                // Covered: every edge value ≥ 0, i.e. the sign bit of their OR clear.
-                let or = _mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]);
-                for k in 0..3 {
-                    e[k] = _mm256_add_epi32(e[k], step[k]);
-                }
-                let live = _mm256_srai_epi32::<31>(_mm256_andnot_si256(or, inside));
-                (_mm256_testz_si256(live, live) == 0).then_some(live)
+        // box_rows steps the pointers a row per group and uses them for groups y_lo..y_hi
+        // only.
+        unsafe {
+            let cp = color.as_mut_ptr().add(base) as *mut __m256i;
+            let dp = if MODE == BOX_NO_DEPTH {
+                std::ptr::null_mut()
             } else {
-                if masks == 0 {
-                    break;
-                }
-                let m = masks as u8;
-                masks >>= 8;
-                (m != 0).then(|| {
-                    _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(m as i32), bit), bit)
-                })
+                dbuf.as_mut_ptr().add(base) as *mut __m256i
             };
-            if let Some(live) = live {
-                let yf = _mm256_set1_ps(yd);
-                // SAFETY: this group's eight depth values (see above); unaligned load.
-                let stored =
-                    (MODE != BOX_NO_DEPTH).then(|| (unsafe { _mm256_loadu_si256(dp) }, ds));
-                if let Some((live, nd, px)) = shade_box::<MODE, PERSP>(&bp, yf, live, stored) {
-                    // SAFETY: this group's eight depth and colour values (see above);
-                    // unaligned loads and stores.
-                    unsafe {
-                        if let Some(nd) = nd {
-                            _mm256_storeu_si256(dp, nd);
-                        }
-                        let old = _mm256_loadu_si256(cp);
-                        _mm256_storeu_si256(cp, _mm256_blendv_epi8(old, px, live));
-                    }
-                }
-            }
-            // (Integer-valued below 2^24: exact.)
-            yd -= 1.0;
-            cp = cp.cast::<[u8; 4]>().wrapping_add(width).cast();
-            if MODE != BOX_NO_DEPTH {
-                dp = dp.cast::<u32>().wrapping_add(width).cast();
+            let yd = (fb_height - 1 - y_lo) as f32;
+            match cover {
+                // With the edges: box_masks' lanes, one row per group (any number of rows).
+                Cover::Edges(b) => box_rows::<MODE, PERSP, true>(
+                    &bp,
+                    ds,
+                    (cp, dp, width),
+                    (yd, y_hi - y_lo),
+                    box_edge_groups(b, l, y_lo),
+                    0,
+                ),
+                Cover::Masks(m) => box_rows::<MODE, PERSP, false>(
+                    &bp,
+                    ds,
+                    (cp, dp, width),
+                    (yd, y_hi.min(y_lo + BOX_GROUPS as i32) - y_lo),
+                    (
+                        _mm256_setzero_si256(),
+                        [_mm256_setzero_si256(); 3],
+                        [_mm256_setzero_si256(); 3],
+                    ),
+                    m,
+                ),
             }
         }
         return;
@@ -832,6 +813,70 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
                 });
                 masked_pair([c0, &mut cs], d, shade);
             }
+        }
+    }
+}
+
+/// [`box_kernel`]'s groups of eight lanes, one row each, when all lie inside the band:
+/// `n` rows from the colour and depth pointers `cp`/`dp` (rows `width` pixels apart; `dp`
+/// unused without depth), the first on y-down row `yd`; the covered lanes from the edges
+/// (`EDGES`: [`box_edge_groups`]' lanes, values and steps) or from `masks` (a byte a row,
+/// [`box_masks`]), specialised apart so that the loop tests neither per row.
+///
+/// # Safety
+/// The build enables AVX2 and FMA; each of the `n` rows' eight colour (and, with depth,
+/// depth) values from the pointers lies in its buffer.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn box_rows<const MODE: u8, const PERSP: bool, const EDGES: bool>(
+    bp: &BoxPlanes,
+    ds: DepthState,
+    (mut cp, mut dp, width): (*mut __m256i, *mut __m256i, usize),
+    (mut yd, n): (f32, i32),
+    (inside, mut e, step): (__m256i, [__m256i; 3], [__m256i; 3]),
+    mut masks: u128,
+) {
+    let bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    for _ in 0..n {
+        let live = if EDGES {
+            // Covered: every edge value ≥ 0, i.e. the sign bit of their OR clear.
+            let or = _mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]);
+            for k in 0..3 {
+                e[k] = _mm256_add_epi32(e[k], step[k]);
+            }
+            let live = _mm256_srai_epi32::<31>(_mm256_andnot_si256(or, inside));
+            (_mm256_testz_si256(live, live) == 0).then_some(live)
+        } else {
+            if masks == 0 {
+                break;
+            }
+            let m = masks as u8;
+            masks >>= 8;
+            (m != 0).then(|| {
+                _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(m as i32), bit), bit)
+            })
+        };
+        if let Some(live) = live {
+            let yf = _mm256_set1_ps(yd);
+            // SAFETY: this row's eight depth values (the caller's contract); unaligned load.
+            let stored = (MODE != BOX_NO_DEPTH).then(|| (unsafe { _mm256_loadu_si256(dp) }, ds));
+            if let Some((live, nd, px)) = shade_box::<MODE, PERSP>(bp, yf, live, stored) {
+                // SAFETY: this row's eight depth and colour values (the caller's contract);
+                // unaligned loads and stores.
+                unsafe {
+                    if let Some(nd) = nd {
+                        _mm256_storeu_si256(dp, nd);
+                    }
+                    let old = _mm256_loadu_si256(cp);
+                    _mm256_storeu_si256(cp, _mm256_blendv_epi8(old, px, live));
+                }
+            }
+        }
+        // (Integer-valued below 2^24: exact.)
+        yd -= 1.0;
+        cp = cp.cast::<[u8; 4]>().wrapping_add(width).cast();
+        if MODE != BOX_NO_DEPTH {
+            dp = dp.cast::<u32>().wrapping_add(width).cast();
         }
     }
 }
@@ -1269,4 +1314,66 @@ pub(crate) fn planes8(a: [__m256; 3], g: [f32; 6]) -> [[f32; 8]; 3] {
         unsafe { _mm256_storeu_ps(o.as_mut_ptr(), v) };
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::triangle::unorm_lane;
+
+    /// pack_rgba8 (the clamp after the rounding, by the packs' saturation) against the scalar
+    /// unorm_lane (clamp, multiply, round) on the values where they could part: NaN,
+    /// infinities, beyond i32 after scaling, just outside 0..1, and every rounding tie.
+    #[test]
+    fn pack_rgba8_matches_unorm_lane() {
+        let mut values = vec![
+            f32::NAN,
+            -f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::MAX,
+            -f32::MAX,
+            1.0e10,
+            -1.0e10,
+            3.0e7,
+            257.0 / 255.0,
+            1.0,
+            1.0 + f32::EPSILON,
+            1.0 - f32::EPSILON / 2.0,
+            0.0,
+            -0.0,
+            -f32::MIN_POSITIVE,
+            f32::MIN_POSITIVE,
+            -0.5 / 255.0,
+        ];
+        for k in 0..=256 {
+            // Ties k + 0.5 and their neighbours.
+            let t = (k as f32 + 0.5) / 255.0;
+            values.extend([
+                t,
+                f32::from_bits(t.to_bits() - 1),
+                f32::from_bits(t.to_bits() + 1),
+            ]);
+            values.push(k as f32 / 255.0);
+        }
+        for chunk in values.chunks(8) {
+            let mut lanes = [0.5f32; 8];
+            lanes[..chunk.len()].copy_from_slice(chunk);
+            let rotate = |s: usize| std::array::from_fn::<f32, 8, _>(|l| lanes[(l + s) % 8]);
+            let ch = [rotate(0), rotate(3), rotate(5), rotate(6)];
+            // SAFETY: the module exists only when the build enables AVX2 and FMA; unaligned
+            // loads and store of eight lanes.
+            let packed: [u32; 8] = unsafe {
+                let v = |a: &[f32; 8]| _mm256_loadu_ps(a.as_ptr());
+                let p = pack_rgba8(v(&ch[0]), v(&ch[1]), v(&ch[2]), v(&ch[3]));
+                let mut out = [0u32; 8];
+                _mm256_storeu_si256(out.as_mut_ptr() as *mut __m256i, p);
+                out
+            };
+            for l in 0..8 {
+                let want = (0..4).fold(0u32, |w, c| w | unorm_lane(ch[c][l], 255.0) << (8 * c));
+                assert_eq!(packed[l], want, "lane {l}: {:?}", ch.map(|c| c[l]));
+            }
+        }
+    }
 }
