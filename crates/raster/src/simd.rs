@@ -817,6 +817,16 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
     }
 }
 
+/// The greatest of the eight lanes (signed).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn lanes_max(v: __m256i) -> i32 {
+    let m = _mm256_max_epi32(v, _mm256_permute2x128_si256::<1>(v, v));
+    let m = _mm256_max_epi32(m, _mm256_shuffle_epi32::<0b01_00_11_10>(m));
+    let m = _mm256_max_epi32(m, _mm256_shuffle_epi32::<0b10_11_00_01>(m));
+    _mm256_cvtsi256_si32(m)
+}
+
 /// [`box_kernel`]'s groups of eight lanes, one row each, when all lie inside the band:
 /// `n` rows from the colour and depth pointers `cp`/`dp` (rows `width` pixels apart; `dp`
 /// unused without depth), the first on y-down row `yd`; the covered lanes from the edges
@@ -832,20 +842,70 @@ unsafe fn box_rows<const MODE: u8, const PERSP: bool, const EDGES: bool>(
     bp: &BoxPlanes,
     ds: DepthState,
     (mut cp, mut dp, width): (*mut __m256i, *mut __m256i, usize),
-    (mut yd, n): (f32, i32),
+    (mut yd, mut n): (f32, i32),
     (inside, mut e, step): (__m256i, [__m256i; 3], [__m256i; 3]),
     mut masks: u128,
 ) {
     let bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    // Sign bits set in the lanes outside the box's columns.
+    let outside = _mm256_xor_si256(inside, _mm256_set1_epi32(-1));
+    // Per edge, whether its values do not grow from row to row: once negative in every lane
+    // they stay so, and so do the rows after (half of a box's rows in a strip are empty).
+    let mut falling = [false; 3];
+    if EDGES {
+        // The rows before an edge negative in every lane can reach 0 in one are skipped:
+        // ⌈−greatest / step⌉ of them; none reach it when the edge does not grow.
+        let mut skip = 0i64;
+        for k in 0..3 {
+            let st = _mm256_cvtsi256_si32(step[k]) as i64;
+            falling[k] = st <= 0;
+            let greatest = lanes_max(_mm256_or_si256(
+                _mm256_and_si256(e[k], inside),
+                _mm256_and_si256(outside, _mm256_set1_epi32(i32::MIN)),
+            )) as i64;
+            if greatest < 0 {
+                if st <= 0 {
+                    return;
+                }
+                skip = skip.max((st - 1 - greatest) / st);
+            }
+        }
+        if skip >= n as i64 {
+            return;
+        }
+        let skip = skip as i32;
+        // (Below n rows: the edges stay in the box's i32 range, the pointers in the band.)
+        for k in 0..3 {
+            e[k] = _mm256_add_epi32(e[k], _mm256_mullo_epi32(step[k], _mm256_set1_epi32(skip)));
+        }
+        cp = cp
+            .cast::<[u8; 4]>()
+            .wrapping_add(skip as usize * width)
+            .cast();
+        if MODE != BOX_NO_DEPTH {
+            dp = dp.cast::<u32>().wrapping_add(skip as usize * width).cast();
+        }
+        yd -= skip as f32;
+        n -= skip;
+    }
     for _ in 0..n {
         let live = if EDGES {
             // Covered: every edge value ≥ 0, i.e. the sign bit of their OR clear.
             let or = _mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]);
+            let live = _mm256_srai_epi32::<31>(_mm256_andnot_si256(or, inside));
+            let any = _mm256_testz_si256(live, live) == 0;
+            if !any {
+                let negative = |v: __m256i| {
+                    _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_or_si256(v, outside))) == 0xFF
+                };
+                if (0..3).any(|k| falling[k] && negative(e[k])) {
+                    break;
+                }
+            }
             for k in 0..3 {
                 e[k] = _mm256_add_epi32(e[k], step[k]);
             }
-            let live = _mm256_srai_epi32::<31>(_mm256_andnot_si256(or, inside));
-            (_mm256_testz_si256(live, live) == 0).then_some(live)
+            any.then_some(live)
         } else {
             if masks == 0 {
                 break;

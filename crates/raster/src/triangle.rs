@@ -3415,6 +3415,33 @@ mod tests {
                     tris.push(if k % 8 < 4 { [p, q, r] } else { [p, r, q] });
                 }
             }
+            // Larger triangles with vertices on pixel centres (up to 24 pixels apart, any
+            // slope), drawn through boxes of strips: their edges reach 0 exactly at centres
+            // in the first and last rows a strip covers.
+            let offsets: Vec<[i32; 4]> = (0..120)
+                .map(|_| std::array::from_fn(|_| (rnd() * 49.0) as i32 - 24))
+                .collect();
+            for k in 0..120 {
+                let mut centre = |px: i32, py: i32| {
+                    let mut var = [0.0; MAX_VARYINGS];
+                    for a in var.iter_mut().take(7) {
+                        *a = rnd();
+                    }
+                    let wx = (px as f32 + 0.5) / fw as f32 * 2.0 - 1.0;
+                    let wy = (py as f32 + 0.5) / fh as f32 * 2.0 - 1.0;
+                    Vertex {
+                        clip: [wx, wy, rnd() * 1.8 - 0.9, 1.0],
+                        var,
+                    }
+                };
+                let (x0, y0) = ((k * 7) as i32 % fw as i32, (k * 11) as i32 % fh as i32);
+                let [a, b, c, d] = offsets[k];
+                tris.push([
+                    centre(x0, y0),
+                    centre(x0 + a, y0 + b),
+                    centre(x0 + c, y0 + d),
+                ]);
+            }
             let states = [
                 (true, CompareFunc::Less, None, true, None),
                 (true, CompareFunc::Lequal, Some(CullFace::Back), false, None),
@@ -3486,7 +3513,7 @@ mod tests {
                                 && matches!((lo, hi), (Some(a), Some(b)) if b - a < 6 * 256)
                         })
                         .count();
-                    assert!(small > verts.len() / 3 / 4, "{small} small triangles");
+                    assert!(small > verts.len() / 3 / 5, "{small} small triangles");
                     // Boxes wider than 16 or taller than 32 pixels (more strips, row chunks).
                     let big = prepared
                         .chunks(3)
