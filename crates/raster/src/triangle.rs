@@ -3421,7 +3421,7 @@ mod tests {
             let offsets: Vec<[i32; 4]> = (0..120)
                 .map(|_| std::array::from_fn(|_| (rnd() * 49.0) as i32 - 24))
                 .collect();
-            for k in 0..120 {
+            for (k, &[a, b, c, d]) in offsets.iter().enumerate() {
                 let mut centre = |px: i32, py: i32| {
                     let mut var = [0.0; MAX_VARYINGS];
                     for a in var.iter_mut().take(7) {
@@ -3435,7 +3435,6 @@ mod tests {
                     }
                 };
                 let (x0, y0) = ((k * 7) as i32 % fw as i32, (k * 11) as i32 % fh as i32);
-                let [a, b, c, d] = offsets[k];
                 tris.push([
                     centre(x0, y0),
                     centre(x0 + a, y0 + b),
