@@ -158,11 +158,20 @@ impl OsContext {
                     std::slice::from_raw_parts_mut(self.buffer as *mut u8, len)
                 };
                 let (y_up, height, fw) = (self.y_up, self.height as usize, fb.width);
+                // Buffers of 64 MB and more are written with streaming stores: their lines
+                // would leave the cache before the application reads them anyway, and
+                // ordinary stores first read each line from memory.
+                let streamed = h * w * 4 >= 64 << 20;
                 let copy_row = |(r, row): (usize, &mut [u8])| {
                     // Buffer row r holds framebuffer row y.
                     let y = if y_up { r } else { height - 1 - r };
                     if y < h {
-                        row[..bpp * w].copy_from_slice(v[y * fw..y * fw + w].as_flattened());
+                        let src = v[y * fw..y * fw + w].as_flattened();
+                        if streamed {
+                            copy_streamed(&mut row[..bpp * w], src);
+                        } else {
+                            row[..bpp * w].copy_from_slice(src);
+                        }
                     }
                 };
                 if h * w >= 1 << 20 && raster::triangle::raster_threads() >= 2 {
@@ -421,6 +430,33 @@ pub unsafe extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
         // SAFETY: `ctx` came from Box::into_raw in `create` and is destroyed once.
         drop(unsafe { Box::from_raw(ctx) });
     })
+}
+
+/// `dst.copy_from_slice(src)` with non-temporal stores for the 16-byte-aligned part of `dst`
+/// (fenced before returning).
+fn copy_streamed(dst: &mut [u8], src: &[u8]) {
+    assert_eq!(dst.len(), src.len(), "copy_streamed: equal lengths");
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{__m128i, _mm_loadu_si128, _mm_sfence, _mm_stream_si128};
+        let head = dst.as_ptr().align_offset(16).min(dst.len());
+        let body = (dst.len() - head) / 16 * 16;
+        dst[..head].copy_from_slice(&src[..head]);
+        // SAFETY: SSE2 is part of x86-64; dst[head..head + body] is 16-byte aligned and both
+        // ranges lie inside their slices (body ≤ len − head); the loads are unaligned; the
+        // fence orders the streaming stores before anything after the call.
+        unsafe {
+            let (d, s) = (dst.as_mut_ptr().add(head), src.as_ptr().add(head));
+            for k in (0..body).step_by(16) {
+                let x = _mm_loadu_si128(s.add(k) as *const __m128i);
+                _mm_stream_si128(d.add(k) as *mut __m128i, x);
+            }
+            _mm_sfence();
+        }
+        dst[head + body..].copy_from_slice(&src[head + body..]);
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    dst.copy_from_slice(src);
 }
 
 /// The core colour buffer format for a user buffer type, or None if Mesa rejects the pair.
@@ -757,5 +793,36 @@ pub unsafe extern "C" fn OSMesaPostprocess(
             &NOTE,
             &format!("OSMesaPostprocess(\"{name}\") is not implemented; the filter is ignored"),
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::copy_streamed;
+
+    /// Every alignment of the destination and every length around the 16-byte steps: the
+    /// bytes copied, nothing written outside.
+    #[test]
+    fn copy_streamed_copies_exactly() {
+        let src: Vec<u8> = (0..300u32).map(|i| (i * 7 + 3) as u8).collect();
+        for offset in 0..32 {
+            for len in [0, 1, 15, 16, 17, 31, 32, 33, 100, 255] {
+                let mut buf = vec![0xEEu8; 320];
+                copy_streamed(&mut buf[offset..offset + len], &src[5..5 + len]);
+                assert_eq!(
+                    &buf[offset..offset + len],
+                    &src[5..5 + len],
+                    "{offset} {len}"
+                );
+                assert!(
+                    buf[..offset].iter().all(|&b| b == 0xEE),
+                    "{offset} {len}: before"
+                );
+                assert!(
+                    buf[offset + len..].iter().all(|&b| b == 0xEE),
+                    "{offset} {len}: after"
+                );
+            }
+        }
     }
 }

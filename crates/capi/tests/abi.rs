@@ -273,3 +273,57 @@ fn advertised_extensions_have_their_entry_points() {
     // SAFETY: live context.
     unsafe { OSMesaDestroyContext(c) };
 }
+
+#[test]
+fn a_buffer_of_64_mb_is_written_whole_at_glfinish() {
+    // 4096 × 4096 RGBA8: the size from which glFinish's copy uses streaming stores.
+    let (w, h) = (4096usize, 4096usize);
+    let mut buf = vec![0xEEu8; w * h * 4];
+    let c = OSMesaCreateContext(OSMESA_RGBA, std::ptr::null_mut());
+    assert!(!c.is_null());
+    // SAFETY: a live context and a w×h×4-byte buffer that outlives its use below.
+    unsafe {
+        assert_eq!(
+            OSMesaMakeCurrent(
+                c,
+                buf.as_mut_ptr() as *mut c_void,
+                GL_UNSIGNED_BYTE,
+                w as i32,
+                h as i32
+            ),
+            GL_TRUE
+        );
+        glClearColor(0.2, 0.4, 0.6, 0.8);
+        glClear(GL_COLOR_BUFFER_BIT);
+        // A scissored band of another colour, starting at an odd column.
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(1001, 2000, 1234, 77);
+        glClearColor(1.0, 0.0, 0.5, 1.0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glFinish();
+    }
+    let mut read = vec![0u8; w * h * 4];
+    // SAFETY: `read` holds w×h RGBA8 pixels (pack alignment 4 divides the 16 KB rows).
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            w as i32,
+            h as i32,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            read.as_mut_ptr().cast(),
+        );
+    }
+    assert_eq!(error(), GL_NO_ERROR);
+    // Row 0 of the buffer is the bottom row (OSMESA_Y_UP), as glReadPixels returns it.
+    assert!(buf == read, "the user buffer differs from glReadPixels");
+    let px = |x: usize, y: usize| &buf[(y * w + x) * 4..(y * w + x) * 4 + 4];
+    assert_eq!(px(0, 0), [51, 102, 153, 204]);
+    assert_eq!(px(1001, 2000), [255, 0, 128, 255]);
+    assert_eq!(px(1000, 2000), [51, 102, 153, 204]);
+    assert_eq!(px(2234, 2076), [255, 0, 128, 255]);
+    assert_eq!(px(2235, 2076), [51, 102, 153, 204]);
+    // SAFETY: the context is live and no longer used.
+    unsafe { OSMesaDestroyContext(c) };
+}
