@@ -136,12 +136,22 @@ impl SmallPath {
             return false;
         };
         let g = Self::geometry(ccw, pos);
+        // The lines beside the box asked for unless those of a box in the same rows, at most
+        // a few columns from it, were just asked for (the other triangle of a strip's quad).
+        let p = bands.prefetched;
+        let again = y0 >= p.2 && y1 <= p.3 && (x0 - p.0).abs() <= 4 && (x1 - p.1).abs() <= 4;
         if self.occluded((ccw, front), pos, &g, (x0, x1, y0, y1), bands) {
-            prefetch_beside(bands.reached(y0, y1), (x0, x1, y0, y1), false);
+            if !again {
+                prefetch_beside(bands.reached(y0, y1), (x0, x1, y0, y1), false);
+                bands.prefetched = (x0, x1, y0, y1);
+            }
             return true;
         }
         let (e0, sx, sy) = small_edges(rx, ry, ccw);
-        prefetch_beside(bands.reached(y0, y1), (x0, x1, y0, y1), true);
+        if !again {
+            prefetch_beside(bands.reached(y0, y1), (x0, x1, y0, y1), true);
+            bands.prefetched = (x0, x1, y0, y1);
+        }
         let mut planes: Option<Planes> = None;
         for t in bands.reached(y0, y1) {
             let (lo, hi) = (

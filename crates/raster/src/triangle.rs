@@ -1480,6 +1480,9 @@ pub(crate) struct BandSet<'f> {
     /// ([`crate::small::EarlyDepth`]).
     #[cfg(simd_kernel)]
     pub(crate) early_depth: Option<crate::small::EarlyDepth>,
+    /// The last box whose neighbouring lines the small path asked for (x0, x1, y0, y1).
+    #[cfg(simd_kernel)]
+    pub(crate) prefetched: (i32, i32, i32, i32),
 }
 
 impl<'f> BandSet<'f> {
@@ -2130,6 +2133,8 @@ fn on_band_threads(
                     own,
                     #[cfg(simd_kernel)]
                     early_depth,
+                    #[cfg(simd_kernel)]
+                    prefetched: (0, -1, 0, -1),
                 },
                 region,
                 ops: &ops,
