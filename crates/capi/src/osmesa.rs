@@ -157,7 +157,7 @@ impl OsContext {
                     let len = (self.height as usize - 1) * stride + bpp * w;
                     std::slice::from_raw_parts_mut(self.buffer as *mut u8, len)
                 };
-                let (y_up, height, fw) = (self.y_up, self.height as usize, fb.width);
+                let (y_up, height, fw) = (self.y_up, self.height as usize, fb.stride);
                 // Buffers of 64 MB and more are written with streaming stores: their lines
                 // would leave the cache before the application reads them anyway, and
                 // ordinary stores first read each line from memory.
@@ -204,7 +204,7 @@ impl OsContext {
             };
             for x in 0..w {
                 let px = &mut row[x * bpp..(x + 1) * bpp];
-                let i = y * fb.width + x;
+                let i = fb.index(x, y);
                 // The core's colour buffer matches the user type chosen at the first
                 // MakeCurrent; a later MakeCurrent with another type converts from it.
                 let rgba: [f32; 4] = match &fb.color {
@@ -258,7 +258,8 @@ impl OsContext {
         let depth = fb.depth.as_ref();
         let copy = self.depth_copy.get_or_insert_with(Vec::new);
         copy.resize(n, 0);
-        for (i, w) in copy.iter_mut().enumerate() {
+        for (k, w) in copy.iter_mut().enumerate() {
+            let i = fb.index(k % fb.width, k / fb.width);
             let d = depth.map_or(0, |d| d.values[i]);
             let s = fb.stencil.as_ref().map_or(0, |s| s[i] as u32);
             *w = match self.depth {

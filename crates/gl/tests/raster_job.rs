@@ -100,10 +100,9 @@ fn glfinish_leaves_the_framebuffer_drawn_and_idle() {
     let fb = c
         .framebuffer_as_drawn()
         .expect("glFinish waits for the rasterizer");
-    let raster::framebuffer::ColorBuffer::Rgba8(px) = &fb.color else {
-        panic!("RGBA8 buffer")
-    };
-    assert!(px.iter().all(|p| *p == [255, 255, 0, 255]));
+    let all =
+        (0..fb.height).all(|y| (0..fb.width).all(|x| fb.rgba8_at(x, y) == [255, 255, 0, 255]));
+    assert!(all);
 }
 
 /// A lit, depth-tested dome of strips (normals and depth varying per vertex); `between(c)`

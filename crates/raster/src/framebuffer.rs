@@ -1,6 +1,6 @@
 //! The framebuffer (GL 2.1 §4.2): a colour buffer (RGBA8 or RGBA32F), an optional depth
 //! buffer (16 or 24 bits) and an optional 8-bit stencil buffer. Rows are stored bottom row
-//! first, in GL window coordinates.
+//! first, in GL window coordinates, [`Framebuffer::stride`] pixels apart ([`row_stride`]).
 
 use crate::Rect;
 
@@ -40,6 +40,8 @@ pub struct ClearRequest {
 pub struct Framebuffer {
     pub width: usize,
     pub height: usize,
+    /// Pixels from one stored row to the next (every buffer): [`row_stride`]`(width)`.
+    pub stride: usize,
     pub color: ColorBuffer,
     pub depth: Option<DepthBuffer>,
     pub stencil: Option<Vec<u8>>,
@@ -54,7 +56,8 @@ impl Framebuffer {
         depth_bits: u32,
         stencil_bits: u32,
     ) -> Self {
-        let n = width * height;
+        let stride = row_stride(width);
+        let n = stride * height;
         let color = match format {
             ColorFormat::Rgba8 => ColorBuffer::Rgba8(vec![[0; 4]; n]),
             ColorFormat::RgbaF32 => ColorBuffer::RgbaF32(vec![[0.0; 4]; n]),
@@ -67,6 +70,7 @@ impl Framebuffer {
         Framebuffer {
             width,
             height,
+            stride,
             color,
             depth,
             stencil,
@@ -83,16 +87,16 @@ impl Framebuffer {
             Some(r) => r,
             None => return,
         };
-        let w = self.width;
+        let (w, st) = (self.width, self.stride);
         if let Some(c) = req.color {
             match &mut self.color {
                 ColorBuffer::Rgba8(v) if color_mask == [true; 4] && x0 == 0 && x1 == w => {
-                    fill(&mut v[y0 * w..y1 * w], c.map(float_to_unorm8));
+                    fill(&mut v[y0 * st..y1 * st], c.map(float_to_unorm8));
                 }
                 ColorBuffer::Rgba8(v) => {
                     let b = c.map(float_to_unorm8);
                     for y in y0..y1 {
-                        for p in &mut v[y * w + x0..y * w + x1] {
+                        for p in &mut v[y * st + x0..y * st + x1] {
                             for k in 0..4 {
                                 if color_mask[k] {
                                     p[k] = b[k];
@@ -103,7 +107,7 @@ impl Framebuffer {
                 }
                 ColorBuffer::RgbaF32(v) => {
                     for y in y0..y1 {
-                        for p in &mut v[y * w + x0..y * w + x1] {
+                        for p in &mut v[y * st + x0..y * st + x1] {
                             for k in 0..4 {
                                 if color_mask[k] {
                                     p[k] = c[k];
@@ -117,16 +121,16 @@ impl Framebuffer {
         if let (Some(d), Some(db)) = (req.depth, self.depth.as_mut()) {
             let z = clear_depth_to_fixed(d, db.bits);
             if x0 == 0 && x1 == w {
-                fill(&mut db.values[y0 * w..y1 * w], z);
+                fill(&mut db.values[y0 * st..y1 * st], z);
             } else {
                 for y in y0..y1 {
-                    db.values[y * w + x0..y * w + x1].fill(z);
+                    db.values[y * st + x0..y * st + x1].fill(z);
                 }
             }
         }
         if let (Some(s), Some(sb)) = (req.stencil, self.stencil.as_mut()) {
             for y in y0..y1 {
-                sb[y * w + x0..y * w + x1].fill(s);
+                sb[y * st + x0..y * st + x1].fill(s);
             }
         }
     }
@@ -157,9 +161,15 @@ impl Framebuffer {
         self.depth.as_ref().map_or(0, |d| d.bits)
     }
 
+    /// The index of pixel (x, y) (inside the framebuffer) in its buffers.
+    #[inline]
+    pub fn index(&self, x: usize, y: usize) -> usize {
+        y * self.stride + x
+    }
+
     /// The RGBA8 value at (x, y); float buffers convert as lrintf(clamp01(c)·255).
     pub fn rgba8_at(&self, x: usize, y: usize) -> [u8; 4] {
-        let i = y * self.width + x;
+        let i = self.index(x, y);
         match &self.color {
             ColorBuffer::Rgba8(v) => v[i],
             ColorBuffer::RgbaF32(v) => v[i].map(float_to_unorm8),
@@ -179,14 +189,14 @@ impl Framebuffer {
 
     /// The stored depth integer at (x, y), or None without a depth buffer.
     pub fn depth_raw_at(&self, x: usize, y: usize) -> Option<u32> {
-        self.depth.as_ref().map(|d| d.values[y * self.width + x])
+        self.depth.as_ref().map(|d| d.values[self.index(x, y)])
     }
 
     /// The depth at (x, y) normalized to [0, 1] (value / (2^bits − 1)), or None.
     pub fn depth_at(&self, x: usize, y: usize) -> Option<f32> {
         self.depth
             .as_ref()
-            .map(|d| (d.values[y * self.width + x] as f64 / ((1u64 << d.bits) - 1) as f64) as f32)
+            .map(|d| (d.values[self.index(x, y)] as f64 / ((1u64 << d.bits) - 1) as f64) as f32)
     }
 
     /// Reads `rect` of the depth buffer as raw integers, bottom row first (None without one).
@@ -230,7 +240,7 @@ impl Framebuffer {
 
     /// The colour at window position (x, y) as floats (RGBA8 converted as c / 255).
     pub fn color_at(&self, x: usize, y: usize) -> [f32; 4] {
-        let i = y * self.width + x;
+        let i = self.index(x, y);
         match &self.color {
             ColorBuffer::Rgba8(v) => v[i].map(|c| c as f32 / 255.0),
             ColorBuffer::RgbaF32(v) => v[i],
@@ -297,6 +307,8 @@ pub enum ColorRows<'a> {
 #[derive(Debug)]
 pub struct Target<'a> {
     pub width: usize,
+    /// Pixels from one stored row to the next ([`Framebuffer::stride`]).
+    pub stride: usize,
     /// First framebuffer row of the band.
     pub row0: usize,
     /// Number of rows in the band.
@@ -311,6 +323,7 @@ impl Framebuffer {
     pub fn target(&mut self) -> Target<'_> {
         Target {
             width: self.width,
+            stride: self.stride,
             row0: 0,
             rows: self.height,
             color: match &mut self.color {
@@ -327,7 +340,7 @@ impl<'a> Target<'a> {
     /// The index of pixel (x, y) (framebuffer coordinates) in this band's slices.
     #[inline]
     pub fn index(&self, x: i32, y: i32) -> usize {
-        (y as usize - self.row0) * self.width + x as usize
+        (y as usize - self.row0) * self.stride + x as usize
     }
 
     /// Splits the band into consecutive bands of `rows` rows each (the last may be shorter).
@@ -340,7 +353,7 @@ impl<'a> Target<'a> {
     /// Splits the band before each of the rows `cuts` (counted from the band's first row,
     /// increasing, each inside the band): one band more than there are cuts.
     pub fn split_at_rows(self, cuts: impl IntoIterator<Item = usize>) -> Vec<Target<'a>> {
-        let (w, total, first) = (self.width, self.rows, self.row0);
+        let (w, stride, total, first) = (self.width, self.stride, self.rows, self.row0);
         let mut out = Vec::new();
         let mut rest = self;
         for cut in cuts {
@@ -349,7 +362,7 @@ impl<'a> Target<'a> {
                 at > 0 && at < rest.rows,
                 "split_at_rows: cuts increase inside the band"
             );
-            let n = at * w;
+            let n = at * stride;
             let (color, color_rest) = match rest.color {
                 ColorRows::Rgba8(v) => {
                     let (a, b) = v.split_at_mut(n);
@@ -376,6 +389,7 @@ impl<'a> Target<'a> {
             };
             out.push(Target {
                 width: w,
+                stride,
                 row0: rest.row0,
                 rows: at,
                 color,
@@ -384,6 +398,7 @@ impl<'a> Target<'a> {
             });
             rest = Target {
                 width: w,
+                stride,
                 row0: rest.row0 + at,
                 rows: rest.rows - at,
                 color: color_rest,
@@ -394,6 +409,22 @@ impl<'a> Target<'a> {
         debug_assert_eq!(out.iter().map(|t| t.rows).sum::<usize>() + rest.rows, total);
         out.push(rest);
         out
+    }
+}
+
+/// Pixels from one stored row of a framebuffer `width` pixels wide to the next: a multiple of
+/// 16 pixels (64-byte lines of RGBA8) with an odd number of lines, so that the same columns of
+/// consecutive rows fall in different cache sets. With rows of a power of two of 4 KB or more
+/// they all fell in the same sets, and the 16 to 64 rows of a small triangle's box evicted
+/// each other: scene 1 at 4096² took 74–75 ms a frame against 63–66 ms at 4080² and 4112²
+/// (2048²: 30 ms against 26 at 2064²). Every width is padded so that every test runs on
+/// padded rows.
+pub fn row_stride(width: usize) -> usize {
+    let s = width.next_multiple_of(16).max(16);
+    if (s / 16).is_multiple_of(2) {
+        s + 16
+    } else {
+        s
     }
 }
 
@@ -423,9 +454,10 @@ mod tests {
             let ColorRows::Rgba8(c) = &b.color else {
                 panic!("RGBA8 target");
             };
-            assert_eq!(c.len(), 3 * b.rows);
-            assert_eq!(b.depth.as_ref().map(|d| d.len()), Some(3 * b.rows));
-            assert_eq!(b.stencil.as_ref().map(|s| s.len()), Some(3 * b.rows));
+            assert_eq!((b.width, b.stride), (3, 16));
+            assert_eq!(c.len(), 16 * b.rows);
+            assert_eq!(b.depth.as_ref().map(|d| d.len()), Some(16 * b.rows));
+            assert_eq!(b.stencil.as_ref().map(|s| s.len()), Some(16 * b.rows));
         }
         // split_rows is split_at_rows at every `rows` rows.
         let rows: Vec<(usize, usize)> = fb
@@ -435,6 +467,24 @@ mod tests {
             .map(|b| (b.row0, b.rows))
             .collect();
         assert_eq!(rows, [(0, 3), (3, 3), (6, 1)]);
+    }
+
+    #[test]
+    fn row_strides_are_odd_numbers_of_lines() {
+        let strides: Vec<usize> = [1, 16, 17, 32, 83, 1000, 1008, 1024, 2048, 4096, 4112]
+            .map(row_stride)
+            .into();
+        assert_eq!(
+            strides,
+            [16, 16, 48, 48, 112, 1008, 1008, 1040, 2064, 4112, 4112]
+        );
+        for w in 1..5000 {
+            let s = row_stride(w);
+            assert!(
+                s >= w && s < w + 32 && s.is_multiple_of(16) && !(s / 16).is_multiple_of(2),
+                "{w}: {s}"
+            );
+        }
     }
 
     #[test]

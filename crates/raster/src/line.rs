@@ -292,14 +292,14 @@ pub fn rasterize_line(
     let yd_max = fb.height as i32 - 1;
     let ops = FragmentOps::new(st, fb);
     let flat = st.flat_shading;
-    let width = fb.width;
+    let stride = fb.stride;
     let mut var = [0.0f32; MAX_VARYINGS];
     let mut fb = fb.target();
     cov.for_each_pixel(region, |x, y| {
         let (xf, yf) = (x as f32, (yd_max - y) as f32);
         let ev = |p: &[f32; 3]| fma_f32(p[2], yf, fma_f32(p[1], xf, p[0]));
         let z = ops.depth_fixed(ev(&zplane));
-        let idx = y as usize * width + x as usize;
+        let idx = y as usize * stride + x as usize;
         ops.process(&mut fb, idx, z, || {
             if flat {
                 return sh.shade(front_facing, &c0.var[..nv]);

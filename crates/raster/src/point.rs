@@ -99,11 +99,11 @@ pub fn rasterize_point(
         }
     }
     let mut color = None;
-    let width = fb.width;
+    let stride = fb.stride;
     let mut fb = fb.target();
     for y in y0..=y1 {
         for x in x0..=x1 {
-            let idx = y as usize * width + x as usize;
+            let idx = y as usize * stride + x as usize;
             ops.process(&mut fb, idx, z, || {
                 *color.get_or_insert_with(|| sh.shade(front_facing, &var[..nv]))
             });

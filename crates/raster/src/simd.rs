@@ -628,7 +628,7 @@ pub(crate) const BOX_ANY_DEPTH: u8 = 3;
 
 /// Draws the covered lanes (`cover`: masks from [`box_masks`] with the same rows, or the
 /// edges) of rows `y_lo..y_hi` of a band (`color`/`depth`: its rows from GL row `row0`,
-/// `width` pixels each; the rows lie inside it) on a framebuffer `fb_height` rows high.
+/// `stride` pixels apart; the rows lie inside it) on a framebuffer `fb_height` rows high.
 #[allow(clippy::too_many_arguments)]
 #[inline(never)]
 #[target_feature(enable = "avx2,fma")]
@@ -681,7 +681,7 @@ type BoxArgs<'a, 'b> = (
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 fn box_kernel<const MODE: u8, const PERSP: bool>(
-    (color, depth, (width, row0, fb_height), l, (y_lo, y_hi), cover, zplane, colors): BoxArgs<
+    (color, depth, (stride, row0, fb_height), l, (y_lo, y_hi), cover, zplane, colors): BoxArgs<
         '_,
         '_,
     >,
@@ -701,17 +701,17 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
         _ => (&mut [], (CompareFunc::Always, 0.0, false)),
     };
     // Every 8-lane row group lies inside the band: rows y_lo..y_hi from row0 and columns
-    // s..s + 8 of `width` (checked once here, so that the groups need no bounds checks).
+    // s..s + 8 of `stride` (checked once here, so that the groups need no bounds checks).
     let groups_inside = !l.pairs
         && y_lo >= row0 as i32
         && y_lo < y_hi
-        && s + 8 <= width
-        && (y_hi as usize - row0) * width <= color.len()
-        && (MODE == BOX_NO_DEPTH || (y_hi as usize - row0) * width <= dbuf.len());
+        && s + 8 <= stride
+        && (y_hi as usize - row0) * stride <= color.len()
+        && (MODE == BOX_NO_DEPTH || (y_hi as usize - row0) * stride <= dbuf.len());
     if groups_inside {
         // Row by row with pointers stepping a row at a time (the common case).
-        let base = (y_lo as usize - row0) * width + s;
-        // SAFETY: base + 8 ≤ (y_hi − row0)·width ≤ the buffers' lengths (checked above);
+        let base = (y_lo as usize - row0) * stride + s;
+        // SAFETY: base + 8 ≤ (y_hi − row0)·stride ≤ the buffers' lengths (checked above);
         // box_rows steps the pointers a row per group and uses them for groups y_lo..y_hi
         // only.
         unsafe {
@@ -727,7 +727,7 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
                 Cover::Edges(b) => box_rows::<MODE, PERSP, true>(
                     &bp,
                     ds,
-                    (cp, dp, width),
+                    (cp, dp, stride),
                     (yd, y_hi - y_lo),
                     box_edge_groups(b, l, y_lo),
                     0,
@@ -735,7 +735,7 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
                 Cover::Masks(m) => box_rows::<MODE, PERSP, false>(
                     &bp,
                     ds,
-                    (cp, dp, width),
+                    (cp, dp, stride),
                     (yd, y_hi.min(y_lo + BOX_GROUPS as i32) - y_lo),
                     (
                         _mm256_setzero_si256(),
@@ -773,7 +773,7 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
                 continue;
             }
             let live = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(m as i32), bit), bit);
-            let base = (row as usize - row0) * width + s;
+            let base = (row as usize - row0) * stride + s;
             let yd0 = (fb_height - 1 - row) as f32;
             let depth = (MODE != BOX_NO_DEPTH).then_some(&mut dbuf);
             if !l.pairs {
@@ -794,11 +794,11 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
             // The second row: in the band when any of its lanes is live, else a scratch row.
             let (mut cs, mut ds_) = ([[0u8; 4]; 4], [0u32; 4]);
             if m & 0xF0 != 0 {
-                let (r0, r1) = color[base..base + width + 4].split_at_mut(width);
+                let (r0, r1) = color[base..base + stride + 4].split_at_mut(stride);
                 let c0: &mut [[u8; 4]; 4] = (&mut r0[..4]).try_into().expect("window");
                 let c1: &mut [[u8; 4]; 4] = (&mut r1[..4]).try_into().expect("window");
                 let d = depth.map(|d| {
-                    let (d0, d1) = d[base..base + width + 4].split_at_mut(width);
+                    let (d0, d1) = d[base..base + stride + 4].split_at_mut(stride);
                     let d0: &mut [u32; 4] = (&mut d0[..4]).try_into().expect("window");
                     let d1: &mut [u32; 4] = (&mut d1[..4]).try_into().expect("window");
                     ([d0, d1], ds)
@@ -941,13 +941,14 @@ unsafe fn box_rows<const MODE: u8, const PERSP: bool, const EDGES: bool>(
     }
 }
 
-/// The greatest of the depth values `depth` (rows of `width` ≥ 8 values from GL row `row0`)
-/// in columns x0..=x1 (at most 16, inside the rows) of rows y0..=y1 (y0 ≤ y1, inside).
+/// The greatest of the depth values `depth` (rows of `width` ≥ 8 values, `stride` apart, from
+/// GL row `row0`) in columns x0..=x1 (at most 16, inside the rows) of rows y0..=y1 (y0 ≤ y1,
+/// inside).
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 pub(crate) fn box_depth_max(
     depth: &[u32],
-    (width, row0): (usize, usize),
+    (width, stride, row0): (usize, usize, usize),
     (x0, x1, y0, y1): (i32, i32, i32, i32),
 ) -> u32 {
     let w = width as i32;
@@ -967,10 +968,10 @@ pub(crate) fn box_depth_max(
     let mut acc = _mm256_setzero_si256();
     // The rows' windows, checked once: rows y0..=y1 of the buffer, windows inside a row.
     assert!(y0 >= row0 as i32 && y1 >= y0, "box_depth_max: rows inside");
-    let first = (y0 as usize - row0) * width;
+    let first = (y0 as usize - row0) * stride;
     let rows = (y1 - y0 + 1) as usize;
     assert!(
-        s0.max(s1) + 8 <= width && first + rows * width <= depth.len(),
+        s0.max(s1) + 8 <= width && width <= stride && first + rows * stride <= depth.len(),
         "box_depth_max: the box lies inside the rows"
     );
     let mut p = depth[first..].as_ptr();
@@ -984,7 +985,7 @@ pub(crate) fn box_depth_max(
         };
         acc = _mm256_max_epu32(acc, _mm256_and_si256(v0, m0));
         acc = _mm256_max_epu32(acc, _mm256_and_si256(v1, m1));
-        p = p.wrapping_add(width);
+        p = p.wrapping_add(stride);
     }
     let m = _mm_max_epu32(
         _mm256_castsi256_si128(acc),

@@ -193,7 +193,7 @@ impl SmallPath {
                     PlaneColor::Flat(c) => Colors::Flat(*c),
                     PlaneColor::Persp { w, rgba } => Colors::Persp { w, planes: rgba },
                 };
-                let geometry = (t.width, t.row0, self.fb_height);
+                let geometry = (t.stride, t.row0, self.fb_height);
                 let ColorRows::Rgba8(color) = &mut t.color else {
                     return false;
                 };
@@ -307,7 +307,7 @@ impl SmallPath {
             else {
                 continue;
             };
-            let o = (y as usize - t.row0) * t.width + x as usize;
+            let o = (y as usize - t.row0) * t.stride + x as usize;
             let (xf, yd) = (x as f32, (self.fb_height - 1 - y) as f32);
             // The depth at the pixel and its colour source: Gouraud, the eight planes' values
             // there.
@@ -600,7 +600,7 @@ impl EarlyDepth {
         };
         // The value at the box's centre first: most triangles that draw are found there.
         let (xc, yc) = ((x0 + x1) >> 1, (r0 + r1) >> 1);
-        if !fails(d[(yc as usize - band.row0) * band.width + xc as usize]) {
+        if !fails(d[(yc as usize - band.row0) * band.stride + xc as usize]) {
             return false;
         }
         // In windows of at most 16 columns (box_depth_max's), each of which must fail.
@@ -608,7 +608,9 @@ impl EarlyDepth {
         loop {
             let c1 = x1.min(c + 15);
             // SAFETY: this module exists only when the build enables AVX2 and FMA.
-            let max = unsafe { simd::box_depth_max(d, (band.width, band.row0), (c, c1, r0, r1)) };
+            let max = unsafe {
+                simd::box_depth_max(d, (band.width, band.stride, band.row0), (c, c1, r0, r1))
+            };
             if !fails(max) {
                 return false;
             }
@@ -665,7 +667,7 @@ fn prefetch_beside(ts: &[Target<'_>], (x0, x1, y0, y1): (i32, i32, i32, i32), co
             (x0 - 16).max(0) as usize,
             (x1 + 16).min(t.width as i32 - 1) as usize,
         );
-        let first = (lo as usize - t.row0) * t.width;
+        let first = (lo as usize - t.row0) * t.stride;
         let mut cp = c.as_ptr().wrapping_add(first);
         let mut dp = t.depth.as_deref().map(|d| d.as_ptr().wrapping_add(first));
         for _ in lo..=hi {
@@ -681,8 +683,8 @@ fn prefetch_beside(ts: &[Target<'_>], (x0, x1, y0, y1): (i32, i32, i32, i32), co
                     _mm_prefetch::<_MM_HINT_T0>(d.wrapping_add(r).cast());
                 }
             }
-            cp = cp.wrapping_add(t.width);
-            dp = dp.map(|d| d.wrapping_add(t.width));
+            cp = cp.wrapping_add(t.stride);
+            dp = dp.map(|d| d.wrapping_add(t.stride));
         }
     }
 }

@@ -1053,7 +1053,7 @@ fn plain_spans_with(
     }
     let zplane = setup.zplane;
     let h = setup.fb_height;
-    let width = t.width;
+    let (width, stride) = (t.width, t.stride);
     let row0 = t.row0;
     let ColorRows::Rgba8(color) = &mut t.color else {
         return;
@@ -1062,7 +1062,7 @@ fn plain_spans_with(
     setup.coverage.for_each_span(rect, |y, lo, hi| {
         let yd = (h - 1 - y) as f32;
         let zrow = zplane[2] as f64 * yd as f64;
-        let base = (y as usize - row0) * width;
+        let base = (y as usize - row0) * stride;
         let crow = &mut color[base..base + width];
         let mut drow = depth.as_deref_mut().map(|d| &mut d[base..base + width]);
         if width < LANES {
@@ -1178,7 +1178,7 @@ fn draw_spans<const MODE: u8>(
     h: i32,
     spans: &[(i32, i32, i32)],
 ) {
-    let (width, row0) = (t.width, t.row0);
+    let (width, stride, row0) = (t.width, t.stride, t.row0);
     let ColorRows::Rgba8(color) = &mut t.color else {
         return;
     };
@@ -1187,13 +1187,13 @@ fn draw_spans<const MODE: u8>(
     while i < spans.len() {
         let (y, lo, hi) = spans[i];
         if let Some(&(ya, loa, hia)) = spans.get(i + PREFETCH_ROWS) {
-            prefetch_span(color, depth.as_deref(), (width, row0), ya, loa, hia);
+            prefetch_span(color, depth.as_deref(), (width, stride, row0), ya, loa, hia);
         }
         let pair = spans
             .get(i + 1)
             .filter(|&&(y1, lo1, hi1)| y1 == y + 1 && hi.max(hi1) - lo.min(lo1) < 4);
         let Some(&(y1, lo1, hi1)) = pair else {
-            let base = (y as usize - row0) * width;
+            let base = (y as usize - row0) * stride;
             let crow = &mut color[base..base + width];
             let drow = depth.as_deref_mut().map(|d| &mut d[base..base + width]);
             let yd = (h - 1 - y) as f32;
@@ -1204,12 +1204,12 @@ fn draw_spans<const MODE: u8>(
         };
         // lo..=hi and lo1..=hi1 lie in s..s+4 (rows are at least eight pixels wide here).
         let s = (lo.min(lo1) as usize).min(width - 4);
-        let b0 = (y as usize - row0) * width;
-        let (r0, r1) = color[b0..b0 + 2 * width].split_at_mut(width);
+        let b0 = (y as usize - row0) * stride;
+        let (r0, r1) = color[b0..b0 + stride + width].split_at_mut(stride);
         let c0: &mut [[u8; 4]; 4] = (&mut r0[s..s + 4]).try_into().expect("window");
         let c1: &mut [[u8; 4]; 4] = (&mut r1[s..s + 4]).try_into().expect("window");
         let d = depth.as_deref_mut().map(|d| {
-            let (d0, d1) = d[b0..b0 + 2 * width].split_at_mut(width);
+            let (d0, d1) = d[b0..b0 + stride + width].split_at_mut(stride);
             let d0: &mut [u32; 4] = (&mut d0[s..s + 4]).try_into().expect("window");
             let d1: &mut [u32; 4] = (&mut d1[s..s + 4]).try_into().expect("window");
             ([d0, d1], ds)
@@ -1233,13 +1233,14 @@ const PREFETCH_ROWS: usize = 3;
 const PREFETCH_SPAN: i32 = 128;
 
 /// Asks for the depth and colour lines of columns `lo - 8..=hi + 8` of row `y` of a band
-/// (`width`, first row `row0`), when the span is at most [`PREFETCH_SPAN`] wide.
+/// (rows of `width` pixels, `stride` apart, from row `row0`), when the span is at most
+/// [`PREFETCH_SPAN`] wide.
 #[cfg(simd_kernel)]
 #[inline(always)]
 fn prefetch_span(
     color: &[[u8; 4]],
     depth: Option<&[u32]>,
-    (width, row0): (usize, usize),
+    (width, stride, row0): (usize, usize, usize),
     y: i32,
     lo: i32,
     hi: i32,
@@ -1248,7 +1249,7 @@ fn prefetch_span(
     if hi - lo > PREFETCH_SPAN {
         return;
     }
-    let base = (y as usize - row0) * width;
+    let base = (y as usize - row0) * stride;
     let (l, r) = (
         (lo - 8).max(0) as usize,
         (hi + 8).min(width as i32 - 1) as usize,

@@ -109,7 +109,7 @@ impl Context {
                 if fx < 0 || fx >= fw {
                     continue;
                 }
-                let idx = (fy * fw + fx) as usize;
+                let idx = fb.index(fx as usize, fy as usize);
                 let vals: [f32; 4];
                 let mut raw_depth = None;
                 let comps: Vec<f32> = match format {
@@ -186,7 +186,7 @@ impl Context {
         let mut img = image::RgbaImage::new(w as u32, h as u32);
         for y in 0..h {
             for x in 0..w {
-                let i = y * w + x;
+                let i = fb.index(x, y);
                 let px = match &fb.color {
                     ColorBuffer::Rgba8(v) => v[i],
                     ColorBuffer::RgbaF32(v) => v[i].map(float_to_ubyte),

@@ -428,7 +428,7 @@ fn clear_framebuffer(
     stencil_mask: u8,
 ) {
     fb.clear(req, scissor, cm);
-    let (w, h) = (fb.width as i64, fb.height as i64);
+    let (w, h, stride) = (fb.width as i64, fb.height as i64, fb.stride as i64);
     if let (Some(v), Some(st)) = (masked_stencil, fb.stencil.as_mut()) {
         let (x0, y0, x1, y1) = match scissor {
             Some(s) => (
@@ -441,7 +441,7 @@ fn clear_framebuffer(
         };
         for y in y0..y1 {
             for x in x0..x1 {
-                let s = &mut st[(y * w + x) as usize];
+                let s = &mut st[(y * stride + x) as usize];
                 *s = (*s & !stencil_mask) | (v & stencil_mask);
             }
         }
