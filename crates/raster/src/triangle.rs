@@ -1592,8 +1592,13 @@ impl Drop for Spinning {
     }
 }
 
-/// A thread hands rows over only with at least this many triangles left to draw.
-const HANDOFF_MIN_TRIANGLES: usize = 1024;
+/// A thread hands rows over only with at least this many triangles left to draw (a mesh of
+/// about a thousand large triangles, the 23 × 23 sphere at 1024², had one thread draw a third
+/// more than the other while the other waited, with 1024 here).
+const HANDOFF_MIN_TRIANGLES: usize = 128;
+/// Triangles before a thread whose offer of rows was not taken offers again (then twice as
+/// many after each offer not taken).
+const HANDOFF_FIRST_GAP: usize = 1024;
 /// The least rows each side of a handed-over cut keeps.
 const HANDOFF_MIN_ROWS: i32 = 16;
 
@@ -1920,7 +1925,7 @@ pub fn draw_pieces_on(
         // that a thread walking a long tail of triangles outside its rows (whose cuts are
         // never taken: no work there) does not sample the tail again every 1024 triangles.
         let mut next_offer = start;
-        let mut offer_gap = HANDOFF_MIN_TRIANGLES;
+        let mut offer_gap = HANDOFF_FIRST_GAP;
         let mut left = start..n;
         while let Some(i) = left.next() {
             // A thread done with its rows takes some of these (start is a multiple of 8).
@@ -1930,7 +1935,7 @@ pub fn draw_pieces_on(
                     balanced_cuts(prepared, &pieces, i..n, fb_height, (lo, hi), 2)[0]
                 });
                 offer_gap = if next_offer == i {
-                    HANDOFF_MIN_TRIANGLES
+                    HANDOFF_FIRST_GAP
                 } else {
                     offer_gap.saturating_mul(2)
                 };
