@@ -37,7 +37,8 @@ GL_NORMALIZE, perspective 40°. Scene 2 draws the same triangles, winding and pr
 glDrawElements. The torus, fill and tiny-triangle scenes use two lights, two lights and one light.
 
 Options: `--quick` (3 rounds, smaller sweeps, about 2 minutes), `--scene ID` (one scene: `1` … `5`, `6`, `6a`,
-`6b`, `7`, `7t`, `7r`; prints only), `--no-write` (leave docs/ alone), `--rounds N`, `--no-dropin-build`,
+`6b`, `7`, `7t`, `7r`; prints only), `--width W` (only the scenes W pixels wide, e.g. the 4096² point with
+`--scene 7r --width 4096`; prints only), `--no-write` (leave docs/ alone), `--rounds N`, `--no-dropin-build`,
 `--mesa PATH` (another Mesa libOSMesa.so.8; a missing one gives a fixedgl-only report), `--save-images DIR`
 (the checked read-backs as PNG, to look at a difference).
 ";
