@@ -161,7 +161,7 @@ impl OsContext {
                 // Buffers of 64 MB and more are written with streaming stores: their lines
                 // would leave the cache before the application reads them anyway, and
                 // ordinary stores first read each line from memory.
-                let streamed = h * w * 4 >= 64 << 20;
+                let streamed = bpp * w * h >= 64 << 20;
                 let copy_row = |(r, row): (usize, &mut [u8])| {
                     // Buffer row r holds framebuffer row y.
                     let y = if y_up { r } else { height - 1 - r };
@@ -258,14 +258,16 @@ impl OsContext {
         let depth = fb.depth.as_ref();
         let copy = self.depth_copy.get_or_insert_with(Vec::new);
         copy.resize(n, 0);
-        for (k, w) in copy.iter_mut().enumerate() {
-            let i = fb.index(k % fb.width, k / fb.width);
-            let d = depth.map_or(0, |d| d.values[i]);
-            let s = fb.stencil.as_ref().map_or(0, |s| s[i] as u32);
-            *w = match self.depth {
-                DepthFormat::Z24S8 => (d & 0xFF_FFFF) | (s << 24),
-                _ => d,
-            };
+        for (y, row) in copy.chunks_mut(fb.width.max(1)).enumerate() {
+            for (x, w) in row.iter_mut().enumerate() {
+                let i = fb.index(x, y);
+                let d = depth.map_or(0, |d| d.values[i]);
+                let s = fb.stencil.as_ref().map_or(0, |s| s[i] as u32);
+                *w = match self.depth {
+                    DepthFormat::Z24S8 => (d & 0xFF_FFFF) | (s << 24),
+                    _ => d,
+                };
+            }
         }
         if self.depth == DepthFormat::Z16 {
             self.depth_copy16.clear();

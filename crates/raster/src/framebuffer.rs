@@ -137,7 +137,7 @@ impl Framebuffer {
 
     /// The framebuffer rectangle (x0, y0, x1, y1), exclusive upper bounds, intersected with
     /// `scissor`; None when empty.
-    fn clip_rect(&self, scissor: Option<Rect>) -> Option<(usize, usize, usize, usize)> {
+    pub fn clip_rect(&self, scissor: Option<Rect>) -> Option<(usize, usize, usize, usize)> {
         let (mut x0, mut y0, mut x1, mut y1) = (0i64, 0i64, self.width as i64, self.height as i64);
         if let Some(s) = scissor {
             x0 = x0.max(s.x as i64);

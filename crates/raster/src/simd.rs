@@ -828,7 +828,7 @@ fn lanes_max(v: __m256i) -> i32 {
 }
 
 /// [`box_kernel`]'s groups of eight lanes, one row each, when all lie inside the band:
-/// `n` rows from the colour and depth pointers `cp`/`dp` (rows `width` pixels apart; `dp`
+/// `n` rows from the colour and depth pointers `cp`/`dp` (rows `stride` pixels apart; `dp`
 /// unused without depth), the first on y-down row `yd`; the covered lanes from the edges
 /// (`EDGES`: [`box_edge_groups`]' lanes, values and steps) or from `masks` (a byte a row,
 /// [`box_masks`]), specialised apart so that the loop tests neither per row.
@@ -841,7 +841,7 @@ fn lanes_max(v: __m256i) -> i32 {
 unsafe fn box_rows<const MODE: u8, const PERSP: bool, const EDGES: bool>(
     bp: &BoxPlanes,
     ds: DepthState,
-    (mut cp, mut dp, width): (*mut __m256i, *mut __m256i, usize),
+    (mut cp, mut dp, stride): (*mut __m256i, *mut __m256i, usize),
     (mut yd, mut n): (f32, i32),
     (inside, mut e, step): (__m256i, [__m256i; 3], [__m256i; 3]),
     mut masks: u128,
@@ -849,16 +849,12 @@ unsafe fn box_rows<const MODE: u8, const PERSP: bool, const EDGES: bool>(
     let bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
     // Sign bits set in the lanes outside the box's columns.
     let outside = _mm256_xor_si256(inside, _mm256_set1_epi32(-1));
-    // Per edge, whether its values do not grow from row to row: once negative in every lane
-    // they stay so, and so do the rows after (half of a box's rows in a strip are empty).
-    let mut falling = [false; 3];
     if EDGES {
         // The rows before an edge negative in every lane can reach 0 in one are skipped:
         // ⌈−greatest / step⌉ of them; none reach it when the edge does not grow.
         let mut skip = 0i64;
         for k in 0..3 {
             let st = _mm256_cvtsi256_si32(step[k]) as i64;
-            falling[k] = st <= 0;
             let greatest = lanes_max(_mm256_or_si256(
                 _mm256_and_si256(e[k], inside),
                 _mm256_and_si256(outside, _mm256_set1_epi32(i32::MIN)),
@@ -880,10 +876,10 @@ unsafe fn box_rows<const MODE: u8, const PERSP: bool, const EDGES: bool>(
         }
         cp = cp
             .cast::<[u8; 4]>()
-            .wrapping_add(skip as usize * width)
+            .wrapping_add(skip as usize * stride)
             .cast();
         if MODE != BOX_NO_DEPTH {
-            dp = dp.cast::<u32>().wrapping_add(skip as usize * width).cast();
+            dp = dp.cast::<u32>().wrapping_add(skip as usize * stride).cast();
         }
         yd -= skip as f32;
         n -= skip;
@@ -895,10 +891,13 @@ unsafe fn box_rows<const MODE: u8, const PERSP: bool, const EDGES: bool>(
             let live = _mm256_srai_epi32::<31>(_mm256_andnot_si256(or, inside));
             let any = _mm256_testz_si256(live, live) == 0;
             if !any {
+                // After the skip above every edge that grows is non-negative in some lane, so
+                // one negative in every lane does not grow: it stays so in the rows after
+                // (half of a box's rows in a strip are empty).
                 let negative = |v: __m256i| {
                     _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_or_si256(v, outside))) == 0xFF
                 };
-                if (0..3).any(|k| falling[k] && negative(e[k])) {
+                if (0..3).any(|k| negative(e[k])) {
                     break;
                 }
             }
@@ -934,9 +933,9 @@ unsafe fn box_rows<const MODE: u8, const PERSP: bool, const EDGES: bool>(
         }
         // (Integer-valued below 2^24: exact.)
         yd -= 1.0;
-        cp = cp.cast::<[u8; 4]>().wrapping_add(width).cast();
+        cp = cp.cast::<[u8; 4]>().wrapping_add(stride).cast();
         if MODE != BOX_NO_DEPTH {
-            dp = dp.cast::<u32>().wrapping_add(width).cast();
+            dp = dp.cast::<u32>().wrapping_add(stride).cast();
         }
     }
 }

@@ -138,20 +138,18 @@ impl SmallPath {
         let g = Self::geometry(ccw, pos);
         // The lines beside the box asked for unless those of a box in the same rows, at most
         // a few columns from it, were just asked for (the other triangle of a strip's quad).
+        // A triangle the early depth test rejects asks for the depth lines only.
+        let hidden = self.occluded((ccw, front), pos, &g, (x0, x1, y0, y1), bands);
         let p = bands.prefetched;
         let again = y0 >= p.2 && y1 <= p.3 && (x0 - p.0).abs() <= 4 && (x1 - p.1).abs() <= 4;
-        if self.occluded((ccw, front), pos, &g, (x0, x1, y0, y1), bands) {
-            if !again {
-                prefetch_beside(bands.reached(y0, y1), (x0, x1, y0, y1), false);
-                bands.prefetched = (x0, x1, y0, y1);
-            }
+        if !again {
+            prefetch_beside(bands.reached(y0, y1), (x0, x1, y0, y1), !hidden);
+            bands.prefetched = (x0, x1, y0, y1);
+        }
+        if hidden {
             return true;
         }
         let (e0, sx, sy) = small_edges(rx, ry, ccw);
-        if !again {
-            prefetch_beside(bands.reached(y0, y1), (x0, x1, y0, y1), true);
-            bands.prefetched = (x0, x1, y0, y1);
-        }
         let mut planes: Option<Planes> = None;
         for t in bands.reached(y0, y1) {
             let (lo, hi) = (
@@ -307,7 +305,7 @@ impl SmallPath {
             else {
                 continue;
             };
-            let o = (y as usize - t.row0) * t.stride + x as usize;
+            let o = t.index(x, y);
             let (xf, yd) = (x as f32, (self.fb_height - 1 - y) as f32);
             // The depth at the pixel and its colour source: Gouraud, the eight planes' values
             // there.
@@ -600,7 +598,7 @@ impl EarlyDepth {
         };
         // The value at the box's centre first: most triangles that draw are found there.
         let (xc, yc) = ((x0 + x1) >> 1, (r0 + r1) >> 1);
-        if !fails(d[(yc as usize - band.row0) * band.stride + xc as usize]) {
+        if !fails(d[band.index(xc, yc)]) {
             return false;
         }
         // In windows of at most 16 columns (box_depth_max's), each of which must fail.

@@ -3397,23 +3397,26 @@ mod tests {
                     })
                 })
                 .collect();
+            // A vertex on the centre of pixel (px, py), with random varyings and depth.
+            let on_centre = |px: i32, py: i32, rnd: &mut dyn FnMut() -> f32| {
+                let mut var = [0.0; MAX_VARYINGS];
+                for a in var.iter_mut().take(7) {
+                    *a = rnd();
+                }
+                let wx = (px as f32 + 0.5) / fw as f32 * 2.0 - 1.0;
+                let wy = (py as f32 + 0.5) / fh as f32 * 2.0 - 1.0;
+                Vertex {
+                    clip: [wx, wy, rnd() * 1.8 - 0.9, 1.0],
+                    var,
+                }
+            };
             // Grid triangles with vertices on pixel centres (1 and 2 pixels apart, both
             // diagonals), whose edges pass exactly through centres: the tie rule decides.
             let mut tris = tris;
             for (k, (gx, gy)) in (0..8).flat_map(|a| (0..6).map(move |b| (a, b))).enumerate() {
                 let step = 1 + (k % 2) as i32;
                 let mut corner = |dx: i32, dy: i32| {
-                    let (px, py) = (3 + gx * 2 + dx * step, 2 + gy * 2 + dy * step);
-                    let mut var = [0.0; MAX_VARYINGS];
-                    for a in var.iter_mut().take(7) {
-                        *a = rnd();
-                    }
-                    let wx = (px as f32 + 0.5) / fw as f32 * 2.0 - 1.0;
-                    let wy = (py as f32 + 0.5) / fh as f32 * 2.0 - 1.0;
-                    Vertex {
-                        clip: [wx, wy, rnd() * 1.8 - 0.9, 1.0],
-                        var,
-                    }
+                    on_centre(3 + gx * 2 + dx * step, 2 + gy * 2 + dy * step, &mut rnd)
                 };
                 let (a, b, c, d) = (corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1));
                 // Both diagonals, and every other pair of cells clockwise.
@@ -3433,18 +3436,7 @@ mod tests {
                 .map(|_| std::array::from_fn(|_| (rnd() * 49.0) as i32 - 24))
                 .collect();
             for (k, &[a, b, c, d]) in offsets.iter().enumerate() {
-                let mut centre = |px: i32, py: i32| {
-                    let mut var = [0.0; MAX_VARYINGS];
-                    for a in var.iter_mut().take(7) {
-                        *a = rnd();
-                    }
-                    let wx = (px as f32 + 0.5) / fw as f32 * 2.0 - 1.0;
-                    let wy = (py as f32 + 0.5) / fh as f32 * 2.0 - 1.0;
-                    Vertex {
-                        clip: [wx, wy, rnd() * 1.8 - 0.9, 1.0],
-                        var,
-                    }
-                };
+                let mut centre = |px: i32, py: i32| on_centre(px, py, &mut rnd);
                 let (x0, y0) = ((k * 7) as i32 % fw as i32, (k * 11) as i32 % fh as i32);
                 tris.push([
                     centre(x0, y0),

@@ -428,20 +428,13 @@ fn clear_framebuffer(
     stencil_mask: u8,
 ) {
     fb.clear(req, scissor, cm);
-    let (w, h, stride) = (fb.width as i64, fb.height as i64, fb.stride as i64);
-    if let (Some(v), Some(st)) = (masked_stencil, fb.stencil.as_mut()) {
-        let (x0, y0, x1, y1) = match scissor {
-            Some(s) => (
-                (s.x as i64).clamp(0, w),
-                (s.y as i64).clamp(0, h),
-                (s.x as i64 + s.width as i64).clamp(0, w),
-                (s.y as i64 + s.height as i64).clamp(0, h),
-            ),
-            None => (0, 0, w, h),
-        };
+    let (Some(v), Some((x0, y0, x1, y1))) = (masked_stencil, fb.clip_rect(scissor)) else {
+        return;
+    };
+    let stride = fb.stride;
+    if let Some(st) = fb.stencil.as_mut() {
         for y in y0..y1 {
-            for x in x0..x1 {
-                let s = &mut st[(y * stride + x) as usize];
+            for s in &mut st[y * stride + x0..y * stride + x1] {
                 *s = (*s & !stencil_mask) | (v & stencil_mask);
             }
         }
