@@ -174,9 +174,9 @@ impl OsContext {
                         }
                     }
                 };
-                if h * w >= 1 << 20 && raster::triangle::raster_threads() >= 2 {
+                if h * w >= 1 << 20 && raster::threads::raster_threads() >= 2 {
                     use rayon::prelude::*;
-                    raster::triangle::pool()
+                    raster::threads::pool()
                         .install(|| dst.par_chunks_mut(stride).enumerate().for_each(copy_row));
                 } else {
                     dst.chunks_mut(stride).enumerate().for_each(copy_row);

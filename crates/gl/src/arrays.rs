@@ -621,9 +621,9 @@ impl Context {
                 .fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)))
         };
         // (A long index list is scanned on the worker threads: a serial part of the draw.)
-        let (lo, hi) = if idx.len() >= 1 << 18 && raster::triangle::raster_threads() > 1 {
+        let (lo, hi) = if idx.len() >= 1 << 18 && raster::threads::raster_threads() > 1 {
             use rayon::prelude::*;
-            raster::triangle::pool().install(|| {
+            raster::threads::pool().install(|| {
                 idx.par_chunks(1 << 16)
                     .map(range)
                     .reduce(|| (u32::MAX, 0), |a, b| (a.0.min(b.0), a.1.max(b.1)))
@@ -679,7 +679,7 @@ impl Context {
         // Filled triangles are rasterized from prepared vertices: prepared as they are lit.
         let prep = self
             .fills_triangles(mode)
-            .then(|| raster::triangle::Preparer::new(&self.raster_state(0), self.fb.info().height));
+            .then(|| raster::setup::Preparer::new(&self.raster_state(0), self.fb.info().height));
         let mut prepared = std::mem::take(&mut self.scratch.array_prepared);
         let ok = {
             let Some(f) = self.fetch(mem) else { return };

@@ -45,10 +45,10 @@ pub(crate) struct Scratch {
     pub unique: Vec<u32>,
     pub elements: Vec<u32>,
     pub verts: Vec<raster::Vertex>,
-    pub prepared: Vec<raster::triangle::PreparedVertex>,
+    pub prepared: Vec<raster::setup::PreparedVertex>,
     /// glDrawElements' vertices prepared as they are lit.
-    pub array_prepared: Vec<raster::triangle::PreparedVertex>,
-    pub pieces: Vec<raster::triangle::IndexedTriangle>,
+    pub array_prepared: Vec<raster::setup::PreparedVertex>,
+    pub pieces: Vec<raster::schedule::IndexedTriangle>,
     /// A glBegin/glEnd primitive's attribute and edge-flag buffers, kept between primitives.
     pub attribs: Vec<crate::tnl::VertexAttribs>,
     pub edge_flags: Vec<bool>,
@@ -109,6 +109,8 @@ pub struct Context {
     pub(crate) fb_generation: u64,
     pub(crate) attrib_stack: Vec<crate::api::attrib::AttribSnapshot>,
     pub(crate) client_attrib_stack: Vec<crate::api::attrib::ClientAttribSnapshot>,
+    /// The fast paths drawing may use ([`Context::set_fast_paths`]).
+    pub(crate) fast_paths: raster::FastPaths,
 }
 
 impl Context {
@@ -159,7 +161,23 @@ impl Context {
             fb_generation: 0,
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
+            fast_paths: raster::FastPaths::from_env(),
         }
+    }
+
+    /// Chooses the fast paths drawing may use: [`raster::FastPaths::NONE`] forces the
+    /// reference path everywhere (the same images, slower), as `FIXEDGL_NO_FASTPATH=1` does
+    /// for every context; [`raster::FastPaths::ALL`] is the default. Not a GL call: a fixedgl
+    /// extension for testing.
+    pub fn set_fast_paths(&mut self, fast: raster::FastPaths) {
+        self.flush_vertices();
+        self.fast_paths = fast;
+        self.dirty |= dirty::LIGHTING;
+    }
+
+    /// The fast paths drawing may use.
+    pub fn fast_paths(&self) -> raster::FastPaths {
+        self.fast_paths
     }
 
     /// The framebuffer (colour, depth, stencil), bottom row first, with every primitive drawn
@@ -281,7 +299,7 @@ impl Context {
                     modelview: Mat4::IDENTITY,
                     normal_matrix: Mat3::IDENTITY,
                     rescale: 1.0,
-                    lighting: LightingSetup::new(&self.lighting),
+                    lighting: LightingSetup::new(&self.lighting, self.fast_paths),
                 })
             });
             // A rasterizing job may still hold the previous state (copied then).
@@ -298,7 +316,7 @@ impl Context {
                 d.rescale = if len > 0.0 { 1.0 / len } else { 1.0 };
             }
             if recompute_lighting {
-                d.lighting = LightingSetup::new(&self.lighting);
+                d.lighting = LightingSetup::new(&self.lighting, self.fast_paths);
             }
             self.dirty = 0;
         }

@@ -128,7 +128,7 @@ impl<T: Send + 'static> FramebufferSlot<T> {
         }
         let mut fb = self.fb.take().expect("no job holds the framebuffer");
         let (tx, rx) = sync_channel(1);
-        raster::triangle::pool().spawn(move || {
+        raster::threads::pool().spawn(move || {
             let result = catch_unwind(AssertUnwindSafe(move || {
                 let out = job(&mut fb);
                 (fb, out)
@@ -174,7 +174,7 @@ impl<T: Send + 'static> Ahead<T> {
             state: Mutex::new(AheadState::Waiting(Box::new(work))),
         });
         let b = Arc::clone(&a);
-        raster::triangle::pool().spawn(move || {
+        raster::threads::pool().spawn(move || {
             if let Some(w) = b.claim() {
                 let r = catch_unwind(AssertUnwindSafe(w));
                 *b.lock() = AheadState::Done(r);
@@ -206,20 +206,17 @@ impl<T: Send + 'static> Ahead<T> {
         if let Some(w) = self.claim() {
             return w();
         }
-        let _spinning = raster::triangle::Spinning::start();
-        loop {
-            {
-                let mut s = self.lock();
-                match std::mem::replace(&mut *s, AheadState::Running) {
-                    AheadState::Done(r) => return r.unwrap_or_else(|p| resume_unwind(p)),
-                    other => *s = other,
+        let r = raster::threads::spin_until(|| {
+            let mut s = self.lock();
+            match std::mem::replace(&mut *s, AheadState::Running) {
+                AheadState::Done(r) => Some(r),
+                other => {
+                    *s = other;
+                    None
                 }
             }
-            match rayon::yield_now() {
-                Some(rayon::Yield::Executed) => {}
-                _ => std::thread::yield_now(),
-            }
-        }
+        });
+        r.unwrap_or_else(|p| resume_unwind(p))
     }
 }
 
@@ -287,7 +284,7 @@ mod tests {
         let (tx, rx) = std::sync::mpsc::channel();
         let mut it = aheads.into_iter();
         let first: Vec<_> = it.by_ref().take(32).collect();
-        raster::triangle::pool().spawn(move || {
+        raster::threads::pool().spawn(move || {
             let sums: Vec<u64> = first.into_iter().map(Ahead::take).collect();
             tx.send(sums).expect("receiver waits");
         });

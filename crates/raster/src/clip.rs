@@ -9,7 +9,7 @@
 //! perspective-correct), NaN/∞ distances discard the primitive. Lines clip parametrically
 //! from both ends; points are kept or dropped by their centre.
 
-use crate::{Vertex, MAX_VARYINGS};
+use crate::state::{Vertex, MAX_VARYINGS};
 
 /// The clip planes as (a, b, c, d) on (x, y, z, w), in gallium draw's order
 /// (draw_context.c: plane 4 is z ≥ −w, plane 5 z ≤ w).
@@ -32,17 +32,22 @@ pub fn plane_distance(c: &[f32; 4], p: usize) -> f32 {
     c[0] * q[0] + c[1] * q[1] + c[2] * q[2] + c[3] * q[3]
 }
 
-/// Bit i set when the vertex is outside plane i (distance < 0). NaN counts as outside.
+/// The view-volume outcodes of a clip-space position (GL 2.1 §2.12), as draw's vertex stage
+/// computes them (draw_llvm.c `generate_clipmask`): bit p set when the position is outside
+/// plane p of [`CLIP_PLANES`] (x > w, x + w < 0, y > w, y + w < 0, z + w < 0, z > w). The
+/// comparisons are ordered: a NaN coordinate sets no bit, and its primitives are dropped
+/// later (no snapped position, or the clipper's NaN rule). This is the one test of "outside
+/// the view volume": the clipper, the rasterizer's prepared vertices and the `gl` crate's
+/// choice of Mesa's draw path all use it.
 #[inline]
 pub fn clip_mask(c: &[f32; 4]) -> u32 {
-    let mut m = 0;
-    for p in 0..6 {
-        let d = plane_distance(c, p);
-        if d < 0.0 || d.is_nan() {
-            m |= 1 << p;
-        }
-    }
-    m
+    let [x, y, z, w] = *c;
+    (x > w) as u32
+        | ((0.0 > x + w) as u32) << 1
+        | ((y > w) as u32) << 2
+        | ((0.0 > y + w) as u32) << 3
+        | ((0.0 > z + w) as u32) << 4
+        | ((z > w) as u32) << 5
 }
 
 /// `a + t·(b − a)` on clip position and the first `nv` varyings (draw's LINTERP).

@@ -2,7 +2,9 @@
 //! buffer (16 or 24 bits) and an optional 8-bit stencil buffer. Rows are stored bottom row
 //! first, in GL window coordinates, [`Framebuffer::stride`] pixels apart ([`row_stride`]).
 
-use crate::Rect;
+use crate::convert::{clear_depth_to_fixed, float_to_unorm8};
+use crate::state::Rect;
+use crate::threads::fill;
 
 /// Storage format of the colour buffer.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -248,52 +250,6 @@ impl Framebuffer {
     }
 }
 
-/// Round half to even of an f32 whose magnitude is below 2^51, without a libm call: adding
-/// 1.5·2^52 in f64 rounds the exact value once to an integer (default rounding mode).
-#[inline]
-pub fn rne(x: f32) -> f32 {
-    const MAGIC: f64 = 6_755_399_441_055_744.0;
-    ((x as f64 + MAGIC) - MAGIC) as f32
-}
-
-/// `rne(x) as u32` for 0 ≤ x < 2^31 (or −0): after adding 1.5·2^52 in f64 the rounded
-/// integer sits in the low bits of the sum's representation.
-#[inline]
-fn rne_u32(x: f32) -> u32 {
-    const MAGIC: f64 = 6_755_399_441_055_744.0;
-    (x as f64 + MAGIC).to_bits() as u32
-}
-
-/// Float → unorm8 at the colour-buffer write: lrintf(clamp01(c)·255) in f32, round half to
-/// even (mesa-behaviour.md §3). NaN maps to 0.
-#[inline]
-pub fn float_to_unorm8(c: f32) -> u8 {
-    let c = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
-    rne_u32(c * 255.0) as u8
-}
-
-/// A fragment's window depth → the stored integer of a `bits`-bit depth buffer, as llvmpipe
-/// converts it: round-half-even(z·(2^bits − 1)) in f32, z clamped to [0, 1]
-/// (mesa-behaviour.md §3: 0.25 → 0x400000, 0.5 → 0x800000 for 24 bits).
-#[inline]
-pub fn depth_to_fixed(z: f32, bits: u32) -> u32 {
-    let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
-    let max = ((1u64 << bits) - 1) as f32;
-    if bits <= 24 {
-        // z·max ≤ max < 2^31.
-        rne_u32(z * max)
-    } else {
-        (rne(z * max) as u64).min((1u64 << bits) - 1) as u32
-    }
-}
-
-/// The glClearDepth value → the stored integer: round-half-even(d·(2^bits − 1)) in double.
-pub fn clear_depth_to_fixed(d: f64, bits: u32) -> u32 {
-    let d = if d.is_nan() { 0.0 } else { d.clamp(0.0, 1.0) };
-    let max = ((1u64 << bits) - 1) as f64;
-    (d * max).round_ties_even() as u32
-}
-
 /// Mutable colour rows of a [`Target`].
 #[derive(Debug)]
 pub enum ColorRows<'a> {
@@ -315,6 +271,8 @@ pub struct Target<'a> {
     pub rows: usize,
     pub color: ColorRows<'a>,
     pub depth: Option<&'a mut [u32]>,
+    /// Bits of the depth buffer (0: none).
+    pub depth_bits: u32,
     pub stencil: Option<&'a mut [u8]>,
 }
 
@@ -330,6 +288,7 @@ impl Framebuffer {
                 ColorBuffer::Rgba8(v) => ColorRows::Rgba8(v),
                 ColorBuffer::RgbaF32(v) => ColorRows::RgbaF32(v),
             },
+            depth_bits: self.depth.as_ref().map_or(0, |d| d.bits),
             depth: self.depth.as_mut().map(|d| d.values.as_mut_slice()),
             stencil: self.stencil.as_deref_mut(),
         }
@@ -337,6 +296,20 @@ impl Framebuffer {
 }
 
 impl<'a> Target<'a> {
+    /// A band of no rows (a placeholder while a band is split).
+    pub fn empty() -> Target<'a> {
+        Target {
+            width: 0,
+            stride: 0,
+            row0: 0,
+            rows: 0,
+            color: ColorRows::Rgba8(&mut []),
+            depth: None,
+            depth_bits: 0,
+            stencil: None,
+        }
+    }
+
     /// The index of pixel (x, y) (framebuffer coordinates) in this band's slices.
     #[inline]
     pub fn index(&self, x: i32, y: i32) -> usize {
@@ -354,6 +327,7 @@ impl<'a> Target<'a> {
     /// increasing, each inside the band): one band more than there are cuts.
     pub fn split_at_rows(self, cuts: impl IntoIterator<Item = usize>) -> Vec<Target<'a>> {
         let (w, stride, total, first) = (self.width, self.stride, self.rows, self.row0);
+        let depth_bits = self.depth_bits;
         let mut out = Vec::new();
         let mut rest = self;
         for cut in cuts {
@@ -394,6 +368,7 @@ impl<'a> Target<'a> {
                 rows: at,
                 color,
                 depth,
+                depth_bits,
                 stencil,
             });
             rest = Target {
@@ -403,6 +378,7 @@ impl<'a> Target<'a> {
                 rows: rest.rows - at,
                 color: color_rest,
                 depth: depth_rest,
+                depth_bits,
                 stencil: stencil_rest,
             };
         }
@@ -426,18 +402,6 @@ pub fn row_stride(width: usize) -> usize {
     } else {
         s
     }
-}
-
-/// Sets every element of `v` to `x`, on the worker threads for large buffers (one thread
-/// does not saturate the memory bandwidth).
-fn fill<T: Copy + Send + Sync>(v: &mut [T], x: T) {
-    const CHUNK: usize = 256 * 1024;
-    if v.len() < 4 * CHUNK || crate::triangle::raster_threads() < 2 {
-        v.fill(x);
-        return;
-    }
-    use rayon::prelude::*;
-    crate::triangle::pool().install(|| v.par_chunks_mut(CHUNK).for_each(|c| c.fill(x)));
 }
 
 #[cfg(test)]
@@ -485,32 +449,5 @@ mod tests {
                 "{w}: {s}"
             );
         }
-    }
-
-    #[test]
-    fn unorm_conversions_match_rne() {
-        let mut x = 0x1357_9bdfu32;
-        for i in 0..400_000u32 {
-            x ^= x << 13;
-            x ^= x >> 17;
-            x ^= x << 5;
-            // Values around [0, 1], plus exact midpoints k/255 ± half steps.
-            let z = if i % 2 == 0 {
-                (x as f32 / u32::MAX as f32) * 1.2 - 0.1
-            } else {
-                ((x % 512) as f32 + 0.5) / 510.0
-            };
-            let c = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
-            assert_eq!(float_to_unorm8(z), rne(c * 255.0) as u8, "{z}");
-            for bits in [16u32, 24, 32] {
-                let max = ((1u64 << bits) - 1) as f32;
-                let want = (rne(c * max) as u64).min((1u64 << bits) - 1) as u32;
-                assert_eq!(depth_to_fixed(z, bits), want, "{z} {bits}");
-            }
-        }
-        assert_eq!(float_to_unorm8(f32::NAN), 0);
-        assert_eq!(float_to_unorm8(-0.0), 0);
-        assert_eq!(depth_to_fixed(1.0, 24), 0xff_ffff);
-        assert_eq!(depth_to_fixed(0.5, 24), 0x80_0000);
     }
 }

@@ -14,9 +14,11 @@
 //! perspective-correctly (planes of a/w and 1/w in f32); depth varies linearly along it.
 
 use crate::clip::clip_line_generated;
-use crate::fragment::FragmentOps;
-use crate::triangle::{Coverage, MAX_FIXED_COORD};
-use crate::{fma_f32, Framebuffer, RasterState, Shader, Vertex, WindowVertex, MAX_VARYINGS};
+use crate::convert::fma_f32;
+use crate::fragment::Pipeline;
+use crate::framebuffer::Framebuffer;
+use crate::setup::{Coverage, WindowVertex, MAX_FIXED_COORD};
+use crate::state::{RasterState, Shader, Vertex, MAX_VARYINGS};
 
 /// gallium's `util_iround` on x86-64 (u_math.h, generic branch): `(int)(f + 0.5f)` for
 /// f ≥ 0, `(int)(f − 0.5f)` otherwise, in f32: round half away from zero.
@@ -238,7 +240,7 @@ pub fn draw_line(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: [&V
     let Some(([c0, c1], generated)) = clip_line_generated(v, nv) else {
         return;
     };
-    let Some(region) = st.draw_region(fb) else {
+    let Some(region) = st.draw_region(fb.width, fb.height) else {
         return;
     };
     let win = |c: &Vertex, generated: bool| {
@@ -290,25 +292,24 @@ pub fn rasterize_line(
         *p = plane(c0.var[k] * w0.inv_w, c1.var[k] * w1.inv_w);
     }
     let yd_max = fb.height as i32 - 1;
-    let ops = FragmentOps::new(st, fb);
     let flat = st.flat_shading;
-    let stride = fb.stride;
     let mut var = [0.0f32; MAX_VARYINGS];
-    let mut fb = fb.target();
+    let mut t = fb.target();
+    let p = Pipeline::for_target(st, &t);
     cov.for_each_pixel(region, |x, y| {
         let (xf, yf) = (x as f32, (yd_max - y) as f32);
         let ev = |p: &[f32; 3]| fma_f32(p[2], yf, fma_f32(p[1], xf, p[0]));
-        let z = ops.depth_fixed(ev(&zplane));
-        let idx = y as usize * stride + x as usize;
-        ops.process(&mut fb, idx, z, || {
+        let z = p.depth_fixed(ev(&zplane));
+        let idx = t.index(x, y);
+        p.run(&mut t, idx, z, || {
             if flat {
-                return sh.shade(front_facing, &c0.var[..nv]);
+                return sh.colors(front_facing, &c0.var[..nv]);
             }
             let oow = 1.0 / ev(&wplane);
             for (o, p) in var.iter_mut().zip(&vplanes).take(nv) {
                 *o = ev(p) * oow;
             }
-            sh.shade(front_facing, &var[..nv])
+            sh.colors(front_facing, &var[..nv])
         });
     });
 }

@@ -10,9 +10,11 @@
 //! a·(1/w)·(1/(1/w)) round trip in f32).
 
 use crate::clip::point_visible;
-use crate::fragment::FragmentOps;
+use crate::fragment::Pipeline;
+use crate::framebuffer::Framebuffer;
 use crate::line::util_iround;
-use crate::{Framebuffer, RasterState, Shader, Vertex, WindowVertex, MAX_VARYINGS};
+use crate::setup::WindowVertex;
+use crate::state::{RasterState, Shader, Vertex, MAX_VARYINGS};
 
 /// The rounded size llvmpipe uses: `max(1, (subpixel_snap(size) + 127) & !255) / 256`.
 pub fn point_int_size(size: f32) -> i64 {
@@ -58,7 +60,7 @@ pub fn draw_point(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: &V
     if !point_visible(v) {
         return;
     }
-    let Some(region) = st.draw_region(fb) else {
+    let Some(region) = st.draw_region(fb.width, fb.height) else {
         return;
     };
     let win = st.to_window(v, fb.height);
@@ -86,9 +88,10 @@ pub fn rasterize_point(
     if x0 > x1 || y0 > y1 {
         return;
     }
-    let ops = FragmentOps::new(st, fb);
+    let mut t = fb.target();
+    let p = Pipeline::for_target(st, &t);
     let nv = st.num_varyings.min(MAX_VARYINGS);
-    let z = ops.depth_fixed(win.z);
+    let z = p.depth_fixed(win.z);
     // lp_setup_point.c point_persp_coeff: a perspective varying is stored as a·(1/w) and the
     // fragment shader multiplies by 1/(1/w), in f32; flat varyings are used as they are.
     let mut var = win.var;
@@ -98,14 +101,12 @@ pub fn rasterize_point(
             *a = (*a * win.inv_w) * oow;
         }
     }
-    let mut color = None;
-    let stride = fb.stride;
-    let mut fb = fb.target();
+    let mut colors = None;
     for y in y0..=y1 {
         for x in x0..=x1 {
-            let idx = y as usize * stride + x as usize;
-            ops.process(&mut fb, idx, z, || {
-                *color.get_or_insert_with(|| sh.shade(front_facing, &var[..nv]))
+            let idx = t.index(x as i32, y as i32);
+            p.run(&mut t, idx, z, || {
+                *colors.get_or_insert_with(|| sh.colors(front_facing, &var[..nv]))
             });
         }
     }

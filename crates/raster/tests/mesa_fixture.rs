@@ -495,13 +495,7 @@ fn check_polygon_mode(
             })
             .collect();
         let edges = [mask & 1 != 0, mask & 2 != 0, mask & 4 != 0];
-        raster::triangle::draw_triangle_edges(
-            &mut fb,
-            &st,
-            &ColorShader,
-            [&v[0], &v[1], &v[2]],
-            edges,
-        );
+        raster::draw_triangle_edges(&mut fb, &st, &ColorShader, [&v[0], &v[1], &v[2]], edges);
         n += 1;
     }
     assert_eq!(n, hdr[2]);

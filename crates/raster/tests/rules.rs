@@ -315,8 +315,8 @@ fn depth_values() {
             "z_ndc {z}"
         );
     }
-    assert_eq!(raster::framebuffer::depth_to_fixed(0.25, 24), 0x400000);
-    assert_eq!(raster::framebuffer::depth_to_fixed(0.5, 24), 0x800000);
+    assert_eq!(raster::convert::depth_to_fixed(0.25, 24), 0x400000);
+    assert_eq!(raster::convert::depth_to_fixed(0.5, 24), 0x800000);
     // glDepthRange(0.25, 0.75)
     st.depth_range = (0.25, 0.75);
     for (z, line) in [(0.0f32, 7), (-1.0, 8)] {

@@ -51,10 +51,6 @@ impl Context {
         let Some(p) = self.primitive.take() else {
             return self.set_error(GL_INVALID_OPERATION);
         };
-        if raster::triangle::workers_waiting() {
-            // A worker waits for another that may share this thread's CPU: let it run.
-            std::thread::yield_now();
-        }
         if p.defer {
             self.flush_pending_draw();
             let v = crate::assembly::DrawVertices::Deferred(p.attribs);

@@ -51,6 +51,8 @@ pub struct LightingSetup {
     clamp: bool,
     /// Shininess 0 on every face that is lit (Mesa's degenerate LIT path, §1.4.1).
     shininess_zero: bool,
+    /// Light batches of vertices in lanes ([`raster::FastPaths::LIGHTING`]).
+    lanes: bool,
 }
 
 /// Result of lighting one point: primary and secondary colour for the front and back faces.
@@ -86,7 +88,7 @@ impl LitColors {
 impl LightingSetup {
     /// Derives the setup from API state (lights, light model; materials are read per call
     /// because colour material and glMaterial inside Begin/End change them per vertex).
-    pub fn new(st: &LightingState) -> Self {
+    pub fn new(st: &LightingState, fast: raster::FastPaths) -> Self {
         let lights = st
             .lights
             .iter()
@@ -132,6 +134,7 @@ impl LightingSetup {
             clamp: st.clamp_vertex_color,
             shininess_zero: st.material[0].shininess == 0.0
                 && (!st.two_side || st.material[1].shininess == 0.0),
+            lanes: fast.contains(raster::FastPaths::LIGHTING),
         }
     }
 
@@ -175,22 +178,20 @@ impl LightingSetup {
             target_feature = "avx2",
             target_feature = "fma"
         ))]
-        {
-            // SAFETY: a `#[target_feature(enable = "avx2,fma")]` function, and this block is
-            // compiled only when the build enables both.
-            unsafe { lanes::light_batch(self, mats, eye, n) }
-        }
-        #[cfg(not(all(
+        #[cfg(all(
             target_arch = "x86_64",
             target_feature = "avx2",
             target_feature = "fma"
-        )))]
-        {
-            let both = [mats[0], mats[F - 1]];
-            let lit: [[(Vec4, Vec3); F]; BATCH] =
-                std::array::from_fn(|k| self.light_faces::<F>(&both, eye[k], n[k]));
-            std::array::from_fn(|f| std::array::from_fn(|k| lit[k][f]))
+        ))]
+        if self.lanes {
+            // SAFETY: a `#[target_feature(enable = "avx2,fma")]` function, and this block is
+            // compiled only when the build enables both.
+            return unsafe { lanes::light_batch(self, mats, eye, n) };
         }
+        let both = [mats[0], mats[F - 1]];
+        let lit: [[(Vec4, Vec3); F]; BATCH] =
+            std::array::from_fn(|k| self.light_faces::<F>(&both, eye[k], n[k]));
+        std::array::from_fn(|f| std::array::from_fn(|k| lit[k][f]))
     }
 
     /// The primary and secondary colours of the front face and (with `F = 2`) the back face,
@@ -378,7 +379,7 @@ mod tests {
         let mut st = LightingState::default();
         st.lights[0].enabled = true;
         f(&mut st);
-        (LightingSetup::new(&st), st.material)
+        (LightingSetup::new(&st, raster::FastPaths::ALL), st.material)
     }
 
     #[test]

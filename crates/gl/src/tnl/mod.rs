@@ -12,7 +12,7 @@ mod powf;
 use glam::{Vec3, Vec4};
 use std::mem::MaybeUninit;
 
-use raster::triangle::{PreparedVertex, Preparer};
+use raster::setup::{PreparedVertex, Preparer};
 use raster::{Shader, Vertex};
 
 use crate::context::Context;
@@ -142,11 +142,11 @@ fn map_vertices_on<T: Sync>(
         }
         ok
     };
-    let ok = if !parallel || n < PARALLEL_MIN_VERTICES || raster::triangle::raster_threads() < 2 {
+    let ok = if !parallel || n < PARALLEL_MIN_VERTICES || raster::threads::raster_threads() < 2 {
         runs(src, dst, pslots)
     } else {
         use rayon::prelude::*;
-        raster::triangle::pool().install(|| {
+        raster::threads::pool().install(|| {
             if prep.is_some() {
                 src.par_chunks(VERTEX_CHUNK)
                     .zip(dst.par_chunks_mut(VERTEX_CHUNK))
@@ -446,41 +446,39 @@ fn put_lit(dst: &mut [f32], lit: &lighting::LitColors) {
     put(dst, gouraud::BACK_SECONDARY, &lit.back_secondary.to_array());
 }
 
-/// Flat and Gouraud shading: the interpolated primary colour of the facing side plus its
-/// secondary colour (colour sum, §3.9). `TWO_SIDED` picks the back colours on back faces;
-/// `SECONDARY` adds the secondary colour.
+/// Flat and Gouraud shading: the interpolated primary colour of the facing side and its
+/// secondary colour, which the fragment pipeline's colour sum adds (§3.9). `TWO_SIDED` picks
+/// the back colours on back faces; `SECONDARY` hands the secondary colour on.
 pub(crate) struct GouraudShader<const TWO_SIDED: bool, const SECONDARY: bool>;
 
 impl<const TWO_SIDED: bool, const SECONDARY: bool> Shader for GouraudShader<TWO_SIDED, SECONDARY> {
     #[inline]
-    fn shade(&self, front_facing: bool, var: &[f32]) -> [f32; 4] {
-        let (c, s) = if TWO_SIDED && !front_facing {
-            (gouraud::BACK, gouraud::BACK_SECONDARY)
-        } else {
-            (gouraud::FRONT, gouraud::FRONT_SECONDARY)
-        };
-        if SECONDARY {
-            [
-                var[c] + var[s],
-                var[c + 1] + var[s + 1],
-                var[c + 2] + var[s + 2],
-                var[c + 3],
-            ]
-        } else {
-            [var[c], var[c + 1], var[c + 2], var[c + 3]]
-        }
+    fn colors(&self, front_facing: bool, var: &[f32]) -> ([f32; 4], Option<[f32; 3]>) {
+        let (c, s) = Self::layout(front_facing);
+        (
+            [var[c], var[c + 1], var[c + 2], var[c + 3]],
+            SECONDARY.then(|| [var[s], var[s + 1], var[s + 2]]),
+        )
     }
 
-    fn color_sum(&self, front_facing: bool) -> Option<raster::ColorSum> {
-        let (c, s) = if TWO_SIDED && !front_facing {
-            (gouraud::BACK, gouraud::BACK_SECONDARY)
-        } else {
-            (gouraud::FRONT, gouraud::FRONT_SECONDARY)
-        };
-        Some(raster::ColorSum {
+    fn color_varyings(&self, front_facing: bool) -> Option<raster::ColorVaryings> {
+        let (c, s) = Self::layout(front_facing);
+        Some(raster::ColorVaryings {
             primary: c,
             secondary: SECONDARY.then_some(s),
         })
+    }
+}
+
+impl<const TWO_SIDED: bool, const SECONDARY: bool> GouraudShader<TWO_SIDED, SECONDARY> {
+    /// The primary and secondary colours' first varyings for polygons of this facing.
+    #[inline]
+    fn layout(front_facing: bool) -> (usize, usize) {
+        if TWO_SIDED && !front_facing {
+            (gouraud::BACK, gouraud::BACK_SECONDARY)
+        } else {
+            (gouraud::FRONT, gouraud::FRONT_SECONDARY)
+        }
     }
 }
 
@@ -493,7 +491,7 @@ pub(crate) struct PhongShader {
 }
 
 impl Shader for PhongShader {
-    fn shade(&self, front_facing: bool, var: &[f32]) -> [f32; 4] {
+    fn colors(&self, front_facing: bool, var: &[f32]) -> ([f32; 4], Option<[f32; 3]>) {
         let eye = Vec3::from_slice(&var[phong::EYE..phong::EYE + 3]);
         let n = normalize(Vec3::from_slice(&var[phong::NORMAL..phong::NORMAL + 3]));
         let mut mats = self.mats;
@@ -507,6 +505,6 @@ impl Shader for PhongShader {
         } else {
             (lit.back, lit.back_secondary)
         };
-        [c.x + s.x, c.y + s.y, c.z + s.z, c.w]
+        (c.to_array(), Some(s.to_array()))
     }
 }

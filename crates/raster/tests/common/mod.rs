@@ -9,12 +9,12 @@ use raster::{Framebuffer, RasterState, Rect, Shader, Vertex};
 pub struct ColorShader;
 
 impl Shader for ColorShader {
-    fn shade(&self, _front: bool, var: &[f32]) -> [f32; 4] {
+    fn colors(&self, _front: bool, var: &[f32]) -> ([f32; 4], Option<[f32; 3]>) {
         let mut c = [1.0; 4];
         for (k, v) in var.iter().take(4).enumerate() {
             c[k] = *v;
         }
-        c
+        (c, None)
     }
 }
 

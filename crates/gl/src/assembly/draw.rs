@@ -1,0 +1,220 @@
+//! Drawing a batch of vertices as one primitive mode: filled triangles join the raster queue
+//! (`super::queue`); points, lines and unfilled polygons are drawn at once, after it.
+
+use raster::setup::{PreparedVertex, Preparer};
+use raster::{RasterState, Shader, Vertex};
+
+use super::decompose::{
+    decompose, finite, flat_copy, takes_edge_flags, DrawPath, DrawVertices, Piece,
+};
+use super::queue::RasterQueue;
+use crate::context::Context;
+use crate::enums::*;
+use crate::types::*;
+
+/// A draw of at least this many independent triangles from an index list
+/// (glDrawElements(GL_TRIANGLES)) is rasterized from the list itself, read in place, instead
+/// of being copied into the queue first.
+const IN_PLACE_MIN_TRIANGLES: usize = 1024;
+
+/// Whether `mode` draws points or lines.
+fn lines_or_points(mode: GLenum) -> bool {
+    matches!(mode, GL_POINTS | GL_LINES | GL_LINE_STRIP | GL_LINE_LOOP)
+}
+
+impl Context {
+    /// Rasterizes a batch of processed vertices as `mode`; `edge_flags` holds each vertex's
+    /// glEdgeFlag (empty: all true).
+    pub(crate) fn draw_batch(
+        &mut self,
+        mode: GLenum,
+        verts: Vec<Vertex>,
+        edge_flags: &[bool],
+        path: DrawPath,
+    ) {
+        self.draw_batch_elements(mode, DrawVertices::Processed(verts), None, edge_flags, path)
+    }
+
+    /// [`Context::draw_batch`] where the primitive's vertices are `elements` (indices into
+    /// `verts`, each processed vertex stored once); None: `verts` in order. `edge_flags` are
+    /// indexed by position in the primitive.
+    pub(crate) fn draw_batch_elements(
+        &mut self,
+        mode: GLenum,
+        verts: DrawVertices,
+        elements: Option<&[u32]>,
+        edge_flags: &[bool],
+        path: DrawPath,
+    ) {
+        self.fb_generation += 1;
+        let (mut verts, ready) = match verts {
+            DrawVertices::Deferred(attrs) if self.fills_triangles(mode) => {
+                return self.queue_deferred(mode, attrs, elements, path);
+            }
+            DrawVertices::Deferred(attrs) => {
+                let mut v = std::mem::take(&mut self.scratch.verts);
+                self.process_vertices(&attrs, &mut v, None);
+                (v, None)
+            }
+            DrawVertices::Processed(v) => (v, None),
+            DrawVertices::Prepared(v, p, prep) => (v, Some((p, prep))),
+        };
+        // A draw with any vertex outside the view volume goes through the draw module's clip
+        // pipeline, which splits quads as the indexed path does (observed on llvmpipe:
+        // conformance cases quad_split_clipped, quad_split_merged_draws).
+        let outside = |v: &Vertex| raster::clip::clip_mask(&v.clip) != 0;
+        let path = if mode == GL_QUADS && path == DrawPath::Sequential && verts.iter().any(outside)
+        {
+            DrawPath::Indexed
+        } else {
+            path
+        };
+        let lines_or_points = lines_or_points(mode);
+        if self.phong_active() && lines_or_points {
+            // GL_WIN_phong_shading lights points and lines at their vertices.
+            self.light_phong_vertices(&mut verts);
+        }
+        let phong = self.phong_active() && !lines_or_points;
+        let (shader, nvar) = if phong {
+            self.fragment_shader()
+        } else {
+            self.gouraud_shader()
+        };
+        let st = self.raster_state(nvar);
+        if st.polygon_mode == [raster::PolygonMode::Fill; 2] && !lines_or_points {
+            let q = self.take_queue(st, phong, shader);
+            self.queue_filled(q, mode, verts, ready, elements, path);
+        } else {
+            // Points, lines and unfilled polygons are drawn here, after the queued triangles.
+            self.flush_raster_queue();
+            self.draw_unqueued(
+                mode,
+                &verts,
+                elements,
+                edge_flags,
+                path,
+                &st,
+                shader.as_ref(),
+            );
+            self.scratch.keep_vertices(verts);
+        }
+    }
+
+    /// Appends the filled triangles of a draw to queue `q` (its vertices processed, and
+    /// prepared when `ready` holds them with the preparer the queue's state gives), drawing
+    /// the queue each time it holds a window of triangles.
+    fn queue_filled(
+        &mut self,
+        mut q: RasterQueue,
+        mode: GLenum,
+        mut verts: Vec<Vertex>,
+        ready: Option<(Vec<PreparedVertex>, Preparer)>,
+        elements: Option<&[u32]>,
+        path: DrawPath,
+    ) {
+        let flat = self.lighting.shade_model == GL_FLAT;
+        let first = self.raster.provoking_first;
+        let n = elements.map_or(verts.len(), |e| e.len());
+        if q.has_raw() {
+            self.process_queue_raw(&mut q);
+        }
+        let base = q.append_vertices(&mut verts);
+        // Clip masks and window positions once per vertex, shared by its triangles (computed
+        // with the vertices when the caller could).
+        let height = self.fb.info().height;
+        match ready {
+            Some((mut p, prep)) if prep == Preparer::new(q.state(), height) => {
+                q.append_prepared(&mut p);
+                self.scratch.array_prepared = p;
+            }
+            _ => q.prepare_from(base),
+        }
+        self.join_raster();
+        let fb = self.fb.get_mut();
+        let pv = if first { 0 } else { 2 };
+        match (mode, elements) {
+            (GL_TRIANGLES, Some(e)) if e.len() / 3 >= IN_PLACE_MIN_TRIANGLES => {
+                // Many independent triangles: the rasterizing threads read them from the
+                // index list itself, after the triangles queued before them.
+                q.rasterize_pieces(fb);
+                q.rasterize_triples(fb, e, base as u32, pv);
+            }
+            (GL_TRIANGLES, Some(e)) => q.push_triples(fb, e, base, pv),
+            _ => {
+                let vertex_of = |i: usize| elements.map_or(i, |e| e[i] as usize);
+                decompose(mode, n, path, flat, first, &mut |p| {
+                    if let Piece::Triangle(idx, pv, _) = p {
+                        let at = |i: usize| (base + vertex_of(i)) as u32;
+                        q.push_piece(fb, (idx.map(at), at(pv)));
+                    }
+                })
+            }
+        }
+        let full = q.is_full();
+        self.raster_queue = Some(q);
+        if full {
+            self.flush_raster_queue();
+        }
+        self.scratch.keep_vertices(verts);
+    }
+
+    /// Draws points, lines and unfilled polygons of `mode` at once (no queue).
+    #[allow(clippy::too_many_arguments)]
+    fn draw_unqueued(
+        &mut self,
+        mode: GLenum,
+        verts: &[Vertex],
+        elements: Option<&[u32]>,
+        edge_flags: &[bool],
+        path: DrawPath,
+        st: &RasterState,
+        shader: &dyn Shader,
+    ) {
+        let flat = self.lighting.shade_model == GL_FLAT;
+        let first = self.raster.provoking_first;
+        let n = elements.map_or(verts.len(), |e| e.len());
+        let vertex_of = |i: usize| elements.map_or(i, |e| e[i] as usize);
+        self.join_raster();
+        let fb = self.fb.get_mut();
+        decompose(mode, n, path, flat, first, &mut |p| match p {
+            Piece::Point(i) => {
+                let i = vertex_of(i);
+                if finite(&verts[i]) {
+                    raster::draw_point(fb, st, shader, &verts[i]);
+                }
+            }
+            Piece::Line(idx, pv) => {
+                let (idx, pv) = (idx.map(vertex_of), vertex_of(pv));
+                let copy;
+                let v = if flat {
+                    copy = flat_copy(&idx, pv, verts);
+                    [&copy[0], &copy[1]]
+                } else {
+                    idx.map(|i| &verts[i])
+                };
+                if v.iter().all(|v| finite(v)) {
+                    raster::draw_line(fb, st, shader, v);
+                }
+            }
+            Piece::Triangle(pos, pv, boundary) => {
+                // Edge flags are indexed by position in the primitive.
+                let flagged = takes_edge_flags(mode);
+                let edges: [bool; 3] = std::array::from_fn(|k| {
+                    boundary[k] && (!flagged || edge_flags.get(pos[k]).copied().unwrap_or(true))
+                });
+                let (idx, pv) = (pos.map(vertex_of), vertex_of(pv));
+                if !idx.iter().all(|&i| finite(&verts[i])) {
+                    return;
+                }
+                let copy;
+                let tri = if flat {
+                    copy = flat_copy(&idx, pv, verts);
+                    [&copy[0], &copy[1], &copy[2]]
+                } else {
+                    idx.map(|i| &verts[i])
+                };
+                raster::draw_triangle_edges(fb, st, shader, tri, edges);
+            }
+        });
+    }
+}

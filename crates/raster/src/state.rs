@@ -1,0 +1,310 @@
+//! What the back end is given: vertices after transform and lighting, the raster state of a
+//! draw (the GL state the stages after assembly read, already validated and translated by the
+//! `gl` crate), the fragment colour source, and the fast-path switch.
+
+/// Largest number of varyings a vertex carries.
+pub const MAX_VARYINGS: usize = 16;
+
+/// A vertex after transform and lighting: clip-space position plus varyings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Vertex {
+    /// Clip coordinates (x, y, z, w).
+    pub clip: [f32; 4],
+    /// Varyings; only the first [`RasterState::num_varyings`] are interpolated.
+    pub var: [f32; MAX_VARYINGS],
+}
+
+impl Default for Vertex {
+    fn default() -> Self {
+        Vertex {
+            clip: [0.0, 0.0, 0.0, 1.0],
+            var: [0.0; MAX_VARYINGS],
+        }
+    }
+}
+
+/// Depth comparison (GL 2.1 §4.1.5, glDepthFunc; also glAlphaFunc, glStencilFunc).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CompareFunc {
+    Never,
+    Less,
+    Equal,
+    Lequal,
+    Greater,
+    Notequal,
+    Gequal,
+    Always,
+}
+
+/// Which polygon faces are culled (glCullFace).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CullFace {
+    Front,
+    Back,
+    FrontAndBack,
+}
+
+/// A stencil operation (glStencilOp, GL 2.1 §4.1.5 and GL 1.4's wrapping forms).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StencilOp {
+    Keep,
+    Zero,
+    Replace,
+    Incr,
+    Decr,
+    Invert,
+    IncrWrap,
+    DecrWrap,
+}
+
+/// The stencil test and its operations (GL 2.1 §4.1.5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StencilState {
+    pub func: CompareFunc,
+    /// Reference value, already clamped to [0, 255].
+    pub reference: u8,
+    pub value_mask: u8,
+    pub fail: StencilOp,
+    pub depth_fail: StencilOp,
+    pub depth_pass: StencilOp,
+    pub write_mask: u8,
+}
+
+/// Blend factors (GL 2.1 §4.1.8, table 4.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BlendFactor {
+    Zero,
+    One,
+    SrcColor,
+    OneMinusSrcColor,
+    DstColor,
+    OneMinusDstColor,
+    SrcAlpha,
+    OneMinusSrcAlpha,
+    DstAlpha,
+    OneMinusDstAlpha,
+    SrcAlphaSaturate,
+}
+
+/// How polygons of one facing are rasterized (glPolygonMode, GL 2.1 §3.5.4).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum PolygonMode {
+    #[default]
+    Fill,
+    /// The polygon's flagged edges as lines (line width and rules apply).
+    Line,
+    /// The polygon's flagged vertices as points (point size and rules apply).
+    Point,
+}
+
+/// Window rectangle in GL window coordinates (origin bottom-left).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Rect {
+    pub x: i32,
+    pub y: i32,
+    pub width: i32,
+    pub height: i32,
+}
+
+/// Which fast paths may draw. Each is a specialisation of the reference path for the states
+/// it covers and gives the same pixels (`tests/equivalence.rs` checks each against the
+/// reference); [`FastPaths::NONE`] forces the reference path everywhere (llvmpipe's
+/// `LP_DEBUG=no_fastpath`, tiny-skia's high-quality pipeline). The default is every fast
+/// path, or none when the environment variable `FIXEDGL_NO_FASTPATH` is set to anything but
+/// `0` ([`FastPaths::from_env`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct FastPaths(u32);
+
+impl FastPaths {
+    pub const NONE: FastPaths = FastPaths(0);
+    /// The plain-state kernel: covered spans eight lanes at a time for RGBA8 with no alpha
+    /// test, stencil, blending or colour mask and a colour sum of varyings.
+    pub const SPANS: FastPaths = FastPaths(1);
+    /// Small unclipped triangles in the plain state drawn straight from their vertices
+    /// (boxes up to 64 × 64 pixels, no set-up).
+    pub const SMALL: FastPaths = FastPaths(2);
+    /// Eight queued triangles tested at once for drawing nothing, with the covered centres of
+    /// the tiniest boxes handed to the small path.
+    pub const BATCH: FastPaths = FastPaths(4);
+    /// The small path's early depth rejection of triangles hidden under GL_LESS / GL_LEQUAL.
+    pub const EARLY_DEPTH: FastPaths = FastPaths(8);
+    /// Coverage of narrow regions as eight-lane masks instead of per-pixel edge tests.
+    pub const MASKS: FastPaths = FastPaths(16);
+    /// The vertex stage's lanes: eight vertices lit at once (the `gl` crate's batch
+    /// lighting and its vector `powf`).
+    pub const LIGHTING: FastPaths = FastPaths(32);
+    pub const ALL: FastPaths = FastPaths(63);
+
+    /// Every fast path in `o` is enabled here.
+    #[inline]
+    pub const fn contains(self, o: FastPaths) -> bool {
+        self.0 & o.0 == o.0
+    }
+
+    /// These fast paths and those of `o`.
+    pub const fn with(self, o: FastPaths) -> FastPaths {
+        FastPaths(self.0 | o.0)
+    }
+
+    /// These fast paths without those of `o`.
+    pub const fn without(self, o: FastPaths) -> FastPaths {
+        FastPaths(self.0 & !o.0)
+    }
+
+    /// [`FastPaths::ALL`], or [`FastPaths::NONE`] when `FIXEDGL_NO_FASTPATH` is set (and not
+    /// `0`); read once per process.
+    pub fn from_env() -> FastPaths {
+        static F: std::sync::OnceLock<FastPaths> = std::sync::OnceLock::new();
+        *F.get_or_init(|| match std::env::var("FIXEDGL_NO_FASTPATH") {
+            Ok(v) if v != "0" => FastPaths::NONE,
+            _ => FastPaths::ALL,
+        })
+    }
+}
+
+impl Default for FastPaths {
+    fn default() -> Self {
+        FastPaths::from_env()
+    }
+}
+
+/// Everything the back end needs besides the primitive itself.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RasterState {
+    /// glViewport.
+    pub viewport: Rect,
+    /// glDepthRange (n, f), already clamped to [0, 1].
+    pub depth_range: (f32, f32),
+    /// glDepthRange as the doubles GL stores, when known (Mesa computes the viewport's depth
+    /// scale and translate from them in double); None uses `depth_range`.
+    pub depth_range_f64: Option<(f64, f64)>,
+    /// GL_DEPTH_TEST enabled (and a depth buffer present).
+    pub depth_test: bool,
+    pub depth_func: CompareFunc,
+    /// glDepthMask.
+    pub depth_mask: bool,
+    /// glColorMask (r, g, b, a).
+    pub color_mask: [bool; 4],
+    /// GL_SCISSOR_TEST with glScissor's rectangle, or None.
+    pub scissor: Option<Rect>,
+    /// GL_BLEND with glBlendFunc (src, dst), or None.
+    pub blend: Option<(BlendFactor, BlendFactor)>,
+    /// GL_STENCIL_TEST with its function and operations, or None.
+    pub stencil: Option<StencilState>,
+    /// GL_ALPHA_TEST with glAlphaFunc, or None.
+    pub alpha_test: Option<(CompareFunc, f32)>,
+    /// GL_CULL_FACE with glCullFace, or None.
+    pub cull: Option<CullFace>,
+    /// glPolygonMode for (front, back) faces.
+    pub polygon_mode: [PolygonMode; 2],
+    /// glFrontFace(GL_CCW).
+    pub front_ccw: bool,
+    /// glPointSize.
+    pub point_size: f32,
+    /// glLineWidth.
+    pub line_width: f32,
+    /// How many leading entries of [`Vertex::var`] are interpolated.
+    pub num_varyings: usize,
+    /// GL_FLAT: the caller has copied the provoking vertex's varyings into every vertex and
+    /// they are used as they are, not interpolated (llvmpipe's LP_INTERP_CONSTANT). With
+    /// smooth shading even equal vertex values go through the perspective planes, whose f32
+    /// rounding Mesa shows (e.g. 0.5 → 127 or 128 in RGBA8).
+    pub flat_shading: bool,
+    /// Clamp the shaded colour to [0, 1] before the fragment operations
+    /// (GL_CLAMP_FRAGMENT_COLOR; always on for fixed-point buffers).
+    pub clamp_fragment: bool,
+    /// The fast paths that may draw.
+    pub fast: FastPaths,
+}
+
+impl Default for RasterState {
+    fn default() -> Self {
+        RasterState {
+            viewport: Rect {
+                x: 0,
+                y: 0,
+                width: 0,
+                height: 0,
+            },
+            depth_range: (0.0, 1.0),
+            depth_range_f64: None,
+            depth_test: false,
+            depth_func: CompareFunc::Less,
+            depth_mask: true,
+            color_mask: [true; 4],
+            scissor: None,
+            blend: None,
+            alpha_test: None,
+            stencil: None,
+            cull: None,
+            polygon_mode: [PolygonMode::Fill; 2],
+            front_ccw: true,
+            point_size: 1.0,
+            line_width: 1.0,
+            num_varyings: 0,
+            flat_shading: false,
+            clamp_fragment: true,
+            fast: FastPaths::default(),
+        }
+    }
+}
+
+impl RasterState {
+    /// The pixel rectangle fragments may be written to (pixel ownership and the scissor test,
+    /// GL 2.1 §4.1.1–4.1.2): the framebuffer of `width` × `height` pixels intersected with the
+    /// scissor box, as (x0, y0, x1, y1) with exclusive upper bounds; None when empty.
+    pub fn draw_region(&self, width: usize, height: usize) -> Option<(i32, i32, i32, i32)> {
+        let (mut x0, mut y0) = (0i32, 0i32);
+        let (mut x1, mut y1) = (width as i32, height as i32);
+        if let Some(s) = self.scissor {
+            x0 = x0.max(s.x);
+            y0 = y0.max(s.y);
+            x1 = x1.min(s.x.saturating_add(s.width.max(0)));
+            y1 = y1.min(s.y.saturating_add(s.height.max(0)));
+        }
+        (x0 < x1 && y0 < y1).then_some((x0, y0, x1, y1))
+    }
+}
+
+/// Where a fragment's colours come from (the fixed-function "fragment program"'s inputs,
+/// GL 2.1 §3.8): interpolated varyings for flat and Gouraud shading, the lighting equation
+/// per pixel for per-pixel Phong. The fragment pipeline then applies the texture
+/// environments, the colour sum (§3.9) and fog (§3.10) to them.
+pub trait Shader: Send + Sync {
+    /// The primary colour (RGBA) of a fragment and, when the colour sum adds one, its
+    /// secondary colour (RGB), unclamped. `front_facing` is the window-space facing of the
+    /// polygon (always true for points and lines); `var` holds the interpolated varyings,
+    /// `num_varyings` long.
+    fn colors(&self, front_facing: bool, var: &[f32]) -> ([f32; 4], Option<[f32; 3]>);
+
+    /// Some when, for polygons of this facing, [`Shader::colors`] returns varyings as they
+    /// are (see [`ColorVaryings`]): the rasterizer then interpolates only those, and the
+    /// plain-state kernels take over. None (the default) always calls `colors`.
+    fn color_varyings(&self, front_facing: bool) -> Option<ColorVaryings> {
+        let _ = front_facing;
+        None
+    }
+}
+
+/// A [`Shader`] whose colours are varyings: `colors` returns
+/// `([v[p], v[p+1], v[p+2], v[p+3]], Some([v[s], v[s+1], v[s+2]]))` with `p = primary`,
+/// `s = secondary` (None without a secondary).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ColorVaryings {
+    pub primary: usize,
+    pub secondary: Option<usize>,
+}
+
+impl ColorVaryings {
+    /// The colours these varyings hold in `v` (those from `nv` on read as 0, as a flat
+    /// triangle's constant planes hold them).
+    #[inline]
+    pub fn colors_of(&self, v: &[f32], nv: usize) -> ([f32; 4], Option<[f32; 3]>) {
+        let at = |k: usize| if k < nv { v[k] } else { 0.0 };
+        let p = self.primary;
+        (
+            [at(p), at(p + 1), at(p + 2), at(p + 3)],
+            self.secondary.map(|s| [at(s), at(s + 1), at(s + 2)]),
+        )
+    }
+}
