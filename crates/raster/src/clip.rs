@@ -34,20 +34,21 @@ pub fn plane_distance(c: &[f32; 4], p: usize) -> f32 {
 
 /// The view-volume outcodes of a clip-space position (GL 2.1 §2.12), as draw's vertex stage
 /// computes them (draw_llvm.c `generate_clipmask`): bit p set when the position is outside
-/// plane p of [`CLIP_PLANES`] (x > w, x + w < 0, y > w, y + w < 0, z + w < 0, z > w). The
-/// comparisons are ordered: a NaN coordinate sets no bit, and its primitives are dropped
+/// plane p of [`CLIP_PLANES`] (w − x < 0, x + w < 0, w − y < 0, y + w < 0, z + w < 0,
+/// w − z < 0, the draw module's x > w … z > w). The comparisons are ordered: a NaN coordinate sets no bit, and its primitives are dropped
 /// later (no snapped position, or the clipper's NaN rule). This is the one test of "outside
 /// the view volume": the clipper, the rasterizer's prepared vertices and the `gl` crate's
 /// choice of Mesa's draw path all use it.
 #[inline]
 pub fn clip_mask(c: &[f32; 4]) -> u32 {
     let [x, y, z, w] = *c;
-    (x > w) as u32
-        | ((0.0 > x + w) as u32) << 1
-        | ((y > w) as u32) << 2
-        | ((0.0 > y + w) as u32) << 3
-        | ((0.0 > z + w) as u32) << 4
-        | ((z > w) as u32) << 5
+    // The planes' distances (plane_distance for finite values), compared ordered.
+    let d = [w - x, x + w, w - y, y + w, z + w, w - z];
+    let mut m = 0;
+    for (p, &dp) in d.iter().enumerate() {
+        m |= ((dp < 0.0) as u32) << p;
+    }
+    m
 }
 
 /// `a + t·(b − a)` on clip position and the first `nv` varyings (draw's LINTERP).

@@ -16,6 +16,21 @@ use avx2 as imp;
 #[cfg(not(simd_kernel))]
 use scalar as imp;
 
+/// `[f(a[0]), f(a[1]), f(a[2])]`, always inlined: `array::map` goes through `try_map`, which
+/// the compiler does not always inline, and then passes vectors through memory.
+#[inline(always)]
+pub fn map3<T, U>(a: [T; 3], mut f: impl FnMut(T) -> U) -> [U; 3] {
+    let [x, y, z] = a;
+    [f(x), f(y), f(z)]
+}
+
+/// [`map3`] for four elements.
+#[inline(always)]
+pub fn map4<T, U>(a: [T; 4], mut f: impl FnMut(T) -> U) -> [U; 4] {
+    let [x, y, z, w] = a;
+    [f(x), f(y), f(z), f(w)]
+}
+
 /// Asks for the cache line holding `p` (no effect on anything but the cache, whatever the
 /// address; nothing on targets without the instruction).
 #[inline(always)]

@@ -152,6 +152,7 @@ impl LightingSetup {
 
     /// [`LightingSetup::light_face`] for the front faces of [`BATCH`] vertices at once
     /// (one-sided lighting): [`LightingSetup::light_batch`] with one face.
+    #[inline(always)]
     pub fn light_front_batch(
         &self,
         m: &Material,
@@ -167,6 +168,7 @@ impl LightingSetup {
     /// `mats[1]`), each bit-identical to [`LightingSetup::light_faces`] on the vertex alone
     /// (tested): in AVX2 lanes (`lanes::light_batch`) when the build has AVX2 and FMA, else
     /// vertex by vertex.
+    #[inline]
     pub fn light_batch<const F: usize>(
         &self,
         mats: &[Material; F],

@@ -74,20 +74,35 @@ fn box_lanes(b: &BoxEdges, l: BoxLayout) -> (I32x8, I32x8) {
 fn box_edge_groups(b: &BoxEdges, l: BoxLayout, y_lo: i32) -> (I32x8, [I32x8; 3], [I32x8; 3]) {
     let (dx, dy) = box_lanes(b, l);
     let inside = dx.gt(I32x8::splat(-1)) & I32x8::splat(b.w).gt(dx);
-    let edge = |k: usize| {
+    let (e, st) = (edge_lanes(b, l, y_lo, dx, dy), row_steps(b, l));
+    (inside, e, st)
+}
+
+/// Each edge's values in the lanes of a box's first group from row `y_lo` (lane offsets
+/// `dx`, `dy` from the box's first centre).
+#[inline(always)]
+fn edge_lanes(b: &BoxEdges, l: BoxLayout, y_lo: i32, dx: I32x8, dy: I32x8) -> [I32x8; 3] {
+    let mut e = [I32x8::zero(); 3];
+    for (k, ek) in e.iter_mut().enumerate() {
         let mut lane = dx * I32x8::splat(b.sx[k]);
         // (Rows one per group: every lane's row offset is 0.)
         if l.pairs {
             lane = lane + dy * I32x8::splat(b.sy[k]);
         }
-        lane + I32x8::splat(b.e0[k] + (y_lo - b.y0) * b.sy[k])
-    };
-    let step = |k: usize| I32x8::splat(l.rows() * b.sy[k]);
-    (
-        inside,
-        [edge(0), edge(1), edge(2)],
-        [step(0), step(1), step(2)],
-    )
+        *ek = lane + I32x8::splat(b.e0[k] + (y_lo - b.y0) * b.sy[k]);
+    }
+    e
+}
+
+/// Each edge's step from one group of a box's rows to the next.
+#[inline(always)]
+fn row_steps(b: &BoxEdges, l: BoxLayout) -> [I32x8; 3] {
+    let r = l.rows();
+    [
+        I32x8::splat(r * b.sy[0]),
+        I32x8::splat(r * b.sy[1]),
+        I32x8::splat(r * b.sy[2]),
+    ]
 }
 
 /// Groups of rows [`box_masks`] covers in one call (a box drawn through its edges may have
@@ -173,10 +188,10 @@ impl BoxPlanes {
         &self,
         yf: F32x8,
         live: I32x8,
-        stored: Option<(I32x8, DepthState)>,
+        (stored, ds): (Option<I32x8>, DepthState),
     ) -> Option<(I32x8, Option<I32x8>, I32x8)> {
         let at = |(inner, dy): XTerms| dy.mul_add(yf, inner);
-        let (live, new_depth) = depth_stage::<MODE>(live, stored, || at(self.z))?;
+        let (live, new_depth) = depth_stage::<MODE>(live, stored, ds, || at(self.z))?;
         let px = if PERSP {
             let c = &self.persp;
             let oow = F32x8::splat(1.0) / at(c[0]);
@@ -350,15 +365,17 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
                 let c: &mut [[u8; 4]; 8] = (&mut color[base..base + 8]).try_into().expect("group");
                 let d = depth.map(|d| {
                     let d: &mut [u32; 8] = (&mut d[base..base + 8]).try_into().expect("group");
-                    (d, ds)
+                    d
                 });
                 let yf = F32x8::splat(yd0);
-                masked_group(c, d, |stored| bp.shade::<MODE, PERSP>(yf, live, stored));
+                masked_group(c, d, |stored| {
+                    bp.shade::<MODE, PERSP>(yf, live, (stored, ds))
+                });
                 continue;
             }
             let yd1 = yd0 - 1.0;
             let yf = F32x8::new([yd0, yd0, yd0, yd0, yd1, yd1, yd1, yd1]);
-            let shade = |stored| bp.shade::<MODE, PERSP>(yf, live, stored);
+            let shade = |stored| bp.shade::<MODE, PERSP>(yf, live, (stored, ds));
             // The second row: in the band when any of its lanes is live, else a scratch row.
             let (mut cs, mut ds_) = ([[0u8; 4]; 4], [0u32; 4]);
             if m & 0xF0 != 0 {
@@ -369,7 +386,7 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
                     let (d0, d1) = d[base..base + stride + 4].split_at_mut(stride);
                     let d0: &mut [u32; 4] = (&mut d0[..4]).try_into().expect("window");
                     let d1: &mut [u32; 4] = (&mut d1[..4]).try_into().expect("window");
-                    ([d0, d1], ds)
+                    [d0, d1]
                 });
                 masked_pair([c0, c1], d, shade);
             } else {
@@ -377,7 +394,7 @@ fn box_kernel<const MODE: u8, const PERSP: bool>(
                     (&mut color[base..base + 4]).try_into().expect("window");
                 let d = depth.map(|d| {
                     let d0: &mut [u32; 4] = (&mut d[base..base + 4]).try_into().expect("window");
-                    ([d0, &mut ds_], ds)
+                    [d0, &mut ds_]
                 });
                 masked_pair([c0, &mut cs], d, shade);
             }
@@ -477,8 +494,8 @@ unsafe fn box_rows<const MODE: u8, const PERSP: bool, const EDGES: bool>(
         if let Some(live) = live {
             let yf = F32x8::splat(yd);
             // SAFETY: this row's eight depth values (the caller's contract).
-            let stored = (MODE != NO_DEPTH).then(|| (unsafe { I32x8::load_raw(dp) }, ds));
-            if let Some((live, nd, px)) = bp.shade::<MODE, PERSP>(yf, live, stored) {
+            let stored = (MODE != NO_DEPTH).then(|| unsafe { I32x8::load_raw(dp) });
+            if let Some((live, nd, px)) = bp.shade::<MODE, PERSP>(yf, live, (stored, ds)) {
                 // SAFETY: this row's eight depth and colour values (the caller's contract).
                 unsafe {
                     if let Some(nd) = nd {

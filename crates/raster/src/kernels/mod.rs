@@ -68,18 +68,20 @@ pub const LESS: u8 = 1;
 pub const LEQUAL: u8 = 2;
 pub const ANY_DEPTH: u8 = 3;
 
-/// The depth test and write of one group for depth mode `MODE`: `z()` the lanes' window
-/// depths, `live` the covered lanes, `stored` the depth values there with the state (None:
-/// no depth test). None when no lane passes; else the passing lanes and, with depth writes,
-/// the depth values to store.
+/// The depth test and write of one group for depth mode `MODE` with state `ds`: `z()` the
+/// lanes' window depths, `live` the covered lanes, `stored` the depth values there (None: no
+/// depth test). None when no lane passes; else the passing lanes and, with depth writes, the
+/// depth values to store.
 #[inline(always)]
 pub fn depth_stage<const MODE: u8>(
     live: I32x8,
-    stored: Option<(I32x8, DepthState)>,
+    stored: Option<I32x8>,
+    ds: DepthState,
     z: impl FnOnce() -> F32x8,
 ) -> Option<(I32x8, Option<I32x8>)> {
-    let Some((d, ds)) = stored.filter(|_| MODE != NO_DEPTH) else {
-        return (!live.is_zero()).then_some((live, None));
+    let d = match stored {
+        Some(d) if MODE != NO_DEPTH => d,
+        _ => return (!live.is_zero()).then_some((live, None)),
     };
     let z = unorm_x8(z(), ds.scale);
     let pass = match MODE {
@@ -113,7 +115,7 @@ type Broadcast = [F32x8; 3];
 
 #[inline(always)]
 fn broadcast(p: &[f32; 3]) -> Broadcast {
-    p.map(F32x8::splat)
+    crate::wide::map3(*p, F32x8::splat)
 }
 
 /// `fma(da/dy, y, fma(da/dx, x, a0))` per lane: [`crate::setup::plane::plane_at`].
@@ -148,15 +150,16 @@ impl SpanPlanes {
                 Colors::Flat(v) => SpanColor::Flat(I32x8::splat(*v as i32)),
                 Colors::Persp { w, rgba, secondary } => SpanColor::Persp {
                     w: broadcast(w),
-                    rgba: rgba.map(|p| broadcast(&p)),
-                    secondary: secondary.map(|s| s.map(|p| broadcast(&p))),
+                    rgba: crate::wide::map4(**rgba, |p| broadcast(&p)),
+                    secondary: secondary.map(|s| crate::wide::map3(*s, |p| broadcast(&p))),
                 },
             },
         }
     }
 
     /// The fragment work of one group: lanes at pixel columns `xf` of y-down rows `yf`,
-    /// `live` the covered lanes, `stored` the depth values there (None: no depth test).
+    /// `live` the covered lanes, `stored` the depth values there (None: no depth test) with
+    /// the depth state.
     /// None when no lane passes; else the passing lanes, the depth values to store and the
     /// packed colours.
     #[inline(always)]
@@ -165,9 +168,10 @@ impl SpanPlanes {
         xf: F32x8,
         yf: F32x8,
         live: I32x8,
-        stored: Option<(I32x8, DepthState)>,
+        (stored, ds): (Option<I32x8>, DepthState),
     ) -> Option<(I32x8, Option<I32x8>, I32x8)> {
-        let (live, new_depth) = depth_stage::<MODE>(live, stored, || plane_v(&self.z, xf, yf))?;
+        let z = || plane_v(&self.z, xf, yf);
+        let (live, new_depth) = depth_stage::<MODE>(live, stored, ds, z)?;
         let px = match &self.color {
             SpanColor::Flat(v) => *v,
             SpanColor::Persp { w, rgba, secondary } => {
@@ -196,20 +200,14 @@ type GroupResult = Option<(I32x8, Option<I32x8>, I32x8)>;
 #[inline(always)]
 pub fn masked_group(
     c: &mut [[u8; 4]; 8],
-    depth: Option<(&mut [u32; 8], DepthState)>,
-    shade: impl FnOnce(Option<(I32x8, DepthState)>) -> GroupResult,
+    depth: Option<&mut [u32; 8]>,
+    shade: impl FnOnce(Option<I32x8>) -> GroupResult,
 ) {
-    let (d, stored) = match depth {
-        Some((d, ds)) => {
-            let v = I32x8::load_u32(d);
-            (Some(d), Some((v, ds)))
-        }
-        None => (None, None),
-    };
+    let stored = depth.as_deref().map(I32x8::load_u32);
     let Some((live, nd, px)) = shade(stored) else {
         return;
     };
-    if let (Some(d), Some(nd)) = (d, nd) {
+    if let (Some(d), Some(nd)) = (depth, nd) {
         nd.store_u32(d);
     }
     let old = I32x8::load_pixels(c);
@@ -221,20 +219,16 @@ pub fn masked_group(
 #[inline(always)]
 pub fn masked_pair(
     c: [&mut [[u8; 4]; 4]; 2],
-    depth: Option<([&mut [u32; 4]; 2], DepthState)>,
-    shade: impl FnOnce(Option<(I32x8, DepthState)>) -> GroupResult,
+    depth: Option<[&mut [u32; 4]; 2]>,
+    shade: impl FnOnce(Option<I32x8>) -> GroupResult,
 ) {
-    let (d, stored) = match depth {
-        Some(([d0, d1], ds)) => {
-            let v = I32x8::load_halves_u32(d0, d1);
-            (Some([d0, d1]), Some((v, ds)))
-        }
-        None => (None, None),
-    };
+    let stored = depth
+        .as_ref()
+        .map(|[d0, d1]| I32x8::load_halves_u32(d0, d1));
     let Some((live, nd, px)) = shade(stored) else {
         return;
     };
-    if let (Some([d0, d1]), Some(nd)) = (d, nd) {
+    if let (Some([d0, d1]), Some(nd)) = (depth, nd) {
         nd.store_halves_u32(d0, d1);
     }
     let [c0, c1] = c;

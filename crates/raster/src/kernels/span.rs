@@ -67,10 +67,10 @@ pub fn draw_spans<const MODE: u8>(
             let (d0, d1) = d[b0..b0 + 2 * stride].split_at_mut(stride);
             let d0: &mut [u32; 4] = (&mut d0[s..s + 4]).try_into().expect("window");
             let d1: &mut [u32; 4] = (&mut d1[s..s + 4]).try_into().expect("window");
-            ([d0, d1], ds)
+            [d0, d1]
         });
         let yd = [(h - 1 - y) as f32, (h - 1 - y1) as f32];
-        plain_pair([c0, c1], d, [(lo, hi), (lo1, hi1)], s as i32, yd, sp);
+        plain_pair([c0, c1], (d, ds), [(lo, hi), (lo1, hi1)], s as i32, yd, sp);
         i += 2;
     }
 }
@@ -132,9 +132,11 @@ pub fn span_row<const MODE: u8>(
         let cg: &mut [[u8; 4]; 8] = (&mut c[start..start + 8]).try_into().expect("group");
         let dg = d.as_deref_mut().map(|d| {
             let d: &mut [u32; 8] = (&mut d[start..start + 8]).try_into().expect("group");
-            (d, ds)
+            d
         });
-        masked_group(cg, dg, |stored| sp.shade::<MODE>(xf, yf, live, stored));
+        masked_group(cg, dg, |stored| {
+            sp.shade::<MODE>(xf, yf, live, (stored, ds))
+        });
         x = xs + 8;
     }
 }
@@ -145,7 +147,7 @@ pub fn span_row<const MODE: u8>(
 #[inline(always)]
 pub fn plain_pair(
     c: [&mut [[u8; 4]; 4]; 2],
-    depth: Option<([&mut [u32; 4]; 2], DepthState)>,
+    (depth, ds): (Option<[&mut [u32; 4]; 2]>, DepthState),
     live: [(i32, i32); 2],
     x: i32,
     yd: [f32; 2],
@@ -161,6 +163,6 @@ pub fn plain_pair(
     let yf = F32x8::new([yd[0], yd[0], yd[0], yd[0], yd[1], yd[1], yd[1], yd[1]]);
     let xf = F32x8::from_i32(xi);
     masked_pair(c, depth, |stored| {
-        sp.shade::<{ super::ANY_DEPTH }>(xf, yf, live, stored)
+        sp.shade::<{ super::ANY_DEPTH }>(xf, yf, live, (stored, ds))
     });
 }

@@ -19,7 +19,7 @@ use crate::setup::edge::{area2, covered, triangle_edges, FIXED_ONE, FIXED_ORDER}
 use crate::setup::plane::{colour_attributes8, colour_of8, lane_plane, planes8_at, set_up_order};
 use crate::setup::{front_facing, is_culled, pixel_centres, PlaneGeometry, Snapped, WindowPos};
 use crate::state::{ColorVaryings, CompareFunc, MAX_VARYINGS};
-use crate::wide::{prefetch, F32x8};
+use crate::wide::{map3, map4, prefetch, F32x8};
 
 /// The small path takes triangles whose vertices span less than this (fixed point, 64 pixels)
 /// in x and in y (a smaller span than any box it draws, unless the box was clipped to the
@@ -70,8 +70,8 @@ pub fn draw(
     // in minx..=maxx × miny..=maxy); boxes of at most KNOWN_BOX × KNOWN_BOX centres tested
     // before anything else.
     let (ox, oy) = (x0 << FIXED_ORDER, y0 << FIXED_ORDER);
-    let rx = xs.map(|x| x - ox);
-    let ry = ys.map(|y| y - oy);
+    let rx = map3(xs, |x| x - ox);
+    let ry = map3(ys, |y| y - oy);
     let a2 = area2(rx, ry);
     if a2 == 0 {
         return true;
@@ -81,14 +81,14 @@ pub fn draw(
     if is_culled(r.st.cull, front) {
         return true;
     }
-    let edges = triangle_edges(rx, ry, ccw);
     let step = FIXED_ONE as i32;
     if w <= KNOWN_BOX as i32 && h <= KNOWN_BOX as i32 {
+        let edges = triangle_edges(rx, ry, ccw);
         // The covered centres (bit dx + KNOWN_BOX·dy).
         let mut bits = 0;
         for dy in 0..h {
             for dx in 0..w {
-                let e = edges.map(|(c, a, b)| c + dx * a * step + dy * b * step);
+                let e = map3(edges, |(c, a, b)| c + dx * a * step + dy * b * step);
                 bits |= (covered(e) as u32) << (dx + KNOWN_BOX as i32 * dy);
             }
         }
@@ -122,10 +122,12 @@ pub fn draw(
     if lo >= hi {
         return true;
     }
+    // (The edges after the early depth test: most triangles it rejects need none.)
+    let edges = triangle_edges(rx, ry, ccw);
     let (e0, sx, sy) = (
-        edges.map(|e| e.0),
-        edges.map(|e| e.1 * step),
-        edges.map(|e| e.2 * step),
+        map3(edges, |e| e.0),
+        map3(edges, |e| e.1 * step),
+        map3(edges, |e| e.2 * step),
     );
     let mut planes: Option<Planes> = None;
     let plain = r.plan.small.expect("the small path is planned");
@@ -138,7 +140,7 @@ pub fn draw(
             x0: sx0,
             y0,
             w: (x1 - sx0 + 1).min(MAX_STRIP),
-            e0: [0, 1, 2].map(|k| e0[k] + dx * sx[k]),
+            e0: map3([0, 1, 2], |k| e0[k] + dx * sx[k]),
             sx,
             sy,
         };
@@ -326,7 +328,7 @@ fn pixel_planes(
     }
     let p = cs.primary;
     // The vertices' z, 1/w and RGBA/w (plain_colors checked p + 4 ≤ nv), built in registers.
-    let a = [0, 1, 2].map(|k| {
+    let a = map3([0, 1, 2], |k| {
         let rgba: &[f32; 4] = ov[k][p..p + 4].try_into().expect("four colour varyings");
         colour_attributes8(o[k].z, o[k].inv_w, rgba)
     });
@@ -353,7 +355,7 @@ impl PixelPlanes {
                 z: lane_plane(q, 0),
                 color: PlaneColor::Persp {
                     w: lane_plane(q, 1),
-                    rgba: [2, 3, 4, 5].map(|k| lane_plane(q, k)),
+                    rgba: map4([2, 3, 4, 5], |k| lane_plane(q, k)),
                 },
             },
         }

@@ -40,24 +40,17 @@ pub fn draw(fb: &mut Framebuffer, r: &Rasterizer<'_>, w: Window<'_>, threads: us
             y1.min(region.3 - 1),
         )
     };
-    let threads = if threads > 1 {
-        let mut work = 0i64;
-        for i in 0..n {
-            let (x0, x1, y0, y1) = extent(i);
-            work += (x1 - x0 + 1).max(0) as i64 * (y1 - y0 + 1).max(0) as i64;
-            if work >= PARALLEL_MIN_PIXELS {
-                break;
-            }
+    // Below PARALLEL_MIN_PIXELS of boxes, one band of the whole framebuffer on one thread;
+    // else bands, also on one thread (a band's rows stay in cache across the triangles).
+    let mut work = 0i64;
+    for i in 0..n {
+        let (x0, x1, y0, y1) = extent(i);
+        work += (x1 - x0 + 1).max(0) as i64 * (y1 - y0 + 1).max(0) as i64;
+        if work >= PARALLEL_MIN_PIXELS {
+            break;
         }
-        if work < PARALLEL_MIN_PIXELS {
-            1
-        } else {
-            threads
-        }
-    } else {
-        1
-    };
-    if threads == 1 {
+    }
+    if work < PARALLEL_MIN_PIXELS {
         let mut band = Band::new(fb.target(), r);
         for i in 0..n {
             draw_one(r, &mut band, w, i, None);
@@ -69,6 +62,7 @@ pub fn draw(fb: &mut Framebuffer, r: &Rasterizer<'_>, w: Window<'_>, threads: us
         groups[i % threads].1.push(Band::new(t, r));
     }
     let run = |(tid, mut bands): (usize, Vec<Band<'_>>)| {
+        // (One thread owns every band: owned_bands with one thread is every band.)
         let mut bins: Vec<Vec<u32>> = vec![Vec::new(); bands.len()];
         for i in 0..n {
             let (x0, x1, y0, y1) = extent(i);
@@ -86,6 +80,9 @@ pub fn draw(fb: &mut Framebuffer, r: &Rasterizer<'_>, w: Window<'_>, threads: us
             }
         }
     };
+    if threads == 1 {
+        return groups.into_iter().for_each(run);
+    }
     run_groups(groups, &run);
 }
 

@@ -132,7 +132,7 @@ impl Window<'_> {
         if flat {
             [&self.verts[pv as usize].var; 3]
         } else {
-            idx.map(|k| &self.verts[k as usize].var)
+            crate::wide::map3(idx, |k| &self.verts[k as usize].var)
         }
     }
 }

@@ -135,12 +135,12 @@ fn walk<'f>(
             }
         }
         let l = i % 8;
-        let piece = pieces.get(i);
         i += 1;
         if skip >> l & 1 != 0 {
             continue;
         }
-        let p = piece.0.map(|k| &prepared[k as usize]);
+        let piece = pieces.get(i - 1);
+        let p = crate::wide::map3(piece.0, |k| &prepared[k as usize]);
         let pos = [&p[0].pos, &p[1].pos, &p[2].pos];
         if let (Some(b), Some(_)) = (&batch, r.plan.small) {
             if b.known >> l & 1 != 0 {

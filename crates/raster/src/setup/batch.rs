@@ -9,7 +9,7 @@
 use super::edge::{area2, covered_or, triangle_edges, EdgeLane};
 use super::{PreparedVertex, PREPARED_FIXED_WORD, PREPARED_WORDS, UNSNAPPED};
 use crate::state::CullFace;
-use crate::wide::I32x8;
+use crate::wide::{map3, I32x8};
 
 /// The largest box of pixel centres (in each direction) whose covered centres [`reject8`]
 /// and the small path compute up front (then drawn pixel by pixel).
@@ -90,8 +90,8 @@ pub fn reject8(
     let add = s(tris.add as i32);
     // SAFETY: lane l's offset addresses word `first + v` (v < 3) of triangle l, which
     // TriangleWords' constructors guarantee lies in the eight triangles they borrow.
-    let idx: [I32x8; 3] = std::array::from_fn(|v| unsafe {
-        I32x8::gather(tris.ptr, lane + s(tris.first + v as i32)) + add
+    let idx: [I32x8; 3] = map3([0, 1, 2], |v| unsafe {
+        I32x8::gather(tris.ptr, lane + s(tris.first + v)) + add
     });
     // Every index below prepared.len() (and i32::MAX / PREPARED_WORDS, the caller's check).
     let m = idx[0].max_u32(idx[1]).max_u32(idx[2]).hmax_u32();
@@ -99,14 +99,14 @@ pub fn reject8(
         return None;
     }
     let base = prepared.as_ptr() as *const i32;
-    let xy = idx.map(|i| {
+    let xy = map3(idx, |i| {
         let w = i * s(PREPARED_WORDS as i32) + s(PREPARED_FIXED_WORD as i32);
         // SAFETY: every index is below prepared.len() (checked above), so each word offset
         // addresses a snapped coordinate of `prepared` (repr(C), i32-aligned).
         unsafe { (I32x8::gather(base, w), I32x8::gather(base, w + s(1))) }
     });
-    let x = xy.map(|v| v.0);
-    let y = xy.map(|v| v.1);
+    let x = map3(xy, |v| v.0);
+    let y = map3(xy, |v| v.1);
     // Every vertex snapped and inside (OUTSIDE and UNSNAPPED are the two least i32).
     let lim = s(UNSNAPPED);
     let ok = x[0].gt(lim) & x[1].gt(lim) & x[2].gt(lim);
@@ -142,8 +142,8 @@ pub fn reject8(
     };
     let small = empty.andnot(under(minx, maxx) & under(miny, maxy));
     let (ox, oy) = (x0.shl::<8>(), y0.shl::<8>());
-    let rx = x.map(|v| v - ox);
-    let ry = y.map(|v| v - oy);
+    let rx = map3(x, |v| v - ox);
+    let ry = map3(y, |v| v - oy);
     let a2 = area2(rx, ry);
     let ccw = a2.gt0();
     let flat = a2.eq0();
@@ -160,7 +160,9 @@ pub fn reject8(
     let kb = s(KNOWN_BOX as i32);
     let tiny = kb.gt(bw) & kb.gt(bh);
     // Each edge's value at the box's first centre and its steps per pixel in x and y.
-    let edges = triangle_edges(rx, ry, ccw).map(|(c, a, b)| (c, a.shl::<8>(), b.shl::<8>()));
+    let edges = map3(triangle_edges(rx, ry, ccw), |(c, a, b)| {
+        (c, a.shl::<8>(), b.shl::<8>())
+    });
     // Only 2 × 2 centres when no triangle that may be skipped or drawn here has a wider or
     // taller box (meshes of the tiniest triangles).
     let one = s(1);

@@ -169,7 +169,12 @@ pub fn oriented_edge<L: EdgeLane>((xa, ya): (L, L), (xb, yb): (L, L), ccw: L::Ma
 /// vertex pairs (0, 1), (1, 2), (2, 0).
 #[inline(always)]
 pub fn triangle_edges<L: EdgeLane>(x: [L; 3], y: [L; 3], ccw: L::Mask) -> [(L, L, L); 3] {
-    [(0, 1), (1, 2), (2, 0)].map(|(i, j)| oriented_edge((x[i], y[i]), (x[j], y[j]), ccw))
+    // (Written out: a closure over the pairs is not always inlined.)
+    [
+        oriented_edge((x[0], y[0]), (x[1], y[1]), ccw),
+        oriented_edge((x[1], y[1]), (x[2], y[2]), ccw),
+        oriented_edge((x[2], y[2]), (x[0], y[0]), ccw),
+    ]
 }
 
 /// Whether a sample with the three edge values `e` is covered: every value ≥ 0, i.e. the
