@@ -1,21 +1,20 @@
 //! The lighting equation (GL 2.1 §2.14.1) with Mesa 22.3.6 llvmpipe's quirks
-//! (mesa-behaviour.md §1). This is the only implementation of lighting in fixedgl: the
-//! per-vertex path (flat, Gouraud) and the per-pixel Phong path both call [`light`].
+//! (mesa-behaviour.md §1), written once ([`LightingSetup::light_lanes`]) over a lane type
+//! ([`lane`]): one vertex (`f32`) for the per-vertex path of single vertices and the
+//! per-pixel Phong path, eight (`F32x8`) for batches of vertices. Every colour is the same
+//! whatever the lane type (tested).
 //!
 //! [`LightingSetup`] is derived state: built from the API-visible [`LightingState`] when it
 //! changes (Mesa's `_mesa_update_lighting`), so that the per-vertex work does no per-light
 //! branching on state that cannot change between vertices.
 
 use glam::{Vec3, Vec4};
+use raster::wide::F32x8;
 
-use crate::state::{LightingState, Material};
+use crate::state::{LightingState, Material, MAX_LIGHTS};
+use lane::{Lane, Pows};
 
-#[cfg(all(
-    target_arch = "x86_64",
-    target_feature = "avx2",
-    target_feature = "fma"
-))]
-mod lanes;
+mod lane;
 
 /// Vertices lit together by [`LightingSetup::light_front_batch`].
 pub const BATCH: usize = 8;
@@ -142,16 +141,18 @@ impl LightingSetup {
     /// transformed normal `n` and the materials `mat` (front, back; colour material already
     /// applied). Colours are clamped to [0, 1] when GL_CLAMP_VERTEX_COLOR is on.
     pub fn light(&self, mat: &[Material; 2], eye: Vec3, n: Vec3) -> LitColors {
+        let (e, nn) = (eye.to_array(), n.to_array());
         if self.two_side {
-            let [front, back] = self.light_faces::<2>(mat, eye, n);
-            LitColors::two_sided(front, back)
+            let [f, b] = self.light_lanes::<f32, 2>(mat, e, nn);
+            LitColors::two_sided(self.face_colors(f, &mat[0]), self.face_colors(b, &mat[1]))
         } else {
-            LitColors::one_sided(self.light_face(&mat[0], eye, n, false))
+            let [f] = self.light_lanes::<f32, 1>(&[mat[0]], e, nn);
+            LitColors::one_sided(self.face_colors(f, &mat[0]))
         }
     }
 
-    /// [`LightingSetup::light_face`] for the front faces of [`BATCH`] vertices at once
-    /// (one-sided lighting): [`LightingSetup::light_batch`] with one face.
+    /// The front faces of [`BATCH`] vertices at once (one-sided lighting):
+    /// [`LightingSetup::light_batch`] with one face.
     #[inline(always)]
     pub fn light_front_batch(
         &self,
@@ -165,9 +166,8 @@ impl LightingSetup {
 
     /// The colours of [`BATCH`] vertices at once, per face: the front (`F = 1`), or the
     /// front and the back (`F = 2`, two-sided lighting, the back with the negated normal and
-    /// `mats[1]`), each bit-identical to [`LightingSetup::light_faces`] on the vertex alone
-    /// (tested): in AVX2 lanes (`lanes::light_batch`) when the build has AVX2 and FMA, else
-    /// vertex by vertex.
+    /// `mats[1]`): in eight lanes ([`raster::FastPaths::LIGHTING`]), else vertex by vertex;
+    /// the same colours either way.
     #[inline]
     pub fn light_batch<const F: usize>(
         &self,
@@ -175,65 +175,154 @@ impl LightingSetup {
         eye: &[Vec3; BATCH],
         n: &[Vec3; BATCH],
     ) -> [[(Vec4, Vec3); BATCH]; F] {
-        #[cfg(all(
-            target_arch = "x86_64",
-            target_feature = "avx2",
-            target_feature = "fma"
-        ))]
-        #[cfg(all(
-            target_arch = "x86_64",
-            target_feature = "avx2",
-            target_feature = "fma"
-        ))]
-        if self.lanes {
-            // SAFETY: a `#[target_feature(enable = "avx2,fma")]` function, and this block is
-            // compiled only when the build enables both.
-            return unsafe { lanes::light_batch(self, mats, eye, n) };
+        if !self.lanes {
+            let lit: [[([f32; 3], [f32; 3]); F]; BATCH] = std::array::from_fn(|k| {
+                self.light_lanes::<f32, F>(mats, eye[k].to_array(), n[k].to_array())
+            });
+            return std::array::from_fn(|f| {
+                std::array::from_fn(|k| self.face_colors(lit[k][f], &mats[f]))
+            });
         }
-        let both = [mats[0], mats[F - 1]];
-        let lit: [[(Vec4, Vec3); F]; BATCH] =
-            std::array::from_fn(|k| self.light_faces::<F>(&both, eye[k], n[k]));
-        std::array::from_fn(|f| std::array::from_fn(|k| lit[k][f]))
+        let lanes = |v: &[Vec3; BATCH]| -> [F32x8; 3] {
+            [
+                F32x8::new(v.map(|v| v.x)),
+                F32x8::new(v.map(|v| v.y)),
+                F32x8::new(v.map(|v| v.z)),
+            ]
+        };
+        let lit = self.light_lanes::<F32x8, F>(mats, lanes(eye), lanes(n));
+        std::array::from_fn(|f| {
+            let (p, q) = lit[f];
+            let (p, q) = (p.map(F32x8::to_array), q.map(F32x8::to_array));
+            std::array::from_fn(|k| {
+                let c = ([p[0][k], p[1][k], p[2][k]], [q[0][k], q[1][k], q[2][k]]);
+                self.face_colors(c, &mats[f])
+            })
+        })
     }
 
-    /// The primary and secondary colours of the front face and (with `F = 2`) the back face,
-    /// lit with the negated normal and the back material, for two-sided lighting: the
-    /// per-light terms that do not depend on the face (direction, attenuation, spot factor,
-    /// half vector) are computed once for both. The same arithmetic per face as
-    /// [`LightingSetup::light_face`] (tested equal).
-    fn light_faces<const F: usize>(
+    /// The lighting equation for the vertices in the lanes of `L` at eye-space positions
+    /// `eye`, normals `n` (per component), for the front face (`F = 1`) or the front and
+    /// back faces (`F = 2`, the back with the negated normal and `mats[1]`): each face's
+    /// primary and secondary RGB before [`LightingSetup::face_colors`]. In three passes so
+    /// that no call breaks the lane code:
+    /// 1. per light the direction, the distance attenuation, N·L and N·H; the `pow`s the lit
+    ///    lanes need (spot factor, specular) listed with their arguments ([`Pows`]);
+    /// 2. the listed `pow`s;
+    /// 3. per light and face the spot factor, then the ambient, diffuse and specular terms
+    ///    summed in Mesa's order.
+    ///
+    /// The per-light terms that do not depend on the face are computed once for both.
+    #[inline(always)]
+    fn light_lanes<L: Lane, const F: usize>(
         &self,
-        mat: &[Material; 2],
-        eye: Vec3,
-        n: Vec3,
-    ) -> [(Vec4, Vec3); F] {
-        let mut pri: [Vec3; F] = std::array::from_fn(|f| self.scene_color(&mat[f]));
-        let mut sec = [Vec3::ZERO; F];
-        let eye_dir = self.eye_direction(eye);
-        for l in &self.lights {
-            let (vp, att) = l.direction_and_attenuation(eye);
-            let mut h = None;
-            for f in 0..F {
-                let sign = if f == 1 { -1.0 } else { 1.0 };
-                let half = || *h.get_or_insert_with(|| self.half_vector(l, vp, eye_dir));
-                self.add_light(l, &mat[f], n, sign, vp, att, half, &mut pri[f], &mut sec[f]);
+        mats: &[Material; F],
+        eye: [L; 3],
+        n: [L; 3],
+    ) -> [([L; 3], [L; 3]); F] {
+        let zero = L::splat(0.0);
+        let one = L::splat(1.0);
+        let eye_dir = if self.local_viewer {
+            normalize3(eye)
+        } else {
+            [zero; 3]
+        };
+        // Mesa's degenerate LIT without attenuation or spot: the specular factor is 1 or 0.
+        let no_pow_spec =
+            |l: &LightSetup| self.shininess_zero && !(l.attenuated || l.spot.is_some());
+        let mut att = [one; MAX_LIGHTS];
+        let mut n_vp = [zero; MAX_LIGHTS];
+        L::Pows::with(|pows| {
+            // Pass 1.
+            for (i, l) in self.lights.iter().enumerate() {
+                let mut vp: [L; 3] = splat3(l.pos);
+                if l.positional {
+                    vp = [vp[0] - eye[0], vp[1] - eye[1], vp[2] - eye[2]];
+                    let len2 = dot(vp, vp);
+                    let rsq = one / len2.sqrt();
+                    vp = [vp[0] * rsq, vp[1] * rsq, vp[2] * rsq];
+                    let d = one / rsq;
+                    if l.attenuated {
+                        let lin = L::splat(l.kc) + L::splat(l.kl) * d;
+                        att[i] = one / (lin + L::splat(l.kq) * (d * d));
+                    }
+                }
+                if let Some((dir, cos_cutoff, exponent)) = l.spot {
+                    // Strict cone test and |s|^e (mesa-behaviour.md §1.4.3; the spec says ≥).
+                    let s = dot(vp, splat3(dir)).neg();
+                    let inside = s.gt(L::splat(cos_cutoff));
+                    pows.push(inside, s.abs(), L::splat(exponent), group(i, 0));
+                }
+                n_vp[i] = dot(n, vp);
+                if no_pow_spec(l) {
+                    continue;
+                }
+                // The half vector's N·H, shared by the faces (unused with shininess 0).
+                let n_h = if self.shininess_zero {
+                    zero
+                } else {
+                    let h = if self.local_viewer {
+                        normalize3([vp[0] - eye_dir[0], vp[1] - eye_dir[1], vp[2] - eye_dir[2]])
+                    } else if l.positional {
+                        // vp + (0, 0, 1), component by component (+0 turns −0 into +0).
+                        normalize3([vp[0] + zero, vp[1] + zero, vp[2] + one])
+                    } else {
+                        splat3(l.half)
+                    };
+                    dot(n, h)
+                };
+                for (f, m) in mats.iter().enumerate() {
+                    let nl = face(f, n_vp[i]);
+                    if self.shininess_zero {
+                        // Mesa's degenerate LIT (§1.4.1): (N·L)^(N·L).
+                        pows.push(nl.not_le0(), nl, nl, group(i, 1 + f));
+                    } else {
+                        let nh = face(f, n_h).max0();
+                        pows.push(nl.not_le0(), nh, L::splat(m.shininess), group(i, 1 + f));
+                    }
+                }
             }
-        }
-        std::array::from_fn(|f| self.face_colors(pri[f], sec[f], &mat[f]))
-    }
-
-    /// One face: the front, or the back (negated normal) with `back`.
-    fn light_face(&self, m: &Material, eye: Vec3, n: Vec3, back: bool) -> (Vec4, Vec3) {
-        let sign = if back { -1.0 } else { 1.0 };
-        let mut pri = self.scene_color(m);
-        let mut sec = Vec3::ZERO;
-        let eye_dir = self.eye_direction(eye);
-        for l in &self.lights {
-            let (vp, att) = l.direction_and_attenuation(eye);
-            let half = || self.half_vector(l, vp, eye_dir);
-            self.add_light(l, m, n, sign, vp, att, half, &mut pri, &mut sec);
-        }
-        self.face_colors(pri, sec, m)
+            // Pass 2.
+            pows.run();
+            // Pass 3.
+            let mut out = [([zero; 3], [zero; 3]); F];
+            for (f, (pri, _)) in out.iter_mut().enumerate() {
+                *pri = splat3(self.scene_color(&mats[f]));
+            }
+            for (i, l) in self.lights.iter().enumerate() {
+                let mut att = att[i];
+                if l.spot.is_some() {
+                    // 0 outside the cone (no pow listed there).
+                    att = att * pows.results(group(i, 0));
+                }
+                for (f, (pri, sec)) in out.iter_mut().enumerate() {
+                    let m = &mats[f];
+                    let nl = face(f, n_vp[i]);
+                    let spec = if no_pow_spec(l) {
+                        L::select(nl.not_le0(), one, zero)
+                    } else {
+                        // 0 in the unlit lanes (no pow listed there).
+                        pows.results(group(i, 1 + f))
+                    };
+                    let la = l.ambient * m.ambient.truncate();
+                    let ld = l.diffuse * m.diffuse.truncate();
+                    let ls = l.specular * m.specular.truncate();
+                    let diff_att = nl.max0() * att;
+                    let spec_att = spec * att;
+                    for c in 0..3 {
+                        pri[c] = pri[c] + L::splat(la[c]) * att;
+                        pri[c] = pri[c] + L::splat(ld[c]) * diff_att;
+                        let term = L::splat(ls[c]) * spec_att;
+                        if self.separate_specular {
+                            sec[c] = sec[c] + term;
+                        } else {
+                            pri[c] = pri[c] + term;
+                        }
+                    }
+                }
+            }
+            out
+        })
     }
 
     /// Scene colour: e_m + a_lm * a_m (STATE_LIGHTMODEL_SCENECOLOR).
@@ -242,75 +331,12 @@ impl LightingSetup {
         m.emission.truncate() + self.model_ambient * m.ambient.truncate()
     }
 
-    /// The unit vector from the eye to the vertex with a local viewer (else unused).
+    /// A face's colours from its primary and secondary RGB: alpha from the material's
+    /// diffuse alpha, clamped with GL_CLAMP_VERTEX_COLOR.
     #[inline(always)]
-    fn eye_direction(&self, eye: Vec3) -> Vec3 {
-        if self.local_viewer {
-            normalize(eye)
-        } else {
-            Vec3::ZERO
-        }
-    }
-
-    /// The half vector of light `l` seen along `vp` (§2.14.1).
-    #[inline(always)]
-    fn half_vector(&self, l: &LightSetup, vp: Vec3, eye_dir: Vec3) -> Vec3 {
-        if self.local_viewer {
-            normalize(vp - eye_dir)
-        } else if l.positional {
-            normalize(vp + Vec3::Z)
-        } else {
-            l.half
-        }
-    }
-
-    /// Adds light `l`'s ambient, diffuse and specular terms for one face (`sign` −1: the back
-    /// face, negated normal) to its primary and secondary colours; `half()` gives the half
-    /// vector when the specular term needs it.
-    #[allow(clippy::too_many_arguments)]
-    #[inline(always)]
-    fn add_light(
-        &self,
-        l: &LightSetup,
-        m: &Material,
-        n: Vec3,
-        sign: f32,
-        vp: Vec3,
-        att: f32,
-        half: impl FnOnce() -> Vec3,
-        pri: &mut Vec3,
-        sec: &mut Vec3,
-    ) {
-        let nl = sign * n.dot(vp);
-        let spec = if nl <= 0.0 {
-            0.0
-        } else if self.shininess_zero {
-            // Mesa's degenerate LIT (§1.4.1): 1, or (N·L)^(N·L) for attenuated lights and spots.
-            if l.attenuated || l.spot.is_some() {
-                pow(nl, nl)
-            } else {
-                1.0
-            }
-        } else {
-            let nh = (sign * n.dot(half())).max(0.0);
-            pow(nh, m.shininess)
-        };
-        let diff = nl.max(0.0);
-        *pri += l.ambient * m.ambient.truncate() * att;
-        *pri += l.diffuse * m.diffuse.truncate() * (diff * att);
-        let s = l.specular * m.specular.truncate() * (spec * att);
-        if self.separate_specular {
-            *sec += s;
-        } else {
-            *pri += s;
-        }
-    }
-
-    /// A face's colours: alpha from the material's diffuse alpha, clamped with
-    /// GL_CLAMP_VERTEX_COLOR.
-    #[inline(always)]
-    fn face_colors(&self, pri: Vec3, sec: Vec3, m: &Material) -> (Vec4, Vec3) {
-        let out = pri.extend(m.diffuse.w);
+    fn face_colors(&self, (pri, sec): ([f32; 3], [f32; 3]), m: &Material) -> (Vec4, Vec3) {
+        let out = Vec3::from_array(pri).extend(m.diffuse.w);
+        let sec = Vec3::from_array(sec);
         if self.clamp {
             (
                 out.clamp(Vec4::ZERO, Vec4::ONE),
@@ -322,34 +348,46 @@ impl LightingSetup {
     }
 }
 
-impl LightSetup {
-    /// The unit direction from the vertex at `eye` to the light, and the light's attenuation
-    /// there: distance attenuation and the spot factor.
-    #[inline(always)]
-    fn direction_and_attenuation(&self, eye: Vec3) -> (Vec3, f32) {
-        let (vp, dist) = if self.positional {
-            let d = self.pos - eye;
-            let len2 = d.dot(d);
-            let rsq = 1.0 / len2.sqrt();
-            (d * rsq, 1.0 / rsq)
-        } else {
-            (self.pos, 0.0)
-        };
-        let mut att = 1.0f32;
-        if self.attenuated {
-            att = 1.0 / (self.kc + self.kl * dist + self.kq * (dist * dist));
-        }
-        if let Some((dir, cos_cutoff, exponent)) = self.spot {
-            // Strict cone test and |s|^e (mesa-behaviour.md §1.4.3; the spec says ≥).
-            let s = -vp.dot(dir);
-            att *= if s > cos_cutoff {
-                pow(s.abs(), exponent)
-            } else {
-                0.0
-            };
-        }
-        (vp, att)
+/// The `pow` group of `term` of light `light` (0: its spot factor, 1 + f: face f's specular
+/// factor).
+#[inline(always)]
+fn group(light: usize, term: usize) -> usize {
+    light * 3 + term
+}
+
+/// `sign · x` of a face: `x` for the front, `−1 · x` for the back (`f = 1`, the negated
+/// normal).
+#[inline(always)]
+fn face<L: Lane>(f: usize, x: L) -> L {
+    if f == 1 {
+        L::splat(-1.0) * x
+    } else {
+        x
     }
+}
+
+#[inline(always)]
+fn splat3<L: Lane>(v: Vec3) -> [L; 3] {
+    [L::splat(v.x), L::splat(v.y), L::splat(v.z)]
+}
+
+/// Vec3::dot per lane: x·x' + y·y' + z·z', left to right, unfused.
+#[inline(always)]
+fn dot<L: Lane>(a: [L; 3], b: [L; 3]) -> L {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// [`normalize`] per lane: v · (1 / sqrt(v·v)), a zero vector kept.
+#[inline(always)]
+fn normalize3<L: Lane>(v: [L; 3]) -> [L; 3] {
+    let len2 = dot(v, v);
+    let r = L::splat(1.0) / len2.sqrt();
+    let keep = len2.eq0();
+    [
+        L::select(keep, v[0], v[0] * r),
+        L::select(keep, v[1], v[1] * r),
+        L::select(keep, v[2], v[2] * r),
+    ]
 }
 
 /// llvmpipe's pow: 0 for a zero base even with a zero exponent (gallivm `lp_build_pow`,
@@ -472,10 +510,16 @@ mod tests {
         (c.0.to_array().map(b), c.1.to_array().map(b))
     }
 
+    /// One face lit alone: the front with `m`, or the back with the negated normal.
+    fn face_alone(s: &LightingSetup, m: &Material, eye: Vec3, n: Vec3) -> (Vec4, Vec3) {
+        let [f] = s.light_lanes::<f32, 1>(&[*m], eye.to_array(), n.to_array());
+        s.face_colors(f, m)
+    }
+
     #[test]
     fn two_sided_lighting_matches_each_face_lit_alone() {
-        // light_faces::<2> shares the per-light terms between the faces; the colours must be
-        // bit-identical to lighting each face on its own.
+        // Both faces at once share the per-light terms; each face's colours must be
+        // bit-identical to lighting it on its own (the back with the negated normal).
         let mut rnd = unit_random(0x1234_5678u32);
         for case in 0..400 {
             let mut v = || Vec3::new(rnd(), rnd(), rnd());
@@ -497,19 +541,27 @@ mod tests {
             });
             m[0].specular = Vec4::new(0.6, 0.6, 0.6, 1.0);
             m[1].diffuse = Vec4::new(0.2, 0.9, 0.4, 0.5);
-            let [f, k] = s.light_faces::<2>(&m, d * 3.0, e);
-            let front = s.light_face(&m[0], d * 3.0, e, false);
-            let back = s.light_face(&m[1], d * 3.0, e, true);
-            assert_eq!(bits(f), bits(front), "case {case}");
-            assert_eq!(bits(k), bits(back), "case {case}");
+            let both = s.light(&m, d * 3.0, e);
+            let front = face_alone(&s, &m[0], d * 3.0, e);
+            let back = face_alone(&s, &m[1], d * 3.0, -e);
+            assert_eq!(
+                bits((both.front, both.front_secondary)),
+                bits(front),
+                "case {case}"
+            );
+            assert_eq!(
+                bits((both.back, both.back_secondary)),
+                bits(back),
+                "case {case}"
+            );
         }
     }
 
     #[test]
     fn batch_lighting_matches_each_vertex_lit_alone() {
         // light_front_batch lights eight vertices in lanes; every colour must be
-        // bit-identical to light_face on the vertex alone, including degenerate inputs (zero
-        // normals, a vertex at a positional light, NaN and infinite coordinates).
+        // bit-identical to the vertex lit alone, including degenerate inputs (zero normals, a
+        // vertex at a positional light, NaN and infinite coordinates).
         let mut rnd = unit_random(0x0bad_5eedu32);
         for case in 0..300 {
             let (a, b, c) = (
@@ -549,10 +601,11 @@ mod tests {
             let batch = s.light_front_batch(&m[0], &eye, &n);
             let [front2, back2] = s.light_batch::<2>(&m, &eye, &n);
             for k in 0..BATCH {
-                let alone = s.light_face(&m[0], eye[k], n[k], false);
+                let alone = face_alone(&s, &m[0], eye[k], n[k]);
                 assert_eq!(bits(batch[k]), bits(alone), "case {case} lane {k}");
-                // Two-sided: both faces as light_faces::<2> gives them.
-                let [f, b] = s.light_faces::<2>(&m, eye[k], n[k]);
+                // Two-sided: both faces as one vertex alone gives them.
+                let [f, b] = s.light_lanes::<f32, 2>(&m, eye[k].to_array(), n[k].to_array());
+                let (f, b) = (s.face_colors(f, &m[0]), s.face_colors(b, &m[1]));
                 assert_eq!(bits(front2[k]), bits(f), "case {case} lane {k} front");
                 assert_eq!(bits(back2[k]), bits(b), "case {case} lane {k} back");
             }

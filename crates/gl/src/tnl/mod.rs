@@ -2,11 +2,7 @@
 //! varyings the rasterizer interpolates, and the fragment-stage shaders that consume them.
 
 pub mod lighting;
-#[cfg(all(
-    target_arch = "x86_64",
-    target_feature = "avx2",
-    target_feature = "fma"
-))]
+#[cfg(simd_kernel)]
 mod powf;
 
 use glam::{Vec3, Vec4};

@@ -133,11 +133,13 @@ impl<'a> Rasterizer<'a> {
         if rect.1 >= rect.3 {
             return;
         }
-        if let (Some(plain), Some(cs)) = (
-            self.plan.spans,
-            self.plain_colors(s.front_facing, s.flat, true),
-        ) {
-            return spans::draw(t, plain, s, cs, rect, self.plan.masks);
+        if let Some(plain) = self.plan.spans {
+            return match self.plain_colors(s.front_facing, s.flat, true) {
+                Some(cs) => spans::draw(t, plain, s, cs, rect, self.plan.masks),
+                // Colours from the shader (per-pixel lighting): depth in lanes, each passing
+                // fragment shaded alone.
+                None => spans::draw_shaded(t, &self.pipeline, plain, s, self.shader, rect),
+            };
         }
         reference::draw(t, &self.pipeline, s, self.shader, rect, self.plan.masks);
     }
