@@ -53,15 +53,15 @@ pub fn clip_mask(c: &[f32; 4]) -> u32 {
 
 /// `a + t·(b − a)` on clip position and the first `nv` varyings (draw's LINTERP).
 #[inline]
-fn lerp_vertex(a: &Vertex, b: &Vertex, t: f32, nv: usize) -> Vertex {
+fn lerp_vertex<const N: usize>(a: &Vertex<N>, b: &Vertex<N>, t: f32, nv: usize) -> Vertex<N> {
     let mut out = Vertex {
         clip: [0.0; 4],
-        var: [0.0; MAX_VARYINGS],
+        var: [0.0; N],
     };
     for k in 0..4 {
         out.clip[k] = a.clip[k] + t * (b.clip[k] - a.clip[k]);
     }
-    for k in 0..nv.min(MAX_VARYINGS) {
+    for k in 0..nv.min(N) {
         out.var[k] = a.var[k] + t * (b.var[k] - a.var[k]);
     }
     out
@@ -69,8 +69,8 @@ fn lerp_vertex(a: &Vertex, b: &Vertex, t: f32, nv: usize) -> Vertex {
 
 /// A clipped convex polygon (at most [`MAX_CLIPPED_VERTICES`] vertices).
 #[derive(Clone, Debug)]
-pub struct ClippedPolygon {
-    pub verts: [Vertex; MAX_CLIPPED_VERTICES],
+pub struct ClippedPolygon<const N: usize = MAX_VARYINGS> {
+    pub verts: [Vertex<N>; MAX_CLIPPED_VERTICES],
     pub len: usize,
     /// False when no vertex was outside: the triangle is passed on as given.
     pub clipped: bool,
@@ -84,8 +84,8 @@ pub struct ClippedPolygon {
     pub vertex_edge: [bool; MAX_CLIPPED_VERTICES],
 }
 
-impl ClippedPolygon {
-    pub fn as_slice(&self) -> &[Vertex] {
+impl<const N: usize> ClippedPolygon<N> {
+    pub fn as_slice(&self) -> &[Vertex<N>] {
         &self.verts[..self.len]
     }
 
@@ -93,7 +93,7 @@ impl ClippedPolygon {
     /// triangle unchanged, a clipped polygon as emit_poly's fan for the last-vertex
     /// provoking convention, `(v[i−1], v[i], v[0])` for i = 2..n. (The order decides
     /// llvmpipe's float set-up, e.g. the depth plane.)
-    pub fn fan(&self) -> impl Iterator<Item = [&Vertex; 3]> + '_ {
+    pub fn fan(&self) -> impl Iterator<Item = [&Vertex<N>; 3]> + '_ {
         self.fan_indices()
             .map(move |[a, b, c]| [&self.verts[a], &self.verts[b], &self.verts[c]])
     }
@@ -108,13 +108,17 @@ impl ClippedPolygon {
 /// Clips a triangle. Returns None when it is entirely outside or a distance is NaN/∞;
 /// an unclipped triangle comes back as its three vertices unchanged. `nv` varyings are
 /// interpolated.
-pub fn clip_triangle(v: [&Vertex; 3], nv: usize) -> Option<ClippedPolygon> {
+pub fn clip_triangle<const N: usize>(v: [&Vertex<N>; 3], nv: usize) -> Option<ClippedPolygon<N>> {
     clip_triangle_edges(v, nv, [true; 3])
 }
 
 /// [`clip_triangle`] carrying edge flags (`edges[i]`: the edge from v[i] to v[i+1 mod 3])
 /// through the clipper as draw_pipe_clip.c does, for glPolygonMode.
-pub fn clip_triangle_edges(v: [&Vertex; 3], nv: usize, edges: [bool; 3]) -> Option<ClippedPolygon> {
+pub fn clip_triangle_edges<const N: usize>(
+    v: [&Vertex<N>; 3],
+    nv: usize,
+    edges: [bool; 3],
+) -> Option<ClippedPolygon<N>> {
     let masks = [
         clip_mask(&v[0].clip),
         clip_mask(&v[1].clip),
@@ -219,12 +223,15 @@ pub fn clip_triangle_edges(v: [&Vertex; 3], nv: usize, edges: [bool; 3]) -> Opti
 /// Clips a line segment (draw_pipe_clip.c do_clip_line): the parameters t0 (from v0) and
 /// t1 (from v1) are the largest over the planes each end is outside of; the segment is
 /// dropped when t0 + t1 ≥ 1. A clipped end becomes `v_end + t·(v_other − v_end)`.
-pub fn clip_line(v: [&Vertex; 2], nv: usize) -> Option<[Vertex; 2]> {
+pub fn clip_line<const N: usize>(v: [&Vertex<N>; 2], nv: usize) -> Option<[Vertex<N>; 2]> {
     clip_line_generated(v, nv).map(|(l, _)| l)
 }
 
 /// [`clip_line`], also saying which end the clipper moved.
-pub fn clip_line_generated(v: [&Vertex; 2], nv: usize) -> Option<([Vertex; 2], [bool; 2])> {
+pub fn clip_line_generated<const N: usize>(
+    v: [&Vertex<N>; 2],
+    nv: usize,
+) -> Option<([Vertex<N>; 2], [bool; 2])> {
     let m0 = clip_mask(&v[0].clip);
     let m1 = clip_mask(&v[1].clip);
     if m0 | m1 == 0 {
@@ -268,7 +275,7 @@ pub fn clip_line_generated(v: [&Vertex; 2], nv: usize) -> Option<([Vertex; 2], [
 
 /// A point survives clipping when its centre is inside all six planes
 /// (mesa-behaviour.md §4.1: points are clipped by their centre).
-pub fn point_visible(v: &Vertex) -> bool {
+pub fn point_visible<const N: usize>(v: &Vertex<N>) -> bool {
     v.clip.iter().all(|c| c.is_finite()) && clip_mask(&v.clip) == 0
 }
 

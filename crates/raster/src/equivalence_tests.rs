@@ -5,8 +5,9 @@
 //! of rows), from queued triangles and from index triples.
 
 use crate::framebuffer::ClearRequest;
-use crate::schedule::{draw_pieces_on, prepare_vertices, IndexedTriangle, Pieces, Window};
+use crate::schedule::{IndexedTriangle, Pieces, Window};
 use crate::state::*;
+use crate::{draw_pieces_on, prepare_vertices};
 use crate::{draw_triangle, ColorFormat, Framebuffer};
 use std::sync::atomic::Ordering::Relaxed;
 
@@ -102,13 +103,16 @@ fn consecutive(n: usize) -> Vec<IndexedTriangle> {
 
 /// `verts` (consecutive triples; flat shading reads the last vertex's varyings) drawn as one
 /// window, as queued triangles or as index triples, on `threads` threads with `fast`.
-fn render(
+fn render<const N: usize>(
     st: &RasterState,
     sh: &dyn Shader,
-    verts: &[Vertex],
+    verts: &[Vertex<N>],
     fresh: &dyn Fn() -> Framebuffer,
     (fast, threads, triples): (FastPaths, usize, bool),
-) -> Framebuffer {
+) -> Framebuffer
+where
+    crate::Widths: crate::Width<N>,
+{
     let mut fb = fresh();
     let st = RasterState { fast, ..*st };
     let mut prepared = Vec::new();
@@ -171,6 +175,23 @@ fn check(
     }
     let fb = render(st, sh, verts, fresh, (FastPaths::ALL, 2, true));
     same(&fb, "index triples");
+    // The same vertices with WIDE_VARYINGS slots (those past MAX_VARYINGS hold a value that
+    // must never be read) draw the same on every path.
+    let wide: Vec<WideVertex> = verts
+        .iter()
+        .map(|v| {
+            let mut w = WideVertex {
+                clip: v.clip,
+                var: [123.0; WIDE_VARYINGS],
+            };
+            w.var[..MAX_VARYINGS].copy_from_slice(&v.var);
+            w
+        })
+        .collect();
+    for fast in [FastPaths::NONE, FastPaths::ALL] {
+        let fb = render(st, sh, &wide, fresh, (fast, 2, false));
+        same(&fb, &format!("wide vertices, {fast:?}"));
+    }
 }
 
 /// The vertices of `tris`, then again with the colours inverted (depth ties everywhere); for

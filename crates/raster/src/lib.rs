@@ -17,8 +17,8 @@
 //! ([`threads`]); [`convert`] holds the numeric rules every stage shares.
 //!
 //! Entry points used in production:
-//! * [`schedule::draw_pieces`] with [`schedule::prepare_vertices`] (or a [`setup::Preparer`]
-//!   per vertex): a window of queued filled triangles;
+//! * [`draw_pieces`] with [`prepare_vertices`] (or a [`setup::Preparer`] per vertex): a
+//!   window of queued filled triangles;
 //! * [`draw_triangle_edges`]: one polygon in any polygon mode;
 //! * [`draw_line`], [`draw_point`];
 //! * [`Framebuffer::clear`] and its read-backs.
@@ -29,6 +29,7 @@
 
 pub mod clip;
 pub mod convert;
+mod entry;
 pub mod fragment;
 pub mod framebuffer;
 pub(crate) mod kernels;
@@ -44,9 +45,10 @@ pub mod wide;
 #[cfg(test)]
 mod equivalence_tests;
 
+pub use entry::{
+    draw_line, draw_pieces, draw_pieces_on, draw_point, draw_triangle, draw_triangle_edges,
+    prepare_vertices, Width, Widths,
+};
 pub use framebuffer::{ColorFormat, Framebuffer, Target};
-pub use line::draw_line;
-pub use point::draw_point;
-pub use rast::polygon::{draw_triangle, draw_triangle_edges};
 pub use setup::{WindowPos, WindowVertex};
 pub use state::*;

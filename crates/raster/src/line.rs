@@ -18,7 +18,7 @@ use crate::convert::fma_f32;
 use crate::fragment::Pipeline;
 use crate::framebuffer::Framebuffer;
 use crate::setup::{Coverage, WindowVertex, MAX_FIXED_COORD};
-use crate::state::{RasterState, Shader, Vertex, MAX_VARYINGS};
+use crate::state::{RasterState, Shader, Vertex};
 
 /// gallium's `util_iround` on x86-64 (u_math.h, generic branch): `(int)(f + 0.5f)` for
 /// f ≥ 0, `(int)(f − 0.5f)` otherwise, in f32: round half away from zero.
@@ -235,15 +235,20 @@ pub fn line_depth_plane(x1: f32, y1: f32, z1: f32, x2: f32, y2: f32, z2: f32) ->
 }
 
 /// Clips and rasterizes one line segment given in clip coordinates.
-pub fn draw_line(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: [&Vertex; 2]) {
-    let nv = st.num_varyings.min(MAX_VARYINGS);
+pub(crate) fn line<const N: usize>(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    v: [&Vertex<N>; 2],
+) {
+    let nv = st.num_varyings.min(N);
     let Some(([c0, c1], generated)) = clip_line_generated(v, nv) else {
         return;
     };
     let Some(region) = st.draw_region(fb.width, fb.height) else {
         return;
     };
-    let win = |c: &Vertex, generated: bool| {
+    let win = |c: &Vertex<N>, generated: bool| {
         if generated {
             st.to_window_clipped(c, fb.height)
         } else {
@@ -258,16 +263,16 @@ pub fn draw_line(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: [&V
 /// Rasterizes a line between two window-space vertices (no clipping) within `region`,
 /// shading with `front_facing` (true for GL lines; the polygon's facing for the edges of a
 /// polygon in GL_LINE mode).
-pub fn rasterize_line(
+pub fn rasterize_line<const N: usize>(
     fb: &mut Framebuffer,
     st: &RasterState,
     sh: &dyn Shader,
-    w0: &WindowVertex,
-    w1: &WindowVertex,
+    w0: &WindowVertex<N>,
+    w1: &WindowVertex<N>,
     front_facing: bool,
     region: (i32, i32, i32, i32),
 ) {
-    let nv = st.num_varyings.min(MAX_VARYINGS);
+    let nv = st.num_varyings.min(N);
     let (c0, c1) = (w0, w1);
     let yd0 = w0.y_down;
     let yd1 = w1.y_down;
@@ -287,13 +292,13 @@ pub fn rasterize_line(
     let zplane = plane(w0.z, w1.z);
     // perspective_coef: the planes of a·(1/w) and of 1/w.
     let wplane = plane(w0.inv_w, w1.inv_w);
-    let mut vplanes = [[0.0f32; 3]; MAX_VARYINGS];
+    let mut vplanes = [[0.0f32; 3]; N];
     for (k, p) in vplanes.iter_mut().enumerate().take(nv) {
         *p = plane(c0.var[k] * w0.inv_w, c1.var[k] * w1.inv_w);
     }
     let yd_max = fb.height as i32 - 1;
     let flat = st.flat_shading;
-    let mut var = [0.0f32; MAX_VARYINGS];
+    let mut var = [0.0f32; N];
     let mut t = fb.target();
     let p = Pipeline::for_target(st, &t);
     cov.for_each_pixel(region, |x, y| {

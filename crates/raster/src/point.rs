@@ -14,7 +14,7 @@ use crate::fragment::Pipeline;
 use crate::framebuffer::Framebuffer;
 use crate::line::util_iround;
 use crate::setup::WindowVertex;
-use crate::state::{RasterState, Shader, Vertex, MAX_VARYINGS};
+use crate::state::{RasterState, Shader, Vertex};
 
 /// The rounded size llvmpipe uses: `max(1, (subpixel_snap(size) + 127) & !255) / 256`.
 pub fn point_int_size(size: f32) -> i64 {
@@ -56,7 +56,12 @@ pub fn point_rect(
 }
 
 /// Clips (by centre) and rasterizes one point given in clip coordinates.
-pub fn draw_point(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: &Vertex) {
+pub(crate) fn point<const N: usize>(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    v: &Vertex<N>,
+) {
     if !point_visible(v) {
         return;
     }
@@ -69,11 +74,11 @@ pub fn draw_point(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: &V
 
 /// Rasterizes a point at a window-space vertex (no clipping) within `region`, shading with
 /// `front_facing` (true for GL points; the polygon's facing in GL_POINT polygon mode).
-pub fn rasterize_point(
+pub fn rasterize_point<const N: usize>(
     fb: &mut Framebuffer,
     st: &RasterState,
     sh: &dyn Shader,
-    win: &WindowVertex,
+    win: &WindowVertex<N>,
     front_facing: bool,
     region: (i32, i32, i32, i32),
 ) {
@@ -90,7 +95,7 @@ pub fn rasterize_point(
     }
     let mut t = fb.target();
     let p = Pipeline::for_target(st, &t);
-    let nv = st.num_varyings.min(MAX_VARYINGS);
+    let nv = st.num_varyings.min(N);
     let z = p.depth_fixed(win.z);
     // lp_setup_point.c point_persp_coeff: a perspective varying is stored as a·(1/w) and the
     // fragment shader multiplies by 1/(1/w), in f32; flat varyings are used as they are.

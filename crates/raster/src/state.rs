@@ -2,23 +2,32 @@
 //! draw (the GL state the stages after assembly read, already validated and translated by the
 //! `gl` crate), the fragment colour source, and the fast-path switch.
 
-/// Largest number of varyings a vertex carries.
+/// Varyings a [`Vertex`] carries by default: the colours of every shading mode without
+/// texture coordinates or fog. The back end is generic over the count `N`, so draws that need
+/// more use [`WideVertex`] and the others do not carry (or copy) the unused slots.
 pub const MAX_VARYINGS: usize = 16;
 
-/// A vertex after transform and lighting: clip-space position plus varyings.
+/// Varyings a [`WideVertex`] carries: the most any state needs (two-sided colours, the
+/// texture coordinates of every unit, the fog coordinate).
+pub const WIDE_VARYINGS: usize = 48;
+
+/// A vertex after transform and lighting: clip-space position plus `N` varyings.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Vertex {
+pub struct Vertex<const N: usize = MAX_VARYINGS> {
     /// Clip coordinates (x, y, z, w).
     pub clip: [f32; 4],
     /// Varyings; only the first [`RasterState::num_varyings`] are interpolated.
-    pub var: [f32; MAX_VARYINGS],
+    pub var: [f32; N],
 }
 
-impl Default for Vertex {
+/// A vertex with [`WIDE_VARYINGS`] varyings.
+pub type WideVertex = Vertex<WIDE_VARYINGS>;
+
+impl<const N: usize> Default for Vertex<N> {
     fn default() -> Self {
         Vertex {
             clip: [0.0, 0.0, 0.0, 1.0],
-            var: [0.0; MAX_VARYINGS],
+            var: [0.0; N],
         }
     }
 }

@@ -28,7 +28,7 @@ fn parse(text: &str) -> Scene {
     let verts: Vec<Vertex> = lines
         .map(|l| {
             let n: Vec<f32> = l.split_whitespace().map(|t| t.parse().unwrap()).collect();
-            let mut v = Vertex {
+            let mut v: Vertex = Vertex {
                 clip: [n[0], n[1], n[2], n[3]],
                 ..Default::default()
             };
@@ -223,7 +223,7 @@ fn parse_prims(text: &str) -> (usize, usize, usize, Vec<(f32, Vec<Vertex>)>) {
             let verts = n[1..]
                 .chunks(8)
                 .map(|c| {
-                    let mut v = Vertex {
+                    let mut v: Vertex = Vertex {
                         clip: [c[0], c[1], c[2], c[3]],
                         ..Default::default()
                     };
@@ -383,7 +383,7 @@ fn mixed_primitives_under_state_match_mesa() {
         let v: Vec<Vertex> = n[2..]
             .chunks(8)
             .map(|c| {
-                let mut v = Vertex {
+                let mut v: Vertex = Vertex {
                     clip: [c[0], c[1], c[2], c[3]],
                     ..Default::default()
                 };
@@ -486,7 +486,7 @@ fn check_polygon_mode(
         let v: Vec<Vertex> = f[1..]
             .chunks(8)
             .map(|c| {
-                let mut v = Vertex {
+                let mut v: Vertex = Vertex {
                     clip: [c[0], c[1], c[2], c[3]],
                     ..Default::default()
                 };

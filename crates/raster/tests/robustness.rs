@@ -117,7 +117,7 @@ fn float_buffer_keeps_unclamped_colour() {
     let mut st = common::state(4, 4);
     st.clamp_fragment = false;
     let mk = |x: f32, y: f32| {
-        let mut p = Vertex {
+        let mut p: Vertex = Vertex {
             clip: [x, y, 0.0, 1.0],
             ..Default::default()
         };
@@ -146,7 +146,7 @@ fn colour_mask_and_depth_mask() {
     st.depth_mask = false;
     st.color_mask = [false, true, false, true];
     let mk = |x: f32, y: f32| {
-        let mut p = Vertex {
+        let mut p: Vertex = Vertex {
             clip: [x, y, 0.0, 1.0],
             ..Default::default()
         };

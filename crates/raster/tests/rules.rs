@@ -253,7 +253,7 @@ fn perspective_correct_colour() {
     let st = state(16, 16);
     let mut fb = fb16();
     let proj = |x: f32, y: f32, z: f32, r: f32| {
-        let mut v = raster::Vertex {
+        let mut v: raster::Vertex = raster::Vertex {
             clip: [x, y, -(11.0 / 9.0) * z - 20.0 / 9.0, -z],
             ..Default::default()
         };
@@ -450,7 +450,7 @@ fn viewport_mapping() {
     };
     let mut fb = fb16();
     let v = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].map(|(x, y)| {
-        let mut v = raster::Vertex {
+        let mut v: raster::Vertex = raster::Vertex {
             clip: [x, y, 0.0, 1.0],
             ..Default::default()
         };
@@ -461,7 +461,7 @@ fn viewport_mapping() {
     draw_triangle(&mut fb, &st, &ColorShader, [&v[0], &v[2], &v[3]]);
     assert_eq!(dump(&fb, 0, 0, 15, 10), mesa_dump(EXP_RASTER, "8."));
     let mut fb = fb16();
-    let mut p = raster::Vertex::default();
+    let mut p = <raster::Vertex>::default();
     p.var[..4].copy_from_slice(&WHITE);
     draw_point(&mut fb, &st, &ColorShader, &p);
     let lit: Vec<(usize, usize)> = (0..16)
@@ -626,7 +626,7 @@ fn points_clip_by_centre_and_overhang_the_viewport() {
         height: 8,
     };
     // glOrtho(0,16,0,16) object (15, 8) → NDC (0.875, 0).
-    let mut p = raster::Vertex {
+    let mut p: raster::Vertex = raster::Vertex {
         clip: [0.875, 0.0, 0.0, 1.0],
         ..Default::default()
     };

@@ -336,7 +336,7 @@ impl RasterQueue {
 
     /// Prepares the vertices from slot `base` on.
     pub(crate) fn prepare_from(&mut self, base: usize) {
-        raster::schedule::prepare_vertices(
+        raster::prepare_vertices(
             &self.st,
             self.height,
             &self.verts[base..],
@@ -412,7 +412,7 @@ impl RasterQueue {
             prepared: &self.prepared,
             pieces,
         };
-        raster::schedule::draw_pieces(fb, &self.st, self.shader.as_ref(), w);
+        raster::draw_pieces(fb, &self.st, self.shader.as_ref(), w);
     }
 }
 

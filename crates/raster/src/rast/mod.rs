@@ -23,7 +23,7 @@ use crate::fragment::{Pipeline, PlainState};
 use crate::framebuffer::Target;
 use crate::kernels::DepthState;
 use crate::setup::{is_culled, Snapped, TriangleSetup, WindowPos};
-use crate::state::{ColorVaryings, CullFace, FastPaths, RasterState, Shader, MAX_VARYINGS};
+use crate::state::{ColorVaryings, CullFace, FastPaths, RasterState, Shader};
 
 /// The fast paths a batch may use, chosen once from its state (the one place where fast
 /// paths are selected).
@@ -99,7 +99,7 @@ impl<'a> Rasterizer<'a> {
             region,
             fb_height,
             colors: [shader.color_varyings(false), shader.color_varyings(true)],
-            nv: st.num_varyings.min(MAX_VARYINGS),
+            nv: st.num_varyings.min(crate::state::WIDE_VARYINGS),
         })
     }
 
@@ -125,7 +125,7 @@ impl<'a> Rasterizer<'a> {
 
     /// Draws a set-up triangle into `band` within the draw region: the span kernel in the
     /// plain state, else the reference path.
-    pub fn draw_setup(&self, band: &mut Band<'_>, s: &TriangleSetup) {
+    pub fn draw_setup<const N: usize>(&self, band: &mut Band<'_>, s: &TriangleSetup<N>) {
         let t = &mut band.target;
         let rows = (t.row0 as i32, (t.row0 + t.rows) as i32);
         let r = self.region;
@@ -150,12 +150,12 @@ impl<'a> Rasterizer<'a> {
     /// ([`Rasterizer::small_takes`]), else its set-up ([`Rasterizer::set_up`]) through
     /// [`Rasterizer::draw_setup`]. This is the one place where a triangle's path is chosen.
     #[inline]
-    pub fn draw_prepared(
+    pub fn draw_prepared<const N: usize>(
         &self,
         band: &mut Band<'_>,
         f: &Snapped,
         pos: [&WindowPos; 3],
-        var: [&[f32; MAX_VARYINGS]; 3],
+        var: [&[f32; N]; 3],
     ) {
         if self.small_takes(band, f, pos, var) {
             return;
@@ -168,24 +168,24 @@ impl<'a> Rasterizer<'a> {
     /// Draws the triangle through the small path when the plan has it and the triangle is
     /// one it draws (true: drawn, or nothing to draw).
     #[inline(always)]
-    pub fn small_takes(
+    pub fn small_takes<const N: usize>(
         &self,
         band: &mut Band<'_>,
         f: &Snapped,
         pos: [&WindowPos; 3],
-        var: [&[f32; MAX_VARYINGS]; 3],
+        var: [&[f32; N]; 3],
     ) -> bool {
         self.plan.small.is_some() && small::draw(self, band, f, pos, var)
     }
 
     /// The set-up of a triangle inside the view volume (None: nothing to draw, or culled).
     #[inline]
-    pub fn set_up(
+    pub fn set_up<const N: usize>(
         &self,
         f: &Snapped,
         pos: [&WindowPos; 3],
-        var: [&[f32; MAX_VARYINGS]; 3],
-    ) -> Option<TriangleSetup> {
+        var: [&[f32; N]; 3],
+    ) -> Option<TriangleSetup<N>> {
         let st = self.st;
         let s = TriangleSetup::from_fixed(
             f.wide(),

@@ -8,14 +8,9 @@ use crate::framebuffer::Framebuffer;
 use crate::line::rasterize_line;
 use crate::point::rasterize_point;
 use crate::setup::{clip_and_set_up, is_culled, TriangleSetup, WindowVertex};
-use crate::state::{CullFace, PolygonMode, RasterState, Shader, Vertex, MAX_VARYINGS};
+use crate::state::{CullFace, PolygonMode, RasterState, Shader, Vertex};
 
-/// Clips, culls and rasterizes one filled triangle given in clip coordinates.
-pub fn draw_triangle(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: [&Vertex; 3]) {
-    draw_triangle_edges(fb, st, sh, v, [true; 3]);
-}
-
-/// [`draw_triangle`] with edge flags for glPolygonMode GL_LINE/GL_POINT: `edges[i]` says
+/// Clips, culls and rasterizes one triangle given in clip coordinates, with edge flags for glPolygonMode GL_LINE/GL_POINT: `edges[i]` says
 /// whether the edge from v[i] to v[(i+1) % 3] is a boundary edge to draw (the caller folds
 /// glEdgeFlag and the internal edges of quads and polygons into it). Filled polygons ignore
 /// it.
@@ -26,11 +21,11 @@ pub fn draw_triangle(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v:
 /// draws its flagged edges as lines (v2→v0, v0→v1, v1→v2 for an unclipped triangle) or its
 /// flagged vertices as points (v0, v1, v2), through the llvmpipe line and point rules without
 /// further clipping.
-pub fn draw_triangle_edges(
+pub(crate) fn triangle_edges<const N: usize>(
     fb: &mut Framebuffer,
     st: &RasterState,
     sh: &dyn Shader,
-    v: [&Vertex; 3],
+    v: [&Vertex<N>; 3],
     edges: [bool; 3],
 ) {
     let height = fb.height;
@@ -46,7 +41,7 @@ pub fn draw_triangle_edges(
         return;
     }
     let region = r.region;
-    let nv = st.num_varyings.min(MAX_VARYINGS);
+    let nv = st.num_varyings.min(N);
     let Some(poly) = clip_triangle_edges(v, nv, edges) else {
         return;
     };
@@ -132,7 +127,7 @@ pub fn draw_triangle_edges(
 
 /// draw_pipe_cull.c's determinant of y-down window positions (< 0: counter-clockwise in GL
 /// window coordinates).
-fn window_det(t: [&WindowVertex; 3]) -> f32 {
+fn window_det<const N: usize>(t: [&WindowVertex<N>; 3]) -> f32 {
     let ex = t[0].x - t[2].x;
     let ey = t[0].y_down - t[2].y_down;
     let fx = t[1].x - t[2].x;
@@ -141,7 +136,7 @@ fn window_det(t: [&WindowVertex; 3]) -> f32 {
 }
 
 /// draw_pipe_clip.c `is_tri_null`: the 3-D cross product of the window-space edges is zero.
-fn is_tri_null(t: [&WindowVertex; 3]) -> bool {
+fn is_tri_null<const N: usize>(t: [&WindowVertex<N>; 3]) -> bool {
     let (x1, y1, z1) = (t[1].x - t[0].x, t[1].y_down - t[0].y_down, t[1].z - t[0].z);
     let (x2, y2, z2) = (t[2].x - t[0].x, t[2].y_down - t[0].y_down, t[2].z - t[0].z);
     let vx = y1 * z2 - z1 * y2;

@@ -7,15 +7,15 @@ use crate::fragment::Pipeline;
 use crate::framebuffer::Target;
 use crate::setup::plane::plane_at;
 use crate::setup::TriangleSetup;
-use crate::state::{Shader, MAX_VARYINGS};
+use crate::state::Shader;
 
 /// Rasterizes `s` within `rect` (x0, y0, x1, y1; exclusive upper bounds, inside the draw
 /// region and the band's rows) with pipeline `p` and colour source `sh`; `masks`: narrow
 /// regions' coverage as lane masks ([`crate::FastPaths::MASKS`], the same spans).
-pub fn draw(
+pub fn draw<const N: usize>(
     t: &mut Target,
     p: &Pipeline,
-    s: &TriangleSetup,
+    s: &TriangleSetup<N>,
     sh: &dyn Shader,
     rect: (i32, i32, i32, i32),
     masks: bool,
@@ -28,7 +28,7 @@ pub fn draw(
         walk(t, p, s, rect, masks, |_, _| colors);
     } else {
         walk(t, p, s, rect, masks, |x, y| {
-            let mut v = [0.0f32; MAX_VARYINGS];
+            let mut v = [0.0f32; N];
             s.varyings_at(x, y, &mut v);
             sh.colors(front, &v[..nv])
         });
@@ -38,10 +38,10 @@ pub fn draw(
 /// Runs the pipeline on every covered fragment of `s` within `rect`, `colors(x, y)` giving
 /// a fragment's colours.
 #[inline(always)]
-fn walk(
+fn walk<const N: usize>(
     t: &mut Target,
     p: &Pipeline,
-    s: &TriangleSetup,
+    s: &TriangleSetup<N>,
     rect: (i32, i32, i32, i32),
     masks: bool,
     colors: impl Fn(i32, i32) -> ([f32; 4], Option<[f32; 3]>),

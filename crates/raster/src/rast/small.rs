@@ -18,7 +18,7 @@ use crate::setup::batch::KNOWN_BOX;
 use crate::setup::edge::{area2, covered, triangle_edges, FIXED_ONE, FIXED_ORDER};
 use crate::setup::plane::{colour_attributes8, colour_of8, lane_plane, planes8_at, set_up_order};
 use crate::setup::{front_facing, is_culled, pixel_centres, PlaneGeometry, Snapped, WindowPos};
-use crate::state::{ColorVaryings, CompareFunc, MAX_VARYINGS};
+use crate::state::{ColorVaryings, CompareFunc};
 use crate::wide::{map3, map4, prefetch, F32x8};
 
 /// The small path takes triangles whose vertices span less than this (fixed point, 64 pixels)
@@ -36,12 +36,12 @@ const MAX_STRIP: i32 = 8;
 /// (for flat shading the provoking vertex's, three times) into `band`; true when done (drawn,
 /// or nothing to draw), false when the triangle is not small or its colours are not ones the
 /// small path draws (the caller sets it up).
-pub fn draw(
+pub fn draw<const N: usize>(
     r: &Rasterizer<'_>,
     band: &mut Band<'_>,
     t: &Snapped,
     pos: [&WindowPos; 3],
-    var: [&[f32; MAX_VARYINGS]; 3],
+    var: [&[f32; N]; 3],
 ) -> bool {
     let (xs, ys) = (t.xs, t.ys);
     let (minx, maxx) = (xs[0].min(xs[1]).min(xs[2]), xs[0].max(xs[1]).max(xs[2]));
@@ -187,12 +187,12 @@ pub fn draw(
 /// (x0, y0), covered centres `bits` (non-zero) and winding are known (by [`draw`] or
 /// [`crate::setup::batch::reject8`], the same arithmetic), not culled: false when its colours
 /// are not ones the small path draws (the caller sets it up).
-pub fn draw_known(
+pub fn draw_known<const N: usize>(
     r: &Rasterizer<'_>,
     band: &mut Band<'_>,
     (x0, y0, bits, ccw): (i32, i32, u32, bool),
     pos: [&WindowPos; 3],
-    var: [&[f32; MAX_VARYINGS]; 3],
+    var: [&[f32; N]; 3],
 ) -> bool {
     let front = front_facing(ccw, r.st.front_ccw);
     let Some(cs) = r.plain_colors(front, r.st.flat_shading, false) else {
@@ -242,6 +242,7 @@ fn occluded(
 /// box of at most [`KNOWN_BOX`] × [`KNOWN_BOX`] one by one, with the kernels' per-pixel
 /// operations in scalar form (the same fused multiply-adds, division, unorm conversions and
 /// depth test).
+#[inline(always)]
 fn draw_pixels(
     r: &Rasterizer<'_>,
     t: &mut Target<'_>,
@@ -303,11 +304,11 @@ enum Colour {
 /// A triangle's planes as computed, with its geometry `g`: flat shading's depth plane and
 /// packed colour, or the eight planes of [`colour_attributes8`] (z, 1/w, RGBA/w).
 #[inline(always)]
-fn pixel_planes(
+fn pixel_planes<const N: usize>(
     r: &Rasterizer<'_>,
     ccw: bool,
     pos: [&WindowPos; 3],
-    var: [&[f32; MAX_VARYINGS]; 3],
+    var: [&[f32; N]; 3],
     cs: ColorVaryings,
     g: &PlaneGeometry,
 ) -> PixelPlanes {

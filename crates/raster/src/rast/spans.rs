@@ -10,7 +10,7 @@ use crate::framebuffer::{ColorRows, Target};
 use crate::kernels::span::draw_spans;
 use crate::kernels::{Colors, DepthState, SpanPlanes, ANY_DEPTH, LEQUAL, LESS, NO_DEPTH};
 use crate::setup::TriangleSetup;
-use crate::state::{ColorVaryings, Shader, MAX_VARYINGS};
+use crate::state::{ColorVaryings, Shader};
 use crate::wide::{F32x8, I32x8};
 
 /// Rows collected before the kernel draws them (its broadcast coefficients are loaded once
@@ -18,10 +18,10 @@ use crate::wide::{F32x8, I32x8};
 const SPAN_CHUNK: usize = 64;
 
 /// Draws `s` within `rect` in the plain state `plain`, its colours the varyings `cs`.
-pub fn draw(
+pub fn draw<const N: usize>(
     t: &mut Target,
     plain: PlainState,
-    s: &TriangleSetup,
+    s: &TriangleSetup<N>,
     cs: ColorVaryings,
     rect: (i32, i32, i32, i32),
     masks: bool,
@@ -31,7 +31,7 @@ pub fn draw(
     let colors = if s.flat {
         // The colour sum of the constant varyings, once per triangle, clamped by the
         // conversion.
-        let (p, sec) = cs.colors_of(&s.flat_values(), MAX_VARYINGS);
+        let (p, sec) = cs.colors_of(&s.flat_values(), N);
         let c = match sec {
             Some(q) => [p[0] + q[0], p[1] + q[1], p[2] + q[2], p[3]],
             None => p,
@@ -76,30 +76,30 @@ pub fn draw(
 /// tested for the group at once ([`crate::kernels::depth_stage`]), then the colours of the
 /// passing fragments, one by one ([`Pipeline::shade`] of [`Shader::colors`] at the
 /// perspective-correct varyings), converted and stored under the pass mask.
-pub fn draw_shaded(
+pub fn draw_shaded<const N: usize>(
     t: &mut Target,
     p: &Pipeline,
     plain: PlainState,
-    s: &TriangleSetup,
+    s: &TriangleSetup<N>,
     sh: &dyn Shader,
     rect: (i32, i32, i32, i32),
 ) {
     let ds = super::Rasterizer::kernel_depth(plain);
     match DepthState::mode(ds) {
-        NO_DEPTH => shaded_spans::<NO_DEPTH>(t, p, ds, s, sh, rect),
-        LESS => shaded_spans::<LESS>(t, p, ds, s, sh, rect),
-        LEQUAL => shaded_spans::<LEQUAL>(t, p, ds, s, sh, rect),
-        _ => shaded_spans::<ANY_DEPTH>(t, p, ds, s, sh, rect),
+        NO_DEPTH => shaded_spans::<NO_DEPTH, N>(t, p, ds, s, sh, rect),
+        LESS => shaded_spans::<LESS, N>(t, p, ds, s, sh, rect),
+        LEQUAL => shaded_spans::<LEQUAL, N>(t, p, ds, s, sh, rect),
+        _ => shaded_spans::<ANY_DEPTH, N>(t, p, ds, s, sh, rect),
     }
 }
 
 /// [`draw_shaded`] for depth mode `MODE`.
 #[inline(never)]
-fn shaded_spans<const MODE: u8>(
+fn shaded_spans<const MODE: u8, const N: usize>(
     t: &mut Target,
     p: &Pipeline,
     ds: Option<DepthState>,
-    s: &TriangleSetup,
+    s: &TriangleSetup<N>,
     sh: &dyn Shader,
     rect: (i32, i32, i32, i32),
 ) {
@@ -138,7 +138,7 @@ fn shaded_spans<const MODE: u8>(
             for (l, px) in c.iter_mut().enumerate() {
                 if m >> l & 1 != 0 {
                     let colors = flat.unwrap_or_else(|| {
-                        let mut v = [0.0f32; MAX_VARYINGS];
+                        let mut v = [0.0f32; N];
                         s.varyings_at(x + l as i32, y, &mut v);
                         sh.colors(front, &v[..nv])
                     });

@@ -11,7 +11,12 @@ use crate::setup::{Snapped, TriangleSetup};
 use crate::threads::run_groups;
 
 /// Draws window `w` with rasterizer `r` on `threads` threads, band-major.
-pub fn draw(fb: &mut Framebuffer, r: &Rasterizer<'_>, w: Window<'_>, threads: usize) {
+pub fn draw<const N: usize>(
+    fb: &mut Framebuffer,
+    r: &Rasterizer<'_>,
+    w: Window<'_, N>,
+    threads: usize,
+) {
     let n = w.pieces.len();
     let region = r.region;
     // The pixel box each triangle may reach (clipped ones: its rows when known, every column),
@@ -89,12 +94,12 @@ pub fn draw(fb: &mut Framebuffer, r: &Rasterizer<'_>, w: Window<'_>, threads: us
 /// Draws triangle `i` of `w` into `band`: clipped, or through the rasterizer's choice of
 /// path ([`Rasterizer::draw_prepared`]'s, with the set-up taken from `cache` when given).
 #[inline]
-fn draw_one(
+fn draw_one<const N: usize>(
     r: &Rasterizer<'_>,
     band: &mut Band<'_>,
-    w: Window<'_>,
+    w: Window<'_, N>,
     i: usize,
-    cache: Option<&mut SetupCache>,
+    cache: Option<&mut SetupCache<N>>,
 ) {
     let piece = w.pieces.get(i);
     let p = piece.0.map(|k| &w.prepared[k as usize]);
@@ -121,7 +126,7 @@ fn draw_one(
             if r.small_takes(band, &f, pos, var) {
                 return;
             }
-            let set_up = |emit: &mut dyn FnMut(TriangleSetup)| {
+            let set_up = |emit: &mut dyn FnMut(TriangleSetup<N>)| {
                 if let Some(s) = r.set_up(&f, pos, var) {
                     emit(s);
                 }
@@ -135,14 +140,14 @@ fn draw_one(
 
 /// The set-ups of a window's triangles, computed when first needed by one of a thread's
 /// bands and kept for its others.
-struct SetupCache {
+struct SetupCache<const N: usize> {
     /// Per triangle: (first, count) in `setups`, first u32::MAX while not computed.
     index: Vec<(u32, u32)>,
-    setups: Vec<TriangleSetup>,
+    setups: Vec<TriangleSetup<N>>,
 }
 
-impl SetupCache {
-    fn new(n: usize) -> SetupCache {
+impl<const N: usize> SetupCache<N> {
+    fn new(n: usize) -> SetupCache<N> {
         SetupCache {
             index: vec![(u32::MAX, 0); n],
             setups: Vec::new(),
@@ -153,8 +158,8 @@ impl SetupCache {
     fn get(
         &mut self,
         i: usize,
-        compute: impl FnOnce(&mut dyn FnMut(TriangleSetup)),
-    ) -> &[TriangleSetup] {
+        compute: impl FnOnce(&mut dyn FnMut(TriangleSetup<N>)),
+    ) -> &[TriangleSetup<N>] {
         if self.index[i].0 == u32::MAX {
             let first = self.setups.len();
             compute(&mut |s| self.setups.push(s));

@@ -82,7 +82,7 @@ pub fn balanced_cuts(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::schedule::prepare_vertices;
+    use crate::prepare_vertices;
     use crate::state::{RasterState, Rect, Vertex, MAX_VARYINGS};
 
     #[test]

@@ -23,7 +23,7 @@ pub mod walk;
 use crate::framebuffer::Framebuffer;
 use crate::rast::Rasterizer;
 use crate::setup::{set_up_prepared, PreparedVertex, Preparer, TriangleSetup};
-use crate::state::{RasterState, Shader, Vertex};
+use crate::state::{RasterState, Shader, Vertex, MAX_VARYINGS};
 use crate::threads::{pool, raster_threads};
 
 /// A queued triangle: its vertices' indices and its provoking vertex's.
@@ -87,13 +87,13 @@ impl Pieces<'_> {
 /// What the threads draw: the vertices (clip space with varyings; for flat shading only the
 /// provoking vertex's varyings matter), their prepared forms, the triangles.
 #[derive(Clone, Copy)]
-pub struct Window<'a> {
-    pub verts: &'a [Vertex],
+pub struct Window<'a, const N: usize = MAX_VARYINGS> {
+    pub verts: &'a [Vertex<N>],
     pub prepared: &'a [PreparedVertex],
     pub pieces: Pieces<'a>,
 }
 
-impl Window<'_> {
+impl<const N: usize> Window<'_, N> {
     /// Sets up triangle `i` when a vertex of it lies outside the view volume (clipping it;
     /// for flat shading the provoking vertex's varyings are copied into every vertex first,
     /// so that the clipper keeps them), handing each set-up of the clipped fan to `f`.
@@ -103,7 +103,7 @@ impl Window<'_> {
         st: &RasterState,
         fb_height: usize,
         i: usize,
-        f: impl FnMut(TriangleSetup),
+        f: impl FnMut(TriangleSetup<N>),
     ) {
         let (idx, pv) = self.pieces.get(i);
         let (idx, pv) = (idx.map(|i| i as usize), pv as usize);
@@ -128,7 +128,7 @@ impl Window<'_> {
     /// The varyings of triangle `i`'s vertices (for flat shading the provoking vertex's,
     /// three times).
     #[inline(always)]
-    fn varyings(&self, flat: bool, (idx, pv): IndexedTriangle) -> [&[f32; crate::MAX_VARYINGS]; 3] {
+    fn varyings(&self, flat: bool, (idx, pv): IndexedTriangle) -> [&[f32; N]; 3] {
         if flat {
             [&self.verts[pv as usize].var; 3]
         } else {
@@ -147,16 +147,21 @@ pub const PARALLEL_MIN_PIXELS: i64 = 32 * 1024;
 
 /// Rasterizes the triangles of `w` in order with state `st` and colour source `sh` into
 /// `fb`, on the worker threads.
-pub fn draw_pieces(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, w: Window<'_>) {
-    draw_pieces_on(fb, st, sh, w, raster_threads());
-}
-
-/// [`draw_pieces`] on `threads` threads.
-pub fn draw_pieces_on(
+pub(crate) fn pieces<const N: usize>(
     fb: &mut Framebuffer,
     st: &RasterState,
     sh: &dyn Shader,
-    w: Window<'_>,
+    w: Window<'_, N>,
+) {
+    pieces_on(fb, st, sh, w, raster_threads());
+}
+
+/// [`draw_pieces`] on `threads` threads.
+pub(crate) fn pieces_on<const N: usize>(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    w: Window<'_, N>,
     threads: usize,
 ) {
     let height = fb.height;
@@ -197,14 +202,14 @@ fn clipped_rows(p: [&PreparedVertex; 3]) -> Option<(i32, i32)> {
 
 /// Prepares `verts` ([`Preparer`]) for a window of triangles (appends to `out`), on the
 /// worker threads for large batches.
-pub fn prepare_vertices(
+pub(crate) fn prepare<const N: usize>(
     st: &RasterState,
     fb_height: usize,
-    verts: &[Vertex],
+    verts: &[Vertex<N>],
     out: &mut Vec<PreparedVertex>,
 ) {
     let p = Preparer::new(st, fb_height);
-    let prepare = |v: &Vertex| p.prepare(v);
+    let prepare = |v: &Vertex<N>| p.prepare(v);
     if verts.len() < PREPARE_PARALLEL_MIN || raster_threads() < 2 {
         out.extend(verts.iter().map(prepare));
     } else {

@@ -18,7 +18,12 @@ use crate::setup::{Snapped, PREPARED_WORDS};
 use crate::threads::run_groups;
 
 /// Draws window `w` with rasterizer `r` on `threads` threads, one run of rows each.
-pub fn draw<'f>(fb: &'f mut Framebuffer, r: &Rasterizer<'_>, w: Window<'_>, threads: usize) {
+pub fn draw<'f, const N: usize>(
+    fb: &'f mut Framebuffer,
+    r: &Rasterizer<'_>,
+    w: Window<'_, N>,
+    threads: usize,
+) {
     let fb_height = fb.height;
     let region = r.region;
     if threads == 1 {
@@ -64,10 +69,10 @@ pub fn draw<'f>(fb: &'f mut Framebuffer, r: &Rasterizer<'_>, w: Window<'_>, thre
 
 /// Draws triangles `start..` of `w` where they reach `band`'s rows, offering rows to
 /// `handoff` when a thread waits for some.
-fn walk<'f>(
+fn walk<'f, const N: usize>(
     r: &Rasterizer<'_>,
     band: &mut Band<'f>,
-    w: Window<'_>,
+    w: Window<'_, N>,
     start: usize,
     handoff: Option<&Handoff<'f>>,
 ) {
@@ -176,12 +181,12 @@ fn walk<'f>(
 /// (every triangle before `start` is drawn). Returns the triangle from which to offer rows
 /// again: `start` after a hand-over, `gap` later after a cut not taken, `n` (never) when
 /// the run is too short to cut.
-fn offer_rows<'f>(
+fn offer_rows<'f, const N: usize>(
     r: &Rasterizer<'_>,
     band: &mut Band<'f>,
     h: &Handoff<'f>,
     (start, n, gap): (usize, usize, usize),
-    w: Window<'_>,
+    w: Window<'_, N>,
 ) -> usize {
     let (lo, hi) = band.rows();
     if hi - lo + 1 < 2 * HANDOFF_MIN_ROWS {

@@ -77,7 +77,7 @@ pub struct Reject8 {
 /// below `prepared.len()`), the triangles that certainly draw nothing here and the covered
 /// centres of the tiniest boxes (see the module). Vertices outside the view volume or
 /// without a snapped position leave their lane to the caller.
-#[inline]
+#[inline(always)]
 pub fn reject8(
     tris: TriangleWords<'_>,
     prepared: &[PreparedVertex],

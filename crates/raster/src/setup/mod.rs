@@ -46,7 +46,7 @@ pub fn is_culled(cull: Option<CullFace>, front_facing: bool) -> bool {
 /// A triangle after set-up: coverage, facing and interpolation, ready to be rasterized
 /// within any rectangle.
 #[derive(Clone, Debug)]
-pub struct TriangleSetup {
+pub struct TriangleSetup<const N: usize = MAX_VARYINGS> {
     pub coverage: Coverage,
     /// Varyings are constant: [`TriangleSetup::varyings_at`] returns the first vertex's.
     pub flat: bool,
@@ -59,22 +59,22 @@ pub struct TriangleSetup {
     pub(crate) wplane: [f32; 3],
     /// Planes of each varying premultiplied by 1/w; with `flat`, the first vertex's varyings
     /// as constant planes (v, 0, 0).
-    pub(crate) vplanes: [[f32; 3]; MAX_VARYINGS],
+    pub(crate) vplanes: [[f32; 3]; N],
     pub(crate) fb_height: i32,
     pub(crate) nv: usize,
 }
 
-impl TriangleSetup {
+impl<const N: usize> TriangleSetup<N> {
     /// Sets up a triangle given in window coordinates on a framebuffer of `fb_height` rows.
     /// None when it snaps to zero area, covers no pixel centre, or its coordinates are not
     /// finite / out of range.
     pub fn new(
-        w: [&WindowVertex; 3],
+        w: [&WindowVertex<N>; 3],
         front_ccw: bool,
         nv: usize,
         fb_height: usize,
         flat: bool,
-    ) -> Option<TriangleSetup> {
+    ) -> Option<TriangleSetup<N>> {
         Self::from_parts(
             [w[0].pos(), w[1].pos(), w[2].pos()],
             [&w[0].var, &w[1].var, &w[2].var],
@@ -89,12 +89,12 @@ impl TriangleSetup {
     /// the varying planes are not computed (the first vertex's varyings are used as they are).
     pub fn from_parts(
         w: [WindowPos; 3],
-        var: [&[f32; MAX_VARYINGS]; 3],
+        var: [&[f32; N]; 3],
         front_ccw: bool,
         nv: usize,
         fb_height: usize,
         flat: bool,
-    ) -> Option<TriangleSetup> {
+    ) -> Option<TriangleSetup<N>> {
         let f = [
             fixed_position(&w[0], fb_height)?,
             fixed_position(&w[1], fb_height)?,
@@ -110,12 +110,12 @@ impl TriangleSetup {
     pub fn from_fixed(
         f: [[i64; 2]; 3],
         w: [WindowPos; 3],
-        var: [&[f32; MAX_VARYINGS]; 3],
+        var: [&[f32; N]; 3],
         front_ccw: bool,
         nv: usize,
         fb_height: usize,
         flat: bool,
-    ) -> Option<TriangleSetup> {
+    ) -> Option<TriangleSetup<N>> {
         let xs = [f[0][0], f[1][0], f[2][0]];
         let ys = [f[0][1], f[1][1], f[2][1]];
         let (coverage, ccw) = Coverage::of_polygon::<3>(&xs, &ys)?;
@@ -129,13 +129,13 @@ impl TriangleSetup {
             // A few candidate pixels, none covered: no planes needed.
             return None;
         }
-        let nv = nv.min(MAX_VARYINGS);
+        let nv = nv.min(N);
         let o = plane::set_up_order(ccw, [&w[0], &w[1], &w[2]]);
         let ov = plane::set_up_order(ccw, var);
         let g = PlaneGeometry::new(o);
         let zplane = g.plane([o[0].z, o[1].z, o[2].z]);
         let wplane = g.plane([o[0].inv_w, o[1].inv_w, o[2].inv_w]);
-        let mut vplanes = [[0.0f32; 3]; MAX_VARYINGS];
+        let mut vplanes = [[0.0f32; 3]; N];
         if flat {
             for (p, &v) in vplanes.iter_mut().zip(var[0].iter()).take(nv) {
                 *p = [v, 0.0, 0.0];
@@ -180,7 +180,7 @@ impl TriangleSetup {
     /// llvmpipe's fragment shader computes them: each (a/w) plane and the 1/w plane
     /// evaluated with [`plane_at`], then `a = (a/w) · (1 / (1/w))`.
     #[inline]
-    pub fn varyings_at(&self, x: i32, y: i32, out: &mut [f32; MAX_VARYINGS]) {
+    pub fn varyings_at(&self, x: i32, y: i32, out: &mut [f32]) {
         if self.flat {
             for (o, p) in out.iter_mut().zip(&self.vplanes).take(self.nv) {
                 *o = p[0];
@@ -195,7 +195,7 @@ impl TriangleSetup {
     }
 
     /// The constant varyings of a flat triangle (those from `nv` on are 0).
-    pub(crate) fn flat_values(&self) -> [f32; MAX_VARYINGS] {
+    pub(crate) fn flat_values(&self) -> [f32; N] {
         self.vplanes.map(|p| p[0])
     }
 
@@ -297,7 +297,7 @@ impl Preparer {
 
     /// The prepared form of `v`.
     #[inline]
-    pub fn prepare(&self, v: &Vertex) -> PreparedVertex {
+    pub fn prepare<const N: usize>(&self, v: &Vertex<N>) -> PreparedVertex {
         PreparedVertex::new(
             clip_mask(&v.clip) == 0,
             window_position(v, &self.xform, true),
@@ -356,17 +356,17 @@ impl Snapped {
 /// the resulting fan, culled triangles removed, handing each set-up to `f` (mesa-behaviour.md
 /// §4.1: unclipped triangles use the fused viewport transform, clipper-made vertices the
 /// unfused one).
-pub fn clip_and_set_up(
+pub fn clip_and_set_up<const N: usize>(
     st: &RasterState,
     fb_height: usize,
-    v: [&Vertex; 3],
-    mut f: impl FnMut(TriangleSetup),
+    v: [&Vertex<N>; 3],
+    mut f: impl FnMut(TriangleSetup<N>),
 ) {
     if st.cull == Some(CullFace::FrontAndBack) {
         return;
     }
-    let nv = st.num_varyings.min(MAX_VARYINGS);
-    let mut emit = |s: Option<TriangleSetup>| {
+    let nv = st.num_varyings.min(N);
+    let mut emit = |s: Option<TriangleSetup<N>>| {
         if let Some(s) = s {
             if !is_culled(st.cull, s.front_facing) {
                 f(s);
@@ -413,13 +413,13 @@ pub fn clip_and_set_up(
 /// [`clip_and_set_up`] for a triangle whose vertices are prepared: one inside the view
 /// volume is set up from the prepared window positions and `var` (for flat shading the
 /// provoking vertex's, three times); others go through the clipper with `v`.
-pub fn set_up_prepared(
+pub fn set_up_prepared<const N: usize>(
     st: &RasterState,
     fb_height: usize,
-    v: [&Vertex; 3],
+    v: [&Vertex<N>; 3],
     p: [&PreparedVertex; 3],
-    var: [&[f32; MAX_VARYINGS]; 3],
-    mut f: impl FnMut(TriangleSetup),
+    var: [&[f32; N]; 3],
+    mut f: impl FnMut(TriangleSetup<N>),
 ) {
     if st.cull == Some(CullFace::FrontAndBack) {
         return;
@@ -429,7 +429,7 @@ pub fn set_up_prepared(
             return;
         };
         let pos = [p[0].pos, p[1].pos, p[2].pos];
-        let nv = st.num_varyings.min(MAX_VARYINGS);
+        let nv = st.num_varyings.min(N);
         let s = TriangleSetup::from_fixed(
             s.wide(),
             pos,

@@ -10,7 +10,7 @@ use crate::state::{RasterState, Vertex, MAX_VARYINGS};
 /// A vertex after the perspective divide and the viewport transform, in GL window
 /// coordinates (y up), with its varyings.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct WindowVertex {
+pub struct WindowVertex<const N: usize = MAX_VARYINGS> {
     pub x: f32,
     pub y: f32,
     /// y in gallium's y-down window space (see [`RasterState::window_y_down`]).
@@ -19,7 +19,7 @@ pub struct WindowVertex {
     pub z: f32,
     /// 1 / w_clip.
     pub inv_w: f32,
-    pub var: [f32; MAX_VARYINGS],
+    pub var: [f32; N],
 }
 
 /// The window position of a vertex ([`WindowVertex`] without its varyings).
@@ -32,7 +32,7 @@ pub struct WindowPos {
     pub inv_w: f32,
 }
 
-impl WindowVertex {
+impl<const N: usize> WindowVertex<N> {
     /// The position part.
     #[inline]
     pub fn pos(&self) -> WindowPos {
@@ -53,13 +53,17 @@ impl RasterState {
     /// The viewport transform of a clip-space vertex from the vertex stage for a framebuffer
     /// of `fb_height` rows: `fma(x_c·(1/w), scale, translate)` (draw_llvm.c
     /// `generate_viewport` uses `lp_build_fmuladd`, fused on the reference FMA CPU).
-    pub fn to_window(&self, v: &Vertex, fb_height: usize) -> WindowVertex {
+    pub fn to_window<const N: usize>(&self, v: &Vertex<N>, fb_height: usize) -> WindowVertex<N> {
         self.viewport_transform(v, fb_height, true)
     }
 
     /// The viewport transform of a vertex the clipper created: draw_pipe_clip.c's C code
     /// `pos·oow·scale + trans`, not fused.
-    pub fn to_window_clipped(&self, v: &Vertex, fb_height: usize) -> WindowVertex {
+    pub fn to_window_clipped<const N: usize>(
+        &self,
+        v: &Vertex<N>,
+        fb_height: usize,
+    ) -> WindowVertex<N> {
         self.viewport_transform(v, fb_height, false)
     }
 
@@ -83,7 +87,12 @@ impl RasterState {
         )
     }
 
-    fn viewport_transform(&self, v: &Vertex, fb_height: usize, fused: bool) -> WindowVertex {
+    fn viewport_transform<const N: usize>(
+        &self,
+        v: &Vertex<N>,
+        fb_height: usize,
+        fused: bool,
+    ) -> WindowVertex<N> {
         let xform = self.viewport_xform(fb_height);
         let p = window_position(v, &xform, fused);
         WindowVertex {
@@ -99,7 +108,7 @@ impl RasterState {
     /// The window y of a clip-space vertex in gallium's y-down space for a framebuffer of
     /// `fb_height` rows (OSMesa renders Y_0_TOP; mesa-behaviour.md §4.1). Points, lines and
     /// llvmpipe's triangle set-up work in this space.
-    pub fn window_y_down(&self, v: &Vertex, fb_height: usize) -> f32 {
+    pub fn window_y_down<const N: usize>(&self, v: &Vertex<N>, fb_height: usize) -> f32 {
         self.to_window(v, fb_height).y_down
     }
 }
@@ -107,7 +116,11 @@ impl RasterState {
 /// The viewport transform of [`RasterState::to_window`] (`fused`) or
 /// [`RasterState::to_window_clipped`] with a precomputed (scale, translate).
 #[inline]
-pub(crate) fn window_position(v: &Vertex, xform: &ViewportXform, fused: bool) -> WindowPos {
+pub(crate) fn window_position<const N: usize>(
+    v: &Vertex<N>,
+    xform: &ViewportXform,
+    fused: bool,
+) -> WindowPos {
     let (scale, trans) = xform;
     let inv_w = 1.0 / v.clip[3];
     let p = [
