@@ -504,7 +504,7 @@ impl Context {
             self.set_error(GL_INVALID_VALUE);
             return false;
         }
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return false;
         }
         self.flush_current();
@@ -839,7 +839,7 @@ impl Context {
     /// glInterleavedArrays (§2.8): sets and enables the arrays of one of the 14 formats in
     /// one buffer, disabling the others. (Texture coordinates are recorded, not rendered.)
     pub fn interleaved_arrays(&mut self, format: GLenum, stride: GLsizei, src: ArraySource) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if stride < 0 {

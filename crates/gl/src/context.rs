@@ -257,10 +257,10 @@ impl Context {
         std::mem::replace(&mut self.error, GL_NO_ERROR)
     }
 
-    /// True (and GL_INVALID_OPERATION recorded) when called between glBegin and glEnd.
-    /// Outside, the entry point is about to change or read state: pending primitives are drawn
-    /// first (Mesa's FLUSH_VERTICES at the top of its state entry points).
-    pub(crate) fn in_begin_end(&mut self) -> bool {
+    /// True (and GL_INVALID_OPERATION recorded) when called between glBegin and glEnd; else
+    /// the entry point is about to change or read state, so the queued primitives are flushed
+    /// first and the answer is false (Mesa's ASSERT_OUTSIDE_BEGIN_END_AND_FLUSH).
+    pub(crate) fn inside_begin_end_else_flush(&mut self) -> bool {
         if self.primitive.is_some() {
             self.set_error(GL_INVALID_OPERATION);
             true
@@ -326,7 +326,7 @@ impl Context {
     /// glFlush: draws what waits (Mesa's FLUSH_VERTICES); the glBegin/glEnd queue may still
     /// be rasterizing on the worker threads when this returns.
     pub fn flush(&mut self) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         self.flush_current();
@@ -336,7 +336,7 @@ impl Context {
     /// glFinish: as glFlush, then waits until the queued triangles are rasterized.
     pub fn finish(&mut self) {
         self.flush();
-        if !self.in_begin_end() {
+        if !self.inside_begin_end_else_flush() {
             self.join_raster();
         }
     }

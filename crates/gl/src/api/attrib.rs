@@ -35,7 +35,7 @@ impl Context {
     /// glPushAttrib.
     pub fn push_attrib(&mut self, mask: GLbitfield) {
         record!(self, move |c: &mut Context| c.push_attrib(mask));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if self.attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
@@ -55,7 +55,7 @@ impl Context {
     /// glPopAttrib: restores the groups pushed by the matching glPushAttrib.
     pub fn pop_attrib(&mut self) {
         record!(self, move |c: &mut Context| c.pop_attrib());
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         let Some(s) = self.attrib_stack.pop() else {
@@ -156,7 +156,7 @@ impl Context {
 
     /// glPushClientAttrib.
     pub fn push_client_attrib(&mut self, mask: GLbitfield) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if self.client_attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
@@ -172,7 +172,7 @@ impl Context {
 
     /// glPopClientAttrib.
     pub fn pop_client_attrib(&mut self) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         let Some(s) = self.client_attrib_stack.pop() else {

@@ -67,7 +67,7 @@ pub(crate) type OtherCaps = BTreeSet<GLenum>;
 
 impl Context {
     fn set_cap(&mut self, cap: GLenum, on: bool) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         let r = &mut self.raster;
@@ -121,7 +121,7 @@ impl Context {
 
     /// glIsEnabled (capabilities and client arrays).
     pub fn is_enabled(&mut self, cap: GLenum) -> GLboolean {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return GL_FALSE;
         }
         match self.cap_enabled(cap) {

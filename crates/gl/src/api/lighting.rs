@@ -41,7 +41,7 @@ impl Context {
             let params = params.to_vec();
             move |c: &mut Context| c.light_fv(light, pname, &params)
         });
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         let Some(i) = self.light_index(light) else {
@@ -109,7 +109,7 @@ impl Context {
 
     /// glGetLightfv.
     pub fn get_light_fv(&mut self, light: GLenum, pname: GLenum, params: &mut [GLfloat]) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         let Some(i) = self.light_index(light) else {
@@ -248,7 +248,7 @@ impl Context {
 
     /// glGetMaterialfv: GL_FRONT or GL_BACK only.
     pub fn get_material_fv(&mut self, face: GLenum, pname: GLenum, params: &mut [GLfloat]) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         let f = match face {
@@ -303,7 +303,7 @@ impl Context {
             let params = params.to_vec();
             move |c: &mut Context| c.light_model_fv(pname, &params)
         });
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         let Some(n) = light_model_pname_count(pname) else {
@@ -353,7 +353,7 @@ impl Context {
     /// glColorMaterial (§2.14.3). While enabled, the new mode takes the current colour now.
     pub fn color_material(&mut self, face: GLenum, mode: GLenum) {
         record!(self, move |c: &mut Context| c.color_material(face, mode));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if !matches!(face, GL_FRONT | GL_BACK | GL_FRONT_AND_BACK)
@@ -387,7 +387,7 @@ impl Context {
     /// glShadeModel: GL_FLAT, GL_SMOOTH, or GL_PHONG_WIN (per-pixel lighting).
     pub fn shade_model(&mut self, mode: GLenum) {
         record!(self, move |c: &mut Context| c.shade_model(mode));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if !matches!(mode, GL_FLAT | GL_SMOOTH | GL_PHONG_WIN) {

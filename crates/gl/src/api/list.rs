@@ -97,7 +97,7 @@ impl Context {
 
     /// glGenLists: `range` consecutive unused names, or 0.
     pub fn gen_lists(&mut self, range: GLsizei) -> GLuint {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return 0;
         }
         if range < 0 {
@@ -121,7 +121,7 @@ impl Context {
 
     /// glDeleteLists.
     pub fn delete_lists(&mut self, list: GLuint, range: GLsizei) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if range < 0 {
@@ -134,7 +134,7 @@ impl Context {
 
     /// glIsList.
     pub fn is_list(&mut self, list: GLuint) -> GLboolean {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return GL_FALSE;
         }
         self.lists.lists.contains_key(&list) as GLboolean
@@ -142,7 +142,7 @@ impl Context {
 
     /// glNewList: GL_COMPILE or GL_COMPILE_AND_EXECUTE.
     pub fn new_list(&mut self, list: GLuint, mode: GLenum) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if list == 0 {
@@ -161,7 +161,7 @@ impl Context {
 
     /// glEndList.
     pub fn end_list(&mut self) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         let Some((name, _, cmds)) = self.lists.compiling.take() else {
@@ -229,7 +229,7 @@ impl Context {
     /// glListBase.
     pub fn list_base(&mut self, base: GLuint) {
         record!(self, move |c: &mut Context| c.list_base(base));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         self.lists.base = base;

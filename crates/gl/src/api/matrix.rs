@@ -28,7 +28,7 @@ impl Context {
 
     /// Replaces the top of the current stack.
     fn set_top(&mut self, m: Mat4) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         *self.stack_mut().top_mut() = m;
@@ -37,7 +37,7 @@ impl Context {
 
     /// Multiplies the top of the current stack on the right by `m`.
     fn mult(&mut self, m: Mat4) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         let top = self.stack_mut().top_mut();
@@ -48,7 +48,7 @@ impl Context {
     /// glMatrixMode.
     pub fn matrix_mode(&mut self, mode: GLenum) {
         record!(self, move |c: &mut Context| c.matrix_mode(mode));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if !matches!(mode, GL_MODELVIEW | GL_PROJECTION | GL_TEXTURE) {
@@ -122,7 +122,7 @@ impl Context {
     /// glPushMatrix: GL_STACK_OVERFLOW at the stack's maximum depth.
     pub fn push_matrix(&mut self) {
         record!(self, move |c: &mut Context| c.push_matrix());
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         let s = self.stack_mut();
@@ -136,7 +136,7 @@ impl Context {
     /// glPopMatrix: GL_STACK_UNDERFLOW at depth 1.
     pub fn pop_matrix(&mut self) {
         record!(self, move |c: &mut Context| c.pop_matrix());
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         let s = self.stack_mut();
@@ -176,7 +176,7 @@ impl Context {
             Some(m) => self.mult(m),
             // A zero axis leaves the matrix unchanged; the Begin/End check still applies.
             None => {
-                self.in_begin_end();
+                self.inside_begin_end_else_flush();
             }
         }
     }
@@ -198,7 +198,7 @@ impl Context {
         f: GLdouble,
     ) {
         record!(self, move |c: &mut Context| c.frustum(l, r, b, t, n, f));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if n <= 0.0 || f <= 0.0 || n == f || l == r || t == b {
@@ -231,7 +231,7 @@ impl Context {
         f: GLdouble,
     ) {
         record!(self, move |c: &mut Context| c.ortho(l, r, b, t, n, f));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if l == r || b == t || n == f {

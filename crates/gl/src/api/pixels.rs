@@ -67,7 +67,7 @@ impl Context {
         ty: GLenum,
         out: &mut [u8],
     ) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if w < 0 || h < 0 {

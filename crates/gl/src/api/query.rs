@@ -190,7 +190,7 @@ impl Context {
     }
 
     fn query(&mut self, pname: GLenum, n: usize) -> Option<Value> {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return None;
         }
         self.flush_current();
@@ -268,7 +268,7 @@ impl Context {
     /// glGetString: vendor, renderer and version name fixedgl; GL_EXTENSIONS lists only
     /// what works. Unknown names record GL_INVALID_ENUM.
     pub fn get_string(&mut self, name: GLenum) -> Option<&'static str> {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return None;
         }
         match name {

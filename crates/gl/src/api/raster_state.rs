@@ -35,7 +35,7 @@ impl Context {
     /// glViewport: negative sizes are GL_INVALID_VALUE; sizes clamp to GL_MAX_VIEWPORT_DIMS.
     pub fn viewport(&mut self, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
         record!(self, move |c: &mut Context| c.viewport(x, y, width, height));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if width < 0 || height < 0 {
@@ -47,7 +47,7 @@ impl Context {
     /// glDepthRange: both values clamp to [0, 1].
     pub fn depth_range(&mut self, near: GLclampd, far: GLclampd) {
         record!(self, move |c: &mut Context| c.depth_range(near, far));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         // Stored as floats, as Mesa's gl_viewport_attrib (glGetDoublev returns the float).
@@ -58,7 +58,7 @@ impl Context {
     /// glDepthFunc.
     pub fn depth_func(&mut self, func: GLenum) {
         record!(self, move |c: &mut Context| c.depth_func(func));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if !is_compare_func(func) {
@@ -70,7 +70,7 @@ impl Context {
     /// glDepthMask.
     pub fn depth_mask(&mut self, flag: GLboolean) {
         record!(self, move |c: &mut Context| c.depth_mask(flag));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         self.raster.depth_mask = flag != 0;
@@ -79,7 +79,7 @@ impl Context {
     /// glColorMask.
     pub fn color_mask(&mut self, r: GLboolean, g: GLboolean, b: GLboolean, a: GLboolean) {
         record!(self, move |c: &mut Context| c.color_mask(r, g, b, a));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         self.raster.color_mask = [r != 0, g != 0, b != 0, a != 0];
@@ -89,7 +89,7 @@ impl Context {
     /// returns it clamped while fragment colours are clamped, as Mesa's get.c does.
     pub fn clear_color(&mut self, r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
         record!(self, move |c: &mut Context| c.clear_color(r, g, b, a));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         self.raster.clear_color = glam::Vec4::new(r, g, b, a);
@@ -98,7 +98,7 @@ impl Context {
     /// glClearDepth: clamps to [0, 1].
     pub fn clear_depth(&mut self, depth: GLclampd) {
         record!(self, move |c: &mut Context| c.clear_depth(depth));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         self.raster.clear_depth = depth.clamp(0.0, 1.0);
@@ -107,7 +107,7 @@ impl Context {
     /// glClearStencil.
     pub fn clear_stencil(&mut self, s: GLint) {
         record!(self, move |c: &mut Context| c.clear_stencil(s));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         self.raster.clear_stencil = s;
@@ -121,7 +121,7 @@ impl Context {
         if mask & !known != 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         self.flush_current();
@@ -157,7 +157,7 @@ impl Context {
     /// glCullFace.
     pub fn cull_face(&mut self, mode: GLenum) {
         record!(self, move |c: &mut Context| c.cull_face(mode));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if !matches!(mode, GL_FRONT | GL_BACK | GL_FRONT_AND_BACK) {
@@ -169,7 +169,7 @@ impl Context {
     /// glFrontFace.
     pub fn front_face(&mut self, mode: GLenum) {
         record!(self, move |c: &mut Context| c.front_face(mode));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if !matches!(mode, GL_CW | GL_CCW) {
@@ -181,7 +181,7 @@ impl Context {
     /// glPointSize: size ≤ 0 is GL_INVALID_VALUE.
     pub fn point_size(&mut self, size: GLfloat) {
         record!(self, move |c: &mut Context| c.point_size(size));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if size.is_nan() || size <= 0.0 {
@@ -193,7 +193,7 @@ impl Context {
     /// glLineWidth: width ≤ 0 is GL_INVALID_VALUE.
     pub fn line_width(&mut self, width: GLfloat) {
         record!(self, move |c: &mut Context| c.line_width(width));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if width.is_nan() || width <= 0.0 {
@@ -205,7 +205,7 @@ impl Context {
     /// glScissor: negative sizes are GL_INVALID_VALUE.
     pub fn scissor(&mut self, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
         record!(self, move |c: &mut Context| c.scissor(x, y, width, height));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if width < 0 || height < 0 {
@@ -217,7 +217,7 @@ impl Context {
     /// glBlendFunc.
     pub fn blend_func(&mut self, src: GLenum, dst: GLenum) {
         record!(self, move |c: &mut Context| c.blend_func(src, dst));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if !is_blend_factor(src, false) || !is_blend_factor(dst, true) {
@@ -231,7 +231,7 @@ impl Context {
     pub fn stencil_func(&mut self, func: GLenum, reference: GLint, mask: GLuint) {
         record!(self, move |c: &mut Context| c
             .stencil_func(func, reference, mask));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if !is_compare_func(func) {
@@ -246,7 +246,7 @@ impl Context {
     pub fn stencil_op(&mut self, fail: GLenum, zfail: GLenum, zpass: GLenum) {
         record!(self, move |c: &mut Context| c
             .stencil_op(fail, zfail, zpass));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         let ok = |op: GLenum| {
@@ -273,7 +273,7 @@ impl Context {
     /// glStencilMask (§4.2.2).
     pub fn stencil_mask(&mut self, mask: GLuint) {
         record!(self, move |c: &mut Context| c.stencil_mask(mask));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         self.raster.stencil_write_mask = mask;
@@ -282,7 +282,7 @@ impl Context {
     /// glAlphaFunc: the reference clamps to [0, 1].
     pub fn alpha_func(&mut self, func: GLenum, reference: GLclampf) {
         record!(self, move |c: &mut Context| c.alpha_func(func, reference));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if !is_compare_func(func) {
@@ -295,7 +295,7 @@ impl Context {
     /// glHint: targets of GL 1.x plus GL_PHONG_HINT_WIN; hints change nothing here.
     pub fn hint(&mut self, target: GLenum, mode: GLenum) {
         record!(self, move |c: &mut Context| c.hint(target, mode));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if !matches!(mode, GL_FASTEST | GL_NICEST | GL_DONT_CARE) {
@@ -320,7 +320,7 @@ impl Context {
     /// glProvokingVertex (GL 3.2; Mesa exposes it in compatibility contexts).
     pub fn provoking_vertex(&mut self, mode: GLenum) {
         record!(self, move |c: &mut Context| c.provoking_vertex(mode));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         match mode {
@@ -333,7 +333,7 @@ impl Context {
     /// glClampColor (GL 3.0 / ARB_color_buffer_float): vertex and fragment colour clamping.
     pub fn clamp_color(&mut self, target: GLenum, clamp: GLenum) {
         record!(self, move |c: &mut Context| c.clamp_color(target, clamp));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         let ok =
@@ -355,7 +355,7 @@ impl Context {
     /// glPolygonMode: stored; only GL_FILL is rasterized (GL_LINE/GL_POINT are not implemented).
     pub fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
         record!(self, move |c: &mut Context| c.polygon_mode(face, mode));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if !matches!(face, GL_FRONT | GL_BACK | GL_FRONT_AND_BACK)
@@ -374,7 +374,7 @@ impl Context {
     /// glPixelStorei: GL_PACK_ALIGNMENT / GL_UNPACK_ALIGNMENT (1, 2, 4, 8); other pnames are
     /// accepted and ignored.
     pub fn pixel_store_i(&mut self, pname: GLenum, param: GLint) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         match pname {

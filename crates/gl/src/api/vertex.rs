@@ -20,7 +20,7 @@ impl Context {
         if !valid_mode(mode) {
             return self.set_error(GL_INVALID_ENUM);
         }
-        // Not `in_begin_end`: glBegin does not flush, so that consecutive blocks can merge.
+        // Not `inside_begin_end_else_flush`: glBegin does not flush, so that consecutive blocks can merge.
         if self.primitive.is_some() {
             return self.set_error(GL_INVALID_OPERATION);
         }
