@@ -14,13 +14,6 @@ use crate::state::{RasterState, Shader, Vertex, MAX_VARYINGS, WIDE_VARYINGS};
 /// crate is built for).
 pub trait Width<const N: usize> {
     fn draw_pieces(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, w: Window<'_, N>);
-    fn draw_pieces_on(
-        fb: &mut Framebuffer,
-        st: &RasterState,
-        sh: &dyn Shader,
-        w: Window<'_, N>,
-        threads: usize,
-    );
     fn prepare_vertices(
         st: &RasterState,
         fb_height: usize,
@@ -51,15 +44,6 @@ macro_rules! width {
                 w: Window<'_, { $n }>,
             ) {
                 crate::schedule::pieces(fb, st, sh, w)
-            }
-            fn draw_pieces_on(
-                fb: &mut Framebuffer,
-                st: &RasterState,
-                sh: &dyn Shader,
-                w: Window<'_, { $n }>,
-                threads: usize,
-            ) {
-                crate::schedule::pieces_on(fb, st, sh, w, threads)
             }
             fn prepare_vertices(
                 st: &RasterState,
@@ -111,19 +95,6 @@ pub fn draw_pieces<const N: usize>(
     Widths: Width<N>,
 {
     <Widths as Width<N>>::draw_pieces(fb, st, sh, w)
-}
-
-/// [`draw_pieces`] on `threads` threads.
-pub fn draw_pieces_on<const N: usize>(
-    fb: &mut Framebuffer,
-    st: &RasterState,
-    sh: &dyn Shader,
-    w: Window<'_, N>,
-    threads: usize,
-) where
-    Widths: Width<N>,
-{
-    <Widths as Width<N>>::draw_pieces_on(fb, st, sh, w, threads)
 }
 
 /// Appends the prepared form of each of `verts` to `out` (on the worker threads when there

@@ -5,9 +5,10 @@
 //! of rows), from queued triangles and from index triples.
 
 use crate::framebuffer::ClearRequest;
+use crate::prepare_vertices;
+use crate::schedule::pieces_on;
 use crate::schedule::{IndexedTriangle, Pieces, Window};
 use crate::state::*;
-use crate::{draw_pieces_on, prepare_vertices};
 use crate::{draw_triangle, ColorFormat, Framebuffer};
 use std::sync::atomic::Ordering::Relaxed;
 
@@ -136,7 +137,7 @@ where
         prepared: &prepared,
         pieces,
     };
-    draw_pieces_on(&mut fb, &st, sh, w, threads);
+    pieces_on(&mut fb, &st, sh, w, threads);
     fb
 }
 
