@@ -113,7 +113,8 @@ pub fn line_parallelogram(
                 x_offset_end = -x1diff - 0.5;
                 y_offset_end = x_offset_end * dydx;
             }
-            let will_draw_end = x2diff > 0.0;
+            // An end exactly on a pixel-centre column counts as drawn (`|| x2diff == 0`).
+            let will_draw_end = x2diff >= 0.0;
             if will_draw_end != draw_end {
                 x_offset = -x2diff - 0.5;
                 y_offset = x_offset * dydx;

@@ -562,10 +562,9 @@ fn lines_on_half_integer_grids_match_mesa() {
 }
 
 #[test]
-fn perspective_lines_on_half_integer_grids_match_mesa_but_two_pixels() {
-    // Known difference, not reproduced: a width-1.5 (drawn 2) line from about (9, 90) to
-    // (13.5, 88.5) whose perspective-divided end points land a few ulp off the grid; Mesa
-    // lights (10,90) where fixedgl lights (10,88). Everything else must match exactly.
+fn perspective_lines_on_half_integer_grids_match_mesa() {
+    // A width-1.5 (drawn 2) line from about (9, 90) to (13.5, 88.5) ends on a pixel-centre
+    // column: it depends on the x-major end rule's `x2diff == 0` (docs/mesa-findings.md).
     let (w, h, _, prims) = parse_prims(include_str!("fixtures/lines_ties_persp.prims"));
     let mut fb = Framebuffer::new(w, h, ColorFormat::Rgba8, 24, 8);
     fb.clear(
@@ -588,11 +587,5 @@ fn perspective_lines_on_half_integer_grids_match_mesa_but_two_pixels() {
         include_bytes!("fixtures/lines_ties_persp.rgba"),
         None,
     );
-    let known = [" at (10,88):", " at (10,90):"];
-    assert!(
-        bad.iter().all(|m| known.iter().any(|k| m.contains(k))),
-        "{}",
-        bad.join("\n")
-    );
-    assert_eq!(bad.len(), 2, "the known difference changed: {bad:?}");
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
