@@ -490,8 +490,14 @@ impl Context {
 
     /// Transforms, lights and draws vertices given with their attributes.
     pub(crate) fn draw_attribs(&mut self, mode: GLenum, attrs: &[VertexAttribs], path: DrawPath) {
-        let mut verts = Vec::new();
-        self.process_vertices(attrs, &mut verts, None);
+        let verts = if self.wide_vertices() {
+            let wide = attrs.iter().map(|a| self.process_vertex_wide(a)).collect();
+            crate::assembly::Verts::Wide(wide)
+        } else {
+            let mut verts = Vec::new();
+            self.process_vertices(attrs, &mut verts, None);
+            crate::assembly::Verts::Narrow(verts)
+        };
         self.draw_batch(mode, verts, &[], path);
     }
 
@@ -601,7 +607,7 @@ impl Context {
     /// [`Context::draw_elements_client`] once the indices are u32 (mode, count and type
     /// checked).
     fn draw_u32_indices(&mut self, mode: GLenum, idx: &[u32], mem: &ClientMemory<'_>) {
-        if self.list_recording() {
+        if self.list_recording() || self.wide_vertices() {
             let it = idx.iter().map(|&i| i as usize);
             return self.draw_indices(mode, it, DrawPath::Indexed, mem);
         }

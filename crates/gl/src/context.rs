@@ -59,6 +59,7 @@ pub(crate) struct Scratch {
     pub raw: Vec<crate::tnl::VertexAttribs>,
     /// Buffers of raster queue vertices lit ahead.
     pub lit: Vec<crate::assembly::LitChunk>,
+    pub wide_lit: Vec<crate::assembly::LitChunk<{ raster::WIDE_VARYINGS }>>,
 }
 
 impl Scratch {
@@ -98,6 +99,8 @@ pub struct Context {
     pub(crate) pending_draw: Option<Primitive>,
     /// Filled triangles set up but not yet rasterized (drawn at the next flush).
     pub(crate) raster_queue: Option<crate::assembly::RasterQueue>,
+    /// The same for draws with wide vertices (at most one of the two waits).
+    pub(crate) wide_queue: Option<crate::assembly::RasterQueue<{ raster::WIDE_VARYINGS }>>,
     /// Per-draw buffers kept between draws (a fresh allocation of a large draw's buffers
     /// costs more in page faults than the draw's arithmetic).
     pub(crate) scratch: Scratch,
@@ -156,6 +159,7 @@ impl Context {
             lists: Default::default(),
             pending_draw: None,
             raster_queue: None,
+            wide_queue: None,
             scratch: Scratch::default(),
             color_bits: None,
             fb_generation: 0,

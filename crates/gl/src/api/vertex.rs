@@ -6,7 +6,7 @@
 use glam::{Vec3, Vec4};
 
 use crate::api::list::record;
-use crate::assembly::{valid_mode, DrawPath, Primitive};
+use crate::assembly::{valid_mode, DrawPath, Primitive, Verts};
 use crate::context::{dirty, Context};
 use crate::convert::*;
 use crate::enums::*;
@@ -25,9 +25,10 @@ impl Context {
             return self.set_error(GL_INVALID_OPERATION);
         }
         self.flush_current();
+        let wide = self.wide_vertices();
         self.primitive = Some(Primitive {
             mode,
-            vertices: Vec::new(),
+            vertices: Verts::new(Vec::new(), wide),
             edge_flags: std::mem::take(&mut self.scratch.edge_flags),
             attribs: std::mem::take(&mut self.scratch.attribs),
             // Strips, fans and polygons are lit in batches at glEnd or later (the
@@ -35,7 +36,8 @@ impl Context {
             defer: matches!(
                 mode,
                 GL_TRIANGLE_STRIP | GL_TRIANGLE_FAN | GL_QUAD_STRIP | GL_POLYGON
-            ) && !self.in_list_execution(),
+            ) && !self.in_list_execution()
+                && !wide,
         });
     }
 
@@ -69,8 +71,12 @@ impl Context {
         // flush (Mesa's vbo_merge_draws).
         let mergeable = matches!(p.mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS);
         match &mut self.pending_draw {
-            Some(q) if mergeable && q.mode == p.mode => {
-                q.vertices.extend(p.vertices);
+            Some(q)
+                if mergeable
+                    && q.mode == p.mode
+                    && q.vertices.is_wide() == p.vertices.is_wide() =>
+            {
+                q.vertices.append(p.vertices);
                 q.edge_flags.extend(p.edge_flags);
             }
             _ => {
@@ -103,9 +109,21 @@ impl Context {
             }
             return;
         }
-        let v = self.process_vertex(&VertexAttribs::current(&self.current, position));
+        let a = VertexAttribs::current(&self.current, position);
+        let wide = self
+            .primitive
+            .as_ref()
+            .is_some_and(|p| p.vertices.is_wide());
+        let (narrow, wide) = if wide {
+            (None, Some(self.process_vertex_wide(&a)))
+        } else {
+            (Some(self.process_vertex(&a)), None)
+        };
         if let Some(p) = self.primitive.as_mut() {
-            p.vertices.push(v);
+            match &mut p.vertices {
+                Verts::Narrow(v) => v.extend(narrow),
+                Verts::Wide(v) => v.extend(wide),
+            }
             if crate::assembly::takes_edge_flags(p.mode) {
                 p.edge_flags.push(flag);
             }

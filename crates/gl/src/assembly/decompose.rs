@@ -4,7 +4,7 @@
 
 use raster::schedule::IndexedTriangle;
 use raster::setup::{PreparedVertex, Preparer};
-use raster::Vertex;
+use raster::{Vertex, WideVertex};
 
 use crate::enums::*;
 use crate::tnl::VertexAttribs;
@@ -23,7 +23,7 @@ pub(crate) enum DrawPath {
 #[derive(Clone, Debug)]
 pub(crate) struct Primitive {
     pub mode: GLenum,
-    pub vertices: Vec<Vertex>,
+    pub vertices: Verts,
     /// glEdgeFlag of each vertex (empty: all true), for glPolygonMode GL_LINE / GL_POINT;
     /// kept only when the mode [`takes_edge_flags`].
     pub edge_flags: Vec<bool>,
@@ -36,9 +36,52 @@ pub(crate) struct Primitive {
     pub defer: bool,
 }
 
+/// Processed vertices of one width: [`Vertex`] for draws whose varyings fit in
+/// [`raster::MAX_VARYINGS`], [`WideVertex`] for those that carry texture coordinates.
+#[derive(Clone, Debug)]
+pub(crate) enum Verts {
+    Narrow(Vec<Vertex>),
+    Wide(Vec<WideVertex>),
+}
+
+impl Verts {
+    /// No vertices, of the width `wide` says.
+    pub(crate) fn new(narrow: Vec<Vertex>, wide: bool) -> Verts {
+        if wide {
+            Verts::Wide(Vec::new())
+        } else {
+            Verts::Narrow(narrow)
+        }
+    }
+
+    pub(crate) fn is_wide(&self) -> bool {
+        matches!(self, Verts::Wide(_))
+    }
+
+    /// Appends `o`'s vertices (of the same width; false, nothing appended, otherwise).
+    pub(crate) fn append(&mut self, o: Verts) -> bool {
+        match (self, o) {
+            (Verts::Narrow(a), Verts::Narrow(b)) => a.extend(b),
+            (Verts::Wide(a), Verts::Wide(b)) => a.extend(b),
+            _ => return false,
+        }
+        true
+    }
+
+    /// The vertices as a draw's.
+    pub(crate) fn into_draw(self) -> DrawVertices {
+        match self {
+            Verts::Narrow(v) => DrawVertices::Processed(v),
+            Verts::Wide(v) => DrawVertices::Wide(v),
+        }
+    }
+}
+
 /// The vertices of a draw: transformed and lit, or attributes still to be.
 pub(crate) enum DrawVertices {
     Processed(Vec<Vertex>),
+    /// Processed, with texture coordinates (never deferred).
+    Wide(Vec<WideVertex>),
     /// Processed, and already prepared for rasterization with the given preparer (which the
     /// draw's raster state and framebuffer must give).
     Prepared(Vec<Vertex>, Vec<PreparedVertex>, Preparer),
@@ -198,11 +241,11 @@ pub(crate) fn strip_pieces(
 }
 
 /// Flat shading copies the provoking vertex's varyings into the primitive's vertices.
-pub(crate) fn flat_copy<const N: usize>(
-    idx: &[usize; N],
+pub(crate) fn flat_copy<const K: usize, const N: usize>(
+    idx: &[usize; K],
     pv: usize,
-    verts: &[Vertex],
-) -> [Vertex; N] {
+    verts: &[Vertex<N>],
+) -> [Vertex<N>; K] {
     std::array::from_fn(|k| Vertex {
         clip: verts[idx[k]].clip,
         var: verts[pv].var,
@@ -210,7 +253,7 @@ pub(crate) fn flat_copy<const N: usize>(
 }
 
 /// Vertices with a NaN or infinite coordinate are not drawn (a clean no-draw).
-pub(crate) fn finite(v: &Vertex) -> bool {
+pub(crate) fn finite<const N: usize>(v: &Vertex<N>) -> bool {
     v.clip.iter().all(|c| c.is_finite())
 }
 

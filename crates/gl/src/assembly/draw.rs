@@ -5,9 +5,9 @@ use raster::setup::{PreparedVertex, Preparer};
 use raster::{RasterState, Shader, Vertex};
 
 use super::decompose::{
-    decompose, finite, flat_copy, takes_edge_flags, DrawPath, DrawVertices, Piece,
+    decompose, finite, flat_copy, takes_edge_flags, DrawPath, DrawVertices, Piece, Verts,
 };
-use super::queue::RasterQueue;
+use super::queue::{QueueSlot, RasterQueue};
 use crate::context::Context;
 use crate::enums::*;
 use crate::types::*;
@@ -28,11 +28,11 @@ impl Context {
     pub(crate) fn draw_batch(
         &mut self,
         mode: GLenum,
-        verts: Vec<Vertex>,
+        verts: Verts,
         edge_flags: &[bool],
         path: DrawPath,
     ) {
-        self.draw_batch_elements(mode, DrawVertices::Processed(verts), None, edge_flags, path)
+        self.draw_batch_elements(mode, verts.into_draw(), None, edge_flags, path)
     }
 
     /// [`Context::draw_batch`] where the primitive's vertices are `elements` (indices into
@@ -47,7 +47,7 @@ impl Context {
         path: DrawPath,
     ) {
         self.fb_generation += 1;
-        let (mut verts, ready) = match verts {
+        let (verts, ready) = match verts {
             DrawVertices::Deferred(attrs) if self.fills_triangles(mode) => {
                 return self.queue_deferred(mode, attrs, elements, path);
             }
@@ -58,11 +58,30 @@ impl Context {
             }
             DrawVertices::Processed(v) => (v, None),
             DrawVertices::Prepared(v, p, prep) => (v, Some((p, prep))),
+            DrawVertices::Wide(v) => {
+                return self.draw_processed(mode, v, None, elements, edge_flags, path);
+            }
         };
+        self.draw_processed(mode, verts, ready, elements, edge_flags, path)
+    }
+
+    /// [`Context::draw_batch_elements`] of processed vertices of any width.
+    fn draw_processed<const N: usize>(
+        &mut self,
+        mode: GLenum,
+        mut verts: Vec<Vertex<N>>,
+        ready: Option<(Vec<PreparedVertex>, Preparer)>,
+        elements: Option<&[u32]>,
+        edge_flags: &[bool],
+        path: DrawPath,
+    ) where
+        Context: QueueSlot<N>,
+        raster::Widths: raster::Width<N>,
+    {
         // A draw with any vertex outside the view volume goes through the draw module's clip
         // pipeline, which splits quads as the indexed path does (observed on llvmpipe:
         // conformance cases quad_split_clipped, quad_split_merged_draws).
-        let outside = |v: &Vertex| raster::clip::clip_mask(&v.clip) != 0;
+        let outside = |v: &Vertex<N>| raster::clip::clip_mask(&v.clip) != 0;
         let path = if mode == GL_QUADS && path == DrawPath::Sequential && verts.iter().any(outside)
         {
             DrawPath::Indexed
@@ -82,7 +101,7 @@ impl Context {
         };
         let st = self.raster_state(nvar);
         if st.polygon_mode == [raster::PolygonMode::Fill; 2] && !lines_or_points {
-            let q = self.take_queue(st, phong, shader);
+            let q = self.take_queue::<N>(st, phong, shader);
             self.queue_filled(q, mode, verts, ready, elements, path);
         } else {
             // Points, lines and unfilled polygons are drawn here, after the queued triangles.
@@ -96,22 +115,26 @@ impl Context {
                 &st,
                 shader.as_ref(),
             );
-            self.scratch.keep_vertices(verts);
+            Context::keep_vertices(self, verts);
         }
     }
 
     /// Appends the filled triangles of a draw to queue `q` (its vertices processed, and
     /// prepared when `ready` holds them with the preparer the queue's state gives), drawing
     /// the queue each time it holds a window of triangles.
-    fn queue_filled(
+    #[allow(clippy::too_many_arguments)]
+    fn queue_filled<const N: usize>(
         &mut self,
-        mut q: RasterQueue,
+        mut q: RasterQueue<N>,
         mode: GLenum,
-        mut verts: Vec<Vertex>,
+        mut verts: Vec<Vertex<N>>,
         ready: Option<(Vec<PreparedVertex>, Preparer)>,
         elements: Option<&[u32]>,
         path: DrawPath,
-    ) {
+    ) where
+        Context: QueueSlot<N>,
+        raster::Widths: raster::Width<N>,
+    {
         let flat = self.lighting.shade_model == GL_FLAT;
         let first = self.raster.provoking_first;
         let n = elements.map_or(verts.len(), |e| e.len());
@@ -151,25 +174,27 @@ impl Context {
             }
         }
         let full = q.is_full();
-        self.raster_queue = Some(q);
+        *<Context as QueueSlot<N>>::slot(self) = Some(q);
         if full {
             self.flush_raster_queue();
         }
-        self.scratch.keep_vertices(verts);
+        Context::keep_vertices(self, verts);
     }
 
     /// Draws points, lines and unfilled polygons of `mode` at once (no queue).
     #[allow(clippy::too_many_arguments)]
-    fn draw_unqueued(
+    fn draw_unqueued<const N: usize>(
         &mut self,
         mode: GLenum,
-        verts: &[Vertex],
+        verts: &[Vertex<N>],
         elements: Option<&[u32]>,
         edge_flags: &[bool],
         path: DrawPath,
         st: &RasterState,
         shader: &dyn Shader,
-    ) {
+    ) where
+        raster::Widths: raster::Width<N>,
+    {
         let flat = self.lighting.shade_model == GL_FLAT;
         let first = self.raster.provoking_first;
         let n = elements.map_or(verts.len(), |e| e.len());

@@ -13,5 +13,7 @@ pub(crate) mod draw;
 pub(crate) mod queue;
 pub(crate) mod raster_state;
 
-pub(crate) use decompose::{takes_edge_flags, valid_mode, DrawPath, DrawVertices, Primitive};
+pub(crate) use decompose::{
+    takes_edge_flags, valid_mode, DrawPath, DrawVertices, Primitive, Verts,
+};
 pub(crate) use queue::{LitChunk, RasterQueue, RawIndex};

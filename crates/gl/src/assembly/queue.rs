@@ -6,7 +6,7 @@
 
 use raster::schedule::{IndexedTriangle, Pieces, Window};
 use raster::setup::{PreparedVertex, Preparer};
-use raster::{RasterState, Shader, Vertex};
+use raster::{RasterState, Shader, Vertex, WideVertex, MAX_VARYINGS, WIDE_VARYINGS};
 use std::sync::Arc;
 
 use super::decompose::{decompose, strip_pieces, DrawPath, Piece};
@@ -66,7 +66,10 @@ impl Context {
 
     /// Lights the queue's deferred vertices (with the current state, which is theirs: state
     /// changes flush the queue, material changes call [`Context::settle_vertices`]).
-    pub(crate) fn process_queue_raw(&mut self, q: &mut RasterQueue) {
+    pub(crate) fn process_queue_raw<const N: usize>(&mut self, q: &mut RasterQueue<N>)
+    where
+        raster::Widths: raster::Width<N>,
+    {
         q.light_raw(&self.vertex_program());
     }
 
@@ -85,7 +88,10 @@ impl Context {
             .is_some_and(|p| !p.attribs.is_empty())
         {
             let mut p = self.primitive.take().expect("checked above");
-            self.process_vertices(&p.attribs, &mut p.vertices, None);
+            // Deferred primitives have narrow vertices.
+            if let super::Verts::Narrow(v) = &mut p.vertices {
+                self.process_vertices(&p.attribs, v, None);
+            }
             p.attribs.clear();
             p.defer = false;
             self.primitive = Some(p);
@@ -97,29 +103,35 @@ impl Context {
     /// The queue the filled triangles of a draw with raster state `st` join: the waiting one
     /// when it has the same state and Gouraud shader, else a new one (the waiting one is
     /// rasterized first). Phong (`phong`) draws never join another.
-    pub(crate) fn take_queue(
+    pub(crate) fn take_queue<const N: usize>(
         &mut self,
         st: RasterState,
         phong: bool,
         shader: Box<dyn Shader>,
-    ) -> RasterQueue {
+    ) -> RasterQueue<N>
+    where
+        Context: QueueSlot<N>,
+        raster::Widths: raster::Width<N>,
+    {
         // The application thread is about to add to a queue while the workers may still be
         // drawing the one before: one of them may wait for another queued behind this thread
         // on its CPU.
         raster::threads::yield_to_spinning_workers();
         let key = (!phong).then(|| self.gouraud_key());
-        match self.raster_queue.take() {
+        match <Context as QueueSlot<N>>::slot(self).take() {
             Some(q) if key.is_some() && q.key == key && q.st == st => q,
             q => {
                 if let Some(q) = q {
                     self.rasterize_queue(q);
                 }
+                // A queue of the other width goes first (draws stay in order).
+                self.flush_raster_queue();
                 RasterQueue {
                     st,
                     key,
                     shader,
                     height: self.fb.info().height,
-                    verts: std::mem::take(&mut self.scratch.verts),
+                    verts: <Context as QueueSlot<N>>::vertex_buffer(self),
                     raw: std::mem::take(&mut self.scratch.raw),
                     raw_index: std::mem::take(&mut self.scratch.raw_index),
                     prepared: std::mem::take(&mut self.scratch.prepared),
@@ -134,13 +146,20 @@ impl Context {
     /// worker threads, after the queue before it; returns at once (`crate::raster_job`).
     /// On several threads, chunks of its vertices are lit as soon as a thread is free (while
     /// the queue before is still being rasterized), the rest by the job itself.
-    fn rasterize_queue(&mut self, mut q: RasterQueue) {
+    fn rasterize_queue<const N: usize>(&mut self, mut q: RasterQueue<N>)
+    where
+        Context: QueueSlot<N>,
+        raster::Widths: raster::Width<N>,
+    {
         let prog = (!q.raw.is_empty()).then(|| self.vertex_program());
         let (prog, ahead) = match prog {
             Some(prog)
                 if q.raw.len() >= AHEAD_MIN_VERTICES && raster::threads::raster_threads() > 1 =>
             {
-                (None, Some(q.light_ahead(prog, &mut self.scratch.lit)))
+                (
+                    None,
+                    Some(q.light_ahead(prog, <Context as QueueSlot<N>>::lit_buffers(self))),
+                )
             }
             prog => (prog, None),
         };
@@ -151,7 +170,7 @@ impl Context {
                 q.light_raw(&prog);
             }
             q.rasterize_pieces(fb);
-            Some(q)
+            <Context as QueueSlot<N>>::recyclable(q)
         });
     }
 
@@ -184,6 +203,58 @@ impl Context {
         if let Some(q) = self.raster_queue.take() {
             self.rasterize_queue(q);
         }
+        if let Some(q) = self.wide_queue.take() {
+            self.rasterize_queue(q);
+        }
+    }
+}
+
+/// The context's queue and buffers for vertices of width `N`: narrow queues hand their
+/// buffers back for the next queue; wide ones (texturing) are rarer and allocate afresh.
+pub(crate) trait QueueSlot<const N: usize> {
+    /// The waiting queue of this width.
+    fn slot(&mut self) -> &mut Option<RasterQueue<N>>;
+    /// An empty vertex buffer for a new queue or draw.
+    fn vertex_buffer(&mut self) -> Vec<Vertex<N>>;
+    /// Keeps a draw's vertex buffer for the next one.
+    fn keep_vertices(&mut self, verts: Vec<Vertex<N>>);
+    /// The queue a finished job hands back to be recycled.
+    fn recyclable(q: RasterQueue<N>) -> Option<RasterQueue>;
+    /// Buffers for vertices lit ahead.
+    fn lit_buffers(&mut self) -> &mut Vec<LitChunk<N>>;
+}
+
+impl QueueSlot<MAX_VARYINGS> for Context {
+    fn slot(&mut self) -> &mut Option<RasterQueue> {
+        &mut self.raster_queue
+    }
+    fn vertex_buffer(&mut self) -> Vec<Vertex> {
+        std::mem::take(&mut self.scratch.verts)
+    }
+    fn keep_vertices(&mut self, verts: Vec<Vertex>) {
+        self.scratch.keep_vertices(verts);
+    }
+    fn recyclable(q: RasterQueue) -> Option<RasterQueue> {
+        Some(q)
+    }
+    fn lit_buffers(&mut self) -> &mut Vec<LitChunk> {
+        &mut self.scratch.lit
+    }
+}
+
+impl QueueSlot<WIDE_VARYINGS> for Context {
+    fn slot(&mut self) -> &mut Option<RasterQueue<WIDE_VARYINGS>> {
+        &mut self.wide_queue
+    }
+    fn vertex_buffer(&mut self) -> Vec<WideVertex> {
+        Vec::new()
+    }
+    fn keep_vertices(&mut self, _verts: Vec<WideVertex>) {}
+    fn recyclable(_q: RasterQueue<WIDE_VARYINGS>) -> Option<RasterQueue> {
+        None
+    }
+    fn lit_buffers(&mut self) -> &mut Vec<LitChunk<WIDE_VARYINGS>> {
+        &mut self.scratch.wide_lit
     }
 }
 
@@ -201,7 +272,7 @@ const QUEUE_MAX_VERTICES: usize = 256 * 1024;
 /// Consecutive draws with the same raster state and Gouraud shader share one queue, so that
 /// many small glBegin/glEnd blocks are rasterized together (on several threads); every state
 /// change flushes it first ([`Context::flush_vertices`]).
-pub(crate) struct RasterQueue {
+pub(crate) struct RasterQueue<const N: usize = MAX_VARYINGS> {
     st: RasterState,
     /// The Gouraud shader's (two-sided, secondary); None (Phong) never joins another draw.
     key: Option<(bool, bool)>,
@@ -209,7 +280,7 @@ pub(crate) struct RasterQueue {
     /// The framebuffer height the positions were prepared for.
     height: usize,
     /// Processed vertices of the queued draws, their clip masks and window positions.
-    verts: Vec<Vertex>,
+    verts: Vec<Vertex<N>>,
     /// Vertices still to be lit, numbered after `verts`.
     raw: Vec<VertexAttribs>,
     /// Finds the previous primitive's raw vertices again (shared rows of strips).
@@ -220,16 +291,16 @@ pub(crate) struct RasterQueue {
     /// fewer than QUEUE_MAX_VERTICES).
     pieces: Vec<IndexedTriangle>,
     /// The buffers of the chunks lit ahead, to be reused.
-    lit: Vec<LitChunk>,
+    lit: Vec<LitChunk<N>>,
 }
 
 /// A chunk of a queue's raw vertices, lit, and their prepared forms.
-pub(crate) type LitChunk = (Vec<Vertex>, Vec<PreparedVertex>);
+pub(crate) type LitChunk<const N: usize = MAX_VARYINGS> = (Vec<Vertex<N>>, Vec<PreparedVertex>);
 
 /// A queue's raw vertices being lit ahead, chunk by chunk.
-struct LitAhead {
+struct LitAhead<const N: usize> {
     raw: Arc<Vec<VertexAttribs>>,
-    chunks: Vec<Arc<Ahead<LitChunk>>>,
+    chunks: Vec<Arc<Ahead<LitChunk<N>>>>,
 }
 
 impl RasterQueue {
@@ -244,14 +315,19 @@ impl RasterQueue {
             (self.raw, self.raw_index, self.prepared, self.pieces);
         s.lit.append(&mut self.lit);
     }
+}
 
+impl<const N: usize> RasterQueue<N>
+where
+    raster::Widths: raster::Width<N>,
+{
     /// Starts lighting the raw vertices with `prog` (their state) in chunks on the worker
     /// threads (`crate::raster_job::Ahead`), into buffers from `bufs`.
     fn light_ahead(
         &mut self,
         prog: crate::tnl::VertexProgram,
-        bufs: &mut Vec<LitChunk>,
-    ) -> LitAhead {
+        bufs: &mut Vec<LitChunk<N>>,
+    ) -> LitAhead<N> {
         let prep = Preparer::new(&self.st, self.height);
         let raw = Arc::new(std::mem::take(&mut self.raw));
         let prog = Arc::new(prog);
@@ -273,7 +349,7 @@ impl RasterQueue {
 
     /// Appends the vertices lit ahead and their prepared forms after the processed ones (as
     /// [`RasterQueue::light_raw`] does), lighting the chunks no thread has started.
-    fn take_lit(&mut self, a: LitAhead) {
+    fn take_lit(&mut self, a: LitAhead<N>) {
         for c in a.chunks {
             let (mut v, mut p) = c.take();
             self.verts.extend_from_slice(&v);
@@ -313,7 +389,7 @@ impl RasterQueue {
 
     /// Appends a draw's processed vertices (taking the buffer when the queue has none yet:
     /// `verts` then holds the queue's empty one); returns the slot of the first.
-    pub(crate) fn append_vertices(&mut self, verts: &mut Vec<Vertex>) -> usize {
+    pub(crate) fn append_vertices(&mut self, verts: &mut Vec<Vertex<N>>) -> usize {
         let base = self.verts.len();
         if base == 0 {
             std::mem::swap(&mut self.verts, verts);

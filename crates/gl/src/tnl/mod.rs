@@ -85,21 +85,21 @@ const _: () =
 /// new vertex's [`PreparedVertex`] is appended there too, by the thread that made it (while
 /// the vertex is in its cache). False, with `out` and `prepared` unchanged in length, when
 /// `f` fails for any run.
-pub(crate) fn map_vertices<T: Sync>(
+pub(crate) fn map_vertices<T: Sync, const N: usize>(
     src: &[T],
-    out: &mut Vec<Vertex>,
+    out: &mut Vec<Vertex<N>>,
     prepared: Option<(&mut Vec<PreparedVertex>, &Preparer)>,
-    f: impl Fn(&[T], &mut [Vertex]) -> bool + Sync,
+    f: impl Fn(&[T], &mut [Vertex<N>]) -> bool + Sync,
 ) -> bool {
     map_vertices_on(src, out, prepared, f, true)
 }
 
 /// [`map_vertices`], on the calling thread alone unless `parallel`.
-fn map_vertices_on<T: Sync>(
+fn map_vertices_on<T: Sync, const N: usize>(
     src: &[T],
-    out: &mut Vec<Vertex>,
+    out: &mut Vec<Vertex<N>>,
     prepared: Option<(&mut Vec<PreparedVertex>, &Preparer)>,
-    f: impl Fn(&[T], &mut [Vertex]) -> bool + Sync,
+    f: impl Fn(&[T], &mut [Vertex<N>]) -> bool + Sync,
     parallel: bool,
 ) -> bool {
     let n = src.len();
@@ -120,24 +120,25 @@ fn map_vertices_on<T: Sync>(
         Some(ref mut p) => &mut p.spare_capacity_mut()[..n],
         None => &mut [],
     };
-    let runs = |s: &[T], d: &mut [MaybeUninit<Vertex>], pd: &mut [MaybeUninit<PreparedVertex>]| {
-        for slot in d.iter_mut() {
-            slot.write(Vertex::default());
-        }
-        // SAFETY: every element of `d` was initialized just above, and MaybeUninit<Vertex>
-        // has Vertex's layout.
-        let d = unsafe { &mut *(d as *mut [MaybeUninit<Vertex>] as *mut [Vertex]) };
-        let ok = s
-            .chunks(lighting::BATCH)
-            .zip(d.chunks_mut(lighting::BATCH))
-            .fold(true, |ok, (s, d)| f(s, d) && ok);
-        if let Some(p) = prep {
-            for (slot, v) in pd.iter_mut().zip(d.iter()) {
-                slot.write(p.prepare(v));
+    let runs =
+        |s: &[T], d: &mut [MaybeUninit<Vertex<N>>], pd: &mut [MaybeUninit<PreparedVertex>]| {
+            for slot in d.iter_mut() {
+                slot.write(Vertex::default());
             }
-        }
-        ok
-    };
+            // SAFETY: every element of `d` was initialized just above, and MaybeUninit<Vertex>
+            // has Vertex's layout.
+            let d = unsafe { &mut *(d as *mut [MaybeUninit<Vertex<N>>] as *mut [Vertex<N>]) };
+            let ok = s
+                .chunks(lighting::BATCH)
+                .zip(d.chunks_mut(lighting::BATCH))
+                .fold(true, |ok, (s, d)| f(s, d) && ok);
+            if let Some(p) = prep {
+                for (slot, v) in pd.iter_mut().zip(d.iter()) {
+                    slot.write(p.prepare(v));
+                }
+            }
+            ok
+        };
     let ok = if !parallel || n < PARALLEL_MIN_VERTICES || raster::threads::raster_threads() < 2 {
         runs(src, dst, pslots)
     } else {
@@ -189,7 +190,7 @@ impl VertexProgram {
     /// vertices lit with the materials of the draw go through
     /// [`lighting::LightingSetup::light_batch`], the rest through [`VertexProgram::run`]
     /// (identical results).
-    pub(crate) fn run_batch(&self, a: &[VertexAttribs], out: &mut [Vertex]) {
+    pub(crate) fn run_batch<const N: usize>(&self, a: &[VertexAttribs], out: &mut [Vertex<N>]) {
         let d = &*self.d;
         let batch = a.len() == lighting::BATCH
             && self.lighting_on
@@ -236,10 +237,10 @@ impl VertexProgram {
 
     /// Transforms and lights `attrs` in order, appending to `out` (and, with a preparer,
     /// each vertex's prepared form to its vector): [`map_vertices`] of [`Self::run_batch`].
-    pub(crate) fn light(
+    pub(crate) fn light<const N: usize>(
         &self,
         attrs: &[VertexAttribs],
-        out: &mut Vec<Vertex>,
+        out: &mut Vec<Vertex<N>>,
         prepared: Option<(&mut Vec<PreparedVertex>, &Preparer)>,
     ) {
         map_vertices(attrs, out, prepared, |a, o| {
@@ -250,10 +251,10 @@ impl VertexProgram {
 
     /// [`Self::light`] on the calling thread alone (for work that must not wait on other
     /// worker-thread tasks: `crate::raster_job::Ahead`).
-    pub(crate) fn light_here(
+    pub(crate) fn light_here<const N: usize>(
         &self,
         attrs: &[VertexAttribs],
-        out: &mut Vec<Vertex>,
+        out: &mut Vec<Vertex<N>>,
         prepared: Option<(&mut Vec<PreparedVertex>, &Preparer)>,
     ) {
         map_vertices_on(
@@ -269,7 +270,7 @@ impl VertexProgram {
     }
 
     /// Transforms and lights one vertex.
-    pub(crate) fn run(&self, a: &VertexAttribs) -> Vertex {
+    pub(crate) fn run<const N: usize>(&self, a: &VertexAttribs) -> Vertex<N> {
         let d = &*self.d;
         let mut v = Vertex {
             clip: (d.mvp * a.position).to_array(),
@@ -327,15 +328,27 @@ impl Context {
     }
 
     /// Transforms and lights one vertex (§2.11, §2.14).
-    pub(crate) fn process_vertex(&mut self, a: &VertexAttribs) -> Vertex {
+    pub(crate) fn process_vertex<const N: usize>(&mut self, a: &VertexAttribs) -> Vertex<N> {
         self.vertex_program().run(a)
     }
 
+    /// Transforms and lights one vertex into a wide vertex, with its texture coordinates.
+    pub(crate) fn process_vertex_wide(&mut self, a: &VertexAttribs) -> raster::WideVertex {
+        self.vertex_program().run(a)
+    }
+
+    /// Whether draws use wide vertices (texture coordinates): with texturing, or always when
+    /// `FIXEDGL_WIDE_VERTICES` is set (a test switch: the same pixels through the wide path).
+    pub(crate) fn wide_vertices(&self) -> bool {
+        static FORCED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+        *FORCED.get_or_init(|| std::env::var("FIXEDGL_WIDE_VERTICES").is_ok_and(|v| v != "0"))
+    }
+
     /// Transforms and lights `attrs` in order, appending to `out`.
-    pub(crate) fn process_vertices(
+    pub(crate) fn process_vertices<const N: usize>(
         &mut self,
         attrs: &[VertexAttribs],
-        out: &mut Vec<Vertex>,
+        out: &mut Vec<Vertex<N>>,
         prepared: Option<(&mut Vec<PreparedVertex>, &Preparer)>,
     ) {
         self.vertex_program().light(attrs, out, prepared);
@@ -365,7 +378,7 @@ impl Context {
     }
     /// Replaces Phong varyings (eye position, normal, colour) by the colours lit at the vertex,
     /// for primitives that GL_WIN_phong_shading lights per vertex (points and lines).
-    pub(crate) fn light_phong_vertices(&mut self, verts: &mut [Vertex]) {
+    pub(crate) fn light_phong_vertices<const N: usize>(&mut self, verts: &mut [Vertex<N>]) {
         let cm = self.lighting.tracked_material();
         let base = self.lighting.material;
         let setup = &self.derived().lighting;
