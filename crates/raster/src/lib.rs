@@ -39,6 +39,7 @@ pub(crate) mod rast;
 pub mod schedule;
 pub mod setup;
 pub mod state;
+pub mod texture;
 pub mod threads;
 pub mod wide;
 
