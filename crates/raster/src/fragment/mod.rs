@@ -19,7 +19,9 @@
 //! kernels (`crate::kernels`) are specialisations of it for the states [`Pipeline::plain`]
 //! recognises, selected in one place (`crate::rast::Plan`).
 
+pub mod fog;
 pub mod ops;
+pub mod texenv;
 
 use crate::framebuffer::{ColorFormat, ColorRows, Target};
 use crate::state::{BlendFactor, CompareFunc, RasterState, StencilState};
