@@ -115,7 +115,10 @@ where
     crate::Widths: crate::Width<N>,
 {
     let mut fb = fresh();
-    let st = RasterState { fast, ..*st };
+    let st = RasterState {
+        fast,
+        ..st.clone()
+    };
     let mut prepared = Vec::new();
     prepare_vertices(&st, fb.height, verts, &mut prepared);
     let n = verts.len() / 3;
@@ -162,7 +165,7 @@ fn check(
     let mut alone = fresh();
     let st_ref = RasterState {
         fast: FastPaths::NONE,
-        ..*st
+        ..st.clone()
     };
     for v in verts.chunks(3) {
         draw_triangle(&mut alone, &st_ref, sh, [&v[0], &v[1], &v[2]]);
@@ -439,28 +442,28 @@ fn states_the_fast_paths_do_not_take() {
             "blend",
             RasterState {
                 blend: Some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
-                ..base
+                ..base.clone()
             },
         ),
         (
             "mask",
             RasterState {
                 color_mask: [true, false, true, true],
-                ..base
+                ..base.clone()
             },
         ),
         (
             "alpha",
             RasterState {
                 alpha_test: Some((CompareFunc::Greater, 0.5)),
-                ..base
+                ..base.clone()
             },
         ),
         (
             "stencil",
             RasterState {
                 stencil: Some(stencil),
-                ..base
+                ..base.clone()
             },
         ),
     ];
@@ -481,7 +484,7 @@ fn states_the_fast_paths_do_not_take() {
     };
     let st = RasterState {
         clamp_fragment: false,
-        ..base
+        ..base.clone()
     };
     check("float, 32-bit depth", &st, &PRIMARY, &verts, &float);
 }

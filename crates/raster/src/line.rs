@@ -298,24 +298,35 @@ pub fn rasterize_line<const N: usize>(
         *p = plane(c0.var[k] * w0.inv_w, c1.var[k] * w1.inv_w);
     }
     let yd_max = fb.height as i32 - 1;
-    let flat = st.flat_shading;
-    let mut var = [0.0f32; N];
-    let mut t = fb.target();
-    let p = Pipeline::for_target(st, &t);
-    cov.for_each_pixel(region, |x, y| {
+    // Flat shading: the leading (colour) varyings are the first vertex's as they are.
+    let nflat = st.flat_count(nv);
+    let at = |x: i32, y: i32, out: &mut [f32]| {
         let (xf, yf) = (x as f32, (yd_max - y) as f32);
         let ev = |p: &[f32; 3]| fma_f32(p[2], yf, fma_f32(p[1], xf, p[0]));
-        let z = p.depth_fixed(ev(&zplane));
-        let idx = t.index(x, y);
-        p.run(&mut t, idx, z, || {
-            if flat {
-                return sh.colors(front_facing, &c0.var[..nv]);
-            }
+        out[..nflat].copy_from_slice(&c0.var[..nflat]);
+        if nflat < nv {
             let oow = 1.0 / ev(&wplane);
-            for (o, p) in var.iter_mut().zip(&vplanes).take(nv) {
+            for (o, p) in out.iter_mut().zip(&vplanes).take(nv).skip(nflat) {
                 *o = ev(p) * oow;
             }
-            sh.colors(front_facing, &var[..nv])
+        }
+    };
+    let fb_height = fb.height as i32;
+    let mut t = fb.target();
+    let p = Pipeline::for_target(st, &t);
+    let bound = p.bind_program();
+    cov.for_each_pixel(region, |x, y| {
+        let (xf, yf) = (x as f32, (yd_max - y) as f32);
+        let z = p.depth_fixed(fma_f32(zplane[2], yf, fma_f32(zplane[1], xf, zplane[0])));
+        let idx = t.index(x, y);
+        p.run(&mut t, idx, z, || {
+            let mut var = [0.0f32; N];
+            at(x, y, &mut var[..nv]);
+            let colors = sh.colors(front_facing, &var[..nv]);
+            match &bound {
+                Some(b) => p.shade_program(b, colors, &var[..nv], (x, y), fb_height, &at, nv),
+                None => p.shade(colors),
+            }
         });
     });
 }

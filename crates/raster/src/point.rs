@@ -93,6 +93,7 @@ pub fn rasterize_point<const N: usize>(
     if x0 > x1 || y0 > y1 {
         return;
     }
+    let fb_height = fb.height as i32;
     let mut t = fb.target();
     let p = Pipeline::for_target(st, &t);
     let nv = st.num_varyings.min(N);
@@ -100,18 +101,25 @@ pub fn rasterize_point<const N: usize>(
     // lp_setup_point.c point_persp_coeff: a perspective varying is stored as a·(1/w) and the
     // fragment shader multiplies by 1/(1/w), in f32; flat varyings are used as they are.
     let mut var = win.var;
-    if !st.flat_shading {
-        let oow = 1.0 / win.inv_w;
-        for a in var.iter_mut().take(nv) {
-            *a = (*a * win.inv_w) * oow;
-        }
+    let oow = 1.0 / win.inv_w;
+    for a in var.iter_mut().take(nv).skip(st.flat_count(nv)) {
+        *a = (*a * win.inv_w) * oow;
     }
-    let mut colors = None;
+    // A point's varyings are the same at every pixel (its texture coordinates too: their
+    // derivatives are 0).
+    let at = |_: i32, _: i32, out: &mut [f32]| out[..nv].copy_from_slice(&var[..nv]);
+    let bound = p.bind_program();
+    let mut shaded = None;
     for y in y0..=y1 {
         for x in x0..=x1 {
             let idx = t.index(x as i32, y as i32);
             p.run(&mut t, idx, z, || {
-                *colors.get_or_insert_with(|| sh.colors(front_facing, &var[..nv]))
+                let colors = sh.colors(front_facing, &var[..nv]);
+                let (x, y) = (x as i32, y as i32);
+                match &bound {
+                    Some(b) => p.shade_program(b, colors, &var[..nv], (x, y), fb_height, &at, nv),
+                    None => *shaded.get_or_insert_with(|| p.shade(colors)),
+                }
             });
         }
     }

@@ -178,7 +178,7 @@ impl Default for FastPaths {
 }
 
 /// Everything the back end needs besides the primitive itself.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct RasterState {
     /// glViewport.
     pub viewport: Rect,
@@ -222,6 +222,12 @@ pub struct RasterState {
     /// Clamp the shaded colour to [0, 1] before the fragment operations
     /// (GL_CLAMP_FRAGMENT_COLOR; always on for fixed-point buffers).
     pub clamp_fragment: bool,
+    /// With [`RasterState::flat_shading`], how many leading varyings are constant (the
+    /// colours); the others (texture coordinates, fog) are interpolated.
+    pub flat_varyings: usize,
+    /// Texturing, texture environments and fog (the fixed-function fragment program), when
+    /// the draw has any; None: the colour sum alone.
+    pub program: Option<std::sync::Arc<crate::fragment::program::FragmentProgram>>,
     /// The fast paths that may draw.
     pub fast: FastPaths,
 }
@@ -253,12 +259,25 @@ impl Default for RasterState {
             num_varyings: 0,
             flat_shading: false,
             clamp_fragment: true,
+            flat_varyings: usize::MAX,
+            program: None,
             fast: FastPaths::default(),
         }
     }
 }
 
 impl RasterState {
+    /// How many leading varyings of `nv` a primitive uses as they are (flat shading), not
+    /// interpolated: 0 for smooth shading.
+    #[inline]
+    pub fn flat_count(&self, nv: usize) -> usize {
+        if self.flat_shading {
+            self.flat_varyings.min(nv)
+        } else {
+            0
+        }
+    }
+
     /// The pixel rectangle fragments may be written to (pixel ownership and the scissor test,
     /// GL 2.1 §4.1.1–4.1.2): the framebuffer of `width` × `height` pixels intersected with the
     /// scissor box, as (x0, y0, x1, y1) with exclusive upper bounds; None when empty.

@@ -240,15 +240,19 @@ pub(crate) fn strip_pieces(
     true
 }
 
-/// Flat shading copies the provoking vertex's varyings into the primitive's vertices.
+/// Flat shading copies the provoking vertex's first `nflat` varyings (the colours) into the
+/// primitive's vertices; the others (texture coordinates, fog) stay each vertex's own.
 pub(crate) fn flat_copy<const K: usize, const N: usize>(
     idx: &[usize; K],
     pv: usize,
     verts: &[Vertex<N>],
+    nflat: usize,
 ) -> [Vertex<N>; K] {
-    std::array::from_fn(|k| Vertex {
-        clip: verts[idx[k]].clip,
-        var: verts[pv].var,
+    let nflat = nflat.min(N);
+    std::array::from_fn(|k| {
+        let mut v = verts[idx[k]];
+        v.var[..nflat].copy_from_slice(&verts[pv].var[..nflat]);
+        v
     })
 }
 

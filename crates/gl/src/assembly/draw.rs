@@ -212,7 +212,7 @@ impl Context {
                 let (idx, pv) = (idx.map(vertex_of), vertex_of(pv));
                 let copy;
                 let v = if flat {
-                    copy = flat_copy(&idx, pv, verts);
+                    copy = flat_copy(&idx, pv, verts, st.flat_count(st.num_varyings));
                     [&copy[0], &copy[1]]
                 } else {
                     idx.map(|i| &verts[i])
@@ -233,7 +233,7 @@ impl Context {
                 }
                 let copy;
                 let tri = if flat {
-                    copy = flat_copy(&idx, pv, verts);
+                    copy = flat_copy(&idx, pv, verts, st.flat_count(st.num_varyings));
                     [&copy[0], &copy[1], &copy[2]]
                 } else {
                     idx.map(|i| &verts[i])

@@ -74,6 +74,8 @@ impl Context {
             line_width: r.line_width,
             num_varyings,
             clamp_fragment: self.fragment_clamped(),
+            flat_varyings: usize::MAX,
+            program: None,
             fast: self.fast_paths,
         }
     }

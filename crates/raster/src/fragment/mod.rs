@@ -21,6 +21,7 @@
 
 pub mod fog;
 pub mod ops;
+pub mod program;
 pub mod texenv;
 
 use crate::framebuffer::{ColorFormat, ColorRows, Target};
@@ -53,6 +54,9 @@ pub enum ShadeStep {
     Colors,
     /// §3.9: the secondary colour's RGB added to the primary's.
     ColorSum,
+    /// The texture environments, colour sum and fog of the draw's [`program::FragmentProgram`]
+    /// (instead of [`ShadeStep::ColorSum`]).
+    Program,
     /// Clamp to [0, 1] (fixed-point buffers; GL_CLAMP_FRAGMENT_COLOR).
     Clamp,
 }
@@ -88,13 +92,15 @@ impl<T: Copy, const N: usize> std::ops::Deref for List<T, N> {
 
 /// The fragment pipeline of one draw: its stages, derived once from [`RasterState`] and the
 /// framebuffer's formats.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Pipeline {
     pub stages: List<Stage, 4>,
     pub shading: List<ShadeStep, 4>,
     /// Depth buffer bits (0: none).
     pub depth_bits: u32,
     pub format: ColorFormat,
+    /// The fragment program of [`ShadeStep::Program`].
+    pub program: Option<std::sync::Arc<program::FragmentProgram>>,
 }
 
 impl Pipeline {
@@ -124,7 +130,11 @@ impl Pipeline {
         });
         let mut shading = List::new(ShadeStep::Colors);
         shading.push(ShadeStep::Colors);
-        shading.push(ShadeStep::ColorSum);
+        shading.push(if st.program.is_some() {
+            ShadeStep::Program
+        } else {
+            ShadeStep::ColorSum
+        });
         // Fixed-point colour buffers always clamp (GL 2.1 §4.1.8 / §3.13).
         if st.clamp_fragment || format == ColorFormat::Rgba8 {
             shading.push(ShadeStep::Clamp);
@@ -134,6 +144,7 @@ impl Pipeline {
             shading,
             depth_bits,
             format,
+            program: st.program.clone(),
         }
     }
 
@@ -158,23 +169,17 @@ impl Pipeline {
     }
 
     /// Runs the stages for one fragment at pixel index `idx` with stored depth `z`;
-    /// `colors()` gives its primary and secondary colours ([`crate::Shader::colors`]) and is
-    /// called at most once, when the colour can matter.
+    /// `shade()` gives its shaded colour ([`Pipeline::shade`] of its colours, or
+    /// [`Pipeline::shade_program`]) and is called at most once, when the colour can matter.
     #[inline]
-    pub fn run(
-        &self,
-        t: &mut Target,
-        idx: usize,
-        z: u32,
-        colors: impl FnOnce() -> ([f32; 4], Option<[f32; 3]>),
-    ) {
-        let mut colors = Some(colors);
+    pub fn run(&self, t: &mut Target, idx: usize, z: u32, shade: impl FnOnce() -> [f32; 4]) {
+        let mut shade = Some(shade);
         let mut c = [0.0f32; 4];
         for stage in self.stages.iter() {
             match *stage {
                 Stage::Shade => {
-                    let Some(f) = colors.take() else { return };
-                    c = self.shade(f());
+                    let Some(f) = shade.take() else { return };
+                    c = f();
                 }
                 Stage::AlphaTest(func, reference) => {
                     if !func.test(c[3], reference) {
@@ -191,10 +196,39 @@ impl Pipeline {
         }
     }
 
-    /// The fragment colour from its source colours: [`Pipeline::shading`] in order.
+    /// The fragment colour from its source colours: [`Pipeline::shading`] in order (for a
+    /// pipeline without a fragment program: the program step leaves the colour as it is).
     #[inline]
-    pub fn shade(&self, (primary, secondary): ([f32; 4], Option<[f32; 3]>)) -> [f32; 4] {
+    pub fn shade(&self, colors: ([f32; 4], Option<[f32; 3]>)) -> [f32; 4] {
+        self.shade_steps(colors, || colors.0)
+    }
+
+    /// The fragment colour of a fragment at GL pixel (x, y) through the draw's fragment
+    /// program `bound` (sampling each unit's texel from the fragment's quad: `at` gives the
+    /// primitive's `nv` varyings at any pixel, `var` those at the fragment), then the clamp.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub fn shade_program(
+        &self,
+        bound: &program::BoundProgram<'_>,
+        colors: ([f32; 4], Option<[f32; 3]>),
+        var: &[f32],
+        xy: (i32, i32),
+        fb_height: i32,
+        at: &dyn program::VaryingsAt,
+        nv: usize,
+    ) -> [f32; 4] {
+        self.shade_steps(colors, || bound.shade(colors, var, xy, fb_height, at, nv))
+    }
+
+    #[inline(always)]
+    fn shade_steps(
+        &self,
+        (primary, secondary): ([f32; 4], Option<[f32; 3]>),
+        program: impl FnOnce() -> [f32; 4],
+    ) -> [f32; 4] {
         let mut c = primary;
+        let mut program = Some(program);
         for step in self.shading.iter() {
             match step {
                 ShadeStep::Colors => {}
@@ -203,12 +237,22 @@ impl Pipeline {
                         c = [c[0] + s[0], c[1] + s[1], c[2] + s[2], c[3]];
                     }
                 }
+                ShadeStep::Program => {
+                    if let Some(p) = program.take() {
+                        c = p();
+                    }
+                }
                 ShadeStep::Clamp => {
                     c = c.map(|v| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) });
                 }
             }
         }
         c
+    }
+
+    /// The draw's fragment program bound for drawing, when it has one.
+    pub fn bind_program(&self) -> Option<program::BoundProgram<'_>> {
+        self.program.as_deref().map(program::BoundProgram::new)
     }
 
     /// The depth test of the plain state when this pipeline is one (see

@@ -194,7 +194,7 @@ impl<'a> Rasterizer<'a> {
             st.front_ccw,
             self.nv,
             self.fb_height,
-            st.flat_shading,
+            st.flat_count(self.nv),
         )?;
         (!is_culled(st.cull, s.front_facing)).then_some(s)
     }

@@ -96,7 +96,7 @@ pub(crate) fn triangle_edges<const N: usize>(
         }
         match st.polygon_mode[if front { 0 } else { 1 }] {
             PolygonMode::Fill => {
-                let s = TriangleSetup::new(tri, st.front_ccw, nv, height, st.flat_shading);
+                let s = TriangleSetup::new(tri, st.front_ccw, nv, height, st.flat_count(nv));
                 if let Some(s) = s {
                     if !is_culled(st.cull, s.front_facing) {
                         r.draw_setup(&mut Band::new(fb.target(), &r), &s);

@@ -21,22 +21,31 @@ pub fn draw<const N: usize>(
     masks: bool,
 ) {
     let (front, nv) = (s.front_facing, s.nv);
-    if s.flat {
+    if let Some(bound) = p.bind_program() {
+        // Texturing or fog: every fragment's texels from its quad.
+        let at = |x: i32, y: i32, out: &mut [f32]| s.varyings_at(x, y, out);
+        walk(t, p, s, rect, masks, |x, y| {
+            let mut v = [0.0f32; N];
+            s.varyings_at(x, y, &mut v);
+            let colors = sh.colors(front, &v[..nv]);
+            p.shade_program(&bound, colors, &v[..nv], (x, y), s.fb_height, &at, nv)
+        });
+    } else if s.flat {
         // Constant varyings: the colours are the same at every fragment.
         let flat = s.flat_values();
-        let colors = sh.colors(front, &flat[..nv]);
-        walk(t, p, s, rect, masks, |_, _| colors);
+        let c = p.shade(sh.colors(front, &flat[..nv]));
+        walk(t, p, s, rect, masks, |_, _| c);
     } else {
         walk(t, p, s, rect, masks, |x, y| {
             let mut v = [0.0f32; N];
             s.varyings_at(x, y, &mut v);
-            sh.colors(front, &v[..nv])
+            p.shade(sh.colors(front, &v[..nv]))
         });
     }
 }
 
-/// Runs the pipeline on every covered fragment of `s` within `rect`, `colors(x, y)` giving
-/// a fragment's colours.
+/// Runs the pipeline on every covered fragment of `s` within `rect`, `shade(x, y)` giving
+/// a fragment's shaded colour.
 #[inline(always)]
 fn walk<const N: usize>(
     t: &mut Target,
@@ -44,14 +53,14 @@ fn walk<const N: usize>(
     s: &TriangleSetup<N>,
     rect: (i32, i32, i32, i32),
     masks: bool,
-    colors: impl Fn(i32, i32) -> ([f32; 4], Option<[f32; 3]>),
+    shade: impl Fn(i32, i32) -> [f32; 4],
 ) {
     s.coverage.for_each_span(rect, masks, |y, lo, hi| {
         let yd = s.row_down(y);
         let base = t.index(0, y);
         for x in lo..=hi {
             let z = p.depth_fixed(plane_at(&s.zplane, x as f32, yd));
-            p.run(t, base + x as usize, z, || colors(x, y));
+            p.run(t, base + x as usize, z, || shade(x, y));
         }
     });
 }

@@ -119,6 +119,11 @@ fn draw_one<const N: usize>(
         return;
     };
     let pos = [&p[0].pos, &p[1].pos, &p[2].pos];
+    let nv = st.num_varyings.min(N);
+    if st.flat_shading && st.flat_count(nv) < nv {
+        // Flat colours, interpolated texture coordinates: composed per triangle.
+        return w.set_up_clipped(st, h, i, |s| r.draw_setup(band, &s));
+    }
     let var = w.varyings(st.flat_shading, piece);
     match cache {
         None => r.draw_prepared(band, &f, pos, var),

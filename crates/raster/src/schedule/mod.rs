@@ -112,12 +112,16 @@ impl<const N: usize> Window<'_, N> {
         if !idx.iter().all(|&i| v[i].clip.iter().all(|c| c.is_finite())) {
             return;
         }
-        if st.flat_shading {
-            let c = idx.map(|k| Vertex {
-                clip: v[k].clip,
-                var: v[pv].var,
+        let nv = st.num_varyings.min(N);
+        let nflat = st.flat_count(nv);
+        if nflat > 0 {
+            // The provoking vertex's flat varyings in every vertex, the others their own.
+            let var = compose(v, idx.map(|k| k as u32), pv, nflat);
+            let c: [Vertex<N>; 3] = std::array::from_fn(|k| Vertex {
+                clip: v[idx[k]].clip,
+                var: var[k],
             });
-            let var = [&v[pv].var; 3];
+            let var = [&c[0].var, &c[1].var, &c[2].var];
             set_up_prepared(st, fb_height, [&c[0], &c[1], &c[2]], p, var, f);
         } else {
             let tri = idx.map(|i| &v[i]);
@@ -125,8 +129,9 @@ impl<const N: usize> Window<'_, N> {
         }
     }
 
-    /// The varyings of triangle `i`'s vertices (for flat shading the provoking vertex's,
-    /// three times).
+    /// The varyings of triangle `i`'s vertices (for flat shading of every varying the
+    /// provoking vertex's, three times; [`Window::set_up_clipped`] handles flat shading of
+    /// some).
     #[inline(always)]
     fn varyings(&self, flat: bool, (idx, pv): IndexedTriangle) -> [&[f32; N]; 3] {
         if flat {
@@ -135,6 +140,23 @@ impl<const N: usize> Window<'_, N> {
             crate::wide::map3(idx, |k| &self.verts[k as usize].var)
         }
     }
+}
+
+/// The varyings of vertices `idx` with the first `nflat` replaced by vertex `pv`'s (flat
+/// shading of a draw whose other varyings are interpolated).
+#[cold]
+#[inline(never)]
+fn compose<const N: usize>(
+    v: &[Vertex<N>],
+    idx: [u32; 3],
+    pv: usize,
+    nflat: usize,
+) -> [[f32; N]; 3] {
+    idx.map(|k| {
+        let mut var = v[k as usize].var;
+        var[..nflat].copy_from_slice(&v[pv].var[..nflat]);
+        var
+    })
 }
 
 /// Windows of fewer triangles than this are drawn band-major ([`bands`]), others by runs of

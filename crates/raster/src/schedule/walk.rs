@@ -78,6 +78,9 @@ fn walk<'f, const N: usize>(
 ) {
     let (st, prepared, pieces) = (r.st, w.prepared, w.pieces);
     let flat = st.flat_shading;
+    let nv = st.num_varyings.min(N);
+    // Flat colours with interpolated texture coordinates: each triangle's varyings composed.
+    let composed = flat && st.flat_count(nv) < nv;
     let n = pieces.len();
     let batch_ok = r.plan.batch && prepared.len() < i32::MAX as usize / PREPARED_WORDS;
     let mut rs = BatchState {
@@ -155,7 +158,7 @@ fn walk<'f, const N: usize>(
                 }
             }
         }
-        if !(p[0].inside() && p[1].inside() && p[2].inside()) {
+        if composed || !(p[0].inside() && p[1].inside() && p[2].inside()) {
             if let Some((y0, y1)) = clipped_rows(p) {
                 if !reaches(band, y0, y1) {
                     continue;

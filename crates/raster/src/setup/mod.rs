@@ -48,8 +48,10 @@ pub fn is_culled(cull: Option<CullFace>, front_facing: bool) -> bool {
 #[derive(Clone, Debug)]
 pub struct TriangleSetup<const N: usize = MAX_VARYINGS> {
     pub coverage: Coverage,
-    /// Varyings are constant: [`TriangleSetup::varyings_at`] returns the first vertex's.
+    /// Flat shading: the first [`TriangleSetup::nflat`] varyings are constant (the first
+    /// vertex's), the others interpolated.
     pub flat: bool,
+    pub(crate) nflat: usize,
     /// Window-space facing from the snapped signed area and glFrontFace.
     pub front_facing: bool,
     /// llvmpipe's f32 depth plane in y-down space: (a0, dz/dx, dz/dy) about the pixel-centre
@@ -73,7 +75,7 @@ impl<const N: usize> TriangleSetup<N> {
         front_ccw: bool,
         nv: usize,
         fb_height: usize,
-        flat: bool,
+        nflat: usize,
     ) -> Option<TriangleSetup<N>> {
         Self::from_parts(
             [w[0].pos(), w[1].pos(), w[2].pos()],
@@ -81,7 +83,7 @@ impl<const N: usize> TriangleSetup<N> {
             front_ccw,
             nv,
             fb_height,
-            flat,
+            nflat,
         )
     }
 
@@ -93,14 +95,14 @@ impl<const N: usize> TriangleSetup<N> {
         front_ccw: bool,
         nv: usize,
         fb_height: usize,
-        flat: bool,
+        nflat: usize,
     ) -> Option<TriangleSetup<N>> {
         let f = [
             fixed_position(&w[0], fb_height)?,
             fixed_position(&w[1], fb_height)?,
             fixed_position(&w[2], fb_height)?,
         ];
-        Self::from_fixed(f, w, var, front_ccw, nv, fb_height, flat)
+        Self::from_fixed(f, w, var, front_ccw, nv, fb_height, nflat)
     }
 
     /// [`TriangleSetup::from_parts`] with the vertices' snapped positions
@@ -114,7 +116,7 @@ impl<const N: usize> TriangleSetup<N> {
         front_ccw: bool,
         nv: usize,
         fb_height: usize,
-        flat: bool,
+        nflat: usize,
     ) -> Option<TriangleSetup<N>> {
         let xs = [f[0][0], f[1][0], f[2][0]];
         let ys = [f[0][1], f[1][1], f[2][1]];
@@ -136,22 +138,23 @@ impl<const N: usize> TriangleSetup<N> {
         let zplane = g.plane([o[0].z, o[1].z, o[2].z]);
         let wplane = g.plane([o[0].inv_w, o[1].inv_w, o[2].inv_w]);
         let mut vplanes = [[0.0f32; 3]; N];
-        if flat {
-            for (p, &v) in vplanes.iter_mut().zip(var[0].iter()).take(nv) {
-                *p = [v, 0.0, 0.0];
-            }
-        } else {
-            for (k, p) in vplanes.iter_mut().enumerate().take(nv) {
-                *p = g.plane([
-                    ov[0][k] * o[0].inv_w,
-                    ov[1][k] * o[1].inv_w,
-                    ov[2][k] * o[2].inv_w,
-                ]);
-            }
+        // Flat varyings are the first vertex's (the caller passes the provoking vertex's in
+        // every vertex), the others perspective planes.
+        let nflat = nflat.min(nv);
+        for (p, &v) in vplanes.iter_mut().zip(var[0].iter()).take(nflat) {
+            *p = [v, 0.0, 0.0];
+        }
+        for (k, p) in vplanes.iter_mut().enumerate().take(nv).skip(nflat) {
+            *p = g.plane([
+                ov[0][k] * o[0].inv_w,
+                ov[1][k] * o[1].inv_w,
+                ov[2][k] * o[2].inv_w,
+            ]);
         }
         Some(TriangleSetup {
             coverage,
-            flat,
+            flat: nflat > 0,
+            nflat,
             front_facing: front_facing(ccw, front_ccw),
             zplane,
             wplane,
@@ -181,15 +184,16 @@ impl<const N: usize> TriangleSetup<N> {
     /// evaluated with [`plane_at`], then `a = (a/w) · (1 / (1/w))`.
     #[inline]
     pub fn varyings_at(&self, x: i32, y: i32, out: &mut [f32]) {
-        if self.flat {
-            for (o, p) in out.iter_mut().zip(&self.vplanes).take(self.nv) {
-                *o = p[0];
-            }
+        for (o, p) in out.iter_mut().zip(&self.vplanes).take(self.nflat) {
+            *o = p[0];
+        }
+        if self.nflat >= self.nv {
             return;
         }
         let (xf, yf) = (x as f32, self.row_down(y));
         let oow = 1.0 / plane_at(&self.wplane, xf, yf);
-        for (o, p) in out.iter_mut().zip(&self.vplanes).take(self.nv) {
+        let interpolated = out.iter_mut().zip(&self.vplanes).take(self.nv);
+        for (o, p) in interpolated.skip(self.nflat) {
             *o = plane_at(p, xf, yf) * oow;
         }
     }
@@ -384,7 +388,7 @@ pub fn clip_and_set_up<const N: usize>(
             st.front_ccw,
             nv,
             fb_height,
-            st.flat_shading,
+            st.flat_count(nv),
         ));
         return;
     }
@@ -405,7 +409,7 @@ pub fn clip_and_set_up<const N: usize>(
             st.front_ccw,
             nv,
             fb_height,
-            st.flat_shading,
+            st.flat_count(nv),
         ));
     }
 }
@@ -437,7 +441,7 @@ pub fn set_up_prepared<const N: usize>(
             st.front_ccw,
             nv,
             fb_height,
-            st.flat_shading,
+            st.flat_count(nv),
         );
         if let Some(s) = s {
             if !is_culled(st.cull, s.front_facing) {
@@ -488,7 +492,7 @@ mod tests {
         let a = wv(3.25, 4.5, 1.0, 0.0);
         let b = wv(60.5, 10.0, 0.4, 1.0);
         let c = wv(20.0, 61.75, 1.7, 0.3);
-        let s = TriangleSetup::new([&a, &b, &c], true, 1, 64, false).unwrap();
+        let s = TriangleSetup::new([&a, &b, &c], true, 1, 64, 0).unwrap();
         let mut p = [0.0; MAX_VARYINGS];
         let mut n = 0;
         s.coverage.for_each_pixel((0, 0, 64, 64), |x, y| {
