@@ -224,6 +224,16 @@ impl Context {
         self.fb.replace(fb);
     }
 
+    /// Puts `fb` in place of the framebuffer and returns the one drawn so far (every queued
+    /// primitive drawn into it); state is kept. A window system binds a drawable's buffers
+    /// this way (GLX/EGL make-current).
+    pub fn replace_framebuffer(&mut self, fb: Framebuffer) -> Framebuffer {
+        self.flush_vertices();
+        self.join_raster();
+        self.fb_generation += 1;
+        self.fb.swap(fb)
+    }
+
     /// Changes whenever a draw or clear may have written the framebuffer.
     pub fn framebuffer_generation(&self) -> u64 {
         self.fb_generation

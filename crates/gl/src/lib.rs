@@ -19,6 +19,7 @@ pub mod types;
 
 pub use api::enable::UNIMPLEMENTED_CAPS;
 pub use api::lighting::{light_model_pname_count, light_pname_count, material_pname_count};
+pub use api::list::SharedObjects;
 pub use api::pixels::image_size;
 pub use api::query::{get_pname_count, pname_count};
 pub use arrays::{ArraySource, ClientMemory};

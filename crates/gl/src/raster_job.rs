@@ -117,6 +117,13 @@ impl<T: Send + 'static> FramebufferSlot<T> {
         self.fb = Some(fb);
     }
 
+    /// Replaces the framebuffer (after the running job) and returns the previous one.
+    pub(crate) fn swap(&mut self, fb: Framebuffer) -> Framebuffer {
+        self.wait();
+        self.info = FramebufferInfo::of(&fb);
+        self.fb.replace(fb).expect("no job holds the framebuffer")
+    }
+
     /// Runs `job` on the worker pool with the framebuffer, after the running job; `finished`
     /// receives that job's output first. Returns at once.
     pub(crate) fn spawn<F>(&mut self, finished: impl FnOnce(T), job: F)

@@ -7,7 +7,7 @@
 //! (mesa-behaviour.md §4.1); [`Context::in_list_execution`] selects that path.
 
 use std::collections::BTreeMap;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, MutexGuard, PoisonError};
 
 use crate::context::Context;
 use crate::enums::*;
@@ -19,10 +19,35 @@ pub(crate) type Command = Box<dyn Fn(&mut Context) + Send + Sync>;
 /// GL_MAX_LIST_NESTING, as Mesa.
 pub const MAX_LIST_NESTING: usize = 64;
 
+/// The objects contexts can share (GLX/EGL share lists, OSMesaCreateContext's sharelist):
+/// the display lists by name. A context holds one; [`Context::share_objects`] hands it to
+/// another context. Texture objects, when the core has them, belong here too.
+#[derive(Clone, Default)]
+pub struct SharedObjects {
+    lists: Arc<Mutex<BTreeMap<GLuint, Arc<Vec<Command>>>>>,
+}
+
+impl SharedObjects {
+    /// A namespace of its own, shared with no other context.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// True when both handles name the same objects.
+    pub fn same(&self, other: &SharedObjects) -> bool {
+        Arc::ptr_eq(&self.lists, &other.lists)
+    }
+
+    fn lists(&self) -> MutexGuard<'_, BTreeMap<GLuint, Arc<Vec<Command>>>> {
+        // A panic while the lock was held leaves the map itself consistent.
+        self.lists.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+}
+
 /// Display-list state: the lists, the list being compiled and the call nesting.
 #[derive(Default)]
 pub(crate) struct DisplayLists {
-    lists: BTreeMap<GLuint, Arc<Vec<Command>>>,
+    lists: SharedObjects,
     /// (name, mode, commands) of the list being compiled.
     compiling: Option<(GLuint, GLenum, Vec<Command>)>,
     /// glCallList nesting depth (commands run from a list are not recorded again).
@@ -80,6 +105,18 @@ macro_rules! record {
 pub(crate) use record;
 
 impl Context {
+    /// The objects this context shares (its display lists), for a context created to share
+    /// them ([`Context::use_shared_objects`]).
+    pub fn share_objects(&self) -> SharedObjects {
+        self.lists.lists.clone()
+    }
+
+    /// Makes this context use `objects` instead of its own (call before any object is
+    /// created: the context's own objects are dropped).
+    pub fn use_shared_objects(&mut self, objects: SharedObjects) {
+        self.lists.lists = objects;
+    }
+
     /// True while commands of a display list are running.
     pub(crate) fn in_list_execution(&self) -> bool {
         self.lists.executing > 0
@@ -107,14 +144,15 @@ impl Context {
         if range == 0 {
             return 0;
         }
+        let mut lists = self.lists.lists.lists();
         let mut first = 1u32;
-        for (&name, _) in self.lists.lists.iter() {
+        for (&name, _) in lists.iter() {
             if name >= first && name - first < range as u32 {
                 first = name + 1;
             }
         }
         for k in 0..range as u32 {
-            self.lists.lists.insert(first + k, Arc::new(Vec::new()));
+            lists.insert(first + k, Arc::new(Vec::new()));
         }
         first
     }
@@ -127,8 +165,9 @@ impl Context {
         if range < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
+        let mut lists = self.lists.lists.lists();
         for k in 0..range as u32 {
-            self.lists.lists.remove(&list.wrapping_add(k));
+            lists.remove(&list.wrapping_add(k));
         }
     }
 
@@ -137,7 +176,7 @@ impl Context {
         if self.in_begin_end() {
             return GL_FALSE;
         }
-        self.lists.lists.contains_key(&list) as GLboolean
+        self.lists.lists.lists().contains_key(&list) as GLboolean
     }
 
     /// glNewList: GL_COMPILE or GL_COMPILE_AND_EXECUTE.
@@ -168,7 +207,7 @@ impl Context {
             return self.set_error(GL_INVALID_OPERATION);
         };
         self.lists.update_recording();
-        self.lists.lists.insert(name, Arc::new(cmds));
+        self.lists.lists.lists().insert(name, Arc::new(cmds));
     }
 
     /// glCallList: runs the list's commands (nesting limited to GL_MAX_LIST_NESTING).
@@ -177,7 +216,7 @@ impl Context {
         if self.lists.executing >= MAX_LIST_NESTING {
             return;
         }
-        let Some(cmds) = self.lists.lists.get(&list).cloned() else {
+        let Some(cmds) = self.lists.lists.lists().get(&list).cloned() else {
             return;
         };
         self.lists.executing += 1;
