@@ -65,3 +65,25 @@ fn replace_framebuffer_keeps_state_and_returns_what_was_drawn() {
     c.get_floatv(GL_COLOR_CLEAR_VALUE, &mut cc);
     assert_eq!(cc, [0.0, 0.0, 1.0, 1.0], "state is kept");
 }
+
+#[test]
+fn copy_attribs_from_copies_only_the_named_groups() {
+    let mut src = Context::new(4, 4);
+    src.clear_color(0.25, 0.5, 0.75, 1.0);
+    src.enable(GL_LIGHTING);
+    src.color_4f(0.1, 0.2, 0.3, 0.4);
+    let mut dst = Context::new(4, 4);
+    dst.copy_attribs_from(&mut src, GL_COLOR_BUFFER_BIT);
+    let mut cc = [0.0f32; 4];
+    dst.get_floatv(GL_COLOR_CLEAR_VALUE, &mut cc);
+    assert_eq!(cc, [0.25, 0.5, 0.75, 1.0]);
+    assert_eq!(dst.is_enabled(GL_LIGHTING), GL_FALSE, "GL_ENABLE_BIT not named");
+    dst.copy_attribs_from(&mut src, GL_ENABLE_BIT | GL_CURRENT_BIT);
+    assert_eq!(dst.is_enabled(GL_LIGHTING), GL_TRUE);
+    dst.get_floatv(GL_CURRENT_COLOR, &mut cc);
+    assert_eq!(cc, [0.1, 0.2, 0.3, 0.4]);
+    let mut depth = [0i32; 1];
+    dst.get_integerv(GL_ATTRIB_STACK_DEPTH, &mut depth);
+    assert_eq!(depth[0], 0, "the attribute stack is untouched");
+    assert_eq!(dst.get_error(), GL_NO_ERROR);
+}

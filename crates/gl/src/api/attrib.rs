@@ -41,15 +41,36 @@ impl Context {
         if self.attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
             return self.set_error(GL_STACK_OVERFLOW);
         }
+        let s = self.attrib_snapshot(mask);
+        self.attrib_stack.push(s);
+    }
+
+    /// The server state groups of `mask`, as glPushAttrib saves them.
+    fn attrib_snapshot(&mut self, mask: GLbitfield) -> AttribSnapshot {
         self.flush_current();
-        self.attrib_stack.push(AttribSnapshot {
+        AttribSnapshot {
             mask,
             lighting: self.lighting.clone(),
             raster: self.raster.clone(),
             current: self.current,
             matrix_mode: self.transform.matrix_mode,
             other_caps: self.other_caps.clone(),
-        });
+        }
+    }
+
+    /// glXCopyContext: the groups of `mask` (glPushAttrib bits) copied from `src`, applied as
+    /// glPopAttrib applies them. Not recorded in a display list.
+    pub fn copy_attribs_from(&mut self, src: &mut Context, mask: GLbitfield) {
+        if src.in_primitive() || self.in_primitive() {
+            return;
+        }
+        let snap = src.attrib_snapshot(mask);
+        let saved = std::mem::take(&mut self.attrib_stack);
+        let compiling = self.lists.compiling_for_copy();
+        self.attrib_stack.push(snap);
+        self.pop_attrib();
+        self.attrib_stack = saved;
+        self.lists.restore_compiling(compiling);
     }
 
     /// glPopAttrib: restores the groups pushed by the matching glPushAttrib.

@@ -68,6 +68,19 @@ impl DisplayLists {
         self.recording
     }
 
+    /// Takes the list being compiled out of the way (glXCopyContext applies state without
+    /// recording it); [`DisplayLists::restore_compiling`] puts it back.
+    pub(crate) fn compiling_for_copy(&mut self) -> Option<(GLuint, GLenum, Vec<Command>)> {
+        let c = self.compiling.take();
+        self.update_recording();
+        c
+    }
+
+    pub(crate) fn restore_compiling(&mut self, c: Option<(GLuint, GLenum, Vec<Command>)>) {
+        self.compiling = c;
+        self.update_recording();
+    }
+
     /// Refreshes `recording` after `compiling` or `executing` changed.
     fn update_recording(&mut self) {
         self.recording = self.compiling.is_some() && self.executing == 0;
