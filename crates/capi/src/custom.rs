@@ -57,6 +57,9 @@ fn flush(c: &mut OsContext, finish: bool) -> Result<(), GLenum> {
         c.write_user_buffer();
         c.written_generation = generation;
     }
+    if !inside {
+        crate::winsys::flushed(c);
+    }
     Ok(())
 }
 

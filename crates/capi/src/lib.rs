@@ -8,8 +8,12 @@
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 pub mod custom;
+pub mod egl;
 pub mod entry;
+pub mod glx;
 pub mod osmesa;
+pub mod winsys;
+pub mod x11;
 
 use std::ffi::c_void;
 

@@ -66,6 +66,10 @@ pub struct OsContext {
     pub error: GLenum,
     /// The core's framebuffer generation last copied into the user buffer.
     pub written_generation: u64,
+    /// The objects (display lists) this context shares with those created to share them.
+    pub objects: gl::SharedObjects,
+    /// The window-system binding of a GLX or EGL context (crate::winsys).
+    pub ws: crate::winsys::Binding,
 }
 
 impl OsContext {
@@ -290,7 +294,14 @@ fn depth_format(depth: i32, stencil: i32) -> DepthFormat {
     }
 }
 
-fn create(format: GLenum, depth: i32, stencil: i32, accum: i32) -> *mut OsContext {
+/// A new context (not yet current) sharing the objects of `share`, if not null.
+pub fn create(
+    format: GLenum,
+    depth: i32,
+    stencil: i32,
+    accum: i32,
+    share: OSMesaContext,
+) -> *mut OsContext {
     if !matches!(
         format,
         OSMESA_COLOR_INDEX
@@ -325,6 +336,10 @@ fn create(format: GLenum, depth: i32, stencil: i32, accum: i32) -> *mut OsContex
         depth_copy16: Vec::new(),
         error: GL_NO_ERROR,
         written_generation: 0,
+        // SAFETY: `share` is null or a live context (the callers' contract).
+        objects: unsafe { share.as_ref() }
+            .map_or_else(gl::SharedObjects::new, |s| s.objects.clone()),
+        ws: Default::default(),
     }))
 }
 
@@ -349,13 +364,13 @@ pub extern "C" fn OSMesaCreateContextExt(
     depth_bits: GLint,
     stencil_bits: GLint,
     accum_bits: GLint,
-    _sharelist: OSMesaContext,
+    sharelist: OSMesaContext,
 ) -> OSMesaContext {
     guard(std::ptr::null_mut(), || {
         if depth_bits < 0 || stencil_bits < 0 || accum_bits < 0 {
             return std::ptr::null_mut();
         }
-        create(format, depth_bits, stencil_bits, accum_bits)
+        create(format, depth_bits, stencil_bits, accum_bits, sharelist)
     })
 }
 
@@ -364,7 +379,7 @@ pub extern "C" fn OSMesaCreateContextExt(
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     attrib_list: *const i32,
-    _sharelist: OSMesaContext,
+    sharelist: OSMesaContext,
 ) -> OSMesaContext {
     guard(std::ptr::null_mut(), || {
         let (mut format, mut depth, mut stencil, mut accum) = (OSMESA_RGBA, 0, 0, 0);
@@ -411,7 +426,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
             eprintln!("fixedgl: OpenGL {major}.{minor} requested; fixedgl provides OpenGL 1.5");
             return std::ptr::null_mut();
         }
-        create(format, depth, stencil, accum)
+        create(format, depth, stencil, accum, sharelist)
     })
 }
 
@@ -516,6 +531,7 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
         match c.gl.as_mut() {
             None => {
                 let mut g = gl::Context::with_format(width as usize, height as usize, cf, d, s);
+                g.use_shared_objects(c.objects.clone());
                 if cf == ColorFormat::RgbaF32 && ty != GL_FLOAT {
                     // A fixed-point user buffer: fragment colours are clamped (GL 3.0 FIXED_ONLY).
                     g.clamp_color(GL_CLAMP_FRAGMENT_COLOR, GL_TRUE as GLenum);

@@ -77,7 +77,11 @@ fn copy_attribs_from_copies_only_the_named_groups() {
     let mut cc = [0.0f32; 4];
     dst.get_floatv(GL_COLOR_CLEAR_VALUE, &mut cc);
     assert_eq!(cc, [0.25, 0.5, 0.75, 1.0]);
-    assert_eq!(dst.is_enabled(GL_LIGHTING), GL_FALSE, "GL_ENABLE_BIT not named");
+    assert_eq!(
+        dst.is_enabled(GL_LIGHTING),
+        GL_FALSE,
+        "GL_ENABLE_BIT not named"
+    );
     dst.copy_attribs_from(&mut src, GL_ENABLE_BIT | GL_CURRENT_BIT);
     assert_eq!(dst.is_enabled(GL_LIGHTING), GL_TRUE);
     dst.get_floatv(GL_CURRENT_COLOR, &mut cc);

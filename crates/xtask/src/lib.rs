@@ -3,9 +3,10 @@
 //!
 //! * `libOSMesa.so.8` (soname libOSMesa.so.8: OSMesa and every GL 1.0–1.5 entry point) and the
 //!   dev link `libOSMesa.so`;
-//! * `libGL.so.1` (soname libGL.so.1), a shim whose only content is a DT_NEEDED on
-//!   libOSMesa.so.8, so both names reach one GL state; `libGL.so` is a linker script naming
-//!   both, so `-lGL` resolves the gl* symbols;
+//! * `libGL.so.1` (GL and GLX 1.4) and `libEGL.so.1` (headless EGL 1.5), shims whose only
+//!   content is a DT_NEEDED on libOSMesa.so.8, which holds every entry point, so all names
+//!   reach one GL state; `libGL.so` and `libEGL.so` are linker scripts naming the shim and
+//!   libOSMesa.so.8, so `-lGL` / `-lEGL` resolve the symbols;
 //! * `include/GL/gl.h` and `include/GL/osmesa.h` (fixedgl's own headers);
 //! * `pkgconfig/osmesa.pc` and `pkgconfig/gl.pc`, relocatable through `${pcfiledir}`.
 
@@ -79,30 +80,31 @@ pub fn layout(so_built: &Path, out: &Path) -> Result<(), String> {
     fs::copy(so_built, &so).map_err(|e| format!("copy {}: {e}", so_built.display()))?;
     symlink("libOSMesa.so.8", &out.join("libOSMesa.so"))?;
 
-    // libGL.so.1: no code of its own, only DT_NEEDED libOSMesa.so.8 (found beside it by $ORIGIN).
-    let shim_c = out.join("glshim.c");
-    fs::write(
-        &shim_c,
-        "/* fixedgl libGL.so.1: every gl* symbol comes from libOSMesa.so.8. */\n",
-    )
-    .map_err(|e| e.to_string())?;
-    let gl1 = out.join("libGL.so.1");
-    let _ = fs::remove_file(&gl1);
-    run(Command::new(env::var("CC").unwrap_or_else(|_| "cc".into()))
-        .current_dir(out)
-        .args([
-            "-shared",
-            "-fPIC",
-            "-o",
-            "libGL.so.1",
-            "-Wl,-soname,libGL.so.1",
-            "-Wl,--no-as-needed",
-        ])
-        .arg("-Wl,-rpath,$ORIGIN")
-        .args(["glshim.c", "-L.", "-l:libOSMesa.so.8"]))?;
-    fs::remove_file(&shim_c).map_err(|e| e.to_string())?;
+    // libGL.so.1 and libEGL.so.1: no code of their own, only DT_NEEDED libOSMesa.so.8 (found
+    // beside them by $ORIGIN), which holds the GL, GLX and EGL entry points, so every name
+    // reaches one GL state. dlsym on either library's handle searches its dependency too.
+    for (lib, what) in [("libGL.so.1", "gl* and glX*"), ("libEGL.so.1", "egl*")] {
+        let shim_c = out.join("shim.c");
+        fs::write(
+            &shim_c,
+            format!("/* fixedgl {lib}: every {what} symbol comes from libOSMesa.so.8. */\n"),
+        )
+        .map_err(|e| e.to_string())?;
+        let _ = fs::remove_file(out.join(lib));
+        run(Command::new(env::var("CC").unwrap_or_else(|_| "cc".into()))
+            .current_dir(out)
+            .args(["-shared", "-fPIC", "-o", lib])
+            .arg(format!("-Wl,-soname,{lib}"))
+            .arg("-Wl,--no-as-needed")
+            .arg("-Wl,-rpath,$ORIGIN")
+            .args(["shim.c", "-L.", "-l:libOSMesa.so.8"]))?;
+        fs::remove_file(&shim_c).map_err(|e| e.to_string())?;
+    }
     let _ = fs::remove_file(out.join("libGL.so"));
-    fs::write(out.join("libGL.so"), "/* GNU ld script: fixedgl's libGL (the gl* symbols live in libOSMesa.so.8) */\nINPUT(libGL.so.1 libOSMesa.so.8)\n")
+    fs::write(out.join("libGL.so"), "/* GNU ld script: fixedgl's libGL (the gl* and glX* symbols live in libOSMesa.so.8) */\nINPUT(libGL.so.1 libOSMesa.so.8)\n")
+        .map_err(|e| e.to_string())?;
+    let _ = fs::remove_file(out.join("libEGL.so"));
+    fs::write(out.join("libEGL.so"), "/* GNU ld script: fixedgl's libEGL (the egl* symbols live in libOSMesa.so.8) */\nINPUT(libEGL.so.1 libOSMesa.so.8)\n")
         .map_err(|e| e.to_string())?;
 
     let src_inc = root.join("crates/capi/include/GL");
