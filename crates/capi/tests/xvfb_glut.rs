@@ -1,0 +1,299 @@
+//! GLX under a real X server: freeglut programs of tests/glx (a lit double-buffered window, a
+//! single-buffered window, a window with a subwindow, an idle animation with a resize) run
+//! under an Xvfb this test starts, once on fixedgl's libGL.so.1 (LD_LIBRARY_PATH=drop-in) and
+//! once on Mesa's GLX (llvmpipe through DRI swrast, the reference). Each window is grabbed
+//! with xwd from outside the program and the two grabs must agree within 1 per channel.
+//!
+//! Bitmap text (glutBitmapCharacter) is not among the programs while glBitmap is missing
+//! from the core (issue 21). Without Xvfb, xwd or freeglut the test prints SKIP; with `CI`
+//! set it fails instead.
+
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
+
+fn work() -> PathBuf {
+    let d = xtask::target_dir().join("capi-tests/xvfb");
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// The drop-in, laid out from the cdylib built for this test run (or FIXEDGL_DROPIN).
+fn dropin() -> &'static Path {
+    static D: OnceLock<PathBuf> = OnceLock::new();
+    D.get_or_init(|| {
+        if let Some(d) = std::env::var_os("FIXEDGL_DROPIN") {
+            return PathBuf::from(d);
+        }
+        let exe = std::env::current_exe().unwrap();
+        let so = exe.parent().unwrap().join("libOSMesa.so");
+        assert!(so.exists(), "{} not built", so.display());
+        let out = work().join("dropin");
+        xtask::layout(&so, &out).expect("lay out the drop-in");
+        out
+    })
+}
+
+fn have(tool: &str) -> bool {
+    Command::new("sh")
+        .args(["-c", &format!("command -v {tool}")])
+        .stdout(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
+}
+
+fn tools_present() -> bool {
+    let ok = have("Xvfb") && have("xwd") && Path::new("/usr/include/GL/freeglut.h").exists();
+    if !ok {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "Xvfb, xwd (x11-apps) and freeglut3-dev are required in CI"
+        );
+        eprintln!("SKIP: Xvfb, xwd or freeglut3-dev missing (apt-get install xvfb x11-apps freeglut3-dev)");
+    }
+    ok
+}
+
+/// An Xvfb on a free display number, killed when dropped.
+struct Xvfb {
+    child: Child,
+    display: String,
+}
+
+impl Xvfb {
+    fn start() -> Xvfb {
+        for n in 90..140 {
+            if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
+                || Path::new(&format!("/tmp/.X{n}-lock")).exists()
+            {
+                continue;
+            }
+            let display = format!(":{n}");
+            let mut child = Command::new("Xvfb")
+                .args([&display, "-screen", "0", "640x480x24", "-nolisten", "tcp"])
+                .stdout(Stdio::null())
+                .stderr(Stdio::null())
+                .spawn()
+                .expect("start Xvfb");
+            let start = Instant::now();
+            while start.elapsed() < Duration::from_secs(10) {
+                if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() {
+                    return Xvfb { child, display };
+                }
+                if child.try_wait().unwrap().is_some() {
+                    break;
+                }
+                std::thread::sleep(Duration::from_millis(50));
+            }
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+        panic!("no Xvfb display could be started on :90..:139");
+    }
+}
+
+impl Drop for Xvfb {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// A grabbed window: RGB rows, top row first.
+#[derive(Debug, PartialEq)]
+struct Grab {
+    width: usize,
+    height: usize,
+    rgb: Vec<[u8; 3]>,
+}
+
+/// Decodes xwd's output (XWDFileHeader, big-endian, then the colour map, then ZPixmap rows
+/// in the image's byte order), for TrueColor visuals of 24 or 32 bits per pixel.
+fn parse_xwd(b: &[u8]) -> Grab {
+    let h = |i: usize| u32::from_be_bytes(b[i * 4..i * 4 + 4].try_into().unwrap()) as usize;
+    let (header_size, format, width, height) = (h(0), h(2), h(4), h(5));
+    let (byte_order, bpp, bytes_per_line) = (h(7), h(11), h(12));
+    let masks = [h(14) as u32, h(15) as u32, h(16) as u32];
+    let ncolors = h(19);
+    assert_eq!(format, 2, "ZPixmap");
+    assert!(bpp == 32 || bpp == 24, "{bpp} bits per pixel");
+    let data = &b[header_size + 12 * ncolors..];
+    let mut rgb = Vec::with_capacity(width * height);
+    for y in 0..height {
+        for x in 0..width {
+            let o = y * bytes_per_line + x * bpp / 8;
+            let mut px = [0u8; 4];
+            px[..bpp / 8].copy_from_slice(&data[o..o + bpp / 8]);
+            let v = if byte_order == 0 {
+                u32::from_le_bytes(px)
+            } else {
+                u32::from_be_bytes(px) >> (32 - bpp)
+            };
+            let ch = |m: u32| {
+                let bits = m.count_ones();
+                let c = (v & m) >> m.trailing_zeros();
+                (c << (8 - bits)) as u8
+            };
+            rgb.push([ch(masks[0]), ch(masks[1]), ch(masks[2])]);
+        }
+    }
+    Grab { width, height, rgb }
+}
+
+fn save_png(g: &Grab, path: &Path) {
+    let img = image::RgbImage::from_raw(
+        g.width as u32,
+        g.height as u32,
+        g.rgb.iter().flatten().copied().collect(),
+    )
+    .unwrap();
+    img.save(path).unwrap();
+}
+
+/// Builds a program of tests/glx against the system's headers and libGL.
+fn build(name: &str) -> PathBuf {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/glx");
+    let exe = work().join(name);
+    let st = Command::new(std::env::var("CC").unwrap_or_else(|_| "cc".into()))
+        .arg("-O1")
+        .arg("-Wall")
+        .arg("-Werror")
+        .arg(src.join(format!("{name}.c")))
+        .arg("-o")
+        .arg(&exe)
+        .args(["-lglut", "-lGL", "-lm"])
+        .status()
+        .expect("run cc");
+    assert!(st.success(), "cc {name}.c failed");
+    exe
+}
+
+/// Runs `exe` on `display` until it prints "ready <window>", grabs that window with xwd and
+/// kills the program.
+fn run_and_grab(exe: &Path, display: &str, fixedgl: bool) -> Grab {
+    let mut cmd = Command::new(exe);
+    cmd.env("DISPLAY", display)
+        .env_remove("LD_LIBRARY_PATH")
+        .env("MESA_SHADER_CACHE_DISABLE", "true")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped());
+    if fixedgl {
+        cmd.env("LD_LIBRARY_PATH", dropin());
+    } else {
+        cmd.env("LIBGL_ALWAYS_SOFTWARE", "1")
+            .env("GALLIUM_DRIVER", "llvmpipe");
+    }
+    let mut child = cmd.spawn().expect("run the program");
+    let stdout = child.stdout.take().unwrap();
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+            if let Some(id) = line.strip_prefix("ready ") {
+                let _ = tx.send(id.to_string());
+                return;
+            }
+        }
+    });
+    let id = match rx.recv_timeout(Duration::from_secs(60)) {
+        Ok(id) => id,
+        Err(_) => {
+            let _ = child.kill();
+            let out = child.wait_with_output().unwrap();
+            panic!(
+                "{} ({}) never became ready: {}",
+                exe.display(),
+                if fixedgl { "fixedgl" } else { "Mesa" },
+                String::from_utf8_lossy(&out.stderr)
+            );
+        }
+    };
+    let out = Command::new("xwd")
+        .args(["-silent", "-id", &id, "-display", display])
+        .output()
+        .expect("run xwd");
+    let _ = child.kill();
+    let done = child.wait_with_output().unwrap();
+    assert!(
+        out.status.success(),
+        "xwd failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    if fixedgl {
+        // freeglut calls glDrawBuffer/glReadBuffer(GL_FRONT) for single-buffered windows;
+        // both are missing from the core until issue 21 (the call records an error and
+        // changes nothing, the single colour buffer being the one drawn and read).
+        let err = String::from_utf8_lossy(&done.stderr);
+        let other: Vec<&str> = err
+            .lines()
+            .filter(|l| l.contains("not implemented"))
+            .filter(|l| !l.contains("glDrawBuffer ") && !l.contains("glReadBuffer "))
+            .collect();
+        assert!(
+            other.is_empty(),
+            "{}: fixedgl reported missing pieces:\n{err}",
+            exe.display()
+        );
+    }
+    parse_xwd(&out.stdout)
+}
+
+#[test]
+fn freeglut_programs_under_xvfb_match_mesa_glx_within_one() {
+    if !tools_present() {
+        return;
+    }
+    let x = Xvfb::start();
+    for name in ["lit", "single", "subwindow", "idle"] {
+        let exe = build(name);
+        let mesa = run_and_grab(&exe, &x.display, false);
+        let fixed = run_and_grab(&exe, &x.display, true);
+        save_png(&mesa, &work().join(format!("{name}-mesa.png")));
+        save_png(&fixed, &work().join(format!("{name}-fixedgl.png")));
+        assert_eq!(
+            (fixed.width, fixed.height),
+            (mesa.width, mesa.height),
+            "{name}: window size"
+        );
+        let mut worst = 0;
+        let mut off = 0;
+        for (a, b) in mesa.rgb.iter().zip(&fixed.rgb) {
+            let d = (0..3).map(|k| a[k].abs_diff(b[k])).max().unwrap();
+            worst = worst.max(d);
+            off += (d > 1) as usize;
+        }
+        // The reference must show something: not one flat colour.
+        let first = mesa.rgb[0];
+        assert!(
+            mesa.rgb.iter().any(|p| *p != first),
+            "{name}: Mesa's window is one colour"
+        );
+        assert!(
+            worst <= 1,
+            "{name}: {off} pixels differ by more than 1 (worst {worst}); grabs in {}",
+            work().display()
+        );
+        eprintln!(
+            "{name}: {}×{} grabbed, worst difference {worst}",
+            mesa.width, mesa.height
+        );
+    }
+}
+
+#[test]
+fn xwd_headers_decode() {
+    // A 2×1 LSB-first 32-bpp image with masks 0xff0000/0xff00/0xff and no colours.
+    let mut b = Vec::new();
+    let fields: [u32; 25] = [
+        100, 7, 2, 24, 2, 1, 0, 0, 32, 0, 32, 32, 8, 4, 0xff0000, 0xff00, 0xff, 8, 0, 0, 2, 1, 0,
+        0, 0,
+    ];
+    for f in fields {
+        b.extend_from_slice(&f.to_be_bytes());
+    }
+    b.extend_from_slice(&0x0011_2233u32.to_le_bytes());
+    b.extend_from_slice(&0x00ff_8001u32.to_le_bytes());
+    let g = parse_xwd(&b);
+    assert_eq!(g.rgb, vec![[0x11, 0x22, 0x33], [0xff, 0x80, 0x01]]);
+}
