@@ -59,9 +59,9 @@ def result_of(stdout):
     """piglit's reported result: the last PIGLIT: {"result": ...} line, or None."""
     res = None
     for line in stdout.splitlines():
-        if line.startswith("PIGLIT: "):
+        if "PIGLIT: {" in line:
             try:
-                j = json.loads(line[len("PIGLIT: "):])
+                j = json.loads(line[line.index("PIGLIT: {") + len("PIGLIT: "):])
             except ValueError:
                 continue
             if "result" in j:
@@ -74,7 +74,7 @@ def first_failing_line(out):
     not implemented first, then piglit's own messages; the framework's context-creation
     attempts are skipped)."""
     for line in out.splitlines():
-        if line.startswith("fixedgl: "):
+        if line.startswith("fixedgl: ") and "not implemented" in line:
             return line.strip()[:200]
     out = "\n".join(l for l in out.splitlines() if not l.startswith("piglit: "))
     pat = re.compile(r"(fail|expected|observed|error|mismatch|not implemented|unexpected|probe|bad |crash|assert|abort|segfault|wrong)", re.I)

@@ -16,7 +16,7 @@ pub enum Implementation {
     Llvmpipe,
     /// Mesa softpipe: a second opinion, never a gate.
     Softpipe,
-    /// fixedgl's drop-in libOSMesa.
+    /// fixedgl's drop-in libOSMesa, or the candidate directory of `--candidate`.
     Fixedgl,
 }
 
@@ -198,11 +198,13 @@ pub fn build_case(
     }
 }
 
-/// Runs `bin` against `imp` in `work_dir`, writing its image to `work_dir/image.pam`.
+/// Runs `bin` against `imp` in `work_dir`, writing its image to `work_dir/image.pam`. `env` is set
+/// on top for the tested implementation (a candidate's variables, e.g. GALLIUM_DRIVER=softpipe).
 pub fn run_case(
     bin: &Path,
     imp: Implementation,
     dropin: Option<&Path>,
+    env: &[(String, String)],
     work_dir: &Path,
     timeout: Duration,
 ) -> RunOutput {
@@ -236,7 +238,9 @@ pub fn run_case(
             .env("LP_NUM_THREADS", "0"),
         Implementation::Softpipe => cmd.env("GALLIUM_DRIVER", "softpipe"),
         Implementation::Fixedgl => match dropin {
-            Some(d) => cmd.env("LD_LIBRARY_PATH", d),
+            Some(d) => cmd
+                .env("LD_LIBRARY_PATH", d)
+                .envs(env.iter().map(|(k, v)| (k, v))),
             None => return RunOutput::not_run("not built"),
         },
     };

@@ -1,17 +1,22 @@
-//! `cargo run --release -p conformance -- [--live | --update] [--case NAME] [--list] [--jobs N] [--timeout S]`
+//! `cargo run --release -p conformance -- [--live | --update] [--case NAME] [--list] [--jobs N] [--timeout S]
+//!  [--candidate DIR [--candidate-env K=V]... [--candidate-name NAME]]`
+//!
+//! `--candidate DIR`: test the libOSMesa.so.8 in DIR (another Mesa, softpipe with
+//! `--candidate-env GALLIUM_DRIVER=softpipe`, fixedgl built another way) in fixedgl's place; the
+//! report goes to target/conformance/candidate-NAME/index.html and docs/ are left alone.
 //!
 //! Without flags: fixedgl against the committed references. `--live`: re-render the references with Mesa
 //! (fails if a committed one is stale), run softpipe as a second opinion. `--update` (`--bless`): rewrite the
 //! references from Mesa llvmpipe. Writes target/conformance/index.html and, for full runs, docs/conformance.md.
 //! The last line is `conformance: H/T cases hold against llvmpipe (Mesa 22.3.6)`; exit status 1 when H < T.
 
-use conformance::suite::{self, Mode, Options};
+use conformance::suite::{self, Candidate, Mode, Options};
 use conformance::{cases, repo_root, report};
 use std::process::ExitCode;
 use std::time::Duration;
 
 fn usage() -> ExitCode {
-    eprintln!("usage: conformance [--live | --update | --bless] [--case NAME] [--list] [--jobs N] [--timeout SECONDS] [--no-docs]");
+    eprintln!("usage: conformance [--live | --update | --bless] [--case NAME] [--list] [--jobs N] [--timeout SECONDS] [--no-docs] [--candidate DIR [--candidate-env KEY=VALUE]... [--candidate-name NAME]]");
     ExitCode::from(2)
 }
 
@@ -20,6 +25,7 @@ fn main() -> ExitCode {
     let mut opts = Options::new(&root, Mode::Committed);
     let mut list = false;
     let mut docs = true;
+    let (mut candidate, mut candidate_env, mut candidate_name) = (None, Vec::new(), None);
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
@@ -39,12 +45,39 @@ fn main() -> ExitCode {
                 Some(n) => opts.timeout = Duration::from_secs(n),
                 None => return usage(),
             },
+            "--candidate" => match args.next() {
+                Some(d) => candidate = Some(std::path::PathBuf::from(d)),
+                None => return usage(),
+            },
+            "--candidate-env" => match args.next().as_deref().and_then(|kv| kv.split_once('=')) {
+                Some((k, v)) => candidate_env.push((k.to_owned(), v.to_owned())),
+                None => return usage(),
+            },
+            "--candidate-name" => match args.next() {
+                Some(n) => candidate_name = Some(n),
+                None => return usage(),
+            },
             "-h" | "--help" => {
                 usage();
                 return ExitCode::SUCCESS;
             }
             _ => return usage(),
         }
+    }
+    if let Some(dir) = candidate {
+        match Candidate::new(dir, candidate_env, candidate_name) {
+            Ok(c) => {
+                opts.out_dir = opts.out_dir.join(format!("candidate-{}", c.name));
+                opts.candidate = Some(c);
+                docs = false;
+            }
+            Err(e) => {
+                eprintln!("conformance: --candidate {e}");
+                return ExitCode::from(2);
+            }
+        }
+    } else if !candidate_env.is_empty() || candidate_name.is_some() {
+        return usage();
     }
     if list {
         return match cases::discover(&cases::cases_dir(&root)) {

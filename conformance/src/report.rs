@@ -176,6 +176,7 @@ pub fn write_html(
         .iter()
         .map(|r| write_case_images(out_dir, r))
         .collect();
+    let subject = s.subject();
     let mut h = String::new();
     let _ = write!(
         h,
@@ -183,19 +184,30 @@ pub fn write_html(
 body{{font-family:sans-serif;margin:1em}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:13px}}\
 .ok{{background:#cfc}}.bad{{background:#fcc}}img{{image-rendering:pixelated;width:256px;border:1px solid #888;background:#444}}\
 figure{{display:inline-block;margin:4px}}pre{{background:#f4f4f4;max-height:12em;overflow:auto;font-size:12px}}</style>\
-<h1>fixedgl conformance</h1><p><b>{}</b></p><p>Reference: {} — {} — rendered {} — mode {:?}. fixedgl: {}. Run took {:.1} s.</p>",
+<h1>{subject} conformance</h1><p><b>{}</b></p><p>Reference: {} — {} — rendered {} — mode {:?}. {subject}: {}. Run took {:.1} s.</p>",
         esc(&s.summary_line()),
         esc(&s.renderer),
         esc(&s.gl_version),
         esc(&s.reference_date),
         s.mode,
-        esc(&match &s.dropin {
-            Ok(p) => format!("drop-in {}", p.display()),
-            Err(e) => e.clone(),
+        esc(&match (&s.dropin, &s.candidate) {
+            (Ok(p), Some(c)) if !c.env.is_empty() => format!(
+                "{} with {}",
+                p.display(),
+                c.env.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(" ")
+            ),
+            (Ok(p), Some(_)) => p.display().to_string(),
+            (Ok(p), None) => format!("drop-in {}", p.display()),
+            (Err(e), _) => e.clone(),
         }),
         s.elapsed.as_secs_f64()
     );
-    h.push_str("<h2>Summary</h2><table><tr><th>case</th><th>clause</th><th>fixedgl</th><th>max diff</th><th>px &gt;1 LSB</th><th>coverage</th><th>budget</th><th>softpipe (2nd opinion)</th><th>sp max diff</th><th>sp failing px</th></tr>");
+    let _ = write!(
+        h,
+        "<h2>Summary</h2><table><tr><th>case</th><th>clause</th><th>{}</th>",
+        esc(&subject)
+    );
+    h.push_str("<th>max diff</th><th>px &gt;1 LSB</th><th>coverage</th><th>budget</th><th>softpipe (2nd opinion)</th><th>sp max diff</th><th>sp failing px</th></tr>");
     for r in &s.results {
         let n = numbers(&r.fixedgl);
         let (sp, spn) = match &r.softpipe {
@@ -257,7 +269,7 @@ figure{{display:inline-block;margin:4px}}pre{{background:#f4f4f4;max-height:12em
         let n = numbers(&r.fixedgl);
         let _ = write!(
             h,
-            "<h2 id='{0}'>{0}</h2><p>Clause: {1}</p><p>fixedgl: <b>{2}</b> — max diff {3}, pixels differing {9}, pixels &gt;1 LSB {4}, coverage mismatches {5}, failing {6}, budget {7}{8}</p>",
+            "<h2 id='{0}'>{0}</h2><p>Clause: {1}</p><p>{10}: <b>{2}</b> — max diff {3}, pixels differing {9}, pixels &gt;1 LSB {4}, coverage mismatches {5}, failing {6}, budget {7}{8}</p>",
             esc(&r.case.name),
             esc(&r.case.clause),
             esc(&case_status(r)),
@@ -267,7 +279,8 @@ figure{{display:inline-block;margin:4px}}pre{{background:#f4f4f4;max-height:12em
             n[3],
             r.budget(),
             r.case.budget.as_ref().map(|b| format!(" ({})", esc(&b.reason))).unwrap_or_default(),
-            differing(&r.fixedgl)
+            differing(&r.fixedgl),
+            esc(&subject)
         );
         if let Some(v) = &r.softpipe {
             let sn = numbers(v);
@@ -282,7 +295,7 @@ figure{{display:inline-block;margin:4px}}pre{{background:#f4f4f4;max-height:12em
                 h,
                 "<figure><img src='{}'><figcaption>{}</figcaption></figure>",
                 esc(&rel.display().to_string()),
-                label
+                esc(&label.replace("fixedgl", &subject))
             );
         }
         if let Some(e) = &r.build_error {
@@ -295,15 +308,17 @@ figure{{display:inline-block;margin:4px}}pre{{background:#f4f4f4;max-height:12em
             let reference = r.reference.as_ref().map(|x| x.text.as_str()).unwrap_or("");
             let _ = write!(
                 h,
-                "<p>Text, reference:</p><pre>{}</pre><p>Text, fixedgl:</p><pre>{}</pre>",
+                "<p>Text, reference:</p><pre>{}</pre><p>Text, {}:</p><pre>{}</pre>",
                 esc(reference),
+                esc(&subject),
                 esc(&r.fixedgl.run.stdout)
             );
         }
         if !r.fixedgl.run.stderr.is_empty() {
             let _ = write!(
                 h,
-                "<p>fixedgl stderr:</p><pre>{}</pre>",
+                "<p>{} stderr:</p><pre>{}</pre>",
+                esc(&subject),
                 esc(&r.fixedgl.run.stderr)
             );
         }

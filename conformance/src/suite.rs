@@ -36,6 +36,41 @@ pub struct Options {
     pub out_dir: PathBuf,
     /// Where the case binaries are built (target/conformance/bin), shared by the runner and the test.
     pub bin_dir: PathBuf,
+    /// `--candidate`: test this implementation instead of fixedgl's drop-in.
+    pub candidate: Option<Candidate>,
+}
+
+/// An implementation under test other than fixedgl: a directory holding a libOSMesa.so.8 (put
+/// first on LD_LIBRARY_PATH) and environment variables to run it with.
+#[derive(Clone, Debug)]
+pub struct Candidate {
+    pub dir: PathBuf,
+    pub env: Vec<(String, String)>,
+    /// The report's name for it (the directory's name unless given).
+    pub name: String,
+}
+
+impl Candidate {
+    /// Checks that `dir` holds a libOSMesa.so.8.
+    pub fn new(
+        dir: PathBuf,
+        env: Vec<(String, String)>,
+        name: Option<String>,
+    ) -> Result<Candidate, String> {
+        if !dir.join("libOSMesa.so.8").exists() {
+            return Err(format!("{}: no libOSMesa.so.8 there", dir.display()));
+        }
+        let dir = dir
+            .canonicalize()
+            .map_err(|e| format!("{}: {e}", dir.display()))?;
+        let name = name.unwrap_or_else(|| {
+            dir.file_name().map_or_else(
+                || dir.display().to_string(),
+                |n| n.to_string_lossy().into_owned(),
+            )
+        });
+        Ok(Candidate { dir, env, name })
+    }
 }
 
 impl Options {
@@ -48,6 +83,7 @@ impl Options {
             timeout: Duration::from_secs(20),
             bin_dir: out_dir.join("bin"),
             out_dir,
+            candidate: None,
         }
     }
 }
@@ -98,9 +134,19 @@ pub struct SuiteResult {
     pub reference_date: String,
     pub errors: Vec<String>,
     pub elapsed: Duration,
+    /// `--candidate`: the implementation tested in fixedgl's place.
+    pub candidate: Option<Candidate>,
 }
 
 impl SuiteResult {
+    /// The tested implementation's name in the report ("fixedgl" or the candidate's).
+    pub fn subject(&self) -> String {
+        match &self.candidate {
+            Some(c) => format!("candidate {}", c.name),
+            None => "fixedgl".into(),
+        }
+    }
+
     pub fn holding(&self) -> usize {
         self.results.iter().filter(|r| r.holds()).count()
     }
@@ -109,8 +155,12 @@ impl SuiteResult {
     }
     /// The exact last line the runner prints.
     pub fn summary_line(&self) -> String {
+        let who = match &self.candidate {
+            Some(c) => format!("candidate {}: ", c.name),
+            None => String::new(),
+        };
         format!(
-            "conformance: {}/{} cases hold against llvmpipe (Mesa {})",
+            "conformance: {who}{}/{} cases hold against llvmpipe (Mesa {})",
             self.holding(),
             self.results.len(),
             crate::MESA_VERSION
@@ -225,6 +275,7 @@ fn run_one(
             &bin,
             Implementation::Llvmpipe,
             None,
+            &[],
             &work.join("llvmpipe"),
             opts.timeout,
         );
@@ -260,6 +311,7 @@ fn run_one(
             &bin,
             Implementation::Softpipe,
             None,
+            &[],
             &work.join("softpipe"),
             opts.timeout,
         ));
@@ -280,6 +332,7 @@ fn run_one(
                         &bin,
                         Implementation::Fixedgl,
                         Some(d),
+                        opts.candidate.as_ref().map_or(&[][..], |c| &c.env[..]),
                         &work.join("fixedgl"),
                         opts.timeout,
                     ),
@@ -374,7 +427,10 @@ pub fn run(root: &Path, opts: &Options) -> Result<SuiteResult, String> {
             return Err(format!("no case named `{only}` (see --list)"));
         }
     }
-    let dropin = exec::dropin_status(root);
+    let dropin = match &opts.candidate {
+        Some(c) => Ok(c.dir.clone()),
+        None => exec::dropin_status(root),
+    };
     let dropin_ref: Result<&Path, &str> = match &dropin {
         Ok(p) => Ok(p.as_path()),
         Err(e) => Err(e.as_str()),
@@ -482,5 +538,6 @@ pub fn run(root: &Path, opts: &Options) -> Result<SuiteResult, String> {
         reference_date: date,
         errors,
         elapsed: start.elapsed(),
+        candidate: opts.candidate.clone(),
     })
 }

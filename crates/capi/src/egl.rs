@@ -1052,7 +1052,8 @@ pub unsafe extern "C" fn eglCreateContext(
     if let Err(e) = unsafe { parse_context_attribs(attribs) } {
         return fail(e, std::ptr::null_mut());
     }
-    let ctx = winsys::new_context(cfg, share, Api::Egl, dpy as usize);
+    // SAFETY: `share` is null or a live context of this display (checked above).
+    let ctx = unsafe { winsys::new_context(cfg, share, Api::Egl, dpy as usize) };
     if ctx.is_null() {
         return fail(EGL_BAD_ALLOC, std::ptr::null_mut());
     }

@@ -119,7 +119,7 @@ struct GlxConfig {
 struct GlxDisplay {
     dpy: usize,
     /// Configurations of each screen (boxed: GLXFBConfig handles point at them).
-    screens: Vec<Vec<Box<GlxConfig>>>,
+    screens: Vec<Vec<GlxConfig>>,
     /// The configuration glXChooseVisual / glXGetVisualFromFBConfig last gave for a visual.
     chosen: HashMap<c_ulong, *const GlxConfig>,
     /// GLX drawables (windows, pixmaps, pbuffers, and windows first bound by glXMakeCurrent).
@@ -132,7 +132,7 @@ struct GlxDisplay {
 /// Displays and contexts. Raw pointers are kept as addresses: they are used under the lock
 /// or by the thread the objects are current on.
 struct Registry {
-    displays: Vec<Box<GlxDisplay>>,
+    displays: Vec<GlxDisplay>,
     contexts: Vec<usize>,
 }
 
@@ -193,7 +193,7 @@ fn usable(v: &XVisualInfo) -> bool {
 }
 
 /// The display's GLX state, created at its first use.
-fn display_state<'a>(reg: &'a mut Registry, dpy: *mut Display) -> Option<&'a mut GlxDisplay> {
+fn display_state(reg: &mut Registry, dpy: *mut Display) -> Option<&mut GlxDisplay> {
     if dpy.is_null() {
         return None;
     }
@@ -210,7 +210,7 @@ fn display_state<'a>(reg: &'a mut Registry, dpy: *mut Display) -> Option<&'a mut
         for v in visuals(x, dpy, screen) {
             for double in [false, true] {
                 for &(depth, stencil) in &Config::DEPTH_STENCIL {
-                    list.push(Box::new(GlxConfig {
+                    list.push(GlxConfig {
                         config: Config {
                             id,
                             depth,
@@ -219,7 +219,7 @@ fn display_state<'a>(reg: &'a mut Registry, dpy: *mut Display) -> Option<&'a mut
                             visual: Some(v),
                         },
                         screen,
-                    }));
+                    });
                     id += 1;
                 }
             }
@@ -231,15 +231,17 @@ fn display_state<'a>(reg: &'a mut Registry, dpy: *mut Display) -> Option<&'a mut
     if unsafe { (x.XQueryExtension)(dpy, c"GLX".as_ptr(), &mut op, &mut ev, &mut err) } == 0 {
         (op, err) = (0, 0);
     }
-    reg.displays.push(Box::new(GlxDisplay {
+    // The configurations' addresses (GLXFBConfig handles) stay fixed: each screen's list is
+    // never changed after this.
+    reg.displays.push(GlxDisplay {
         dpy: dpy as usize,
         screens,
         chosen: HashMap::new(),
         drawables: HashMap::new(),
         error_base: err,
         opcode: op,
-    }));
-    reg.displays.last_mut().map(|b| &mut **b)
+    });
+    reg.displays.last_mut()
 }
 
 /// Reports an X error to the application's error handler, as a server would (Mesa's xlib
@@ -512,11 +514,7 @@ fn choose(d: &GlxDisplay, screen: c_int, r: &Request) -> Vec<*const GlxConfig> {
     let Some(list) = d.screens.get(screen.max(0) as usize) else {
         return Vec::new();
     };
-    let mut v: Vec<&GlxConfig> = list
-        .iter()
-        .map(|b| &**b)
-        .filter(|k| compatible(r, k))
-        .collect();
+    let mut v: Vec<&GlxConfig> = list.iter().filter(|k| compatible(r, k)).collect();
     v.sort_by(|a, b| compare(a, b));
     v.into_iter().map(|k| k as *const GlxConfig).collect()
 }
@@ -526,7 +524,6 @@ fn config_of(d: &GlxDisplay, c: GLXFBConfig) -> Option<&GlxConfig> {
     d.screens
         .iter()
         .flatten()
-        .map(|b| &**b)
         .find(|k| std::ptr::eq(*k, c as *const GlxConfig))
 }
 
@@ -546,7 +543,7 @@ fn config_for_visual(d: &GlxDisplay, v: &XVisualInfo) -> Option<*const GlxConfig
                 && c.depth == 24
                 && c.stencil == 8
         })
-        .map(|b| &**b as *const GlxConfig)
+        .map(|b| b as *const GlxConfig)
 }
 
 /// XGetVisualInfo's entry for a visual id (XFree'd by the application).
@@ -703,7 +700,7 @@ pub unsafe extern "C" fn glXChooseVisual(
     let Some(&best) = choose(d, screen, &r).first() else {
         return std::ptr::null_mut();
     };
-    // SAFETY: a config of this display (boxed, never freed).
+    // SAFETY: a config of this display (never moved or freed).
     let k = unsafe { &*best };
     let id = k.config.visual.expect("GLX configs have visuals").visualid;
     d.chosen.insert(id, best);
@@ -758,7 +755,7 @@ pub unsafe extern "C" fn glXGetFBConfigs(
     let mut reg = registry();
     let list: Vec<*const GlxConfig> = display_state(&mut reg, dpy)
         .and_then(|d| d.screens.get(screen.max(0) as usize))
-        .map(|l| l.iter().map(|b| &**b as *const GlxConfig).collect())
+        .map(|l| l.iter().map(|b| b as *const GlxConfig).collect())
         .unwrap_or_default();
     if !n.is_null() {
         // SAFETY: writable per the contract.
@@ -850,14 +847,17 @@ fn new_context(dpy: *mut Display, k: *const GlxConfig, share: GLXContext) -> GLX
         x_error(dpy, GLX_BAD_CONTEXT_ERR, true, share as c_ulong, 3);
         return std::ptr::null_mut();
     }
-    // SAFETY: a config of this display (boxed, never freed).
+    // SAFETY: a config of this display (never moved or freed).
     let config = unsafe { &*k }.config;
-    let ctx = winsys::new_context(
-        Some(config),
-        share as *mut OsContext,
-        Api::Glx,
-        dpy as usize,
-    );
+    // SAFETY: `share` is null or a live GLX context (checked above).
+    let ctx = unsafe {
+        winsys::new_context(
+            Some(config),
+            share as *mut OsContext,
+            Api::Glx,
+            dpy as usize,
+        )
+    };
     if ctx.is_null() {
         return std::ptr::null_mut();
     }
@@ -1087,7 +1087,8 @@ fn surface_for(
     }
     let k = k?;
     let x = xlib()?;
-    let (w, h, _) = x11::drawable_size(x, dpy, draw)?;
+    // SAFETY: the application's open display.
+    let (w, h, _) = unsafe { x11::drawable_size(x, dpy, draw) }?;
     let target = Target::X(XTarget::new(dpy, draw, true, k.visual?));
     let s = Box::into_raw(Surface::new(k, w, h, target));
     // SAFETY: just created.
@@ -1286,7 +1287,8 @@ fn remove_drawable(dpy: *mut Display, id: Drawable) -> bool {
 
 fn x_drawable(dpy: *mut Display, k: Config, id: Drawable, window: bool) -> Option<Box<Surface>> {
     let x = xlib()?;
-    let (w, h, _) = x11::drawable_size(x, dpy, id)?;
+    // SAFETY: the application's open display.
+    let (w, h, _) = unsafe { x11::drawable_size(x, dpy, id) }?;
     Some(Surface::new(
         k,
         w,
@@ -1454,8 +1456,10 @@ pub unsafe extern "C" fn glXCreatePbuffer(
     id
 }
 
+/// # Safety
+/// `dpy` is the application's open display.
 #[no_mangle]
-pub extern "C" fn glXDestroyPbuffer(dpy: *mut Display, pbuf: GLXDrawable) {
+pub unsafe extern "C" fn glXDestroyPbuffer(dpy: *mut Display, pbuf: GLXDrawable) {
     if !remove_drawable(dpy, pbuf) {
         x_error(dpy, GLX_BAD_PBUFFER_ERR, true, pbuf, 28);
         return;

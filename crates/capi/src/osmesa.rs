@@ -295,7 +295,10 @@ fn depth_format(depth: i32, stencil: i32) -> DepthFormat {
 }
 
 /// A new context (not yet current) sharing the objects of `share`, if not null.
-pub fn create(
+///
+/// # Safety
+/// `share` is null or a live context.
+pub unsafe fn create(
     format: GLenum,
     depth: i32,
     stencil: i32,
@@ -353,13 +356,21 @@ fn guard<R>(fallback: R, f: impl FnOnce() -> R) -> R {
 
 pub type OSMesaContext = *mut OsContext;
 
+/// # Safety
+/// `sharelist` is null or a live context.
 #[no_mangle]
-pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
-    OSMesaCreateContextExt(format, 24, 8, 0, sharelist)
+pub unsafe extern "C" fn OSMesaCreateContext(
+    format: GLenum,
+    sharelist: OSMesaContext,
+) -> OSMesaContext {
+    // SAFETY: same contract.
+    unsafe { OSMesaCreateContextExt(format, 24, 8, 0, sharelist) }
 }
 
+/// # Safety
+/// `sharelist` is null or a live context.
 #[no_mangle]
-pub extern "C" fn OSMesaCreateContextExt(
+pub unsafe extern "C" fn OSMesaCreateContextExt(
     format: GLenum,
     depth_bits: GLint,
     stencil_bits: GLint,
@@ -370,7 +381,8 @@ pub extern "C" fn OSMesaCreateContextExt(
         if depth_bits < 0 || stencil_bits < 0 || accum_bits < 0 {
             return std::ptr::null_mut();
         }
-        create(format, depth_bits, stencil_bits, accum_bits, sharelist)
+        // SAFETY: the caller's contract.
+        unsafe { create(format, depth_bits, stencil_bits, accum_bits, sharelist) }
     })
 }
 
@@ -426,7 +438,8 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
             eprintln!("fixedgl: OpenGL {major}.{minor} requested; fixedgl provides OpenGL 1.5");
             return std::ptr::null_mut();
         }
-        create(format, depth, stencil, accum, sharelist)
+        // SAFETY: the caller's contract.
+        unsafe { create(format, depth, stencil, accum, sharelist) }
     })
 }
 

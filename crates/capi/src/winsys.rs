@@ -89,7 +89,8 @@ impl XTarget {
     /// The drawable's size now, if the server knows the drawable.
     fn size(&self) -> Option<(usize, usize)> {
         let x = x11::xlib().ok()?;
-        x11::drawable_size(x, self.dpy, self.drawable).map(|(w, h, _)| (w, h))
+        // SAFETY: the application keeps the display open while its GLX drawables exist.
+        unsafe { x11::drawable_size(x, self.dpy, self.drawable) }.map(|(w, h, _)| (w, h))
     }
 
     /// Writes `fb` (bottom row first) to the drawable, top row first.
@@ -313,14 +314,18 @@ pub enum BindError {
 }
 
 /// A window-system context: an OSMesa-style context with no user buffer.
-pub fn new_context(
+///
+/// # Safety
+/// `share` is null or a live context.
+pub unsafe fn new_context(
     config: Option<Config>,
     share: *mut OsContext,
     api: Api,
     display: usize,
 ) -> *mut OsContext {
     let (d, s) = config.map_or((24, 8), |c| (c.depth as i32, c.stencil as i32));
-    let ctx = crate::osmesa::create(crate::osmesa::OSMESA_RGBA, d, s, 0, share);
+    // SAFETY: `share` is null or a live context (the callers check it against their lists).
+    let ctx = unsafe { crate::osmesa::create(crate::osmesa::OSMESA_RGBA, d, s, 0, share) };
     // SAFETY: just created.
     if let Some(c) = unsafe { ctx.as_mut() } {
         c.ws.config = config;

@@ -202,8 +202,11 @@ unsafe extern "C" fn trap(_: *mut Display, e: *mut XErrorEvent) -> c_int {
 
 /// Runs `f` with X errors caught instead of reaching the program's handler (the default one
 /// exits), syncing before and after; returns f's result and the X error code, 0 for none.
-pub fn trap_errors<R>(x: &Xlib, dpy: *mut Display, f: impl FnOnce() -> R) -> (R, i32) {
-    // SAFETY: `dpy` is an open display (the caller's); the handler is restored before return.
+///
+/// # Safety
+/// `dpy` is an open display.
+pub unsafe fn trap_errors<R>(x: &Xlib, dpy: *mut Display, f: impl FnOnce() -> R) -> (R, i32) {
+    // SAFETY: `dpy` is open (the contract); the handler is restored before return.
     unsafe {
         (x.XSync)(dpy, 0);
         TRAPPED.store(0, std::sync::atomic::Ordering::Relaxed);
@@ -216,13 +219,22 @@ pub fn trap_errors<R>(x: &Xlib, dpy: *mut Display, f: impl FnOnce() -> R) -> (R,
 }
 
 /// The size of a drawable, None if the server does not know it.
-pub fn drawable_size(x: &Xlib, dpy: *mut Display, d: Drawable) -> Option<(usize, usize, u32)> {
+///
+/// # Safety
+/// `dpy` is an open display.
+pub unsafe fn drawable_size(
+    x: &Xlib,
+    dpy: *mut Display,
+    d: Drawable,
+) -> Option<(usize, usize, u32)> {
     let (mut root, mut px, mut py, mut w, mut h, mut bw, mut depth) = (0, 0, 0, 0, 0, 0, 0);
-    // SAFETY: every out pointer is a local.
-    let (ok, err) = trap_errors(x, dpy, || unsafe {
-        (x.XGetGeometry)(
-            dpy, d, &mut root, &mut px, &mut py, &mut w, &mut h, &mut bw, &mut depth,
-        )
-    });
+    // SAFETY: `dpy` is open (the contract); every out pointer is a local.
+    let (ok, err) = unsafe {
+        trap_errors(x, dpy, || {
+            (x.XGetGeometry)(
+                dpy, d, &mut root, &mut px, &mut py, &mut w, &mut h, &mut bw, &mut depth,
+            )
+        })
+    };
     (ok != 0 && err == 0).then_some((w as usize, h as usize, depth))
 }

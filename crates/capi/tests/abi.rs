@@ -11,7 +11,8 @@ use OSMesa::*;
 
 /// A current 4×4 RGBA8 context on this thread (each test runs on its own thread).
 fn context(buf: &mut [u8; 64]) -> OSMesaContext {
-    let c = OSMesaCreateContext(OSMESA_RGBA, std::ptr::null_mut());
+    // SAFETY: no sharelist.
+    let c = unsafe { OSMesaCreateContext(OSMESA_RGBA, std::ptr::null_mut()) };
     assert!(!c.is_null());
     // SAFETY: a live context and a 4×4×4-byte buffer.
     assert_eq!(
@@ -279,7 +280,8 @@ fn a_buffer_of_64_mb_is_written_whole_at_glfinish() {
     // 4096 × 4096 RGBA8: the size from which glFinish's copy uses streaming stores.
     let (w, h) = (4096usize, 4096usize);
     let mut buf = vec![0xEEu8; w * h * 4];
-    let c = OSMesaCreateContext(OSMESA_RGBA, std::ptr::null_mut());
+    // SAFETY: no sharelist.
+    let c = unsafe { OSMesaCreateContext(OSMESA_RGBA, std::ptr::null_mut()) };
     assert!(!c.is_null());
     // SAFETY: a live context and a w×h×4-byte buffer that outlives its use below.
     unsafe {
