@@ -480,23 +480,39 @@ pub unsafe extern "C" fn eglInitialize(
     ok(TRUE)
 }
 
+/// A context or surface destroyed while bound is freed now: its handle is no longer valid.
+pub(crate) fn freed(handle: usize) {
+    let mut d = display();
+    d.contexts.retain(|&c| c != handle);
+    d.surfaces.retain(|&s| s != handle);
+}
+
 #[no_mangle]
 pub extern "C" fn eglTerminate(dpy: EGLDisplay) -> EGLBoolean {
     if dpy != display_handle() {
         return fail(EGL_BAD_DISPLAY, FALSE);
     }
-    let mut d = display();
-    d.initialized = false;
+    let (contexts, surfaces) = {
+        let mut d = display();
+        d.initialized = false;
+        for s in std::mem::take(&mut d.syncs) {
+            // SAFETY: from Box::into_raw in eglCreateSync, removed from the list once.
+            drop(unsafe { Box::from_raw(s as *mut u8) });
+        }
+        (
+            std::mem::take(&mut d.contexts),
+            std::mem::take(&mut d.surfaces),
+        )
+    };
     // Handles become invalid; objects current on a thread live until released (§3.2).
-    for c in std::mem::take(&mut d.contexts) {
-        // SAFETY: a live context of this display.
+    for c in contexts {
+        // SAFETY: a live context of this display, out of its list.
         unsafe { winsys::destroy_context(c as *mut OsContext) };
     }
-    for s in std::mem::take(&mut d.surfaces) {
-        // SAFETY: a live surface of this display.
+    for s in surfaces {
+        // SAFETY: a live surface of this display, out of its list.
         unsafe { winsys::destroy_surface(s as *mut Surface) };
     }
-    d.syncs.clear();
     ok(TRUE)
 }
 
@@ -764,8 +780,12 @@ pub extern "C" fn eglDestroySurface(dpy: EGLDisplay, surface: EGLSurface) -> EGL
         return fail(EGL_BAD_SURFACE, FALSE);
     };
     d.surfaces.retain(|&x| x != s as usize);
-    // SAFETY: a live surface of this display, now out of its list.
-    unsafe { winsys::destroy_surface(s) };
+    drop(d);
+    // SAFETY: a live surface of this display, out of its list; no EGL lock is held.
+    if !unsafe { winsys::destroy_surface(s) } {
+        // Bound: the handle stays valid until the surface is released.
+        display().surfaces.push(s as usize);
+    }
     ok(TRUE)
 }
 
@@ -1071,8 +1091,12 @@ pub extern "C" fn eglDestroyContext(dpy: EGLDisplay, ctx: EGLContext) -> EGLBool
         return fail(EGL_BAD_CONTEXT, FALSE);
     };
     d.contexts.retain(|&x| x != c as usize);
-    // SAFETY: a live context of this display, now out of its list.
-    unsafe { winsys::destroy_context(c) };
+    drop(d);
+    // SAFETY: a live context of this display, out of its list; no EGL lock is held.
+    if !unsafe { winsys::destroy_context(c) } {
+        // Current: the handle stays valid until the context is released (as on Mesa).
+        display().contexts.push(c as usize);
+    }
     ok(TRUE)
 }
 

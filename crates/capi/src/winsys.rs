@@ -335,37 +335,41 @@ pub unsafe fn new_context(
     ctx
 }
 
-/// Frees a context now, or when it is released if it is current somewhere.
+/// Frees a context now (true), or when it is released if it is current somewhere (false: the
+/// API's handle stays valid until then, as on Mesa, and [`crate::egl::freed`] is told).
 ///
 /// # Safety
-/// `ctx` is a live context from [`new_context`].
-pub unsafe fn destroy_context(ctx: *mut OsContext) {
+/// `ctx` is a live context from [`new_context`]. The caller holds no EGL or GLX lock.
+pub unsafe fn destroy_context(ctx: *mut OsContext) -> bool {
     let _g = lock();
     // SAFETY: live per the contract.
     let c = unsafe { &mut *ctx };
     if c.ws.thread.is_some() {
         c.ws.doomed = true;
-        return;
+        return false;
     }
     entry::forget_context(ctx);
     // SAFETY: from Box::into_raw in osmesa::create; not current anywhere.
     drop(unsafe { Box::from_raw(ctx) });
+    true
 }
 
-/// Frees a surface now, or when its context releases it.
+/// Frees a surface now (true), or when its context releases it (false, as for contexts).
 ///
 /// # Safety
-/// `s` is a live surface from [`Surface::new`] turned into a raw pointer.
-pub unsafe fn destroy_surface(s: *mut Surface) {
+/// `s` is a live surface from [`Surface::new`] turned into a raw pointer. The caller holds no
+/// EGL or GLX lock.
+pub unsafe fn destroy_surface(s: *mut Surface) -> bool {
     let _g = lock();
     // SAFETY: live per the contract.
     let sf = unsafe { &mut *s };
     if !sf.holder.is_null() {
         sf.doomed = true;
-        return;
+        return false;
     }
     // SAFETY: from Box::into_raw; no context holds it.
     drop(unsafe { Box::from_raw(s) });
+    true
 }
 
 /// True if `s` is bound to a context current on some thread.
@@ -451,6 +455,7 @@ unsafe fn release(ctx: *mut OsContext) {
     if let Some(s) = unsafe { draw.as_mut() } {
         s.holder = std::ptr::null_mut();
         if s.doomed {
+            crate::egl::freed(draw as usize);
             // SAFETY: from Box::into_raw, now held by no context.
             drop(unsafe { Box::from_raw(draw) });
         }
@@ -459,6 +464,7 @@ unsafe fn release(ctx: *mut OsContext) {
     c.ws.read = std::ptr::null_mut();
     c.ws.thread = None;
     if c.ws.doomed {
+        crate::egl::freed(ctx as usize);
         entry::forget_context(ctx);
         // SAFETY: from Box::into_raw in osmesa::create; current nowhere now.
         drop(unsafe { Box::from_raw(ctx) });
