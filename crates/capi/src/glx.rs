@@ -120,8 +120,11 @@ struct GlxDisplay {
     dpy: usize,
     /// Configurations of each screen (boxed: GLXFBConfig handles point at them).
     screens: Vec<Vec<GlxConfig>>,
-    /// The configuration glXChooseVisual / glXGetVisualFromFBConfig last gave for a visual.
+    /// The configuration glXChooseVisual / glXGetVisualFromFBConfig last gave for a visual id,
+    /// and for each XVisualInfo they returned (several configurations share one X visual:
+    /// the structure the application passes back tells them apart).
     chosen: HashMap<c_ulong, *const GlxConfig>,
+    handed_out: HashMap<usize, (c_ulong, *const GlxConfig)>,
     /// GLX drawables (windows, pixmaps, pbuffers, and windows first bound by glXMakeCurrent).
     drawables: HashMap<Drawable, *mut Surface>,
     /// GLX's error base and major opcode on this server (0 without the GLX extension).
@@ -237,6 +240,7 @@ fn display_state(reg: &mut Registry, dpy: *mut Display) -> Option<&mut GlxDispla
         dpy: dpy as usize,
         screens,
         chosen: HashMap::new(),
+        handed_out: HashMap::new(),
         drawables: HashMap::new(),
         error_base: err,
         opcode: op,
@@ -527,9 +531,15 @@ fn config_of(d: &GlxDisplay, c: GLXFBConfig) -> Option<&GlxConfig> {
         .find(|k| std::ptr::eq(*k, c as *const GlxConfig))
 }
 
-/// The configuration of a visual: the one chosen for it, else Mesa xlib's default for a
-/// visual the application found itself (double-buffered, depth 24, stencil 8).
+/// The configuration of a visual: the one chosen with this XVisualInfo, else the last chosen
+/// for its id, else Mesa xlib's default for a visual the application found itself
+/// (double-buffered, depth 24, stencil 8).
 fn config_for_visual(d: &GlxDisplay, v: &XVisualInfo) -> Option<*const GlxConfig> {
+    if let Some(&(id, k)) = d.handed_out.get(&(v as *const XVisualInfo as usize)) {
+        if id == v.visualid {
+            return Some(k);
+        }
+    }
     if let Some(&k) = d.chosen.get(&v.visualid) {
         return Some(k);
     }
@@ -689,14 +699,8 @@ pub unsafe extern "C" fn glXChooseVisual(
     let Some(r) = (unsafe { parse_request(attribs, false) }) else {
         return std::ptr::null_mut();
     };
-    if r.render_type & GLX_RGBA_BIT == 0 {
-        static NOTE: AtomicBool = AtomicBool::new(false);
-        entry::note_once(
-            &NOTE,
-            "glXChooseVisual: color-index visuals are not provided (add GLX_RGBA)",
-        );
-        return std::ptr::null_mut();
-    }
+    // Without GLX_RGBA the render type is not constrained: an RGBA visual is returned, as
+    // Mesa's libGL does (fixedgl has no color-index visuals).
     let Some(&best) = choose(d, screen, &r).first() else {
         return std::ptr::null_mut();
     };
@@ -704,7 +708,9 @@ pub unsafe extern "C" fn glXChooseVisual(
     let k = unsafe { &*best };
     let id = k.config.visual.expect("GLX configs have visuals").visualid;
     d.chosen.insert(id, best);
-    visual_info(x, dpy, screen, id)
+    let vi = visual_info(x, dpy, screen, id);
+    d.handed_out.insert(vi as usize, (id, best));
+    vi
 }
 
 /// # Safety
@@ -835,7 +841,10 @@ pub extern "C" fn glXGetVisualFromFBConfig(
         k.config.visual.expect("GLX configs have visuals").visualid,
     );
     d.chosen.insert(id, config as *const GlxConfig);
-    visual_info(x, dpy, screen, id)
+    let vi = visual_info(x, dpy, screen, id);
+    d.handed_out
+        .insert(vi as usize, (id, config as *const GlxConfig));
+    vi
 }
 
 // ---- contexts ----

@@ -79,7 +79,12 @@ impl Xvfb {
                 .expect("start Xvfb");
             let start = Instant::now();
             while start.elapsed() < Duration::from_secs(10) {
-                if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() {
+                // Ours once its lock file names it (a server started at the same moment
+                // by another test owns the number otherwise).
+                let owner = std::fs::read_to_string(format!("/tmp/.X{n}-lock")).unwrap_or_default();
+                if owner.trim() == child.id().to_string()
+                    && Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
+                {
                     return Xvfb { child, display };
                 }
                 if child.try_wait().unwrap().is_some() {
@@ -279,6 +284,71 @@ fn freeglut_programs_under_xvfb_match_mesa_glx_within_one() {
             mesa.width, mesa.height
         );
     }
+}
+
+/// Runs tests/glx/glx_api.c to completion on `display`; its stdout.
+fn run_api(exe: &Path, display: &str, fixedgl: bool) -> String {
+    let mut cmd = Command::new(exe);
+    cmd.env("DISPLAY", display)
+        .env_remove("LD_LIBRARY_PATH")
+        .env("MESA_SHADER_CACHE_DISABLE", "true");
+    if fixedgl {
+        cmd.env("LD_LIBRARY_PATH", dropin());
+    } else {
+        cmd.env("LIBGL_ALWAYS_SOFTWARE", "1")
+            .env("GALLIUM_DRIVER", "llvmpipe");
+    }
+    let out = cmd.output().expect("run glx_api");
+    assert!(
+        out.status.success(),
+        "glx_api ({}) failed: {}",
+        if fixedgl { "fixedgl" } else { "Mesa" },
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+#[test]
+fn glx_behaves_as_mesa_glx_under_xvfb() {
+    if !tools_present() {
+        return;
+    }
+    let x = Xvfb::start();
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/glx/glx_api.c");
+    let exe = work().join("glx_api");
+    let st = Command::new(std::env::var("CC").unwrap_or_else(|_| "cc".into()))
+        .args(["-Wall", "-Werror"])
+        .arg(&src)
+        .arg("-o")
+        .arg(&exe)
+        .args(["-lGL", "-lX11"])
+        .status()
+        .expect("run cc");
+    assert!(st.success(), "cc glx_api.c failed");
+    let mesa = run_api(&exe, &x.display, false);
+    let fixed = run_api(&exe, &x.display, true);
+    let marker = "--- fixedgl only";
+    let (m_common, _) = mesa.split_once(marker).expect("Mesa's run reached the end");
+    let (f_common, f_only) = fixed
+        .split_once(marker)
+        .expect("fixedgl's run reached the end");
+    assert!(
+        m_common.lines().count() > 40,
+        "Mesa's run printed too little:\n{mesa}"
+    );
+    for (i, (m, f)) in m_common.lines().zip(f_common.lines()).enumerate() {
+        assert_eq!(f, m, "line {}: fixedgl vs Mesa GLX", i + 1);
+    }
+    assert_eq!(f_common.lines().count(), m_common.lines().count());
+    // What Mesa's direct contexts do not do, checked against GLX 1.4 §3.3.7 (glXCopyContext
+    // copies the glPushAttrib groups of the mask; BadAccess when the destination is current)
+    // and GLX_ARB_create_context (BadMatch for a version the implementation lacks).
+    let expected =
+        "\ncopy context colour-buffer bit: clear colour 0.25 0.50 0.75 1.00 cull face 0\n\
+                    copy to the current context: X error 10\n\
+                    create context attribs 1.5: 1\n\
+                    create context attribs 3.2: 0\n  error: X error 8\n";
+    assert_eq!(f_only, expected);
 }
 
 #[test]
