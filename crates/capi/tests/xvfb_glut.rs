@@ -6,7 +6,8 @@
 //!
 //! Bitmap text (glutBitmapCharacter) is not among the programs while glBitmap is missing
 //! from the core (issue 21). Without Xvfb, xwd or freeglut the test prints SKIP; with `CI`
-//! set it fails instead.
+//! set it fails instead. FIXEDGL_TEST_DISPLAY names a running X server to use instead of
+//! starting one (.ci/run starts one).
 
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
@@ -56,14 +57,21 @@ fn tools_present() -> bool {
     ok
 }
 
-/// An Xvfb on a free display number, killed when dropped.
+/// An Xvfb on a free display number, killed when dropped; or the one `.ci/run` started
+/// (FIXEDGL_TEST_DISPLAY), left running.
 struct Xvfb {
-    child: Child,
+    child: Option<Child>,
     display: String,
 }
 
 impl Xvfb {
     fn start() -> Xvfb {
+        if let Ok(display) = std::env::var("FIXEDGL_TEST_DISPLAY") {
+            return Xvfb {
+                child: None,
+                display,
+            };
+        }
         for n in 90..140 {
             if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
                 || Path::new(&format!("/tmp/.X{n}-lock")).exists()
@@ -85,7 +93,10 @@ impl Xvfb {
                 if owner.trim() == child.id().to_string()
                     && Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
                 {
-                    return Xvfb { child, display };
+                    return Xvfb {
+                        child: Some(child),
+                        display,
+                    };
                 }
                 if child.try_wait().unwrap().is_some() {
                     break;
@@ -101,8 +112,10 @@ impl Xvfb {
 
 impl Drop for Xvfb {
     fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
+        if let Some(c) = self.child.as_mut() {
+            let _ = c.kill();
+            let _ = c.wait();
+        }
     }
 }
 

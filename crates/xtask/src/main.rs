@@ -1,7 +1,41 @@
 //! `cargo xtask dropin`: see the library docs (crates/xtask/src/lib.rs).
+//! `cargo xtask piglit [ARGS]`: builds the drop-in, installs Debian's piglit if it is missing
+//! (apt-get, as root), and runs tools/piglit.py with ARGS.
 
 use std::env;
-use std::process::ExitCode;
+use std::path::Path;
+use std::process::{Command, ExitCode};
+
+fn piglit(args: &[String]) -> Result<bool, String> {
+    let out = xtask::dropin()?;
+    if !Path::new("/usr/lib/x86_64-linux-gnu/piglit/bin").exists() {
+        eprintln!("xtask piglit: piglit is missing; apt-get install piglit");
+        for cmd in [
+            &["update", "-qq"][..],
+            &["install", "-y", "-qq", "piglit"][..],
+        ] {
+            let st = Command::new("apt-get")
+                .args(cmd)
+                .env("DEBIAN_FRONTEND", "noninteractive")
+                .status()
+                .map_err(|e| format!("cannot run apt-get: {e}"))?;
+            if !st.success() {
+                return Err(format!(
+                    "apt-get {} failed (run as root, or install piglit)",
+                    cmd.join(" ")
+                ));
+            }
+        }
+    }
+    let st = Command::new("python3")
+        .arg(xtask::root().join("tools/piglit.py"))
+        .arg("--dropin")
+        .arg(&out)
+        .args(args)
+        .status()
+        .map_err(|e| format!("cannot run python3: {e}"))?;
+    Ok(st.success())
+}
 
 fn main() -> ExitCode {
     let args: Vec<String> = env::args().skip(1).collect();
@@ -18,8 +52,16 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
+        Some("piglit") => match piglit(&args[1..]) {
+            Ok(true) => ExitCode::SUCCESS,
+            Ok(false) => ExitCode::FAILURE,
+            Err(e) => {
+                eprintln!("xtask piglit: {e}");
+                ExitCode::FAILURE
+            }
+        },
         _ => {
-            eprintln!("usage: cargo xtask dropin");
+            eprintln!("usage: cargo xtask dropin | cargo xtask piglit [tools/piglit.py options]");
             ExitCode::from(2)
         }
     }
