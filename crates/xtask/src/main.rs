@@ -1,10 +1,15 @@
 //! `cargo xtask dropin`: see the library docs (crates/xtask/src/lib.rs).
+//! `cargo xtask entry-points [FILE]`: prints (or writes to FILE) the Rust code of the C entry
+//! points that crates/capi/build.rs generates from crates/capi/gl_api.txt.
 //! `cargo xtask piglit [ARGS]`: builds the drop-in, installs Debian's piglit if it is missing
 //! (apt-get, as root), and runs tools/piglit.py with ARGS.
 
 use std::env;
 use std::path::Path;
 use std::process::{Command, ExitCode};
+
+#[path = "../../capi/codegen.rs"]
+mod codegen;
 
 fn piglit(args: &[String]) -> Result<bool, String> {
     let out = xtask::dropin()?;
@@ -52,6 +57,26 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
+        Some("entry-points") => {
+            let table = xtask::root().join("crates/capi/gl_api.txt");
+            let code = match std::fs::read_to_string(&table) {
+                Ok(t) => codegen::generate(&t),
+                Err(e) => {
+                    eprintln!("xtask entry-points: {}: {e}", table.display());
+                    return ExitCode::FAILURE;
+                }
+            };
+            match args.get(1) {
+                Some(path) => {
+                    if let Err(e) = std::fs::write(path, code) {
+                        eprintln!("xtask entry-points: {path}: {e}");
+                        return ExitCode::FAILURE;
+                    }
+                }
+                None => print!("{code}"),
+            }
+            ExitCode::SUCCESS
+        }
         Some("piglit") => match piglit(&args[1..]) {
             Ok(true) => ExitCode::SUCCESS,
             Ok(false) => ExitCode::FAILURE,
@@ -61,7 +86,7 @@ fn main() -> ExitCode {
             }
         },
         _ => {
-            eprintln!("usage: cargo xtask dropin | cargo xtask piglit [tools/piglit.py options]");
+            eprintln!("usage: cargo xtask dropin | cargo xtask entry-points [FILE] | cargo xtask piglit [tools/piglit.py options]");
             ExitCode::from(2)
         }
     }
