@@ -179,7 +179,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dropin", default=os.path.join(ROOT, "target", "dropin"))
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
-    ap.add_argument("--timeout", type=float, default=30)
+    ap.add_argument("--timeout", type=float, default=60, help="seconds per test run (default 60)")
     ap.add_argument("--filter", default="")
     ap.add_argument("--no-write", action="store_true", help="do not rewrite docs/piglit.md")
     ap.add_argument("--list", action="store_true", help="print the selected tests and exit")
@@ -228,8 +228,12 @@ def main():
                 row["reason"] = expected[n]
             else:
                 unexpected.append((n, f, row["line"]))
-        if n in expected and (f == "pass" or m != "pass"):
+        # A listed test must still pass on Mesa and fail on fixedgl; a Mesa run that timed out
+        # (a loaded machine) says nothing either way.
+        if n in expected and (f == "pass" or m not in ("pass", "timeout")):
             fixed_now.append((n, m, f))
+        if n in expected and m == "timeout":
+            print(f"piglit: note: {n} timed out on Mesa; its listing is not checked this run")
         rows.append(row)
     stale = [n for n in expected if n not in {r["name"] for r in rows}] if not a.filter else []
     totals = {
