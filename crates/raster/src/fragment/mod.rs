@@ -200,7 +200,7 @@ impl Pipeline {
     /// pipeline without a fragment program: the program step leaves the colour as it is).
     #[inline]
     pub fn shade(&self, colors: ([f32; 4], Option<[f32; 3]>)) -> [f32; 4] {
-        self.shade_steps(colors, || colors.0)
+        self.shade_via(colors, || colors.0)
     }
 
     /// The fragment colour of a fragment at GL pixel (x, y) through the draw's fragment
@@ -218,11 +218,13 @@ impl Pipeline {
         at: &dyn program::VaryingsAt,
         nv: usize,
     ) -> [f32; 4] {
-        self.shade_steps(colors, || bound.shade(colors, var, xy, fb_height, at, nv))
+        self.shade_via(colors, || bound.shade(colors, var, xy, fb_height, at, nv))
     }
 
+    /// [`Pipeline::shading`] in order, with `program()` giving the
+    /// [`ShadeStep::Program`] step's colour.
     #[inline(always)]
-    fn shade_steps(
+    pub fn shade_via(
         &self,
         (primary, secondary): ([f32; 4], Option<[f32; 3]>),
         program: impl FnOnce() -> [f32; 4],

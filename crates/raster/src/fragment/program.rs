@@ -6,6 +6,7 @@
 use std::sync::Arc;
 
 use super::texenv::{TexEnvProgram, MAX_TEXTURE_UNITS};
+use crate::state::WIDE_VARYINGS;
 use crate::texture::{Sampler, Texture, Unit};
 
 /// One enabled, complete texture unit of a draw.
@@ -63,6 +64,13 @@ impl<F: Fn(i32, i32, &mut [f32])> VaryingsAt for F {
     }
 }
 
+/// The varyings of a 2×2 quad's pixels (TL, TR, BL, BR in gallium's y-down space) and each
+/// enabled unit's texel at each of them.
+pub struct Quad {
+    pub var: [[f32; WIDE_VARYINGS]; 4],
+    pub texels: [[[f32; 4]; MAX_TEXTURE_UNITS]; 4],
+}
+
 impl<'a> BoundProgram<'a> {
     pub fn new(prog: &'a FragmentProgram) -> BoundProgram<'a> {
         let units = prog
@@ -77,50 +85,76 @@ impl<'a> BoundProgram<'a> {
         BoundProgram { prog, units }
     }
 
-    /// The colour of the fragment at GL pixel (x, y) with varyings `var` (interpolated at
-    /// its centre) and primary/secondary colours from the colour source: every unit's texel
-    /// from the 2×2 quad holding the pixel (quads aligned to even x and even rows of
-    /// gallium's y-down space, `fb_height` rows; texture coordinates of the quad's pixels
-    /// from `at`, helper pixels included), then the program.
-    #[allow(clippy::too_many_arguments)]
+    /// The quad whose top-left pixel is (qx, qyd) in gallium's y-down space (`fb_height`
+    /// rows): its pixels' `nv` varyings from `at` (GL window coordinates; helper pixels
+    /// outside the primitive included) and every unit's texels, the partner quad's
+    /// coordinates (the quad at qx ^ 2) read when a sampler pairs.
+    pub fn quad(&self, (qx, qyd): (i32, i32), fb_height: i32, at: &dyn VaryingsAt, nv: usize) -> Quad {
+        let pixels = |qx: i32| -> [[f32; WIDE_VARYINGS]; 4] {
+            let mut q = [[0.0f32; WIDE_VARYINGS]; 4];
+            for (k, v) in q.iter_mut().enumerate() {
+                let (px, pyd) = (qx + (k & 1) as i32, qyd + (k >> 1) as i32);
+                at.varyings_at(px, fb_height - 1 - pyd, &mut v[..nv]);
+            }
+            q
+        };
+        let var = pixels(qx);
+        let mut texels = [[[0.0f32; 4]; MAX_TEXTURE_UNITS]; 4];
+        let partner = self.units.iter().any(|u| u.3).then(|| pixels(qx ^ 2));
+        for (unit, coords, sampler, needs_partner) in &self.units {
+            let tc = |q: &[[f32; WIDE_VARYINGS]; 4]| -> [[f32; 4]; 4] {
+                std::array::from_fn(|k| std::array::from_fn(|c| q[k].get(coords + c).copied().unwrap_or(0.0)))
+            };
+            let p = partner.as_ref().filter(|_| *needs_partner).map(tc);
+            let t = sampler.sample_quad(&tc(&var), p.as_ref());
+            for k in 0..4 {
+                texels[k][*unit] = t[k];
+            }
+        }
+        Quad { var, texels }
+    }
+
+    /// The program's colour for a fragment with colours `colors`, its units' texels and its
+    /// varyings `var` (the fog coordinate).
+    #[inline]
+    pub fn eval(
+        &self,
+        colors: ([f32; 4], Option<[f32; 3]>),
+        texels: &[[f32; 4]; MAX_TEXTURE_UNITS],
+        var: &[f32],
+    ) -> [f32; 4] {
+        let fog = self.prog.fog_coord.map_or(0.0, |k| var.get(k).copied().unwrap_or(0.0));
+        self.prog.program.eval(colors.0, colors.1, texels, fog)
+    }
+
+    /// The quad holding GL pixel (x, y) and the pixel's lane in it.
+    #[inline]
+    pub fn quad_of((x, y): (i32, i32), fb_height: i32) -> ((i32, i32), usize) {
+        let yd = fb_height - 1 - y;
+        ((x & !1, yd & !1), ((x & 1) + 2 * (yd & 1)) as usize)
+    }
+
+    /// The colour of the fragment at GL pixel (x, y) with colours `colors` and varyings
+    /// `var`: [`BoundProgram::quad`] of its quad, then [`BoundProgram::eval`].
     pub fn shade(
         &self,
         colors: ([f32; 4], Option<[f32; 3]>),
         var: &[f32],
-        (x, y): (i32, i32),
+        xy: (i32, i32),
         fb_height: i32,
         at: &dyn VaryingsAt,
         nv: usize,
     ) -> [f32; 4] {
-        let mut texels = [[0.0f32; 4]; MAX_TEXTURE_UNITS];
-        if !self.units.is_empty() {
-            let yd = fb_height - 1 - y;
-            let (qx, qyd) = (x & !1, yd & !1);
-            let lane = ((x & 1) + 2 * (yd & 1)) as usize;
-            let quad = |qx: i32| -> [[f32; crate::state::WIDE_VARYINGS]; 4] {
-                let mut q = [[0.0f32; crate::state::WIDE_VARYINGS]; 4];
-                for (k, v) in q.iter_mut().enumerate() {
-                    let (px, pyd) = (qx + (k & 1) as i32, qyd + (k >> 1) as i32);
-                    at.varyings_at(px, fb_height - 1 - pyd, &mut v[..nv]);
-                }
-                q
-            };
-            let own = quad(qx);
-            let partner = self.units.iter().any(|u| u.3).then(|| quad(qx ^ 2));
-            for (unit, coords, sampler, needs_partner) in &self.units {
-                let tc = |q: &[[f32; crate::state::WIDE_VARYINGS]; 4]| -> [[f32; 4]; 4] {
-                    std::array::from_fn(|k| {
-                        std::array::from_fn(|c| q[k].get(coords + c).copied().unwrap_or(0.0))
-                    })
-                };
-                let p = partner.as_ref().filter(|_| *needs_partner).map(tc);
-                texels[*unit] = sampler.sample_quad(&tc(&own), p.as_ref())[lane];
-            }
+        if self.units.is_empty() {
+            return self.eval(colors, &[[0.0; 4]; MAX_TEXTURE_UNITS], var);
         }
-        let fog = self
-            .prog
-            .fog_coord
-            .map_or(0.0, |k| var.get(k).copied().unwrap_or(0.0));
-        self.prog.program.eval(colors.0, colors.1, &texels, fog)
+        let (q, lane) = Self::quad_of(xy, fb_height);
+        let quad = self.quad(q, fb_height, at, nv);
+        self.eval(colors, &quad.texels[lane], var)
+    }
+
+    /// Whether any unit samples a texture (else the program needs no quads).
+    pub fn textures(&self) -> bool {
+        !self.units.is_empty()
     }
 }

@@ -3,6 +3,8 @@
 //! source, and the whole fragment pipeline ([`Pipeline::run`]). Every other path must give
 //! its pixels (tests/equivalence.rs).
 
+use crate::fragment::program::BoundProgram;
+use crate::fragment::texenv::MAX_TEXTURE_UNITS;
 use crate::fragment::Pipeline;
 use crate::framebuffer::Target;
 use crate::setup::plane::plane_at;
@@ -22,13 +24,15 @@ pub fn draw<const N: usize>(
 ) {
     let (front, nv) = (s.front_facing, s.nv);
     if let Some(bound) = p.bind_program() {
-        // Texturing or fog: every fragment's texels from its quad.
-        let at = |x: i32, y: i32, out: &mut [f32]| s.varyings_at(x, y, out);
+        if bound.textures() {
+            return walk_quads(t, p, &bound, s, sh, rect, masks);
+        }
+        // Fog alone: nothing from neighbouring pixels.
         walk(t, p, s, rect, masks, |x, y| {
             let mut v = [0.0f32; N];
             s.varyings_at(x, y, &mut v);
             let colors = sh.colors(front, &v[..nv]);
-            p.shade_program(&bound, colors, &v[..nv], (x, y), s.fb_height, &at, nv)
+            p.shade_via(colors, || bound.eval(colors, &[[0.0; 4]; MAX_TEXTURE_UNITS], &v[..nv]))
         });
     } else if s.flat {
         // Constant varyings: the colours are the same at every fragment.
@@ -63,4 +67,52 @@ fn walk<const N: usize>(
             p.run(t, base + x as usize, z, || shade(x, y));
         }
     });
+}
+
+/// [`walk`] for a textured pipeline, 2×2 quad by 2×2 quad (quads aligned to even x and even
+/// rows of gallium's y-down space, as llvmpipe shades them): each quad's varyings and texels
+/// once, when one of its covered fragments first needs its colour, then every covered
+/// fragment through the pipeline.
+fn walk_quads<const N: usize>(
+    t: &mut Target,
+    p: &Pipeline,
+    bound: &BoundProgram<'_>,
+    s: &TriangleSetup<N>,
+    sh: &dyn Shader,
+    rect: (i32, i32, i32, i32),
+    masks: bool,
+) {
+    let (front, nv, fbh) = (s.front_facing, s.nv, s.fb_height);
+    let at = |x: i32, y: i32, out: &mut [f32]| s.varyings_at(x, y, out);
+    let mut spans: Vec<(i32, i32, i32)> = Vec::new();
+    s.coverage.for_each_span(rect, masks, |y, lo, hi| spans.push((y, lo, hi)));
+    let quad_row = |y: i32| (fbh - 1 - y) & !1;
+    let mut i = 0;
+    while i < spans.len() {
+        let qyd = quad_row(spans[i].0);
+        let j = if spans.get(i + 1).is_some_and(|r| quad_row(r.0) == qyd) { i + 2 } else { i + 1 };
+        let rows = &spans[i..j];
+        let lo = rows.iter().map(|r| r.1).min().unwrap_or(0);
+        let hi = rows.iter().map(|r| r.2).max().unwrap_or(-1);
+        let mut qx = lo & !1;
+        while qx <= hi {
+            let quad = std::cell::OnceCell::new();
+            for &(y, l, h) in rows {
+                let yd = fbh - 1 - y;
+                let base = t.index(0, y);
+                for x in qx.max(l)..=(qx + 1).min(h) {
+                    let lane = ((x & 1) + 2 * (yd & 1)) as usize;
+                    let z = p.depth_fixed(plane_at(&s.zplane, x as f32, yd as f32));
+                    p.run(t, base + x as usize, z, || {
+                        let q = quad.get_or_init(|| bound.quad((qx, qyd), fbh, &at, nv));
+                        let v = &q.var[lane][..nv];
+                        let colors = sh.colors(front, v);
+                        p.shade_via(colors, || bound.eval(colors, &q.texels[lane], v))
+                    });
+                }
+            }
+            qx += 2;
+        }
+        i = j;
+    }
 }
