@@ -394,7 +394,8 @@ fn element_attribs_in_bounds(
         attrs.color_varies = true;
     }
     if let Some(b) = f.secondary {
-        let mut c = Vec4::new(0.0, 0.0, 0.0, 1.0);
+        // (w holds the fog coordinate.)
+        let mut c = attrs.secondary;
         for k in 0..3 {
             c[k] = read_component(b, &a.secondary_color, i, k, true);
         }

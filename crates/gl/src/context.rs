@@ -79,6 +79,7 @@ pub struct Context {
     pub(crate) transform: TransformState,
     pub(crate) current: Current,
     pub(crate) raster: RasterControl,
+    pub(crate) fog: crate::api::fog::FogState,
     pub(crate) arrays: ClientArrays,
     /// The framebuffer, or the job rasterizing the glBegin/glEnd queue into it.
     pub(crate) fb: crate::raster_job::FramebufferSlot<Option<crate::assembly::RasterQueue>>,
@@ -114,6 +115,13 @@ pub struct Context {
     pub(crate) client_attrib_stack: Vec<crate::api::attrib::ClientAttribSnapshot>,
     /// The fast paths drawing may use ([`Context::set_fast_paths`]).
     pub(crate) fast_paths: raster::FastPaths,
+    /// The last fragment program built and the state it was built for.
+    pub(crate) program_cache: std::cell::RefCell<
+        Option<(
+            raster::fragment::texenv::TexEnvState,
+            std::sync::Arc<raster::fragment::texenv::TexEnvProgram>,
+        )>,
+    >,
 }
 
 impl Context {
@@ -140,6 +148,7 @@ impl Context {
             transform: TransformState::default(),
             current: Current::default(),
             raster,
+            fog: Default::default(),
             arrays: ClientArrays::default(),
             fb: crate::raster_job::FramebufferSlot::new(Framebuffer::new(
                 width,
@@ -166,6 +175,7 @@ impl Context {
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
             fast_paths: raster::FastPaths::from_env(),
+            program_cache: Default::default(),
         }
     }
 

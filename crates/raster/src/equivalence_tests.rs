@@ -115,10 +115,7 @@ where
     crate::Widths: crate::Width<N>,
 {
     let mut fb = fresh();
-    let st = RasterState {
-        fast,
-        ..st.clone()
-    };
+    let st = RasterState { fast, ..st.clone() };
     let mut prepared = Vec::new();
     prepare_vertices(&st, fb.height, verts, &mut prepared);
     let n = verts.len() / 3;

@@ -17,6 +17,7 @@ pub(crate) struct AttribSnapshot {
     mask: GLbitfield,
     lighting: LightingState,
     raster: RasterControl,
+    fog: crate::api::fog::FogState,
     current: Current,
     matrix_mode: GLenum,
     other_caps: crate::api::enable::OtherCaps,
@@ -52,6 +53,7 @@ impl Context {
             mask,
             lighting: self.lighting.clone(),
             raster: self.raster.clone(),
+            fog: self.fog,
             current: self.current,
             matrix_mode: self.transform.matrix_mode,
             other_caps: self.other_caps.clone(),
@@ -89,6 +91,9 @@ impl Context {
         if m & GL_CURRENT_BIT != 0 {
             self.current = s.current;
         }
+        if m & GL_FOG_BIT != 0 {
+            self.fog = s.fog;
+        }
         if m & GL_LIGHTING_BIT != 0 {
             let (normalize, rescale) = (l.normalize, l.rescale_normal);
             *l = sl.clone();
@@ -113,6 +118,7 @@ impl Context {
             r.color_sum = sr.color_sum;
             r.multisample = sr.multisample;
             self.other_caps = s.other_caps.clone();
+            self.fog.enabled = s.fog.enabled;
         }
         if m & GL_TRANSFORM_BIT != 0 {
             self.transform.matrix_mode = s.matrix_mode;

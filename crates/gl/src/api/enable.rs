@@ -13,7 +13,6 @@ use crate::types::*;
 
 /// Capabilities that are accepted and stored but not implemented by the renderer.
 pub const UNIMPLEMENTED_CAPS: &[GLenum] = &[
-    GL_FOG,
     GL_TEXTURE_1D,
     GL_TEXTURE_2D,
     GL_TEXTURE_3D,
@@ -95,6 +94,7 @@ impl Context {
             GL_DITHER => r.dither = on,
             GL_COLOR_SUM => r.color_sum = on,
             GL_MULTISAMPLE => r.multisample = on,
+            GL_FOG => self.fog.enabled = on,
             _ if UNIMPLEMENTED_CAPS.contains(&cap) => {
                 if on {
                     self.other_caps.insert(cap);
@@ -153,6 +153,7 @@ impl Context {
             GL_DITHER => r.dither,
             GL_COLOR_SUM => r.color_sum,
             GL_MULTISAMPLE => r.multisample,
+            GL_FOG => self.fog.enabled,
             GL_VERTEX_ARRAY => a.vertex.enabled,
             GL_NORMAL_ARRAY => a.normal.enabled,
             GL_COLOR_ARRAY => a.color.enabled,

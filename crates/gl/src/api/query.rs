@@ -56,6 +56,15 @@ impl Context {
         if let Some(b) = self.cap_enabled(pname) {
             return Some(Bool(vec![b]));
         }
+        if let Some(v) = self.fog_value(pname) {
+            return Some(match pname {
+                GL_FOG_COLOR => Norm(v),
+                GL_FOG_MODE | GL_FOG_COORD_SRC | crate::api::fog::GL_FOG_DISTANCE_MODE_NV => {
+                    Int(v.iter().map(|&x| x as i64).collect())
+                }
+                _ => Float(v),
+            });
+        }
         let r = &self.raster;
         let l = &self.lighting;
         let t = &self.transform;
@@ -77,6 +86,7 @@ impl Context {
             )),
             GL_CURRENT_TEXTURE_COORDS => Some(Float(v4(c.tex_coord))),
             GL_CURRENT_INDEX => f(&[c.index as f64]),
+            GL_CURRENT_FOG_COORD => f(&[c.fog_coord as f64]),
             GL_EDGE_FLAG => Some(Bool(vec![c.edge_flag])),
             GL_MODELVIEW_MATRIX => Some(mat(t.modelview.top(), false)),
             GL_PROJECTION_MATRIX => Some(mat(t.projection.top(), false)),
@@ -334,6 +344,7 @@ pub fn get_pname_count(pname: GLenum) -> Option<usize> {
 /// glGet pnames with the same value.
 pub fn pname_count(pname: GLenum) -> usize {
     light_pname_count(pname)
+        .or_else(|| crate::api::fog::fog_pname_count(pname))
         .or_else(|| material_pname_count(pname))
         .or_else(|| light_model_pname_count(pname))
         .or_else(|| get_pname_count(pname))

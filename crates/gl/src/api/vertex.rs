@@ -179,6 +179,12 @@ impl Context {
         self.current.tex_coord = Vec4::new(s, t, r, q);
     }
 
+    /// glFogCoordf (GL 1.4): the current fog coordinate (GL_FOG_COORD_SRC = GL_FOG_COORD).
+    pub fn fog_coord_f(&mut self, c: GLfloat) {
+        record!(self, move |ctx: &mut Context| ctx.fog_coord_f(c));
+        self.current.fog_coord = c;
+    }
+
     /// glEdgeFlag: stored for glGet; polygon modes other than GL_FILL are not implemented.
     pub fn edge_flag(&mut self, flag: GLboolean) {
         record!(self, move |c: &mut Context| c.edge_flag(flag));
@@ -307,7 +313,12 @@ attrib_family! { tex_coord_4f;
     tex_coord_4s, tex_coord_4sv, GLshort, s, [s0, t0, r0, q0], [];
 }
 
+attrib_family! { fog_coord_f;
+    fog_coord_d, fog_coord_dv, GLdouble, d, [c], [];
+}
+
 vector_only! {
+    fog_coord_f, fog_coord_fv, GLfloat, [c];
     vertex_4f, vertex_4fv, GLfloat, [x, y, z, w];
     normal_3f, normal_3fv, GLfloat, [x, y, z];
     color_4f, color_4fv, GLfloat, [r, g, b, a];

@@ -25,8 +25,8 @@ impl Context {
         }
     }
 
-    /// Snapshot of the rasterizer's state.
-    pub(crate) fn raster_state(&self, num_varyings: usize) -> RasterState {
+    /// Snapshot of the rasterizer's state for a colour source reading `colors` varyings.
+    pub(crate) fn raster_state(&self, colors: usize) -> RasterState {
         let r = &self.raster;
         let rect = |v: [GLint; 4]| raster::Rect {
             x: v[0],
@@ -72,10 +72,10 @@ impl Context {
             front_ccw: r.front_face == GL_CCW,
             point_size: r.point_size,
             line_width: r.line_width,
-            num_varyings,
+            num_varyings: self.varying_count(colors),
             clamp_fragment: self.fragment_clamped(),
-            flat_varyings: usize::MAX,
-            program: None,
+            flat_varyings: self.extras_at(),
+            program: self.fragment_program(),
             fast: self.fast_paths,
         }
     }

@@ -40,6 +40,7 @@ pub(crate) struct VertexAttribs {
     pub position: Vec4,
     pub normal: Vec3,
     pub color: Vec4,
+    /// The secondary colour (RGB; its alpha plays no part) and, in w, the fog coordinate.
     pub secondary: Vec4,
     /// The colour comes from a colour array, so colour material tracks it per vertex.
     pub color_varies: bool,
@@ -65,7 +66,7 @@ impl VertexAttribs {
             position,
             normal: current.normal,
             color: current.color,
-            secondary: current.secondary_color,
+            secondary: current.secondary_color.truncate().extend(current.fog_coord),
             color_varies: false,
         }
     }
@@ -171,6 +172,20 @@ fn map_vertices_on<T: Sync, const N: usize>(
     ok
 }
 
+/// Where and how the vertex program writes the fog coordinate (§3.10; Mesa's
+/// ffvertex_prog.c build_fog).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct FogOutput {
+    /// The varying it is written to.
+    pub slot: usize,
+    pub src: raster::fragment::fog::FogCoordSource,
+    /// The program builds the whole eye position anyway (lighting with a positional light
+    /// or a local viewer), so eye z comes from it (`vertex_fog_coord`).
+    pub eye_pos: bool,
+    /// The modelview matrix, column-major.
+    pub modelview: [f32; 16],
+}
+
 /// Per-vertex transform and lighting for one state (§2.11–2.14), specialised once per draw.
 pub(crate) struct VertexProgram {
     d: std::sync::Arc<crate::context::Derived>,
@@ -183,6 +198,7 @@ pub(crate) struct VertexProgram {
     /// glColorMaterial's (faces, attributes) when enabled.
     tracked: Option<(u8, u8)>,
     mats: [Material; 2],
+    fog: Option<FogOutput>,
 }
 
 impl VertexProgram {
@@ -191,7 +207,6 @@ impl VertexProgram {
     /// [`lighting::LightingSetup::light_batch`], the rest through [`VertexProgram::run`]
     /// (identical results).
     pub(crate) fn run_batch<const N: usize>(&self, a: &[VertexAttribs], out: &mut [Vertex<N>]) {
-        let d = &*self.d;
         let batch = a.len() == lighting::BATCH
             && self.lighting_on
             && !self.phong
@@ -202,6 +217,16 @@ impl VertexProgram {
             }
             return;
         }
+        self.lit_batch(a, out);
+        for (o, a) in out.iter_mut().zip(a) {
+            self.finish(a, o);
+        }
+    }
+
+    /// [`Self::run_batch`] for a full batch lit in lanes: clip position and colours.
+    #[inline(always)]
+    fn lit_batch<const N: usize>(&self, a: &[VertexAttribs], out: &mut [Vertex<N>]) {
+        let d = &*self.d;
         let mut eye = [Vec3::ZERO; lighting::BATCH];
         let mut n = [Vec3::ZERO; lighting::BATCH];
         for k in 0..lighting::BATCH {
@@ -270,7 +295,30 @@ impl VertexProgram {
     }
 
     /// Transforms and lights one vertex.
+    #[inline]
     pub(crate) fn run<const N: usize>(&self, a: &VertexAttribs) -> Vertex<N> {
+        let mut v = self.run_colors(a);
+        self.finish(a, &mut v);
+        v
+    }
+
+    /// The varyings after the colours: the fog coordinate.
+    #[inline(always)]
+    fn finish<const N: usize>(&self, a: &VertexAttribs, v: &mut Vertex<N>) {
+        if let Some(f) = &self.fog {
+            v.var[f.slot] = raster::fragment::fog::vertex_fog_coord(
+                f.src,
+                &f.modelview,
+                a.position.to_array(),
+                f.eye_pos,
+                a.secondary.w,
+            );
+        }
+    }
+
+    /// Clip position and colours of one vertex.
+    #[inline(always)]
+    fn run_colors<const N: usize>(&self, a: &VertexAttribs) -> Vertex<N> {
         let d = &*self.d;
         let mut v = Vertex {
             clip: (d.mvp * a.position).to_array(),
@@ -364,6 +412,7 @@ impl Context {
     /// (`derived()` called since the last state change).
     pub(crate) fn vertex_program_ref(&self) -> VertexProgram {
         let d = self.derived.clone().expect("derived state computed");
+        let fog = self.fog_output(&d);
         VertexProgram {
             d,
             phong: self.lighting.shade_model == GL_PHONG_WIN && self.lighting.lighting,
@@ -374,6 +423,7 @@ impl Context {
             rescale_on: self.lighting.rescale_normal,
             tracked: self.lighting.tracked_material(),
             mats: self.lighting.material,
+            fog,
         }
     }
     /// Replaces Phong varyings (eye position, normal, colour) by the colours lit at the vertex,
@@ -393,6 +443,102 @@ impl Context {
             let lit = setup.light(&mats, eye, n);
             put_lit(&mut v.var, &lit);
         }
+    }
+
+    /// Where the varyings after the colours begin: after the Gouraud layout's colours the
+    /// state needs, or after the whole Gouraud layout with Phong (whose points and lines are
+    /// lit into the Gouraud layout at their vertices, `light_phong_vertices`).
+    pub(crate) fn extras_at(&self) -> usize {
+        if self.phong_active() {
+            gouraud::COUNT
+        } else {
+            self.gouraud_shader().1
+        }
+    }
+
+    /// The fog coordinate's varying, when the draw fogs.
+    pub(crate) fn fog_slot(&self) -> Option<usize> {
+        self.fog_enabled().then(|| self.extras_at())
+    }
+
+    /// How many varyings a draw whose colour source reads `colors` interpolates: the colours,
+    /// and the fog coordinate after [`Context::extras_at`].
+    pub(crate) fn varying_count(&self, colors: usize) -> usize {
+        match self.fog_slot() {
+            Some(f) => f + 1,
+            None => colors,
+        }
+    }
+
+    /// The fog output of the vertex program, when the draw fogs.
+    fn fog_output(&self, d: &crate::context::Derived) -> Option<FogOutput> {
+        use raster::fragment::fog::FogCoordSource as S;
+        let slot = self.fog_slot()?;
+        let f = &self.fog;
+        let src = if f.coord_src == GL_FOG_COORD {
+            S::FogCoord
+        } else {
+            match f.distance_mode {
+                GL_EYE_PLANE => S::DepthSigned,
+                crate::api::fog::GL_EYE_RADIAL_NV => S::DepthRadial,
+                _ => S::DepthAbs,
+            }
+        };
+        let l = &self.lighting;
+        // build_lighting asks for the eye position for positional lights and a local viewer.
+        let eye_pos = l.lighting
+            && !self.phong_active()
+            && (l.local_viewer || l.lights.iter().any(|li| li.enabled && li.position.w != 0.0));
+        Some(FogOutput {
+            slot,
+            src,
+            eye_pos,
+            modelview: d.modelview.to_cols_array(),
+        })
+    }
+
+    /// The fragment program of the current state (texture environments, colour sum, fog),
+    /// when it is not the colour sum alone.
+    pub(crate) fn fragment_program(
+        &self,
+    ) -> Option<std::sync::Arc<raster::fragment::program::FragmentProgram>> {
+        use raster::fragment::fog::{Fog, FogMode};
+        use raster::fragment::texenv::{TexEnvProgram, TexEnvState};
+        let slot = self.fog_slot()?;
+        let f = &self.fog;
+        let fog = Fog {
+            mode: match f.mode {
+                GL_LINEAR => FogMode::Linear,
+                GL_EXP2 => FogMode::Exp2,
+                _ => FogMode::Exp,
+            },
+            start: f.start,
+            end: f.end,
+            density: f.density,
+            color: f.color.to_array(),
+        };
+        let state = TexEnvState {
+            color_sum: self.phong_active() || self.gouraud_key().1,
+            fog: Some(fog),
+            ..TexEnvState::default()
+        };
+        // Building a program runs Mesa's optimisations: once per state.
+        let mut cache = self.program_cache.borrow_mut();
+        let program = match &*cache {
+            Some((s, p)) if *s == state => p.clone(),
+            _ => {
+                let p = std::sync::Arc::new(TexEnvProgram::new(&state));
+                *cache = Some((state, p.clone()));
+                p
+            }
+        };
+        Some(std::sync::Arc::new(
+            raster::fragment::program::FragmentProgram {
+                units: Vec::new(),
+                program,
+                fog_coord: Some(slot),
+            },
+        ))
     }
 
     /// The flat/Gouraud colour-sum shader, specialised on which varyings the state needs.

@@ -25,7 +25,7 @@ pub struct TexturedUnit {
 pub struct FragmentProgram {
     /// The units the program reads, in unit order.
     pub units: Vec<TexturedUnit>,
-    pub program: TexEnvProgram,
+    pub program: Arc<TexEnvProgram>,
     /// The varying holding the fog coordinate, when the program reads it.
     pub fog_coord: Option<usize>,
 }
@@ -33,7 +33,7 @@ pub struct FragmentProgram {
 impl PartialEq for FragmentProgram {
     /// The same textures (the same objects' snapshots), samplers and program.
     fn eq(&self, o: &FragmentProgram) -> bool {
-        self.program == o.program
+        (Arc::ptr_eq(&self.program, &o.program) || self.program == o.program)
             && self.fog_coord == o.fog_coord
             && self.units.len() == o.units.len()
             && self.units.iter().zip(&o.units).all(|(a, b)| {
@@ -89,7 +89,13 @@ impl<'a> BoundProgram<'a> {
     /// rows): its pixels' `nv` varyings from `at` (GL window coordinates; helper pixels
     /// outside the primitive included) and every unit's texels, the partner quad's
     /// coordinates (the quad at qx ^ 2) read when a sampler pairs.
-    pub fn quad(&self, (qx, qyd): (i32, i32), fb_height: i32, at: &dyn VaryingsAt, nv: usize) -> Quad {
+    pub fn quad(
+        &self,
+        (qx, qyd): (i32, i32),
+        fb_height: i32,
+        at: &dyn VaryingsAt,
+        nv: usize,
+    ) -> Quad {
         let pixels = |qx: i32| -> [[f32; WIDE_VARYINGS]; 4] {
             let mut q = [[0.0f32; WIDE_VARYINGS]; 4];
             for (k, v) in q.iter_mut().enumerate() {
@@ -103,7 +109,9 @@ impl<'a> BoundProgram<'a> {
         let partner = self.units.iter().any(|u| u.3).then(|| pixels(qx ^ 2));
         for (unit, coords, sampler, needs_partner) in &self.units {
             let tc = |q: &[[f32; WIDE_VARYINGS]; 4]| -> [[f32; 4]; 4] {
-                std::array::from_fn(|k| std::array::from_fn(|c| q[k].get(coords + c).copied().unwrap_or(0.0)))
+                std::array::from_fn(|k| {
+                    std::array::from_fn(|c| q[k].get(coords + c).copied().unwrap_or(0.0))
+                })
             };
             let p = partner.as_ref().filter(|_| *needs_partner).map(tc);
             let t = sampler.sample_quad(&tc(&var), p.as_ref());
@@ -123,7 +131,10 @@ impl<'a> BoundProgram<'a> {
         texels: &[[f32; 4]; MAX_TEXTURE_UNITS],
         var: &[f32],
     ) -> [f32; 4] {
-        let fog = self.prog.fog_coord.map_or(0.0, |k| var.get(k).copied().unwrap_or(0.0));
+        let fog = self
+            .prog
+            .fog_coord
+            .map_or(0.0, |k| var.get(k).copied().unwrap_or(0.0));
         self.prog.program.eval(colors.0, colors.1, texels, fog)
     }
 

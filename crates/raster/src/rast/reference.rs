@@ -32,7 +32,9 @@ pub fn draw<const N: usize>(
             let mut v = [0.0f32; N];
             s.varyings_at(x, y, &mut v);
             let colors = sh.colors(front, &v[..nv]);
-            p.shade_via(colors, || bound.eval(colors, &[[0.0; 4]; MAX_TEXTURE_UNITS], &v[..nv]))
+            p.shade_via(colors, || {
+                bound.eval(colors, &[[0.0; 4]; MAX_TEXTURE_UNITS], &v[..nv])
+            })
         });
     } else if s.flat {
         // Constant varyings: the colours are the same at every fragment.
@@ -85,12 +87,17 @@ fn walk_quads<const N: usize>(
     let (front, nv, fbh) = (s.front_facing, s.nv, s.fb_height);
     let at = |x: i32, y: i32, out: &mut [f32]| s.varyings_at(x, y, out);
     let mut spans: Vec<(i32, i32, i32)> = Vec::new();
-    s.coverage.for_each_span(rect, masks, |y, lo, hi| spans.push((y, lo, hi)));
+    s.coverage
+        .for_each_span(rect, masks, |y, lo, hi| spans.push((y, lo, hi)));
     let quad_row = |y: i32| (fbh - 1 - y) & !1;
     let mut i = 0;
     while i < spans.len() {
         let qyd = quad_row(spans[i].0);
-        let j = if spans.get(i + 1).is_some_and(|r| quad_row(r.0) == qyd) { i + 2 } else { i + 1 };
+        let j = if spans.get(i + 1).is_some_and(|r| quad_row(r.0) == qyd) {
+            i + 2
+        } else {
+            i + 1
+        };
         let rows = &spans[i..j];
         let lo = rows.iter().map(|r| r.1).min().unwrap_or(0);
         let hi = rows.iter().map(|r| r.2).max().unwrap_or(-1);
