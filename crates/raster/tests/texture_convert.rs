@@ -30,7 +30,15 @@ const GL_DEPTH_COMPONENT: u32 = 0x1902;
 
 fn sizes_of(f: Format) -> [u32; 7] {
     let s = f.sizes();
-    [s.red, s.green, s.blue, s.alpha, s.luminance, s.intensity, s.depth]
+    [
+        s.red,
+        s.green,
+        s.blue,
+        s.alpha,
+        s.luminance,
+        s.intensity,
+        s.depth,
+    ]
 }
 
 #[test]
@@ -101,8 +109,16 @@ fn sizes_match_probe_formats_and_probe_unsized() {
         } else {
             (enums(w[0]), enums(w[1]), enums(w[2]))
         };
-        let want: Vec<u32> = rest.split_whitespace().take(7).map(|v| v.parse().unwrap()).collect();
-        assert_eq!(sizes_of(choose_format(i, f, t).unwrap()).to_vec(), want, "{line}");
+        let want: Vec<u32> = rest
+            .split_whitespace()
+            .take(7)
+            .map(|v| v.parse().unwrap())
+            .collect();
+        assert_eq!(
+            sizes_of(choose_format(i, f, t).unwrap()).to_vec(),
+            want,
+            "{line}"
+        );
         n += 1;
     }
     assert_eq!(n, 23);
@@ -145,7 +161,10 @@ fn uploads_store_what_mesa_stores() {
         };
         let raw = img.raw(0, 0, 0);
         for (i, &pos) in sampled_position(format).iter().enumerate() {
-            assert_eq!(raw[i] as i64, stored[pos], "{line}: {format:?} storage channel {i}");
+            assert_eq!(
+                raw[i] as i64, stored[pos],
+                "{line}: {format:?} storage channel {i}"
+            );
             counts[match ty {
                 GL_UNSIGNED_BYTE => 0,
                 GL_UNSIGNED_SHORT => 1,
@@ -171,7 +190,11 @@ fn get_tex_image_returns_what_mesa_returns() {
             raw[i] = stored[pos] as u32;
         }
         let img = Image::new(format, [1, 1, 1], Source::Raw(&[raw]));
-        assert_eq!(img.to_rgba8()[0].to_vec(), ub, "{line}: {format:?} as UNSIGNED_BYTE");
+        assert_eq!(
+            img.to_rgba8()[0].to_vec(),
+            ub,
+            "{line}: {format:?} as UNSIGNED_BYTE"
+        );
         let got: Vec<u32> = img.to_rgba_f32()[0].iter().map(|v| v.to_bits()).collect();
         assert_eq!(got, fl, "{line}: {format:?} as FLOAT");
         n += 1;
@@ -190,10 +213,22 @@ fn depth_uploads_and_read_backs_match_mesa() {
         let img = if hex(p[2]) == GL_UNSIGNED_INT {
             Image::new(format, [1, 1, 1], Source::DepthU32(&[input]))
         } else {
-            Image::new(format, [1, 1, 1], Source::DepthF32(&[f32::from_bits(input)]))
+            Image::new(
+                format,
+                [1, 1, 1],
+                Source::DepthF32(&[f32::from_bits(input)]),
+            )
         };
-        assert_eq!(img.to_depth_u32()[0], hex(p[6]), "{line}: {format:?} as UNSIGNED_INT");
-        assert_eq!(img.to_depth_f32()[0].to_bits(), hex(p[9]), "{line}: {format:?} as FLOAT");
+        assert_eq!(
+            img.to_depth_u32()[0],
+            hex(p[6]),
+            "{line}: {format:?} as UNSIGNED_INT"
+        );
+        assert_eq!(
+            img.to_depth_f32()[0].to_bits(),
+            hex(p[9]),
+            "{line}: {format:?} as FLOAT"
+        );
         n += 1;
     }
     assert_eq!(n, 3 * 2 * 64);
@@ -207,7 +242,11 @@ fn depth_uploads_and_read_backs_match_mesa() {
             24 => Format::Z24x8,
             _ => Format::Z32,
         };
-        for (d, key) in [(0.5f32, "d=0.5 -> "), (1.0, "d=1 -> "), (0.99999994, "d=0.99999994 -> ")] {
+        for (d, key) in [
+            (0.5f32, "d=0.5 -> "),
+            (1.0, "d=1 -> "),
+            (0.99999994, "d=0.99999994 -> "),
+        ] {
             let at = line.find(key).unwrap() + key.len();
             let want = hex(line[at..].split([',', ' ']).next().unwrap());
             let img = Image::new(format, [1, 1, 1], Source::DepthF32(&[d]));

@@ -21,7 +21,13 @@ const GL_CLAMP: u32 = 0x2900;
 const GL_CLAMP_TO_EDGE: u32 = 0x812F;
 const GL_CLAMP_TO_BORDER: u32 = 0x812D;
 const GL_MIRRORED_REPEAT: u32 = 0x8370;
-const WRAPS: [u32; 5] = [GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT];
+const WRAPS: [u32; 5] = [
+    GL_REPEAT,
+    GL_CLAMP,
+    GL_CLAMP_TO_EDGE,
+    GL_CLAMP_TO_BORDER,
+    GL_MIRRORED_REPEAT,
+];
 const GL_NEAREST: u32 = 0x2600;
 const GL_LINEAR: u32 = 0x2601;
 const MIN_FILTERS: [u32; 6] = [GL_NEAREST, GL_LINEAR, 0x2700, 0x2701, 0x2702, 0x2703];
@@ -75,6 +81,9 @@ enum Upload {
     Depth(Vec<f32>),
 }
 
+/// A quad's (s, t, r, q) per pixel and, if any, its x ^ 2 partner's.
+type Quad = ([[f32; 4]; 4], Option<[[f32; 4]; 4]>);
+
 struct Case {
     target: Target,
     internal: u32,
@@ -84,7 +93,7 @@ struct Case {
     /// images[level][face]: size and data
     images: Vec<Vec<([u32; 3], Upload)>>,
     gl: GlSamplerParams,
-    quads: Vec<([[f32; 4]; 4], Option<[[f32; 4]; 4]>)>,
+    quads: Vec<Quad>,
 }
 
 fn ilog2(v: u32) -> u32 {
@@ -123,7 +132,11 @@ fn gen_case(rng: &mut Rng, mode: u32, nquads: usize) -> Case {
         4 | 11 => true,
         _ => rng.below(2) == 1,
     };
-    let nlev = if mip { ilog2(tw.max(th).max(td)) + 1 } else { 1 };
+    let nlev = if mip {
+        ilog2(tw.max(th).max(td)) + 1
+    } else {
+        1
+    };
     let internal = if depthmode {
         rng.pick(&DEPTH_FORMATS)
     } else if mode == 5 {
@@ -194,7 +207,12 @@ fn gen_case(rng: &mut Rng, mode: u32, nquads: usize) -> Case {
         }
         2 => {
             ws = rng.pick(&WRAPS);
-            wt = rng.pick(&[GL_CLAMP, GL_MIRRORED_REPEAT, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT]);
+            wt = rng.pick(&[
+                GL_CLAMP,
+                GL_MIRRORED_REPEAT,
+                GL_CLAMP_TO_BORDER,
+                GL_MIRRORED_REPEAT,
+            ]);
         }
         _ => {
             ws = rng.pick(&WRAPS);
@@ -223,7 +241,8 @@ fn gen_case(rng: &mut Rng, mode: u32, nquads: usize) -> Case {
         };
     }
     let (mut base, mut maxl) = (0u32, 1000u32);
-    let (mut min_lod, mut max_lod, mut obj_bias, mut unit_bias) = (-1000.0f32, 1000.0f32, 0.0f32, 0.0f32);
+    let (mut min_lod, mut max_lod, mut obj_bias, mut unit_bias) =
+        (-1000.0f32, 1000.0f32, 0.0f32, 0.0f32);
     if mip && (rng.below(2) == 1 || mode == 11) {
         base = rng.below(nlev);
         if mode == 11 {
@@ -273,7 +292,11 @@ fn gen_case(rng: &mut Rng, mode: u32, nquads: usize) -> Case {
         lod_bias: obj_bias,
         unit_lod_bias: unit_bias,
         border_color: border,
-        compare_mode: if depthmode && rng.below(4) != 0 { GL_COMPARE_R_TO_TEXTURE } else { 0 },
+        compare_mode: if depthmode && rng.below(4) != 0 {
+            GL_COMPARE_R_TO_TEXTURE
+        } else {
+            0
+        },
         compare_func: 0x0200 + rng.below(8),
         depth_texture_mode: rng.pick(&[GL_LUMINANCE, GL_INTENSITY, GL_ALPHA]),
     };
@@ -314,7 +337,7 @@ fn gen_quads(
     size: [u32; 3],
     depthmode: bool,
     n: usize,
-) -> Vec<([[f32; 4]; 4], Option<[[f32; 4]; 4]>)> {
+) -> Vec<Quad> {
     let gen = rng.below(5);
     let persp = rng.below(2) == 1 && gen != 1 && gen != 3;
     let proj = rng.below(3) == 0;
@@ -336,7 +359,11 @@ fn gen_quads(
         if gen == 2 {
             c0 = rng.range(-300.0, 300.0);
         }
-        *pl = [c0 * qv * d0, g * ang.cos() * qv * d0, g * ang.sin() * qv * d0];
+        *pl = [
+            c0 * qv * d0,
+            g * ang.cos() * qv * d0,
+            g * ang.sin() * qv * d0,
+        ];
     }
     planes[3] = [qv * d0, qv * ddx, qv * ddy];
     if proj && rng.below(2) == 1 {
@@ -350,13 +377,30 @@ fn gen_quads(
     } else {
         2f32.powi(rng.below(7) as i32 - 3) / size[1] as f32
     };
-    let (ox, oy) = (rng.below(9) as f32 * 0.25 - 1.0, rng.below(9) as f32 * 0.25 - 1.0);
+    let (ox, oy) = (
+        rng.below(9) as f32 * 0.25 - 1.0,
+        rng.below(9) as f32 * 0.25 - 1.0,
+    );
     let q_tie = if proj { 2.0 } else { 1.0 };
     // cube: a direction plus small planes; ties |s| = |t| and |r| = |s|
-    let dir = [rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)];
-    let kc = if rng.below(2) == 1 { rng.range(0.002, 0.02) } else { rng.range(0.02, 0.1) };
-    let cubetie = if rng.below(2) == 1 { 0 } else { 1 + rng.below(3) };
-    let cube_pl: Vec<[f32; 2]> = (0..3).map(|_| [rng.range(-kc, kc), rng.range(-kc, kc)]).collect();
+    let dir = [
+        rng.range(-1.0, 1.0),
+        rng.range(-1.0, 1.0),
+        rng.range(-1.0, 1.0),
+    ];
+    let kc = if rng.below(2) == 1 {
+        rng.range(0.002, 0.02)
+    } else {
+        rng.range(0.02, 0.1)
+    };
+    let cubetie = if rng.below(2) == 1 {
+        0
+    } else {
+        1 + rng.below(3)
+    };
+    let cube_pl: Vec<[f32; 2]> = (0..3)
+        .map(|_| [rng.range(-kc, kc), rng.range(-kc, kc)])
+        .collect();
     // depth reference plane
     let ref0 = rng.range(-0.2, 1.2);
     let (refx, refy) = (rng.range(-0.02, 0.02), rng.range(-0.02, 0.02));
@@ -590,7 +634,13 @@ fn rust_texture(c: &Case) -> (Texture, Sampler) {
     (tex, s)
 }
 
-fn run_mode(driver: &mut Driver, mode: u32, seed: u64, cases: usize, nquads: usize) -> (usize, usize) {
+fn run_mode(
+    driver: &mut Driver,
+    mode: u32,
+    seed: u64,
+    cases: usize,
+    nquads: usize,
+) -> (usize, usize) {
     let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
     let mut bad_quads = 0;
     let mut total = 0;
@@ -662,5 +712,8 @@ fn sampling_matches_reference_model() {
     driver.finish();
     eprintln!("total: {all_bad} of {all} quads differ");
     assert!(all >= 1_000_000 || scale == 0);
-    assert_eq!(all_bad, 0, "{all_bad} of {all} quads differ from the reference model");
+    assert_eq!(
+        all_bad, 0,
+        "{all_bad} of {all} quads differ from the reference model"
+    );
 }

@@ -302,22 +302,26 @@ fn type_is_unsigned(t: u32) -> bool {
 }
 
 /// st_choose_matching_format: the llvmpipe sampler/render-target format whose memory layout is
-/// exactly `format`/`type_`, if any.
+/// exactly `format`/`type_`, if any (probe_choose.out: which unsized choices follow the type).
 fn matching_format(format: u32, type_: u32) -> Option<Format> {
     use Format::*;
     Some(match (format, type_) {
-        (gl::RGBA | gl::BGRA, gl::UNSIGNED_BYTE) => Rgba8,
+        (
+            gl::RGBA | gl::BGRA,
+            gl::UNSIGNED_BYTE | gl::UNSIGNED_INT_8_8_8_8 | gl::UNSIGNED_INT_8_8_8_8_REV,
+        ) => Rgba8,
         (gl::RGBA, gl::UNSIGNED_SHORT) => Rgba16,
-        (gl::RGBA, gl::UNSIGNED_SHORT_4_4_4_4) => Rgba4,
-        (gl::RGBA, gl::UNSIGNED_SHORT_5_5_5_1) => Rgb5a1,
-        (gl::RGBA, gl::UNSIGNED_INT_2_10_10_10_REV) => Rgb10a2,
-        (gl::RGB, gl::UNSIGNED_SHORT_5_6_5) => Rgb565,
-        (gl::RGB, gl::UNSIGNED_BYTE_3_3_2) => R3G3B2,
-        (gl::LUMINANCE, gl::UNSIGNED_BYTE) => L8,
+        (gl::RGBA | gl::BGRA, gl::UNSIGNED_SHORT_4_4_4_4 | gl::UNSIGNED_SHORT_4_4_4_4_REV) => Rgba4,
+        (gl::RGBA | gl::BGRA, gl::UNSIGNED_SHORT_5_5_5_1 | gl::UNSIGNED_SHORT_1_5_5_5_REV) => {
+            Rgb5a1
+        }
+        (gl::RGBA | gl::BGRA, gl::UNSIGNED_INT_10_10_10_2 | gl::UNSIGNED_INT_2_10_10_10_REV) => {
+            Rgb10a2
+        }
+        (gl::RGB, gl::UNSIGNED_SHORT_5_6_5 | gl::UNSIGNED_SHORT_5_6_5_REV) => Rgb565,
+        (gl::RGB, gl::UNSIGNED_BYTE_3_3_2 | gl::UNSIGNED_BYTE_2_3_3_REV) => R3G3B2,
         (gl::LUMINANCE, gl::UNSIGNED_SHORT) => L16,
-        (gl::ALPHA, gl::UNSIGNED_BYTE) => A8,
         (gl::ALPHA, gl::UNSIGNED_SHORT) => A16,
-        (gl::LUMINANCE_ALPHA, gl::UNSIGNED_BYTE) => L8A8,
         (gl::LUMINANCE_ALPHA, gl::UNSIGNED_SHORT) => L16A16,
         (gl::DEPTH_COMPONENT, gl::UNSIGNED_SHORT) => Z16,
         (gl::DEPTH_COMPONENT, gl::UNSIGNED_INT) => Z32,

@@ -18,16 +18,19 @@ pub enum Source<'a> {
     /// bits by `(v·(2^n−1) + 127) / 255` for n < 8, `(v << 2) | (v >> 6)` for 10, `v·257` for 16.
     Rgba8(&'a [[u8; 4]]),
     /// 16-bit unorm RGBA (GL_UNSIGNED_SHORT uploads into a format that is not 16-bit):
-    /// `(v·(2^n−1) + 32767) / 65535` (_mesa_unorm_to_unorm).
+    /// `(v·(2^n−1) + 32767) / 65535` (_mesa_unorm_to_unorm) for n ≥ 8; channels of fewer bits
+    /// go through 8 bits first, `v → (v·255 + 32767)/65535 →` the [`Source::Rgba8`] rule
+    /// (probe_convert.out).
     Rgba16(&'a [[u16; 4]]),
     /// Float RGBA (GL_FLOAT and the general pixel-transfer path): `x < 0 → 0`, `x > 1 → 2^n−1`,
-    /// else `rne(x·(2^n−1))` in f32 (_mesa_float_to_unorm); NaN → 0.
+    /// else in f32 `rne(x·255)` for 8-bit channels (_mesa_float_to_unorm) and
+    /// `trunc(x·(2^n−1) + 0.5)` for every other width (probe_convert.out); NaN → 0.
     RgbaF32(&'a [[f32; 4]]),
     /// Float depth (already scaled, biased and clamped by the pixel path, or raw GL_FLOAT):
     /// `trunc(clamp(d)·(2^n−1))`, in f32 for n ≤ 24 and f64 for 32 (_mesa_unpack_depth_span).
     DepthF32(&'a [f32]),
     /// GL_UNSIGNED_INT depth: Z32 stores it as is, Z16 takes the top 16 bits, Z24 goes through
-    /// float (_mesa_unpack_depth_span).
+    /// float (_mesa_unpack_depth_span; probe_convert.out).
     DepthU32(&'a [u32]),
     /// Channel values already in the storage widths, in storage channel order (R,G,B,A / L,A
     /// / I / A / Z; see [`Format::bits`]): the uploads Mesa memcpy's (RGB + 5_6_5 into
@@ -226,16 +229,29 @@ impl Image {
             .collect()
     }
 
-    /// glGetTexImage(GL_DEPTH_COMPONENT, GL_UNSIGNED_INT) of a depth image: the stored value
-    /// widened to 32 bits by bit replication (probe_misc.out: 16-bit 0x7fff → 0x7fff7fff).
+    /// glGetTexImage(GL_DEPTH_COMPONENT, GL_UNSIGNED_INT) of a depth image: Z32 as stored; Z16
+    /// and Z24 through the float of [`Image::to_depth_f32`], `trunc(f·(2^32−1))` in f64
+    /// (probe_convert.out; 16-bit 0xd7c2 → 0xd7c2d7ff).
     ///
     /// Panics for a colour image.
     pub fn to_depth_u32(&self) -> Vec<u32> {
-        let n: u32 = self.format.bits()[0].into();
-        match &self.texels {
-            Texels::Depth(v) => v.iter().map(|&d| unorm_to_unorm(d, n, 32)).collect(),
-            _ => panic!("to_depth_u32 of a colour image"),
+        if self.format == Format::Z32 {
+            let Texels::Depth(v) = &self.texels else {
+                unreachable!()
+            };
+            return v.clone();
         }
+        self.to_depth_f32()
+            .iter()
+            .map(|&f| {
+                let z = f as f64 * u32::MAX as f64;
+                if z >= u32::MAX as f64 {
+                    u32::MAX
+                } else {
+                    z as u32
+                }
+            })
+            .collect()
     }
 
     /// glGetTexImage(GL_DEPTH_COMPONENT, GL_FLOAT) of a depth image (util/format unpack:
@@ -317,7 +333,8 @@ fn unorm_to_float_f32(x: u32, n: u32) -> f32 {
     x as f32 * (1.0f32 / max_of(n) as f32)
 }
 
-/// _mesa_float_to_unorm.
+/// Float to n-bit unorm as texture uploads store it: round half to even for 8-bit channels
+/// (_mesa_float_to_unorm), `+ 0.5` then truncation for the others (probe_convert.out).
 fn float_to_unorm(x: f32, n: u32) -> u32 {
     let m = max_of(n);
     if x < 0.0 {
@@ -326,8 +343,10 @@ fn float_to_unorm(x: f32, n: u32) -> u32 {
         m
     } else if x.is_nan() {
         0
-    } else {
+    } else if n == 8 {
         (x * m as f32).round_ties_even() as u32
+    } else {
+        (x * m as f32 + 0.5) as u32
     }
 }
 
@@ -350,7 +369,14 @@ fn convert_texel(format: Format, src: &Source<'_>, k: usize) -> [u32; 4] {
         }
         out[i] = match src {
             Source::Rgba8(v) => unorm8_to(u32::from(v[k][pick[i]]), n),
-            Source::Rgba16(v) => unorm_to_unorm(u32::from(v[k][pick[i]]), 16, n),
+            Source::Rgba16(v) => {
+                let v = u32::from(v[k][pick[i]]);
+                if n < 8 {
+                    unorm8_to(unorm_to_unorm(v, 16, 8), n)
+                } else {
+                    unorm_to_unorm(v, 16, n)
+                }
+            }
             Source::RgbaF32(v) => float_to_unorm(v[k][pick[i]], n),
             Source::DepthF32(v) => depth_f32_to(v[k], n),
             Source::DepthU32(v) => depth_u32_to(v[k], n),

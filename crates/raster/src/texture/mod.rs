@@ -26,7 +26,7 @@ use std::sync::Arc;
 
 pub use format::{choose_format, BaseFormat, Format, Sizes, Swizzle};
 pub use image::{Image, Source};
-pub use mipmap::generate_level;
+pub use mipmap::{generate_level, generation_is_verified};
 pub use sample::{sample_quad, uses_aos, Unit};
 pub use sampler::{CompareFunc, Filter, GlSamplerParams, MipFilter, Sampler, Wrap};
 
@@ -145,8 +145,79 @@ pub fn completeness(
     max_level: i32,
     image: impl Fn(u32, usize) -> Option<ImageDesc>,
 ) -> Completeness {
-    let _ = (target, base_level, max_level, &image);
-    todo!("texture completeness")
+    let mut c = Completeness {
+        base_complete: true,
+        mipmap_complete: true,
+        max_level: 0,
+    };
+    let base_incomplete = Completeness {
+        base_complete: false,
+        mipmap_complete: false,
+        max_level: 0,
+    };
+    // MAX_TEXTURE_LEVELS (main/config.h) bounds BASE_LEVEL for every target.
+    if base_level < 0 || base_level >= MAX_LEVELS as i32 {
+        return base_incomplete;
+    }
+    if max_level < base_level {
+        c.mipmap_complete = false;
+        return c;
+    }
+    let base = base_level as u32;
+    let Some(bimg) = image(base, 0) else {
+        return base_incomplete;
+    };
+    if bimg.size.contains(&0) {
+        return base_incomplete;
+    }
+    let max_levels = target.max_levels() as i32;
+    let [w0, h0, d0] = bimg.size;
+    let top = match target {
+        Target::D1 | Target::Cube => w0,
+        Target::D2 => w0.max(h0),
+        Target::D3 => w0.max(h0).max(d0),
+    };
+    // _mesa_get_tex_max_num_levels
+    let num_levels = 31 - top.leading_zeros() as i32 + 1;
+    let max = max_level
+        .min(base_level + num_levels - 1)
+        .min(max_levels - 1);
+    c.max_level = max.max(0) as u32;
+    if target == Target::Cube {
+        for face in 1..6 {
+            match image(base, face) {
+                Some(f) if f.size[0] == w0 && f.internal_format == bimg.internal_format => {}
+                _ => return base_incomplete,
+            }
+        }
+    }
+    if base_level > max {
+        c.mipmap_complete = false;
+        return c;
+    }
+    let (mut w, mut h, mut d) = (w0, h0, d0);
+    for i in base_level + 1..max_levels {
+        w = if w > 1 { w / 2 } else { w };
+        h = if h > 1 { h / 2 } else { h };
+        d = if d > 1 { d / 2 } else { d };
+        if i <= max {
+            for face in 0..target.faces() {
+                match image(i as u32, face) {
+                    Some(img)
+                        if img.internal_format == bimg.internal_format && img.size == [w, h, d] => {
+                    }
+                    _ => {
+                        c.mipmap_complete = false;
+                        return c;
+                    }
+                }
+            }
+        }
+        if w == 1 && h == 1 && d == 1 {
+            break;
+        }
+    }
+    c
 }
 
 /// The part of a gallium resource that sampling depends on: its level-0 size (POT tests and
@@ -195,22 +266,101 @@ impl ResourceState {
         size: [u32; 3],
         format: Format,
     ) -> Resource {
-        let _ = (p, base_image, level, size, format);
-        todo!("st_AllocTextureImageBuffer")
+        let allow = match self.object {
+            None => true,
+            Some(pt) => pt.last_level == 0 || level == 0,
+        };
+        if allow {
+            if let Some(pt) = self.object {
+                if match_image(p.target, &pt, level, size, format) {
+                    return pt;
+                }
+            }
+            self.object = None;
+            self.object = self.guess_and_alloc(p, base_image, level, size, format);
+        }
+        match self.object {
+            Some(pt) if match_image(p.target, &pt, level, size, format) => pt,
+            // A resource of its own, with the image as its level 0.
+            _ => self.create(size, 0, format),
+        }
+    }
+
+    fn create(&mut self, size0: [u32; 3], last_level: u32, format: Format) -> Resource {
+        self.next_id += 1;
+        Resource {
+            id: self.next_id,
+            size0,
+            last_level,
+            format,
+        }
+    }
+
+    /// guess_and_alloc_texture.
+    fn guess_and_alloc(
+        &mut self,
+        p: &AllocParams,
+        base_image: Option<(u32, [u32; 3])>,
+        level: u32,
+        size: [u32; 3],
+        format: Format,
+    ) -> Option<Resource> {
+        let from_base = base_image
+            .and_then(|(bl, bs)| guess_base_level_size(p.target, bs, bl))
+            .filter(|&s0| level_size(p.target, s0, level) == size);
+        let size0 = from_base.or_else(|| guess_base_level_size(p.target, size, level))?;
+        let last_level = if allocate_full_mipmap(p, level, format) {
+            max_num_levels(p.target, size0) - 1
+        } else {
+            0
+        };
+        Some(self.create(size0, last_level, format))
     }
 
     /// st_finalize_texture for a base-complete texture: `base` is the base image's
     /// (level, size, format, resource it lives in); `last_level` is
     /// [`Completeness::last_level`]. Returns the resource sampling uses (its `size0` is the
-    /// [`Texture`]'s `size0`).
+    /// [`Texture`]'s `size0`); afterwards the images of levels BASE_LEVEL..=`last_level` of
+    /// every face live in it (st copies them in), which the caller records.
     pub fn finalize(
         &mut self,
         p: &AllocParams,
         base: (u32, [u32; 3], Format, Resource),
         last_level: u32,
     ) -> Resource {
-        let _ = (p, base, last_level);
-        todo!("st_finalize_texture")
+        let (level, size, format, resident) = base;
+        if Some(resident) != self.object
+            && !matches!(self.object, Some(pt) if resident.last_level < pt.last_level)
+        {
+            self.object = Some(resident);
+        }
+        let size0 = match self.object {
+            Some(pt) if level_size(p.target, pt.size0, level) == size => pt.size0,
+            _ => {
+                let grow = |v: u32| if v > 1 { v << level } else { 1 };
+                let mut s0 = [grow(size[0]), grow(size[1]), grow(size[2])];
+                if s0 == [1, 1, 1] {
+                    s0[0] <<= level;
+                    if p.target == Target::Cube {
+                        s0[1] = s0[0];
+                    }
+                }
+                s0
+            }
+        };
+        if let Some(pt) = self.object {
+            if pt.format != format || pt.last_level < last_level || pt.size0 != size0 {
+                self.object = None;
+            }
+        }
+        match self.object {
+            Some(pt) => pt,
+            None => {
+                let pt = self.create(size0, last_level, format);
+                self.object = Some(pt);
+                pt
+            }
+        }
     }
 }
 
@@ -314,6 +464,57 @@ impl Texture {
             .as_deref()
             .expect("level within the view")
     }
+}
+
+/// st_texture_match_image: whether an image fits `pt` at `level`.
+fn match_image(target: Target, pt: &Resource, level: u32, size: [u32; 3], format: Format) -> bool {
+    pt.format == format && level <= pt.last_level && level_size(target, pt.size0, level) == size
+}
+
+/// guess_base_level_size: the level-0 size implied by an image of `size` at `level`, when
+/// it can be guessed.
+fn guess_base_level_size(target: Target, size: [u32; 3], level: u32) -> Option<[u32; 3]> {
+    let [w, h, d] = size;
+    if level == 0 {
+        return Some(size);
+    }
+    match target {
+        Target::D1 => Some([w << level, h, d]),
+        Target::D2 if w == 1 || h == 1 => None,
+        Target::D2 | Target::Cube => Some([w << level, h << level, d]),
+        Target::D3 if w == 1 || h == 1 || d == 1 => None,
+        Target::D3 => Some([w << level, h << level, d << level]),
+    }
+}
+
+/// allocate_full_mipmap: whether the first resource gets a full chain of levels.
+fn allocate_full_mipmap(p: &AllocParams, level: u32, format: Format) -> bool {
+    if level > 0 || p.generate_mipmap {
+        return true;
+    }
+    if p.max_level < MAX_LEVELS as i32 && p.max_level - p.base_level > 0 {
+        return true;
+    }
+    if format.is_depth() || (p.base_level == 0 && p.max_level == 0) {
+        return false;
+    }
+    if matches!(
+        p.min_filter,
+        gl::NEAREST | gl::LINEAR | gl::NEAREST_MIPMAP_LINEAR
+    ) {
+        return false;
+    }
+    p.target != Target::D3
+}
+
+/// _mesa_get_tex_max_num_levels.
+fn max_num_levels(target: Target, size: [u32; 3]) -> u32 {
+    let top = match target {
+        Target::D1 | Target::Cube => size[0],
+        Target::D2 => size[0].max(size[1]),
+        Target::D3 => size[0].max(size[1]).max(size[2]),
+    };
+    32 - top.max(1).leading_zeros()
 }
 
 /// Size of `level` of a resource of level-0 size `size0`.

@@ -4,6 +4,9 @@
 //! names follow the model's. Every operation is one f32 operation as in the model, which is
 //! compiled without contraction: only `fma_f32` is fused.
 
+// Index loops over lanes and texel corners mirror the reference model line by line.
+#![allow(clippy::needless_range_loop)]
+
 use super::format::Swizzle;
 use super::image::Texels;
 use super::{minify, CompareFunc, Filter, Image, MipFilter, Sampler, Target, Texture, Wrap};
@@ -23,7 +26,7 @@ pub(crate) fn cvtt(x: f32) -> i32 {
 /// cvtps2dq with round-to-nearest-even; out of range and NaN give i32::MIN.
 #[inline(always)]
 pub(crate) fn cvtr(x: f32) -> i32 {
-    if !(x >= -2147483648.0 && x < 2147483648.0) {
+    if !(-2147483648.0..2147483648.0).contains(&x) {
         return i32::MIN;
     }
     x.round_ties_even() as i32
@@ -387,7 +390,11 @@ fn soa_wrap_linear(coord: f32, len: i32, pot: bool, wrap: Wrap) -> (i32, i32, f3
                 if neg {
                     c0 = len - 1;
                 }
-                (c0, if c0 != len - 1 { c0.wrapping_add(1) } else { 0 }, u - fl)
+                (
+                    c0,
+                    if c0 != len - 1 { c0.wrapping_add(1) } else { 0 },
+                    u - fl,
+                )
             }
         }
         Wrap::Clamp => {
@@ -463,7 +470,9 @@ impl<'a> Unit<'a> {
             && simple(wraps[0])
             && (dims < 2 || simple(wraps[1]))
             && (dims < 3 || simple(wraps[2]))
-            && !(target == Target::Cube && mip != MipFilter::None && s.min_img_filter != s.mag_img_filter);
+            && !(target == Target::Cube
+                && mip != MipFilter::None
+                && s.min_img_filter != s.mag_img_filter);
         let size0 = texture.size0();
         let first = texture.first_level();
         let fsw = format.swizzle();
@@ -667,7 +676,11 @@ impl<'a> Unit<'a> {
             for p in 0..4 {
                 ps[p].c = c[p];
                 // ff_fragment_shader.cpp: comparator = texcoord[coords]: 1D t, 2D r
-                ps[p].refv = if self.target == Target::D1 { c[p][1] } else { c[p][2] };
+                ps[p].refv = if self.target == Target::D1 {
+                    c[p][1]
+                } else {
+                    c[p][2]
+                };
                 ps[p].lod = lod;
             }
         }
@@ -684,8 +697,16 @@ impl<'a> Unit<'a> {
         let s = self.texture.size0();
         [
             minify(s[0], lvl) as i32,
-            if self.target == Target::D1 { 1 } else { minify(s[1], lvl) as i32 },
-            if self.target == Target::D3 { minify(s[2], lvl) as i32 } else { 1 },
+            if self.target == Target::D1 {
+                1
+            } else {
+                minify(s[1], lvl) as i32
+            },
+            if self.target == Target::D3 {
+                minify(s[2], lvl) as i32
+            } else {
+                1
+            },
         ]
     }
 
@@ -747,7 +768,11 @@ impl<'a> Unit<'a> {
                 }
                 r[z] = a;
             }
-            out[ch] = if dims >= 3 { lerp8(wt[2], r[0], r[1]) } else { r[0] };
+            out[ch] = if dims >= 3 {
+                lerp8(wt[2], r[0], r[1])
+            } else {
+                r[0]
+            };
         }
         out
     }
@@ -914,7 +939,11 @@ impl<'a> Unit<'a> {
                 }
                 r[zz] = a;
             }
-            out[ch] = if dims >= 3 { lerpf(wt[2], r[0], r[1]) } else { r[0] };
+            out[ch] = if dims >= 3 {
+                lerpf(wt[2], r[0], r[1])
+            } else {
+                r[0]
+            };
         }
         out
     }
@@ -928,7 +957,11 @@ impl<'a> Unit<'a> {
     /// x ^ 2 on the same rows (read only when [`Unit::needs_partner`]; None = no partner quad).
     /// Returns per pixel the RGBA the fragment shader sees: `c·(1/255)` (f32) on the AoS path,
     /// the float result on the SoA path, after the view swizzle.
-    pub fn sample_quad(&self, tc: &[[f32; 4]; 4], partner: Option<&[[f32; 4]; 4]>) -> [[f32; 4]; 4] {
+    pub fn sample_quad(
+        &self,
+        tc: &[[f32; 4]; 4],
+        partner: Option<&[[f32; 4]; 4]>,
+    ) -> [[f32; 4]; 4] {
         let s = &self.sampler;
         let ps = self.quad_setup(tc);
         let mut filter = [Filter::Nearest; 4];
@@ -936,7 +969,11 @@ impl<'a> Unit<'a> {
         let mut emulate = [false; 4];
         for p in 0..4 {
             let minify = s.min_img_filter == s.mag_img_filter || ps[p].lod.positive;
-            filter[p] = if minify { s.min_img_filter } else { s.mag_img_filter };
+            filter[p] = if minify {
+                s.min_img_filter
+            } else {
+                s.mag_img_filter
+            };
             mipf[p] = if minify { self.mip } else { MipFilter::None };
         }
         if !self.aos && s.min_img_filter != s.mag_img_filter {
@@ -944,13 +981,23 @@ impl<'a> Unit<'a> {
             // needs LINEAR, all go through lp_build_sample_mipmap_both, the NEAREST lanes with
             // linear wrapping and weights forced to (frac > 0.5 ? 1 : 0).
             let lin_min = s.min_img_filter == Filter::Linear;
-            let mine = ps.map(|px| if lin_min { px.lod.positive } else { !px.lod.positive });
+            let mine = ps.map(|px| {
+                if lin_min {
+                    px.lod.positive
+                } else {
+                    !px.lod.positive
+                }
+            });
             let mut any = mine.iter().any(|&m| m);
             if let Some(ptc) = partner {
                 let pp = self.quad_setup(ptc);
-                any |= pp
-                    .iter()
-                    .any(|px| if lin_min { px.lod.positive } else { !px.lod.positive });
+                any |= pp.iter().any(|px| {
+                    if lin_min {
+                        px.lod.positive
+                    } else {
+                        !px.lod.positive
+                    }
+                });
             }
             for p in 0..4 {
                 if any {
@@ -989,7 +1036,8 @@ impl<'a> Unit<'a> {
                 let mut a =
                     self.soa_sample_level(filter[p], q.lvl0, q.face, &q.c, q.refv, emulate[p]);
                 if mipf[p] == MipFilter::Linear && q.fpart > 0.0 {
-                    let b = self.soa_sample_level(filter[p], q.lvl1, q.face, &q.c, q.refv, emulate[p]);
+                    let b =
+                        self.soa_sample_level(filter[p], q.lvl1, q.face, &q.c, q.refv, emulate[p]);
                     for ch in 0..4 {
                         a[ch] = lerpf(q.fpart, a[ch], b[ch]);
                     }
