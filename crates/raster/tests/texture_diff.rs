@@ -649,6 +649,7 @@ fn run_mode(
         let (aos_c, want) = driver.run(&c);
         let (tex, s) = rust_texture(&c);
         let unit = Unit::new(&tex, &s);
+        let reference = Unit::reference(&tex, &s);
         assert_eq!(
             unit.uses_aos(),
             aos_c,
@@ -657,17 +658,16 @@ fn run_mode(
         );
         for (k, ((tc, partner), w)) in c.quads.iter().zip(&want).enumerate() {
             let got = unit.sample_quad(tc, partner.as_ref());
+            let got_ref = reference.sample_quad(tc, partner.as_ref());
             total += 1;
-            let same = got
-                .iter()
-                .flatten()
-                .zip(w.iter().flatten())
-                .all(|(a, b)| a.to_bits() == b.to_bits());
+            let bits =
+                |q: &[[f32; 4]; 4]| q.iter().flatten().map(|v| v.to_bits()).collect::<Vec<_>>();
+            let same = bits(&got) == bits(w) && bits(&got_ref) == bits(w);
             if !same {
                 bad_quads += 1;
                 if bad_quads <= 5 {
                     eprintln!(
-                        "mode {mode} case {i} quad {k}: {:?} {:?} format {:?} size0 {:?} levels {}..{} aos {}\n  sampler {s:?}\n  tc {tc:?}\n  partner {partner:?}\n  model {w:?}\n  port  {got:?}",
+                        "mode {mode} case {i} quad {k}: {:?} {:?} format {:?} size0 {:?} levels {}..{} aos {}\n  sampler {s:?}\n  tc {tc:?}\n  partner {partner:?}\n  model {w:?}\n  port  {got:?}\n  port (reference form) {got_ref:?}",
                         c.target, c.internal, tex.format(), c.size0, c.first, c.last, aos_c
                     );
                 }

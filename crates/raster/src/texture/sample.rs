@@ -9,8 +9,9 @@
 
 use super::format::Swizzle;
 use super::image::Texels;
-use super::{minify, CompareFunc, Filter, Image, MipFilter, Sampler, Target, Texture, Wrap};
+use super::{minify, CompareFunc, Filter, MipFilter, Sampler, Target, Texture, Wrap};
 use crate::convert::fma_f32;
+use crate::wide::{F32x8, I32x8};
 
 // ------------------------------------------------------------------ x86 primitives
 
@@ -86,12 +87,26 @@ fn lerpf(w: f32, a: f32, b: f32) -> f32 {
 }
 
 /// lp_build_lerp on unorm8 with pre-scaled 8-bit weights (pmulhrsw):
-/// `a + ((w·(b−a)·128 + 0x4000) >> 15)`, mod 256.
+/// `a + ((w·(b−a)·128 + 0x4000) >> 15)`, mod 256: the model's rule, which the samplers apply
+/// as [`lerp8x4`] (tested against it).
+#[cfg_attr(not(test), allow(dead_code))]
 #[inline(always)]
 pub(crate) fn lerp8(w: i32, a: u32, b: u32) -> u32 {
     let d = b as i32 - a as i32;
     let r = (w * d * 128 + 0x4000) >> 15;
     (a.wrapping_add(r as u32)) & 0xff
+}
+
+/// [`lerp8`] on the four bytes of two RGBA8 words at once. With `0 ≤ w ≤ 255`,
+/// `a + floor((w·(b−a) + 128)/256) = (a·(256−w) + b·w + 128) >> 8`, a non-negative sum below
+/// 2^16, so two channels fit in the 16-bit halves of a u32 without carries.
+#[inline(always)]
+pub(crate) fn lerp8x4(w: u32, a: u32, b: u32) -> u32 {
+    const M: u32 = 0x00FF_00FF;
+    let iw = 256 - w;
+    let lo = (((a & M) * iw + (b & M) * w + 0x0080_0080) >> 8) & M;
+    let hi = (((a >> 8) & M) * iw + ((b >> 8) & M) * w + 0x0080_0080) & !M;
+    lo | hi
 }
 
 /// fast_log2 (lp_build_fast_log2): (exponent − 1) + mantissa in [1, 2).
@@ -265,6 +280,14 @@ struct SoaFetch {
     depth_bits: u32,
 }
 
+/// One image of the bound texture as the samplers read it.
+#[derive(Clone, Copy, Debug)]
+struct Level<'a> {
+    texels: &'a Texels,
+    /// Level size (from the resource's size0).
+    dims: [i32; 3],
+}
+
 /// A texture bound with a sampler, with the per-draw decisions made once: which path samples
 /// (AoS 8-bit or SoA float), the LOD shortcuts, POT flags, level sizes. Build one per draw and
 /// call [`Unit::sample_quad`] per quad.
@@ -293,6 +316,11 @@ pub struct Unit<'a> {
     soa: SoaFetch,
     /// Sampled RGBA channel index per output channel, 4 = zero, 5 = one.
     view: [u8; 4],
+    /// `levels[(level − first)·faces + face]`.
+    levels: Vec<Level<'a>>,
+    faces: usize,
+    /// The eight-lane form of AoS LINEAR quads applies ([`Unit::aos_linear_lanes`]).
+    lanes: bool,
 }
 
 /// lp_build_sample_wrap... for AoS NEAREST.
@@ -342,6 +370,36 @@ fn aos_wrap_linear(coord: f32, len: i32, pot: bool, wrap: Wrap) -> (i32, i32, i3
         c = if um { c } else { len - 1 };
         (c, if lm && um { c + 1 } else { c }, w)
     }
+}
+
+/// [`aos_wrap_linear`] in lanes for REPEAT (POT sizes) and CLAMP_TO_EDGE.
+#[inline(always)]
+fn wrap_linear_lanes(coord: F32x8, len: I32x8, wrap: Wrap) -> (I32x8, I32x8, I32x8) {
+    let one = I32x8::splat(1);
+    let u = (coord * F32x8::from_i32(len * I32x8::splat(256))).round_i32() - I32x8::splat(128);
+    let c0 = u.shr::<8>();
+    let w = u & I32x8::splat(255);
+    let last = len - one;
+    if wrap == Wrap::Repeat {
+        let c0 = c0 & last;
+        (c0, I32x8::select(c0.eq(last), I32x8::zero(), c0 + one), w)
+    } else {
+        let lm = c0.gt(I32x8::splat(-1));
+        let um = last.gt(c0);
+        let c = I32x8::select(um, I32x8::select(lm, c0, I32x8::zero()), last);
+        (c, I32x8::select(lm & um, c + one, c), w)
+    }
+}
+
+/// [`lerp8x4`] in lanes.
+#[inline(always)]
+fn lerp8_lanes(w: I32x8, a: I32x8, b: I32x8) -> I32x8 {
+    let m = I32x8::splat(0x00FF_00FF);
+    let half = I32x8::splat(0x0080_0080);
+    let iw = I32x8::splat(256) - w;
+    let lo = ((a & m) * iw + (b & m) * w + half).shr::<8>() & m;
+    let hi = m.andnot((a.shr::<8>() & m) * iw + (b.shr::<8>() & m) * w + half);
+    lo | hi
 }
 
 /// lp_build_coord_mirror (posOnly).
@@ -502,7 +560,25 @@ impl<'a> Unit<'a> {
             Swizzle::One => 5,
         });
         let border = s.border.map(|b| fmin_(fmax_(b, 0.0), 1.0));
+        let faces = target.faces();
+        let mut levels = Vec::with_capacity((texture.last_level() - first + 1) as usize * faces);
+        for l in first..=texture.last_level() {
+            let ls = super::level_size(target, size0, l);
+            for f in 0..faces {
+                levels.push(Level {
+                    texels: &texture.image(l, f).texels,
+                    dims: [ls[0] as i32, ls[1] as i32, ls[2] as i32],
+                });
+            }
+        }
+        let lane_wrap = |i: usize| match wraps[i] {
+            Wrap::ClampToEdge => true,
+            Wrap::Repeat => is_pot(size0[i]),
+            _ => false,
+        };
+        let lanes = aos && target == Target::D2 && lane_wrap(0) && lane_wrap(1);
         Unit {
+            lanes,
             texture,
             sampler: s,
             target,
@@ -524,7 +600,18 @@ impl<'a> Unit<'a> {
             has_chan,
             soa,
             view,
+            levels,
+            faces,
         }
+    }
+
+    /// [`Unit::new`] without the eight-lane form of the common AoS case: every quad goes
+    /// through the per-pixel code that mirrors the reference model (for equivalence tests and
+    /// the reference path).
+    pub fn reference(texture: &'a Texture, sampler: &Sampler) -> Unit<'a> {
+        let mut u = Unit::new(texture, sampler);
+        u.lanes = false;
+        u
     }
 
     /// Whether llvmpipe takes its AoS 8-bit fixed-point path for this pair (FINDINGS §1);
@@ -693,96 +780,103 @@ impl<'a> Unit<'a> {
     // -------------------------------------------------------------- level sampling
 
     #[inline(always)]
-    fn level_dims(&self, lvl: u32) -> [i32; 3] {
-        let s = self.texture.size0();
-        [
-            minify(s[0], lvl) as i32,
-            if self.target == Target::D1 {
-                1
-            } else {
-                minify(s[1], lvl) as i32
-            },
-            if self.target == Target::D3 {
-                minify(s[2], lvl) as i32
-            } else {
-                1
-            },
-        ]
+    fn level(&self, lvl: u32, face: usize) -> &Level<'a> {
+        &self.levels[(lvl - self.first) as usize * self.faces + face]
     }
 
+    /// AoS sampling of one level: the filtered, widened RGBA8 word (r in the low byte).
     #[inline(always)]
-    fn image(&self, lvl: u32, face: usize) -> &'a Image {
-        self.texture.image(lvl, face)
-    }
-
-    /// AoS texel: the widened RGBA8 word.
-    #[inline(always)]
-    fn fetch_u8(im: &Image, x: i32, y: i32, z: i32) -> [u32; 4] {
-        let Texels::Small(v) = &im.texels else {
-            unreachable!("AoS path on a wide format")
+    fn aos_sample_level(&self, filter: Filter, lvl: u32, face: usize, c: &[f32; 3]) -> u32 {
+        let l = self.level(lvl, face);
+        let Texels::Small(words) = l.texels else {
+            unreachable!("AoS path on a format wider than 8 bits")
         };
-        let w = v[im.index(x as u32, y as u32, z as u32)].to_le_bytes();
-        w.map(u32::from)
+        let [w, h, d] = l.dims;
+        let dims = self.dims;
+        let at = |x: i32, y: i32, z: i32| words[((z * h + y) * w + x) as usize];
+        if filter == Filter::Nearest {
+            let x = aos_wrap_nearest(c[0], w, self.pots[0], self.wraps[0]);
+            let y = if dims >= 2 {
+                aos_wrap_nearest(c[1], h, self.pots[1], self.wraps[1])
+            } else {
+                0
+            };
+            let z = if dims >= 3 {
+                aos_wrap_nearest(c[2], d, self.pots[2], self.wraps[2])
+            } else {
+                0
+            };
+            return at(x, y, z);
+        }
+        let (x0, x1, wx) = aos_wrap_linear(c[0], w, self.pots[0], self.wraps[0]);
+        let wx = wx as u32;
+        if dims == 1 {
+            return lerp8x4(wx, at(x0, 0, 0), at(x1, 0, 0));
+        }
+        let (y0, y1, wy) = aos_wrap_linear(c[1], h, self.pots[1], self.wraps[1]);
+        let wy = wy as u32;
+        let plane = |z: i32| {
+            let a = lerp8x4(wx, at(x0, y0, z), at(x1, y0, z));
+            let b = lerp8x4(wx, at(x0, y1, z), at(x1, y1, z));
+            lerp8x4(wy, a, b)
+        };
+        if dims == 2 {
+            return plane(0);
+        }
+        let (z0, z1, wz) = aos_wrap_linear(c[2], d, self.pots[2], self.wraps[2]);
+        lerp8x4(wz as u32, plane(z0), plane(z1))
     }
 
-    fn aos_sample_level(&self, filter: Filter, lvl: u32, face: usize, c: &[f32; 3]) -> [u32; 4] {
-        let lens = self.level_dims(lvl);
-        let im = self.image(lvl, face);
-        let dims = self.dims;
-        if filter == Filter::Nearest {
-            let mut xyz = [0i32; 3];
-            for i in 0..dims {
-                xyz[i] = aos_wrap_nearest(c[i], lens[i], self.pots[i], self.wraps[i]);
-            }
-            return Self::fetch_u8(im, xyz[0], xyz[1], xyz[2]);
-        }
-        let mut i0 = [0i32; 3];
-        let mut i1 = [0i32; 3];
-        let mut wt = [0i32; 3];
-        for i in 0..dims {
-            (i0[i], i1[i], wt[i]) = aos_wrap_linear(c[i], lens[i], self.pots[i], self.wraps[i]);
-        }
-        let nz = if dims >= 3 { 2 } else { 1 };
-        let ny = if dims >= 2 { 2 } else { 1 };
-        let mut v = [[[[0u32; 4]; 2]; 2]; 2];
-        for z in 0..nz {
-            for y in 0..ny {
-                for x in 0..2 {
-                    v[z][y][x] = Self::fetch_u8(
-                        im,
-                        if x == 1 { i1[0] } else { i0[0] },
-                        if y == 1 { i1[1] } else { i0[1] },
-                        if z == 1 { i1[2] } else { i0[2] },
-                    );
-                }
-            }
-        }
-        let mut out = [0u32; 4];
-        for ch in 0..4 {
-            let mut r = [0u32; 2];
-            for z in 0..nz {
-                let mut a = lerp8(wt[0], v[z][0][0][ch], v[z][0][1][ch]);
-                if dims >= 2 {
-                    let b = lerp8(wt[0], v[z][1][0][ch], v[z][1][1][ch]);
-                    a = lerp8(wt[1], a, b);
-                }
-                r[z] = a;
-            }
-            out[ch] = if dims >= 3 {
-                lerp8(wt[2], r[0], r[1])
+    /// The AoS LINEAR filter of a whole 2D quad in eight lanes: pixels 0–3 on the quad's
+    /// level 0 and, when MIPMAP_LINEAR blends, pixels 0–3 on level 1 (the LOD is per quad, so
+    /// the levels and the mip weight are the quad's). The same rules as
+    /// [`Unit::aos_sample_level`] (REPEAT on POT sizes and CLAMP_TO_EDGE only), as lane
+    /// operations; tests/texture_diff.rs checks both forms against the model.
+    fn aos_linear_lanes(&self, ps: &[Px; 4], mip_linear: bool) -> [u32; 4] {
+        let q = &ps[0];
+        let w8 = if mip_linear { cvtt(q.fpart * 256.0) } else { 0 };
+        let l0 = self.level(q.lvl0, 0);
+        let l1 = if w8 > 0 { self.level(q.lvl1, 0) } else { l0 };
+        let (Texels::Small(t0), Texels::Small(t1)) = (l0.texels, l1.texels) else {
+            unreachable!("AoS path on a format wider than 8 bits")
+        };
+        let lane = |f: &dyn Fn(usize) -> f32| F32x8::new(std::array::from_fn(|k| f(k & 3)));
+        let s = lane(&|p| ps[p].c[0]);
+        let t = lane(&|p| ps[p].c[1]);
+        let two = |a: i32, b: i32| I32x8::new([a, a, a, a, b, b, b, b]);
+        let lw = two(l0.dims[0], l1.dims[0]);
+        let lh = two(l0.dims[1], l1.dims[1]);
+        let (x0, x1, wx) = wrap_linear_lanes(s, lw, self.wraps[0]);
+        let (y0, y1, wy) = wrap_linear_lanes(t, lh, self.wraps[1]);
+        let (r0, r1) = (y0 * lw, y1 * lw);
+        let fetch = |i: I32x8| {
+            let i = i.to_array();
+            I32x8::new(std::array::from_fn(|k| {
+                (if k < 4 {
+                    t0[i[k] as usize]
+                } else {
+                    t1[i[k] as usize]
+                }) as i32
+            }))
+        };
+        let top = lerp8_lanes(wx, fetch(r0 + x0), fetch(r0 + x1));
+        let bot = lerp8_lanes(wx, fetch(r1 + x0), fetch(r1 + x1));
+        let r = lerp8_lanes(wy, top, bot).to_array();
+        std::array::from_fn(|p| {
+            if w8 > 0 {
+                lerp8x4(w8 as u32, r[p] as u32, r[p + 4] as u32)
             } else {
-                r[0]
-            };
-        }
-        out
+                r[p] as u32
+            }
+        })
     }
 
     /// SoA texel as floats (the format swizzle applied; depth as (d, d, d, 1)).
     #[inline(always)]
-    fn fetch_f(&self, im: &Image, x: i32, y: i32, z: i32) -> [f32; 4] {
-        let at = im.index(x as u32, y as u32, z as u32);
+    fn fetch_f(&self, l: &Level<'_>, x: i32, y: i32, z: i32) -> [f32; 4] {
+        let at = ((z * l.dims[1] + y) * l.dims[0] + x) as usize;
         let f = &self.soa;
-        match &im.texels {
+        match l.texels {
             Texels::Depth(v) => {
                 let d = unorm_to_float(v[at], f.depth_bits);
                 [d, d, d, 1.0]
@@ -825,7 +919,8 @@ impl<'a> Unit<'a> {
 
     /// lp_build_sample_texel_soa: fetch, with the border colour replacing the channels the
     /// format has when a border-wrapped coordinate is outside the image.
-    fn soa_texel(&self, im: &Image, xyz: [i32; 3], lens: &[i32; 3]) -> [f32; 4] {
+    fn soa_texel(&self, l: &Level<'_>, xyz: [i32; 3]) -> [f32; 4] {
+        let lens = &l.dims;
         let mut ub = false;
         let mut q = xyz;
         for i in 0..self.dims {
@@ -842,7 +937,7 @@ impl<'a> Unit<'a> {
         if ub {
             q = [0, 0, 0];
         }
-        let mut out = self.fetch_f(im, q[0], q[1], q[2]);
+        let mut out = self.fetch_f(l, q[0], q[1], q[2]);
         if ub {
             if self.texture.format().is_depth() {
                 out[0] = self.border[0];
@@ -867,8 +962,8 @@ impl<'a> Unit<'a> {
         emulate_nearest: bool,
     ) -> [f32; 4] {
         let dims = self.dims;
-        let lens = self.level_dims(lvl);
-        let im = self.image(lvl, face);
+        let l = self.level(lvl, face);
+        let lens = l.dims;
         let compare = self.sampler.compare;
         let refv = if compare.is_some() {
             fmin_(fmax_(refv, 0.0), 1.0)
@@ -880,7 +975,7 @@ impl<'a> Unit<'a> {
             for i in 0..dims {
                 xyz[i] = soa_wrap_nearest(c[i], lens[i], self.pots[i], self.wraps[i]);
             }
-            let out = self.soa_texel(im, xyz, &lens);
+            let out = self.soa_texel(l, xyz);
             if let Some(func) = compare {
                 let r = if cmpf(func, refv, out[0]) { 1.0 } else { 0.0 };
                 return [r; 4];
@@ -909,7 +1004,7 @@ impl<'a> Unit<'a> {
                         if yy == 1 { x1[1] } else { x0[1] },
                         if zz == 1 { x1[2] } else { x0[2] },
                     ];
-                    v[zz][yy][xx] = self.soa_texel(im, p, &lens);
+                    v[zz][yy][xx] = self.soa_texel(l, p);
                 }
             }
         }
@@ -1011,6 +1106,16 @@ impl<'a> Unit<'a> {
             }
         }
         let mut out = [[0f32; 4]; 4];
+        if self.lanes && filter == [Filter::Linear; 4] {
+            let words = self.aos_linear_lanes(&ps, mipf[0] == MipFilter::Linear);
+            for p in 0..4 {
+                let a = words[p].to_le_bytes();
+                for ch in 0..4 {
+                    out[p][ch] = a[ch] as f32 * INV_255;
+                }
+            }
+            return out;
+        }
         for p in 0..4 {
             let q = &ps[p];
             if self.aos {
@@ -1019,18 +1124,23 @@ impl<'a> Unit<'a> {
                     let w = cvtt(q.fpart * 256.0);
                     if w > 0 {
                         let b = self.aos_sample_level(filter[p], q.lvl1, q.face, &q.c);
-                        for ch in 0..4 {
-                            a[ch] = lerp8(w, a[ch], b[ch]);
-                        }
+                        a = lerp8x4(w as u32, a, b);
                     }
                 }
-                for ch in 0..4 {
-                    let r = match self.view[ch] {
-                        i @ 0..=3 => a[i as usize],
-                        5 => 255,
-                        _ => 0,
-                    };
-                    out[p][ch] = r as f32 * INV_255;
+                let a = a.to_le_bytes();
+                if self.view == [0, 1, 2, 3] {
+                    for ch in 0..4 {
+                        out[p][ch] = a[ch] as f32 * INV_255;
+                    }
+                } else {
+                    for ch in 0..4 {
+                        let r = match self.view[ch] {
+                            i @ 0..=3 => a[i as usize],
+                            5 => 255,
+                            _ => 0,
+                        };
+                        out[p][ch] = r as f32 * INV_255;
+                    }
                 }
             } else {
                 let mut a =
@@ -1068,4 +1178,44 @@ pub fn sample_quad(
 /// [`Unit::uses_aos`] for a single call.
 pub fn uses_aos(texture: &Texture, sampler: &Sampler) -> bool {
     Unit::new(texture, sampler).uses_aos()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The packed form of the AoS lerp equals the model's per-channel rule for every weight
+    /// and pair of bytes, in every byte lane.
+    #[test]
+    fn lerp8x4_is_lerp8_per_channel() {
+        for w in 0..256u32 {
+            for a in 0..256u32 {
+                for b in 0..256u32 {
+                    let want = lerp8(w as i32, a, b);
+                    // lanes: (a,b) in lane k, other lanes filled with their own pairs
+                    let (k, o) = ((a ^ b) & 3, (a.wrapping_mul(7) ^ b) & 255);
+                    let mut wa = [o as u8; 4];
+                    let mut wb = [(255 - o) as u8; 4];
+                    wa[k as usize] = a as u8;
+                    wb[k as usize] = b as u8;
+                    let got =
+                        lerp8x4(w, u32::from_le_bytes(wa), u32::from_le_bytes(wb)).to_le_bytes();
+                    assert_eq!(u32::from(got[k as usize]), want, "w {w} a {a} b {b}");
+                    let other = lerp8(w as i32, o, 255 - o);
+                    for (j, g) in got.iter().enumerate() {
+                        if j != k as usize {
+                            assert_eq!(u32::from(*g), other, "w {w} a {a} b {b} lane {j}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The AoS result's float is exact at the ends: 255·(1/255) is 1.0.
+    #[test]
+    fn inv_255_ends() {
+        assert_eq!(255.0 * INV_255, 1.0);
+        assert_eq!(INV_255.to_bits(), 0x3B80_8081);
+    }
 }
