@@ -1330,27 +1330,23 @@ fn ftz(v: f32) -> f32 {
 }
 
 /// `fmaxf` as glibc computes it (the reference model's): the other operand when one is
-/// NaN, else `b` unless `a > b`.
+/// NaN, else `a` unless `b > a` (max(−0, +0) is −0, max(+0, −0) is +0).
 #[inline(always)]
 fn fmax(a: f32, b: f32) -> f32 {
-    if a.is_nan() {
+    if a.is_nan() || b > a {
         b
-    } else if b.is_nan() || a > b {
-        a
     } else {
-        b
+        a
     }
 }
 
-/// `fminf` as glibc computes it (see [`fmax`]).
+/// `fminf` as glibc computes it: the other operand when one is NaN, else `a` unless `b < a`.
 #[inline(always)]
 fn fmin(a: f32, b: f32) -> f32 {
-    if a.is_nan() {
+    if a.is_nan() || b < a {
         b
-    } else if b.is_nan() || a < b {
-        a
     } else {
-        b
+        a
     }
 }
 
