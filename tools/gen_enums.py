@@ -35,7 +35,21 @@ extras = [('GL_PHONG_WIN', '0x80EA'), ('GL_PHONG_HINT_WIN', '0x80EB'),
           ('GL_CLAMP_READ_COLOR', '0x891C'), ('GL_FIXED_ONLY', '0x891D'),
           ('GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION', '0x8E4C'),
           ('GL_FIRST_VERTEX_CONVENTION', '0x8E4D'), ('GL_LAST_VERTEX_CONVENTION', '0x8E4E'),
-          ('GL_PROVOKING_VERTEX', '0x8E4F')]
+          ('GL_PROVOKING_VERTEX', '0x8E4F'),
+          # Pixel formats and types of later versions and extensions that Mesa accepts in
+          # glDrawPixels / glReadPixels on a compatibility context (glformats.c), and
+          # GL_CURRENT_RASTER_SECONDARY_COLOR (GL 2.1), which Mesa answers.
+          ('GL_HALF_FLOAT', '0x140B'), ('GL_ABGR_EXT', '0x8000'), ('GL_RG', '0x8227'),
+          ('GL_RG_INTEGER', '0x8228'), ('GL_DEPTH_STENCIL', '0x84F9'),
+          ('GL_UNSIGNED_INT_24_8', '0x84FA'), ('GL_FLOAT_32_UNSIGNED_INT_24_8_REV', '0x8DAD'),
+          ('GL_UNSIGNED_INT_10F_11F_11F_REV', '0x8C3B'), ('GL_UNSIGNED_INT_5_9_9_9_REV', '0x8C3E'),
+          ('GL_RED_INTEGER', '0x8D94'), ('GL_GREEN_INTEGER', '0x8D95'), ('GL_BLUE_INTEGER', '0x8D96'),
+          ('GL_ALPHA_INTEGER', '0x8D97'), ('GL_RGB_INTEGER', '0x8D98'), ('GL_RGBA_INTEGER', '0x8D99'),
+          ('GL_BGR_INTEGER', '0x8D9A'), ('GL_BGRA_INTEGER', '0x8D9B'),
+          ('GL_LUMINANCE_INTEGER_EXT', '0x8D9C'), ('GL_LUMINANCE_ALPHA_INTEGER_EXT', '0x8D9D'),
+          ('GL_CURRENT_RASTER_SECONDARY_COLOR', '0x845F'),
+          ('GL_DEPTH_STENCIL_TO_RGBA_NV', '0x886E'), ('GL_DEPTH_STENCIL_TO_BGRA_NV', '0x886F'),
+          ('GL_COLOR_ATTACHMENT0', '0x8CE0')]
 for name, val in extras:
     seen[name] = val
 out = sys.stdout

@@ -311,6 +311,28 @@ pub unsafe fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
     })
 }
 
+/// The bytes of a client image under a pixel-store state, as a slice from `ptr` (None when
+/// the pair has no layout or the image is empty; the core then records the error or does
+/// nothing).
+///
+/// # Safety
+/// `ptr` addresses the image the GL call describes under `st`.
+unsafe fn client_image<'a>(
+    ptr: *const c_void,
+    w: GLsizei,
+    h: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    st: &gl::PixelStore,
+) -> Option<&'a [u8]> {
+    let len = gl::image_bytes(w, h, format, ty, st).filter(|&n| n > 0)?;
+    if ptr.is_null() {
+        return None;
+    }
+    // SAFETY: the caller's image spans `len` bytes from `ptr` under the unpack state.
+    Some(unsafe { std::slice::from_raw_parts(ptr as *const u8, len) })
+}
+
 pub unsafe fn glReadPixels(
     x: GLint,
     y: GLint,
@@ -322,8 +344,9 @@ pub unsafe fn glReadPixels(
 ) {
     call("glReadPixels", |c| {
         let g = c.core()?;
-        // The caller's destination size under the pack state the core honours (alignment).
-        let len = gl::image_size(width, height, format, type_, g.pack_alignment());
+        // The caller's destination under the pack state (ROW_LENGTH, SKIP_*, ALIGNMENT).
+        let st = *g.pack_state();
+        let len = gl::image_bytes(width, height, format, type_, &st);
         let Some(len) = len.filter(|&n| n > 0 && width > 0 && height > 0) else {
             // Let the core record the error (or do nothing for an empty rectangle).
             g.read_pixels(x, y, width, height, format, type_, &mut []);
@@ -337,6 +360,193 @@ pub unsafe fn glReadPixels(
         let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, len) };
         g.read_pixels(x, y, width, height, format, type_, dst);
         Ok(())
+    })
+}
+
+pub unsafe fn glDrawPixels(
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const c_void,
+) {
+    call("glDrawPixels", |c| {
+        let g = c.core()?;
+        let st = *g.unpack_state();
+        // SAFETY: the caller's image under the unpack state.
+        let data = unsafe { client_image(pixels, width, height, format, type_, &st) };
+        if data.is_none() && pixels.is_null() && width > 0 && height > 0 {
+            // A NULL image (no buffer object exists): Mesa would read address 0; the core
+            // checks the call and draws nothing.
+            g.draw_pixels(width, height, format, type_, &[]);
+            return Ok(());
+        }
+        g.draw_pixels(width, height, format, type_, data.unwrap_or(&[]));
+        Ok(())
+    })
+}
+
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn glBitmap(
+    width: GLsizei,
+    height: GLsizei,
+    xorig: GLfloat,
+    yorig: GLfloat,
+    xmove: GLfloat,
+    ymove: GLfloat,
+    bitmap: *const GLubyte,
+) {
+    call("glBitmap", |c| {
+        let g = c.core()?;
+        let st = *g.unpack_state();
+        // SAFETY: the caller's bitmap under the unpack state.
+        let data = unsafe {
+            client_image(
+                bitmap as *const c_void,
+                width,
+                height,
+                GL_COLOR_INDEX,
+                GL_BITMAP,
+                &st,
+            )
+        };
+        g.bitmap(width, height, xorig, yorig, xmove, ymove, data);
+        Ok(())
+    })
+}
+
+/// The values of a glPixelMap call (`size` of them from `values`), or None for a size the
+/// core refuses.
+///
+/// # Safety
+/// `values` addresses `size` values.
+unsafe fn map_values<'a, T>(size: GLsizei, values: *const T) -> Option<&'a [T]> {
+    if !(1..=256).contains(&size) || values.is_null() {
+        return None;
+    }
+    // SAFETY: the caller passes `size` values.
+    Some(unsafe { std::slice::from_raw_parts(values, size as usize) })
+}
+
+pub unsafe fn glPixelMapfv(map: GLenum, mapsize: GLsizei, values: *const GLfloat) {
+    call("glPixelMapfv", |c| {
+        // SAFETY: `mapsize` values.
+        let v = unsafe { map_values(mapsize, values) };
+        c.core()?.pixel_map_fv(map, mapsize, v.unwrap_or(&[]));
+        Ok(())
+    })
+}
+
+pub unsafe fn glPixelMapuiv(map: GLenum, mapsize: GLsizei, values: *const GLuint) {
+    call("glPixelMapuiv", |c| {
+        // SAFETY: `mapsize` values.
+        let v = unsafe { map_values(mapsize, values) };
+        c.core()?.pixel_map_uiv(map, mapsize, v.unwrap_or(&[]));
+        Ok(())
+    })
+}
+
+pub unsafe fn glPixelMapusv(map: GLenum, mapsize: GLsizei, values: *const GLushort) {
+    call("glPixelMapusv", |c| {
+        // SAFETY: `mapsize` values.
+        let v = unsafe { map_values(mapsize, values) };
+        c.core()?.pixel_map_usv(map, mapsize, v.unwrap_or(&[]));
+        Ok(())
+    })
+}
+
+/// The caller's glGetPixelMap destination: as many values as the map has.
+///
+/// # Safety
+/// `values` addresses room for the map's entries.
+unsafe fn map_out<'a, T>(
+    c: &mut OsContext,
+    map: GLenum,
+    values: *mut T,
+) -> Result<&'a mut [T], GLenum> {
+    let n = c.core()?.pixel_map_size(map).unwrap_or(0);
+    if n == 0 || values.is_null() {
+        return Ok(&mut []);
+    }
+    // SAFETY: the caller's array holds the map's entries.
+    Ok(unsafe { std::slice::from_raw_parts_mut(values, n) })
+}
+
+pub unsafe fn glGetPixelMapfv(map: GLenum, values: *mut GLfloat) {
+    call("glGetPixelMapfv", |c| {
+        // SAFETY: room for the map's entries.
+        let out = unsafe { map_out(c, map, values)? };
+        c.core()?.get_pixel_map_fv(map, out);
+        Ok(())
+    })
+}
+
+pub unsafe fn glGetPixelMapuiv(map: GLenum, values: *mut GLuint) {
+    call("glGetPixelMapuiv", |c| {
+        // SAFETY: room for the map's entries.
+        let out = unsafe { map_out(c, map, values)? };
+        c.core()?.get_pixel_map_uiv(map, out);
+        Ok(())
+    })
+}
+
+pub unsafe fn glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
+    call("glGetPixelMapusv", |c| {
+        // SAFETY: room for the map's entries.
+        let out = unsafe { map_out(c, map, values)? };
+        c.core()?.get_pixel_map_usv(map, out);
+        Ok(())
+    })
+}
+
+pub unsafe fn glFeedbackBuffer(size: GLsizei, type_: GLenum, buffer: *mut GLfloat) {
+    call("glFeedbackBuffer", |c| {
+        if c.core()?.feedback_buffer(size, type_, buffer.is_null()) {
+            c.feedback_buffer = (buffer, size as usize);
+        }
+        Ok(())
+    })
+}
+
+pub unsafe fn glSelectBuffer(size: GLsizei, buffer: *mut GLuint) {
+    call("glSelectBuffer", |c| {
+        if c.core()?.select_buffer(size) {
+            c.select_buffer = (buffer, size as usize);
+        }
+        Ok(())
+    })
+}
+
+/// glRenderMode, then the values of the mode left written into the caller's buffer.
+pub unsafe fn glRenderMode(mode: GLenum) -> GLint {
+    call("glRenderMode", |c| {
+        let g = c.core()?;
+        let left = g.render_mode_now();
+        let r = g.render_mode(mode);
+        let (sel, fbk) = (c.select_buffer, c.feedback_buffer);
+        let g = c.core()?;
+        match left {
+            GL_SELECT => {
+                let (p, n) = sel;
+                let v = g.selection_values();
+                if !p.is_null() {
+                    let k = v.len().min(n);
+                    // SAFETY: glSelectBuffer's caller memory holds `n` values.
+                    unsafe { std::ptr::copy_nonoverlapping(v.as_ptr(), p, k) };
+                }
+            }
+            GL_FEEDBACK => {
+                let (p, n) = fbk;
+                let v = g.feedback_values();
+                if !p.is_null() {
+                    let k = v.len().min(n);
+                    // SAFETY: glFeedbackBuffer's caller memory holds `n` values.
+                    unsafe { std::ptr::copy_nonoverlapping(v.as_ptr(), p, k) };
+                }
+            }
+            _ => {}
+        }
+        Ok(r)
     })
 }
 

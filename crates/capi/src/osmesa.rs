@@ -66,6 +66,10 @@ pub struct OsContext {
     pub error: GLenum,
     /// The core's framebuffer generation last copied into the user buffer.
     pub written_generation: u64,
+    /// glSelectBuffer's and glFeedbackBuffer's caller memory (filled when glRenderMode
+    /// returns) and its length.
+    pub select_buffer: (*mut GLuint, usize),
+    pub feedback_buffer: (*mut GLfloat, usize),
 }
 
 impl OsContext {
@@ -303,13 +307,6 @@ fn create(format: GLenum, depth: i32, stencil: i32, accum: i32) -> *mut OsContex
     ) {
         return std::ptr::null_mut();
     }
-    static ACCUM: AtomicBool = AtomicBool::new(false);
-    if accum > 0 {
-        note_once(
-            &ACCUM,
-            "the accumulation buffer is not implemented (glAccum records GL_INVALID_OPERATION)",
-        );
-    }
     Box::into_raw(Box::new(OsContext {
         gl: None,
         format,
@@ -325,6 +322,8 @@ fn create(format: GLenum, depth: i32, stencil: i32, accum: i32) -> *mut OsContex
         depth_copy16: Vec::new(),
         error: GL_NO_ERROR,
         written_generation: 0,
+        select_buffer: (std::ptr::null_mut(), 0),
+        feedback_buffer: (std::ptr::null_mut(), 0),
     }))
 }
 
@@ -519,6 +518,9 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
                 if cf == ColorFormat::RgbaF32 && ty != GL_FLOAT {
                     // A fixed-point user buffer: fragment colours are clamped (GL 3.0 FIXED_ONLY).
                     g.clamp_color(GL_CLAMP_FRAGMENT_COLOR, GL_TRUE as GLenum);
+                }
+                if c.accum_bits > 0 {
+                    g.set_accum_bits(16);
                 }
                 c.gl = Some(g);
             }

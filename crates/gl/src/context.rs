@@ -89,8 +89,18 @@ pub struct Context {
     pub(crate) pending_color_material: Option<(u8, u8, Vec4)>,
     /// Inside glBegin/glEnd: the primitive being assembled.
     pub(crate) primitive: Option<Primitive>,
-    pub(crate) pack_alignment: GLint,
-    pub(crate) unpack_alignment: GLint,
+    /// Pixel store, transfer, maps and zoom (the pixel path, `crate::pixel`).
+    pub(crate) pixel: crate::pixel::PixelState,
+    /// glDrawBuffer / glReadBuffer.
+    pub(crate) buffers: crate::pixel::Buffers,
+    /// The current raster position (§2.13).
+    pub(crate) raster_pos: crate::pixel::RasterPos,
+    /// Bitmaps drawn but not yet written (llvmpipe's bitmap cache, `api::bitmap`).
+    pub(crate) bitmap_cache: Option<crate::api::bitmap::BitmapBatch>,
+    /// The accumulation buffer and its clear value (§4.2.4).
+    pub(crate) accum: crate::api::accum::AccumState,
+    /// glRenderMode and the selection and feedback state (§5.2–5.3).
+    pub(crate) render: crate::api::select::RenderState,
     pub(crate) other_caps: crate::api::enable::OtherCaps,
     pub(crate) lists: crate::api::list::DisplayLists,
     /// Independent primitives of consecutive glBegin/glEnd blocks, drawn at the next flush as
@@ -150,8 +160,12 @@ impl Context {
             pending_materials: Vec::new(),
             pending_color_material: None,
             primitive: None,
-            pack_alignment: 4,
-            unpack_alignment: 4,
+            pixel: Default::default(),
+            buffers: Default::default(),
+            raster_pos: Default::default(),
+            bitmap_cache: None,
+            accum: Default::default(),
+            render: Default::default(),
             other_caps: Default::default(),
             lists: Default::default(),
             pending_draw: None,
@@ -186,6 +200,7 @@ impl Context {
     pub fn framebuffer(&mut self) -> &Framebuffer {
         if self.primitive.is_none() {
             self.flush_vertices();
+            self.flush_bitmaps();
         }
         self.join_raster();
         self.fb.get()
@@ -222,6 +237,8 @@ impl Context {
         let stencil = if i.stencil { 8 } else { 0 };
         let fb = Framebuffer::new(width, height, i.format, i.depth_bits, stencil);
         self.fb.replace(fb);
+        self.bitmap_cache = None;
+        self.resize_accum();
     }
 
     /// Changes whenever a draw or clear may have written the framebuffer.
@@ -331,6 +348,7 @@ impl Context {
         }
         self.flush_current();
         self.flush_vertices();
+        self.flush_bitmaps();
     }
 
     /// glFinish: as glFlush, then waits until the queued triangles are rasterized.

@@ -34,9 +34,30 @@ pub fn int_to_float(c: i32) -> f32 {
 }
 /// Float → signed int for glGet*iv of colours and other normalized values: Mesa's
 /// FLOAT_TO_INT, (GLint)(2147483647.0 · f), truncating (−1 → −2147483647, 0.5 → 1073741823).
-/// Values outside [−1, 1] give garbage in Mesa; here they saturate.
+/// Values outside [−1, 1] overflow as on x86 (1.5 → INT_MIN, p_rastpos).
 pub fn float_to_int(f: f32) -> i32 {
-    (2147483647.0 * f as f64) as i32
+    c_to_i32(2147483647.0 * f as f64)
+}
+
+/// C's `(int)` of a double as x86-64 computes it (cvttsd2si): truncation, and INT_MIN for
+/// NaN and values outside the int range.
+pub fn c_to_i32(v: f64) -> i32 {
+    if v.is_nan() || v >= 2147483648.0 || v <= -2147483649.0 {
+        i32::MIN
+    } else {
+        v as i32
+    }
+}
+
+/// C's `(unsigned)` of a double as gcc compiles it for x86-64 (a 64-bit truncating
+/// conversion whose low 32 bits are kept): values of 2^32 and above wrap, and NaN or values
+/// beyond the 64-bit range give 0.
+pub fn c_to_u32(v: f64) -> u32 {
+    if v.is_nan() || v >= 9.223_372_036_854_775_807e18 || v < -9.223_372_036_854_775_808e18 {
+        0
+    } else {
+        v as i64 as u32
+    }
 }
 /// Float colour → unorm8 at the colour-buffer write: lrintf(clamp01(c) · 255).
 pub fn float_to_ubyte(c: f32) -> u8 {

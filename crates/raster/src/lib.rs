@@ -33,6 +33,7 @@ pub mod fragment;
 pub mod framebuffer;
 pub(crate) mod kernels;
 pub mod line;
+pub mod pixel_rect;
 pub mod point;
 pub(crate) mod rast;
 pub mod schedule;

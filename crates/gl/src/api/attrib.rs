@@ -20,6 +20,10 @@ pub(crate) struct AttribSnapshot {
     current: Current,
     matrix_mode: GLenum,
     other_caps: crate::api::enable::OtherCaps,
+    transfer: crate::pixel::PixelTransfer,
+    buffers: crate::pixel::Buffers,
+    raster_pos: crate::pixel::RasterPos,
+    accum_clear: [f32; 4],
 }
 
 /// The state saved by one glPushClientAttrib.
@@ -27,8 +31,8 @@ pub(crate) struct AttribSnapshot {
 pub(crate) struct ClientAttribSnapshot {
     mask: GLbitfield,
     arrays: ClientArrays,
-    pack_alignment: GLint,
-    unpack_alignment: GLint,
+    pack: crate::pixel::PixelStore,
+    unpack: crate::pixel::PixelStore,
 }
 
 impl Context {
@@ -49,6 +53,10 @@ impl Context {
             current: self.current,
             matrix_mode: self.transform.matrix_mode,
             other_caps: self.other_caps.clone(),
+            transfer: self.pixel.transfer,
+            buffers: self.buffers,
+            raster_pos: self.raster_pos,
+            accum_clear: self.accum.clear_value,
         });
     }
 
@@ -67,6 +75,15 @@ impl Context {
         let (r, sr) = (&mut self.raster, &s.raster);
         if m & GL_CURRENT_BIT != 0 {
             self.current = s.current;
+            self.raster_pos = s.raster_pos;
+        }
+        if m & GL_PIXEL_MODE_BIT != 0 {
+            // The pixel maps are not part of the group (p_state 3).
+            self.pixel.transfer = s.transfer;
+            self.buffers.read = s.buffers.read;
+        }
+        if m & GL_ACCUM_BUFFER_BIT != 0 {
+            self.accum.clear_value = s.accum_clear;
         }
         if m & GL_LIGHTING_BIT != 0 {
             let (normalize, rescale) = (l.normalize, l.rescale_normal);
@@ -114,6 +131,7 @@ impl Context {
             r.dither = sr.dither;
             r.color_mask = sr.color_mask;
             r.clear_color = sr.clear_color;
+            self.buffers.draw = s.buffers.draw;
             r.clamp_fragment_color = sr.clamp_fragment_color;
         }
         if m & GL_POLYGON_BIT != 0 {
@@ -165,8 +183,8 @@ impl Context {
         self.client_attrib_stack.push(ClientAttribSnapshot {
             mask,
             arrays: self.arrays.clone(),
-            pack_alignment: self.pack_alignment,
-            unpack_alignment: self.unpack_alignment,
+            pack: self.pixel.pack,
+            unpack: self.pixel.unpack,
         });
     }
 
@@ -182,8 +200,8 @@ impl Context {
             self.arrays = s.arrays;
         }
         if s.mask & GL_CLIENT_PIXEL_STORE_BIT != 0 {
-            self.pack_alignment = s.pack_alignment;
-            self.unpack_alignment = s.unpack_alignment;
+            self.pixel.pack = s.pack;
+            self.pixel.unpack = s.unpack;
         }
     }
 

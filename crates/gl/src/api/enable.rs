@@ -88,7 +88,13 @@ impl Context {
             }
             GL_DEPTH_TEST => r.depth_test = on,
             GL_CULL_FACE => r.cull_face = on,
-            GL_SCISSOR_TEST => r.scissor_test = on,
+            GL_SCISSOR_TEST => {
+                if r.scissor_test != on {
+                    // Batched bitmaps are drawn with the scissor state they were given.
+                    self.flush_bitmaps();
+                }
+                self.raster.scissor_test = on;
+            }
             GL_BLEND => r.blend = on,
             GL_ALPHA_TEST => r.alpha_test = on,
             GL_STENCIL_TEST => r.stencil_test = on,
@@ -161,6 +167,8 @@ impl Context {
             GL_INDEX_ARRAY => a.index.enabled,
             GL_FOG_COORD_ARRAY => a.fog_coord.enabled,
             GL_EDGE_FLAG_ARRAY => a.edge_flag.enabled,
+            // Mesa answers glIsEnabled for it (glEnable refuses it).
+            GL_SAMPLE_COVERAGE_INVERT => false,
             _ if UNIMPLEMENTED_CAPS.contains(&cap) => self.other_caps.contains(&cap),
             _ => return None,
         })

@@ -11,7 +11,7 @@ use crate::enums::*;
 use crate::types::*;
 
 /// A queried value with its natural type, which decides the conversions of §6.1.2.
-enum Value {
+pub(crate) enum Value {
     Bool(Vec<bool>),
     /// Integers and enums.
     Int(Vec<i64>),
@@ -20,6 +20,8 @@ enum Value {
     /// Normalized values (colours, depths, normals); glGetIntegerv maps [−1, 1] linearly onto
     /// the integer range.
     Norm(Vec<f64>),
+    /// Unsigned integers (Mesa's TYPE_UINT): glGetIntegerv clamps them to INT_MAX.
+    UInt(Vec<u32>),
 }
 
 fn mat(m: &Mat4, transpose: bool) -> Value {
@@ -55,6 +57,9 @@ impl Context {
         use Value::*;
         if let Some(b) = self.cap_enabled(pname) {
             return Some(Bool(vec![b]));
+        }
+        if let Some(v) = self.state_value(pname) {
+            return Some(v);
         }
         let r = &self.raster;
         let l = &self.lighting;
@@ -122,9 +127,6 @@ impl Context {
             }))),
             GL_STENCIL_CLEAR_VALUE => i(&[r.clear_stencil as i64]),
             GL_STENCIL_FUNC => e(r.stencil_func),
-            GL_STENCIL_REF => i(&[r.stencil_ref as i64]),
-            GL_STENCIL_VALUE_MASK => i(&[r.stencil_value_mask as i32 as i64]),
-            GL_STENCIL_WRITEMASK => i(&[r.stencil_write_mask as i32 as i64]),
             GL_STENCIL_FAIL => e(r.stencil_fail),
             GL_STENCIL_PASS_DEPTH_FAIL => e(r.stencil_depth_fail),
             GL_STENCIL_PASS_DEPTH_PASS => e(r.stencil_depth_pass),
@@ -147,13 +149,10 @@ impl Context {
             GL_ALPHA_BITS => i(&[color_bits[3] as i64]),
             GL_DEPTH_BITS => i(&[fb.depth_bits as i64]),
             GL_STENCIL_BITS => i(&[if fb.stencil { 8 } else { 0 }]),
-            GL_INDEX_BITS | GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS
-            | GL_ACCUM_ALPHA_BITS | GL_AUX_BUFFERS | GL_SAMPLE_BUFFERS | GL_SAMPLES => i(&[0]),
+            GL_INDEX_BITS | GL_AUX_BUFFERS | GL_SAMPLE_BUFFERS | GL_SAMPLES => i(&[0]),
             GL_SUBPIXEL_BITS => i(&[8]),
             GL_RGBA_MODE => Some(Bool(vec![true])),
             GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => Some(Bool(vec![false])),
-            GL_PACK_ALIGNMENT => i(&[self.pack_alignment as i64]),
-            GL_UNPACK_ALIGNMENT => i(&[self.unpack_alignment as i64]),
             GL_PERSPECTIVE_CORRECTION_HINT => e(r.hints[0]),
             GL_POINT_SMOOTH_HINT => e(r.hints[1]),
             GL_LINE_SMOOTH_HINT => e(r.hints[2]),
@@ -214,6 +213,7 @@ impl Context {
             Value::Bool(b) => b,
             Value::Int(x) => x.iter().map(|&v| v != 0).collect(),
             Value::Float(x) | Value::Norm(x) => x.iter().map(|&v| v != 0.0).collect(),
+            Value::UInt(x) => x.iter().map(|&v| v != 0).collect(),
         };
         for (p, b) in params.iter_mut().zip(out) {
             *p = b as GLboolean;
@@ -229,8 +229,9 @@ impl Context {
         let out: Vec<i32> = match v {
             Value::Bool(b) => b.iter().map(|&v| v as i32).collect(),
             Value::Int(x) => x.iter().map(|&v| v as i32).collect(),
-            Value::Float(x) => x.iter().map(|&v| v.round() as i32).collect(),
+            Value::Float(x) => x.iter().map(|&v| lroundf(v as f32)).collect(),
             Value::Norm(x) => x.iter().map(|&v| float_to_int(v as f32)).collect(),
+            Value::UInt(x) => x.iter().map(|&v| v.min(i32::MAX as u32) as i32).collect(),
         };
         for (p, b) in params.iter_mut().zip(out) {
             *p = b;
@@ -246,6 +247,7 @@ impl Context {
             Value::Bool(b) => b.iter().map(|&v| v as i32 as f64).collect(),
             Value::Int(x) => x.iter().map(|&v| v as f64).collect(),
             Value::Float(x) | Value::Norm(x) => x,
+            Value::UInt(x) => x.iter().map(|&v| v as f64).collect(),
         };
         for (p, b) in params.iter_mut().zip(out) {
             *p = b;
@@ -300,8 +302,21 @@ impl Context {
     }
 }
 
+/// C's lroundf truncated to int, as glGetIntegerv rounds float state (get.c).
+fn lroundf(v: f32) -> i32 {
+    let r = v.round();
+    if r.is_nan() {
+        0
+    } else {
+        r.clamp(i64::MIN as f32, i64::MAX as f32) as i64 as i32
+    }
+}
+
 /// Values returned by a glGet pname (None for pnames fixedgl does not know).
 pub fn get_pname_count(pname: GLenum) -> Option<usize> {
+    if let Some(n) = crate::api::query_state::state_pname_count(pname) {
+        return Some(n);
+    }
     Some(match pname {
         GL_MODELVIEW_MATRIX
         | GL_PROJECTION_MATRIX

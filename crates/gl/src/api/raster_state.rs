@@ -124,10 +124,18 @@ impl Context {
         if self.in_begin_end() {
             return;
         }
+        if self.render.mode != GL_RENDER {
+            return;
+        }
         self.flush_current();
+        self.flush_bitmaps();
+        if mask & GL_ACCUM_BUFFER_BIT != 0 {
+            self.clear_accum_buffer();
+        }
         let r = &self.raster;
+        let color = mask & GL_COLOR_BUFFER_BIT != 0 && self.buffers.draw != GL_NONE;
         let req = ClearRequest {
-            color: (mask & GL_COLOR_BUFFER_BIT != 0).then_some(r.clear_color.to_array()),
+            color: color.then_some(r.clear_color.to_array()),
             depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && r.depth_mask).then_some(r.clear_depth),
             stencil: (mask & GL_STENCIL_BUFFER_BIT != 0).then_some(r.clear_stencil as u8),
         };
@@ -210,6 +218,10 @@ impl Context {
         }
         if width < 0 || height < 0 {
             return self.set_error(GL_INVALID_VALUE);
+        }
+        // Batched bitmaps are drawn first when the scissor box changes while it is used.
+        if self.raster.scissor_test && self.raster.scissor != [x, y, width, height] {
+            self.flush_bitmaps();
         }
         self.raster.scissor = [x, y, width, height];
     }
@@ -369,50 +381,6 @@ impl Context {
         if face != GL_FRONT {
             self.raster.polygon_mode[1] = mode;
         }
-    }
-
-    /// glPixelStorei: GL_PACK_ALIGNMENT / GL_UNPACK_ALIGNMENT (1, 2, 4, 8); other pnames are
-    /// accepted and ignored.
-    pub fn pixel_store_i(&mut self, pname: GLenum, param: GLint) {
-        if self.in_begin_end() {
-            return;
-        }
-        match pname {
-            GL_PACK_ALIGNMENT | GL_UNPACK_ALIGNMENT => {
-                if !matches!(param, 1 | 2 | 4 | 8) {
-                    return self.set_error(GL_INVALID_VALUE);
-                }
-                if pname == GL_PACK_ALIGNMENT {
-                    self.pack_alignment = param;
-                } else {
-                    self.unpack_alignment = param;
-                }
-            }
-            GL_PACK_ROW_LENGTH
-            | GL_PACK_SKIP_ROWS
-            | GL_PACK_SKIP_PIXELS
-            | GL_UNPACK_ROW_LENGTH
-            | GL_UNPACK_SKIP_ROWS
-            | GL_UNPACK_SKIP_PIXELS
-            | GL_PACK_SWAP_BYTES
-            | GL_PACK_LSB_FIRST
-            | GL_UNPACK_SWAP_BYTES
-            | GL_UNPACK_LSB_FIRST
-            | GL_PACK_IMAGE_HEIGHT
-            | GL_PACK_SKIP_IMAGES
-            | GL_UNPACK_IMAGE_HEIGHT
-            | GL_UNPACK_SKIP_IMAGES => {
-                if param < 0 {
-                    self.set_error(GL_INVALID_VALUE);
-                }
-            }
-            _ => self.set_error(GL_INVALID_ENUM),
-        }
-    }
-
-    /// glPixelStoref.
-    pub fn pixel_store_f(&mut self, pname: GLenum, param: GLfloat) {
-        self.pixel_store_i(pname, param.round() as GLint);
     }
 }
 

@@ -25,6 +25,7 @@ impl Context {
             return self.set_error(GL_INVALID_OPERATION);
         }
         self.flush_current();
+        self.render.edge_flag_inside = false;
         self.primitive = Some(Primitive {
             mode,
             vertices: Vec::new(),
@@ -48,9 +49,14 @@ impl Context {
         if self.in_list_execution() {
             self.settle_vertices();
         }
-        let Some(p) = self.primitive.take() else {
+        let Some(mut p) = self.primitive.take() else {
             return self.set_error(GL_INVALID_OPERATION);
         };
+        if std::mem::take(&mut self.render.edge_flag_inside) && self.render.mode != GL_RENDER {
+            // Mesa's feedback and selection draws lose glEdgeFlag given inside
+            // glBegin/glEnd: every edge of the primitive is hidden (p_feedback_select).
+            p.edge_flags.iter_mut().for_each(|f| *f = false);
+        }
         if p.defer {
             self.flush_pending_draw();
             let v = crate::assembly::DrawVertices::Deferred(p.attribs);
@@ -165,6 +171,9 @@ impl Context {
     pub fn edge_flag(&mut self, flag: GLboolean) {
         record!(self, move |c: &mut Context| c.edge_flag(flag));
         self.current.edge_flag = flag != 0;
+        if self.primitive.is_some() {
+            self.render.edge_flag_inside = true;
+        }
     }
 }
 

@@ -46,6 +46,10 @@ impl Context {
         edge_flags: &[bool],
         path: DrawPath,
     ) {
+        if self.render.mode != GL_RENDER {
+            return self.feedback_draw(mode, verts, elements, edge_flags);
+        }
+        self.flush_bitmaps();
         self.fb_generation += 1;
         let (mut verts, ready) = match verts {
             DrawVertices::Deferred(attrs) if self.fills_triangles(mode) => {

@@ -42,7 +42,12 @@ impl Context {
             depth_test: r.depth_test && self.fb.info().depth_bits > 0,
             depth_func: compare_func(r.depth_func),
             depth_mask: r.depth_mask,
-            color_mask: r.color_mask,
+            // glDrawBuffer(GL_NONE): nothing reaches the colour buffer.
+            color_mask: if self.draws_color() {
+                r.color_mask
+            } else {
+                [false; 4]
+            },
             scissor: r.scissor_test.then(|| rect(r.scissor)),
             blend: r
                 .blend

@@ -20,6 +20,7 @@
 //! recognises, selected in one place (`crate::rast::Plan`).
 
 pub mod ops;
+pub mod pixels;
 
 use crate::framebuffer::{ColorFormat, ColorRows, Target};
 use crate::state::{BlendFactor, CompareFunc, RasterState, StencilState};
