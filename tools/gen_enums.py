@@ -49,7 +49,24 @@ extras = [('GL_PHONG_WIN', '0x80EA'), ('GL_PHONG_HINT_WIN', '0x80EB'),
           ('GL_LUMINANCE_INTEGER_EXT', '0x8D9C'), ('GL_LUMINANCE_ALPHA_INTEGER_EXT', '0x8D9D'),
           ('GL_CURRENT_RASTER_SECONDARY_COLOR', '0x845F'),
           ('GL_DEPTH_STENCIL_TO_RGBA_NV', '0x886E'), ('GL_DEPTH_STENCIL_TO_BGRA_NV', '0x886F'),
-          ('GL_COLOR_ATTACHMENT0', '0x8CE0')]
+          ('GL_COLOR_ATTACHMENT0', '0x8CE0'),
+          # Texturing enums of extensions Mesa exposes on OSMesa that fixedgl accepts: the
+          # texture unit limits of GL 2.0 / ARB_fragment_program Mesa answers,
+          # EXT_texture's GL_REPLACE_EXT, ARB_point_sprite's glTexEnv target and pname, and
+          # the compressed formats (EXT_texture_compression_s3tc, 3DFX_texture_compression_FXT1,
+          # EXT_texture_compression_latc, ARB_texture_compression_rgtc).
+          ('GL_MAX_TEXTURE_COORDS', '0x8871'), ('GL_MAX_TEXTURE_IMAGE_UNITS', '0x8872'),
+          ('GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS', '0x8B4D'),
+          ('GL_REPLACE_EXT', '0x8062'), ('GL_POINT_SPRITE', '0x8861'), ('GL_COORD_REPLACE', '0x8862'),
+          ('GL_COMPRESSED_RGB_S3TC_DXT1_EXT', '0x83F0'), ('GL_COMPRESSED_RGBA_S3TC_DXT1_EXT', '0x83F1'),
+          ('GL_COMPRESSED_RGBA_S3TC_DXT3_EXT', '0x83F2'), ('GL_COMPRESSED_RGBA_S3TC_DXT5_EXT', '0x83F3'),
+          ('GL_COMPRESSED_RGB_FXT1_3DFX', '0x86B0'), ('GL_COMPRESSED_RGBA_FXT1_3DFX', '0x86B1'),
+          ('GL_COMPRESSED_LUMINANCE_LATC1_EXT', '0x8C70'),
+          ('GL_COMPRESSED_SIGNED_LUMINANCE_LATC1_EXT', '0x8C71'),
+          ('GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT', '0x8C72'),
+          ('GL_COMPRESSED_SIGNED_LUMINANCE_ALPHA_LATC2_EXT', '0x8C73'),
+          ('GL_COMPRESSED_RED_RGTC1', '0x8DBB'), ('GL_COMPRESSED_SIGNED_RED_RGTC1', '0x8DBC'),
+          ('GL_COMPRESSED_RG_RGTC2', '0x8DBD'), ('GL_COMPRESSED_SIGNED_RG_RGTC2', '0x8DBE')]
 for name, val in extras:
     seen[name] = val
 out = sys.stdout

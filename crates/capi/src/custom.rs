@@ -12,6 +12,9 @@ use crate::osmesa::OsContext;
 
 use gl::api::query::{EXTENSIONS_C, RENDERER_C, VENDOR_C, VERSION_C};
 
+// The texture entry points' bodies (client images, compressed data, name arrays).
+pub use crate::texture::*;
+
 pub unsafe fn glGetString(name: GLenum) -> *const GLubyte {
     call("glGetString", |c| {
         // The core decides the strings and records the errors; the C layer hands out the
@@ -151,6 +154,13 @@ unsafe fn client_memory<'a>(c: &mut OsContext, max: usize) -> Result<ClientMemor
         normal: get(&arrays.normal)?,
         color: get(&arrays.color)?,
         secondary_color: get(&arrays.secondary_color)?,
+        tex_coord: {
+            let mut t = [None; gl::texture::MAX_TEXTURE_COORD_UNITS];
+            for (o, a) in t.iter_mut().zip(arrays.tex_coord.iter()) {
+                *o = get(a)?;
+            }
+            t
+        },
     })
 }
 
@@ -568,7 +578,8 @@ pub fn rect(c: &mut OsContext, x1: f32, y1: f32, x2: f32, y2: f32) -> Result<(),
     Ok(())
 }
 
-/// Names of the capabilities the core accepts but does not render (gl::UNIMPLEMENTED_CAPS).
+/// Names of the capabilities the core accepts but does not render (gl::UNIMPLEMENTED_CAPS,
+/// gl::texture::query::UNRENDERED_TEXTURE_CAPS).
 fn cap_name(cap: GLenum) -> String {
     let n = match cap {
         GL_FOG => "GL_FOG",
@@ -602,7 +613,9 @@ static NOTED_CAPS: std::sync::Mutex<Vec<GLenum>> = std::sync::Mutex::new(Vec::ne
 /// render (fog, texturing, stencil test, …), so the user knows why the image lacks it.
 pub unsafe fn glEnable(cap: GLenum) {
     call("glEnable", |c| {
-        if gl::UNIMPLEMENTED_CAPS.contains(&cap) && !crate::entry::quiet() {
+        let unrendered = gl::UNIMPLEMENTED_CAPS.contains(&cap)
+            || gl::texture::query::UNRENDERED_TEXTURE_CAPS.contains(&cap);
+        if unrendered && !crate::entry::quiet() {
             let mut noted = NOTED_CAPS.lock().unwrap_or_else(|e| e.into_inner());
             if !noted.contains(&cap) {
                 noted.push(cap);

@@ -10,6 +10,7 @@
 pub mod custom;
 pub mod entry;
 pub mod osmesa;
+pub mod texture;
 
 use std::ffi::c_void;
 

@@ -89,7 +89,11 @@ pub struct ClientArrays {
     pub normal: ArrayPointer,
     pub color: ArrayPointer,
     pub secondary_color: ArrayPointer,
-    pub tex_coord: ArrayPointer,
+    /// Per texture coordinate unit; glTexCoordPointer and GL_TEXTURE_COORD_ARRAY address the
+    /// one `client_active_texture` selects.
+    pub tex_coord: [ArrayPointer; crate::texture::MAX_TEXTURE_COORD_UNITS],
+    /// glClientActiveTexture's unit.
+    pub client_active_texture: usize,
     pub index: ArrayPointer,
     pub fog_coord: ArrayPointer,
     pub edge_flag: ArrayPointer,
@@ -102,11 +106,19 @@ impl Default for ClientArrays {
             normal: ArrayPointer::new(3),
             color: ArrayPointer::new(4),
             secondary_color: ArrayPointer::new(3),
-            tex_coord: ArrayPointer::new(4),
+            tex_coord: std::array::from_fn(|_| ArrayPointer::new(4)),
+            client_active_texture: 0,
             index: ArrayPointer::new(1),
             fog_coord: ArrayPointer::new(1),
             edge_flag: ArrayPointer::new(1),
         }
+    }
+}
+
+impl ClientArrays {
+    /// The texture-coordinate array of the client-active unit.
+    pub fn active_tex_coord(&self) -> &ArrayPointer {
+        &self.tex_coord[self.client_active_texture]
     }
 }
 
@@ -118,6 +130,8 @@ pub struct ClientMemory<'a> {
     pub normal: Option<&'a [u8]>,
     pub color: Option<&'a [u8]>,
     pub secondary_color: Option<&'a [u8]>,
+    /// Per texture coordinate unit.
+    pub tex_coord: [Option<&'a [u8]>; crate::texture::MAX_TEXTURE_COORD_UNITS],
 }
 
 /// Size in bytes of a GL data type.
@@ -242,7 +256,7 @@ impl Context {
             GL_NORMAL_ARRAY => &mut a.normal,
             GL_COLOR_ARRAY => &mut a.color,
             GL_SECONDARY_COLOR_ARRAY => &mut a.secondary_color,
-            GL_TEXTURE_COORD_ARRAY => &mut a.tex_coord,
+            GL_TEXTURE_COORD_ARRAY => &mut a.tex_coord[a.client_active_texture],
             GL_INDEX_ARRAY => &mut a.index,
             GL_FOG_COORD_ARRAY => &mut a.fog_coord,
             GL_EDGE_FLAG_ARRAY => &mut a.edge_flag,
@@ -837,7 +851,7 @@ impl Context {
     }
 
     /// glInterleavedArrays (§2.8): sets and enables the arrays of one of the 14 formats in
-    /// one buffer, disabling the others. (Texture coordinates are recorded, not rendered.)
+    /// one buffer, disabling the others.
     pub fn interleaved_arrays(&mut self, format: GLenum, stride: GLsizei, src: ArraySource) {
         if self.inside_begin_end_else_flush() {
             return;
@@ -870,10 +884,13 @@ impl Context {
         a.index.enabled = false;
         a.fog_coord.enabled = false;
         a.secondary_color.enabled = false;
+        // The texture coordinates go to the client-active unit (Mesa's glInterleavedArrays
+        // calls glTexCoordPointer / glDisableClientState(GL_TEXTURE_COORD_ARRAY)).
+        let tc = &mut a.tex_coord[a.client_active_texture];
         if l.tc > 0 {
-            a.tex_coord = mk(l.tc, GL_FLOAT, l.offsets[0]);
+            *tc = mk(l.tc, GL_FLOAT, l.offsets[0]);
         } else {
-            a.tex_coord.enabled = false;
+            tc.enabled = false;
         }
         match l.color {
             Some((n, ty)) => a.color = mk(n, ty, l.offsets[1]),

@@ -103,6 +103,9 @@ pub struct Context {
     pub(crate) render: crate::api::select::RenderState,
     pub(crate) other_caps: crate::api::enable::OtherCaps,
     pub(crate) lists: crate::api::list::DisplayLists,
+    /// Texture units and the proxy objects (`crate::texture`); the texture objects live in
+    /// the shared objects of `lists`.
+    pub(crate) texture: crate::texture::TextureState,
     /// Independent primitives of consecutive glBegin/glEnd blocks, drawn at the next flush as
     /// one draw, as Mesa's vbo module merges them (mesa-behaviour.md §4.1 quad splits).
     pub(crate) pending_draw: Option<Primitive>,
@@ -141,6 +144,8 @@ impl Context {
         let mut raster = RasterControl::default();
         raster.viewport = [0, 0, width as GLint, height as GLint];
         raster.scissor = raster.viewport;
+        let lists = crate::api::list::DisplayLists::default();
+        let texture = crate::texture::TextureState::new(&lists.texture_objects().defaults);
         Context {
             error: GL_NO_ERROR,
             lighting: LightingState::default(),
@@ -167,7 +172,8 @@ impl Context {
             accum: Default::default(),
             render: Default::default(),
             other_caps: Default::default(),
-            lists: Default::default(),
+            lists,
+            texture,
             pending_draw: None,
             raster_queue: None,
             scratch: Scratch::default(),
@@ -316,8 +322,10 @@ impl Context {
     /// Derived state, recomputed where dirty.
     pub(crate) fn derived(&mut self) -> &Derived {
         if self.derived.is_none() || self.dirty != 0 {
-            let mv = *self.transform.modelview.top();
-            let p = *self.transform.projection.top();
+            // Mesa analyses the modelview at validation (`_mesa_update_modelview_project`).
+            self.transform.modelview.top_matrix_mut().analyse();
+            let mvm = *self.transform.modelview.top_matrix();
+            let mv = *mvm.mat();
             let recompute_matrix = self.derived.is_none() || self.dirty & dirty::MATRIX != 0;
             let recompute_lighting = self.derived.is_none() || self.dirty & dirty::LIGHTING != 0;
             let d = self.derived.get_or_insert_with(|| {
@@ -332,15 +340,16 @@ impl Context {
             // A rasterizing job may still hold the previous state (copied then).
             let d = std::sync::Arc::make_mut(d);
             if recompute_matrix {
-                d.mvp = p * mv;
+                d.mvp = *crate::matrix::GlMatrix::product(
+                    self.transform.projection.top_matrix(),
+                    &mvm,
+                )
+                .mat();
                 d.modelview = mv;
-                let inv = mv.inverse();
-                let inv = if inv.is_finite() { inv } else { Mat4::IDENTITY };
+                // Mesa's inverse (type-dependent, `crate::matrix`); identity when singular.
+                let inv = Mat4::from_cols_array(mvm.inverse());
                 d.normal_matrix = Mat3::from_mat4(inv).transpose();
-                // Third row of MV⁻¹ (m20, m21, m22).
-                let r = glam::Vec3::new(inv.x_axis.z, inv.y_axis.z, inv.z_axis.z);
-                let len = r.dot(r).sqrt();
-                d.rescale = if len > 0.0 { 1.0 / len } else { 1.0 };
+                d.rescale = rescale_factor(&mvm);
             }
             if recompute_lighting {
                 d.lighting = LightingSetup::new(&self.lighting, self.fast_paths);
@@ -368,4 +377,19 @@ impl Context {
             self.join_raster();
         }
     }
+}
+
+/// GL_RESCALE_NORMAL's factor in eye space (light.c `update_modelview_scale`): 1 for a
+/// length-preserving modelview (by its flags), else `1/sqrtf(f)` with `f` the squared length
+/// of the third row of Mesa's inverse (1 when below 1e-12).
+pub(crate) fn rescale_factor(mv: &crate::matrix::GlMatrix) -> f32 {
+    if mv.is_length_preserving() {
+        return 1.0;
+    }
+    let m = mv.inverse();
+    let mut f = m[2] * m[2] + m[6] * m[6] + m[10] * m[10];
+    if f < 1e-12 {
+        f = 1.0;
+    }
+    1.0 / f.sqrt()
 }

@@ -12,9 +12,11 @@ pub(crate) mod assembly;
 pub mod context;
 pub mod convert;
 pub mod enums;
+pub mod matrix;
 pub mod pixel;
 pub(crate) mod raster_job;
 pub mod state;
+pub mod texture;
 pub mod tnl;
 pub mod types;
 

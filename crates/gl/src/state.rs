@@ -4,6 +4,7 @@
 use glam::{Mat4, Vec3, Vec4};
 
 use crate::enums::*;
+use crate::matrix::GlMatrix;
 use crate::types::*;
 
 /// One light source (table 6.10). `position` and `spot_direction` are in eye coordinates,
@@ -183,27 +184,34 @@ pub fn set_material(mats: &mut [Material; 2], faces: u8, attrs: u8, v: Vec4) {
     }
 }
 
-/// A matrix stack (§2.11.2).
+/// A matrix stack (§2.11.2) of Mesa matrices (type, sticky flags and inverse: `crate::matrix`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct MatrixStack {
-    pub stack: Vec<Mat4>,
+    pub stack: Vec<GlMatrix>,
     pub max_depth: usize,
 }
 
 impl MatrixStack {
     pub fn new(max_depth: usize) -> Self {
         MatrixStack {
-            stack: vec![Mat4::IDENTITY],
+            stack: vec![GlMatrix::new()],
             max_depth,
         }
     }
     pub fn top(&self) -> &Mat4 {
+        self.top_matrix().mat()
+    }
+    pub fn top_matrix(&self) -> &GlMatrix {
         self.stack.last().expect("matrix stack is never empty")
     }
-    pub fn top_mut(&mut self) -> &mut Mat4 {
+    pub fn top_matrix_mut(&mut self) -> &mut GlMatrix {
         self.stack.last_mut().expect("matrix stack is never empty")
     }
 }
+
+/// Texture matrix stacks: one per texture unit Mesa keeps a stack for (MAX_TEXTURE_UNITS);
+/// the first GL_MAX_TEXTURE_COORDS of them are used in rendering.
+pub const TEXTURE_MATRIX_STACKS: usize = 32;
 
 /// The transform attribute group and the stacks (tables 6.4–6.5).
 #[derive(Clone, Debug, PartialEq)]
@@ -211,7 +219,11 @@ pub struct TransformState {
     pub matrix_mode: GLenum,
     pub modelview: MatrixStack,
     pub projection: MatrixStack,
-    pub texture: MatrixStack,
+    /// Per texture unit.
+    pub texture: Vec<MatrixStack>,
+    /// The unit whose texture stack GL_TEXTURE mode works on (Mesa's CurrentStack: set by
+    /// glMatrixMode(GL_TEXTURE) and by glActiveTexture in that mode).
+    pub texture_unit: usize,
     pub color: MatrixStack,
 }
 
@@ -221,7 +233,10 @@ impl Default for TransformState {
             matrix_mode: GL_MODELVIEW,
             modelview: MatrixStack::new(32),
             projection: MatrixStack::new(32),
-            texture: MatrixStack::new(10),
+            texture: (0..TEXTURE_MATRIX_STACKS)
+                .map(|_| MatrixStack::new(10))
+                .collect(),
+            texture_unit: 0,
             color: MatrixStack::new(10),
         }
     }
@@ -233,7 +248,8 @@ pub struct Current {
     pub color: Vec4,
     pub secondary_color: Vec4,
     pub normal: Vec3,
-    pub tex_coord: Vec4,
+    /// Per texture coordinate unit (glMultiTexCoord; glTexCoord sets unit 0).
+    pub tex_coord: [Vec4; crate::texture::MAX_TEXTURE_COORD_UNITS],
     pub fog_coord: f32,
     pub index: f32,
     pub edge_flag: bool,
@@ -245,7 +261,7 @@ impl Default for Current {
             color: Vec4::ONE,
             secondary_color: Vec4::new(0.0, 0.0, 0.0, 1.0),
             normal: Vec3::Z,
-            tex_coord: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            tex_coord: [Vec4::new(0.0, 0.0, 0.0, 1.0); crate::texture::MAX_TEXTURE_COORD_UNITS],
             fog_coord: 0.0,
             index: 1.0,
             edge_flag: true,
@@ -302,7 +318,9 @@ pub struct RasterControl {
     pub texture_1d: bool,
     pub multisample: bool,
     pub phong_hint: GLenum,
-    pub hints: [GLenum; 5],
+    /// Perspective correction, point/line/polygon smooth, fog, generate mipmap, texture
+    /// compression.
+    pub hints: [GLenum; 7],
 }
 
 impl Default for RasterControl {
@@ -354,7 +372,7 @@ impl Default for RasterControl {
             texture_1d: false,
             multisample: true,
             phong_hint: GL_DONT_CARE,
-            hints: [GL_DONT_CARE; 5],
+            hints: [GL_DONT_CARE; 7],
         }
     }
 }

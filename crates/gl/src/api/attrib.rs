@@ -24,6 +24,9 @@ pub(crate) struct AttribSnapshot {
     buffers: crate::pixel::Buffers,
     raster_pos: crate::pixel::RasterPos,
     accum_clear: [f32; 4],
+    /// GL_TEXTURE_BIT's state (saved only when asked for: it copies object parameters).
+    texture: Option<crate::texture::attrib::TextureAttrib>,
+    texture_enables: crate::texture::attrib::TextureEnables,
 }
 
 /// The state saved by one glPushClientAttrib.
@@ -57,6 +60,8 @@ impl Context {
             buffers: self.buffers,
             raster_pos: self.raster_pos,
             accum_clear: self.accum.clear_value,
+            texture: (mask & GL_TEXTURE_BIT != 0).then(|| self.save_texture_attrib()),
+            texture_enables: self.save_texture_enables(),
         });
     }
 
@@ -109,12 +114,19 @@ impl Context {
             r.color_sum = sr.color_sum;
             r.multisample = sr.multisample;
             self.other_caps = s.other_caps.clone();
+            self.restore_texture_enables(&s.texture_enables);
         }
+        let (l, sl) = (&mut self.lighting, &s.lighting);
         if m & GL_TRANSFORM_BIT != 0 {
-            self.transform.matrix_mode = s.matrix_mode;
             l.normalize = sl.normalize;
             l.rescale_normal = sl.rescale_normal;
+            self.restore_matrix_mode(s.matrix_mode);
         }
+        if let Some(t) = &s.texture {
+            self.restore_texture_attrib(t);
+        }
+        let r = &mut self.raster;
+        let sr = &s.raster;
         if m & GL_DEPTH_BUFFER_BIT != 0 {
             r.depth_test = sr.depth_test;
             r.depth_func = sr.depth_func;

@@ -1,6 +1,7 @@
 //! glEnable / glDisable / glIsEnabled (GL 2.1 §2.13–4.1, table 6.x "enable" entries).
 //!
-//! Capabilities fixedgl does not implement (texturing, fog, smoothing, stipple,
+//! Texture targets and coordinate generation are per texture unit (`crate::texture::query`).
+//! Capabilities fixedgl does not implement (fog, smoothing, stipple,
 //! logic ops, user clip planes, polygon offset) are accepted and queryable but change nothing
 //! in rendering; docs/api-coverage.md lists them.
 
@@ -14,14 +15,6 @@ use crate::types::*;
 /// Capabilities that are accepted and stored but not implemented by the renderer.
 pub const UNIMPLEMENTED_CAPS: &[GLenum] = &[
     GL_FOG,
-    GL_TEXTURE_1D,
-    GL_TEXTURE_2D,
-    GL_TEXTURE_3D,
-    GL_TEXTURE_CUBE_MAP,
-    GL_TEXTURE_GEN_S,
-    GL_TEXTURE_GEN_T,
-    GL_TEXTURE_GEN_R,
-    GL_TEXTURE_GEN_Q,
     GL_POINT_SMOOTH,
     GL_LINE_SMOOTH,
     GL_POLYGON_SMOOTH,
@@ -68,6 +61,10 @@ pub(crate) type OtherCaps = BTreeSet<GLenum>;
 impl Context {
     fn set_cap(&mut self, cap: GLenum, on: bool) {
         if self.inside_begin_end_else_flush() {
+            return;
+        }
+        if self.set_texture_cap(cap, on).is_some() {
+            self.dirty |= dirty::LIGHTING;
             return;
         }
         let r = &mut self.raster;
@@ -130,6 +127,9 @@ impl Context {
         if self.inside_begin_end_else_flush() {
             return GL_FALSE;
         }
+        if let Some(b) = self.texture_cap_enabled(cap) {
+            return b as GLboolean;
+        }
         match self.cap_enabled(cap) {
             Some(b) => b as GLboolean,
             None => {
@@ -163,7 +163,7 @@ impl Context {
             GL_NORMAL_ARRAY => a.normal.enabled,
             GL_COLOR_ARRAY => a.color.enabled,
             GL_SECONDARY_COLOR_ARRAY => a.secondary_color.enabled,
-            GL_TEXTURE_COORD_ARRAY => a.tex_coord.enabled,
+            GL_TEXTURE_COORD_ARRAY => a.active_tex_coord().enabled,
             GL_INDEX_ARRAY => a.index.enabled,
             GL_FOG_COORD_ARRAY => a.fog_coord.enabled,
             GL_EDGE_FLAG_ARRAY => a.edge_flag.enabled,

@@ -20,11 +20,12 @@ pub(crate) type Command = Box<dyn Fn(&mut Context) + Send + Sync>;
 pub const MAX_LIST_NESTING: usize = 64;
 
 /// The objects contexts can share (GLX/EGL share lists, OSMesaCreateContext's sharelist):
-/// the display lists by name. A context holds one; [`Context::share_objects`] hands it to
-/// another context. Texture objects, when the core has them, belong here too.
+/// the display lists and the texture objects by name. A context holds one;
+/// [`Context::share_objects`] hands it to another context.
 #[derive(Clone, Default)]
 pub struct SharedObjects {
     lists: Arc<Mutex<BTreeMap<GLuint, Arc<Vec<Command>>>>>,
+    textures: crate::texture::object::SharedTexturesRef,
 }
 
 impl SharedObjects {
@@ -42,6 +43,10 @@ impl SharedObjects {
         // A panic while the lock was held leaves the map itself consistent.
         self.lists.lock().unwrap_or_else(PoisonError::into_inner)
     }
+
+    fn textures(&self) -> MutexGuard<'_, crate::texture::SharedTextures> {
+        self.textures.lock().unwrap_or_else(PoisonError::into_inner)
+    }
 }
 
 /// Display-list state: the lists, the list being compiled and the call nesting.
@@ -58,6 +63,11 @@ pub(crate) struct DisplayLists {
 }
 
 impl DisplayLists {
+    /// The share group's texture objects, locked.
+    pub(crate) fn texture_objects(&self) -> MutexGuard<'_, crate::texture::SharedTextures> {
+        self.lists.textures()
+    }
+
     /// True when the current call must be recorded.
     #[inline]
     pub fn recording(&self) -> bool {
@@ -66,6 +76,19 @@ impl DisplayLists {
             self.compiling.is_some() && self.executing == 0
         );
         self.recording
+    }
+
+    /// Stops recording while the context runs calls of its own (state restores that call
+    /// entry points); [`DisplayLists::resume_recording`] undoes it.
+    pub(crate) fn suspend_recording(&mut self) {
+        self.executing += 1;
+        self.update_recording();
+    }
+
+    /// Undoes [`DisplayLists::suspend_recording`].
+    pub(crate) fn resume_recording(&mut self) {
+        self.executing -= 1;
+        self.update_recording();
     }
 
     /// Refreshes `recording` after `compiling` or `executing` changed.
@@ -115,6 +138,7 @@ impl Context {
     /// created: the context's own objects are dropped).
     pub fn use_shared_objects(&mut self, objects: SharedObjects) {
         self.lists.lists = objects;
+        self.rebind_default_textures();
     }
 
     /// True while commands of a display list are running.

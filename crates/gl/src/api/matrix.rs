@@ -1,23 +1,26 @@
-//! Matrix stacks and the matrix commands (GL 2.1 §2.11.2), computed in float the way Mesa's
-//! m_matrix.c does (rotation from sinf/cosf with axis-aligned special cases).
-
-use glam::{Mat4, Vec4};
+//! Matrix stacks and the matrix commands (GL 2.1 §2.11.2), as Mesa's main/matrix.c drives
+//! math/m_matrix.c (`crate::matrix`): the same products, the same flags, and the same
+//! no-op shortcuts (a glLoadMatrix of the current matrix, a glMultMatrix of the identity and a
+//! glRotate by 0° change nothing, not even the flags).
 
 use crate::api::list::record;
 use crate::context::{dirty, Context};
 use crate::enums::*;
-use crate::state::MatrixStack;
+use crate::matrix::{GlMatrix, IDENTITY};
+use crate::state::{MatrixStack, TEXTURE_MATRIX_STACKS};
 use crate::types::*;
 
 impl Context {
-    fn stack_mut(&mut self) -> &mut MatrixStack {
+    /// The current stack (Mesa's CurrentStack). A texture unit without a stack (Mesa indexes
+    /// past its array there) has none.
+    fn stack_mut(&mut self) -> Option<&mut MatrixStack> {
         let t = &mut self.transform;
-        match t.matrix_mode {
+        Some(match t.matrix_mode {
             GL_PROJECTION => &mut t.projection,
-            GL_TEXTURE => &mut t.texture,
+            GL_TEXTURE => t.texture.get_mut(t.texture_unit)?,
             GL_COLOR => &mut t.color,
             _ => &mut t.modelview,
-        }
+        })
     }
 
     fn matrix_changed(&mut self) {
@@ -26,50 +29,63 @@ impl Context {
         }
     }
 
-    /// Replaces the top of the current stack.
-    fn set_top(&mut self, m: Mat4) {
+    /// Applies `op` to the top of the current stack, outside Begin/End.
+    fn with_top(&mut self, op: impl FnOnce(&mut GlMatrix)) {
         if self.inside_begin_end_else_flush() {
             return;
         }
-        *self.stack_mut().top_mut() = m;
-        self.matrix_changed();
-    }
-
-    /// Multiplies the top of the current stack on the right by `m`.
-    fn mult(&mut self, m: Mat4) {
-        if self.inside_begin_end_else_flush() {
-            return;
+        if let Some(s) = self.stack_mut() {
+            op(s.top_matrix_mut());
         }
-        let top = self.stack_mut().top_mut();
-        *top *= m;
         self.matrix_changed();
     }
 
-    /// glMatrixMode.
+    /// glMatrixMode: GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE (the active unit's stack).
+    /// GL_TEXTUREi names a stack Mesa accepts and ignores.
     pub fn matrix_mode(&mut self, mode: GLenum) {
         record!(self, move |c: &mut Context| c.matrix_mode(mode));
         if self.inside_begin_end_else_flush() {
             return;
         }
+        if self.transform.matrix_mode == mode && mode != GL_TEXTURE {
+            return;
+        }
+        let coords = crate::texture::MAX_TEXTURE_COORD_UNITS as GLenum;
+        if (GL_TEXTURE0..GL_TEXTURE0 + coords).contains(&mode) {
+            return;
+        }
         if !matches!(mode, GL_MODELVIEW | GL_PROJECTION | GL_TEXTURE) {
             return self.set_error(GL_INVALID_ENUM);
+        }
+        if mode == GL_TEXTURE {
+            self.transform.texture_unit = self.texture.active_unit;
         }
         self.transform.matrix_mode = mode;
     }
 
-    /// glLoadIdentity.
+    /// glLoadIdentity: the geometry flags survive (`_math_matrix_set_identity`).
     pub fn load_identity(&mut self) {
         record!(self, move |c: &mut Context| c.load_identity());
-        self.set_top(Mat4::IDENTITY);
+        self.with_top(|m| m.set_identity());
     }
 
-    /// glLoadMatrixf (column-major).
+    /// glLoadMatrixf (column-major); nothing when it equals the current matrix.
     pub fn load_matrix_f(&mut self, m: &[GLfloat; 16]) {
         record!(self, {
             let m = *m;
             move |c: &mut Context| c.load_matrix_f(&m)
         });
-        self.set_top(Mat4::from_cols_array(m));
+        let m = *m;
+        if self.primitive.is_some() {
+            return self.set_error(GL_INVALID_OPERATION);
+        }
+        let same = self
+            .stack_mut()
+            .is_none_or(|s| same_bits(&s.top_matrix().array(), &m));
+        if !same {
+            // Mesa flushes only when the matrix changes.
+            self.with_top(|t| t.load(&m));
+        }
     }
 
     /// glLoadMatrixd.
@@ -77,13 +93,21 @@ impl Context {
         self.load_matrix_f(&m.map(|v| v as f32));
     }
 
-    /// glMultMatrixf.
+    /// glMultMatrixf; nothing for the identity.
     pub fn mult_matrix_f(&mut self, m: &[GLfloat; 16]) {
         record!(self, {
             let m = *m;
             move |c: &mut Context| c.mult_matrix_f(&m)
         });
-        self.mult(Mat4::from_cols_array(m));
+        let m = *m;
+        if self.primitive.is_some() {
+            return self.set_error(GL_INVALID_OPERATION);
+        }
+        if same_bits(&m, &IDENTITY) {
+            // Mesa returns before its flush.
+            return;
+        }
+        self.with_top(|t| t.mul_floats(&m));
     }
 
     /// glMultMatrixd.
@@ -93,11 +117,7 @@ impl Context {
 
     /// glLoadTransposeMatrixf (GL 1.3).
     pub fn load_transpose_matrix_f(&mut self, m: &[GLfloat; 16]) {
-        record!(self, {
-            let m = *m;
-            move |c: &mut Context| c.load_transpose_matrix_f(&m)
-        });
-        self.set_top(Mat4::from_cols_array(m).transpose());
+        self.load_matrix_f(&transpose(m));
     }
 
     /// glLoadTransposeMatrixd.
@@ -107,11 +127,7 @@ impl Context {
 
     /// glMultTransposeMatrixf.
     pub fn mult_transpose_matrix_f(&mut self, m: &[GLfloat; 16]) {
-        record!(self, {
-            let m = *m;
-            move |c: &mut Context| c.mult_transpose_matrix_f(&m)
-        });
-        self.mult(Mat4::from_cols_array(m).transpose());
+        self.mult_matrix_f(&transpose(m));
     }
 
     /// glMultTransposeMatrixd.
@@ -119,18 +135,25 @@ impl Context {
         self.mult_transpose_matrix_f(&m.map(|v| v as f32));
     }
 
-    /// glPushMatrix: GL_STACK_OVERFLOW at the stack's maximum depth.
+    /// glPushMatrix: GL_STACK_OVERFLOW at the stack's maximum depth; the pushed copy is
+    /// analysed first (`_math_matrix_push_copy`).
     pub fn push_matrix(&mut self) {
         record!(self, move |c: &mut Context| c.push_matrix());
         if self.inside_begin_end_else_flush() {
             return;
         }
-        let s = self.stack_mut();
+        let Some(s) = self.stack_mut() else {
+            return;
+        };
         if s.stack.len() >= s.max_depth {
             return self.set_error(GL_STACK_OVERFLOW);
         }
-        let top = *s.top();
-        s.stack.push(top);
+        let top = s.top_matrix_mut();
+        if top.is_dirty() {
+            top.analyse();
+        }
+        let copy = *top;
+        s.stack.push(copy);
     }
 
     /// glPopMatrix: GL_STACK_UNDERFLOW at depth 1.
@@ -139,7 +162,9 @@ impl Context {
         if self.inside_begin_end_else_flush() {
             return;
         }
-        let s = self.stack_mut();
+        let Some(s) = self.stack_mut() else {
+            return;
+        };
         if s.stack.len() <= 1 {
             return self.set_error(GL_STACK_UNDERFLOW);
         }
@@ -150,7 +175,7 @@ impl Context {
     /// glTranslatef.
     pub fn translate_f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat) {
         record!(self, move |c: &mut Context| c.translate_f(x, y, z));
-        self.mult(Mat4::from_translation(glam::Vec3::new(x, y, z)));
+        self.with_top(|m| m.translate(x, y, z));
     }
 
     /// glTranslated.
@@ -161,7 +186,7 @@ impl Context {
     /// glScalef.
     pub fn scale_f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat) {
         record!(self, move |c: &mut Context| c.scale_f(x, y, z));
-        self.mult(Mat4::from_scale(glam::Vec3::new(x, y, z)));
+        self.with_top(|m| m.scale(x, y, z));
     }
 
     /// glScaled.
@@ -169,16 +194,14 @@ impl Context {
         self.scale_f(x as f32, y as f32, z as f32);
     }
 
-    /// glRotatef: `angle` degrees about (x, y, z).
+    /// glRotatef: `angle` degrees about (x, y, z); 0° and a near-zero axis change nothing.
     pub fn rotate_f(&mut self, angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
         record!(self, move |c: &mut Context| c.rotate_f(angle, x, y, z));
-        match rotation(angle, x, y, z) {
-            Some(m) => self.mult(m),
-            // A zero axis leaves the matrix unchanged; the Begin/End check still applies.
-            None => {
-                self.inside_begin_end_else_flush();
+        self.with_top(|m| {
+            if angle != 0.0 {
+                m.rotate(angle, x, y, z);
             }
-        }
+        });
     }
 
     /// glRotated.
@@ -205,18 +228,7 @@ impl Context {
             return self.set_error(GL_INVALID_VALUE);
         }
         let (l, r, b, t, n, f) = (l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
-        let x = (2.0 * n) / (r - l);
-        let y = (2.0 * n) / (t - b);
-        let a = (r + l) / (r - l);
-        let bb = (t + b) / (t - b);
-        let c = -(f + n) / (f - n);
-        let d = -(2.0 * f * n) / (f - n);
-        self.mult(Mat4::from_cols(
-            Vec4::new(x, 0.0, 0.0, 0.0),
-            Vec4::new(0.0, y, 0.0, 0.0),
-            Vec4::new(a, bb, c, -1.0),
-            Vec4::new(0.0, 0.0, d, 0.0),
-        ));
+        self.with_top(|m| m.frustum(l, r, b, t, n, f));
     }
 
     /// glOrtho: GL_INVALID_VALUE for l = r, b = t or n = f.
@@ -238,63 +250,34 @@ impl Context {
             return self.set_error(GL_INVALID_VALUE);
         }
         let (l, r, b, t, n, f) = (l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
-        self.mult(Mat4::from_cols(
-            Vec4::new(2.0 / (r - l), 0.0, 0.0, 0.0),
-            Vec4::new(0.0, 2.0 / (t - b), 0.0, 0.0),
-            Vec4::new(0.0, 0.0, -2.0 / (f - n), 0.0),
-            Vec4::new(
-                -(r + l) / (r - l),
-                -(t + b) / (t - b),
-                -(f + n) / (f - n),
-                1.0,
-            ),
-        ));
+        self.with_top(|m| m.ortho(l, r, b, t, n, f));
+    }
+
+    /// The texture matrix of unit `unit` (identity for a unit without a stack).
+    pub fn texture_matrix(&self, unit: usize) -> glam::Mat4 {
+        self.transform
+            .texture
+            .get(unit)
+            .map_or(glam::Mat4::IDENTITY, |s| *s.top())
+    }
+
+    /// The top of unit `unit`'s texture stack analysed (Mesa analyses the texture matrices at
+    /// validation, `_mesa_update_texture_matrices`), for the vertex stage: whether it is the
+    /// identity type (then the texture matrix is skipped) and its matrix.
+    pub fn analysed_texture_matrix(&mut self, unit: usize) -> Option<GlMatrix> {
+        let s = self.transform.texture.get_mut(unit.min(TEXTURE_MATRIX_STACKS - 1))?;
+        let m = s.top_matrix_mut();
+        if m.is_dirty() {
+            m.analyse();
+        }
+        Some(*m)
     }
 }
 
-/// The rotation matrix of Mesa's `_math_matrix_rotate`; None for a near-zero axis (no-op).
-pub(crate) fn rotation(angle: f32, x: f32, y: f32, z: f32) -> Option<Mat4> {
-    let rad = (angle as f64 * std::f64::consts::PI / 180.0) as f32;
-    let (mut s, c) = (rad.sin(), rad.cos());
-    let mut m = Mat4::IDENTITY;
-    // m.col(c)[r] is M(r, c).
-    if x == 0.0 && y == 0.0 {
-        if z == 0.0 {
-            return None;
-        }
-        if z < 0.0 {
-            s = -s;
-        }
-        m.x_axis = Vec4::new(c, s, 0.0, 0.0);
-        m.y_axis = Vec4::new(-s, c, 0.0, 0.0);
-        return Some(m);
-    }
-    if x == 0.0 && z == 0.0 {
-        if y < 0.0 {
-            s = -s;
-        }
-        m.x_axis = Vec4::new(c, 0.0, -s, 0.0);
-        m.z_axis = Vec4::new(s, 0.0, c, 0.0);
-        return Some(m);
-    }
-    if y == 0.0 && z == 0.0 {
-        if x < 0.0 {
-            s = -s;
-        }
-        m.y_axis = Vec4::new(0.0, c, s, 0.0);
-        m.z_axis = Vec4::new(0.0, -s, c, 0.0);
-        return Some(m);
-    }
-    let mag = (x * x + y * y + z * z).sqrt();
-    if mag <= 1.0e-4 {
-        return None;
-    }
-    let (x, y, z) = (x / mag, y / mag, z / mag);
-    let (xx, yy, zz, xy, yz, zx) = (x * x, y * y, z * z, x * y, y * z, z * x);
-    let (xs, ys, zs) = (x * s, y * s, z * s);
-    let one_c = 1.0 - c;
-    m.x_axis = Vec4::new(one_c * xx + c, one_c * xy + zs, one_c * zx - ys, 0.0);
-    m.y_axis = Vec4::new(one_c * xy - zs, one_c * yy + c, one_c * yz + xs, 0.0);
-    m.z_axis = Vec4::new(one_c * zx + ys, one_c * yz - xs, one_c * zz + c, 0.0);
-    Some(m)
+fn same_bits(a: &[f32; 16], b: &[f32; 16]) -> bool {
+    a.iter().zip(b.iter()).all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+fn transpose(m: &[f32; 16]) -> [f32; 16] {
+    std::array::from_fn(|i| m[(i % 4) * 4 + i / 4])
 }

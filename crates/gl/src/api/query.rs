@@ -80,21 +80,16 @@ impl Context {
             GL_CURRENT_NORMAL => Some(Norm(
                 c.normal.to_array().iter().map(|&v| v as f64).collect(),
             )),
-            GL_CURRENT_TEXTURE_COORDS => Some(Float(v4(c.tex_coord))),
             GL_CURRENT_INDEX => f(&[c.index as f64]),
             GL_EDGE_FLAG => Some(Bool(vec![c.edge_flag])),
             GL_MODELVIEW_MATRIX => Some(mat(t.modelview.top(), false)),
             GL_PROJECTION_MATRIX => Some(mat(t.projection.top(), false)),
-            GL_TEXTURE_MATRIX => Some(mat(t.texture.top(), false)),
             GL_TRANSPOSE_MODELVIEW_MATRIX => Some(mat(t.modelview.top(), true)),
             GL_TRANSPOSE_PROJECTION_MATRIX => Some(mat(t.projection.top(), true)),
-            GL_TRANSPOSE_TEXTURE_MATRIX => Some(mat(t.texture.top(), true)),
             GL_MODELVIEW_STACK_DEPTH => i(&[t.modelview.stack.len() as i64]),
             GL_PROJECTION_STACK_DEPTH => i(&[t.projection.stack.len() as i64]),
-            GL_TEXTURE_STACK_DEPTH => i(&[t.texture.stack.len() as i64]),
             GL_MAX_MODELVIEW_STACK_DEPTH => i(&[t.modelview.max_depth as i64]),
             GL_MAX_PROJECTION_STACK_DEPTH => i(&[t.projection.max_depth as i64]),
-            GL_MAX_TEXTURE_STACK_DEPTH => i(&[t.texture.max_depth as i64]),
             GL_MATRIX_MODE => e(t.matrix_mode),
             GL_VIEWPORT => i(&r.viewport.map(|v| v as i64)),
             GL_MAX_VIEWPORT_DIMS => i(&[16384, 16384]),
@@ -193,9 +188,19 @@ impl Context {
             return None;
         }
         self.flush_current();
-        let Some(v) = self.value(pname) else {
-            self.set_error(GL_INVALID_ENUM);
-            return None;
+        let v = match self.texture_value(pname) {
+            Some(Ok(v)) => v,
+            Some(Err(e)) => {
+                self.set_error(e);
+                return None;
+            }
+            None => {
+                let Some(v) = self.value(pname) else {
+                    self.set_error(GL_INVALID_ENUM);
+                    return None;
+                };
+                v
+            }
         };
         if n < get_pname_count(pname).unwrap_or(0) {
             self.set_error(GL_INVALID_VALUE);
@@ -293,7 +298,7 @@ impl Context {
             GL_NORMAL_ARRAY_POINTER => a.normal.source.address(),
             GL_COLOR_ARRAY_POINTER => a.color.source.address(),
             GL_SECONDARY_COLOR_ARRAY_POINTER => a.secondary_color.source.address(),
-            GL_TEXTURE_COORD_ARRAY_POINTER => a.tex_coord.source.address(),
+            GL_TEXTURE_COORD_ARRAY_POINTER => a.active_tex_coord().source.address(),
             _ => {
                 self.set_error(GL_INVALID_ENUM);
                 0
@@ -315,6 +320,9 @@ fn lroundf(v: f32) -> i32 {
 /// Values returned by a glGet pname (None for pnames fixedgl does not know).
 pub fn get_pname_count(pname: GLenum) -> Option<usize> {
     if let Some(n) = crate::api::query_state::state_pname_count(pname) {
+        return Some(n);
+    }
+    if let Some(n) = crate::texture::query::texture_pname_count(pname) {
         return Some(n);
     }
     Some(match pname {

@@ -9,11 +9,6 @@ use crate::enums::*;
 use crate::pixel::transfer::map_size_index;
 use crate::types::*;
 
-/// The compressed texture formats llvmpipe lists (FXT1, S3TC, ETC2/EAC).
-const COMPRESSED_FORMATS: [i64; 12] = [
-    0x86B0, 0x86B1, 0x83F0, 0x83F2, 0x83F3, 0x9274, 0x9278, 0x9270, 0x9272, 0x9271, 0x9273, 0x9276,
-];
-
 impl Context {
     /// The value of a pname of this module, None when it is not one.
     pub(crate) fn state_value(&self, pname: GLenum) -> Option<Value> {
@@ -38,7 +33,6 @@ impl Context {
             GL_CURRENT_RASTER_COLOR => n4(rp.color),
             GL_CURRENT_RASTER_SECONDARY_COLOR => n4(rp.secondary_color),
             GL_CURRENT_RASTER_INDEX => i(&[1]),
-            GL_CURRENT_RASTER_TEXTURE_COORDS => f(&rp.tex_coord.to_array()),
             GL_CURRENT_RASTER_POSITION => f(&rp.position.to_array()),
             GL_CURRENT_RASTER_POSITION_VALID => b(rp.valid),
             GL_CURRENT_RASTER_DISTANCE => f(&[rp.distance]),
@@ -126,28 +120,15 @@ impl Context {
             GL_POINT_SIZE_MAX => f(&[255.0]),
             GL_POINT_FADE_THRESHOLD_SIZE => f(&[1.0]),
             GL_POINT_DISTANCE_ATTENUATION => f(&[1.0, 0.0, 0.0]),
-            GL_GENERATE_MIPMAP_HINT | GL_TEXTURE_COMPRESSION_HINT => e(GL_DONT_CARE),
+            GL_GENERATE_MIPMAP_HINT => e(r.hints[5]),
+            GL_TEXTURE_COMPRESSION_HINT => e(r.hints[6]),
             GL_MAX_EVAL_ORDER => i(&[30]),
             GL_MAP1_GRID_DOMAIN => f(&[0.0, 1.0]),
             GL_MAP1_GRID_SEGMENTS => i(&[1]),
             GL_MAP2_GRID_DOMAIN => f(&[0.0, 1.0, 0.0, 1.0]),
             GL_MAP2_GRID_SEGMENTS => i(&[1, 1]),
-            GL_MAX_TEXTURE_SIZE | GL_MAX_CUBE_MAP_TEXTURE_SIZE => i(&[16384]),
-            GL_MAX_3D_TEXTURE_SIZE => i(&[2048]),
-            GL_MAX_TEXTURE_UNITS => i(&[8]),
-            GL_MAX_TEXTURE_LOD_BIAS => f(&[16.0]),
-            GL_ACTIVE_TEXTURE | GL_CLIENT_ACTIVE_TEXTURE => e(GL_TEXTURE0),
-            GL_TEXTURE_BINDING_1D
-            | GL_TEXTURE_BINDING_2D
-            | GL_TEXTURE_BINDING_3D
-            | GL_TEXTURE_BINDING_CUBE_MAP => i(&[0]),
-            GL_NUM_COMPRESSED_TEXTURE_FORMATS => i(&[COMPRESSED_FORMATS.len() as i64]),
-            GL_COMPRESSED_TEXTURE_FORMATS => i(&COMPRESSED_FORMATS),
             GL_INDEX_ARRAY_TYPE => e(a.index.ty),
             GL_INDEX_ARRAY_STRIDE => i(&[a.index.stride as i64]),
-            GL_TEXTURE_COORD_ARRAY_SIZE => i(&[a.tex_coord.size as i64]),
-            GL_TEXTURE_COORD_ARRAY_TYPE => e(a.tex_coord.ty),
-            GL_TEXTURE_COORD_ARRAY_STRIDE => i(&[a.tex_coord.stride as i64]),
             GL_EDGE_FLAG_ARRAY_STRIDE => i(&[a.edge_flag.stride as i64]),
             GL_FOG_COORDINATE_ARRAY_TYPE => e(a.fog_coord.ty),
             GL_FOG_COORDINATE_ARRAY_STRIDE => i(&[a.fog_coord.stride as i64]),
@@ -179,7 +160,6 @@ pub(crate) fn state_pname_count(pname: GLenum) -> Option<usize> {
         | GL_MAP2_GRID_DOMAIN => 4,
         GL_POINT_DISTANCE_ATTENUATION => 3,
         GL_MAP1_GRID_DOMAIN | GL_MAP2_GRID_SEGMENTS => 2,
-        GL_COMPRESSED_TEXTURE_FORMATS => COMPRESSED_FORMATS.len(),
         _ => return None,
     })
 }

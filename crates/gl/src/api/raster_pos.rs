@@ -7,7 +7,6 @@ use glam::Vec4;
 
 use crate::api::list::record;
 use crate::context::Context;
-use crate::pixel::matrix;
 use crate::types::*;
 
 /// Q = M·P in TRANSFORM_POINT's order (column-major M, unfused f32).
@@ -87,6 +86,7 @@ impl Context {
         );
         rp.distance = (eye[0] * eye[0] + eye[1] * eye[1] + eye[2] * eye[2]).sqrt();
         if self.lighting.lighting {
+            self.transform.modelview.top_matrix_mut().analyse();
             let (c, s) = self.shade_raster_pos(v, &mv);
             self.raster_pos.color = c;
             self.raster_pos.secondary_color = s;
@@ -94,11 +94,13 @@ impl Context {
             self.raster_pos.color = self.current.color;
             self.raster_pos.secondary_color = self.current.secondary_color;
         }
-        // Texture generation state is not stored yet: the current coordinates go through
-        // the texture matrix.
-        let tm = self.transform.texture.top().to_cols_array();
-        let tc = transform_point(&tm, self.current.tex_coord.to_array());
-        self.raster_pos.tex_coord = Vec4::from_array(tc);
+        // Each unit's current coordinates through its texture matrix (texture coordinate
+        // generation is not applied to the raster position yet).
+        for u in 0..crate::texture::MAX_TEXTURE_COORD_UNITS {
+            let tm = self.transform.texture[u].top().to_cols_array();
+            let tc = transform_point(&tm, self.current.tex_coord[u].to_array());
+            self.raster_pos.tex_coord[u] = Vec4::from_array(tc);
+        }
         self.raster_pos.valid = true;
         let z = self.raster_pos.position.z;
         self.select_hit(z);
@@ -110,7 +112,8 @@ impl Context {
     fn shade_raster_pos(&self, v_obj: [f32; 4], mv: &[f32; 16]) -> (Vec4, Vec4) {
         let l = &self.lighting;
         let mat = &l.material[0];
-        let (_, mv_flags) = matrix::analyse(mv);
+        // Mesa's modelview with its history: flags and inverse (crate::matrix).
+        let m = self.transform.modelview.top_matrix();
         let enabled: Vec<usize> = (0..l.lights.len())
             .filter(|&i| l.lights[i].enabled)
             .collect();
@@ -120,8 +123,8 @@ impl Context {
         let need_eye = any_positional_or_spot
             || l.separate_specular
             || l.local_viewer
-            || !matrix::length_preserving(mv_flags);
-        let inv = matrix::inverse(mv);
+            || !m.is_length_preserving();
+        let inv = *m.inverse();
         let objnorm = self.current.normal.to_array();
         let normal = if need_eye {
             transform_normal(objnorm, &inv)

@@ -323,7 +323,8 @@ impl Context {
                 self.raster.phong_hint = mode;
                 return;
             }
-            GL_GENERATE_MIPMAP_HINT | GL_TEXTURE_COMPRESSION_HINT => return,
+            GL_GENERATE_MIPMAP_HINT => 5,
+            GL_TEXTURE_COMPRESSION_HINT => 6,
             _ => return self.set_error(GL_INVALID_ENUM),
         };
         self.raster.hints[slot] = mode;

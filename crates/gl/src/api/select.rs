@@ -368,7 +368,7 @@ impl Context {
         self.render.vertex(
             rp.position.to_array(),
             rp.color.to_array(),
-            rp.tex_coord.to_array(),
+            rp.tex_coord[0].to_array(),
         );
     }
 
@@ -396,8 +396,8 @@ impl Context {
         let edge = |pos: usize| edge_flags.get(pos).copied().unwrap_or(true);
         let st = self.raster_state(gouraud::COUNT);
         let fbh = self.fb.info().height;
-        let tm = self.transform.texture.top().to_cols_array();
-        let tc = self.current.tex_coord.to_array();
+        let tm = self.transform.texture[0].top().to_cols_array();
+        let tc = self.current.tex_coord[0].to_array();
         let tex: [f32; 4] = std::array::from_fn(|i| {
             tm[i] * tc[0] + tm[4 + i] * tc[1] + tm[8 + i] * tc[2] + tm[12 + i] * tc[3]
         });

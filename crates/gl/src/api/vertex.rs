@@ -161,10 +161,10 @@ impl Context {
         self.current.secondary_color = Vec4::new(r, g, b, 1.0);
     }
 
-    /// glTexCoord4f: stored for glGet; texturing is not implemented.
+    /// glTexCoord4f: unit 0's current texture coordinates.
     pub fn tex_coord_4f(&mut self, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
         record!(self, move |c: &mut Context| c.tex_coord_4f(s, t, r, q));
-        self.current.tex_coord = Vec4::new(s, t, r, q);
+        self.current.tex_coord[0] = Vec4::new(s, t, r, q);
     }
 
     /// glEdgeFlag: stored for glGet; polygon modes other than GL_FILL are not implemented.

@@ -5,7 +5,6 @@
 //! draw_pixels, pixels, accum, select).
 
 pub mod format;
-pub mod matrix;
 pub mod pack;
 pub mod transfer;
 pub mod unpack;
@@ -27,7 +26,8 @@ pub struct RasterPos {
     pub valid: bool,
     pub color: Vec4,
     pub secondary_color: Vec4,
-    pub tex_coord: Vec4,
+    /// Per texture coordinate unit.
+    pub tex_coord: [Vec4; crate::texture::MAX_TEXTURE_COORD_UNITS],
     pub distance: f32,
 }
 
@@ -38,7 +38,7 @@ impl Default for RasterPos {
             valid: true,
             color: Vec4::ONE,
             secondary_color: Vec4::new(0.0, 0.0, 0.0, 1.0),
-            tex_coord: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            tex_coord: [Vec4::new(0.0, 0.0, 0.0, 1.0); crate::texture::MAX_TEXTURE_COORD_UNITS],
             distance: 0.0,
         }
     }

@@ -2,6 +2,7 @@
 //! varyings the rasterizer interpolates, and the fragment-stage shaders that consume them.
 
 pub mod lighting;
+pub mod texgen;
 #[cfg(simd_kernel)]
 mod powf;
 
