@@ -113,7 +113,12 @@ pub unsafe fn glAreTexturesResident(
     })
 }
 
-pub unsafe fn glTexCoordPointer(size: GLint, type_: GLenum, stride: GLsizei, pointer: *const c_void) {
+pub unsafe fn glTexCoordPointer(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    pointer: *const c_void,
+) {
     call("glTexCoordPointer", |c| {
         c.core()?
             .tex_coord_pointer(size, type_, stride, ArraySource::Client(pointer as usize));
@@ -135,7 +140,16 @@ pub unsafe fn glTexImage1D(
         let g = c.core()?;
         // SAFETY: the caller's image under the unpack state.
         let img = unsafe { client_image(g, pixels, width, 1, 1, format, type_, false) };
-        g.tex_image_1d(target, level, internalformat, width, border, format, type_, img);
+        g.tex_image_1d(
+            target,
+            level,
+            internalformat,
+            width,
+            border,
+            format,
+            type_,
+            img,
+        );
         Ok(())
     })
 }
@@ -155,7 +169,17 @@ pub unsafe fn glTexImage2D(
         let g = c.core()?;
         // SAFETY: the caller's image under the unpack state.
         let img = unsafe { client_image(g, pixels, width, height, 1, format, type_, false) };
-        g.tex_image_2d(target, level, internalformat, width, height, border, format, type_, img);
+        g.tex_image_2d(
+            target,
+            level,
+            internalformat,
+            width,
+            height,
+            border,
+            format,
+            type_,
+            img,
+        );
         Ok(())
     })
 }
@@ -225,7 +249,9 @@ pub unsafe fn glTexSubImage2D(
         let g = c.core()?;
         // SAFETY: the caller's image under the unpack state.
         let img = unsafe { client_image(g, pixels, width, height, 1, format, type_, false) };
-        g.tex_sub_image_2d(target, level, xoffset, yoffset, width, height, format, type_, img);
+        g.tex_sub_image_2d(
+            target, level, xoffset, yoffset, width, height, format, type_, img,
+        );
         Ok(())
     })
 }
@@ -288,8 +314,15 @@ pub unsafe fn glCompressedTexImage1D(
     call("glCompressedTexImage1D", |c| {
         // SAFETY: `imageSize` bytes of the caller's data.
         let d = unsafe { compressed(data, image_size) };
-        c.core()?
-            .compressed_tex_image_1d(target, level, internalformat, width, border, image_size, d);
+        c.core()?.compressed_tex_image_1d(
+            target,
+            level,
+            internalformat,
+            width,
+            border,
+            image_size,
+            d,
+        );
         Ok(())
     })
 }
@@ -406,8 +439,7 @@ pub unsafe fn glCompressedTexSubImage3D(
         // SAFETY: `imageSize` bytes of the caller's data.
         let d = unsafe { compressed(data, image_size) };
         c.core()?.compressed_tex_sub_image_3d(
-            target, level, xoffset, yoffset, zoffset, width, height, depth, format, image_size,
-            d,
+            target, level, xoffset, yoffset, zoffset, width, height, depth, format, image_size, d,
         );
         Ok(())
     })

@@ -340,11 +340,9 @@ impl Context {
             // A rasterizing job may still hold the previous state (copied then).
             let d = std::sync::Arc::make_mut(d);
             if recompute_matrix {
-                d.mvp = *crate::matrix::GlMatrix::product(
-                    self.transform.projection.top_matrix(),
-                    &mvm,
-                )
-                .mat();
+                d.mvp =
+                    *crate::matrix::GlMatrix::product(self.transform.projection.top_matrix(), &mvm)
+                        .mat();
                 d.modelview = mv;
                 // Mesa's inverse (type-dependent, `crate::matrix`); identity when singular.
                 let inv = Mat4::from_cols_array(mvm.inverse());

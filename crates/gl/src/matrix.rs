@@ -395,7 +395,9 @@ pub fn rotation(angle: f32, x: f32, y: f32, z: f32) -> Option<[f32; 16]> {
 
 /// `_mesa_transform_vector`: the row vector `v · m` (planes by the inverse modelview).
 pub fn transform_row_vector(v: [f32; 4], m: &[f32; 16]) -> [f32; 4] {
-    std::array::from_fn(|i| v[0] * m[4 * i] + v[1] * m[4 * i + 1] + v[2] * m[4 * i + 2] + v[3] * m[4 * i + 3])
+    std::array::from_fn(|i| {
+        v[0] * m[4 * i] + v[1] * m[4 * i + 1] + v[2] * m[4 * i + 2] + v[3] * m[4 * i + 3]
+    })
 }
 
 const fn zero(i: u32) -> u32 {
@@ -572,12 +574,7 @@ fn analyse_from_flags(m: &[f32; 16], flags: u32) -> Kind {
             Kind::NoRot3d
         }
     } else if test_flags(flags, FLAGS_3D) {
-        if m[8] == 0.0
-            && m[9] == 0.0
-            && m[2] == 0.0
-            && m[6] == 0.0
-            && m[10] == 1.0
-            && m[14] == 0.0
+        if m[8] == 0.0 && m[9] == 0.0 && m[2] == 0.0 && m[6] == 0.0 && m[10] == 1.0 && m[14] == 0.0
         {
             Kind::Kind2d
         } else {

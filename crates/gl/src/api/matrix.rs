@@ -265,7 +265,10 @@ impl Context {
     /// validation, `_mesa_update_texture_matrices`), for the vertex stage: whether it is the
     /// identity type (then the texture matrix is skipped) and its matrix.
     pub fn analysed_texture_matrix(&mut self, unit: usize) -> Option<GlMatrix> {
-        let s = self.transform.texture.get_mut(unit.min(TEXTURE_MATRIX_STACKS - 1))?;
+        let s = self
+            .transform
+            .texture
+            .get_mut(unit.min(TEXTURE_MATRIX_STACKS - 1))?;
         let m = s.top_matrix_mut();
         if m.is_dirty() {
             m.analyse();
@@ -275,7 +278,9 @@ impl Context {
 }
 
 fn same_bits(a: &[f32; 16], b: &[f32; 16]) -> bool {
-    a.iter().zip(b.iter()).all(|(x, y)| x.to_bits() == y.to_bits())
+    a.iter()
+        .zip(b.iter())
+        .all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
 fn transpose(m: &[f32; 16]) -> [f32; 16] {

@@ -359,6 +359,7 @@ pub fn pname_count(pname: GLenum) -> usize {
     light_pname_count(pname)
         .or_else(|| material_pname_count(pname))
         .or_else(|| light_model_pname_count(pname))
+        .or_else(|| crate::texture::query::texture_param_pname_count(pname))
         .or_else(|| get_pname_count(pname))
         .unwrap_or(1)
 }

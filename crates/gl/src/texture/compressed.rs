@@ -236,9 +236,7 @@ pub fn generic_base_format(internal: GLenum) -> Option<GLenum> {
             GL_LUMINANCE_ALPHA
         }
         GL_COMPRESSED_INTENSITY => GL_INTENSITY,
-        GL_COMPRESSED_RGB | GL_COMPRESSED_RGB_S3TC_DXT1_EXT | GL_COMPRESSED_RGB_FXT1_3DFX => {
-            GL_RGB
-        }
+        GL_COMPRESSED_RGB | GL_COMPRESSED_RGB_S3TC_DXT1_EXT | GL_COMPRESSED_RGB_FXT1_3DFX => GL_RGB,
         GL_COMPRESSED_RGBA
         | GL_COMPRESSED_RGBA_S3TC_DXT1_EXT
         | GL_COMPRESSED_RGBA_S3TC_DXT3_EXT
@@ -254,7 +252,16 @@ pub fn generic_base_format(internal: GLenum) -> Option<GLenum> {
 pub fn encode(c: CompressedFormat, rgba: &[[u8; 4]], size: [u32; 3]) -> Vec<u8> {
     let mut out = vec![0; c.image_size(size[0], size[1], size[2])];
     let bw = size[0].div_ceil(4) as usize;
-    encode_region(c, rgba, size[0] as usize, size[1] as usize, &mut out, bw, 0, 0);
+    encode_region(
+        c,
+        rgba,
+        size[0] as usize,
+        size[1] as usize,
+        &mut out,
+        bw,
+        0,
+        0,
+    );
     out
 }
 
@@ -350,7 +357,13 @@ fn dist(p: &[u8; 4], cv: &[u8; 4]) -> (u32, [i32; 3]) {
 
 /// encodedxtcolorblockfaster → fancybasecolorsearch → storedxtencodedblock
 /// (texcompress_s3tc_tmp.h).
-fn dxt_color_block(b: &mut [u8], px: &[[[u8; 4]; 4]; 4], nx: usize, ny: usize, c: CompressedFormat) {
+fn dxt_color_block(
+    b: &mut [u8],
+    px: &[[[u8; 4]; 4]; 4],
+    nx: usize,
+    ny: usize,
+    c: CompressedFormat,
+) {
     let rgba_dxt1 = c == CompressedFormat::Dxt1Rgba;
     let lum = |p: &[u8; 4]| {
         p[0] as u32 * p[0] as u32 * REDWEIGHT as u32
@@ -376,7 +389,10 @@ fn dxt_color_block(b: &mut [u8], px: &[[[u8; 4]; 4]; 4], nx: usize, ny: usize, c
             }
         }
     }
-    let mut best = [[best0[0], best0[1], best0[2]], [best1[0], best1[1], best1[2]]];
+    let mut best = [
+        [best0[0], best0[1], best0[2]],
+        [best1[0], best1[1], best1[2]],
+    ];
     fancy_base_color_search(px, &mut best, nx, ny);
     store_dxt_encoded_block(b, px, best, nx, ny, c, have_alpha);
 }
@@ -450,7 +466,9 @@ fn fancy_base_color_search(px: &[[[u8; 4]; 4]; 4], best: &mut [[u8; 3]; 2], nx: 
         }
     }
     let ad = |a: u8, b: u8| (a as i32 - b as i32).abs();
-    if ad(test[0][0], test[1][0]) < 8 && ad(test[0][1], test[1][1]) < 4 && ad(test[0][2], test[1][2]) < 8
+    if ad(test[0][0], test[1][0]) < 8
+        && ad(test[0][1], test[1][1]) < 4
+        && ad(test[0][2], test[1][2]) < 8
     {
         let dr = ad(test[0][0], test[1][0]) as u8;
         let dg = (2 * ad(test[0][1], test[1][1])) as u8;
@@ -464,7 +482,11 @@ fn fancy_base_color_search(px: &[[[u8; 4]; 4]; 4], best: &mut [[u8; 3]; 2], nx: 
             } else {
                 4
             };
-            let (i1, i0) = if test[1][1] >= test[0][1] { (1, 0) } else { (0, 1) };
+            let (i1, i0) = if test[1][1] >= test[0][1] {
+                (1, 0)
+            } else {
+                (0, 1)
+            };
             let bump = |v: u8, d: u8| {
                 let n = v as i32 + factor as i32 * d as i32;
                 if n <= 255 {
@@ -488,8 +510,9 @@ fn fancy_base_color_search(px: &[[[u8; 4]; 4]; 4], best: &mut [[u8; 3]; 2], nx: 
         }
     }
     // Mesa's second comparison shifts the whole right-hand key by 3.
-    let k1 = (((test[1][0] as i32 & 0xf8) << 8) | ((test[1][1] as i32 & 0xfc) << 3) | test[1][2] as i32)
-        >> 3;
+    let k1 =
+        (((test[1][0] as i32 & 0xf8) << 8) | ((test[1][1] as i32 & 0xfc) << 3) | test[1][2] as i32)
+            >> 3;
     if rgb565_key(&test[0]) < k1 {
         *best = test;
     } else {
@@ -615,7 +638,10 @@ fn alpha_block_encode(b: &mut [u8], v: &[[u8; 4]; 4], nx: usize, ny: usize, rgtc
     let mut err1 = 0u32;
     let mut err2 = u32::MAX;
     let mut err3 = u32::MAX;
-    let use_ = [if absmin { 0 } else { base[0] }, if absmax { 255 } else { base[1] }];
+    let use_ = [
+        if absmin { 0 } else { base[0] },
+        if absmax { 255 } else { base[1] },
+    ];
     let (u0, u1) = (use_[0] as i32, use_[1] as i32);
     let mut cut = [0u8; 7];
     for (k, c) in cut.iter_mut().enumerate() {

@@ -13,8 +13,16 @@ use crate::types::*;
 
 impl Context {
     /// glMultiTexCoord4f; the other glMultiTexCoord forms convert to it.
-    pub fn multi_tex_coord_4f(&mut self, target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
-        record!(self, move |c: &mut Context| c.multi_tex_coord_4f(target, s, t, r, q));
+    pub fn multi_tex_coord_4f(
+        &mut self,
+        target: GLenum,
+        s: GLfloat,
+        t: GLfloat,
+        r: GLfloat,
+        q: GLfloat,
+    ) {
+        record!(self, move |c: &mut Context| c
+            .multi_tex_coord_4f(target, s, t, r, q));
         self.current.tex_coord[(target & 7) as usize] = Vec4::new(s, t, r, q);
     }
 
@@ -41,7 +49,13 @@ impl Context {
     /// still set), then the type (GL_INVALID_ENUM), then the size (GL_INVALID_VALUE).
     /// GL_HALF_FLOAT and the 2_10_10_10 types, which Mesa also takes, are not implemented
     /// (GL_INVALID_ENUM).
-    pub fn tex_coord_pointer(&mut self, size: GLint, ty: GLenum, stride: GLsizei, src: ArraySource) {
+    pub fn tex_coord_pointer(
+        &mut self,
+        size: GLint,
+        ty: GLenum,
+        stride: GLsizei,
+        src: ArraySource,
+    ) {
         if stride < 0 {
             self.set_error(GL_INVALID_VALUE);
         }

@@ -15,8 +15,7 @@ use super::{image_target, max_levels, Target};
 use crate::context::Context;
 use crate::enums::*;
 use crate::pixel::format::{
-    check_format_and_type, components, is_integer_format, type_of, Component, Layout, Scalar,
-    Type,
+    check_format_and_type, components, is_integer_format, type_of, Component, Layout, Scalar, Type,
 };
 use crate::pixel::pack::{float_to_half, float_to_snorm, float_to_unorm};
 use crate::types::*;
@@ -151,7 +150,14 @@ impl Context {
     /// glGetTexImage: level `level` of the image target (1D, 2D, 3D or a cube face) into
     /// `pixels`, which starts at the call's pointer and holds the image under the pack
     /// state.
-    pub fn get_tex_image(&mut self, target: GLenum, level: GLint, format: GLenum, ty: GLenum, pixels: &mut [u8]) {
+    pub fn get_tex_image(
+        &mut self,
+        target: GLenum,
+        level: GLint,
+        format: GLenum,
+        ty: GLenum,
+        pixels: &mut [u8],
+    ) {
         if self.inside_begin_end_else_flush() {
             return;
         }
@@ -365,7 +371,13 @@ impl Context {
 
     /// The bytes glGetCompressedTexImage writes for `level` of `target` (0 when none).
     pub fn compressed_image_size(&self, target: GLenum, level: GLint) -> usize {
-        let dims = if target == GL_TEXTURE_3D { 3 } else if target == GL_TEXTURE_1D { 1 } else { 2 };
+        let dims = if target == GL_TEXTURE_3D {
+            3
+        } else if target == GL_TEXTURE_1D {
+            1
+        } else {
+            2
+        };
         let Some(it) = image_target(target, dims) else {
             return 0;
         };
@@ -382,8 +394,20 @@ impl Context {
 
     /// The bytes glGetTexImage writes for `level` of `target` under the pack state (0 for an
     /// empty or missing image, an invalid pair or an invalid target).
-    pub fn tex_image_bytes(&self, target: GLenum, level: GLint, format: GLenum, ty: GLenum) -> usize {
-        let dims = if target == GL_TEXTURE_3D { 3 } else if target == GL_TEXTURE_1D { 1 } else { 2 };
+    pub fn tex_image_bytes(
+        &self,
+        target: GLenum,
+        level: GLint,
+        format: GLenum,
+        ty: GLenum,
+    ) -> usize {
+        let dims = if target == GL_TEXTURE_3D {
+            3
+        } else if target == GL_TEXTURE_1D {
+            1
+        } else {
+            2
+        };
         let Some(it) = image_target(target, dims) else {
             return 0;
         };

@@ -32,7 +32,8 @@ pub fn base_internal_format(internal: GLint) -> Option<GLenum> {
         1 | GL_LUMINANCE | GL_LUMINANCE4 | GL_LUMINANCE8 | GL_LUMINANCE12 | GL_LUMINANCE16 => {
             GL_LUMINANCE
         }
-        2 | GL_LUMINANCE_ALPHA
+        2
+        | GL_LUMINANCE_ALPHA
         | GL_LUMINANCE4_ALPHA4
         | GL_LUMINANCE6_ALPHA2
         | GL_LUMINANCE8_ALPHA8
@@ -42,12 +43,14 @@ pub fn base_internal_format(internal: GLint) -> Option<GLenum> {
         GL_INTENSITY | GL_INTENSITY4 | GL_INTENSITY8 | GL_INTENSITY12 | GL_INTENSITY16 => {
             GL_INTENSITY
         }
-        3 | GL_RGB | GL_R3_G3_B2 | GL_RGB4 | GL_RGB5 | GL_RGB8 | GL_RGB10 | GL_RGB12
-        | GL_RGB16 => GL_RGB,
+        3 | GL_RGB | GL_R3_G3_B2 | GL_RGB4 | GL_RGB5 | GL_RGB8 | GL_RGB10 | GL_RGB12 | GL_RGB16 => {
+            GL_RGB
+        }
         4 | GL_RGBA | GL_RGBA2 | GL_RGBA4 | GL_RGB5_A1 | GL_RGBA8 | GL_RGB10_A2 | GL_RGBA12
         | GL_RGBA16 => GL_RGBA,
-        GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT16 | GL_DEPTH_COMPONENT24
-        | GL_DEPTH_COMPONENT32 => GL_DEPTH_COMPONENT,
+        GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT16 | GL_DEPTH_COMPONENT24 | GL_DEPTH_COMPONENT32 => {
+            GL_DEPTH_COMPONENT
+        }
         _ => match CompressedFormat::from_enum(f) {
             Some(c) => c.base_format(),
             None => match generic_choice(f) {
@@ -66,10 +69,12 @@ fn is_depth_internal(internal: GLenum) -> bool {
 fn is_color(f: GLenum) -> bool {
     match base_internal_format(f as GLint) {
         Some(b) => b != GL_DEPTH_COMPONENT,
-        None => matches!(
-            f,
-            GL_RED | GL_GREEN | GL_BLUE | GL_RG | GL_BGR | GL_BGRA | GL_ABGR_EXT
-        ) || is_integer_format(f),
+        None => {
+            matches!(
+                f,
+                GL_RED | GL_GREEN | GL_BLUE | GL_RG | GL_BGR | GL_BGRA | GL_ABGR_EXT
+            ) || is_integer_format(f)
+        }
     }
 }
 
@@ -80,7 +85,8 @@ fn formats_agree(internal: GLenum, format: GLenum) -> bool {
     if is_color(internal) && !color_format && !index {
         return false;
     }
-    let depth = |f: GLenum| f == GL_DEPTH_COMPONENT || is_depth_internal(f) || f == GL_DEPTH_STENCIL;
+    let depth =
+        |f: GLenum| f == GL_DEPTH_COMPONENT || is_depth_internal(f) || f == GL_DEPTH_STENCIL;
     depth(internal) == depth(format)
 }
 
@@ -359,7 +365,13 @@ impl Context {
         };
         let (w, h, d) = (a.width, a.height, a.depth);
         let dims_ok = legal_dimensions(it.target, a.level, w, h, d, a.border);
-        let size_ok = fits(it.target, a.level, min_filter, tf, [w as u32, h as u32, d as u32]);
+        let size_ok = fits(
+            it.target,
+            a.level,
+            min_filter,
+            tf,
+            [w as u32, h as u32, d as u32],
+        );
         if it.proxy {
             let mut o = lock(&obj);
             o.images[a.level as usize][it.face] = (dims_ok && size_ok).then(|| TexImage {
@@ -553,7 +565,8 @@ impl Context {
         );
         if self.lists.recording() && !proxy_now {
             let store = self.pixel.unpack;
-            let packed = pack_for_list(a.width, a.height, a.depth, a.format, a.ty, &store, a.pixels);
+            let packed =
+                pack_for_list(a.width, a.height, a.depth, a.format, a.ty, &store, a.pixels);
             let TexImageArgs {
                 dims,
                 target,
@@ -645,13 +658,20 @@ impl Context {
             store,
         };
         let off = [a.offset[0] as u32, a.offset[1] as u32, a.offset[2] as u32];
-        self.store_sub_image(&obj, it, a.level, off, [w as u32, h as u32, d as u32], |c, f| {
-            let t = Transfer {
-                transfer: &c.pixel.transfer,
-                maps: &c.pixel.maps,
-            };
-            texels(&client, f, &t)
-        });
+        self.store_sub_image(
+            &obj,
+            it,
+            a.level,
+            off,
+            [w as u32, h as u32, d as u32],
+            |c, f| {
+                let t = Transfer {
+                    transfer: &c.pixel.transfer,
+                    maps: &c.pixel.maps,
+                };
+                texels(&client, f, &t)
+            },
+        );
         self.check_gen_mipmap(&obj, it, a.level);
     }
 
@@ -831,7 +851,8 @@ impl Context {
         let Some(base) = o.image(level as usize, it.face).cloned() else {
             return;
         };
-        let (TexFormat::Plain(_), Some(ImageData::Plain(mut src))) = (base.format, base.data.clone())
+        let (TexFormat::Plain(_), Some(ImageData::Plain(mut src))) =
+            (base.format, base.data.clone())
         else {
             return;
         };
@@ -914,12 +935,21 @@ impl Context {
         let obj = self.image_object(it);
         let (tf, min_filter) = {
             let o = lock(&obj);
-            (self.choose(&o, it, level, internal, 0, 0), o.params.min_filter)
+            (
+                self.choose(&o, it, level, internal, 0, 0),
+                o.params.min_filter,
+            )
         };
         let Some(tf) = tf else {
             return self.set_error(GL_INVALID_ENUM);
         };
-        if !fits(it.target, level, min_filter, tf, [width as u32, height as u32, 1]) {
+        if !fits(
+            it.target,
+            level,
+            min_filter,
+            tf,
+            [width as u32, height as u32, 1],
+        ) {
             return self.set_error(GL_OUT_OF_MEMORY);
         }
         let (mut x, mut y, mut w, mut h) = (x, y, width, height);
@@ -993,7 +1023,9 @@ impl Context {
             return;
         }
         let depth_image = matches!(
-            lock(obj).image(level as usize, it.face).map(|i| i.base_format),
+            lock(obj)
+                .image(level as usize, it.face)
+                .map(|i| i.base_format),
             Some(GL_DEPTH_COMPONENT)
         );
         let fb = self.framebuffer();
@@ -1002,7 +1034,10 @@ impl Context {
             let mut v = Vec::with_capacity(n);
             for r in 0..h {
                 for c in 0..w {
-                    v.push(fb.depth_at((sx + c) as usize, (sy + r) as usize).unwrap_or(0.0));
+                    v.push(
+                        fb.depth_at((sx + c) as usize, (sy + r) as usize)
+                            .unwrap_or(0.0),
+                    );
                 }
             }
             Texels::DepthF32(v)
@@ -1016,7 +1051,9 @@ impl Context {
             Texels::Rgba8(v)
         };
         let off = [dx as u32, dy as u32, dst[2] as u32];
-        self.store_sub_image(obj, it, level, off, [w as u32, h as u32, 1], move |_, _| src);
+        self.store_sub_image(obj, it, level, off, [w as u32, h as u32, 1], move |_, _| {
+            src
+        });
     }
 
     /// glCopyTexImage1D.
@@ -1049,8 +1086,9 @@ impl Context {
         height: GLsizei,
         border: GLint,
     ) {
-        record!(self, move |c: &mut Context| c
-            .copy_tex_image_2d(target, level, internal, x, y, width, height, border));
+        record!(self, move |c: &mut Context| c.copy_tex_image_2d(
+            target, level, internal, x, y, width, height, border
+        ));
         self.copy_tex_image(2, target, level, internal, x, y, width, height, border);
     }
 
@@ -1126,8 +1164,9 @@ impl Context {
         width: GLsizei,
         height: GLsizei,
     ) {
-        record!(self, move |c: &mut Context| c
-            .copy_tex_sub_image_2d(target, level, xoffset, yoffset, x, y, width, height));
+        record!(self, move |c: &mut Context| c.copy_tex_sub_image_2d(
+            target, level, xoffset, yoffset, x, y, width, height
+        ));
         self.copy_tex_sub_image(2, target, level, [xoffset, yoffset, 0], x, y, width, height);
     }
 
@@ -1148,7 +1187,16 @@ impl Context {
         record!(self, move |c: &mut Context| c.copy_tex_sub_image_3d(
             target, level, xoffset, yoffset, zoffset, x, y, width, height
         ));
-        self.copy_tex_sub_image(3, target, level, [xoffset, yoffset, zoffset], x, y, width, height);
+        self.copy_tex_sub_image(
+            3,
+            target,
+            level,
+            [xoffset, yoffset, zoffset],
+            x,
+            y,
+            width,
+            height,
+        );
     }
 
     /// glCompressedTexImage*'s work (compressed_texture_error_check, then teximage).
@@ -1194,7 +1242,13 @@ impl Context {
         let tf = TexFormat::Compressed(cf);
         let obj = self.image_object(it);
         let min_filter = lock(&obj).params.min_filter;
-        let size_ok = fits(it.target, level, min_filter, tf, [w as u32, h as u32, d as u32]);
+        let size_ok = fits(
+            it.target,
+            level,
+            min_filter,
+            tf,
+            [w as u32, h as u32, d as u32],
+        );
         if it.proxy {
             lock(&obj).images[level as usize][it.face] = size_ok.then(|| TexImage {
                 width: w as u32,
@@ -1257,7 +1311,16 @@ impl Context {
             image_size,
             d.as_deref()
         ));
-        self.compressed_tex_image(1, target, level, internal, [width, 1, 1], border, image_size, data);
+        self.compressed_tex_image(
+            1,
+            target,
+            level,
+            internal,
+            [width, 1, 1],
+            border,
+            image_size,
+            data,
+        );
     }
 
     /// glCompressedTexImage2D.
@@ -1612,7 +1675,10 @@ fn compressed_data(c: CompressedFormat, blocks: Vec<u8>, size: [u32; 3]) -> Imag
 fn rgba8_of(t: Texels, n: usize) -> Vec<[u8; 4]> {
     match t {
         Texels::Rgba8(v) => v,
-        Texels::RgbaF32(v) => v.iter().map(|p| p.map(crate::convert::float_to_ubyte)).collect(),
+        Texels::RgbaF32(v) => v
+            .iter()
+            .map(|p| p.map(crate::convert::float_to_ubyte))
+            .collect(),
         Texels::Rgba16(v) => v.iter().map(|p| p.map(|c| (c >> 8) as u8)).collect(),
         Texels::Raw(v) => v.iter().map(|p| p.map(|c| c as u8)).collect(),
         Texels::DepthF32(_) => vec![[0; 4]; n],

@@ -116,11 +116,13 @@ pub struct ImageTarget {
 /// The image target named by `target`, for images of `dims` dimensions (None: not one).
 /// GL_TEXTURE_CUBE_MAP itself names no image.
 pub fn image_target(target: GLenum, dims: u32) -> Option<ImageTarget> {
-    let t = |target, proxy, face| Some(ImageTarget {
-        target,
-        proxy,
-        face,
-    });
+    let t = |target, proxy, face| {
+        Some(ImageTarget {
+            target,
+            proxy,
+            face,
+        })
+    };
     match (dims, target) {
         (1, GL_TEXTURE_1D) => t(Target::D1, false, 0),
         (1, GL_PROXY_TEXTURE_1D) => t(Target::D1, true, 0),

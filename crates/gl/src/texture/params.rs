@@ -218,7 +218,8 @@ impl Context {
         let mut p = [0.0f32; 4];
         let n = params.len().min(4);
         p[..n].copy_from_slice(&params[..n]);
-        crate::api::list::record!(self, move |c: &mut Context| c.tex_parameter_fv(target, pname, &p));
+        crate::api::list::record!(self, move |c: &mut Context| c
+            .tex_parameter_fv(target, pname, &p));
         if self.inside_begin_end_else_flush() {
             return;
         }
@@ -302,7 +303,12 @@ impl Context {
 
     /// The value of a texture parameter as Mesa's get_tex_parameterfv / iv return them, or
     /// GL_INVALID_ENUM. `int` selects the integer conversions.
-    fn tex_parameter_value(&mut self, target: GLenum, pname: GLenum, int: bool) -> Option<Vec<f64>> {
+    fn tex_parameter_value(
+        &mut self,
+        target: GLenum,
+        pname: GLenum,
+        int: bool,
+    ) -> Option<Vec<f64>> {
         if self.inside_begin_end_else_flush() {
             return None;
         }
@@ -311,9 +317,7 @@ impl Context {
         let o = lock(&obj);
         let p = &o.params;
         let e = |v: GLenum| Some(vec![v as GLint as f64]);
-        let f = |v: f32| {
-            Some(vec![if int { lclampf(v) as f64 } else { v as f64 }])
-        };
+        let f = |v: f32| Some(vec![if int { lclampf(v) as f64 } else { v as f64 }]);
         let v = match pname {
             GL_TEXTURE_MAG_FILTER => e(p.mag_filter),
             GL_TEXTURE_MIN_FILTER => e(p.min_filter),
@@ -328,7 +332,13 @@ impl Context {
                 };
                 Some(
                     c.iter()
-                        .map(|&v| if int { float_to_int(v) as f64 } else { v as f64 })
+                        .map(|&v| {
+                            if int {
+                                float_to_int(v) as f64
+                            } else {
+                                v as f64
+                            }
+                        })
                         .collect(),
                 )
             }
@@ -376,7 +386,12 @@ impl Context {
 
     /// glGetTexLevelParameteriv (as integers); None after recording an error. Mesa checks the
     /// target, then the level (GL_INVALID_VALUE), then the pname.
-    fn tex_level_parameter(&mut self, target: GLenum, level: GLint, pname: GLenum) -> Option<GLint> {
+    fn tex_level_parameter(
+        &mut self,
+        target: GLenum,
+        level: GLint,
+        pname: GLenum,
+    ) -> Option<GLint> {
         if self.inside_begin_end_else_flush() {
             return None;
         }
@@ -468,10 +483,34 @@ fn level_value(img: Option<&TexImage>, pname: GLenum, proxy: bool) -> Result<GLi
             },
         },
         GL_TEXTURE_BORDER => img.map_or(0, |i| i.border as GLint),
-        GL_TEXTURE_RED_SIZE => if has(pname) { sizes.red as GLint } else { 0 },
-        GL_TEXTURE_GREEN_SIZE => if has(pname) { sizes.green as GLint } else { 0 },
-        GL_TEXTURE_BLUE_SIZE => if has(pname) { sizes.blue as GLint } else { 0 },
-        GL_TEXTURE_ALPHA_SIZE => if has(pname) { sizes.alpha as GLint } else { 0 },
+        GL_TEXTURE_RED_SIZE => {
+            if has(pname) {
+                sizes.red as GLint
+            } else {
+                0
+            }
+        }
+        GL_TEXTURE_GREEN_SIZE => {
+            if has(pname) {
+                sizes.green as GLint
+            } else {
+                0
+            }
+        }
+        GL_TEXTURE_BLUE_SIZE => {
+            if has(pname) {
+                sizes.blue as GLint
+            } else {
+                0
+            }
+        }
+        GL_TEXTURE_ALPHA_SIZE => {
+            if has(pname) {
+                sizes.alpha as GLint
+            } else {
+                0
+            }
+        }
         GL_TEXTURE_LUMINANCE_SIZE | GL_TEXTURE_INTENSITY_SIZE => {
             if !has(pname) {
                 0

@@ -59,7 +59,9 @@ impl Context {
             GL_TEXTURE_GEN_S | GL_TEXTURE_GEN_T | GL_TEXTURE_GEN_R | GL_TEXTURE_GEN_Q => {
                 // LOC_TEXUNIT: GL_INVALID_VALUE beyond the fixed-function units.
                 match fixed {
-                    Some(f) => Ok(Bool(vec![f.gen_enabled & (1 << (pname - GL_TEXTURE_GEN_S)) != 0])),
+                    Some(f) => Ok(Bool(vec![
+                        f.gen_enabled & (1 << (pname - GL_TEXTURE_GEN_S)) != 0,
+                    ])),
                     None => Err(GL_INVALID_VALUE),
                 }
             }
@@ -182,7 +184,18 @@ impl Context {
     /// completeness; None when none is enabled.
     pub fn enabled_texture_target(&self, unit: usize) -> Option<super::Target> {
         let f = self.texture.fixed.get(unit)?;
-        TARGETS.into_iter().find(|&t| f.enabled & target_bit(t) != 0)
+        TARGETS
+            .into_iter()
+            .find(|&t| f.enabled & target_bit(t) != 0)
+    }
+}
+
+/// Values a glTexEnv/glTexGen/glTexParameter pname takes or returns when more than one (none
+/// of them is also a glGet pname).
+pub(crate) fn texture_param_pname_count(pname: GLenum) -> Option<usize> {
+    match pname {
+        GL_TEXTURE_ENV_COLOR | GL_TEXTURE_BORDER_COLOR | GL_OBJECT_PLANE | GL_EYE_PLANE => Some(4),
+        _ => None,
     }
 }
 

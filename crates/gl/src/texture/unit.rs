@@ -256,7 +256,8 @@ impl Context {
                                 let legal = matches!(
                                     e,
                                     GL_TEXTURE | GL_CONSTANT | GL_PRIMARY_COLOR | GL_PREVIOUS
-                                ) || (GL_TEXTURE0..GL_TEXTURE0 + MAX_TEXTURE_COORD_UNITS as u32)
+                                ) || (GL_TEXTURE0
+                                    ..GL_TEXTURE0 + MAX_TEXTURE_COORD_UNITS as u32)
                                     .contains(&e);
                                 if !legal {
                                     err = GL_INVALID_ENUM;
@@ -422,7 +423,12 @@ impl Context {
             GL_TEXTURE_FILTER_CONTROL => {
                 if pname == GL_TEXTURE_LOD_BIAS {
                     let b = self.texture.units[u].lod_bias;
-                    Some([if int { (b as GLint) as f64 } else { b as f64 }, 0.0, 0.0, 0.0])
+                    Some([
+                        if int { (b as GLint) as f64 } else { b as f64 },
+                        0.0,
+                        0.0,
+                        0.0,
+                    ])
                 } else {
                     self.set_error(GL_INVALID_ENUM);
                     None

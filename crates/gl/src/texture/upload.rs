@@ -200,9 +200,14 @@ impl<'a> Client<'a> {
         for z in 0..self.depth.max(0) as usize {
             let start = (skip + z) * stride;
             let data = self.data.get(start..).unwrap_or(&[]);
-            let Some(img) =
-                ClientImage::new(data, self.width, self.height, self.format, self.ty, &self.store)
-            else {
+            let Some(img) = ClientImage::new(
+                data,
+                self.width,
+                self.height,
+                self.format,
+                self.ty,
+                &self.store,
+            ) else {
                 return;
             };
             for r in 0..self.height.max(0) as usize {
@@ -221,9 +226,14 @@ impl<'a> Client<'a> {
         let mut k = 0;
         for z in 0..self.depth.max(0) as usize {
             let data = self.data.get((skip + z) * stride..).unwrap_or(&[]);
-            let Some(img) =
-                ClientImage::new(data, self.width, self.height, self.format, self.ty, &self.store)
-            else {
+            let Some(img) = ClientImage::new(
+                data,
+                self.width,
+                self.height,
+                self.format,
+                self.ty,
+                &self.store,
+            ) else {
                 return;
             };
             for r in 0..self.height.max(0) as usize {

@@ -2,9 +2,9 @@
 //! varyings the rasterizer interpolates, and the fragment-stage shaders that consume them.
 
 pub mod lighting;
-pub mod texgen;
 #[cfg(simd_kernel)]
 mod powf;
+pub mod texgen;
 
 use glam::{Vec3, Vec4};
 use std::mem::MaybeUninit;

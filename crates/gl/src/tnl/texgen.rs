@@ -152,7 +152,13 @@ pub fn transformed_normal(s: &NormalState, n: [f32; 3]) -> [f32; 3] {
 /// The unit's (s, t, r, q) for one vertex: generated coordinates (the others from `tc`, the
 /// vertex's texture coordinates), then the texture matrix. `eye` is [`eye_position`]'s, `n`
 /// [`transformed_normal`]'s.
-pub fn texgen_vertex(u: &TexGenUnit, obj: [f32; 4], eye: [f32; 4], n: [f32; 3], tc: [f32; 4]) -> [f32; 4] {
+pub fn texgen_vertex(
+    u: &TexGenUnit,
+    obj: [f32; 4],
+    eye: [f32; 4],
+    n: [f32; 3],
+    tc: [f32; 4],
+) -> [f32; 4] {
     let mut t = tc;
     if u.generates() {
         let e3 = [eye[0], eye[1], eye[2]];
@@ -238,8 +244,18 @@ mod tests {
     fn unit(mode: [GenMode; 4]) -> TexGenUnit {
         TexGenUnit {
             mode,
-            object_plane: [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0; 4], [0.0; 4]],
-            eye_plane: [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0; 4], [0.0; 4]],
+            object_plane: [
+                [1.0, 0.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0, 0.0],
+                [0.0; 4],
+                [0.0; 4],
+            ],
+            eye_plane: [
+                [1.0, 0.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0, 0.0],
+                [0.0; 4],
+                [0.0; 4],
+            ],
             matrix: None,
         }
     }
@@ -252,14 +268,22 @@ mod tests {
         let mut m = crate::matrix::IDENTITY;
         m[12] = 1.0; // translate s by 1 (times q)
         u.matrix = Some(m);
-        assert_eq!(texgen_vertex(&u, [0.0; 4], [0.0; 4], [0.0; 3], tc), [1.25, 0.5, 0.75, 1.0]);
+        assert_eq!(
+            texgen_vertex(&u, [0.0; 4], [0.0; 4], [0.0; 3], tc),
+            [1.25, 0.5, 0.75, 1.0]
+        );
     }
 
     #[test]
     fn object_linear_is_dp4_highest_component_first() {
         // x·px = 1, y·py = z·pz = 2^-24: summed from w down the two small terms survive
         // (1 + 2^-23); from x up each would be lost to rounding (1).
-        let mut u = unit([GenMode::ObjectLinear, GenMode::None, GenMode::None, GenMode::None]);
+        let mut u = unit([
+            GenMode::ObjectLinear,
+            GenMode::None,
+            GenMode::None,
+            GenMode::None,
+        ]);
         let e = 2f32.powi(-24);
         u.object_plane[0] = [1.0, e, e, 0.0];
         let s = texgen_vertex(&u, [1.0; 4], [0.0; 4], [0.0; 3], [0.0, 0.0, 0.0, 1.0])[0];
@@ -270,8 +294,19 @@ mod tests {
     fn sphere_map_of_a_normal_facing_the_viewer() {
         // Eye on the -z axis, normal toward the viewer: r = (0, 0, 1) - ... = reflection
         // straight back, s = t = 0.5.
-        let u = unit([GenMode::SphereMap, GenMode::SphereMap, GenMode::None, GenMode::None]);
-        let st = texgen_vertex(&u, [0.0; 4], [0.0, 0.0, -1.0, 1.0], [0.0, 0.0, 1.0], [0.0; 4]);
+        let u = unit([
+            GenMode::SphereMap,
+            GenMode::SphereMap,
+            GenMode::None,
+            GenMode::None,
+        ]);
+        let st = texgen_vertex(
+            &u,
+            [0.0; 4],
+            [0.0, 0.0, -1.0, 1.0],
+            [0.0, 0.0, 1.0],
+            [0.0; 4],
+        );
         assert_eq!((st[0], st[1]), (0.5, 0.5));
     }
 }
