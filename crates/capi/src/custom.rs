@@ -311,9 +311,9 @@ pub unsafe fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
     })
 }
 
-/// The bytes of a client image under a pixel-store state, as a slice from `ptr` (None when
-/// the pair has no layout or the image is empty; the core then records the error or does
-/// nothing).
+/// The bytes of a client image under a pixel-store state, as a slice from `ptr`: None for a
+/// NULL pointer, empty when the pair has no layout or the image is empty (the core then
+/// records the error or does nothing).
 ///
 /// # Safety
 /// `ptr` addresses the image the GL call describes under `st`.
@@ -325,10 +325,12 @@ unsafe fn client_image<'a>(
     ty: GLenum,
     st: &gl::PixelStore,
 ) -> Option<&'a [u8]> {
-    let len = gl::image_bytes(w, h, format, ty, st).filter(|&n| n > 0)?;
     if ptr.is_null() {
         return None;
     }
+    let Some(len) = gl::image_bytes(w, h, format, ty, st).filter(|&n| n > 0) else {
+        return Some(&[]);
+    };
     // SAFETY: the caller's image spans `len` bytes from `ptr` under the unpack state.
     Some(unsafe { std::slice::from_raw_parts(ptr as *const u8, len) })
 }
@@ -375,13 +377,7 @@ pub unsafe fn glDrawPixels(
         let st = *g.unpack_state();
         // SAFETY: the caller's image under the unpack state.
         let data = unsafe { client_image(pixels, width, height, format, type_, &st) };
-        if data.is_none() && pixels.is_null() && width > 0 && height > 0 {
-            // A NULL image (no buffer object exists): Mesa would read address 0; the core
-            // checks the call and draws nothing.
-            g.draw_pixels(width, height, format, type_, &[]);
-            return Ok(());
-        }
-        g.draw_pixels(width, height, format, type_, data.unwrap_or(&[]));
+        g.draw_pixels(width, height, format, type_, data);
         Ok(())
     })
 }

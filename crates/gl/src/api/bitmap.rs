@@ -94,6 +94,12 @@ impl Context {
         ymove: GLfloat,
         bitmap: Option<&[u8]>,
     ) {
+        if self.list_recording() && bitmap.is_none() {
+            // Mesa's save_Bitmap fails to unpack a NULL image: GL_OUT_OF_MEMORY at compile time,
+            // nothing recorded and, under GL_COMPILE_AND_EXECUTE, nothing executed either (the
+            // raster position does not move). docs/mesa-findings.md "Pixel path".
+            return self.set_error(GL_OUT_OF_MEMORY);
+        }
         let bits = self.unpack_bits(width, height, bitmap);
         if self.list_recording() {
             // The image is unpacked with the unpack state at compile time (§5.4).

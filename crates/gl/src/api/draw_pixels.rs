@@ -23,20 +23,22 @@ use crate::types::*;
 impl Context {
     /// glDrawPixels: `pixels` starts at the call's pointer and holds the image under the
     /// unpack state ([`crate::pixel::image_bytes`]). In a display list the image is copied
-    /// with the unpack state of compile time (§5.4); errors are raised at execution.
+    /// with the unpack state of compile time (§5.4); errors are raised at execution. `None` is
+    /// a NULL pointer (no pixel buffer objects exist): Mesa raises GL_OUT_OF_MEMORY when it
+    /// would draw, also from a display list.
     pub fn draw_pixels(
         &mut self,
         width: GLsizei,
         height: GLsizei,
         format: GLenum,
         ty: GLenum,
-        pixels: &[u8],
+        pixels: Option<&[u8]>,
     ) {
         if self.list_recording() {
-            let data = pixels.to_vec();
+            let data = pixels.map(|p| p.to_vec());
             let unpack = self.pixel.unpack;
             let cmd = move |c: &mut Context| {
-                c.draw_pixels_with(width, height, format, ty, &data, &unpack);
+                c.draw_pixels_with(width, height, format, ty, data.as_deref(), &unpack);
             };
             if self.lists.record_cold(cmd) {
                 return;
@@ -52,7 +54,7 @@ impl Context {
         height: GLsizei,
         format: GLenum,
         ty: GLenum,
-        pixels: &[u8],
+        pixels: Option<&[u8]>,
         unpack: &PixelStore,
     ) {
         if self.in_begin_end() {
@@ -89,6 +91,9 @@ impl Context {
             }
             _ => return,
         }
+        let Some(pixels) = pixels else {
+            return self.draw_pixels_null(width, height);
+        };
         let Some(img) = ClientImage::new(pixels, width, height, format, ty, unpack) else {
             return self.set_error(GL_INVALID_ENUM);
         };
@@ -103,6 +108,32 @@ impl Context {
         self.flush_current();
         self.flush_bitmaps();
         self.draw_image(&img);
+    }
+
+    /// glDrawPixels of a NULL image: st_DrawPixels skips a rectangle the window and scissor
+    /// clip away entirely when the zoom is (1, 1) (_mesa_clip_drawpixels from the rounded
+    /// raster position), otherwise it fails to map the image: GL_OUT_OF_MEMORY, nothing drawn.
+    fn draw_pixels_null(&mut self, width: GLsizei, height: GLsizei) {
+        let zoom = self.pixel.transfer.zoom;
+        if zoom == [1.0, 1.0] {
+            let info = *self.fb.info();
+            let rp = self.raster_pos.position;
+            let (x, y) = (lround(rp.x), lround(rp.y));
+            let inside = self
+                .pixel_draw_state()
+                .st
+                .draw_region(info.width, info.height)
+                .is_some_and(|(x0, y0, x1, y1)| {
+                    x < x1
+                        && y < y1
+                        && x.saturating_add(width) > x0
+                        && y.saturating_add(height) > y0
+                });
+            if !inside {
+                return;
+            }
+        }
+        self.set_error(GL_OUT_OF_MEMORY)
     }
 
     /// Draws a validated client image at the raster position.

@@ -24,9 +24,11 @@ pub(crate) enum Value {
     UInt(Vec<u32>),
 }
 
+/// A matrix: glGetIntegerv maps its entries as normalized values (Mesa's TYPE_MATRIX uses
+/// FLOAT_TO_INT: the identity reads 2147483647).
 fn mat(m: &Mat4, transpose: bool) -> Value {
     let m = if transpose { m.transpose() } else { *m };
-    Value::Float(m.to_cols_array().iter().map(|&v| v as f64).collect())
+    Value::Norm(m.to_cols_array().iter().map(|&v| v as f64).collect())
 }
 
 fn v4(v: glam::Vec4) -> Vec<f64> {
