@@ -184,8 +184,9 @@ fn every_entry_point_survives_null_and_junk_arguments() {
     std::env::set_var("FIXEDGL_QUIET", "1");
     let mut buf = [0u8; 64];
     let c = context(&mut buf);
-    // 1 MiB of zeros, 16-byte aligned: larger than anything the calls below can address.
-    let scratch = vec![0u128; 1 << 16];
+    // 4 MiB of zeros, 16-byte aligned: larger than anything the calls below can address (the
+    // largest is glBitmap(0x1401, 0x1401, ...): 5121 rows of 641 bytes).
+    let scratch = vec![0u128; 1 << 18];
     let s = scratch.as_ptr() as usize;
     // Numbers: zero, small, negative, GL_UNSIGNED_BYTE (a valid type) and a large count.
     for (num, addr) in [(0, 0), (1, s), (3, s), (-1, s), (0x1401, s), (1000, s)] {
@@ -203,9 +204,11 @@ fn every_entry_point_survives_null_and_junk_arguments() {
             }
         }
     }
-    // Still a working context.
+    // Still a working context (the zero arguments above selected GL_NONE as the draw buffer).
     // SAFETY: plain GL calls on the current context.
     unsafe {
+        glRenderMode(GL_RENDER);
+        glDrawBuffer(GL_FRONT);
         glMatrixMode(GL_MODELVIEW);
         glLoadIdentity();
         glMatrixMode(GL_PROJECTION);

@@ -473,19 +473,19 @@ fn missing_entry_points_are_named_once_on_stderr() {
     let stdout = String::from_utf8(out.stdout).unwrap();
     assert_eq!(
         stdout,
-        "glAccum: 0x502\nglAccum again: 0x502\nglRenderMode: 0 0x502\nafter: 0x0\n"
+        "glClearIndex: 0x502\nglClearIndex again: 0x502\nglLogicOp: 0x502\nafter: 0x0\n"
     );
     let stderr = String::from_utf8(out.stderr).unwrap();
     assert_eq!(
-        stderr.lines().filter(|l| l.contains("glAccum")).count(),
+        stderr
+            .lines()
+            .filter(|l| l.contains("glClearIndex"))
+            .count(),
         1,
         "{stderr}"
     );
     assert_eq!(
-        stderr
-            .lines()
-            .filter(|l| l.contains("glRenderMode"))
-            .count(),
+        stderr.lines().filter(|l| l.contains("glLogicOp")).count(),
         1,
         "{stderr}"
     );

@@ -59,6 +59,7 @@ pub(crate) struct Scratch {
     pub raw: Vec<crate::tnl::VertexAttribs>,
     /// Buffers of raster queue vertices lit ahead.
     pub lit: Vec<crate::assembly::LitChunk>,
+    pub wide_lit: Vec<crate::assembly::LitChunk<{ raster::WIDE_VARYINGS }>>,
 }
 
 impl Scratch {
@@ -108,6 +109,8 @@ pub struct Context {
     pub(crate) pending_draw: Option<Primitive>,
     /// Filled triangles set up but not yet rasterized (drawn at the next flush).
     pub(crate) raster_queue: Option<crate::assembly::RasterQueue>,
+    /// The same for draws with wide vertices (at most one of the two waits).
+    pub(crate) wide_queue: Option<crate::assembly::RasterQueue<{ raster::WIDE_VARYINGS }>>,
     /// Per-draw buffers kept between draws (a fresh allocation of a large draw's buffers
     /// costs more in page faults than the draw's arithmetic).
     pub(crate) scratch: Scratch,
@@ -170,6 +173,7 @@ impl Context {
             lists: Default::default(),
             pending_draw: None,
             raster_queue: None,
+            wide_queue: None,
             scratch: Scratch::default(),
             color_bits: None,
             fb_generation: 0,
@@ -274,10 +278,10 @@ impl Context {
         std::mem::replace(&mut self.error, GL_NO_ERROR)
     }
 
-    /// True (and GL_INVALID_OPERATION recorded) when called between glBegin and glEnd.
-    /// Outside, the entry point is about to change or read state: pending primitives are drawn
-    /// first (Mesa's FLUSH_VERTICES at the top of its state entry points).
-    pub(crate) fn in_begin_end(&mut self) -> bool {
+    /// True (and GL_INVALID_OPERATION recorded) when called between glBegin and glEnd; else
+    /// the entry point is about to change or read state, so the queued primitives are flushed
+    /// first and the answer is false (Mesa's ASSERT_OUTSIDE_BEGIN_END_AND_FLUSH).
+    pub(crate) fn inside_begin_end_else_flush(&mut self) -> bool {
         if self.primitive.is_some() {
             self.set_error(GL_INVALID_OPERATION);
             true
@@ -343,7 +347,7 @@ impl Context {
     /// glFlush: draws what waits (Mesa's FLUSH_VERTICES); the glBegin/glEnd queue may still
     /// be rasterizing on the worker threads when this returns.
     pub fn flush(&mut self) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         self.flush_current();
@@ -354,7 +358,7 @@ impl Context {
     /// glFinish: as glFlush, then waits until the queued triangles are rasterized.
     pub fn finish(&mut self) {
         self.flush();
-        if !self.in_begin_end() {
+        if !self.inside_begin_end_else_flush() {
             self.join_raster();
         }
     }

@@ -127,10 +127,7 @@ struct Viewport {
 
 /// draw_pipe_clip.c interp(): dst = out + t·(in − out); window from the unfused viewport.
 fn interp(t: f32, out: &ClipVert, inn: &ClipVert, vp: Viewport) -> ClipVert {
-    let mut c = [0.0f32; 4];
-    for i in 0..4 {
-        c[i] = out.c[i] + t * (inn.c[i] - out.c[i]);
-    }
+    let c: [f32; 4] = std::array::from_fn(|i| out.c[i] + t * (inn.c[i] - out.c[i]));
     let oow = 1.0 / c[3];
     ClipVert {
         c,

@@ -58,7 +58,7 @@ impl Context {
     /// glClearAccum.
     pub fn clear_accum(&mut self, r: GLfloat, g: GLfloat, b: GLfloat, a: GLfloat) {
         record!(self, move |c: &mut Context| c.clear_accum(r, g, b, a));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         self.accum.clear_value = [r, g, b, a].map(|v| v.clamp(-1.0, 1.0));
@@ -90,7 +90,7 @@ impl Context {
     /// the colour mask and scissor but no other fragment operation.
     pub fn accum(&mut self, op: GLenum, value: GLfloat) {
         record!(self, move |c: &mut Context| c.accum(op, value));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if !matches!(op, GL_ACCUM | GL_LOAD | GL_RETURN | GL_MULT | GL_ADD) {

@@ -120,7 +120,7 @@ impl Context {
                 return;
             }
         }
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         self.bitmap_bits(
@@ -170,7 +170,7 @@ impl Context {
         bits: Option<&Bits>,
         from_list: bool,
     ) {
-        if from_list && self.in_begin_end() {
+        if from_list && self.inside_begin_end_else_flush() {
             return;
         }
         if width < 0 || height < 0 {

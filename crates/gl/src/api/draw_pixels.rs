@@ -57,7 +57,7 @@ impl Context {
         pixels: Option<&[u8]>,
         unpack: &PixelStore,
     ) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if width < 0 || height < 0 {
@@ -235,7 +235,7 @@ impl Context {
     pub fn copy_pixels(&mut self, x: GLint, y: GLint, width: GLsizei, height: GLsizei, ty: GLenum) {
         record!(self, move |c: &mut Context| c
             .copy_pixels(x, y, width, height, ty));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if width < 0 || height < 0 {

@@ -15,7 +15,7 @@ impl Context {
     /// lengths and skips are GL_INVALID_VALUE; the alignment must be 1, 2, 4 or 8; the
     /// boolean pnames store `param != 0`.
     pub fn pixel_store_i(&mut self, pname: GLenum, param: GLint) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         let (pack, name) = match pname {
@@ -100,7 +100,7 @@ impl Context {
     pub fn pixel_transfer_f(&mut self, pname: GLenum, param: GLfloat) {
         record!(self, move |c: &mut Context| c
             .pixel_transfer_f(pname, param));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         let t = &mut self.pixel.transfer;
@@ -131,7 +131,7 @@ impl Context {
     /// glPixelZoom.
     pub fn pixel_zoom(&mut self, x: GLfloat, y: GLfloat) {
         record!(self, move |c: &mut Context| c.pixel_zoom(x, y));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         self.pixel.transfer.zoom = [x, y];
@@ -140,7 +140,7 @@ impl Context {
     /// The checks of glPixelMap*: the size (1–256, a power of two for S_TO_S and I_TO_R/G/B/A)
     /// before the map name. Returns the map slot.
     fn pixel_map_slot(&mut self, map: GLenum, size: GLsizei) -> Option<usize> {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return None;
         }
         if size < 1 || size as usize > MAX_PIXEL_MAP_TABLE {
@@ -238,7 +238,7 @@ impl Context {
     }
 
     fn pixel_map_for_get(&mut self, map: GLenum) -> Option<usize> {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return None;
         }
         let Some(slot) = map_index(map) else {
@@ -294,7 +294,7 @@ impl Context {
     /// GL_INVALID_OPERATION; anything else GL_INVALID_ENUM.
     pub fn draw_buffer(&mut self, mode: GLenum) {
         record!(self, move |c: &mut Context| c.draw_buffer(mode));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         match buffer_error(mode) {
@@ -309,7 +309,7 @@ impl Context {
     /// glReadBuffer: the same names as glDrawBuffer.
     pub fn read_buffer(&mut self, mode: GLenum) {
         record!(self, move |c: &mut Context| c.read_buffer(mode));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         match buffer_error(mode) {

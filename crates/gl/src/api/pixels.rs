@@ -79,7 +79,7 @@ impl Context {
         ty: GLenum,
         out: &mut [u8],
     ) {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         if w < 0 || h < 0 {
@@ -374,8 +374,8 @@ fn read_color(
     };
     match tyk {
         Type::Scalar(s) => {
-            for k in 0..comps.len() {
-                pack::store_scalar(out, off, k, s, vals[k], swap);
+            for (k, &v) in vals.iter().enumerate().take(comps.len()) {
+                pack::store_scalar(out, off, k, s, v, swap);
             }
         }
         Type::Packed(_) => pack::store_packed(out, off, ty, &vals[..comps.len()], swap),

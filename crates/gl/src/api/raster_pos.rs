@@ -47,7 +47,7 @@ impl Context {
     /// glRasterPos4f; the other glRasterPos forms convert to it.
     pub fn raster_pos_4f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
         record!(self, move |c: &mut Context| c.raster_pos_4f(x, y, z, w));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         self.flush_current();
@@ -270,7 +270,7 @@ impl Context {
     /// the current ones (no texture matrix), distance 0.
     pub fn window_pos_3f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat) {
         record!(self, move |c: &mut Context| c.window_pos_3f(x, y, z));
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return;
         }
         self.flush_current();

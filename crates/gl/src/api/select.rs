@@ -161,7 +161,7 @@ impl Context {
     /// ([`Context::feedback_values`]); executed at once while a list is compiled. True when
     /// the buffer was accepted.
     pub fn feedback_buffer(&mut self, size: GLsizei, ty: GLenum, null: bool) -> bool {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return false;
         }
         let r = &mut self.render;
@@ -209,7 +209,7 @@ impl Context {
     /// glSelectBuffer (executed at once while a list is compiled). The records are kept by
     /// the context ([`Context::selection_values`]). True when the buffer was accepted.
     pub fn select_buffer(&mut self, size: GLsizei) -> bool {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return false;
         }
         if size < 0 {
@@ -239,7 +239,7 @@ impl Context {
     /// overflow). Entering GL_SELECT / GL_FEEDBACK without a buffer records
     /// GL_INVALID_OPERATION but enters the mode, as Mesa does.
     pub fn render_mode(&mut self, mode: GLenum) -> GLint {
-        if self.in_begin_end() {
+        if self.inside_begin_end_else_flush() {
             return 0;
         }
         self.flush_current();
@@ -295,7 +295,7 @@ impl Context {
     /// glInitNames (ignored outside GL_SELECT).
     pub fn init_names(&mut self) {
         record!(self, move |c: &mut Context| c.init_names());
-        if self.in_begin_end() || self.render.mode != GL_SELECT {
+        if self.inside_begin_end_else_flush() || self.render.mode != GL_SELECT {
             return;
         }
         self.render.write_hit();
@@ -305,7 +305,7 @@ impl Context {
     /// glLoadName: GL_INVALID_OPERATION with an empty stack.
     pub fn load_name(&mut self, name: GLuint) {
         record!(self, move |c: &mut Context| c.load_name(name));
-        if self.in_begin_end() || self.render.mode != GL_SELECT {
+        if self.inside_begin_end_else_flush() || self.render.mode != GL_SELECT {
             return;
         }
         if self.render.names.is_empty() {
@@ -320,7 +320,7 @@ impl Context {
     /// glPushName: GL_STACK_OVERFLOW beyond GL_MAX_NAME_STACK_DEPTH.
     pub fn push_name(&mut self, name: GLuint) {
         record!(self, move |c: &mut Context| c.push_name(name));
-        if self.in_begin_end() || self.render.mode != GL_SELECT {
+        if self.inside_begin_end_else_flush() || self.render.mode != GL_SELECT {
             return;
         }
         if self.render.names.len() >= MAX_NAME_STACK_DEPTH {
@@ -333,7 +333,7 @@ impl Context {
     /// glPopName: GL_STACK_UNDERFLOW on an empty stack.
     pub fn pop_name(&mut self) {
         record!(self, move |c: &mut Context| c.pop_name());
-        if self.in_begin_end() || self.render.mode != GL_SELECT {
+        if self.inside_begin_end_else_flush() || self.render.mode != GL_SELECT {
             return;
         }
         if self.render.names.is_empty() {
@@ -346,7 +346,7 @@ impl Context {
     /// glPassThrough (feedback mode only).
     pub fn pass_through(&mut self, token: GLfloat) {
         record!(self, move |c: &mut Context| c.pass_through(token));
-        if self.in_begin_end() || self.render.mode != GL_FEEDBACK {
+        if self.inside_begin_end_else_flush() || self.render.mode != GL_FEEDBACK {
             return;
         }
         self.render.token(GL_PASS_THROUGH_TOKEN as f32);
@@ -382,6 +382,15 @@ impl Context {
     ) {
         let verts = match verts {
             DrawVertices::Processed(v) | DrawVertices::Prepared(v, _, _) => v,
+            // Feedback reads positions and colours only (the texture coordinates are the
+            // current ones, see `tex` below): the narrow prefix of each wide vertex.
+            DrawVertices::Wide(w) => w
+                .iter()
+                .map(|v| Vertex {
+                    clip: v.clip,
+                    var: std::array::from_fn(|i| v.var[i]),
+                })
+                .collect(),
             DrawVertices::Deferred(attrs) => {
                 let mut v = Vec::new();
                 self.process_vertices(&attrs, &mut v, None);
@@ -487,12 +496,10 @@ fn for_each_prim(mode: GLenum, n: usize, last: bool, out: &mut impl FnMut(DrawPr
     match mode {
         GL_POINTS => (0..n).for_each(|i| out(DrawPrim::Point(i))),
         GL_LINES => (0..n / 2).for_each(|k| out(DrawPrim::Line(2 * k, 2 * k + 1))),
-        GL_LINE_STRIP | GL_LINE_LOOP => {
-            if n >= 2 {
-                (1..n).for_each(|i| out(DrawPrim::Line(i - 1, i)));
-                if mode == GL_LINE_LOOP {
-                    out(DrawPrim::Line(n - 1, 0));
-                }
+        GL_LINE_STRIP | GL_LINE_LOOP if n >= 2 => {
+            (1..n).for_each(|i| out(DrawPrim::Line(i - 1, i)));
+            if mode == GL_LINE_LOOP {
+                out(DrawPrim::Line(n - 1, 0));
             }
         }
         GL_TRIANGLES => {
@@ -550,25 +557,23 @@ fn for_each_prim(mode: GLenum, n: usize, last: bool, out: &mut impl FnMut(DrawPr
                 i += 2;
             }
         }
-        GL_POLYGON => {
-            if n >= 3 {
-                let (mut flags, next, finish) = if last {
-                    (RESET | 1 | 4, 1, 2)
-                } else {
-                    (RESET | 2 | 1, 2, 4)
-                };
-                for i in 0..n - 2 {
-                    if i + 3 == n {
-                        flags |= finish;
-                    }
-                    let t = if last {
-                        [i + 1, i + 2, 0]
-                    } else {
-                        [0, i + 1, i + 2]
-                    };
-                    out(DrawPrim::Tri(t, flags));
-                    flags = next;
+        GL_POLYGON if n >= 3 => {
+            let (mut flags, next, finish) = if last {
+                (RESET | 1 | 4, 1, 2)
+            } else {
+                (RESET | 2 | 1, 2, 4)
+            };
+            for i in 0..n - 2 {
+                if i + 3 == n {
+                    flags |= finish;
                 }
+                let t = if last {
+                    [i + 1, i + 2, 0]
+                } else {
+                    [0, i + 1, i + 2]
+                };
+                out(DrawPrim::Tri(t, flags));
+                flags = next;
             }
         }
         _ => {}

@@ -216,40 +216,38 @@ pub fn check_format_and_type(format: GLenum, ty: GLenum) -> GLenum {
         GL_HALF_FLOAT,
     ];
     match ty {
-        GL_BITMAP => {
-            if format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX {
-                return GL_INVALID_ENUM;
-            }
+        GL_BITMAP if format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX => {
+            return GL_INVALID_ENUM;
         }
         GL_UNSIGNED_BYTE_3_3_2
         | GL_UNSIGNED_BYTE_2_3_3_REV
         | GL_UNSIGNED_SHORT_5_6_5
-        | GL_UNSIGNED_SHORT_5_6_5_REV => {
-            if format != GL_RGB && format != GL_RGB_INTEGER {
-                return GL_INVALID_OPERATION;
-            }
+        | GL_UNSIGNED_SHORT_5_6_5_REV
+            if format != GL_RGB && format != GL_RGB_INTEGER =>
+        {
+            return GL_INVALID_OPERATION;
         }
         GL_UNSIGNED_SHORT_4_4_4_4
         | GL_UNSIGNED_SHORT_4_4_4_4_REV
         | GL_UNSIGNED_INT_8_8_8_8
-        | GL_UNSIGNED_INT_8_8_8_8_REV => {
+        | GL_UNSIGNED_INT_8_8_8_8_REV
             if !matches!(
                 format,
                 GL_RGBA | GL_BGRA | GL_ABGR_EXT | GL_RGBA_INTEGER | GL_BGRA_INTEGER
-            ) {
-                return GL_INVALID_OPERATION;
-            }
+            ) =>
+        {
+            return GL_INVALID_OPERATION;
         }
         GL_UNSIGNED_SHORT_5_5_5_1
         | GL_UNSIGNED_SHORT_1_5_5_5_REV
         | GL_UNSIGNED_INT_10_10_10_2
-        | GL_UNSIGNED_INT_2_10_10_10_REV => {
+        | GL_UNSIGNED_INT_2_10_10_10_REV
             if !matches!(
                 format,
                 GL_RGBA | GL_BGRA | GL_RGBA_INTEGER | GL_BGRA_INTEGER
-            ) {
-                return GL_INVALID_OPERATION;
-            }
+            ) =>
+        {
+            return GL_INVALID_OPERATION;
         }
         GL_UNSIGNED_INT_24_8 | GL_FLOAT_32_UNSIGNED_INT_24_8_REV => {
             return if format == GL_DEPTH_STENCIL {

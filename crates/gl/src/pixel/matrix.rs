@@ -329,6 +329,8 @@ fn invert_2d_no_rot(m: &[f32; 16], flags: u32) -> Option<[f32; 16]> {
 }
 
 /// util_invert_mat4x4: Gaussian elimination with partial pivoting, unrolled as in Mesa.
+// The row operations index several rows of `w` in one loop, in Mesa's order.
+#[allow(clippy::needless_range_loop)]
 fn invert_general(m: &[f32; 16]) -> Option<[f32; 16]> {
     let mut w = [[0.0f32; 8]; 4];
     for (r, row) in w.iter_mut().enumerate() {
