@@ -98,6 +98,8 @@ pub struct Context {
     pub(crate) raster_pos: crate::pixel::RasterPos,
     /// Bitmaps drawn but not yet written (llvmpipe's bitmap cache, `api::bitmap`).
     pub(crate) bitmap_cache: Option<crate::api::bitmap::BitmapBatch>,
+    /// st_DrawPixels' image cache (survives resizes, as Mesa's).
+    pub(crate) drawpix_cache: crate::pixel::drawpix_cache::DrawPixCache,
     /// The accumulation buffer and its clear value (§4.2.4).
     pub(crate) accum: crate::api::accum::AccumState,
     /// glRenderMode and the selection and feedback state (§5.2–5.3).
@@ -167,6 +169,7 @@ impl Context {
             buffers: Default::default(),
             raster_pos: Default::default(),
             bitmap_cache: None,
+            drawpix_cache: Default::default(),
             accum: Default::default(),
             render: Default::default(),
             other_caps: Default::default(),

@@ -8,6 +8,8 @@
 //!
 //! Texturing of the fragments comes with the texturing work ([`Context::pixel_texture_hook`]).
 
+use std::sync::Arc;
+
 use raster::fragment::pixels::{quad_depth, PixelWriter};
 use raster::framebuffer::ColorBuffer;
 use raster::pixel_rect::{lround, PixelRect};
@@ -15,15 +17,16 @@ use raster::pixel_rect::{lround, PixelRect};
 use crate::api::list::record;
 use crate::context::Context;
 use crate::enums::*;
+use crate::pixel::drawpix_cache::{DepthStencilTexel, Key, Texels};
 use crate::pixel::format::{self, PixelStore};
 use crate::pixel::transfer;
-use crate::pixel::unpack::{ClientImage, Raw};
+use crate::pixel::unpack::{ClientImage, IndexUnpack, Raw};
 use crate::types::*;
 
 impl Context {
     /// glDrawPixels: `pixels` starts at the call's pointer and holds the image under the
-    /// unpack state ([`crate::pixel::image_bytes`]). In a display list the image is copied
-    /// with the unpack state of compile time (§5.4); errors are raised at execution. `None` is
+    /// unpack state ([`crate::pixel::image_bytes`]). In a display list the image is unpacked
+    /// at compile time (§5.4); errors are raised at execution. `None` is
     /// a NULL pointer (no pixel buffer objects exist): Mesa raises GL_OUT_OF_MEMORY when it
     /// would draw, also from a display list.
     pub fn draw_pixels(
@@ -35,8 +38,13 @@ impl Context {
         pixels: Option<&[u8]>,
     ) {
         if self.list_recording() {
-            let data = pixels.map(|p| p.to_vec());
-            let unpack = self.pixel.unpack;
+            // Mesa's lists keep a tight copy of the image (unpack_image), drawn with the
+            // default unpack state; NULL for an empty image or a bad format/type.
+            let data = pixels
+                .filter(|_| width > 0 && height > 0)
+                .and_then(|p| ClientImage::new(p, width, height, format, ty, &self.pixel.unpack))
+                .map(|img| img.tight_copy());
+            let unpack = PixelStore::list_default();
             let cmd = move |c: &mut Context| {
                 c.draw_pixels_with(width, height, format, ty, data.as_deref(), &unpack);
             };
@@ -107,37 +115,171 @@ impl Context {
         }
         self.flush_current();
         self.flush_bitmaps();
-        self.draw_image(&img);
+        self.draw_image(&img, unpack);
     }
 
     /// glDrawPixels of a NULL image: st_DrawPixels skips a rectangle the window and scissor
     /// clip away entirely when the zoom is (1, 1) (_mesa_clip_drawpixels from the rounded
     /// raster position), otherwise it fails to map the image: GL_OUT_OF_MEMORY, nothing drawn.
     fn draw_pixels_null(&mut self, width: GLsizei, height: GLsizei) {
-        let zoom = self.pixel.transfer.zoom;
-        if zoom == [1.0, 1.0] {
-            let info = *self.fb.info();
-            let rp = self.raster_pos.position;
-            let (x, y) = (lround(rp.x), lround(rp.y));
-            let inside = self
-                .pixel_draw_state()
-                .st
-                .draw_region(info.width, info.height)
-                .is_some_and(|(x0, y0, x1, y1)| {
-                    x < x1
-                        && y < y1
-                        && x.saturating_add(width) > x0
-                        && y.saturating_add(height) > y0
-                });
-            if !inside {
-                return;
-            }
+        if self.drawpixels_clip(width, height).is_none() {
+            return;
         }
         self.set_error(GL_OUT_OF_MEMORY)
     }
 
+    /// st_DrawPixels' clipping (_mesa_clip_drawpixels, zoom (1, 1) only): the part of a
+    /// w×h image at lroundf(raster position) inside the window and scissor, None when
+    /// nothing is. With another zoom the whole image.
+    fn drawpixels_clip(&mut self, w: GLsizei, h: GLsizei) -> Option<Clip> {
+        let full = Clip {
+            dx: 0,
+            dy: 0,
+            width: w,
+            height: h,
+            clipped: false,
+        };
+        if self.pixel.transfer.zoom != [1.0, 1.0] {
+            return Some(full);
+        }
+        let info = *self.fb.info();
+        let rp = self.raster_pos.position;
+        let (x, y) = (lround(rp.x), lround(rp.y));
+        let (x0, y0, x1, y1) = self
+            .pixel_draw_state()
+            .st
+            .draw_region(info.width, info.height)?;
+        let dx = (x0 - x).max(0);
+        let dy = (y0 - y).max(0);
+        let width = x.saturating_add(w).min(x1) - x.max(x0);
+        let height = y.saturating_add(h).min(y1) - y.max(y0);
+        (width > 0 && height > 0).then_some(Clip {
+            dx,
+            dy,
+            width,
+            height,
+            clipped: true,
+        })
+    }
+
+    /// The texture st_DrawPixels makes of an image (make_texture), through Mesa's image
+    /// cache ([`DrawPixCache`]).
+    fn drawpixels_texture(
+        &mut self,
+        img: &ClientImage,
+        unpack: &PixelStore,
+        clip: &Clip,
+    ) -> Arc<Texels> {
+        let (w, h) = (img.layout.width, img.layout.height);
+        // The unpack state after clipping: ROW_LENGTH becomes the width, clipping adds skips.
+        let row_length = match (unpack.row_length, clip.clipped) {
+            (0, true) => w,
+            (0, false) => 0,
+            (rl, _) => rl as usize,
+        };
+        let skip_pixels = unpack.skip_pixels.max(0) as usize + clip.dx as usize;
+        let skip_rows = unpack.skip_rows.max(0) as usize + clip.dy as usize;
+        let (cw, ch) = (clip.width as usize, clip.height as usize);
+        let cacheable = (row_length == 0 || row_length == cw) && skip_pixels == 0 && skip_rows == 0;
+        let key = Key {
+            width: cw,
+            height: ch,
+            format: img.format,
+            ty: img.ty,
+            pointer: img.data.as_ptr() as usize,
+        };
+        let bpp = if img.ty == GL_BITMAP {
+            0
+        } else {
+            img.layout.pixel
+        };
+        let bytes = img.data.get(..cw * ch * bpp).unwrap_or(img.data);
+        if cacheable && !unpack.swap_bytes {
+            if let Some(t) = self.drawpix_cache.search(key, bytes) {
+                return t;
+            }
+        }
+        let t = self.pixel.transfer;
+        let texels = (0..h).flat_map(|r| (0..w).map(move |c| (r, c)));
+        let tex = match img.format {
+            GL_COLOR_INDEX => {
+                let u = IndexUnpack {
+                    width: cw,
+                    height: ch,
+                    skip_pixels,
+                    skip_rows,
+                    row_length: if row_length == 0 { cw } else { row_length },
+                    alignment: unpack.alignment.max(1) as usize,
+                };
+                let (dx, dy) = (clip.dx as usize, clip.dy as usize);
+                let maps = &self.pixel.maps;
+                Texels::Index(
+                    texels
+                        .map(|(r, c)| {
+                            let i = (r >= dy && c >= dx)
+                                .then(|| img.mesa_color_index(r - dy, c - dx, &u))
+                                .flatten();
+                            // Where Mesa reads heap memory it never wrote: transparent black.
+                            i.map_or([0.0; 4], |i| index_texel(maps.index_to_rgba(i), img.ty))
+                        })
+                        .collect(),
+                )
+            }
+            GL_STENCIL_INDEX => {
+                Texels::Stencil(texels.map(|(r, c)| img.index(r, c) as u8).collect())
+            }
+            GL_DEPTH_COMPONENT => Texels::Depth(
+                texels
+                    .map(|(r, c)| img.depth(r, c, t.depth_scale, t.depth_bias))
+                    .collect(),
+            ),
+            GL_DEPTH_STENCIL => Texels::DepthStencil(
+                texels
+                    .map(|(r, c)| {
+                        let raw = img.raw(r, c);
+                        let f = match raw[0] {
+                            Raw::U(z, _) => (z as f64 * (1.0 / 16777215.0)) as f32,
+                            Raw::F(f) => f,
+                            Raw::S(..) => 0.0,
+                        };
+                        let (depth, exact) = if t.depth_ops() {
+                            ((f * t.depth_scale + t.depth_bias).clamp(0.0, 1.0), None)
+                        } else {
+                            let exact = match raw[0] {
+                                Raw::U(z, _) => Some(z),
+                                _ => None,
+                            };
+                            (f.clamp(0.0, 1.0), exact)
+                        };
+                        let stencil = match raw[1] {
+                            Raw::U(s, _) => Some(s as u8),
+                            _ => None,
+                        };
+                        DepthStencilTexel {
+                            depth,
+                            exact,
+                            stencil,
+                        }
+                    })
+                    .collect(),
+            ),
+            _ => Texels::Color(texels.map(|(r, c)| img.texel(r, c)).collect()),
+        };
+        let tex = Arc::new(tex);
+        if cacheable {
+            self.drawpix_cache.store(key, bytes, tex.clone());
+        }
+        tex
+    }
+
     /// Draws a validated client image at the raster position.
-    fn draw_image(&mut self, img: &ClientImage) {
+    fn draw_image(&mut self, img: &ClientImage, unpack: &PixelStore) {
+        let Some(clip) =
+            self.drawpixels_clip(img.layout.width as GLsizei, img.layout.height as GLsizei)
+        else {
+            return;
+        };
+        let tex = self.drawpixels_texture(img, unpack, &clip);
         self.fb_generation += 1;
         let (w, h) = (img.layout.width, img.layout.height);
         let rp = self.raster_pos.position;
@@ -157,26 +299,19 @@ impl Context {
         let raster_color = self.pixel_texture_hook(self.raster_pos.color.to_array());
         let stencil_mask = self.raster.stencil_write_mask as u8;
         let depth_mask = self.raster.depth_mask;
-        // Colour images: the sampled texels, then the fragment-shader transfer.
-        let colors: Vec<[f32; 4]> = match img.format {
-            GL_STENCIL_INDEX | GL_DEPTH_COMPONENT | GL_DEPTH_STENCIL => Vec::new(),
-            GL_COLOR_INDEX => (0..h)
-                .flat_map(|r| (0..w).map(move |c| (r, c)))
-                .map(|(r, c)| self.pixel.maps.index_to_rgba(img.index(r, c)))
-                .collect(),
-            _ => {
-                let tex: Vec<[f32; 4]> = (0..h)
-                    .flat_map(|r| (0..w).map(move |c| (r, c)))
-                    .map(|(r, c)| img.texel(r, c))
-                    .collect();
+        // Colour images: the fragment-shader transfer of each sampled texel.
+        let colors: Vec<[f32; 4]> = match &*tex {
+            Texels::Index(v) => v.iter().map(|&c| self.pixel_texture_hook(c)).collect(),
+            Texels::Color(v) => {
                 let maps = &self.pixel.maps;
-                tex.iter()
-                    .map(|&v| {
-                        let c = transfer::shader_color(&t, maps, v, (w, h), |c, r| tex[r * w + c]);
+                v.iter()
+                    .map(|&c| {
+                        let c = transfer::shader_color(&t, maps, c, (w, h), |c, r| v[r * w + c]);
                         self.pixel_texture_hook(c)
                     })
                     .collect()
             }
+            _ => Vec::new(),
         };
         self.join_raster();
         let fb = self.fb.get_mut();
@@ -192,38 +327,27 @@ impl Context {
                 let Some((c, r)) = rect.texel(i, j) else {
                     continue;
                 };
-                let (c, r) = (c as usize, r as usize);
-                match img.format {
-                    GL_STENCIL_INDEX => wr.stencil(i, j, img.index(r, c) as u8, stencil_mask),
-                    GL_DEPTH_COMPONENT => {
-                        let z = img.depth(r, c, t.depth_scale, t.depth_bias);
-                        let z = wr.depth_fixed(z);
+                let k = r as usize * w + c as usize;
+                match &*tex {
+                    Texels::Stencil(v) => wr.stencil(i, j, v[k], stencil_mask),
+                    Texels::Depth(v) => {
+                        let z = wr.depth_fixed(v[k]);
                         wr.fragment(i, j, z, raster_color, None);
                     }
-                    GL_DEPTH_STENCIL => {
-                        let raw = img.raw(r, c);
-                        let f = match raw[0] {
-                            Raw::U(z, _) => (z as f64 * (1.0 / 16777215.0)) as f32,
-                            Raw::F(f) => f,
-                            Raw::S(..) => 0.0,
-                        };
-                        let f = if t.depth_ops() {
-                            (f * t.depth_scale + t.depth_bias).clamp(0.0, 1.0)
-                        } else {
-                            f.clamp(0.0, 1.0)
-                        };
+                    Texels::DepthStencil(v) => {
+                        let d = v[k];
                         if depth_mask && depth_bits > 0 {
-                            let z = match raw[0] {
-                                Raw::U(z, _) if depth_bits == 24 && !t.depth_ops() => z,
-                                _ => wr.depth_fixed(f),
+                            let z = match d.exact {
+                                Some(z) if depth_bits == 24 => z,
+                                _ => wr.depth_fixed(d.depth),
                             };
                             wr.depth(i, j, z);
                         }
-                        if let Raw::U(s, _) = raw[1] {
-                            wr.stencil(i, j, s as u8, stencil_mask);
+                        if let Some(s) = d.stencil {
+                            wr.stencil(i, j, s, stencil_mask);
                         }
                     }
-                    _ => wr.fragment(i, j, zf, colors[r * w + c], None),
+                    Texels::Color(_) | Texels::Index(_) => wr.fragment(i, j, zf, colors[k], None),
                 }
             }
         }
@@ -449,4 +573,32 @@ impl Context {
             }
         }
     }
+}
+
+/// The drawn part of a glDrawPixels image ([`Context::drawpixels_clip`]): `dx`, `dy` texels
+/// clipped at the left and bottom, `width` × `height` left; `clipped` when Mesa clipped
+/// (zoom (1, 1)), which also sets ROW_LENGTH.
+#[derive(Clone, Copy, Debug)]
+struct Clip {
+    dx: GLsizei,
+    dy: GLsizei,
+    width: GLsizei,
+    height: GLsizei,
+    clipped: bool,
+}
+
+/// The texel a mapped colour index becomes: _mesa_unpack_color_index_to_rgba_ubyte stores
+/// each component with CLAMPED_FLOAT_TO_UBYTE (Mesa's release build: the low byte of
+/// `f·255/256 + 32768`), which texstore converts into the texture internal_format() picks
+/// for the index type: RGBA8_SNORM for GL_BYTE (`(x·127 + 127) / 255`), RGBA16_SNORM for
+/// GL_SHORT and GL_INT (`x·128 + x/2`), exact 8-bit values otherwise.
+fn index_texel(rgba: [f32; 4], ty: GLenum) -> [f32; 4] {
+    rgba.map(|f| {
+        let x = ((f * (255.0 / 256.0) + 32768.0).to_bits() & 0xff) as u32;
+        match ty {
+            GL_BYTE => ((x * 127 + 127) / 255) as f32 * (1.0 / 127.0),
+            GL_SHORT | GL_INT => (x * 128 + (x >> 1)) as f32 * (1.0 / 32767.0),
+            _ => x as f32 * (1.0 / 255.0),
+        }
+    })
 }

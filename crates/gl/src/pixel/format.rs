@@ -385,6 +385,17 @@ pub struct PixelStore {
     pub alignment: GLint,
 }
 
+impl PixelStore {
+    /// Mesa's ctx->DefaultPacking, the unpack state display lists draw their images with:
+    /// the defaults, alignment 1.
+    pub fn list_default() -> PixelStore {
+        PixelStore {
+            alignment: 1,
+            ..PixelStore::default()
+        }
+    }
+}
+
 impl Default for PixelStore {
     fn default() -> Self {
         PixelStore {

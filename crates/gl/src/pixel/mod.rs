@@ -4,6 +4,7 @@
 //! ([`RasterPos`]). The entry points live in `crate::api` (pixel_state, raster_pos, bitmap,
 //! draw_pixels, pixels, accum, select).
 
+pub mod drawpix_cache;
 pub mod format;
 pub mod matrix;
 pub mod pack;

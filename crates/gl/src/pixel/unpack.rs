@@ -17,6 +17,19 @@ pub struct ClientImage<'a> {
     pub lsb_first: bool,
 }
 
+/// The unpack state st_DrawPixels reads a colour-index image with, after its clipping
+/// ([`ClientImage::mesa_color_index`]): the drawn size, the skips, a non-zero row length
+/// and the alignment.
+#[derive(Clone, Copy, Debug)]
+pub struct IndexUnpack {
+    pub width: usize,
+    pub height: usize,
+    pub skip_pixels: usize,
+    pub skip_rows: usize,
+    pub row_length: usize,
+    pub alignment: usize,
+}
+
 /// One raw component value.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Raw {
@@ -114,12 +127,91 @@ impl<'a> ClientImage<'a> {
 
     /// The raw components of pixel `c` of row `r`, in client order.
     pub fn raw(&self, r: usize, c: usize) -> [Raw; 4] {
-        let mut out = [Raw::U(0, 8); 4];
         if self.layout.bitmap {
+            let mut out = [Raw::U(0, 8); 4];
             out[0] = Raw::U(self.bit(r, c) as u32, 1);
             return out;
         }
-        let off = self.layout.offset(r, c);
+        self.raw_at(self.layout.offset(r, c))
+    }
+
+    /// Bit `pos` of the image's bytes, counted from the first byte in the unpack bit order.
+    fn bit_at(&self, pos: usize) -> bool {
+        let v = self.data.get(pos / 8).copied().unwrap_or(0);
+        let b = pos % 8;
+        if self.lsb_first {
+            (v >> b) & 1 != 0
+        } else {
+            (v >> (7 - b)) & 1 != 0
+        }
+    }
+
+    /// The colour index glDrawPixels(GL_COLOR_INDEX) draws at (c, r) of the image `u`
+    /// describes (after st_DrawPixels' clipping) on Mesa 22.3.6, None where Mesa reads memory
+    /// it never wrote. texstore_rgba unpacks the image twice:
+    /// _mesa_unpack_color_index_to_rgba_float extracts width·height indices as one
+    /// contiguous run from the image's first pixel (the skips applied, rows neither padded
+    /// nor ROW_LENGTH apart) into a tight RGBA image, which _mesa_format_convert then reads
+    /// under the same unpack state again: row stride ROW_LENGTH RGBA8 texels padded to the
+    /// alignment, the skips applied a second time. Texel (c, r) is run element
+    /// `(SKIP_ROWS + r)·stride + SKIP_PIXELS + c`, undefined from width·height on.
+    /// docs/mesa-findings.md "Pixel path" §3.
+    pub fn mesa_color_index(&self, r: usize, c: usize, u: &IndexUnpack) -> Option<u32> {
+        let l = &self.layout;
+        let stride = (u.row_length * 4).div_ceil(u.alignment) * u.alignment / 4;
+        let k = (u.skip_rows + r) * stride + u.skip_pixels + c;
+        if k >= u.width * u.height {
+            return None;
+        }
+        if l.bitmap {
+            return Some(self.bit_at(u.skip_rows * l.stride * 8 + u.skip_pixels + k) as u32);
+        }
+        let off = u.skip_rows * l.stride + (u.skip_pixels + k) * l.pixel;
+        Some(match self.raw_at(off)[0] {
+            Raw::U(v, _) => v,
+            Raw::S(v, _) => v as u32,
+            Raw::F(f) => f as i64 as u32,
+        })
+    }
+
+    /// A copy of the image as Mesa's display lists keep it (_mesa_unpack_image): rows
+    /// unpadded and unskipped, bytes swapped to native order, bitmaps most significant bit
+    /// first in rows of whole bytes; it is drawn with the default unpack state
+    /// ([`PixelStore::list_default`]).
+    pub fn tight_copy(&self) -> Vec<u8> {
+        let l = &self.layout;
+        let (w, h) = (l.width, l.height);
+        if l.bitmap {
+            let row = w.div_ceil(8);
+            let mut out = vec![0u8; row * h];
+            for r in 0..h {
+                for c in 0..w {
+                    if self.bit(r, c) {
+                        out[r * row + c / 8] |= 0x80 >> (c % 8);
+                    }
+                }
+            }
+            return out;
+        }
+        let row = w * l.pixel;
+        let mut out = vec![0u8; row * h];
+        for r in 0..h {
+            let off = l.offset(r, 0);
+            if let Some(src) = self.data.get(off..off + row) {
+                out[r * row..(r + 1) * row].copy_from_slice(src);
+            }
+            if l.swap > 1 {
+                out[r * row..(r + 1) * row]
+                    .chunks_exact_mut(l.swap)
+                    .for_each(|e| e.reverse());
+            }
+        }
+        out
+    }
+
+    /// The raw components of the (non-bitmap) pixel at byte `off`, in client order.
+    fn raw_at(&self, off: usize) -> [Raw; 4] {
+        let mut out = [Raw::U(0, 8); 4];
         let sw = self.layout.swap > 1;
         let d = self.data;
         let Some(t) = type_of(self.ty) else {
