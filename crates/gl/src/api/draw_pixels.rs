@@ -594,7 +594,7 @@ struct Clip {
 /// GL_SHORT and GL_INT (`x·128 + x/2`), exact 8-bit values otherwise.
 fn index_texel(rgba: [f32; 4], ty: GLenum) -> [f32; 4] {
     rgba.map(|f| {
-        let x = ((f * (255.0 / 256.0) + 32768.0).to_bits() & 0xff) as u32;
+        let x = (f * (255.0 / 256.0) + 32768.0).to_bits() & 0xff;
         match ty {
             GL_BYTE => ((x * 127 + 127) / 255) as f32 * (1.0 / 127.0),
             GL_SHORT | GL_INT => (x * 128 + (x >> 1)) as f32 * (1.0 / 32767.0),
