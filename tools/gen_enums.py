@@ -39,7 +39,7 @@ extras = [('GL_PHONG_WIN', '0x80EA'), ('GL_PHONG_HINT_WIN', '0x80EB'),
           # Pixel formats and types of later versions and extensions that Mesa accepts in
           # glDrawPixels / glReadPixels on a compatibility context (glformats.c), and
           # GL_CURRENT_RASTER_SECONDARY_COLOR (GL 2.1), which Mesa answers.
-          ('GL_HALF_FLOAT', '0x140B'), ('GL_ABGR_EXT', '0x8000'), ('GL_RG', '0x8227'),
+          ('GL_HALF_FLOAT', '0x140B'), ('GL_HALF_FLOAT_OES', '0x8D61'), ('GL_ABGR_EXT', '0x8000'), ('GL_RG', '0x8227'),
           ('GL_RG_INTEGER', '0x8228'), ('GL_DEPTH_STENCIL', '0x84F9'),
           ('GL_UNSIGNED_INT_24_8', '0x84FA'), ('GL_FLOAT_32_UNSIGNED_INT_24_8_REV', '0x8DAD'),
           ('GL_UNSIGNED_INT_10F_11F_11F_REV', '0x8C3B'), ('GL_UNSIGNED_INT_5_9_9_9_REV', '0x8C3E'),

@@ -845,6 +845,7 @@ pub const GL_FIRST_VERTEX_CONVENTION: GLenum = 0x8E4D;
 pub const GL_LAST_VERTEX_CONVENTION: GLenum = 0x8E4E;
 pub const GL_PROVOKING_VERTEX: GLenum = 0x8E4F;
 pub const GL_HALF_FLOAT: GLenum = 0x140B;
+pub const GL_HALF_FLOAT_OES: GLenum = 0x8D61;
 pub const GL_ABGR_EXT: GLenum = 0x8000;
 pub const GL_RG: GLenum = 0x8227;
 pub const GL_RG_INTEGER: GLenum = 0x8228;

@@ -225,44 +225,70 @@ impl Context {
                         .collect(),
                 )
             }
+            // Texstore copies GL_UNSIGNED_BYTE stencil images as they are; other types go
+            // through _mesa_unpack_stencil_span, which applies GL_MAP_STENCIL (never the
+            // index shift and offset).
             GL_STENCIL_INDEX => {
-                Texels::Stencil(texels.map(|(r, c)| img.index(r, c) as u8).collect())
+                let map = t.map_stencil && img.ty != GL_UNSIGNED_BYTE;
+                let maps = &self.pixel.maps;
+                Texels::Stencil(
+                    texels
+                        .map(|(r, c)| stencil_texel(maps, img.index(r, c), map))
+                        .collect(),
+                )
             }
             GL_DEPTH_COMPONENT => Texels::Depth(
                 texels
                     .map(|(r, c)| img.depth(r, c, t.depth_scale, t.depth_bias))
                     .collect(),
             ),
-            GL_DEPTH_STENCIL => Texels::DepthStencil(
-                texels
-                    .map(|(r, c)| {
-                        let raw = img.raw(r, c);
-                        let f = match raw[0] {
-                            Raw::U(z, _) => (z as f64 * (1.0 / 16777215.0)) as f32,
-                            Raw::F(f) => f,
-                            Raw::S(..) => 0.0,
-                        };
-                        let (depth, exact) = if t.depth_ops() {
-                            ((f * t.depth_scale + t.depth_bias).clamp(0.0, 1.0), None)
-                        } else {
-                            let exact = match raw[0] {
-                                Raw::U(z, _) => Some(z),
+            // GL_UNSIGNED_INT_24_8 without depth scale, bias or byte swapping is copied into
+            // the Z24S8 texture; otherwise texstore unpacks depth (_mesa_unpack_depth_span:
+            // scale and bias in f32, clamped, truncated to 24 bits; floats kept as floats) and
+            // stencil (with GL_MAP_STENCIL).
+            GL_DEPTH_STENCIL => {
+                let copy = img.ty == GL_UNSIGNED_INT_24_8 && !t.depth_ops() && !unpack.swap_bytes;
+                let maps = &self.pixel.maps;
+                let inv = 1.0f32 / 16777215.0;
+                Texels::DepthStencil(
+                    texels
+                        .map(|(r, c)| {
+                            let raw = img.raw(r, c);
+                            let ops = |f: f32| {
+                                if t.depth_ops() {
+                                    f * t.depth_scale + t.depth_bias
+                                } else {
+                                    f
+                                }
+                            };
+                            let depth = match raw[0] {
+                                Raw::U(z, _) if copy => z as f32 * inv,
+                                Raw::U(z, _) => {
+                                    let f = ops(z as f32 * inv);
+                                    let f = if t.depth_ops() { f.clamp(0.0, 1.0) } else { f };
+                                    (f * 16777215.0) as u32 as f32 * inv
+                                }
+                                Raw::F(f) => {
+                                    let f = ops(f);
+                                    if f.is_nan() {
+                                        f
+                                    } else {
+                                        f.clamp(0.0, 1.0)
+                                    }
+                                }
+                                Raw::S(..) => 0.0,
+                            };
+                            let stencil = match raw[1] {
+                                Raw::U(s, _) => {
+                                    Some(stencil_texel(maps, s, !copy && t.map_stencil))
+                                }
                                 _ => None,
                             };
-                            (f.clamp(0.0, 1.0), exact)
-                        };
-                        let stencil = match raw[1] {
-                            Raw::U(s, _) => Some(s as u8),
-                            _ => None,
-                        };
-                        DepthStencilTexel {
-                            depth,
-                            exact,
-                            stencil,
-                        }
-                    })
-                    .collect(),
-            ),
+                            DepthStencilTexel { depth, stencil }
+                        })
+                        .collect(),
+                )
+            }
             _ => Texels::Color(texels.map(|(r, c)| img.texel(r, c)).collect()),
         };
         let tex = Arc::new(tex);
@@ -337,11 +363,7 @@ impl Context {
                     Texels::DepthStencil(v) => {
                         let d = v[k];
                         if depth_mask && depth_bits > 0 {
-                            let z = match d.exact {
-                                Some(z) if depth_bits == 24 => z,
-                                _ => wr.depth_fixed(d.depth),
-                            };
-                            wr.depth(i, j, z);
+                            wr.depth(i, j, wr.depth_fixed(d.depth));
                         }
                         if let Some(s) = d.stencil {
                             wr.stencil(i, j, s, stencil_mask);
@@ -585,6 +607,15 @@ struct Clip {
     width: GLsizei,
     height: GLsizei,
     clipped: bool,
+}
+
+/// A stencil texel: the index in 8 bits, through S_TO_S first when `map`.
+fn stencil_texel(maps: &crate::pixel::PixelMaps, s: u32, map: bool) -> u8 {
+    if map {
+        maps.stencil(s) as i64 as u8
+    } else {
+        s as u8
+    }
 }
 
 /// The texel a mapped colour index becomes: _mesa_unpack_color_index_to_rgba_ubyte stores

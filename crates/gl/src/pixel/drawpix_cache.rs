@@ -26,11 +26,8 @@ pub enum Texels {
 /// One texel of a GL_DEPTH_STENCIL image.
 #[derive(Clone, Copy, Debug)]
 pub struct DepthStencilTexel {
-    /// The depth as a float in [0, 1] (scale and bias applied).
+    /// The depth as the fragment shader samples it (scale and bias applied).
     pub depth: f32,
-    /// The 24-bit depth itself when no scale or bias applies (written exactly to 24-bit
-    /// depth buffers).
-    pub exact: Option<u32>,
     pub stencil: Option<u8>,
 }
 

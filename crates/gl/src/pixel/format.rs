@@ -145,7 +145,7 @@ pub fn type_of(ty: GLenum) -> Option<Type> {
         GL_UNSIGNED_INT => Type::Scalar(Scalar::U32),
         GL_INT => Type::Scalar(Scalar::I32),
         GL_FLOAT => Type::Scalar(Scalar::F32),
-        GL_HALF_FLOAT => Type::Scalar(Scalar::F16),
+        GL_HALF_FLOAT | GL_HALF_FLOAT_OES => Type::Scalar(Scalar::F16),
         GL_BITMAP => Type::Bitmap,
         GL_UNSIGNED_BYTE_3_3_2 => p(1, &[3, 3, 2], false),
         GL_UNSIGNED_BYTE_2_3_3_REV => p(1, &[3, 3, 2], true),
@@ -263,7 +263,9 @@ pub fn check_format_and_type(format: GLenum, ty: GLenum) -> GLenum {
                 GL_INVALID_OPERATION
             };
         }
-        GL_HALF_FLOAT => {
+        // OES_texture_half_float's enum: colour formats only (GL_HALF_FLOAT itself goes
+        // through the per-format lists below).
+        GL_HALF_FLOAT_OES => {
             return match format {
                 GL_RGBA | GL_RGB | GL_LUMINANCE_ALPHA | GL_LUMINANCE | GL_ALPHA | GL_RG
                 | GL_RED => GL_NO_ERROR,

@@ -313,7 +313,7 @@ impl<'a> ClientImage<'a> {
         let sb = scale != 1.0 || bias != 0.0;
         let apply = |f: f32| (f * scale + bias).clamp(0.0, 1.0);
         match self.ty {
-            GL_FLOAT | GL_HALF_FLOAT => {
+            GL_FLOAT => {
                 let Raw::F(f) = raw else { return 0.0 };
                 let f = if sb { f * scale + bias } else { f };
                 if f.is_nan() {
@@ -348,8 +348,8 @@ impl<'a> ClientImage<'a> {
                 ((x32 >> 9) as f32 * (1.0 / 8388608.0)) * (8388608.0f64 / 8388607.0) as f32
             }
             _ => {
-                // UNSIGNED_BYTE, BYTE, SHORT, INT: Mesa's conversion macros, then a
-                // truncating store into a Z24 texture.
+                // UNSIGNED_BYTE, BYTE, SHORT, INT, HALF_FLOAT: Mesa's conversion macros (or
+                // the half's value), then a truncating store into a Z24 texture.
                 let f = match raw {
                     Raw::U(x, _) => x as f32 / 255.0,
                     Raw::S(x, 8) => {
