@@ -59,6 +59,7 @@ pub(crate) struct Scratch {
     pub raw: Vec<crate::tnl::VertexAttribs>,
     /// Buffers of raster queue vertices lit ahead.
     pub lit: Vec<crate::assembly::LitChunk>,
+    pub wide_lit: Vec<crate::assembly::LitChunk<{ raster::WIDE_VARYINGS }>>,
 }
 
 impl Scratch {
@@ -97,6 +98,8 @@ pub struct Context {
     pub(crate) raster_pos: crate::pixel::RasterPos,
     /// Bitmaps drawn but not yet written (llvmpipe's bitmap cache, `api::bitmap`).
     pub(crate) bitmap_cache: Option<crate::api::bitmap::BitmapBatch>,
+    /// st_DrawPixels' image cache (survives resizes, as Mesa's).
+    pub(crate) drawpix_cache: crate::pixel::drawpix_cache::DrawPixCache,
     /// The accumulation buffer and its clear value (§4.2.4).
     pub(crate) accum: crate::api::accum::AccumState,
     /// glRenderMode and the selection and feedback state (§5.2–5.3).
@@ -111,6 +114,8 @@ pub struct Context {
     pub(crate) pending_draw: Option<Primitive>,
     /// Filled triangles set up but not yet rasterized (drawn at the next flush).
     pub(crate) raster_queue: Option<crate::assembly::RasterQueue>,
+    /// The same for draws with wide vertices (at most one of the two waits).
+    pub(crate) wide_queue: Option<crate::assembly::RasterQueue<{ raster::WIDE_VARYINGS }>>,
     /// Per-draw buffers kept between draws (a fresh allocation of a large draw's buffers
     /// costs more in page faults than the draw's arithmetic).
     pub(crate) scratch: Scratch,
@@ -169,6 +174,7 @@ impl Context {
             buffers: Default::default(),
             raster_pos: Default::default(),
             bitmap_cache: None,
+            drawpix_cache: Default::default(),
             accum: Default::default(),
             render: Default::default(),
             other_caps: Default::default(),
@@ -176,6 +182,7 @@ impl Context {
             texture,
             pending_draw: None,
             raster_queue: None,
+            wide_queue: None,
             scratch: Scratch::default(),
             color_bits: None,
             fb_generation: 0,

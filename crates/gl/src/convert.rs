@@ -53,7 +53,8 @@ pub fn c_to_i32(v: f64) -> i32 {
 /// conversion whose low 32 bits are kept): values of 2^32 and above wrap, and NaN or values
 /// beyond the 64-bit range give 0.
 pub fn c_to_u32(v: f64) -> u32 {
-    if v.is_nan() || v >= 9.223_372_036_854_775_807e18 || v < -9.223_372_036_854_775_808e18 {
+    const TWO_63: f64 = 9_223_372_036_854_775_808.0;
+    if v.is_nan() || !(-TWO_63..TWO_63).contains(&v) {
         0
     } else {
         v as i64 as u32

@@ -8,12 +8,12 @@ int main(void)
     unsigned char buf[4 * 4 * 4];
     OSMesaContext c = OSMesaCreateContext(OSMESA_RGBA, NULL);
     OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, 4, 4);
-    glAccum(GL_ACCUM, 1.0f);
-    printf("glAccum: 0x%x\n", glGetError());
-    glAccum(GL_ACCUM, 1.0f);
-    printf("glAccum again: 0x%x\n", glGetError());
-    GLint r = glRenderMode(GL_SELECT);
-    printf("glRenderMode: %d 0x%x\n", r, glGetError());
+    glClearIndex(1.0f);
+    printf("glClearIndex: 0x%x\n", glGetError());
+    glClearIndex(1.0f);
+    printf("glClearIndex again: 0x%x\n", glGetError());
+    glLogicOp(GL_XOR);
+    printf("glLogicOp: 0x%x\n", glGetError());
     printf("after: 0x%x\n", glGetError());
     OSMesaDestroyContext(c);
     return 0;

@@ -374,8 +374,8 @@ fn read_color(
     };
     match tyk {
         Type::Scalar(s) => {
-            for k in 0..comps.len() {
-                pack::store_scalar(out, off, k, s, vals[k], swap);
+            for (k, &v) in vals.iter().enumerate().take(comps.len()) {
+                pack::store_scalar(out, off, k, s, v, swap);
             }
         }
         Type::Packed(_) => pack::store_packed(out, off, ty, &vals[..comps.len()], swap),

@@ -382,6 +382,15 @@ impl Context {
     ) {
         let verts = match verts {
             DrawVertices::Processed(v) | DrawVertices::Prepared(v, _, _) => v,
+            // Feedback reads positions and colours only (the texture coordinates are the
+            // current ones, see `tex` below): the narrow prefix of each wide vertex.
+            DrawVertices::Wide(w) => w
+                .iter()
+                .map(|v| Vertex {
+                    clip: v.clip,
+                    var: std::array::from_fn(|i| v.var[i]),
+                })
+                .collect(),
             DrawVertices::Deferred(attrs) => {
                 let mut v = Vec::new();
                 self.process_vertices(&attrs, &mut v, None);
@@ -487,12 +496,10 @@ fn for_each_prim(mode: GLenum, n: usize, last: bool, out: &mut impl FnMut(DrawPr
     match mode {
         GL_POINTS => (0..n).for_each(|i| out(DrawPrim::Point(i))),
         GL_LINES => (0..n / 2).for_each(|k| out(DrawPrim::Line(2 * k, 2 * k + 1))),
-        GL_LINE_STRIP | GL_LINE_LOOP => {
-            if n >= 2 {
-                (1..n).for_each(|i| out(DrawPrim::Line(i - 1, i)));
-                if mode == GL_LINE_LOOP {
-                    out(DrawPrim::Line(n - 1, 0));
-                }
+        GL_LINE_STRIP | GL_LINE_LOOP if n >= 2 => {
+            (1..n).for_each(|i| out(DrawPrim::Line(i - 1, i)));
+            if mode == GL_LINE_LOOP {
+                out(DrawPrim::Line(n - 1, 0));
             }
         }
         GL_TRIANGLES => {
@@ -550,25 +557,23 @@ fn for_each_prim(mode: GLenum, n: usize, last: bool, out: &mut impl FnMut(DrawPr
                 i += 2;
             }
         }
-        GL_POLYGON => {
-            if n >= 3 {
-                let (mut flags, next, finish) = if last {
-                    (RESET | 1 | 4, 1, 2)
-                } else {
-                    (RESET | 2 | 1, 2, 4)
-                };
-                for i in 0..n - 2 {
-                    if i + 3 == n {
-                        flags |= finish;
-                    }
-                    let t = if last {
-                        [i + 1, i + 2, 0]
-                    } else {
-                        [0, i + 1, i + 2]
-                    };
-                    out(DrawPrim::Tri(t, flags));
-                    flags = next;
+        GL_POLYGON if n >= 3 => {
+            let (mut flags, next, finish) = if last {
+                (RESET | 1 | 4, 1, 2)
+            } else {
+                (RESET | 2 | 1, 2, 4)
+            };
+            for i in 0..n - 2 {
+                if i + 3 == n {
+                    flags |= finish;
                 }
+                let t = if last {
+                    [i + 1, i + 2, 0]
+                } else {
+                    [0, i + 1, i + 2]
+                };
+                out(DrawPrim::Tri(t, flags));
+                flags = next;
             }
         }
         _ => {}

@@ -145,7 +145,7 @@ pub fn type_of(ty: GLenum) -> Option<Type> {
         GL_UNSIGNED_INT => Type::Scalar(Scalar::U32),
         GL_INT => Type::Scalar(Scalar::I32),
         GL_FLOAT => Type::Scalar(Scalar::F32),
-        GL_HALF_FLOAT => Type::Scalar(Scalar::F16),
+        GL_HALF_FLOAT | GL_HALF_FLOAT_OES => Type::Scalar(Scalar::F16),
         GL_BITMAP => Type::Bitmap,
         GL_UNSIGNED_BYTE_3_3_2 => p(1, &[3, 3, 2], false),
         GL_UNSIGNED_BYTE_2_3_3_REV => p(1, &[3, 3, 2], true),
@@ -216,40 +216,38 @@ pub fn check_format_and_type(format: GLenum, ty: GLenum) -> GLenum {
         GL_HALF_FLOAT,
     ];
     match ty {
-        GL_BITMAP => {
-            if format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX {
-                return GL_INVALID_ENUM;
-            }
+        GL_BITMAP if format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX => {
+            return GL_INVALID_ENUM;
         }
         GL_UNSIGNED_BYTE_3_3_2
         | GL_UNSIGNED_BYTE_2_3_3_REV
         | GL_UNSIGNED_SHORT_5_6_5
-        | GL_UNSIGNED_SHORT_5_6_5_REV => {
-            if format != GL_RGB && format != GL_RGB_INTEGER {
-                return GL_INVALID_OPERATION;
-            }
+        | GL_UNSIGNED_SHORT_5_6_5_REV
+            if format != GL_RGB && format != GL_RGB_INTEGER =>
+        {
+            return GL_INVALID_OPERATION;
         }
         GL_UNSIGNED_SHORT_4_4_4_4
         | GL_UNSIGNED_SHORT_4_4_4_4_REV
         | GL_UNSIGNED_INT_8_8_8_8
-        | GL_UNSIGNED_INT_8_8_8_8_REV => {
+        | GL_UNSIGNED_INT_8_8_8_8_REV
             if !matches!(
                 format,
                 GL_RGBA | GL_BGRA | GL_ABGR_EXT | GL_RGBA_INTEGER | GL_BGRA_INTEGER
-            ) {
-                return GL_INVALID_OPERATION;
-            }
+            ) =>
+        {
+            return GL_INVALID_OPERATION;
         }
         GL_UNSIGNED_SHORT_5_5_5_1
         | GL_UNSIGNED_SHORT_1_5_5_5_REV
         | GL_UNSIGNED_INT_10_10_10_2
-        | GL_UNSIGNED_INT_2_10_10_10_REV => {
+        | GL_UNSIGNED_INT_2_10_10_10_REV
             if !matches!(
                 format,
                 GL_RGBA | GL_BGRA | GL_RGBA_INTEGER | GL_BGRA_INTEGER
-            ) {
-                return GL_INVALID_OPERATION;
-            }
+            ) =>
+        {
+            return GL_INVALID_OPERATION;
         }
         GL_UNSIGNED_INT_24_8 | GL_FLOAT_32_UNSIGNED_INT_24_8_REV => {
             return if format == GL_DEPTH_STENCIL {
@@ -265,7 +263,9 @@ pub fn check_format_and_type(format: GLenum, ty: GLenum) -> GLenum {
                 GL_INVALID_OPERATION
             };
         }
-        GL_HALF_FLOAT => {
+        // OES_texture_half_float's enum: colour formats only (GL_HALF_FLOAT itself goes
+        // through the per-format lists below).
+        GL_HALF_FLOAT_OES => {
             return match format {
                 GL_RGBA | GL_RGB | GL_LUMINANCE_ALPHA | GL_LUMINANCE | GL_ALPHA | GL_RG
                 | GL_RED => GL_NO_ERROR,
@@ -385,6 +385,17 @@ pub struct PixelStore {
     pub skip_pixels: GLint,
     pub skip_images: GLint,
     pub alignment: GLint,
+}
+
+impl PixelStore {
+    /// Mesa's ctx->DefaultPacking, the unpack state display lists draw their images with:
+    /// the defaults, alignment 1.
+    pub fn list_default() -> PixelStore {
+        PixelStore {
+            alignment: 1,
+            ..PixelStore::default()
+        }
+    }
 }
 
 impl Default for PixelStore {

@@ -142,9 +142,7 @@ pub fn shader_color(
 ) -> [f32; 4] {
     let mut v = v;
     if t.scale_bias() {
-        for c in 0..4 {
-            v[c] = v[c] * t.scale[c] + t.bias[c];
-        }
+        v = std::array::from_fn(|c| v[c] * t.scale[c] + t.bias[c]);
     }
     if !t.map_color {
         return v;
@@ -165,15 +163,13 @@ pub fn shader_color(
 pub fn cpu_color(t: &PixelTransfer, maps: &PixelMaps, v: [f32; 4]) -> [f32; 4] {
     let mut v = v;
     if t.scale_bias() {
-        for c in 0..4 {
-            v[c] = v[c] * t.scale[c] + t.bias[c];
-        }
+        v = std::array::from_fn(|c| v[c] * t.scale[c] + t.bias[c]);
     }
     if t.map_color {
-        for c in 0..4 {
+        for (c, x) in v.iter_mut().enumerate() {
             let m = &maps.maps[R_TO_R + c];
-            let i = (v[c].clamp(0.0, 1.0) * (m.len() - 1) as f32).round_ties_even() as usize;
-            v[c] = m[i];
+            let i = (x.clamp(0.0, 1.0) * (m.len() - 1) as f32).round_ties_even() as usize;
+            *x = m[i];
         }
     }
     v
