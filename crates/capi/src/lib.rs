@@ -14,6 +14,7 @@ pub mod glx;
 pub mod osmesa;
 pub mod winsys;
 pub mod x11;
+pub mod texture;
 
 use std::ffi::c_void;
 

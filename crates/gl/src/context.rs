@@ -91,10 +91,25 @@ pub struct Context {
     pub(crate) pending_color_material: Option<(u8, u8, Vec4)>,
     /// Inside glBegin/glEnd: the primitive being assembled.
     pub(crate) primitive: Option<Primitive>,
-    pub(crate) pack_alignment: GLint,
-    pub(crate) unpack_alignment: GLint,
+    /// Pixel store, transfer, maps and zoom (the pixel path, `crate::pixel`).
+    pub(crate) pixel: crate::pixel::PixelState,
+    /// glDrawBuffer / glReadBuffer.
+    pub(crate) buffers: crate::pixel::Buffers,
+    /// The current raster position (§2.13).
+    pub(crate) raster_pos: crate::pixel::RasterPos,
+    /// Bitmaps drawn but not yet written (llvmpipe's bitmap cache, `api::bitmap`).
+    pub(crate) bitmap_cache: Option<crate::api::bitmap::BitmapBatch>,
+    /// st_DrawPixels' image cache (survives resizes, as Mesa's).
+    pub(crate) drawpix_cache: crate::pixel::drawpix_cache::DrawPixCache,
+    /// The accumulation buffer and its clear value (§4.2.4).
+    pub(crate) accum: crate::api::accum::AccumState,
+    /// glRenderMode and the selection and feedback state (§5.2–5.3).
+    pub(crate) render: crate::api::select::RenderState,
     pub(crate) other_caps: crate::api::enable::OtherCaps,
     pub(crate) lists: crate::api::list::DisplayLists,
+    /// Texture units and the proxy objects (`crate::texture`); the texture objects live in
+    /// the shared objects of `lists`.
+    pub(crate) texture: crate::texture::TextureState,
     /// Independent primitives of consecutive glBegin/glEnd blocks, drawn at the next flush as
     /// one draw, as Mesa's vbo module merges them (mesa-behaviour.md §4.1 quad splits).
     pub(crate) pending_draw: Option<Primitive>,
@@ -115,6 +130,8 @@ pub struct Context {
     pub(crate) client_attrib_stack: Vec<crate::api::attrib::ClientAttribSnapshot>,
     /// The fast paths drawing may use ([`Context::set_fast_paths`]).
     pub(crate) fast_paths: raster::FastPaths,
+    /// Sampler views of recently sampled texture objects.
+    pub(crate) sampler_views: std::cell::RefCell<Vec<crate::texture::sampling::CachedView>>,
     /// The last fragment program built and the state it was built for.
     pub(crate) program_cache: std::cell::RefCell<
         Option<(
@@ -142,6 +159,8 @@ impl Context {
         let mut raster = RasterControl::default();
         raster.viewport = [0, 0, width as GLint, height as GLint];
         raster.scissor = raster.viewport;
+        let lists = crate::api::list::DisplayLists::default();
+        let texture = crate::texture::TextureState::new(&lists.texture_objects().defaults);
         Context {
             error: GL_NO_ERROR,
             lighting: LightingState::default(),
@@ -162,10 +181,16 @@ impl Context {
             pending_materials: Vec::new(),
             pending_color_material: None,
             primitive: None,
-            pack_alignment: 4,
-            unpack_alignment: 4,
+            pixel: Default::default(),
+            buffers: Default::default(),
+            raster_pos: Default::default(),
+            bitmap_cache: None,
+            drawpix_cache: Default::default(),
+            accum: Default::default(),
+            render: Default::default(),
             other_caps: Default::default(),
-            lists: Default::default(),
+            lists,
+            texture,
             pending_draw: None,
             raster_queue: None,
             wide_queue: None,
@@ -176,6 +201,7 @@ impl Context {
             client_attrib_stack: Vec::new(),
             fast_paths: raster::FastPaths::from_env(),
             program_cache: Default::default(),
+            sampler_views: Default::default(),
         }
     }
 
@@ -200,6 +226,7 @@ impl Context {
     pub fn framebuffer(&mut self) -> &Framebuffer {
         if self.primitive.is_none() {
             self.flush_vertices();
+            self.flush_bitmaps();
         }
         self.join_raster();
         self.fb.get()
@@ -236,6 +263,8 @@ impl Context {
         let stencil = if i.stencil { 8 } else { 0 };
         let fb = Framebuffer::new(width, height, i.format, i.depth_bits, stencil);
         self.fb.replace(fb);
+        self.bitmap_cache = None;
+        self.resize_accum();
     }
 
     /// Puts `fb` in place of the framebuffer and returns the one drawn so far (every queued
@@ -313,8 +342,10 @@ impl Context {
     /// Derived state, recomputed where dirty.
     pub(crate) fn derived(&mut self) -> &Derived {
         if self.derived.is_none() || self.dirty != 0 {
-            let mv = *self.transform.modelview.top();
-            let p = *self.transform.projection.top();
+            // Mesa analyses the modelview at validation (`_mesa_update_modelview_project`).
+            self.transform.modelview.top_matrix_mut().analyse();
+            let mvm = *self.transform.modelview.top_matrix();
+            let mv = *mvm.mat();
             let recompute_matrix = self.derived.is_none() || self.dirty & dirty::MATRIX != 0;
             let recompute_lighting = self.derived.is_none() || self.dirty & dirty::LIGHTING != 0;
             let d = self.derived.get_or_insert_with(|| {
@@ -329,15 +360,14 @@ impl Context {
             // A rasterizing job may still hold the previous state (copied then).
             let d = std::sync::Arc::make_mut(d);
             if recompute_matrix {
-                d.mvp = p * mv;
+                d.mvp =
+                    *crate::matrix::GlMatrix::product(self.transform.projection.top_matrix(), &mvm)
+                        .mat();
                 d.modelview = mv;
-                let inv = mv.inverse();
-                let inv = if inv.is_finite() { inv } else { Mat4::IDENTITY };
+                // Mesa's inverse (type-dependent, `crate::matrix`); identity when singular.
+                let inv = Mat4::from_cols_array(mvm.inverse());
                 d.normal_matrix = Mat3::from_mat4(inv).transpose();
-                // Third row of MV⁻¹ (m20, m21, m22).
-                let r = glam::Vec3::new(inv.x_axis.z, inv.y_axis.z, inv.z_axis.z);
-                let len = r.dot(r).sqrt();
-                d.rescale = if len > 0.0 { 1.0 / len } else { 1.0 };
+                d.rescale = rescale_factor(&mvm);
             }
             if recompute_lighting {
                 d.lighting = LightingSetup::new(&self.lighting, self.fast_paths);
@@ -355,6 +385,7 @@ impl Context {
         }
         self.flush_current();
         self.flush_vertices();
+        self.flush_bitmaps();
     }
 
     /// glFinish: as glFlush, then waits until the queued triangles are rasterized.
@@ -364,4 +395,19 @@ impl Context {
             self.join_raster();
         }
     }
+}
+
+/// GL_RESCALE_NORMAL's factor in eye space (light.c `update_modelview_scale`): 1 for a
+/// length-preserving modelview (by its flags), else `1/sqrtf(f)` with `f` the squared length
+/// of the third row of Mesa's inverse (1 when below 1e-12).
+pub(crate) fn rescale_factor(mv: &crate::matrix::GlMatrix) -> f32 {
+    if mv.is_length_preserving() {
+        return 1.0;
+    }
+    let m = mv.inverse();
+    let mut f = m[2] * m[2] + m[6] * m[6] + m[10] * m[10];
+    if f < 1e-12 {
+        f = 1.0;
+    }
+    1.0 / f.sqrt()
 }

@@ -21,6 +21,13 @@ pub(crate) struct AttribSnapshot {
     current: Current,
     matrix_mode: GLenum,
     other_caps: crate::api::enable::OtherCaps,
+    transfer: crate::pixel::PixelTransfer,
+    buffers: crate::pixel::Buffers,
+    raster_pos: crate::pixel::RasterPos,
+    accum_clear: [f32; 4],
+    /// GL_TEXTURE_BIT's state (saved only when asked for: it copies object parameters).
+    texture: Option<crate::texture::attrib::TextureAttrib>,
+    texture_enables: crate::texture::attrib::TextureEnables,
 }
 
 /// The state saved by one glPushClientAttrib.
@@ -28,8 +35,8 @@ pub(crate) struct AttribSnapshot {
 pub(crate) struct ClientAttribSnapshot {
     mask: GLbitfield,
     arrays: ClientArrays,
-    pack_alignment: GLint,
-    unpack_alignment: GLint,
+    pack: crate::pixel::PixelStore,
+    unpack: crate::pixel::PixelStore,
 }
 
 impl Context {
@@ -57,6 +64,12 @@ impl Context {
             current: self.current,
             matrix_mode: self.transform.matrix_mode,
             other_caps: self.other_caps.clone(),
+            transfer: self.pixel.transfer,
+            buffers: self.buffers,
+            raster_pos: self.raster_pos,
+            accum_clear: self.accum.clear_value,
+            texture: (mask & GL_TEXTURE_BIT != 0).then(|| self.save_texture_attrib()),
+            texture_enables: self.save_texture_enables(),
         }
     }
 
@@ -90,6 +103,15 @@ impl Context {
         let (r, sr) = (&mut self.raster, &s.raster);
         if m & GL_CURRENT_BIT != 0 {
             self.current = s.current;
+            self.raster_pos = s.raster_pos;
+        }
+        if m & GL_PIXEL_MODE_BIT != 0 {
+            // The pixel maps are not part of the group (p_state 3).
+            self.pixel.transfer = s.transfer;
+            self.buffers.read = s.buffers.read;
+        }
+        if m & GL_ACCUM_BUFFER_BIT != 0 {
+            self.accum.clear_value = s.accum_clear;
         }
         if m & GL_FOG_BIT != 0 {
             self.fog = s.fog;
@@ -119,12 +141,19 @@ impl Context {
             r.multisample = sr.multisample;
             self.other_caps = s.other_caps.clone();
             self.fog.enabled = s.fog.enabled;
+            self.restore_texture_enables(&s.texture_enables);
         }
+        let (l, sl) = (&mut self.lighting, &s.lighting);
         if m & GL_TRANSFORM_BIT != 0 {
-            self.transform.matrix_mode = s.matrix_mode;
             l.normalize = sl.normalize;
             l.rescale_normal = sl.rescale_normal;
+            self.restore_matrix_mode(s.matrix_mode);
         }
+        if let Some(t) = &s.texture {
+            self.restore_texture_attrib(t);
+        }
+        let r = &mut self.raster;
+        let sr = &s.raster;
         if m & GL_DEPTH_BUFFER_BIT != 0 {
             r.depth_test = sr.depth_test;
             r.depth_func = sr.depth_func;
@@ -141,6 +170,7 @@ impl Context {
             r.dither = sr.dither;
             r.color_mask = sr.color_mask;
             r.clear_color = sr.clear_color;
+            self.buffers.draw = s.buffers.draw;
             r.clamp_fragment_color = sr.clamp_fragment_color;
         }
         if m & GL_POLYGON_BIT != 0 {
@@ -192,8 +222,8 @@ impl Context {
         self.client_attrib_stack.push(ClientAttribSnapshot {
             mask,
             arrays: self.arrays.clone(),
-            pack_alignment: self.pack_alignment,
-            unpack_alignment: self.unpack_alignment,
+            pack: self.pixel.pack,
+            unpack: self.pixel.unpack,
         });
     }
 
@@ -209,8 +239,8 @@ impl Context {
             self.arrays = s.arrays;
         }
         if s.mask & GL_CLIENT_PIXEL_STORE_BIT != 0 {
-            self.pack_alignment = s.pack_alignment;
-            self.unpack_alignment = s.unpack_alignment;
+            self.pixel.pack = s.pack;
+            self.pixel.unpack = s.unpack;
         }
     }
 

@@ -25,6 +25,7 @@ impl Context {
             return self.set_error(GL_INVALID_OPERATION);
         }
         self.flush_current();
+        self.render.edge_flag_inside = false;
         let wide = self.wide_vertices();
         self.primitive = Some(Primitive {
             mode,
@@ -50,9 +51,14 @@ impl Context {
         if self.in_list_execution() {
             self.settle_vertices();
         }
-        let Some(p) = self.primitive.take() else {
+        let Some(mut p) = self.primitive.take() else {
             return self.set_error(GL_INVALID_OPERATION);
         };
+        if std::mem::take(&mut self.render.edge_flag_inside) && self.render.mode != GL_RENDER {
+            // Mesa's feedback and selection draws lose glEdgeFlag given inside
+            // glBegin/glEnd: every edge of the primitive is hidden (p_feedback_select).
+            p.edge_flags.iter_mut().for_each(|f| *f = false);
+        }
         if p.defer {
             self.flush_pending_draw();
             let v = crate::assembly::DrawVertices::Deferred(p.attribs);
@@ -173,10 +179,10 @@ impl Context {
         self.current.secondary_color = Vec4::new(r, g, b, 1.0);
     }
 
-    /// glTexCoord4f: stored for glGet; texturing is not implemented.
+    /// glTexCoord4f: unit 0's current texture coordinates.
     pub fn tex_coord_4f(&mut self, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
         record!(self, move |c: &mut Context| c.tex_coord_4f(s, t, r, q));
-        self.current.tex_coord = Vec4::new(s, t, r, q);
+        self.current.tex_coord[0] = Vec4::new(s, t, r, q);
     }
 
     /// glFogCoordf (GL 1.4): the current fog coordinate (GL_FOG_COORD_SRC = GL_FOG_COORD).
@@ -189,6 +195,9 @@ impl Context {
     pub fn edge_flag(&mut self, flag: GLboolean) {
         record!(self, move |c: &mut Context| c.edge_flag(flag));
         self.current.edge_flag = flag != 0;
+        if self.primitive.is_some() {
+            self.render.edge_flag_inside = true;
+        }
     }
 }
 

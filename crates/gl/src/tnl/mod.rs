@@ -4,6 +4,7 @@
 pub mod lighting;
 #[cfg(simd_kernel)]
 mod powf;
+pub mod texgen;
 
 use glam::{Vec3, Vec4};
 use std::mem::MaybeUninit;
@@ -186,6 +187,26 @@ pub(crate) struct FogOutput {
     pub modelview: [f32; 16],
 }
 
+/// Where and how the vertex program writes one unit's texture coordinates (§2.11.4, Mesa's
+/// ffvertex_prog.c build_texture_transform).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TexOutput {
+    pub unit: usize,
+    /// The first of the four varyings (s, t, r, q).
+    pub slot: usize,
+    pub gen: texgen::TexGenUnit,
+}
+
+/// The texture-coordinate outputs of a draw and what their generation reads.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct TexOutputs {
+    pub units: Vec<TexOutput>,
+    /// Some unit generates coordinates: the eye position and the transformed normal.
+    pub normals: Option<texgen::NormalState>,
+    /// The modelview matrix, column-major (texgen's eye position).
+    pub modelview: [f32; 16],
+}
+
 /// Per-vertex transform and lighting for one state (§2.11–2.14), specialised once per draw.
 pub(crate) struct VertexProgram {
     d: std::sync::Arc<crate::context::Derived>,
@@ -199,6 +220,8 @@ pub(crate) struct VertexProgram {
     tracked: Option<(u8, u8)>,
     mats: [Material; 2],
     fog: Option<FogOutput>,
+    /// Texture coordinates (wide vertices only: [`VertexProgram::run_wide`]).
+    tex: TexOutputs,
 }
 
 impl VertexProgram {
@@ -302,6 +325,30 @@ impl VertexProgram {
         v
     }
 
+    /// [`VertexProgram::run`] of a vertex with the texture coordinates `tc` of every unit:
+    /// each textured unit's coordinates after generation and the texture matrix.
+    pub(crate) fn run_wide<const N: usize>(
+        &self,
+        a: &VertexAttribs,
+        tc: &[Vec4; crate::texture::MAX_TEXTURE_COORD_UNITS],
+    ) -> Vertex<N> {
+        let mut v = self.run(a);
+        let t = &self.tex;
+        let obj = a.position.to_array();
+        let (eye, n) = match &t.normals {
+            Some(ns) => (
+                texgen::eye_position(&t.modelview, obj),
+                texgen::transformed_normal(ns, a.normal.to_array()),
+            ),
+            None => ([0.0; 4], [0.0; 3]),
+        };
+        for u in &t.units {
+            let c = texgen::texgen_vertex(&u.gen, obj, eye, n, tc[u.unit].to_array());
+            v.var[u.slot..u.slot + 4].copy_from_slice(&c);
+        }
+        v
+    }
+
     /// The varyings after the colours: the fog coordinate.
     #[inline(always)]
     fn finish<const N: usize>(&self, a: &VertexAttribs, v: &mut Vertex<N>) {
@@ -382,7 +429,8 @@ impl Context {
 
     /// Transforms and lights one vertex into a wide vertex, with its texture coordinates.
     pub(crate) fn process_vertex_wide(&mut self, a: &VertexAttribs) -> raster::WideVertex {
-        self.vertex_program().run(a)
+        let tc = self.current.tex_coord;
+        self.wide_vertex_program().run_wide(a, &tc)
     }
 
     /// Whether draws use wide vertices (texture coordinates): with texturing, or always when
@@ -390,6 +438,7 @@ impl Context {
     pub(crate) fn wide_vertices(&self) -> bool {
         static FORCED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
         *FORCED.get_or_init(|| std::env::var("FIXEDGL_WIDE_VERTICES").is_ok_and(|v| v != "0"))
+            || !self.sampling_units().is_empty()
     }
 
     /// Transforms and lights `attrs` in order, appending to `out`.
@@ -408,6 +457,14 @@ impl Context {
         self.vertex_program_ref()
     }
 
+    /// [`Context::vertex_program`] with the texture-coordinate outputs wide vertices carry.
+    pub(crate) fn wide_vertex_program(&mut self) -> VertexProgram {
+        let tex = self.tex_outputs();
+        let mut p = self.vertex_program();
+        p.tex = tex;
+        p
+    }
+
     /// [`Context::vertex_program`] when the derived state is known to be up to date
     /// (`derived()` called since the last state change).
     pub(crate) fn vertex_program_ref(&self) -> VertexProgram {
@@ -424,6 +481,7 @@ impl Context {
             tracked: self.lighting.tracked_material(),
             mats: self.lighting.material,
             fog,
+            tex: TexOutputs::default(),
         }
     }
     /// Replaces Phong varyings (eye position, normal, colour) by the colours lit at the vertex,
@@ -461,12 +519,59 @@ impl Context {
         self.fog_enabled().then(|| self.extras_at())
     }
 
+    /// The first varying of the `k`-th textured unit's coordinates: after the fog
+    /// coordinate.
+    pub(crate) fn tex_slot(&self, k: usize) -> usize {
+        self.extras_at() + self.fog_enabled() as usize + 4 * k
+    }
+
     /// How many varyings a draw whose colour source reads `colors` interpolates: the colours,
-    /// and the fog coordinate after [`Context::extras_at`].
+    /// then after [`Context::extras_at`] the fog coordinate and each textured unit's four
+    /// coordinates.
     pub(crate) fn varying_count(&self, colors: usize) -> usize {
-        match self.fog_slot() {
-            Some(f) => f + 1,
-            None => colors,
+        let units = self.sampling_units().len();
+        if units > 0 {
+            self.tex_slot(units)
+        } else {
+            match self.fog_slot() {
+                Some(f) => f + 1,
+                None => colors,
+            }
+        }
+    }
+
+    /// The texture-coordinate outputs of the vertex program for the current state.
+    fn tex_outputs(&mut self) -> TexOutputs {
+        let units: Vec<usize> = self.sampling_units().iter().map(|u| u.unit).collect();
+        if units.is_empty() {
+            return TexOutputs::default();
+        }
+        let outs: Vec<TexOutput> = units
+            .iter()
+            .enumerate()
+            .map(|(k, &unit)| TexOutput {
+                unit,
+                slot: self.tex_slot(k),
+                gen: self.texgen_unit(unit),
+            })
+            .collect();
+        let normals = outs.iter().any(|u| u.gen.generates()).then(|| {
+            let l = &self.lighting;
+            let eye_texgen = outs.iter().any(|u| u.gen.needs_eye());
+            let mv = self.transform.modelview.top_matrix_mut();
+            mv.analyse();
+            let length_preserving = mv.is_length_preserving();
+            let lighting_eye = l.lighting
+                && (l.local_viewer
+                    || l.lights.iter().any(|li| li.enabled && li.position.w != 0.0)
+                    || !length_preserving);
+            self.texgen_normal_state(eye_texgen || lighting_eye)
+        });
+        let modelview = self.derived().modelview.to_cols_array();
+        TexOutputs {
+            units: outs,
+            normals,
+            modelview,
         }
     }
 
@@ -503,10 +608,15 @@ impl Context {
         &self,
     ) -> Option<std::sync::Arc<raster::fragment::program::FragmentProgram>> {
         use raster::fragment::fog::{Fog, FogMode};
+        use raster::fragment::program::{FragmentProgram, TexturedUnit};
         use raster::fragment::texenv::{TexEnvProgram, TexEnvState};
-        let slot = self.fog_slot()?;
+        let units = self.sampling_units();
+        let fog_slot = self.fog_slot();
+        if units.is_empty() && fog_slot.is_none() {
+            return None;
+        }
         let f = &self.fog;
-        let fog = Fog {
+        let fog = fog_slot.map(|_| Fog {
             mode: match f.mode {
                 GL_LINEAR => FogMode::Linear,
                 GL_EXP2 => FogMode::Exp2,
@@ -516,12 +626,16 @@ impl Context {
             end: f.end,
             density: f.density,
             color: f.color.to_array(),
-        };
-        let state = TexEnvState {
+        });
+        let mut state = TexEnvState {
             color_sum: self.phong_active() || self.gouraud_key().1,
-            fog: Some(fog),
+            fog,
             ..TexEnvState::default()
         };
+        for u in &units {
+            state.units[u.unit] =
+                crate::texture::sampling::unit_env(&self.texture.fixed[u.unit].env, u.base_format);
+        }
         // Building a program runs Mesa's optimisations: once per state.
         let mut cache = self.program_cache.borrow_mut();
         let program = match &*cache {
@@ -532,13 +646,21 @@ impl Context {
                 p
             }
         };
-        Some(std::sync::Arc::new(
-            raster::fragment::program::FragmentProgram {
-                units: Vec::new(),
-                program,
-                fog_coord: Some(slot),
-            },
-        ))
+        let units = units
+            .into_iter()
+            .enumerate()
+            .map(|(k, u)| TexturedUnit {
+                unit: u.unit,
+                texture: u.texture,
+                sampler: u.sampler,
+                coords: self.tex_slot(k),
+            })
+            .collect();
+        Some(std::sync::Arc::new(FragmentProgram {
+            units,
+            program,
+            fog_coord: fog_slot,
+        }))
     }
 
     /// The flat/Gouraud colour-sum shader, specialised on which varyings the state needs.

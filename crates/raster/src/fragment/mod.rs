@@ -23,6 +23,7 @@ pub mod fog;
 pub mod ops;
 pub mod program;
 pub mod texenv;
+pub mod pixels;
 
 use crate::framebuffer::{ColorFormat, ColorRows, Target};
 use crate::state::{BlendFactor, CompareFunc, RasterState, StencilState};
