@@ -3,6 +3,9 @@
 //! (`imageSize` bytes), glGen/DeleteTextures and glAreTexturesResident (a null array is
 //! ignored, as Mesa does) and glTexCoordPointer.
 
+// The argument lists are the GL entry points'.
+#![allow(clippy::too_many_arguments)]
+
 use std::ffi::c_void;
 
 use gl::texture::upload::Client;
@@ -15,7 +18,6 @@ use crate::entry::call;
 ///
 /// # Safety
 /// `ptr` is null or addresses the whole image the unpack state describes.
-#[allow(clippy::too_many_arguments)]
 unsafe fn client_image<'a>(
     g: &gl::Context,
     ptr: *const c_void,

@@ -161,10 +161,13 @@ fn unimplemented_entry_points_record_invalid_operation() {
     );
 }
 
-/// One value for every parameter: `num` for numbers, `addr` for pointers.
+/// One value for every parameter: `num` for numbers, `addr` for pointers (`len` bytes, zeroed
+/// again before each pointer is handed out, since output entry points such as glGenTextures
+/// write into it and a later call would read what they wrote as pointers).
 struct Arg {
     num: i64,
     addr: usize,
+    len: usize,
 }
 
 impl OSMesa::entry::SmokeArg for Arg {
@@ -172,6 +175,10 @@ impl OSMesa::entry::SmokeArg for Arg {
         T::from_i64(self.num)
     }
     fn ptr<T: OSMesa::entry::FromSmokePtr>(&self) -> T {
+        if self.addr != 0 {
+            // SAFETY: `addr` addresses the test's scratch of `len` bytes, not borrowed now.
+            unsafe { std::ptr::write_bytes(self.addr as *mut u8, 0, self.len) };
+        }
         T::from_addr(self.addr)
     }
 }
@@ -186,8 +193,9 @@ fn every_entry_point_survives_null_and_junk_arguments() {
     let c = context(&mut buf);
     // 4 MiB of zeros, 16-byte aligned: larger than anything the calls below can address (the
     // largest is glBitmap(0x1401, 0x1401, ...): 5121 rows of 641 bytes).
-    let scratch = vec![0u128; 1 << 18];
-    let s = scratch.as_ptr() as usize;
+    let mut scratch = vec![0u128; 1 << 18];
+    let len = std::mem::size_of_val(&scratch[..]);
+    let s = scratch.as_mut_ptr() as usize;
     // Numbers: zero, small, negative, GL_UNSIGNED_BYTE (a valid type) and a large count.
     for (num, addr) in [(0, 0), (1, s), (3, s), (-1, s), (0x1401, s), (1000, s)] {
         for inside in [false, true] {
@@ -196,7 +204,7 @@ fn every_entry_point_survives_null_and_junk_arguments() {
                 if inside {
                     glBegin(GL_TRIANGLES);
                 }
-                call_every_entry_point(&Arg { num, addr });
+                call_every_entry_point(&Arg { num, addr, len });
                 glEnd();
                 while glGetError() != GL_NO_ERROR {}
                 // The context is still current (calls above may release it: make it current).

@@ -174,10 +174,10 @@ impl GlMatrix {
     /// `_math_matrix_translate`: the fourth column updated in place.
     pub fn translate(&mut self, x: f32, y: f32, z: f32) {
         let mut m = self.array();
-        m[12] = m[0] * x + m[4] * y + m[8] * z + m[12];
-        m[13] = m[1] * x + m[5] * y + m[9] * z + m[13];
-        m[14] = m[2] * x + m[6] * y + m[10] * z + m[14];
-        m[15] = m[3] * x + m[7] * y + m[11] * z + m[15];
+        m[12] += m[0] * x + m[4] * y + m[8] * z;
+        m[13] += m[1] * x + m[5] * y + m[9] * z;
+        m[14] += m[2] * x + m[6] * y + m[10] * z;
+        m[15] += m[3] * x + m[7] * y + m[11] * z;
         self.m = Mat4::from_cols_array(&m);
         self.flags |= FLAG_TRANSLATION | DIRTY_TYPE | DIRTY_INVERSE;
     }
@@ -731,6 +731,8 @@ fn invert_2d_no_rot(m: &[f32; 16], flags: u32) -> Option<[f32; 16]> {
 }
 
 /// util_invert_mat4x4: Gaussian elimination with partial pivoting, unrolled as in Mesa.
+// The row operations index several rows of `w` in one loop, in Mesa's order.
+#[allow(clippy::needless_range_loop)]
 fn invert_general(m: &[f32; 16]) -> Option<[f32; 16]> {
     let mut w = [[0.0f32; 8]; 4];
     for (r, row) in w.iter_mut().enumerate() {
@@ -895,7 +897,7 @@ mod tests {
         m.translate(0.3, 0.4, 0.5);
         m.analyse();
         assert_eq!(m.kind(), Kind::Kind3d);
-        assert_eq!(m.inverse()[0], 0.909090817f32);
+        assert_eq!(m.inverse()[0], f32::from_bits(0x3f68_ba2d));
         let mut fresh = GlMatrix::new();
         fresh.scale(1.1, 1.7, 0.9);
         fresh.translate(0.3, 0.4, 0.5);

@@ -279,7 +279,7 @@ impl Context {
                         if clamp {
                             c = c.map(|v| Ch::F(v.to_float().clamp(0.0, 1.0)));
                         }
-                    } else if !memcpy && !(src_array && !packed_dst) {
+                    } else if !memcpy && (!src_array || packed_dst) {
                         // Not array to array: the fast paths for GL_RGBA / GL_UNSIGNED_BYTE
                         // (unpack or pack through 8 bits), else an 8-bit or float
                         // intermediate.

@@ -374,7 +374,7 @@ impl Context {
         );
         if it.proxy {
             let mut o = lock(&obj);
-            o.images[a.level as usize][it.face] = (dims_ok && size_ok).then(|| TexImage {
+            o.images[a.level as usize][it.face] = (dims_ok && size_ok).then_some(TexImage {
                 width: w as u32,
                 height: h as u32,
                 depth: d as u32,

@@ -30,7 +30,7 @@ pub const COMPRESSED_FORMATS: [i64; 12] = [
 
 fn mat(m: &glam::Mat4, transpose: bool) -> Value {
     let m = if transpose { m.transpose() } else { *m };
-    Value::Float(m.to_cols_array().iter().map(|&v| v as f64).collect())
+    Value::Norm(m.to_cols_array().iter().map(|&v| v as f64).collect())
 }
 
 impl Context {

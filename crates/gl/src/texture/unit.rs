@@ -420,19 +420,18 @@ impl Context {
                     }
                 }
             }
+            GL_TEXTURE_FILTER_CONTROL if pname == GL_TEXTURE_LOD_BIAS => {
+                let b = self.texture.units[u].lod_bias;
+                Some([
+                    if int { (b as GLint) as f64 } else { b as f64 },
+                    0.0,
+                    0.0,
+                    0.0,
+                ])
+            }
             GL_TEXTURE_FILTER_CONTROL => {
-                if pname == GL_TEXTURE_LOD_BIAS {
-                    let b = self.texture.units[u].lod_bias;
-                    Some([
-                        if int { (b as GLint) as f64 } else { b as f64 },
-                        0.0,
-                        0.0,
-                        0.0,
-                    ])
-                } else {
-                    self.set_error(GL_INVALID_ENUM);
-                    None
-                }
+                self.set_error(GL_INVALID_ENUM);
+                None
             }
             GL_POINT_SPRITE => {
                 if pname != GL_COORD_REPLACE {

@@ -71,7 +71,7 @@ pub fn unorm_to_unorm(x: u32, src: u32, dst: u32) -> u32 {
         Less => {
             let x = x as u64;
             let mul = umax(dst) / umax(src);
-            let extra = if dst % src != 0 {
+            let extra = if !dst.is_multiple_of(src) {
                 x >> (src - dst % src)
             } else {
                 0
@@ -117,7 +117,7 @@ fn to_float(r: Raw) -> f32 {
     match r {
         Raw::U(x, n) => x as f32 * (1.0f32 / umax(n) as f32),
         Raw::S(x, n) => {
-            let m = ((1i64 << (n - 1)) - 1) as i64;
+            let m = (1i64 << (n - 1)) - 1;
             if (x as i64) <= -m {
                 -1.0
             } else {
