@@ -34,8 +34,14 @@ PY
 S=crates/raster/src/texture/sample.rs
 try "AoS linear: floor instead of round-to-nearest-even of s*size*256" $S \
     "let uu = cvtr(u).wrapping_sub(128);" "let uu = cvtt(u.floor()).wrapping_sub(128);"
-try "AoS lerp8 without rounding ((w*d) >> 8)" $S \
-    "let r = (w * d * 128 + 0x4000) >> 15;" "let r = (w * d) >> 8;"
+try "AoS lerp without rounding (packed form: red and blue)" $S \
+    "let lo = (((a & M) * iw + (b & M) * w + 0x0080_0080) >> 8) & M;" \
+    "let lo = (((a & M) * iw + (b & M) * w) >> 8) & M;"
+try "AoS lerp without rounding (eight-lane form)" $S \
+    "let half = I32x8::splat(0x0080_0080);" "let half = I32x8::splat(0);"
+try "AoS linear, eight-lane form: round(x - 0.5) instead of rne(x) - 128" $S \
+    "let u = (coord * F32x8::from_i32(len * I32x8::splat(256))).round_i32() - I32x8::splat(128);" \
+    "let u = (coord * F32x8::from_i32(len * I32x8::splat(256)) - F32x8::splat(128.5)).round_i32();"
 try "SoA lerp unfused" $S \
     "fma_f32(w, b - a, a)" "w * (b - a) + a"
 try "exact log2 instead of fast_log2" $S \
