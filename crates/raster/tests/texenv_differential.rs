@@ -373,6 +373,9 @@ struct Mix {
     /// Percentage of states with fog.
     fog: usize,
     nan: bool,
+    /// Few sources, mostly ONE_MINUS operands and the additive functions: the shapes the rare
+    /// rewrites (:169, :173, :174, :1659) need.
+    rare: bool,
 }
 
 /// A random state on 1–8 units; the number of units considered.
@@ -393,11 +396,28 @@ fn random_state(r: &mut Rng, mix: Mix) -> (TexEnvState, usize) {
             r.pick(&LEGACY)
         };
         let c = &mut t.combine;
-        c.rgb = r.pick(&FUNCS);
-        c.alpha = r.pick(&FUNCS[..6]);
+        use CombineFunc as F;
+        let additive = [
+            F::Add,
+            F::AddSigned,
+            F::Subtract,
+            F::Replace,
+            F::Interpolate,
+        ];
+        c.rgb = if mix.rare {
+            r.pick(&additive)
+        } else {
+            r.pick(&FUNCS)
+        };
+        c.alpha = if mix.rare {
+            r.pick(&additive)
+        } else {
+            r.pick(&FUNCS[..6])
+        };
         for i in 0..3 {
-            let mut src = || match r.below(6) {
+            let mut src = || match r.below(if mix.rare { 4 } else { 6 }) {
                 0 | 5 => Source::Texture,
+                1 if mix.rare => Source::TextureUnit(r.below(8) as u8),
                 1 => Source::Constant,
                 2 => Source::PrimaryColor,
                 3 => Source::Previous,
@@ -405,8 +425,17 @@ fn random_state(r: &mut Rng, mix: Mix) -> (TexEnvState, usize) {
             };
             c.rgb_args[i].source = src();
             c.alpha_args[i].source = src();
-            c.rgb_args[i].operand = r.pick(&OPERANDS);
-            c.alpha_args[i].operand = r.pick(&OPERANDS[2..]);
+            let one_minus = mix.rare && r.below(4) != 0;
+            c.rgb_args[i].operand = if one_minus {
+                r.pick(&[Operand::OneMinusSrcColor, Operand::OneMinusSrcAlpha])
+            } else {
+                r.pick(&OPERANDS)
+            };
+            c.alpha_args[i].operand = if one_minus {
+                Operand::OneMinusSrcAlpha
+            } else {
+                r.pick(&OPERANDS[2..])
+            };
         }
         c.rgb_shift = if r.below(2) == 0 { 0 } else { r.below(3) as u8 };
         c.alpha_shift = if r.below(2) == 0 { 0 } else { r.below(3) as u8 };
@@ -454,14 +483,25 @@ fn same(a: [f32; 4], b: [f32; 4]) -> bool {
 /// Compares the Rust program with the model on `states` random states of 64 inputs each;
 /// panics with the first mismatches.
 fn compare(seed: u64, states: usize, mix: Mix, no_rules: bool) {
+    compare_with(seed, states, mix.nan, no_rules, |r| random_state(r, mix));
+}
+
+/// As [`compare`], with states from `state`.
+fn compare_with(
+    seed: u64,
+    states: usize,
+    nan: bool,
+    no_rules: bool,
+    mut state: impl FnMut(&mut Rng) -> (TexEnvState, usize),
+) {
     let mut drv = Driver::start();
     let mut r = Rng(seed);
     let mut bad = 0usize;
     let mut report = String::new();
     let mut outputs = 0usize;
     for case in 0..states {
-        let (st, n) = random_state(&mut r, mix);
-        let inputs: Vec<Input> = (0..64).map(|_| random_input(&mut r, mix.nan)).collect();
+        let (st, n) = state(&mut r);
+        let inputs: Vec<Input> = (0..64).map(|_| random_input(&mut r, nan)).collect();
         let want = model_eval(&mut drv, &st, n, no_rules, &inputs);
         let prog = if no_rules {
             TexEnvProgram::new_without_rewrites(&st)
@@ -500,6 +540,22 @@ fn random_states_match_the_c_model() {
             combine: 50,
             fog: 50,
             nan: false,
+            rare: false,
+        },
+        false,
+    );
+}
+
+#[test]
+fn random_states_biased_to_the_rare_rewrites_match_the_c_model() {
+    compare(
+        0x7e57_0009,
+        4_000,
+        Mix {
+            combine: 90,
+            fog: 20,
+            nan: false,
+            rare: true,
         },
         false,
     );
@@ -514,6 +570,7 @@ fn random_combine_states_with_fog_match_the_c_model() {
             combine: 85,
             fog: 90,
             nan: false,
+            rare: false,
         },
         false,
     );
@@ -528,6 +585,7 @@ fn random_legacy_states_match_the_c_model() {
             combine: 0,
             fog: 30,
             nan: false,
+            rare: false,
         },
         false,
     );
@@ -542,9 +600,53 @@ fn random_states_with_nan_inputs_match_the_c_model() {
             combine: 50,
             fog: 50,
             nan: true,
+            rare: false,
         },
         false,
     );
+}
+
+/// Rule :173 (`-a + (a + b) -> b`) fires where a constant 0 meets a ONE_MINUS operand and a
+/// subtraction: the 0 comes from GL_TEXTUREn naming a disabled unit (undefined in Mesa, 0 in
+/// the model), e.g. SUBTRACT(1 - x, 1 - TEXTURE7) = (1 + -x) + -(1) -> -x. (Without :173,
+/// :1675 gives the same -x a pass later, so no value depends on :173 alone.)
+#[test]
+fn rule_173_shapes_match_the_c_model() {
+    compare_with(0x7e57_000a, 1_000, false, false, |r| {
+        let mut st = TexEnvState::default();
+        let n = 1 + r.below(3);
+        for u in 0..n {
+            let t = &mut st.units[u];
+            t.enabled = true;
+            t.mode = EnvMode::Combine;
+            let x = r.pick(&[Source::PrimaryColor, Source::Texture, Source::Previous]);
+            let dummy = Source::TextureUnit(7);
+            let (om, oma) = (Operand::OneMinusSrcColor, Operand::OneMinusSrcAlpha);
+            let c = &mut t.combine;
+            c.rgb = CombineFunc::Subtract;
+            c.alpha = r.pick(&[CombineFunc::Subtract, CombineFunc::Add]);
+            c.rgb_args[0] = Arg {
+                source: x,
+                operand: r.pick(&[om, oma]),
+            };
+            c.rgb_args[1] = Arg {
+                source: dummy,
+                operand: om,
+            };
+            c.alpha_args[0] = Arg {
+                source: x,
+                operand: oma,
+            };
+            c.alpha_args[1] = Arg {
+                source: dummy,
+                operand: oma,
+            };
+            c.rgb_shift = r.below(3) as u8;
+            c.alpha_shift = r.below(3) as u8;
+        }
+        st.color_sum = r.below(2) == 0;
+        (st, n)
+    });
 }
 
 /// Without the rewrites the port still matches the model's plain evaluation order
@@ -556,6 +658,7 @@ fn rewrites_matter_and_the_plain_order_matches_too() {
         combine: 50,
         fog: 50,
         nan: false,
+        rare: false,
     };
     compare(0x7e57_0005, 1_500, mix, true);
     let mut r = Rng(0x7e57_0006);
@@ -705,6 +808,20 @@ fn exp2_and_fog_parameters_match_the_c_model() {
             got.map(f32::to_bits),
             [want[0], want[1], want[2], want[3]].map(f32::to_bits),
             "fog_params({start}, {end}, {density})"
+        );
+    }
+}
+
+/// The models here are the ones docs/probes/texenv-fog holds (and cites as the evidence).
+#[test]
+fn models_are_the_documented_probes() {
+    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    for f in ["ref_texenv.c", "ref_fog.c"] {
+        let a = std::fs::read(here.join("tests/texenv_model").join(f)).unwrap();
+        let b = std::fs::read(here.join("../../docs/probes/texenv-fog").join(f)).unwrap();
+        assert!(
+            a == b,
+            "tests/texenv_model/{f} differs from docs/probes/texenv-fog/{f}"
         );
     }
 }
