@@ -825,3 +825,39 @@ fn models_are_the_documented_probes() {
         );
     }
 }
+
+/// Env colours and fog values are uniforms: updating them gives the program a rebuild gives.
+#[test]
+fn update_values_equals_rebuilding() {
+    let mut r = Rng(0x7e57_000b);
+    let mix = Mix {
+        combine: 50,
+        fog: 80,
+        nan: false,
+        rare: false,
+    };
+    for _ in 0..2_000 {
+        let (a, n) = random_state(&mut r, mix);
+        let (b, _) = random_state(&mut r, mix);
+        let mut c = a;
+        for u in 0..n {
+            c.units[u].color = b.units[u].color;
+        }
+        if let (Some(f), Some(g)) = (&mut c.fog, b.fog) {
+            (f.start, f.end, f.density, f.color) = (g.start, g.end, g.density, g.color);
+        }
+        assert!(same_structure(&a, &c));
+        let mut p = TexEnvProgram::new(&a);
+        p.update_values(&c);
+        let q = TexEnvProgram::new(&c);
+        for _ in 0..16 {
+            let i = random_input(&mut r, false);
+            let x = p.eval(i.prim, Some(i.sec), &i.tex, i.fogc);
+            let y = q.eval(i.prim, Some(i.sec), &i.tex, i.fogc);
+            assert!(same(x, y), "{x:?} {y:?}\n{q}");
+        }
+        let mut d = c;
+        d.color_sum = !d.color_sum;
+        assert!(!same_structure(&a, &d));
+    }
+}

@@ -984,15 +984,22 @@ impl Builder<'_> {
 
 // ---------------------------------------------------------------- the compiled program
 
-/// Register of the first primary-colour channel; then the secondary colour (3), the fog
-/// coordinate, and the texels of the units (4 each).
-const R_PRIM: usize = 0;
-const R_SEC: usize = 4;
-const R_FOGC: usize = 7;
-const R_TEX: usize = 8;
-/// Registers holding the fragment's inputs; the program's constants and uniforms follow,
-/// then its temporaries.
-const INPUTS: usize = R_TEX + 4 * MAX_TEXTURE_UNITS;
+/// A group of inputs loaded into consecutive registers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Group {
+    Primary,
+    Secondary,
+    FogCoord,
+    Texel(u8),
+}
+
+/// A fragment's inputs.
+struct Frag<'a> {
+    primary: &'a [f32; 4],
+    secondary: &'a [f32; 3],
+    texels: &'a [[f32; 4]; MAX_TEXTURE_UNITS],
+    fog_coord: f32,
+}
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Op {
@@ -1014,16 +1021,31 @@ struct Ins {
     b: u16,
 }
 
+/// Where a constant register's value comes from (see [`TexEnvProgram::update_values`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Value {
+    Const(f32),
+    /// Env colour of unit `i / 4`, channel `i % 4`, clamped.
+    Env(u8),
+    FogP(u8),
+    /// Fog colour channel, clamped.
+    FogCol(u8),
+}
+
 /// The fixed-function fragment program of one [`TexEnvState`]: the texture environments,
 /// the colour sum and fog as an optimised list of scalar f32 instructions. Build it once per
 /// state change ([`TexEnvProgram::new`]); [`TexEnvProgram::eval`] computes a fragment's
 /// colour without allocating.
+///
+/// Registers: the groups of inputs read (`loads`: group, first register), then the constants
+/// and uniforms (`init`, from `init_base`), then the temporaries.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TexEnvProgram {
     code: Vec<Ins>,
-    /// Values of the registers from [`INPUTS`] on: constants, clamped env and fog colours, fog
-    /// parameters.
+    loads: Vec<(Group, u16)>,
+    init_base: u16,
     init: Vec<f32>,
+    init_from: Vec<Value>,
     regs: usize,
     out: [u16; 4],
     units_read: u8,
@@ -1061,6 +1083,15 @@ impl TexEnvProgram {
         compile(&b.d, state)
     }
 
+    /// Takes the env colours and fog start, end, density and colour of `state`, which must
+    /// otherwise equal the state the program was built from ([`same_structure`]): these are
+    /// uniforms of the program, so a change of them needs no rebuild.
+    pub fn update_values(&mut self, state: &TexEnvState) {
+        for (v, from) in self.init.iter_mut().zip(&self.init_from) {
+            *v = value_of(*from, state);
+        }
+    }
+
     /// The fragment colour before the final clamp and conversion, from its primary colour,
     /// its secondary colour (None reads as 0), the texels of the units as the sampler returns
     /// them (only the units in [`TexEnvProgram::units_read`] are read) and its fog
@@ -1074,65 +1105,61 @@ impl TexEnvProgram {
         fog_coord: f32,
     ) -> [f32; 4] {
         let s = secondary.unwrap_or([0.0; 3]);
-        if self.regs <= 64 {
-            self.exec::<64>(primary, s, texels, fog_coord)
+        let f = Frag {
+            primary: &primary,
+            secondary: &s,
+            texels,
+            fog_coord,
+        };
+        if self.regs <= 16 {
+            self.run::<16>(&f)
+        } else if self.regs <= 64 {
+            self.run::<64>(&f)
         } else if self.regs <= 256 {
-            self.exec::<256>(primary, s, texels, fog_coord)
+            self.run::<256>(&f)
         } else if self.regs <= 4096 {
-            self.exec::<4096>(primary, s, texels, fog_coord)
+            self.run::<4096>(&f)
         } else {
-            // No state comes near this; kept so that any program evaluates.
-            let mut r = vec![0.0; self.regs];
-            self.run(&mut r, primary, s, texels, fog_coord)
+            // No state comes near this (the most seen is under 100); kept so that any program
+            // evaluates.
+            let mut r = vec![0.0f32; self.regs.next_power_of_two()];
+            self.run_in(&mut r, &f)
         }
     }
 
     #[inline(always)]
-    fn exec<const N: usize>(
-        &self,
-        primary: [f32; 4],
-        s: [f32; 3],
-        texels: &[[f32; 4]; MAX_TEXTURE_UNITS],
-        fog_coord: f32,
-    ) -> [f32; 4] {
+    fn run<const N: usize>(&self, f: &Frag) -> [f32; 4] {
         let mut r = [0.0f32; N];
-        self.run(&mut r, primary, s, texels, fog_coord)
+        self.run_in(&mut r, f)
     }
 
+    /// The program over the register file `r` (its length a power of two, at least
+    /// `self.regs`): indices are masked, which removes the bounds checks and changes nothing.
     #[inline(always)]
-    fn run(
-        &self,
-        r: &mut [f32],
-        primary: [f32; 4],
-        s: [f32; 3],
-        texels: &[[f32; 4]; MAX_TEXTURE_UNITS],
-        fog_coord: f32,
-    ) -> [f32; 4] {
-        r[R_PRIM..R_PRIM + 4].copy_from_slice(&primary);
-        r[R_SEC..R_SEC + 3].copy_from_slice(&s);
-        r[R_FOGC] = fog_coord;
-        let mut m = self.units_read;
-        while m != 0 {
-            let u = m.trailing_zeros() as usize;
-            m &= m - 1;
-            r[R_TEX + 4 * u..R_TEX + 4 * u + 4].copy_from_slice(&texels[u]);
+    fn run_in(&self, r: &mut [f32], f: &Frag) -> [f32; 4] {
+        let m = r.len() - 1;
+        for &(g, base) in &self.loads {
+            let b = base as usize;
+            match g {
+                Group::Primary => (0..4).for_each(|k| r[(b + k) & m] = f.primary[k]),
+                Group::Secondary => (0..3).for_each(|k| r[(b + k) & m] = f.secondary[k]),
+                Group::FogCoord => r[b & m] = f.fog_coord,
+                Group::Texel(u) => {
+                    let t = &f.texels[u as usize % MAX_TEXTURE_UNITS];
+                    (0..4).for_each(|k| r[(b + k) & m] = t[k]);
+                }
+            }
         }
-        r[INPUTS..INPUTS + self.init.len()].copy_from_slice(&self.init);
+        let base = self.init_base as usize;
+        for (k, &v) in self.init.iter().enumerate() {
+            r[(base + k) & m] = v;
+        }
         for i in &self.code {
-            let a = r[i.a as usize];
-            let b = r[i.b as usize];
-            let v = match i.op {
-                Op::Add => a + b,
-                Op::Mul => a * b,
-                Op::Neg => -a,
-                Op::Max => fmax(a, b),
-                Op::Min => fmin(a, b),
-                Op::Exp2 => super::fog::exp2(a),
-                Op::Sub => a - b,
-            };
-            r[i.d as usize] = ftz(v);
+            let a = r[i.a as usize & m];
+            let b = r[i.b as usize & m];
+            r[i.d as usize & m] = apply(i.op, a, b);
         }
-        self.out.map(|o| r[o as usize])
+        self.out.map(|o| r[o as usize & m])
     }
 
     /// Bit n set: the program reads unit n's texel.
@@ -1155,14 +1182,58 @@ impl TexEnvProgram {
         self.code.len()
     }
 
+    /// Registers the program uses (inputs, constants and temporaries).
+    #[doc(hidden)]
+    pub fn registers(&self) -> usize {
+        self.regs
+    }
+
     /// The program is a pass-through of its inputs (no instruction).
     pub fn is_empty(&self) -> bool {
         self.code.is_empty()
     }
 }
 
+#[inline(always)]
+fn apply(op: Op, a: f32, b: f32) -> f32 {
+    ftz(match op {
+        Op::Add => a + b,
+        Op::Mul => a * b,
+        Op::Neg => -a,
+        Op::Max => fmax(a, b),
+        Op::Min => fmin(a, b),
+        Op::Exp2 => super::fog::exp2(a),
+        Op::Sub => a - b,
+    })
+}
+
+/// `a` and `b` build the same program up to its uniforms (env colours; fog start, end,
+/// density and colour), so that [`TexEnvProgram::update_values`] turns one into the other.
+pub fn same_structure(a: &TexEnvState, b: &TexEnvState) -> bool {
+    let unit = |u: &TexUnitEnv| TexUnitEnv {
+        color: [0.0; 4],
+        ..*u
+    };
+    let fog = |f: Option<Fog>| f.map(|f| f.mode);
+    a.units.iter().map(unit).eq(b.units.iter().map(unit))
+        && a.color_sum == b.color_sum
+        && a.primary_uniform == b.primary_uniform
+        && fog(a.fog) == fog(b.fog)
+}
+
+fn value_of(v: Value, st: &TexEnvState) -> f32 {
+    match v {
+        Value::Const(k) => k,
+        Value::Env(k) => clamp01(st.units[k as usize / 4].color[k as usize % 4]),
+        Value::FogP(k) => st
+            .fog
+            .map_or(0.0, |f| fog_params(f.start, f.end, f.density)[k as usize]),
+        Value::FogCol(k) => clamp01(st.fog.map_or(0.0, |f| f.color[k as usize])),
+    }
+}
+
 /// Prints the optimised expression of each output channel, e.g.
-/// `out.x = ((tex0.x * tex0.w) + sec.x) + (prim.x * (1 + -tex0.w))`.
+/// `out.x = (((tex0.x * tex0.w) + sec.x) + (prim.x * (1 + -tex0.w)))`.
 impl std::fmt::Display for TexEnvProgram {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         for (c, t) in self.text.iter().enumerate() {
@@ -1197,8 +1268,8 @@ fn expr(d: &Dag, i: usize) -> String {
     }
 }
 
-/// Registers for the optimised graph: fixed ones for the inputs, one per constant and
-/// uniform, and temporaries reused after their last read (linear scan in program order).
+/// Registers for the optimised graph: one per input read and per constant or uniform, then
+/// temporaries reused after their last read (linear scan in program order).
 fn compile(d: &Dag, st: &TexEnvState) -> TexEnvProgram {
     let code_nodes: Vec<usize> = d
         .order
@@ -1206,59 +1277,93 @@ fn compile(d: &Dag, st: &TexEnvState) -> TexEnvProgram {
         .copied()
         .filter(|&i| !d.n[i].removed && d.n[i].op.is_alu())
         .collect();
-    let mut reg: Vec<Option<u16>> = vec![None; d.n.len()];
-    let mut init = Vec::new();
-    let mut units_read = 0u8;
-    let mut reads_secondary = false;
-    let mut reads_fog_coord = false;
-    let params = st.fog.map(|f| fog_params(f.start, f.end, f.density));
-    let mut leaf_reg = |v: usize, init: &mut Vec<f32>, reg: &mut Vec<Option<u16>>| -> u16 {
-        if let Some(r) = reg[v] {
-            return r;
+    // The leaves read, in first-use order (operands, then outputs).
+    let mut leaves: Vec<usize> = Vec::new();
+    let mut seen = vec![false; d.n.len()];
+    let mut note = |v: usize, leaves: &mut Vec<usize>| {
+        if !d.n[v].op.is_alu() && !seen[v] {
+            seen[v] = true;
+            leaves.push(v);
         }
-        let mut value = |x: f32| {
-            init.push(x);
-            (INPUTS + init.len() - 1) as u16
-        };
-        let r = match d.n[v].op {
-            NOp::Const(k) => value(k),
-            NOp::Leaf(l) => match l {
-                Leaf::Prim(k) => (R_PRIM + k as usize % 4) as u16,
-                Leaf::Sec(k) => {
-                    reads_secondary = true;
-                    (R_SEC + k as usize) as u16
-                }
-                Leaf::FogC => {
-                    reads_fog_coord = true;
-                    R_FOGC as u16
-                }
-                Leaf::Tex(k) => {
-                    units_read |= 1 << (k / 4);
-                    (R_TEX + k as usize) as u16
-                }
-                Leaf::Env(k) => value(clamp01(st.units[k as usize / 4].color[k as usize % 4])),
-                Leaf::FogP(k) => value(params.map_or(0.0, |p| p[k as usize])),
-                Leaf::FogCol(k) => value(clamp01(st.fog.map_or(0.0, |f| f.color[k as usize]))),
-            },
-            _ => unreachable!("ALU nodes get temporaries"),
-        };
-        reg[v] = Some(r);
-        r
     };
-    // Leaves first (their registers are fixed), then the last read of each temporary.
     for &i in &code_nodes {
         let x = d.n[i];
-        for (o, used) in [(x.a, true), (x.b, x.op.binary())] {
-            if used && !d.n[o].op.is_alu() {
-                leaf_reg(o, &mut init, &mut reg);
-            }
+        note(x.a, &mut leaves);
+        if x.op.binary() {
+            note(x.b, &mut leaves);
         }
     }
     for &o in &d.out {
-        if !d.n[o].op.is_alu() {
-            leaf_reg(o, &mut init, &mut reg);
+        note(o, &mut leaves);
+    }
+    // Input groups in a fixed order, each in consecutive registers.
+    let mut used = [false; 3 + MAX_TEXTURE_UNITS];
+    let group_of = |l: Leaf| match l {
+        Leaf::Prim(_) => Some(0),
+        Leaf::Sec(_) => Some(1),
+        Leaf::FogC => Some(2),
+        Leaf::Tex(k) => Some(3 + k as usize / 4),
+        _ => None,
+    };
+    for &v in &leaves {
+        if let NOp::Leaf(l) = d.n[v].op {
+            if let Some(g) = group_of(l) {
+                used[g] = true;
+            }
         }
     }
+    let mut loads = Vec::new();
+    let mut first = [0u16; 3 + MAX_TEXTURE_UNITS];
+    let mut next = 0usize;
+    for (g, &u) in used.iter().enumerate() {
+        if !u {
+            continue;
+        }
+        let (group, size) = match g {
+            0 => (Group::Primary, 4),
+            1 => (Group::Secondary, 3),
+            2 => (Group::FogCoord, 1),
+            _ => (Group::Texel((g - 3) as u8), 4),
+        };
+        first[g] = next as u16;
+        loads.push((group, next as u16));
+        next += size;
+    }
+    let init_base = next;
+    let mut init_from: Vec<Value> = Vec::new();
+    let mut reg: Vec<Option<u16>> = vec![None; d.n.len()];
+    for &v in &leaves {
+        let r = match d.n[v].op {
+            NOp::Leaf(l) => match (l, group_of(l)) {
+                (Leaf::Prim(k), Some(g)) => first[g] as usize + k as usize % 4,
+                (Leaf::Sec(k), Some(g)) => first[g] as usize + k as usize,
+                (Leaf::FogC, Some(g)) => first[g] as usize,
+                (Leaf::Tex(k), Some(g)) => first[g] as usize + k as usize % 4,
+                (Leaf::Env(k), _) => {
+                    init_from.push(Value::Env(k));
+                    init_base + init_from.len() - 1
+                }
+                (Leaf::FogP(k), _) => {
+                    init_from.push(Value::FogP(k));
+                    init_base + init_from.len() - 1
+                }
+                (Leaf::FogCol(k), _) => {
+                    init_from.push(Value::FogCol(k));
+                    init_base + init_from.len() - 1
+                }
+                _ => unreachable!("every input leaf has a group"),
+            },
+            NOp::Const(k) => {
+                init_from.push(Value::Const(k));
+                init_base + init_from.len() - 1
+            }
+            _ => unreachable!("only leaves"),
+        };
+        reg[v] = Some(r as u16);
+    }
+    let units_read = (0..MAX_TEXTURE_UNITS).fold(0u8, |m, u| m | ((used[3 + u] as u8) << u));
+    let reads_secondary = used[1];
+    let reads_fog_coord = used[2];
     let mut last = vec![0usize; d.n.len()];
     for (p, &i) in code_nodes.iter().enumerate() {
         let x = d.n[i];
@@ -1270,8 +1375,7 @@ fn compile(d: &Dag, st: &TexEnvState) -> TexEnvProgram {
     for &o in &d.out {
         last[o] = usize::MAX;
     }
-    let base = INPUTS + init.len();
-    let mut next = base;
+    let mut next = init_base + init_from.len();
     let mut free: Vec<u16> = Vec::new();
     let mut code = Vec::with_capacity(code_nodes.len());
     for (p, &i) in code_nodes.iter().enumerate() {
@@ -1306,7 +1410,10 @@ fn compile(d: &Dag, st: &TexEnvState) -> TexEnvProgram {
     }
     TexEnvProgram {
         code,
-        init,
+        loads,
+        init_base: init_base as u16,
+        init: init_from.iter().map(|&v| value_of(v, st)).collect(),
+        init_from,
         regs: next,
         out: d.out.map(|o| reg[o].unwrap()),
         units_read,

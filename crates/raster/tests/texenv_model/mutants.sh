@@ -84,8 +84,8 @@ try "DOT3 summed x first" $te "            let s = self.d.add(m2, m1);
 try "DECAL on RGB interpolates" $te "                F::Red | F::Rg | F::Rgb => mrgb = C::Replace," "                F::Red | F::Rg | F::Rgb => s_rgb[2] = S::Texture,"
 try "BLEND on INTENSITY alpha modulates" $te "                    ma = C::Interpolate;
                     s_a[0] = S::Constant;" "                    s_a[0] = S::Constant;"
-try "CONSTANT not clamped" $te "                Leaf::Env(k) => value(clamp01(st.units[k as usize / 4].color[k as usize % 4]))," \
-    "                Leaf::Env(k) => value(st.units[k as usize / 4].color[k as usize % 4]),"
+try "CONSTANT not clamped" $te "        Value::Env(k) => clamp01(st.units[k as usize / 4].color[k as usize % 4])," \
+    "        Value::Env(k) => st.units[k as usize / 4].color[k as usize % 4],"
 try "colour sum clamped" $te "                *p = self.d.add(*p, sec);" "                let s = self.d.add(*p, sec);
                 *p = self.d.sat(s);"
 try "fog blend as a lerp fogcolor + f*(c - fogcolor)" $te "                let mf = self.d.mul(col, omf);
@@ -99,7 +99,7 @@ try "exp2 polynomial unfused" $fog "    expip * odd.mul_add(fp, even)" "    expi
 try "fog parameters p2 in f32" $fog "        (density as f64 * std::f64::consts::LOG2_E) as f32," \
     "        density * std::f32::consts::LOG2_E,"
 try "eye z always in DP4 form" $fog "            let ez = if eye_pos_computed {" "            let ez = if false {"
-try "no denormal flush" $te "            r[i.d as usize] = ftz(v);" "            r[i.d as usize] = v;"
+try "no denormal flush" $te "    ftz(match op {" "    (match op {"
 try "fmax returns the second operand of equal ones (signed zeros)" $te \
     "    if a.is_nan() || b > a {" "    if a.is_nan() || b >= a {"
 exit $status
