@@ -12,9 +12,9 @@ pub mod egl;
 pub mod entry;
 pub mod glx;
 pub mod osmesa;
+pub mod texture;
 pub mod winsys;
 pub mod x11;
-pub mod texture;
 
 use std::ffi::c_void;
 

@@ -234,6 +234,40 @@ struct Fetch<'a> {
     normal: Option<&'a [u8]>,
     color: Option<&'a [u8]>,
     secondary: Option<&'a [u8]>,
+    /// Per texture coordinate unit.
+    tex: [Option<&'a [u8]>; crate::texture::MAX_TEXTURE_COORD_UNITS],
+}
+
+impl Fetch<'_> {
+    fn any_tex(&self) -> bool {
+        self.tex.iter().any(Option::is_some)
+    }
+}
+
+/// Each unit's texture coordinates of one vertex.
+pub(crate) type TexCoords = [Vec4; crate::texture::MAX_TEXTURE_COORD_UNITS];
+
+/// The texture coordinates of element `i`: the enabled arrays' (missing components 0, 0, 1
+/// as §2.8 says), the current ones elsewhere; None when an array is too short for it.
+fn element_tex(
+    a: &ClientArrays,
+    current: &TexCoords,
+    f: &Fetch<'_>,
+    i: usize,
+) -> Option<TexCoords> {
+    let mut out = *current;
+    for (u, b) in f.tex.iter().enumerate() {
+        let Some(b) = b else { continue };
+        let p = &a.tex_coord[u];
+        if p.bytes_needed(i) > b.len() {
+            return None;
+        }
+        let mut v = [0.0, 0.0, 0.0, 1.0];
+        let n = p.size as usize;
+        read_components(b, p, i, n, false, &mut v[..n]);
+        out[u] = Vec4::from_array(v);
+    }
+    Some(out)
 }
 
 fn resolve<'a>(p: &'a ArrayPointer, client: Option<&'a [u8]>) -> Option<&'a [u8]> {
@@ -356,6 +390,7 @@ impl Context {
             normal: resolve(&a.normal, mem.normal),
             color: resolve(&a.color, mem.color),
             secondary: resolve(&a.secondary_color, mem.secondary_color),
+            tex: std::array::from_fn(|u| resolve(&a.tex_coord[u], mem.tex_coord[u])),
         })
     }
 
@@ -483,30 +518,55 @@ impl Context {
         mem: &ClientMemory<'_>,
     ) {
         let mut attrs = Vec::new();
+        let mut tcs = Vec::new();
         {
             let Some(f) = self.fetch(mem) else { return };
+            // Texture coordinates are read where they can matter: a wide draw, or a list
+            // (texturing may be on when it is called).
+            let tex = f.any_tex() && (self.list_recording() || self.wide_vertices());
             for i in indices {
                 match self.element_attribs(&f, i) {
                     Some(a) => attrs.push(a),
                     None => return self.set_error(GL_INVALID_OPERATION),
                 }
+                if tex {
+                    match element_tex(&self.arrays, &self.current.tex_coord, &f, i) {
+                        Some(t) => tcs.push(t),
+                        None => return self.set_error(GL_INVALID_OPERATION),
+                    }
+                }
             }
         }
         if self.list_recording() {
             // Arrays are dereferenced when the list is compiled (§5.4).
-            let recorded = attrs.clone();
-            let cmd = move |c: &mut Context| c.draw_attribs(mode, &recorded, DrawPath::Indexed);
+            let (recorded, recorded_tcs) = (attrs.clone(), tcs.clone());
+            let cmd = move |c: &mut Context| {
+                c.draw_attribs(mode, &recorded, &recorded_tcs, DrawPath::Indexed)
+            };
             if self.record_command(Box::new(cmd)) {
                 return;
             }
         }
-        self.draw_attribs(mode, &attrs, path);
+        self.draw_attribs(mode, &attrs, &tcs, path);
     }
 
-    /// Transforms, lights and draws vertices given with their attributes.
-    pub(crate) fn draw_attribs(&mut self, mode: GLenum, attrs: &[VertexAttribs], path: DrawPath) {
+    /// Transforms, lights and draws vertices given with their attributes; `tcs` holds each
+    /// vertex's texture coordinates, or is empty for the current ones.
+    pub(crate) fn draw_attribs(
+        &mut self,
+        mode: GLenum,
+        attrs: &[VertexAttribs],
+        tcs: &[TexCoords],
+        path: DrawPath,
+    ) {
         let verts = if self.wide_vertices() {
-            let wide = attrs.iter().map(|a| self.process_vertex_wide(a)).collect();
+            let prog = self.wide_vertex_program();
+            let current = self.current.tex_coord;
+            let wide = attrs
+                .iter()
+                .enumerate()
+                .map(|(k, a)| prog.run_wide(a, tcs.get(k).unwrap_or(&current)))
+                .collect();
             crate::assembly::Verts::Wide(wide)
         } else {
             let mut verts = Vec::new();
@@ -635,7 +695,7 @@ impl Context {
     /// the same as processing every index.
     fn draw_indexed_cached(&mut self, mode: GLenum, idx: &[u32], mem: &ClientMemory<'_>) {
         if idx.is_empty() {
-            return self.draw_attribs(mode, &[], DrawPath::Indexed);
+            return self.draw_attribs(mode, &[], &[], DrawPath::Indexed);
         }
         let range = |idx: &[u32]| {
             idx.iter()
@@ -776,13 +836,22 @@ impl Context {
         if i < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
-        let attrs = {
+        let (attrs, tc) = {
             let Some(f) = self.fetch(mem) else { return };
-            self.element_attribs(&f, i as usize)
+            let tc = f
+                .any_tex()
+                .then(|| element_tex(&self.arrays, &self.current.tex_coord, &f, i as usize));
+            (self.element_attribs(&f, i as usize), tc)
         };
-        let Some(a) = attrs else {
+        let (Some(a), Some(tc)) = (attrs, tc.unwrap_or(Some(self.current.tex_coord))) else {
             return self.set_error(GL_INVALID_OPERATION);
         };
+        for u in 0..crate::texture::MAX_TEXTURE_COORD_UNITS {
+            if self.arrays.tex_coord[u].enabled {
+                let t = tc[u];
+                self.multi_tex_coord_4f(GL_TEXTURE0 + u as GLenum, t.x, t.y, t.z, t.w);
+            }
+        }
         // Element values become current, as the equivalent immediate-mode calls would (and
         // those calls are what a display list records).
         if self.arrays.normal.enabled {

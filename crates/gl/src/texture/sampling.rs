@@ -22,7 +22,6 @@ use crate::types::*;
 #[derive(Clone, Debug)]
 pub(crate) struct SamplingUnit {
     pub unit: usize,
-    pub target: Target,
     pub texture: Arc<Texture>,
     pub sampler: Sampler,
     /// The base internal format of the texture's base image (what the legacy environment
@@ -60,7 +59,7 @@ impl Context {
                 let sampler = Sampler::from_gl(&params, texture.format());
                 out.push(SamplingUnit {
                     unit: u,
-                    target: t,
+
                     texture,
                     sampler,
                     base_format,

@@ -21,9 +21,9 @@
 
 pub mod fog;
 pub mod ops;
+pub mod pixels;
 pub mod program;
 pub mod texenv;
-pub mod pixels;
 
 use crate::framebuffer::{ColorFormat, ColorRows, Target};
 use crate::state::{BlendFactor, CompareFunc, RasterState, StencilState};
