@@ -49,6 +49,19 @@ pub trait Gl {
     /// glDrawElements(mode, n, GL_UNSIGNED_INT, indices).
     fn draw_elements_u32(&mut self, mode: GLenum, idx: &Indices);
     fn finish(&mut self);
+    /// glGenTextures(1) + glBindTexture(GL_TEXTURE_2D).
+    fn new_texture_2d(&mut self);
+    /// glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba).
+    fn tex_image_2d_rgba8(&mut self, w: usize, h: usize, rgba: &[u8]);
+    fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, v: GLint);
+    /// glTexEnvi(GL_TEXTURE_ENV, pname, v).
+    fn tex_env_i(&mut self, pname: GLenum, v: GLint);
+    fn active_texture(&mut self, unit: GLenum);
+    fn tex_coord_2f(&mut self, s: f32, t: f32);
+    fn multi_tex_coord_2f(&mut self, unit: GLenum, s: f32, t: f32);
+    fn fog_i(&mut self, pname: GLenum, v: GLint);
+    fn fog_f(&mut self, pname: GLenum, v: f32);
+    fn fog_fv(&mut self, pname: GLenum, v: &[f32; 4]);
     /// glReadPixels of the whole w×h framebuffer as RGBA8, bottom row first.
     fn read_rgba(&mut self, w: usize, h: usize) -> Vec<u8>;
     /// glGetError.
@@ -147,6 +160,51 @@ impl Gl for gl::Context {
     }
     fn finish(&mut self) {
         gl::Context::finish(self)
+    }
+    fn new_texture_2d(&mut self) {
+        let mut t = [0];
+        gl::Context::gen_textures(self, 1, &mut t);
+        gl::Context::bind_texture(self, gl::GL_TEXTURE_2D, t[0]);
+    }
+    fn tex_image_2d_rgba8(&mut self, w: usize, h: usize, rgba: &[u8]) {
+        gl::Context::tex_image_2d(
+            self,
+            gl::GL_TEXTURE_2D,
+            0,
+            gl::GL_RGBA as GLint,
+            w as GLsizei,
+            h as GLsizei,
+            0,
+            gl::GL_RGBA,
+            gl::GL_UNSIGNED_BYTE,
+            Some(rgba),
+        )
+    }
+    fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, v: GLint) {
+        gl::Context::tex_parameter_i(self, target, pname, v)
+    }
+    fn tex_env_i(&mut self, pname: GLenum, v: GLint) {
+        gl::Context::tex_env_i(self, gl::GL_TEXTURE_ENV, pname, v)
+    }
+    fn active_texture(&mut self, unit: GLenum) {
+        gl::Context::active_texture(self, unit)
+    }
+    #[inline]
+    fn tex_coord_2f(&mut self, s: f32, t: f32) {
+        gl::Context::tex_coord_4f(self, s, t, 0.0, 1.0)
+    }
+    #[inline]
+    fn multi_tex_coord_2f(&mut self, unit: GLenum, s: f32, t: f32) {
+        gl::Context::multi_tex_coord_4f(self, unit, s, t, 0.0, 1.0)
+    }
+    fn fog_i(&mut self, pname: GLenum, v: GLint) {
+        gl::Context::fog_i(self, pname, v)
+    }
+    fn fog_f(&mut self, pname: GLenum, v: f32) {
+        gl::Context::fog_f(self, pname, v)
+    }
+    fn fog_fv(&mut self, pname: GLenum, v: &[f32; 4]) {
+        gl::Context::fog_fv(self, pname, v)
     }
     fn read_rgba(&mut self, w: usize, h: usize) -> Vec<u8> {
         let mut out = vec![0u8; w * h * 4];

@@ -72,6 +72,17 @@ gl_table! {
     draw_elements = "glDrawElements": fn(m: GLenum, n: GLsizei, ty: GLenum, idx: *const c_void);
     finish = "glFinish": fn();
     pixel_store_i = "glPixelStorei": fn(p: GLenum, v: GLint);
+    gen_textures = "glGenTextures": fn(n: GLsizei, out: *mut u32);
+    bind_texture = "glBindTexture": fn(target: GLenum, t: u32);
+    tex_image_2d = "glTexImage2D": fn(target: GLenum, level: GLint, internal: GLint, w: GLsizei, h: GLsizei, border: GLint, f: GLenum, ty: GLenum, data: *const c_void);
+    tex_parameter_i = "glTexParameteri": fn(target: GLenum, p: GLenum, v: GLint);
+    tex_env_i = "glTexEnvi": fn(target: GLenum, p: GLenum, v: GLint);
+    active_texture = "glActiveTexture": fn(unit: GLenum);
+    tex_coord_2f = "glTexCoord2f": fn(s: GLfloat, t: GLfloat);
+    multi_tex_coord_2f = "glMultiTexCoord2f": fn(unit: GLenum, s: GLfloat, t: GLfloat);
+    fog_i = "glFogi": fn(p: GLenum, v: GLint);
+    fog_f = "glFogf": fn(p: GLenum, v: GLfloat);
+    fog_fv = "glFogfv": fn(p: GLenum, v: *const GLfloat);
     read_pixels = "glReadPixels": fn(x: GLint, y: GLint, w: GLsizei, h: GLsizei, f: GLenum, ty: GLenum, out: *mut c_void);
 }
 
@@ -204,6 +215,50 @@ impl crate::api::Gl for OsMesaGl {
         normal_3f(x: f32, y: f32, z: f32);
         vertex_3f(x: f32, y: f32, z: f32);
         finish();
+        tex_parameter_i(target: GLenum, p: GLenum, v: GLint);
+        active_texture(unit: GLenum);
+        tex_coord_2f(s: f32, t: f32);
+        multi_tex_coord_2f(unit: GLenum, s: f32, t: f32);
+        fog_i(p: GLenum, v: GLint);
+        fog_f(p: GLenum, v: f32);
+    }
+
+    fn new_texture_2d(&mut self) {
+        let mut t = 0u32;
+        // SAFETY: one name written to `t`.
+        unsafe {
+            (self.imp.f.gen_textures)(1, &mut t);
+            (self.imp.f.bind_texture)(gl::GL_TEXTURE_2D, t);
+        }
+    }
+
+    fn tex_image_2d_rgba8(&mut self, w: usize, h: usize, rgba: &[u8]) {
+        assert_eq!(rgba.len(), w * h * 4);
+        // SAFETY: `rgba` holds w*h RGBA8 texels (asserted), read during the call only (unpack
+        // alignment 4 divides a row of 4-byte texels).
+        unsafe {
+            (self.imp.f.tex_image_2d)(
+                gl::GL_TEXTURE_2D,
+                0,
+                gl::GL_RGBA as GLint,
+                w as GLsizei,
+                h as GLsizei,
+                0,
+                gl::GL_RGBA,
+                gl::GL_UNSIGNED_BYTE,
+                rgba.as_ptr().cast(),
+            )
+        }
+    }
+
+    fn tex_env_i(&mut self, p: GLenum, v: GLint) {
+        // SAFETY: a by-value GL call on this library's current context.
+        unsafe { (self.imp.f.tex_env_i)(gl::GL_TEXTURE_ENV, p, v) }
+    }
+
+    fn fog_fv(&mut self, p: GLenum, v: &[f32; 4]) {
+        // SAFETY: 4 readable floats, the most any fog pname reads.
+        unsafe { (self.imp.f.fog_fv)(p, v.as_ptr()) }
     }
 
     fn light_fv(&mut self, l: GLenum, p: GLenum, v: &[f32; 4]) {

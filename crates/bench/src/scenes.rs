@@ -14,6 +14,8 @@ pub struct Mesh {
     pub cols: usize,
     pub positions: Arc<[f32]>,
     pub normals: Arc<[f32]>,
+    /// (i / cols, j / rows) per vertex, as gluSphere's texture coordinates run.
+    pub texcoords: Arc<[f32]>,
     pub indices: Indices,
 }
 
@@ -25,11 +27,13 @@ impl Mesh {
     ) -> Mesh {
         let mut p = Vec::with_capacity((rows + 1) * (cols + 1) * 3);
         let mut n = Vec::with_capacity(p.capacity());
+        let mut t = Vec::with_capacity((rows + 1) * (cols + 1) * 2);
         for j in 0..=rows {
             for i in 0..=cols {
                 let (v, nn) = f(j, i);
                 p.extend_from_slice(&v);
                 n.extend_from_slice(&nn);
+                t.extend_from_slice(&[i as f32 / cols as f32, j as f32 / rows as f32]);
             }
         }
         let at = |j: usize, i: usize| (j * (cols + 1) + i) as u32;
@@ -47,6 +51,7 @@ impl Mesh {
             cols,
             positions: p.into(),
             normals: n.into(),
+            texcoords: t.into(),
             indices: Indices::new(idx),
         }
     }
@@ -130,6 +135,41 @@ impl Mesh {
             g.end();
         }
     }
+
+    /// [`Mesh::draw_strips`] with glTexCoord2f before each glNormal3f.
+    #[inline(never)]
+    pub fn draw_strips_textured<G: Gl>(&self, g: &mut G) {
+        let (p, n, t) = (&self.positions[..], &self.normals[..], &self.texcoords[..]);
+        let row = self.cols + 1;
+        for j in 0..self.rows {
+            g.begin(GL_TRIANGLE_STRIP);
+            for i in 0..row {
+                for v in [(j + 1) * row + i, j * row + i] {
+                    g.tex_coord_2f(t[2 * v], t[2 * v + 1]);
+                    g.normal_3f(n[3 * v], n[3 * v + 1], n[3 * v + 2]);
+                    g.vertex_3f(p[3 * v], p[3 * v + 1], p[3 * v + 2]);
+                }
+            }
+            g.end();
+        }
+    }
+}
+
+/// A w×h RGBA8 test image: a checkerboard of `cell`-texel squares over a colour gradient.
+pub fn texture_image(w: usize, h: usize, cell: usize) -> Vec<u8> {
+    let mut out = Vec::with_capacity(w * h * 4);
+    for y in 0..h {
+        for x in 0..w {
+            let on = ((x / cell) ^ (y / cell)) & 1 == 1;
+            let (r, g) = ((255 * x / w) as u8, (255 * y / h) as u8);
+            out.extend_from_slice(&if on {
+                [r, g, 200, 255]
+            } else {
+                [40, 255 - g, r, 255]
+            });
+        }
+    }
+    out
 }
 
 /// How a scene draws.
@@ -145,6 +185,13 @@ pub enum Kind {
     Fill,
     /// A fine height field through glDrawElements, triangles under 2 px.
     Tiny,
+    /// Scene 1 with GL_FOG (GL_LINEAR).
+    FogSphere,
+    /// Scene 1 with a mipmapped 256² texture (LINEAR_MIPMAP_LINEAR, GL_MODULATE).
+    TexturedSphere,
+    /// Scene 4's quads textured, minified (LINEAR_MIPMAP_LINEAR); `combine`: a second unit
+    /// in GL_COMBINE.
+    TexturedFill { combine: bool },
 }
 
 /// One benchmark scene.
@@ -174,21 +221,25 @@ impl Scene {
 
     pub fn mesh(&self) -> Option<Mesh> {
         match self.kind {
-            Kind::SphereImmediate { .. } | Kind::SphereElements => {
-                Some(Mesh::sphere(1.8, self.tess, self.tess))
-            }
+            Kind::SphereImmediate { .. }
+            | Kind::SphereElements
+            | Kind::FogSphere
+            | Kind::TexturedSphere => Some(Mesh::sphere(1.8, self.tess, self.tess)),
             Kind::Torus => Some(Mesh::torus(1.2, 0.45, self.tess, self.tess / 2)),
             Kind::Tiny => Some(Mesh::wave_grid(self.tess)),
-            Kind::Fill => None,
+            Kind::Fill | Kind::TexturedFill { .. } => None,
         }
     }
 
     pub fn triangles(&self) -> usize {
         match self.kind {
-            Kind::SphereImmediate { .. } | Kind::SphereElements => 2 * self.tess * self.tess,
+            Kind::SphereImmediate { .. }
+            | Kind::SphereElements
+            | Kind::FogSphere
+            | Kind::TexturedSphere => 2 * self.tess * self.tess,
             Kind::Torus => self.tess * self.tess,
             Kind::Tiny => 2 * self.tess * self.tess,
-            Kind::Fill => 40,
+            Kind::Fill | Kind::TexturedFill { .. } => 40,
         }
     }
 }
@@ -252,6 +303,38 @@ pub fn main_scenes() -> Vec<Scene> {
             1024,
             imm(false, true),
             256,
+        ),
+        Scene::new(
+            "8f",
+            "scene 1 with GL_FOG (GL_LINEAR)",
+            1024,
+            1024,
+            Kind::FogSphere,
+            256,
+        ),
+        Scene::new(
+            "8t",
+            "scene 1 textured: 256² RGBA8, GL_GENERATE_MIPMAP, LINEAR_MIPMAP_LINEAR, GL_MODULATE",
+            1024,
+            1024,
+            Kind::TexturedSphere,
+            256,
+        ),
+        Scene::new(
+            "8q",
+            "scene 4 textured: 20 full-screen quads, 256² minified ×2, LINEAR_MIPMAP_LINEAR",
+            2048,
+            2048,
+            Kind::TexturedFill { combine: false },
+            0,
+        ),
+        Scene::new(
+            "8c",
+            "scene 8q with a second unit in GL_COMBINE (ADD_SIGNED, 64² LINEAR)",
+            2048,
+            2048,
+            Kind::TexturedFill { combine: true },
+            0,
         ),
     ]
 }
@@ -359,10 +442,14 @@ pub fn setup<G: Gl>(g: &mut G, s: &Scene, mesh: Option<&Mesh>) {
     g.matrix_mode(GL_PROJECTION);
     g.load_identity();
     match s.kind {
-        Kind::SphereImmediate { .. } | Kind::SphereElements | Kind::Torus => {
-            perspective(g, 40.0, aspect, 1.0, 20.0)
+        Kind::SphereImmediate { .. }
+        | Kind::SphereElements
+        | Kind::Torus
+        | Kind::FogSphere
+        | Kind::TexturedSphere => perspective(g, 40.0, aspect, 1.0, 20.0),
+        Kind::Fill | Kind::Tiny | Kind::TexturedFill { .. } => {
+            g.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
         }
-        Kind::Fill | Kind::Tiny => g.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0),
     }
     g.matrix_mode(GL_MODELVIEW);
     g.load_identity();
@@ -384,6 +471,50 @@ pub fn setup<G: Gl>(g: &mut G, s: &Scene, mesh: Option<&Mesh>) {
             g.enable(GL_NORMALIZE);
             eight_lights(g);
         }
+        Kind::FogSphere => {
+            g.translate_f(0.0, 0.0, -5.0);
+            g.enable(GL_NORMALIZE);
+            eight_lights(g);
+            g.enable(GL_FOG);
+            g.fog_i(GL_FOG_MODE, GL_LINEAR as GLint);
+            g.fog_f(GL_FOG_START, 3.5);
+            g.fog_f(GL_FOG_END, 7.0);
+            g.fog_fv(GL_FOG_COLOR, &[0.5, 0.6, 0.7, 1.0]);
+        }
+        Kind::TexturedSphere => {
+            g.translate_f(0.0, 0.0, -5.0);
+            g.enable(GL_NORMALIZE);
+            eight_lights(g);
+            mipmapped_texture(g, 256, 16);
+            g.enable(GL_TEXTURE_2D);
+        }
+        Kind::TexturedFill { combine } => {
+            two_lights(g);
+            mipmapped_texture(g, 256, 16);
+            g.enable(GL_TEXTURE_2D);
+            if combine {
+                g.active_texture(GL_TEXTURE1);
+                g.new_texture_2d();
+                g.tex_image_2d_rgba8(64, 64, &texture_image(64, 64, 4));
+                for (p, v) in [
+                    (GL_TEXTURE_MIN_FILTER, GL_LINEAR),
+                    (GL_TEXTURE_MAG_FILTER, GL_LINEAR),
+                ] {
+                    g.tex_parameter_i(GL_TEXTURE_2D, p, v as GLint);
+                }
+                for (p, v) in [
+                    (GL_TEXTURE_ENV_MODE, GL_COMBINE),
+                    (GL_COMBINE_RGB, GL_ADD_SIGNED),
+                    (GL_SOURCE0_RGB, GL_PREVIOUS),
+                    (GL_SOURCE1_RGB, GL_TEXTURE),
+                    (GL_COMBINE_ALPHA, GL_MODULATE),
+                ] {
+                    g.tex_env_i(p, v as GLint);
+                }
+                g.enable(GL_TEXTURE_2D);
+                g.active_texture(GL_TEXTURE0);
+            }
+        }
         Kind::Torus => {
             g.translate_f(0.0, 0.0, -5.0);
             two_lights(g);
@@ -404,14 +535,31 @@ pub fn setup<G: Gl>(g: &mut G, s: &Scene, mesh: Option<&Mesh>) {
     }
 }
 
+/// A bound, mipmapped (GL_GENERATE_MIPMAP) w×w [`texture_image`] sampled LINEAR_MIPMAP_LINEAR.
+fn mipmapped_texture<G: Gl>(g: &mut G, w: usize, cell: usize) {
+    g.new_texture_2d();
+    g.tex_parameter_i(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, 1);
+    g.tex_image_2d_rgba8(w, w, &texture_image(w, w, cell));
+    for (p, v) in [
+        (GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR),
+        (GL_TEXTURE_MAG_FILTER, GL_LINEAR),
+    ] {
+        g.tex_parameter_i(GL_TEXTURE_2D, p, v as GLint);
+    }
+}
+
 /// One frame: clear, draw, glFinish.
 pub fn frame<G: Gl>(g: &mut G, s: &Scene, mesh: Option<&Mesh>) {
     g.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     g.push_matrix();
     match (s.kind, mesh) {
-        (Kind::SphereImmediate { .. }, Some(m)) => {
+        (Kind::SphereImmediate { .. } | Kind::FogSphere, Some(m)) => {
             g.rotate_f(25.0, 0.3, 1.0, 0.0);
             m.draw_strips(g);
+        }
+        (Kind::TexturedSphere, Some(m)) => {
+            g.rotate_f(25.0, 0.3, 1.0, 0.0);
+            m.draw_strips_textured(g);
         }
         (Kind::SphereElements, Some(m)) => {
             g.rotate_f(25.0, 0.3, 1.0, 0.0);
@@ -425,20 +573,31 @@ pub fn frame<G: Gl>(g: &mut G, s: &Scene, mesh: Option<&Mesh>) {
             g.rotate_f(7.0, 0.0, 0.0, 1.0);
             g.draw_elements_u32(GL_TRIANGLES, &m.indices);
         }
-        (Kind::Fill, _) => {
+        (Kind::Fill | Kind::TexturedFill { .. }, _) => {
+            let tex = matches!(s.kind, Kind::TexturedFill { .. });
+            let two = s.kind == Kind::TexturedFill { combine: true };
             // Back to front, so every fragment of every quad passes the depth test.
             for k in 0..20 {
                 let z = 0.9 - 0.09 * k as f32;
                 let t = k as f32 / 20.0;
                 g.begin(GL_QUADS);
-                g.normal_3f(-0.3, -0.3, 1.0);
-                g.vertex_3f(-1.0, -1.0, z);
-                g.normal_3f(0.3 * t, -0.3, 1.0);
-                g.vertex_3f(1.0, -1.0, z);
-                g.normal_3f(0.3, 0.3, 1.0);
-                g.vertex_3f(1.0, 1.0, z);
-                g.normal_3f(-0.3, 0.3 * t, 1.0);
-                g.vertex_3f(-1.0, 1.0, z);
+                for (x, y, n) in [
+                    (-1.0, -1.0, [-0.3, -0.3]),
+                    (1.0, -1.0, [0.3 * t, -0.3]),
+                    (1.0, 1.0, [0.3, 0.3]),
+                    (-1.0, 1.0, [-0.3, 0.3 * t]),
+                ] {
+                    if tex {
+                        // 16 repeats over 2048 pixels: two texels per pixel, LOD 1.
+                        let (u, v) = (8.0 * (x + 1.0) + t, 8.0 * (y + 1.0));
+                        g.tex_coord_2f(u, v);
+                        if two {
+                            g.multi_tex_coord_2f(GL_TEXTURE1, 0.3 * u, 0.3 * v);
+                        }
+                    }
+                    g.normal_3f(n[0], n[1], 1.0);
+                    g.vertex_3f(x, y, z);
+                }
                 g.end();
             }
         }

@@ -577,8 +577,7 @@ pub fn rect(c: &mut OsContext, x1: f32, y1: f32, x2: f32, y2: f32) -> Result<(),
     Ok(())
 }
 
-/// Names of the capabilities the core accepts but does not render (gl::UNIMPLEMENTED_CAPS,
-/// gl::texture::query::UNRENDERED_TEXTURE_CAPS).
+/// Names of the capabilities the core accepts but does not render (gl::UNIMPLEMENTED_CAPS).
 fn cap_name(cap: GLenum) -> String {
     let n = match cap {
         GL_FOG => "GL_FOG",
@@ -612,8 +611,7 @@ static NOTED_CAPS: std::sync::Mutex<Vec<GLenum>> = std::sync::Mutex::new(Vec::ne
 /// render (fog, texturing, stencil test, …), so the user knows why the image lacks it.
 pub unsafe fn glEnable(cap: GLenum) {
     call("glEnable", |c| {
-        let unrendered = gl::UNIMPLEMENTED_CAPS.contains(&cap)
-            || gl::texture::query::UNRENDERED_TEXTURE_CAPS.contains(&cap);
+        let unrendered = gl::UNIMPLEMENTED_CAPS.contains(&cap);
         if unrendered && !crate::entry::quiet() {
             let mut noted = NOTED_CAPS.lock().unwrap_or_else(|e| e.into_inner());
             if !noted.contains(&cap) {

@@ -846,9 +846,8 @@ impl Context {
         let (Some(a), Some(tc)) = (attrs, tc.unwrap_or(Some(self.current.tex_coord))) else {
             return self.set_error(GL_INVALID_OPERATION);
         };
-        for u in 0..crate::texture::MAX_TEXTURE_COORD_UNITS {
+        for (u, t) in tc.iter().enumerate() {
             if self.arrays.tex_coord[u].enabled {
-                let t = tc[u];
                 self.multi_tex_coord_4f(GL_TEXTURE0 + u as GLenum, t.x, t.y, t.z, t.w);
             }
         }
