@@ -132,6 +132,10 @@ pub struct Context {
     pub(crate) fast_paths: raster::FastPaths,
     /// Sampler views of recently sampled texture objects.
     pub(crate) sampler_views: std::cell::RefCell<Vec<crate::texture::sampling::CachedView>>,
+    /// The wide vertex program of the open glBegin/glEnd primitive, built at its first
+    /// vertex (dropped at glBegin and when glMaterial or colour material changes the
+    /// material inside it: [`Context::settle_vertices`]).
+    pub(crate) wide_program: Option<Box<crate::tnl::VertexProgram>>,
     /// The last fragment program built and the state it was built for.
     pub(crate) program_cache: std::cell::RefCell<
         Option<(
@@ -202,6 +206,7 @@ impl Context {
             fast_paths: raster::FastPaths::from_env(),
             program_cache: Default::default(),
             sampler_views: Default::default(),
+            wide_program: None,
         }
     }
 

@@ -27,6 +27,7 @@ impl Context {
         self.flush_current();
         self.render.edge_flag_inside = false;
         let wide = self.wide_vertices();
+        self.wide_program = None;
         self.primitive = Some(Primitive {
             mode,
             vertices: Verts::new(Vec::new(), wide),

@@ -76,6 +76,7 @@ impl Context {
     /// Lights every deferred vertex (queued and in the open primitive) before a change of
     /// the material they were issued with.
     pub(crate) fn settle_vertices(&mut self) {
+        self.wide_program = None;
         if let Some(mut q) = self.raster_queue.take() {
             if !q.raw.is_empty() {
                 self.process_queue_raw(&mut q);

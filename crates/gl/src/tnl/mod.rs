@@ -429,8 +429,13 @@ impl Context {
 
     /// Transforms and lights one vertex into a wide vertex, with its texture coordinates.
     pub(crate) fn process_vertex_wide(&mut self, a: &VertexAttribs) -> raster::WideVertex {
-        let tc = self.current.tex_coord;
-        self.wide_vertex_program().run_wide(a, &tc)
+        let p = match self.wide_program.take() {
+            Some(p) => p,
+            None => Box::new(self.wide_vertex_program()),
+        };
+        let v = p.run_wide(a, &self.current.tex_coord);
+        self.wide_program = Some(p);
+        v
     }
 
     /// Whether draws use wide vertices (texture coordinates): with texturing, or always when
