@@ -228,8 +228,21 @@ pub unsafe fn glDrawElements(mode: GLenum, count: GLsizei, type_: GLenum, indice
             c.core()?.draw_elements(mode, count, type_, &[]);
             return Ok(());
         }
-        // SAFETY: the caller passes `count` indices and arrays covering the largest.
-        let (bytes, max) = unsafe { index_bytes(count, type_, indices)? };
+        // With a buffer bound to GL_ELEMENT_ARRAY_BUFFER, `indices` is an offset into it.
+        let len = count as usize * index_size(type_);
+        let from_buffer = c.core()?.element_buffer_bytes(indices as usize, len);
+        if let Some(b) = &from_buffer {
+            if b.len() < len {
+                // Outside the store: nothing is drawn (Mesa draws nothing, without an error).
+                return Ok(());
+            }
+        }
+        let (bytes, max) = match &from_buffer {
+            // SAFETY: a slice of `count` indices.
+            Some(b) => unsafe { index_bytes(count, type_, b.as_ptr().cast())? },
+            // SAFETY: the caller passes `count` indices and arrays covering the largest.
+            None => unsafe { index_bytes(count, type_, indices)? },
+        };
         // SAFETY: as above.
         let mem = unsafe { client_memory(c, max)? };
         c.core()?
@@ -665,3 +678,91 @@ pub unsafe fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *con
 
 /// GL_EXT_secondary_color's name for glSecondaryColorPointer.
 pub use self::glSecondaryColorPointer as glSecondaryColorPointerEXT;
+
+/// glBufferData: `size` bytes from `data` (NULL: an uninitialised store, zeros here).
+///
+/// # Safety
+/// `data` is null or addresses `size` readable bytes.
+pub unsafe fn glBufferData(target: GLenum, size: isize, data: *const c_void, usage: GLenum) {
+    call("glBufferData", |c| {
+        let bytes = (!data.is_null() && size > 0).then(|| {
+            // SAFETY: the caller's `size` bytes (GL's contract for glBufferData).
+            unsafe { std::slice::from_raw_parts(data as *const u8, size as usize) }
+        });
+        c.core()?.buffer_data(target, size, bytes, usage);
+        Ok(())
+    })
+}
+
+/// glBufferSubData.
+///
+/// # Safety
+/// `data` addresses `size` readable bytes.
+pub unsafe fn glBufferSubData(target: GLenum, offset: isize, size: isize, data: *const c_void) {
+    call("glBufferSubData", |c| {
+        let bytes: &[u8] = if data.is_null() || size <= 0 {
+            &[]
+        } else {
+            // SAFETY: the caller's `size` bytes (GL's contract for glBufferSubData).
+            unsafe { std::slice::from_raw_parts(data as *const u8, size as usize) }
+        };
+        c.core()?.buffer_sub_data(target, offset, size, bytes);
+        Ok(())
+    })
+}
+
+/// glGetBufferSubData.
+///
+/// # Safety
+/// `data` addresses `size` writable bytes.
+pub unsafe fn glGetBufferSubData(target: GLenum, offset: isize, size: isize, data: *mut c_void) {
+    call("glGetBufferSubData", |c| {
+        let out: &mut [u8] = if data.is_null() || size <= 0 {
+            &mut []
+        } else {
+            // SAFETY: the caller's `size` writable bytes (GL's contract).
+            unsafe { std::slice::from_raw_parts_mut(data as *mut u8, size as usize) }
+        };
+        c.core()?.get_buffer_sub_data(target, offset, size, out);
+        Ok(())
+    })
+}
+
+/// glMapBuffer: the data store's address (NULL on error).
+pub unsafe fn glMapBuffer(target: GLenum, access: GLenum) -> *mut c_void {
+    call("glMapBuffer", |c| Ok(c.core()?.map_buffer(target, access))) as *mut c_void
+}
+
+/// glGetBufferParameteriv: nothing written on error.
+///
+/// # Safety
+/// `params` is null or addresses one writable GLint.
+pub unsafe fn glGetBufferParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    call("glGetBufferParameteriv", |c| {
+        if let Some(v) = c.core()?.get_buffer_parameter(target, pname) {
+            if params.is_null() {
+                return Err(GL_INVALID_VALUE);
+            }
+            // SAFETY: one GLint (the GL signature).
+            unsafe { params.write_unaligned(v) };
+        }
+        Ok(())
+    })
+}
+
+/// glGetBufferPointerv(GL_BUFFER_MAP_POINTER): nothing written on error.
+///
+/// # Safety
+/// `params` is null or addresses one writable pointer.
+pub unsafe fn glGetBufferPointerv(target: GLenum, pname: GLenum, params: *mut *mut c_void) {
+    call("glGetBufferPointerv", |c| {
+        if let Some(p) = c.core()?.get_buffer_pointer(target, pname) {
+            if params.is_null() {
+                return Err(GL_INVALID_VALUE);
+            }
+            // SAFETY: one pointer (the GL signature).
+            unsafe { params.write_unaligned(p as *mut c_void) };
+        }
+        Ok(())
+    })
+}

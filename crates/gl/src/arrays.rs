@@ -25,8 +25,14 @@ pub enum ArraySource {
     /// Bytes owned by the context.
     Owned(Arc<[u8]>),
     /// A caller-owned address (the C ABI's pointer, kept for glGetPointerv); its bytes are
-    /// passed in at draw time.
+    /// passed in at draw time. Given to gl*Pointer while a buffer is bound to
+    /// GL_ARRAY_BUFFER, it is an offset into that buffer and becomes [`ArraySource::Buffer`].
     Client(usize),
+    /// Bytes of a buffer object from `offset` on (GL 1.5 §2.9.1), read at each draw.
+    Buffer {
+        bound: crate::buffer::Bound,
+        offset: usize,
+    },
 }
 
 impl ArraySource {
@@ -43,6 +49,7 @@ impl ArraySource {
     pub fn address(&self) -> usize {
         match self {
             ArraySource::Client(a) => *a,
+            ArraySource::Buffer { offset, .. } => *offset,
             _ => 0,
         }
     }
@@ -97,6 +104,10 @@ pub struct ClientArrays {
     pub index: ArrayPointer,
     pub fog_coord: ArrayPointer,
     pub edge_flag: ArrayPointer,
+    /// GL_ARRAY_BUFFER's binding (what gl*Pointer calls capture).
+    pub array_buffer: Option<crate::buffer::Bound>,
+    /// GL_ELEMENT_ARRAY_BUFFER's binding (where glDrawElements reads indices).
+    pub element_buffer: Option<crate::buffer::Bound>,
 }
 
 impl Default for ClientArrays {
@@ -111,6 +122,8 @@ impl Default for ClientArrays {
             index: ArrayPointer::new(1),
             fog_coord: ArrayPointer::new(1),
             edge_flag: ArrayPointer::new(1),
+            array_buffer: None,
+            element_buffer: None,
         }
     }
 }
@@ -119,6 +132,21 @@ impl ClientArrays {
     /// The texture-coordinate array of the client-active unit.
     pub fn active_tex_coord(&self) -> &ArrayPointer {
         &self.tex_coord[self.client_active_texture]
+    }
+
+    /// Every array pointer.
+    pub(crate) fn pointers_mut(&mut self) -> impl Iterator<Item = &mut ArrayPointer> {
+        [
+            &mut self.vertex,
+            &mut self.normal,
+            &mut self.color,
+            &mut self.secondary_color,
+            &mut self.index,
+            &mut self.fog_coord,
+            &mut self.edge_flag,
+        ]
+        .into_iter()
+        .chain(self.tex_coord.iter_mut())
     }
 }
 
@@ -276,7 +304,8 @@ fn resolve<'a>(p: &'a ArrayPointer, client: Option<&'a [u8]>) -> Option<&'a [u8]
     }
     match &p.source {
         ArraySource::Owned(b) => Some(b),
-        ArraySource::Client(_) => client,
+        // (Context::with_buffer_arrays puts a buffer's bytes into the client memory.)
+        ArraySource::Client(_) | ArraySource::Buffer { .. } => client,
         ArraySource::None => None,
     }
 }
@@ -322,7 +351,7 @@ impl Context {
             size,
             ty,
             stride,
-            source: src,
+            source: self.array_source(src),
         };
     }
 
@@ -339,7 +368,7 @@ impl Context {
             size: 3,
             ty,
             stride,
-            source: src,
+            source: self.array_source(src),
         };
     }
 
@@ -356,7 +385,7 @@ impl Context {
             size,
             ty,
             stride,
-            source: src,
+            source: self.array_source(src),
         };
     }
 
@@ -379,7 +408,7 @@ impl Context {
             size,
             ty,
             stride,
-            source: src,
+            source: self.array_source(src),
         };
     }
 
@@ -612,12 +641,14 @@ impl Context {
             return;
         }
         let first = first as usize;
-        self.draw_indices(
-            mode,
-            first..first + count as usize,
-            DrawPath::Sequential,
-            mem,
-        );
+        self.with_buffer_arrays(mem, |c, mem| {
+            c.draw_indices(
+                mode,
+                first..first + count as usize,
+                DrawPath::Sequential,
+                mem,
+            )
+        });
     }
 
     /// glDrawElements with context-owned arrays; `indices` holds the native-endian index bytes.
@@ -682,11 +713,32 @@ impl Context {
     /// [`Context::draw_elements_client`] once the indices are u32 (mode, count and type
     /// checked).
     fn draw_u32_indices(&mut self, mode: GLenum, idx: &[u32], mem: &ClientMemory<'_>) {
-        if self.list_recording() || self.wide_vertices() {
-            let it = idx.iter().map(|&i| i as usize);
-            return self.draw_indices(mode, it, DrawPath::Indexed, mem);
+        self.with_buffer_arrays(mem, |c, mem| {
+            if c.list_recording() || c.wide_vertices() {
+                let it = idx.iter().map(|&i| i as usize);
+                return c.draw_indices(mode, it, DrawPath::Indexed, mem);
+            }
+            c.draw_indexed_cached(mode, idx, mem);
+        })
+    }
+
+    /// glDrawElements whose `indices` is an offset into the buffer bound to
+    /// GL_ELEMENT_ARRAY_BUFFER (the Rust API's form of a C call with a bound index buffer);
+    /// without one, GL_INVALID_OPERATION.
+    pub fn draw_elements_offset(
+        &mut self,
+        mode: GLenum,
+        count: GLsizei,
+        ty: GLenum,
+        offset: usize,
+    ) {
+        let len = (count.max(0) as usize).saturating_mul(type_size(ty));
+        match self.element_buffer_bytes(offset, len) {
+            Some(bytes) if bytes.len() == len => self.draw_elements(mode, count, ty, &bytes),
+            // A range outside the store draws nothing (after the usual checks).
+            Some(_) => self.draw_elements(mode, count.min(0), ty, &[]),
+            None => self.set_error(GL_INVALID_OPERATION),
         }
-        self.draw_indexed_cached(mode, idx, mem);
     }
 
     /// glDrawElements outside list compilation: each distinct element is transformed and lit
@@ -836,6 +888,10 @@ impl Context {
         if i < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
+        self.with_buffer_arrays(mem, |c, mem| c.array_element_in(i, mem))
+    }
+
+    fn array_element_in(&mut self, i: GLint, mem: &ClientMemory<'_>) {
         let (attrs, tc) = {
             let Some(f) = self.fetch(mem) else { return };
             let tc = f
@@ -931,6 +987,7 @@ impl Context {
         if self.inside_begin_end_else_flush() {
             return;
         }
+        let src = self.array_source(src);
         if stride < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
@@ -944,6 +1001,10 @@ impl Context {
         };
         let at = |off: usize| match &src {
             ArraySource::Client(a) => ArraySource::Client(a + off),
+            ArraySource::Buffer { bound, offset } => ArraySource::Buffer {
+                bound: bound.clone(),
+                offset: offset + off,
+            },
             ArraySource::Owned(b) => ArraySource::Owned(b.get(off..).unwrap_or(&[]).into()),
             ArraySource::None => ArraySource::None,
         };

@@ -9,6 +9,7 @@
 pub mod api;
 pub mod arrays;
 pub(crate) mod assembly;
+pub mod buffer;
 pub mod context;
 pub mod convert;
 pub mod enums;

@@ -15,3 +15,6 @@ pub type GLfloat = f32;
 pub type GLclampf = f32;
 pub type GLdouble = f64;
 pub type GLclampd = f64;
+/// GL 1.5's buffer offsets and sizes (pointer-sized, signed).
+pub type GLintptr = isize;
+pub type GLsizeiptr = isize;

@@ -20,12 +20,13 @@ pub(crate) type Command = Box<dyn Fn(&mut Context) + Send + Sync>;
 pub const MAX_LIST_NESTING: usize = 64;
 
 /// The objects contexts can share (GLX/EGL share lists, OSMesaCreateContext's sharelist):
-/// the display lists and the texture objects by name. A context holds one;
+/// the display lists, the texture objects and the buffer objects by name. A context holds one;
 /// [`Context::share_objects`] hands it to another context.
 #[derive(Clone, Default)]
 pub struct SharedObjects {
     lists: Arc<Mutex<BTreeMap<GLuint, Arc<Vec<Command>>>>>,
     textures: crate::texture::object::SharedTexturesRef,
+    buffers: crate::buffer::SharedBuffersRef,
 }
 
 impl SharedObjects {
@@ -47,6 +48,10 @@ impl SharedObjects {
     fn textures(&self) -> MutexGuard<'_, crate::texture::SharedTextures> {
         self.textures.lock().unwrap_or_else(PoisonError::into_inner)
     }
+
+    fn buffers(&self) -> MutexGuard<'_, crate::buffer::SharedBuffers> {
+        self.buffers.lock().unwrap_or_else(PoisonError::into_inner)
+    }
 }
 
 /// Display-list state: the lists, the list being compiled and the call nesting.
@@ -66,6 +71,11 @@ impl DisplayLists {
     /// The share group's texture objects, locked.
     pub(crate) fn texture_objects(&self) -> MutexGuard<'_, crate::texture::SharedTextures> {
         self.lists.textures()
+    }
+
+    /// The share group's buffer objects, locked.
+    pub(crate) fn buffer_objects(&self) -> MutexGuard<'_, crate::buffer::SharedBuffers> {
+        self.lists.buffers()
     }
 
     /// True when the current call must be recorded.

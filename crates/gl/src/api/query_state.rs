@@ -132,16 +132,9 @@ impl Context {
             GL_EDGE_FLAG_ARRAY_STRIDE => i(&[a.edge_flag.stride as i64]),
             GL_FOG_COORDINATE_ARRAY_TYPE => e(a.fog_coord.ty),
             GL_FOG_COORDINATE_ARRAY_STRIDE => i(&[a.fog_coord.stride as i64]),
-            GL_ARRAY_BUFFER_BINDING
-            | GL_ELEMENT_ARRAY_BUFFER_BINDING
-            | GL_VERTEX_ARRAY_BUFFER_BINDING
-            | GL_NORMAL_ARRAY_BUFFER_BINDING
-            | GL_COLOR_ARRAY_BUFFER_BINDING
-            | GL_INDEX_ARRAY_BUFFER_BINDING
-            | GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING
-            | GL_EDGE_FLAG_ARRAY_BUFFER_BINDING
-            | GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING
-            | GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING => i(&[0]),
+            p if self.buffer_binding_value(p).is_some() => {
+                i(&[self.buffer_binding_value(p).unwrap_or(0) as i64])
+            }
             _ => None,
         }
     }

@@ -65,6 +65,7 @@ impl Context {
         if !(1..=4).contains(&size) {
             return self.set_error(GL_INVALID_VALUE);
         }
+        let source = self.array_source(src);
         let a = &mut self.arrays;
         let p = &mut a.tex_coord[a.client_active_texture];
         *p = ArrayPointer {
@@ -72,7 +73,7 @@ impl Context {
             size,
             ty,
             stride,
-            source: src,
+            source,
         };
     }
 }

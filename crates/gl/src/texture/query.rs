@@ -99,7 +99,9 @@ impl Context {
             GL_TEXTURE_COORD_ARRAY_SIZE => Ok(Int(vec![a.size as i64])),
             GL_TEXTURE_COORD_ARRAY_TYPE => Ok(Int(vec![a.ty as i64])),
             GL_TEXTURE_COORD_ARRAY_STRIDE => Ok(Int(vec![a.stride as i64])),
-            GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING => return i(0),
+            GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING => {
+                return i(self.buffer_binding_value(pname).unwrap_or(0) as i64)
+            }
             GL_MAX_TEXTURE_SIZE | GL_MAX_CUBE_MAP_TEXTURE_SIZE => {
                 return i(super::MAX_TEXTURE_SIZE as i64)
             }
