@@ -62,6 +62,14 @@ pub trait Gl {
     fn fog_i(&mut self, pname: GLenum, v: GLint);
     fn fog_f(&mut self, pname: GLenum, v: f32);
     fn fog_fv(&mut self, pname: GLenum, v: &[f32; 4]);
+    /// glGenBuffers(1) + glBindBuffer(target), then glBufferData(target, bytes, GL_STATIC_DRAW).
+    fn new_buffer(&mut self, target: GLenum, bytes: &[u8]);
+    /// glVertexPointer(size, GL_FLOAT, 0, offset) into the bound GL_ARRAY_BUFFER.
+    fn vertex_pointer_offset(&mut self, size: GLint, offset: usize);
+    /// glNormalPointer(GL_FLOAT, 0, offset) into the bound GL_ARRAY_BUFFER.
+    fn normal_pointer_offset(&mut self, offset: usize);
+    /// glDrawElements(mode, count, GL_UNSIGNED_INT, offset) from the bound element buffer.
+    fn draw_elements_buffer(&mut self, mode: GLenum, count: usize, offset: usize);
     /// glReadPixels of the whole w×h framebuffer as RGBA8, bottom row first.
     fn read_rgba(&mut self, w: usize, h: usize) -> Vec<u8>;
     /// glGetError.
@@ -205,6 +213,25 @@ impl Gl for gl::Context {
     }
     fn fog_fv(&mut self, pname: GLenum, v: &[f32; 4]) {
         gl::Context::fog_fv(self, pname, v)
+    }
+    fn new_buffer(&mut self, target: GLenum, bytes: &[u8]) {
+        let mut b = [0];
+        gl::Context::gen_buffers(self, 1, &mut b);
+        gl::Context::bind_buffer(self, target, b[0]);
+        let n = bytes.len() as isize;
+        gl::Context::buffer_data(self, target, n, Some(bytes), gl::GL_STATIC_DRAW)
+    }
+    fn vertex_pointer_offset(&mut self, size: GLint, offset: usize) {
+        let src = gl::ArraySource::Client(offset);
+        gl::Context::vertex_pointer(self, size, gl::GL_FLOAT, 0, src)
+    }
+    fn normal_pointer_offset(&mut self, offset: usize) {
+        let src = gl::ArraySource::Client(offset);
+        gl::Context::normal_pointer(self, gl::GL_FLOAT, 0, src)
+    }
+    fn draw_elements_buffer(&mut self, mode: GLenum, count: usize, offset: usize) {
+        let n = count as GLsizei;
+        gl::Context::draw_elements_offset(self, mode, n, gl::GL_UNSIGNED_INT, offset)
     }
     fn read_rgba(&mut self, w: usize, h: usize) -> Vec<u8> {
         let mut out = vec![0u8; w * h * 4];

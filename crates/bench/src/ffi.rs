@@ -73,6 +73,9 @@ gl_table! {
     finish = "glFinish": fn();
     pixel_store_i = "glPixelStorei": fn(p: GLenum, v: GLint);
     gen_textures = "glGenTextures": fn(n: GLsizei, out: *mut u32);
+    gen_buffers = "glGenBuffers": fn(n: GLsizei, out: *mut u32);
+    bind_buffer = "glBindBuffer": fn(target: GLenum, b: u32);
+    buffer_data = "glBufferData": fn(target: GLenum, size: isize, data: *const c_void, usage: GLenum);
     bind_texture = "glBindTexture": fn(target: GLenum, t: u32);
     tex_image_2d = "glTexImage2D": fn(target: GLenum, level: GLint, internal: GLint, w: GLsizei, h: GLsizei, border: GLint, f: GLenum, ty: GLenum, data: *const c_void);
     tex_parameter_i = "glTexParameteri": fn(target: GLenum, p: GLenum, v: GLint);
@@ -247,6 +250,44 @@ impl crate::api::Gl for OsMesaGl {
                 gl::GL_RGBA,
                 gl::GL_UNSIGNED_BYTE,
                 rgba.as_ptr().cast(),
+            )
+        }
+    }
+
+    fn new_buffer(&mut self, target: GLenum, bytes: &[u8]) {
+        let mut b = 0u32;
+        // SAFETY: one name written to `b`; `bytes` is read during glBufferData only.
+        unsafe {
+            (self.imp.f.gen_buffers)(1, &mut b);
+            (self.imp.f.bind_buffer)(target, b);
+            (self.imp.f.buffer_data)(
+                target,
+                bytes.len() as isize,
+                bytes.as_ptr().cast(),
+                gl::GL_STATIC_DRAW,
+            );
+        }
+    }
+
+    fn vertex_pointer_offset(&mut self, size: GLint, offset: usize) {
+        // SAFETY: with a buffer bound to GL_ARRAY_BUFFER the pointer is an offset into it.
+        unsafe { (self.imp.f.vertex_pointer)(size, gl::GL_FLOAT, 0, offset as *const c_void) }
+    }
+
+    fn normal_pointer_offset(&mut self, offset: usize) {
+        // SAFETY: with a buffer bound to GL_ARRAY_BUFFER the pointer is an offset into it.
+        unsafe { (self.imp.f.normal_pointer)(gl::GL_FLOAT, 0, offset as *const c_void) }
+    }
+
+    fn draw_elements_buffer(&mut self, mode: GLenum, count: usize, offset: usize) {
+        // SAFETY: with a buffer bound to GL_ELEMENT_ARRAY_BUFFER the pointer is an offset
+        // into it, and the buffer holds `count` indices there (the scene's set-up).
+        unsafe {
+            (self.imp.f.draw_elements)(
+                mode,
+                count as GLsizei,
+                gl::GL_UNSIGNED_INT,
+                offset as *const c_void,
             )
         }
     }

@@ -185,6 +185,8 @@ pub enum Kind {
     Fill,
     /// A fine height field through glDrawElements, triangles under 2 px.
     Tiny,
+    /// Scene 2's mesh and indices from buffer objects.
+    SphereBuffers,
     /// Scene 1 with GL_FOG (GL_LINEAR).
     FogSphere,
     /// Scene 1 with a mipmapped 256² texture (LINEAR_MIPMAP_LINEAR, GL_MODULATE).
@@ -223,6 +225,7 @@ impl Scene {
         match self.kind {
             Kind::SphereImmediate { .. }
             | Kind::SphereElements
+            | Kind::SphereBuffers
             | Kind::FogSphere
             | Kind::TexturedSphere => Some(Mesh::sphere(1.8, self.tess, self.tess)),
             Kind::Torus => Some(Mesh::torus(1.2, 0.45, self.tess, self.tess / 2)),
@@ -235,6 +238,7 @@ impl Scene {
         match self.kind {
             Kind::SphereImmediate { .. }
             | Kind::SphereElements
+            | Kind::SphereBuffers
             | Kind::FogSphere
             | Kind::TexturedSphere => 2 * self.tess * self.tess,
             Kind::Torus => self.tess * self.tess,
@@ -302,6 +306,14 @@ pub fn main_scenes() -> Vec<Scene> {
             1024,
             1024,
             imm(false, true),
+            256,
+        ),
+        Scene::new(
+            "8v",
+            "scene 2 from buffer objects (GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER)",
+            1024,
+            1024,
+            Kind::SphereBuffers,
             256,
         ),
         Scene::new(
@@ -444,6 +456,7 @@ pub fn setup<G: Gl>(g: &mut G, s: &Scene, mesh: Option<&Mesh>) {
     match s.kind {
         Kind::SphereImmediate { .. }
         | Kind::SphereElements
+        | Kind::SphereBuffers
         | Kind::Torus
         | Kind::FogSphere
         | Kind::TexturedSphere => perspective(g, 40.0, aspect, 1.0, 20.0),
@@ -466,7 +479,7 @@ pub fn setup<G: Gl>(g: &mut G, s: &Scene, mesh: Option<&Mesh>) {
                 g.material_fv(GL_BACK, GL_DIFFUSE, &[0.9, 0.2, 0.2, 1.0]);
             }
         }
-        Kind::SphereElements => {
+        Kind::SphereElements | Kind::SphereBuffers => {
             g.translate_f(0.0, 0.0, -5.0);
             g.enable(GL_NORMALIZE);
             eight_lights(g);
@@ -525,6 +538,18 @@ pub fn setup<G: Gl>(g: &mut G, s: &Scene, mesh: Option<&Mesh>) {
             g.enable(GL_LIGHT0);
         }
     }
+    if let (Some(m), Kind::SphereBuffers) = (mesh, s.kind) {
+        let f = |v: &[f32]| v.iter().flat_map(|x| x.to_ne_bytes()).collect::<Vec<u8>>();
+        let mut data = f(&m.positions);
+        let normals = data.len();
+        data.extend(f(&m.normals));
+        g.new_buffer(GL_ARRAY_BUFFER, &data);
+        g.new_buffer(GL_ELEMENT_ARRAY_BUFFER, &m.indices.bytes);
+        g.enable_client_state(GL_VERTEX_ARRAY);
+        g.enable_client_state(GL_NORMAL_ARRAY);
+        g.vertex_pointer_offset(3, 0);
+        g.normal_pointer_offset(normals);
+    }
     if let Some(m) = mesh {
         if matches!(s.kind, Kind::SphereElements | Kind::Torus | Kind::Tiny) {
             g.enable_client_state(GL_VERTEX_ARRAY);
@@ -564,6 +589,10 @@ pub fn frame<G: Gl>(g: &mut G, s: &Scene, mesh: Option<&Mesh>) {
         (Kind::SphereElements, Some(m)) => {
             g.rotate_f(25.0, 0.3, 1.0, 0.0);
             g.draw_elements_u32(GL_TRIANGLES, &m.indices);
+        }
+        (Kind::SphereBuffers, Some(m)) => {
+            g.rotate_f(25.0, 0.3, 1.0, 0.0);
+            g.draw_elements_buffer(GL_TRIANGLES, m.indices.u32.len(), 0);
         }
         (Kind::Torus, Some(m)) => {
             g.rotate_f(55.0, 1.0, 0.2, 0.0);
