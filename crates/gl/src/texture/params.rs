@@ -531,6 +531,9 @@ fn level_value(img: Option<&TexImage>, pname: GLenum, proxy: bool) -> Result<GLi
             }
         }
         GL_TEXTURE_DEPTH_SIZE => sizes.depth as GLint,
+        // GL_TEXTURE_STENCIL_SIZE (EXT_packed_depth_stencil), which Mesa answers: no format
+        // fixedgl stores has stencil bits.
+        0x88F1 => 0,
         GL_TEXTURE_COMPRESSED => compressed as GLint,
         GL_TEXTURE_COMPRESSED_IMAGE_SIZE => match img {
             Some(TexImage {
