@@ -9,11 +9,12 @@
 //! set it fails instead. FIXEDGL_TEST_DISPLAY names a running X server to use instead of
 //! starting one (.ci/run starts one).
 
-use std::io::{BufRead, BufReader};
+use std::io::{BufRead, BufReader, Read, Write};
+use std::os::unix::net::UnixStream;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
-use std::sync::OnceLock;
-use std::time::{Duration, Instant};
+use std::sync::{Mutex, MutexGuard, OnceLock, PoisonError};
+use std::time::Duration;
 
 fn work() -> PathBuf {
     let d = xtask::target_dir().join("capi-tests/xvfb");
@@ -57,63 +58,120 @@ fn tools_present() -> bool {
     ok
 }
 
-/// An Xvfb on a free display number, killed when dropped; or the one `.ci/run` started
+/// The X server of one test: an Xvfb started for it, or the one `.ci/run` started
 /// (FIXEDGL_TEST_DISPLAY), left running.
+///
+/// The programs' windows all sit at (0, 0) (there is no window manager), and what GetImage
+/// (XGetImage in glx_api.c, xwd) returns for the part of a window that another window covers
+/// is undefined (X11 protocol, GetImage); Xvfb returns the covering window's pixels. So no two
+/// tests use one server at the same time: each starts its own, or they take turns on the
+/// shared one ([`SHARED`]).
+///
+/// An X server resets when its last client disconnects, and a client connecting meanwhile
+/// fails ("failed to open display"); between two programs of a test the server has no other
+/// client. The Xvfb started here runs with -noreset; on the shared server a connection held
+/// open by this process ([`SHARED`]) prevents the reset.
 struct Xvfb {
     child: Option<Child>,
     display: String,
+    _turn: Option<MutexGuard<'static, Option<UnixStream>>>,
+}
+
+/// The turn on the shared server and the connection this process holds open to it.
+static SHARED: Mutex<Option<UnixStream>> = Mutex::new(None);
+
+/// Opens an X connection to the local display `display` (":N" or ":N.S") and completes the
+/// connection setup (X11 protocol, Connection Setup) without authorization. Retried while the
+/// server may be resetting (the last client of an earlier process having just left).
+fn hold_connection(display: &str) -> UnixStream {
+    let n = display
+        .strip_prefix(':')
+        .and_then(|d| d.split('.').next())
+        .filter(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
+        .unwrap_or_else(|| panic!("FIXEDGL_TEST_DISPLAY={display}: a local display :N is needed"));
+    let socket = format!("/tmp/.X11-unix/X{n}");
+    let setup = || -> std::io::Result<UnixStream> {
+        let mut s = UnixStream::connect(&socket)?;
+        s.set_read_timeout(Some(Duration::from_secs(10)))?;
+        // Byte order 'l' (LSB first), protocol 11.0, no authorization name or data.
+        s.write_all(&[b'l', 0, 11, 0, 0, 0, 0, 0, 0, 0, 0, 0])?;
+        let mut head = [0u8; 8];
+        s.read_exact(&mut head)?;
+        let mut rest = vec![0u8; 4 * u16::from_le_bytes([head[6], head[7]]) as usize];
+        s.read_exact(&mut rest)?;
+        assert_eq!(
+            head[0],
+            1,
+            "the X server {display} refused the connection: {}",
+            String::from_utf8_lossy(&rest[..(head[1] as usize).min(rest.len())])
+        );
+        Ok(s)
+    };
+    let mut last = None;
+    for _ in 0..50 {
+        match setup() {
+            Ok(s) => return s,
+            Err(e) => last = Some(e),
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    panic!(
+        "cannot connect to the X server {display}: {}",
+        last.unwrap()
+    );
 }
 
 impl Xvfb {
     fn start() -> Xvfb {
         if let Ok(display) = std::env::var("FIXEDGL_TEST_DISPLAY") {
+            let mut turn = SHARED.lock().unwrap_or_else(PoisonError::into_inner);
+            if turn.is_none() {
+                *turn = Some(hold_connection(&display));
+            }
             return Xvfb {
                 child: None,
                 display,
+                _turn: Some(turn),
             };
         }
-        for n in 90..140 {
-            if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
-                || Path::new(&format!("/tmp/.X{n}-lock")).exists()
-            {
-                continue;
-            }
-            let display = format!(":{n}");
-            let mut child = Command::new("Xvfb")
-                .args([&display, "-screen", "0", "640x480x24", "-nolisten", "tcp"])
-                .stdout(Stdio::null())
-                .stderr(Stdio::null())
-                .spawn()
-                .expect("start Xvfb");
-            let start = Instant::now();
-            while start.elapsed() < Duration::from_secs(10) {
-                // Ours once its lock file names it (a server started at the same moment
-                // by another test owns the number otherwise).
-                let owner = std::fs::read_to_string(format!("/tmp/.X{n}-lock")).unwrap_or_default();
-                if owner.trim() == child.id().to_string()
-                    && Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
-                {
-                    return Xvfb {
-                        child: Some(child),
-                        display,
-                    };
-                }
-                if child.try_wait().unwrap().is_some() {
-                    break;
-                }
-                std::thread::sleep(Duration::from_millis(50));
-            }
+        // Xvfb picks a free display number and writes it once it accepts connections.
+        let mut child = Command::new("Xvfb")
+            .args(["-displayfd", "1", "-noreset", "-nolisten", "tcp"])
+            .args(["-screen", "0", "640x480x24"])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("start Xvfb");
+        let stdout = child.stdout.take().unwrap();
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let mut line = String::new();
+            let _ = BufReader::new(stdout).read_line(&mut line);
+            let _ = tx.send(line);
+        });
+        let line = rx.recv_timeout(Duration::from_secs(30)).unwrap_or_default();
+        let n = line.trim();
+        if n.is_empty() || !n.bytes().all(|b| b.is_ascii_digit()) {
             let _ = child.kill();
             let _ = child.wait();
+            panic!("Xvfb did not start (it wrote {line:?})");
         }
-        panic!("no Xvfb display could be started on :90..:139");
+        Xvfb {
+            display: format!(":{n}"),
+            child: Some(child),
+            _turn: None,
+        }
     }
 }
 
 impl Drop for Xvfb {
     fn drop(&mut self) {
         if let Some(c) = self.child.as_mut() {
-            let _ = c.kill();
+            // SIGTERM: Xvfb removes its socket and lock file before exiting.
+            let term = Command::new("kill").arg(c.id().to_string()).status();
+            if !term.is_ok_and(|s| s.success()) {
+                let _ = c.kill();
+            }
             let _ = c.wait();
         }
     }
