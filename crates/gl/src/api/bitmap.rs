@@ -6,8 +6,9 @@
 //! bitmap's colour and depth and drawn at the next flush with the state of the last
 //! glBitmap call.
 //!
-//! Texturing of bitmap fragments (§3.7: the current texture coordinates through the
-//! texture matrix) comes with the texturing work: see [`Context::pixel_texture_hook`].
+//! Bitmap fragments are textured with each unit's current texture coordinates (not the
+//! raster position's, and without the texture matrix, as Mesa's st draws them) and fogged with
+//! fog coordinate 0 ([`PixelDrawState::tex`]).
 
 use std::sync::Arc;
 
@@ -31,6 +32,10 @@ pub(crate) struct PixelDrawState {
     pub st: raster::RasterState,
     /// The current secondary colour when the colour sum is enabled.
     pub secondary: Option<[f32; 3]>,
+    /// The texture coordinates the fragments are textured with: each unit's current ones,
+    /// without the texture matrix (Mesa's st draws pixel rectangles as quads carrying the
+    /// current coordinates, not the raster position's; docs/mesa-findings.md "Pixel path").
+    pub tex: [[f32; 4]; crate::texture::MAX_TEXTURE_COORD_UNITS],
 }
 
 /// Bitmaps gathered but not yet drawn (st_cb_bitmap.c's cache).
@@ -69,16 +74,8 @@ impl Context {
                 .raster
                 .color_sum
                 .then(|| self.current.secondary_color.truncate().to_array()),
+            tex: self.current.tex_coord.map(|t| t.to_array()),
         }
-    }
-
-    /// Texturing of pixel-rectangle fragments (GL 2.1 §3.6.4, §3.7): returns the fragment
-    /// colour after the texture environments. Texturing is not implemented yet, so the colour
-    /// is unchanged; the texturing work replaces this (bitmaps: the current texture
-    /// coordinates through the texture matrix; glDrawPixels: the current coordinates
-    /// without it; fog uses fog coordinate 0 for both).
-    pub(crate) fn pixel_texture_hook(&self, color: [f32; 4]) -> [f32; 4] {
-        color
     }
 
     /// glBitmap: `bitmap` holds the image under the unpack state (None: a NULL pointer,
@@ -298,10 +295,11 @@ impl Context {
         size: (i32, i32),
     ) {
         self.fb_generation += 1;
-        let color = self.pixel_texture_hook(color.to_array());
+        let color = color.to_array();
         self.join_raster();
         let fb = self.fb.get_mut();
-        let mut wr = raster::fragment::pixels::PixelWriter::new(fb, &state.st);
+        let mut wr =
+            raster::fragment::pixels::PixelWriter::new(fb, &state.st).with_inputs(&state.tex, 0.0);
         let Some((x0, y0, x1, y1)) = wr.region() else {
             return;
         };

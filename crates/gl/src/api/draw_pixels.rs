@@ -6,7 +6,9 @@
 //! stencil images write stencil under the write mask only. glCopyPixels blits when nothing
 //! can change the pixels, else draws its source through the same quad.
 //!
-//! Texturing of the fragments comes with the texturing work ([`Context::pixel_texture_hook`]).
+//! The fragments are textured with each unit's current texture coordinates and fogged with
+//! fog coordinate 0 (`raster::fragment::pixels::PixelWriter::with_inputs`), as Mesa's st
+//! draws them.
 
 use std::sync::Arc;
 
@@ -322,19 +324,16 @@ impl Context {
             t.zoom[0],
             t.zoom[1],
         );
-        let raster_color = self.pixel_texture_hook(self.raster_pos.color.to_array());
+        let raster_color = self.raster_pos.color.to_array();
         let stencil_mask = self.raster.stencil_write_mask as u8;
         let depth_mask = self.raster.depth_mask;
         // Colour images: the fragment-shader transfer of each sampled texel.
         let colors: Vec<[f32; 4]> = match &*tex {
-            Texels::Index(v) => v.iter().map(|&c| self.pixel_texture_hook(c)).collect(),
+            Texels::Index(v) => v.clone(),
             Texels::Color(v) => {
                 let maps = &self.pixel.maps;
                 v.iter()
-                    .map(|&c| {
-                        let c = transfer::shader_color(&t, maps, c, (w, h), |c, r| v[r * w + c]);
-                        self.pixel_texture_hook(c)
-                    })
+                    .map(|&c| transfer::shader_color(&t, maps, c, (w, h), |c, r| v[r * w + c]))
                     .collect()
             }
             _ => Vec::new(),
@@ -342,7 +341,7 @@ impl Context {
         self.join_raster();
         let fb = self.fb.get_mut();
         let depth_bits = fb.depth_bits();
-        let mut wr = PixelWriter::new(fb, &state.st);
+        let mut wr = PixelWriter::new(fb, &state.st).with_inputs(&state.tex, 0.0);
         let Some((rx0, ry0, rx1, ry1)) = wr.region() else {
             return;
         };
@@ -513,7 +512,7 @@ impl Context {
         let rp = self.raster_pos.position;
         let t = self.pixel.transfer;
         let state = self.pixel_draw_state();
-        let current = self.pixel_texture_hook(self.current.color.to_array());
+        let current = self.current.color.to_array();
         let stencil_mask = self.raster.stencil_write_mask as u8;
         let depth_mask = self.raster.depth_mask;
         let (wu, hu) = (w as usize, h as usize);
@@ -556,14 +555,14 @@ impl Context {
                 let c = transfer::shader_color(&t, maps, *v, (wu, hu), |c, r| {
                     tex[(hu - 1 - r) * wu + c]
                 });
-                *v = self.pixel_texture_hook(c);
+                *v = c;
             }
         }
         let fb = self.fb.get_mut();
         let rect =
             PixelRect::new_copy(fw as i32, fh as i32, rp.x, rp.y, w, h, t.zoom[0], t.zoom[1]);
         let zoom1 = t.zoom == [1.0, 1.0];
-        let mut wr = PixelWriter::new(fb, &state.st);
+        let mut wr = PixelWriter::new(fb, &state.st).with_inputs(&state.tex, 0.0);
         let Some((rx0, ry0, rx1, ry1)) = wr.region() else {
             return;
         };

@@ -3,9 +3,10 @@
 //! run through the same [`Pipeline`] as a triangle's fragments after the pixel ownership
 //! and scissor tests ([`crate::RasterState::draw_region`]).
 
+use super::texenv::MAX_TEXTURE_UNITS;
 use super::Pipeline;
 use crate::framebuffer::{Framebuffer, Target};
-use crate::state::RasterState;
+use crate::state::{RasterState, WIDE_VARYINGS};
 
 /// The window depth llvmpipe gives the fragments of a pixel rectangle drawn at raster depth
 /// `z`: the quad's z is `z·2 − 1` and the viewport maps it back with a fused multiply-add
@@ -20,6 +21,9 @@ pub struct PixelWriter<'a> {
     target: Target<'a>,
     pipeline: Pipeline,
     region: Option<(i32, i32, i32, i32)>,
+    /// Each unit's texel for the draw's fragment program (one for every fragment).
+    texels: [[f32; 4]; MAX_TEXTURE_UNITS],
+    fog: f32,
 }
 
 impl<'a> PixelWriter<'a> {
@@ -32,7 +36,30 @@ impl<'a> PixelWriter<'a> {
             target,
             pipeline,
             region,
+            texels: [[0.0; 4]; MAX_TEXTURE_UNITS],
+            fog: 0.0,
         }
+    }
+
+    /// The inputs of the draw's fragment program (texturing and fog), the same for every
+    /// fragment: each unit's texture coordinates `tex` and the fog coordinate `fog`. The
+    /// texels are sampled once, from a quad whose pixels all have those coordinates (no
+    /// derivatives: the magnification filter).
+    pub fn with_inputs(mut self, tex: &[[f32; 4]; MAX_TEXTURE_UNITS], fog: f32) -> Self {
+        self.fog = fog;
+        let Some(bound) = self.pipeline.bind_program().filter(|b| b.textures()) else {
+            return self;
+        };
+        let mut var = [0.0f32; WIDE_VARYINGS];
+        let prog = self.pipeline.program.as_deref().expect("bound above");
+        for u in &prog.units {
+            if let Some(v) = var.get_mut(u.coords..u.coords + 4) {
+                v.copy_from_slice(&tex[u.unit]);
+            }
+        }
+        let at = |_: i32, _: i32, out: &mut [f32]| out.copy_from_slice(&var[..out.len()]);
+        self.texels = bound.quad((0, 0), 2, &at, WIDE_VARYINGS).texels[0];
+        self
     }
 
     /// The pixel region fragments may be written to: (x0, y0, x1, y1), exclusive upper
@@ -69,8 +96,13 @@ impl<'a> PixelWriter<'a> {
             return;
         }
         let idx = self.target.index(x, y);
-        let p = &self.pipeline;
-        p.run(&mut self.target, idx, z, || p.shade((color, secondary)));
+        let (p, texels, fog) = (&self.pipeline, &self.texels, self.fog);
+        p.run(&mut self.target, idx, z, || {
+            p.shade_via((color, secondary), || match &p.program {
+                Some(prog) => prog.program.eval(color, secondary, texels, fog),
+                None => color,
+            })
+        });
     }
 
     /// Writes stencil value `s` at (x, y) under `write_mask`, bypassing the stencil and depth
