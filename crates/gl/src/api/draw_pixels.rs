@@ -612,7 +612,8 @@ struct Clip {
 /// A stencil texel: the index in 8 bits, through S_TO_S first when `map`.
 fn stencil_texel(maps: &crate::pixel::PixelMaps, s: u32, map: bool) -> u8 {
     if map {
-        maps.stencil(s) as i64 as u8
+        // (GLuint) of the float, then the low byte.
+        crate::convert::c_to_u32(maps.stencil(s) as f64) as u8
     } else {
         s as u8
     }

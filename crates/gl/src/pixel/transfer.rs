@@ -187,7 +187,8 @@ pub fn cpu_stencil(t: &PixelTransfer, maps: &PixelMaps, s: u8) -> u8 {
     };
     let v = v.wrapping_add(t.index_offset as u8);
     if t.map_stencil {
-        maps.stencil(v as u32) as i32 as u8
+        // _mesa_map_stencil's (GLubyte) of the float: x86-64's 32-bit truncating conversion.
+        crate::convert::c_to_i32(maps.stencil(v as u32) as f64) as u8
     } else {
         v
     }
