@@ -559,6 +559,7 @@ impl Context {
                 *v = self.pixel_texture_hook(c);
             }
         }
+        let depth_bits = self.fb.info().depth_bits;
         let fb = self.fb.get_mut();
         let rect =
             PixelRect::new_copy(fw as i32, fh as i32, rp.x, rp.y, w, h, t.zoom[0], t.zoom[1]);
@@ -569,6 +570,17 @@ impl Context {
         };
         let (bx0, by0, bx1, by1) = rect.bounds();
         let zf = wr.depth_fixed(quad_depth(rp.z));
+        // Depth copies go through a texture of the depth buffer's format, twice: the blit of
+        // the source into the temporary texture and the quad each sample the depth as a float
+        // (z / (2^bits - 1) in f32) and store it again (values above about 0.8 grow by 2).
+        let resample = |wr: &PixelWriter, z: u32| {
+            let once = |z: u32| match depth_bits {
+                16 => wr.depth_fixed(z as f32 * (1.0 / 65535.0)),
+                24 => wr.depth_fixed(z as f32 * (1.0 / 16777215.0)),
+                _ => z,
+            };
+            once(once(z))
+        };
         for j in by0.max(ry0)..by1.min(ry1) {
             for i in bx0.max(rx0)..bx1.min(rx1) {
                 let Some((c, r)) = rect.texel(i, j) else {
@@ -583,7 +595,10 @@ impl Context {
                 let k = r * wu + c;
                 match ty {
                     GL_COLOR => wr.fragment(i, j, zf, colors[k], None),
-                    GL_DEPTH => wr.fragment(i, j, depth[k], current, None),
+                    GL_DEPTH => {
+                        let z = resample(&wr, depth[k]);
+                        wr.fragment(i, j, z, current, None)
+                    }
                     GL_STENCIL => wr.stencil(i, j, stencil[k], stencil_mask),
                     _ => {
                         if depth_mask {
