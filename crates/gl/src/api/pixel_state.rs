@@ -4,7 +4,7 @@
 
 use crate::api::list::record;
 use crate::context::Context;
-use crate::convert::c_to_u32;
+use crate::convert::{c_to_i32, c_to_u32};
 use crate::enums::*;
 use crate::pixel::transfer::{map_index, I_TO_I, MAX_PIXEL_MAP_TABLE, S_TO_S};
 use crate::pixel::PixelStore;
@@ -107,8 +107,9 @@ impl Context {
         match pname {
             GL_MAP_COLOR => t.map_color = param != 0.0,
             GL_MAP_STENCIL => t.map_stencil = param != 0.0,
-            GL_INDEX_SHIFT => t.index_shift = param as GLint,
-            GL_INDEX_OFFSET => t.index_offset = param as GLint,
+            // Mesa's (GLint) of the float: x86-64 gives INT_MIN beyond the int range.
+            GL_INDEX_SHIFT => t.index_shift = c_to_i32(param as f64),
+            GL_INDEX_OFFSET => t.index_offset = c_to_i32(param as f64),
             GL_RED_SCALE => t.scale[0] = param,
             GL_GREEN_SCALE => t.scale[1] = param,
             GL_BLUE_SCALE => t.scale[2] = param,
