@@ -136,4 +136,46 @@ static void px_begin_accum(int argc, char **argv, int w, int h, GLint accum) {
     if (!OSMesaMakeCurrent(case_ctx, case_buf, GL_UNSIGNED_BYTE, w, h)) { fprintf(stderr, "OSMesaMakeCurrent failed\n"); exit(2); }
     case_info();
 }
+/* Feedback and selection: a 4096-entry buffer each, a decoder printing tokens and values. */
+static GLfloat px_fb[4096];
+static GLuint px_sb[4096];
+static int px_fb_vsize;
+static void px_feedback(GLenum type) {
+    px_fb_vsize = type == GL_2D ? 2 : type == GL_3D ? 3 : type == GL_3D_COLOR ? 7 : type == GL_3D_COLOR_TEXTURE ? 11 : 12;
+    glFeedbackBuffer(4096, type, px_fb); glRenderMode(GL_FEEDBACK);
+}
+static void px_fb_dump(const char *what, GLint n) {
+    printf("%s: %d values\n", what, n);
+    int i = 0;
+    while (i < n && i < 4096) {
+        float t = px_fb[i++];
+        int nv = 1;
+        if (t == GL_POINT_TOKEN) printf("  POINT");
+        else if (t == GL_LINE_TOKEN) { printf("  LINE"); nv = 2; }
+        else if (t == GL_LINE_RESET_TOKEN) { printf("  LINE_RESET"); nv = 2; }
+        else if (t == GL_POLYGON_TOKEN) { nv = (int)px_fb[i++]; printf("  POLYGON n=%d", nv); }
+        else if (t == GL_BITMAP_TOKEN) printf("  BITMAP");
+        else if (t == GL_DRAW_PIXEL_TOKEN) printf("  DRAW_PIXEL");
+        else if (t == GL_COPY_PIXEL_TOKEN) printf("  COPY_PIXEL");
+        else if (t == GL_PASS_THROUGH_TOKEN) { printf("  PASS_THROUGH %.9g\n", px_fb[i++]); continue; }
+        else { printf("  ?%.9g\n", t); continue; }
+        printf("\n");
+        for (int v = 0; v < nv && i < n; v++) {
+            printf("    v:");
+            for (int k = 0; k < px_fb_vsize && i < n; k++) printf(" %.9g", px_fb[i++]);
+            printf("\n");
+        }
+    }
+}
+static void px_select(void) { glSelectBuffer(4096, px_sb); glRenderMode(GL_SELECT); glInitNames(); }
+static void px_sel_dump(const char *what, GLint hits) {
+    printf("%s: %d hits\n", what, hits);
+    int i = 0;
+    for (int h = 0; h < hits && i < 4096; h++) {
+        GLuint n = px_sb[i++]; GLuint z1 = px_sb[i++], z2 = px_sb[i++];
+        printf("  names %u zmin 0x%08x zmax 0x%08x :", n, z1, z2);
+        for (GLuint k = 0; k < n; k++) printf(" %u", px_sb[i++]);
+        printf("\n");
+    }
+}
 #endif

@@ -225,6 +225,7 @@ impl Context {
     pub(crate) fn flush_vertices(&mut self) {
         self.flush_pending_draw();
         self.flush_raster_queue();
+        self.render.edge_flag_sticky = false;
     }
 
     /// Draws the primitives waiting to be merged; their triangles may stay queued.

@@ -43,8 +43,8 @@ pub(crate) struct RenderState {
     hit_flag: bool,
     hit_min: f32,
     hit_max: f32,
-    /// glEdgeFlag was called inside the open glBegin/glEnd.
-    pub edge_flag_inside: bool,
+    /// glEdgeFlag was called inside glBegin/glEnd since the vertices were last flushed.
+    pub edge_flag_sticky: bool,
 }
 
 impl Default for RenderState {
@@ -65,7 +65,7 @@ impl Default for RenderState {
             hit_flag: false,
             hit_min: 1.0,
             hit_max: 0.0,
-            edge_flag_inside: false,
+            edge_flag_sticky: false,
         }
     }
 }
@@ -372,6 +372,15 @@ impl Context {
         );
     }
 
+    /// The texture coordinates of feedback vertices (st_cb_feedback.c feedback_vertex): the
+    /// vertex program's TEX0 output when it has one, else the current texture coordinates
+    /// as given (no texture matrix). Without texturing the fixed-function program writes no
+    /// texture coordinates. Texturing hook: when a texture unit 0 is enabled and complete,
+    /// this becomes each vertex's transformed coordinates.
+    fn feedback_tex_coord(&self) -> [f32; 4] {
+        self.current.tex_coord.to_array()
+    }
+
     /// A draw in selection or feedback mode: nothing reaches the framebuffer.
     pub(crate) fn feedback_draw(
         &mut self,
@@ -405,11 +414,7 @@ impl Context {
         let edge = |pos: usize| edge_flags.get(pos).copied().unwrap_or(true);
         let st = self.raster_state(gouraud::COUNT);
         let fbh = self.fb.info().height;
-        let tm = self.transform.texture.top().to_cols_array();
-        let tc = self.current.tex_coord.to_array();
-        let tex: [f32; 4] = std::array::from_fn(|i| {
-            tm[i] * tc[0] + tm[4 + i] * tc[1] + tm[8 + i] * tc[2] + tm[12 + i] * tc[3]
-        });
+        let tex = self.feedback_tex_coord();
         let two_side = self.lighting.lighting && self.lighting.two_side && !self.phong_active();
         let cull = self.raster.cull_face.then_some(self.raster.cull_face_mode);
         let front_ccw = self.raster.front_face == GL_CCW;

@@ -25,7 +25,6 @@ impl Context {
             return self.set_error(GL_INVALID_OPERATION);
         }
         self.flush_current();
-        self.render.edge_flag_inside = false;
         let wide = self.wide_vertices();
         self.primitive = Some(Primitive {
             mode,
@@ -54,9 +53,11 @@ impl Context {
         let Some(mut p) = self.primitive.take() else {
             return self.set_error(GL_INVALID_OPERATION);
         };
-        if std::mem::take(&mut self.render.edge_flag_inside) && self.render.mode != GL_RENDER {
-            // Mesa's feedback and selection draws lose glEdgeFlag given inside
-            // glBegin/glEnd: every edge of the primitive is hidden (p_feedback_select).
+        if self.render.edge_flag_sticky && self.render.mode != GL_RENDER {
+            // Mesa's feedback and selection draws lose the edge flags once glEdgeFlag was
+            // given inside glBegin/glEnd: every edge of this and each later primitive is
+            // hidden until the vertices are flushed (vbo's grown vertex layout lasts until
+            // then; docs/mesa-findings.md "Pixel path" §10).
             p.edge_flags.iter_mut().for_each(|f| *f = false);
         }
         if p.defer {
@@ -190,7 +191,7 @@ impl Context {
         record!(self, move |c: &mut Context| c.edge_flag(flag));
         self.current.edge_flag = flag != 0;
         if self.primitive.is_some() {
-            self.render.edge_flag_inside = true;
+            self.render.edge_flag_sticky = true;
         }
     }
 }
