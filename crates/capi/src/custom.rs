@@ -304,7 +304,13 @@ pub unsafe fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
         if params.is_null() {
             return Err(GL_INVALID_VALUE);
         }
-        let a = c.core()?.get_pointerv(pname);
+        // The selection and feedback buffers live in the caller's memory; the last accepted
+        // glSelectBuffer / glFeedbackBuffer pointer is kept here.
+        let a = match pname {
+            GL_FEEDBACK_BUFFER_POINTER => c.feedback_buffer.0 as usize,
+            GL_SELECTION_BUFFER_POINTER => c.select_buffer.0 as usize,
+            _ => c.core()?.get_pointerv(pname),
+        };
         // SAFETY: checked non-null; one pointer is written.
         unsafe { *params = a as *mut c_void };
         Ok(())
