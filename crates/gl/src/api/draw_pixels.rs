@@ -510,6 +510,16 @@ impl Context {
     /// The quad path of glCopyPixels: the source (inside the read buffer) copied to a
     /// temporary image, then drawn like glDrawPixels with t inverted.
     fn quad_copy(&mut self, sx: GLint, sy: GLint, w: GLsizei, h: GLsizei, ty: GLenum) {
+        // st_CopyPixels: a source entirely outside the read buffer draws nothing
+        // (_mesa_clip_readpixels fails); a partly outside one draws the whole rectangle.
+        let (fw, fh) = {
+            let info = self.fb.info();
+            (info.width as i64, info.height as i64)
+        };
+        let (sx64, sy64) = (sx as i64, sy as i64);
+        if sx64 >= fw || sy64 >= fh || sx64 + w as i64 <= 0 || sy64 + h as i64 <= 0 {
+            return;
+        }
         let rp = self.raster_pos.position;
         let t = self.pixel.transfer;
         let state = self.pixel_draw_state();

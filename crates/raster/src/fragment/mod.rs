@@ -22,6 +22,7 @@
 pub mod ops;
 pub mod pixels;
 
+use crate::convert::float_to_unorm8;
 use crate::framebuffer::{ColorFormat, ColorRows, Target};
 use crate::state::{BlendFactor, CompareFunc, RasterState, StencilState};
 
@@ -32,6 +33,9 @@ pub enum Stage {
     Shade,
     /// §4.1.4: fragments whose alpha fails `func` against the reference are discarded.
     AlphaTest(CompareFunc, f32),
+    /// [`Stage::AlphaTest`] on an RGBA8 buffer: llvmpipe (lp_bld_alpha.c) compares alpha and
+    /// the reference in the buffer's precision, both converted to unorm8 first.
+    AlphaTest8(CompareFunc, u8),
     /// §4.1.5–4.1.6: the stencil test when there is one, then the depth test (`func`, and
     /// whether passing fragments write depth) when there is one.
     StencilDepth {
@@ -108,7 +112,11 @@ impl Pipeline {
         match st.alpha_test {
             Some((func, reference)) => {
                 stages.push(Stage::Shade);
-                stages.push(Stage::AlphaTest(func, reference));
+                stages.push(if format == ColorFormat::Rgba8 {
+                    Stage::AlphaTest8(func, float_to_unorm8(reference))
+                } else {
+                    Stage::AlphaTest(func, reference)
+                });
                 tests.into_iter().for_each(|t| stages.push(t));
             }
             None => {
@@ -177,6 +185,11 @@ impl Pipeline {
                 }
                 Stage::AlphaTest(func, reference) => {
                     if !func.test(c[3], reference) {
+                        return;
+                    }
+                }
+                Stage::AlphaTest8(func, reference) => {
+                    if !func.test(float_to_unorm8(c[3]), reference) {
                         return;
                     }
                 }
