@@ -499,6 +499,40 @@ fn missing_entry_points_are_named_once_on_stderr() {
     );
 }
 
+/// gluBuild{1,2}DMipmaps (issue 21 §7): they return what they return on Mesa (0) without
+/// crashing or hanging; the error left is none or, while texturing is missing, the
+/// GL_INVALID_OPERATION of a missing entry point.
+#[test]
+fn glu_build_mipmaps_return_without_crashing() {
+    let exe = work().join("glu-mipmaps-fixedgl");
+    run(Command::new("cc")
+        .arg("-o")
+        .arg(&exe)
+        .arg(root().join("crates/capi/tests/c/glu_mipmaps.c"))
+        .args(pkg_config(&["--cflags", "--libs", "osmesa"]))
+        .arg(format!("-L{}", dropin().display()))
+        .args([glu(), "-lGL"]));
+    let out = run(Command::new("timeout")
+        .arg("20")
+        .arg(&exe)
+        .env("LD_LIBRARY_PATH", dropin())
+        .env("FIXEDGL_QUIET", "1"));
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    let mut lines = stdout.lines();
+    assert_eq!(lines.next(), Some("0 0 0"), "{stdout}");
+    assert!(matches!(lines.next(), Some("0x0" | "0x502")), "{stdout}");
+    if mesa() {
+        let mesa_exe = work().join("glu-mipmaps-mesa");
+        run(Command::new("cc")
+            .arg("-o")
+            .arg(&mesa_exe)
+            .arg(root().join("crates/capi/tests/c/glu_mipmaps.c"))
+            .args(["-lOSMesa", glu(), "-lGL"]));
+        let m = exec(&mesa_exe, false, &[]);
+        assert_eq!(String::from_utf8(m.stdout).unwrap(), "0 0 0\n0x0\n");
+    }
+}
+
 #[test]
 fn display_lists_and_attrib_stack_match_mesa() {
     compare_example("lists");
