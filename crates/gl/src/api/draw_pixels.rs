@@ -509,6 +509,16 @@ impl Context {
     /// The quad path of glCopyPixels: the source (inside the read buffer) copied to a
     /// temporary image, then drawn like glDrawPixels with t inverted.
     fn quad_copy(&mut self, sx: GLint, sy: GLint, w: GLsizei, h: GLsizei, ty: GLenum) {
+        // st_CopyPixels: a source entirely outside the read buffer draws nothing
+        // (_mesa_clip_readpixels fails); a partly outside one draws the whole rectangle.
+        let (fw, fh) = {
+            let info = self.fb.info();
+            (info.width as i64, info.height as i64)
+        };
+        let (sx64, sy64) = (sx as i64, sy as i64);
+        if sx64 >= fw || sy64 >= fh || sx64 + w as i64 <= 0 || sy64 + h as i64 <= 0 {
+            return;
+        }
         let rp = self.raster_pos.position;
         let t = self.pixel.transfer;
         let state = self.pixel_draw_state();
@@ -558,6 +568,7 @@ impl Context {
                 *v = c;
             }
         }
+        let depth_bits = self.fb.info().depth_bits;
         let fb = self.fb.get_mut();
         let rect =
             PixelRect::new_copy(fw as i32, fh as i32, rp.x, rp.y, w, h, t.zoom[0], t.zoom[1]);
@@ -568,6 +579,17 @@ impl Context {
         };
         let (bx0, by0, bx1, by1) = rect.bounds();
         let zf = wr.depth_fixed(quad_depth(rp.z));
+        // Depth copies go through a texture of the depth buffer's format, twice: the blit of
+        // the source into the temporary texture and the quad each sample the depth as a float
+        // (z / (2^bits - 1) in f32) and store it again (values above about 0.8 grow by 2).
+        let resample = |wr: &PixelWriter, z: u32| {
+            let once = |z: u32| match depth_bits {
+                16 => wr.depth_fixed(z as f32 * (1.0 / 65535.0)),
+                24 => wr.depth_fixed(z as f32 * (1.0 / 16777215.0)),
+                _ => z,
+            };
+            once(once(z))
+        };
         for j in by0.max(ry0)..by1.min(ry1) {
             for i in bx0.max(rx0)..bx1.min(rx1) {
                 let Some((c, r)) = rect.texel(i, j) else {
@@ -582,7 +604,10 @@ impl Context {
                 let k = r * wu + c;
                 match ty {
                     GL_COLOR => wr.fragment(i, j, zf, colors[k], None),
-                    GL_DEPTH => wr.fragment(i, j, depth[k], current, None),
+                    GL_DEPTH => {
+                        let z = resample(&wr, depth[k]);
+                        wr.fragment(i, j, z, current, None)
+                    }
                     GL_STENCIL => wr.stencil(i, j, stencil[k], stencil_mask),
                     _ => {
                         if depth_mask {
@@ -611,7 +636,8 @@ struct Clip {
 /// A stencil texel: the index in 8 bits, through S_TO_S first when `map`.
 fn stencil_texel(maps: &crate::pixel::PixelMaps, s: u32, map: bool) -> u8 {
     if map {
-        maps.stencil(s) as i64 as u8
+        // (GLuint) of the float, then the low byte.
+        crate::convert::c_to_u32(maps.stencil(s) as f64) as u8
     } else {
         s as u8
     }
