@@ -70,6 +70,10 @@ pub struct OsContext {
     pub objects: gl::SharedObjects,
     /// The window-system binding of a GLX or EGL context (crate::winsys).
     pub ws: crate::winsys::Binding,
+    /// glSelectBuffer's and glFeedbackBuffer's caller memory (filled when glRenderMode
+    /// returns) and its length.
+    pub select_buffer: (*mut GLuint, usize),
+    pub feedback_buffer: (*mut GLfloat, usize),
 }
 
 impl OsContext {
@@ -317,13 +321,6 @@ pub unsafe fn create(
     ) {
         return std::ptr::null_mut();
     }
-    static ACCUM: AtomicBool = AtomicBool::new(false);
-    if accum > 0 {
-        note_once(
-            &ACCUM,
-            "the accumulation buffer is not implemented (glAccum records GL_INVALID_OPERATION)",
-        );
-    }
     Box::into_raw(Box::new(OsContext {
         gl: None,
         format,
@@ -343,6 +340,8 @@ pub unsafe fn create(
         objects: unsafe { share.as_ref() }
             .map_or_else(gl::SharedObjects::new, |s| s.objects.clone()),
         ws: Default::default(),
+        select_buffer: (std::ptr::null_mut(), 0),
+        feedback_buffer: (std::ptr::null_mut(), 0),
     }))
 }
 
@@ -548,6 +547,9 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
                 if cf == ColorFormat::RgbaF32 && ty != GL_FLOAT {
                     // A fixed-point user buffer: fragment colours are clamped (GL 3.0 FIXED_ONLY).
                     g.clamp_color(GL_CLAMP_FRAGMENT_COLOR, GL_TRUE as GLenum);
+                }
+                if c.accum_bits > 0 {
+                    g.set_accum_bits(16);
                 }
                 c.gl = Some(g);
             }
