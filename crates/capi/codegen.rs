@@ -77,6 +77,53 @@ fn convert(expr: &str, ctype: &str, conv: &str) -> String {
     }
 }
 
+/// True for the commands Mesa accepts between glBegin and glEnd (the functions its XML marks
+/// exec="beginend": vertex attributes, materials, evaluator coordinates and points,
+/// glArrayElement, glCallList(s), glBegin/glEnd). Every other entry point is, there, a no-op
+/// that records GL_INVALID_OPERATION (Mesa's BeginEnd dispatch table; gl::Context::begin_end_nop).
+fn allowed_inside_begin_end(name: &str) -> bool {
+    let n = name.strip_prefix("gl").unwrap_or(name);
+    let n = n
+        .strip_suffix("ARB")
+        .or_else(|| n.strip_suffix("EXT"))
+        .unwrap_or(n);
+    if matches!(
+        n,
+        "Begin"
+            | "End"
+            | "ArrayElement"
+            | "CallList"
+            | "CallLists"
+            | "EdgeFlag"
+            | "EdgeFlagv"
+            | "EvalPoint1"
+            | "EvalPoint2"
+    ) {
+        return true;
+    }
+    let stems = [
+        "Vertex",
+        "Color",
+        "Normal",
+        "TexCoord",
+        "MultiTexCoord",
+        "SecondaryColor",
+        "FogCoord",
+        "Index",
+        "Material",
+        "EvalCoord",
+    ];
+    stems.iter().any(|stem| {
+        n.strip_prefix(stem).is_some_and(|rest| {
+            let rest = rest
+                .strip_prefix(|c: char| c.is_ascii_digit())
+                .unwrap_or(rest);
+            let rest = rest.strip_suffix('v').unwrap_or(rest);
+            matches!(rest, "b" | "s" | "i" | "f" | "d" | "ub" | "us" | "ui")
+        })
+    })
+}
+
 /// The Rust code of every entry point in `table` (the contents of gl_api.txt).
 pub fn generate(table: &str) -> String {
     let mut code = String::new();
@@ -135,10 +182,18 @@ pub fn generate(table: &str) -> String {
             sig_params.join(", ")
         )
         .unwrap();
+        let guard = !allowed_inside_begin_end(name);
         if conv == "custom" {
             if status == "missing" {
                 writeln!(code, "    crate::entry::missing::<{rty}>(\"{name}\")").unwrap();
             } else {
+                if guard {
+                    writeln!(
+                        code,
+                        "    if crate::entry::begin_end_nop() {{\n        return crate::entry::Nop::nop();\n    }}"
+                    )
+                    .unwrap();
+                }
                 let args: Vec<&str> = ps.iter().map(|p| p.name.as_str()).collect();
                 // SAFETY: the custom body has the same contract as this entry point.
                 writeln!(
@@ -249,6 +304,11 @@ pub fn generate(table: &str) -> String {
             "    crate::entry::call::<{rty}, _>(\"{name}\", |cx| {{"
         )
         .unwrap();
+        if guard {
+            code.push_str(
+                "        if cx.core()?.begin_end_nop() {\n            return Ok(Default::default());\n        }\n",
+            );
+        }
         if !body.is_empty() {
             code.push_str(
                 "        // SAFETY: pointer arguments are read or written only as far as the GL signature\n        // of this entry point allows (crate::entry's marshalling helpers check for null).\n",

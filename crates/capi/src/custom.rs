@@ -305,9 +305,14 @@ pub unsafe fn glMultiDrawElements(
 pub unsafe fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
     call("glGetPointerv", |c| {
         if params.is_null() {
-            return Err(GL_INVALID_VALUE);
+            // Mesa returns without an error.
+            return Ok(());
         }
-        let a = c.core()?.get_pointerv(pname);
+        let a = match pname {
+            GL_FEEDBACK_BUFFER_POINTER => c.feedback_buffer.0 as usize,
+            GL_SELECTION_BUFFER_POINTER => c.select_buffer.0 as usize,
+            _ => c.core()?.get_pointerv(pname),
+        };
         // SAFETY: checked non-null; one pointer is written.
         unsafe { *params = a as *mut c_void };
         Ok(())
@@ -549,21 +554,10 @@ pub unsafe fn glRenderMode(mode: GLenum) -> GLint {
     })
 }
 
-/// glRect (GL 2.1 §2.10): exactly Begin(POLYGON)… in the spec; Mesa issues Begin(GL_QUADS),
-/// Vertex2f(x1,y1), (x2,y1), (x2,y2), (x1,y2), End, which decides the llvmpipe quad split.
+/// glRect (GL 2.1 §2.10): Mesa issues Begin(GL_QUADS), Vertex2f(x1,y1), (x2,y1), (x2,y2),
+/// (x1,y2), End, which decides the llvmpipe quad split (the core's rect_f).
 pub fn rect(c: &mut OsContext, x1: f32, y1: f32, x2: f32, y2: f32) -> Result<(), GLenum> {
-    let g = c.core()?;
-    if g.in_primitive() {
-        // glBegin records GL_INVALID_OPERATION and starts nothing.
-        g.begin(GL_QUADS);
-        return Ok(());
-    }
-    g.begin(GL_QUADS);
-    g.vertex_2f(x1, y1);
-    g.vertex_2f(x2, y1);
-    g.vertex_2f(x2, y2);
-    g.vertex_2f(x1, y2);
-    g.end();
+    c.core()?.rect_f(x1, y1, x2, y2);
     Ok(())
 }
 

@@ -174,6 +174,42 @@ pub fn call<R: Default, F: FnOnce(&mut OsContext) -> Result<R, GLenum>>(name: &s
     }
 }
 
+/// True, with GL_INVALID_OPERATION recorded, when the current context is between glBegin and
+/// glEnd outside list compilation: the calling entry point must do nothing (Mesa's BeginEnd
+/// dispatch table of no-ops; gl::Context::begin_end_nop).
+#[inline]
+pub fn begin_end_nop() -> bool {
+    let p = current();
+    if p.is_null() {
+        return false;
+    }
+    // SAFETY: as in `call`: the current context, referenced only here for this check.
+    let ctx = unsafe { &mut *p };
+    ctx.gl.as_mut().is_some_and(|g| g.begin_end_nop())
+}
+
+/// The value an entry point returns when it does nothing: 0, GL_FALSE or NULL.
+pub trait Nop {
+    fn nop() -> Self;
+}
+impl Nop for () {
+    fn nop() {}
+}
+macro_rules! nop_zero {
+    ($($t:ty),*) => { $(impl Nop for $t { fn nop() -> $t { 0 } })* };
+}
+nop_zero!(u8, u32, i32);
+impl<T> Nop for *const T {
+    fn nop() -> Self {
+        std::ptr::null()
+    }
+}
+impl<T> Nop for *mut T {
+    fn nop() -> Self {
+        std::ptr::null_mut()
+    }
+}
+
 /// A panic inside an entry point: reported on stderr, GL_INVALID_OPERATION recorded.
 #[cold]
 #[inline(never)]

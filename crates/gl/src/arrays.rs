@@ -236,6 +236,9 @@ fn resolve<'a>(p: &'a ArrayPointer, client: Option<&'a [u8]>) -> Option<&'a [u8]
 impl Context {
     /// glEnableClientState / glDisableClientState.
     fn client_state(&mut self, array: GLenum, on: bool) {
+        if self.begin_end_nop() {
+            return;
+        }
         let a = &mut self.arrays;
         let p = match array {
             GL_VERTEX_ARRAY => &mut a.vertex,
@@ -263,6 +266,9 @@ impl Context {
 
     /// glVertexPointer (§2.8: size 2..4; SHORT, INT, FLOAT, DOUBLE).
     pub fn vertex_pointer(&mut self, size: GLint, ty: GLenum, stride: GLsizei, src: ArraySource) {
+        if self.begin_end_nop() {
+            return;
+        }
         if !(2..=4).contains(&size) || stride < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
@@ -280,6 +286,9 @@ impl Context {
 
     /// glNormalPointer (BYTE, SHORT, INT, FLOAT, DOUBLE).
     pub fn normal_pointer(&mut self, ty: GLenum, stride: GLsizei, src: ArraySource) {
+        if self.begin_end_nop() {
+            return;
+        }
         if stride < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
@@ -297,6 +306,9 @@ impl Context {
 
     /// glColorPointer (size 3 or 4; all integer types, FLOAT, DOUBLE).
     pub fn color_pointer(&mut self, size: GLint, ty: GLenum, stride: GLsizei, src: ArraySource) {
+        if self.begin_end_nop() {
+            return;
+        }
         if !(3..=4).contains(&size) || stride < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
@@ -320,6 +332,9 @@ impl Context {
         stride: GLsizei,
         src: ArraySource,
     ) {
+        if self.begin_end_nop() {
+            return;
+        }
         if size != 3 || stride < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
@@ -845,7 +860,7 @@ impl Context {
     /// glInterleavedArrays (§2.8): sets and enables the arrays of one of the 14 formats in
     /// one buffer, disabling the others. (Texture coordinates are recorded, not rendered.)
     pub fn interleaved_arrays(&mut self, format: GLenum, stride: GLsizei, src: ArraySource) {
-        if self.inside_begin_end_else_flush() {
+        if self.begin_end_nop() {
             return;
         }
         if stride < 0 {

@@ -289,6 +289,9 @@ impl Context {
 
     /// glGetPointerv: the address recorded by a client-memory array pointer (0 otherwise).
     pub fn get_pointerv(&mut self, pname: GLenum) -> usize {
+        if self.begin_end_nop() {
+            return 0;
+        }
         let a = &self.arrays;
         match pname {
             GL_VERTEX_ARRAY_POINTER => a.vertex.source.address(),
@@ -296,6 +299,15 @@ impl Context {
             GL_COLOR_ARRAY_POINTER => a.color.source.address(),
             GL_SECONDARY_COLOR_ARRAY_POINTER => a.secondary_color.source.address(),
             GL_TEXTURE_COORD_ARRAY_POINTER => a.tex_coord.source.address(),
+            GL_INDEX_ARRAY_POINTER => a.index.source.address(),
+            GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.source.address(),
+            GL_FOG_COORD_ARRAY_POINTER => a.fog_coord.source.address(),
+            // The caller's selection and feedback memory is the C layer's; KHR_debug's
+            // callback pointers (answered by Mesa's glGetPointerv) are never set.
+            GL_FEEDBACK_BUFFER_POINTER
+            | GL_SELECTION_BUFFER_POINTER
+            | 0x8244 // GL_DEBUG_CALLBACK_FUNCTION
+            | 0x8245 => 0, // GL_DEBUG_CALLBACK_USER_PARAM
             _ => {
                 self.set_error(GL_INVALID_ENUM);
                 0

@@ -5,7 +5,7 @@
 
 use glam::{Vec3, Vec4};
 
-use crate::api::list::record;
+use crate::api::list::{record, Mark};
 use crate::assembly::{valid_mode, DrawPath, Primitive, Verts};
 use crate::context::{dirty, Context};
 use crate::convert::*;
@@ -16,7 +16,17 @@ use crate::types::*;
 impl Context {
     /// glBegin (§2.6.1).
     pub fn begin(&mut self, mode: GLenum) {
-        record!(self, move |c: &mut Context| c.begin(mode));
+        if self.lists.recording() {
+            let cmd = move |c: &mut Context| c.begin(mode);
+            let recorded = if valid_mode(mode) {
+                self.lists.record_marked(Mark::Begin, cmd)
+            } else {
+                self.lists.record_cold(cmd)
+            };
+            if recorded {
+                return;
+            }
+        }
         if !valid_mode(mode) {
             return self.set_error(GL_INVALID_ENUM);
         }
@@ -44,7 +54,13 @@ impl Context {
 
     /// glEnd: assembles and rasterizes the primitive.
     pub fn end(&mut self) {
-        record!(self, move |c: &mut Context| c.end());
+        if self.lists.recording()
+            && self
+                .lists
+                .record_marked(Mark::End, move |c: &mut Context| c.end())
+        {
+            return;
+        }
         if self.primitive.is_none() {
             return self.set_error(GL_INVALID_OPERATION);
         }
@@ -74,12 +90,21 @@ impl Context {
             return self.draw_batch(p.mode, p.vertices, &p.edge_flags, DrawPath::Indexed);
         }
         // Independent primitives of consecutive blocks merge into one draw until the next
-        // flush (Mesa's vbo_merge_draws).
-        let mergeable = matches!(p.mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS);
+        // flush (Mesa's vbo_merge_draws), unless the first has vertices left over (which
+        // would begin the second's first primitive).
+        let per_prim = match p.mode {
+            GL_POINTS => 1,
+            GL_LINES => 2,
+            GL_TRIANGLES => 3,
+            GL_QUADS => 4,
+            _ => 0,
+        };
+        let mergeable = per_prim > 0;
         match &mut self.pending_draw {
             Some(q)
                 if mergeable
                     && q.mode == p.mode
+                    && q.vertices.len() % per_prim == 0
                     && q.vertices.is_wide() == p.vertices.is_wide() =>
             {
                 q.vertices.append(p.vertices);
@@ -185,10 +210,12 @@ impl Context {
         self.current.tex_coord = Vec4::new(s, t, r, q);
     }
 
-    /// glEdgeFlag: stored for glGet; polygon modes other than GL_FILL are not implemented.
+    /// glEdgeFlag.
     pub fn edge_flag(&mut self, flag: GLboolean) {
         record!(self, move |c: &mut Context| c.edge_flag(flag));
-        self.current.edge_flag = flag != 0;
+        // Mesa stores (GLfloat) flag and both glGet and the draw module test it for == 1.0:
+        // glEdgeFlag(7) is a hidden edge that reads back GL_FALSE.
+        self.current.edge_flag = flag == 1;
         if self.primitive.is_some() {
             self.render.edge_flag_inside = true;
         }
@@ -327,10 +354,13 @@ vector_only! {
 impl Context {
     /// glRectf (§2.10): the corners (x1,y1), (x2,y1), (x2,y2), (x1,y2) at z = 0. The spec
     /// says GL_POLYGON; Mesa issues GL_QUADS (as the C ABI's glRect does), which decides the
-    /// split. Inside Begin/End: GL_INVALID_OPERATION.
+    /// split. Inside Begin/End: GL_INVALID_OPERATION (Mesa's BeginEnd no-op); compiled
+    /// inside a compiled glBegin/glEnd, the open block's vertices are dropped (save_Rectf).
     pub fn rect_f(&mut self, x1: GLfloat, y1: GLfloat, x2: GLfloat, y2: GLfloat) {
-        if self.primitive.is_some() {
-            return self.set_error(GL_INVALID_OPERATION);
+        if self.lists.recording() {
+            self.record_rect_over_open_block();
+        } else if self.begin_end_nop() {
+            return;
         }
         self.begin(GL_QUADS);
         self.vertex_2f(x1, y1);

@@ -58,6 +58,13 @@ impl Verts {
         matches!(self, Verts::Wide(_))
     }
 
+    pub(crate) fn len(&self) -> usize {
+        match self {
+            Verts::Narrow(v) => v.len(),
+            Verts::Wide(v) => v.len(),
+        }
+    }
+
     /// Appends `o`'s vertices (of the same width; false, nothing appended, otherwise).
     pub(crate) fn append(&mut self, o: Verts) -> bool {
         match (self, o) {
