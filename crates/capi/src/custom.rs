@@ -311,7 +311,10 @@ pub unsafe fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
         let a = match pname {
             GL_FEEDBACK_BUFFER_POINTER => c.feedback_buffer.0 as usize,
             GL_SELECTION_BUFFER_POINTER => c.select_buffer.0 as usize,
-            _ => c.core()?.get_pointerv(pname),
+            _ => match c.core()?.get_pointerv(pname) {
+                Some(a) => a,
+                None => return Ok(()),
+            },
         };
         // SAFETY: checked non-null; one pointer is written.
         unsafe { *params = a as *mut c_void };
@@ -629,7 +632,9 @@ pub unsafe fn glCallLists(n: GLsizei, type_: GLenum, lists: *const c_void) {
             return Ok(());
         }
         if lists.is_null() {
-            return Err(GL_INVALID_VALUE);
+            // Mesa calls nothing (after checking the type and count).
+            c.core()?.call_lists(n, type_, &[]);
+            return Ok(());
         }
         // SAFETY: the caller passes `n` names of `type_`; non-null checked above.
         let bytes = unsafe { std::slice::from_raw_parts(lists as *const u8, n as usize * size) };

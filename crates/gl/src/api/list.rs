@@ -587,8 +587,10 @@ impl Context {
     }
 
     /// glRect compiled into a list inside a compiled glBegin/glEnd: Mesa's save_Rectf starts
-    /// its GL_QUADS primitive over the open one, whose vertices are then never drawn. Records
-    /// (and in GL_COMPILE_AND_EXECUTE runs) the dropping of the open primitive.
+    /// its GL_QUADS primitive over the open one, whose vertices are then never drawn; the list
+    /// records the dropping of the open primitive. In GL_COMPILE_AND_EXECUTE the executed
+    /// primitive loses its vertices but keeps its mode, and the rectangle's four vertices join
+    /// it (probed: GL_TRIANGLES draws the rectangle's first three).
     pub(crate) fn record_rect_over_open_block(&mut self) {
         if !self.lists.compiling_inside_block() {
             return;
@@ -598,7 +600,11 @@ impl Context {
             c.primitive = None;
         };
         if !self.lists.record_cold(drop_open) {
-            self.primitive = None;
+            if let Some(p) = &mut self.primitive {
+                p.vertices = crate::assembly::Verts::new(Vec::new(), p.vertices.is_wide());
+                p.attribs.clear();
+                p.edge_flags.clear();
+            }
         }
     }
 }

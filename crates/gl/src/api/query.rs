@@ -287,13 +287,14 @@ impl Context {
         }
     }
 
-    /// glGetPointerv: the address recorded by a client-memory array pointer (0 otherwise).
-    pub fn get_pointerv(&mut self, pname: GLenum) -> usize {
+    /// glGetPointerv: the address recorded by a client-memory array pointer (0 otherwise);
+    /// None (nothing to write) for a bad pname or between glBegin and glEnd.
+    pub fn get_pointerv(&mut self, pname: GLenum) -> Option<usize> {
         if self.begin_end_nop() {
-            return 0;
+            return None;
         }
         let a = &self.arrays;
-        match pname {
+        Some(match pname {
             GL_VERTEX_ARRAY_POINTER => a.vertex.source.address(),
             GL_NORMAL_ARRAY_POINTER => a.normal.source.address(),
             GL_COLOR_ARRAY_POINTER => a.color.source.address(),
@@ -310,9 +311,9 @@ impl Context {
             | 0x8245 => 0, // GL_DEBUG_CALLBACK_USER_PARAM
             _ => {
                 self.set_error(GL_INVALID_ENUM);
-                0
+                return None;
             }
-        }
+        })
     }
 }
 
