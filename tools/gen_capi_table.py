@@ -85,7 +85,8 @@ def method_name(name):
 CUSTOM = {'glGetString', 'glFlush', 'glFinish', 'glVertexPointer', 'glNormalPointer', 'glColorPointer',
           'glDrawArrays', 'glDrawElements', 'glDrawRangeElements', 'glArrayElement', 'glMultiDrawArrays',
           'glMultiDrawElements', 'glReadPixels', 'glGetPointerv', 'glGetError', 'glEnableClientState',
-          'glDisableClientState', 'glSecondaryColorPointer', 'glEnable'}
+          'glDisableClientState', 'glSecondaryColorPointer', 'glEnable', 'glMap1d', 'glMap1f', 'glMap2d',
+          'glMap2f', 'glGetMapdv', 'glGetMapfv', 'glGetMapiv'}
 FIXED = {'glClipPlane': 'v4', 'glGetClipPlane': 'out4', 'glPolygonStipple': 'v128',
          'glGetPolygonStipple': 'out128', 'glRectdv': 'v2', 'glRectfv': 'v2', 'glRectiv': 'v2',
          'glRectsv': 'v2'}

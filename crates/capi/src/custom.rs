@@ -582,7 +582,6 @@ fn cap_name(cap: GLenum) -> String {
         GL_POLYGON_OFFSET_FILL => "GL_POLYGON_OFFSET_FILL",
         GL_POLYGON_OFFSET_LINE => "GL_POLYGON_OFFSET_LINE",
         GL_POLYGON_OFFSET_POINT => "GL_POLYGON_OFFSET_POINT",
-        GL_AUTO_NORMAL => "GL_AUTO_NORMAL",
         c if (GL_CLIP_PLANE0..=GL_CLIP_PLANE5).contains(&c) => {
             return format!("GL_CLIP_PLANE{}", c - GL_CLIP_PLANE0)
         }
@@ -653,3 +652,4 @@ pub unsafe fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *con
 
 /// GL_EXT_secondary_color's name for glSecondaryColorPointer.
 pub use self::glSecondaryColorPointer as glSecondaryColorPointerEXT;
+pub use crate::custom_eval::*;

@@ -8,6 +8,7 @@
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 pub mod custom;
+pub mod custom_eval;
 pub mod egl;
 pub mod entry;
 pub mod glx;

@@ -103,6 +103,8 @@ pub struct Context {
     /// glRenderMode and the selection and feedback state (§5.2–5.3).
     pub(crate) render: crate::api::select::RenderState,
     pub(crate) other_caps: crate::api::enable::OtherCaps,
+    /// The evaluator maps and grids (§5.1; their enables are in `other_caps`).
+    pub(crate) eval: crate::api::eval::EvalState,
     pub(crate) lists: crate::api::list::DisplayLists,
     /// Independent primitives of consecutive glBegin/glEnd blocks, drawn at the next flush as
     /// one draw, as Mesa's vbo module merges them (mesa-behaviour.md §4.1 quad splits).
@@ -170,6 +172,7 @@ impl Context {
             accum: Default::default(),
             render: Default::default(),
             other_caps: Default::default(),
+            eval: Default::default(),
             lists: Default::default(),
             pending_draw: None,
             raster_queue: None,

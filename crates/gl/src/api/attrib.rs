@@ -24,6 +24,7 @@ pub(crate) struct AttribSnapshot {
     buffers: crate::pixel::Buffers,
     raster_pos: crate::pixel::RasterPos,
     accum_clear: [f32; 4],
+    eval_grids: crate::api::eval::Grids,
 }
 
 /// The state saved by one glPushClientAttrib.
@@ -63,6 +64,7 @@ impl Context {
             buffers: self.buffers,
             raster_pos: self.raster_pos,
             accum_clear: self.accum.clear_value,
+            eval_grids: self.eval.grids,
         }
     }
 
@@ -130,6 +132,14 @@ impl Context {
             r.color_sum = sr.color_sum;
             r.multisample = sr.multisample;
             self.other_caps = s.other_caps.clone();
+        }
+        if m & GL_EVAL_BIT != 0 {
+            // The grids and the map enables; the maps themselves are not in the group.
+            let eval = crate::api::eval::is_eval_cap;
+            self.eval.grids = s.eval_grids;
+            self.other_caps.retain(|&c| !eval(c));
+            let saved = s.other_caps.iter().copied().filter(|&c| eval(c));
+            self.other_caps.extend(saved);
         }
         if m & GL_TRANSFORM_BIT != 0 {
             self.transform.matrix_mode = s.matrix_mode;

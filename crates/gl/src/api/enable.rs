@@ -38,25 +38,6 @@ pub const UNIMPLEMENTED_CAPS: &[GLenum] = &[
     GL_CLIP_PLANE3,
     GL_CLIP_PLANE4,
     GL_CLIP_PLANE5,
-    GL_AUTO_NORMAL,
-    GL_MAP1_VERTEX_3,
-    GL_MAP1_VERTEX_4,
-    GL_MAP1_COLOR_4,
-    GL_MAP1_NORMAL,
-    GL_MAP1_INDEX,
-    GL_MAP1_TEXTURE_COORD_1,
-    GL_MAP1_TEXTURE_COORD_2,
-    GL_MAP1_TEXTURE_COORD_3,
-    GL_MAP1_TEXTURE_COORD_4,
-    GL_MAP2_VERTEX_3,
-    GL_MAP2_VERTEX_4,
-    GL_MAP2_COLOR_4,
-    GL_MAP2_NORMAL,
-    GL_MAP2_INDEX,
-    GL_MAP2_TEXTURE_COORD_1,
-    GL_MAP2_TEXTURE_COORD_2,
-    GL_MAP2_TEXTURE_COORD_3,
-    GL_MAP2_TEXTURE_COORD_4,
     GL_SAMPLE_ALPHA_TO_COVERAGE,
     GL_SAMPLE_ALPHA_TO_ONE,
     GL_SAMPLE_COVERAGE,
@@ -101,7 +82,7 @@ impl Context {
             GL_DITHER => r.dither = on,
             GL_COLOR_SUM => r.color_sum = on,
             GL_MULTISAMPLE => r.multisample = on,
-            _ if UNIMPLEMENTED_CAPS.contains(&cap) => {
+            _ if UNIMPLEMENTED_CAPS.contains(&cap) || crate::api::eval::is_eval_cap(cap) => {
                 if on {
                     self.other_caps.insert(cap);
                 } else {
@@ -169,13 +150,19 @@ impl Context {
             GL_EDGE_FLAG_ARRAY => a.edge_flag.enabled,
             // Mesa answers glIsEnabled for it (glEnable refuses it).
             GL_SAMPLE_COVERAGE_INVERT => false,
-            _ if UNIMPLEMENTED_CAPS.contains(&cap) => self.other_caps.contains(&cap),
+            _ if UNIMPLEMENTED_CAPS.contains(&cap) || crate::api::eval::is_eval_cap(cap) => {
+                self.other_caps.contains(&cap)
+            }
             _ => return None,
         })
     }
 
     /// Unimplemented capabilities currently enabled (they do not affect rendering).
     pub fn unimplemented_caps_enabled(&self) -> Vec<GLenum> {
-        self.other_caps.iter().copied().collect()
+        self.other_caps
+            .iter()
+            .copied()
+            .filter(|c| UNIMPLEMENTED_CAPS.contains(c))
+            .collect()
     }
 }

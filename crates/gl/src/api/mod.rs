@@ -4,6 +4,7 @@ pub mod attrib;
 pub mod bitmap;
 pub mod draw_pixels;
 pub mod enable;
+pub mod eval;
 pub mod lighting;
 pub mod list;
 pub mod matrix;

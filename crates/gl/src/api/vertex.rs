@@ -207,7 +207,13 @@ impl Context {
     /// glTexCoord4f: stored for glGet; texturing is not implemented.
     pub fn tex_coord_4f(&mut self, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
         record!(self, move |c: &mut Context| c.tex_coord_4f(s, t, r, q));
-        self.current.tex_coord = Vec4::new(s, t, r, q);
+        self.set_current_tex_coord(Vec4::new(s, t, r, q));
+    }
+
+    /// Sets the current texture coordinates of unit 0 (glTexCoord's core; the evaluators'
+    /// texture-coordinate maps use it too).
+    pub(crate) fn set_current_tex_coord(&mut self, v: Vec4) {
+        self.current.tex_coord = v;
     }
 
     /// glEdgeFlag.

@@ -1,6 +1,7 @@
 //! Transform and lighting (GL 2.1 §2.11–2.14): object-space vertex → clip coordinates plus the
 //! varyings the rasterizer interpolates, and the fragment-stage shaders that consume them.
 
+pub(crate) mod bezier;
 pub mod lighting;
 #[cfg(simd_kernel)]
 mod powf;
