@@ -236,9 +236,11 @@ impl Context {
                 return self.set_error(GL_INVALID_VALUE);
             }
         }
-        let Some(points) = points else {
+        // glMap2 does not check for NULL (eval.c): the map takes the orders and domain and no
+        // points (glGetMap GL_COEFF then writes nothing; Mesa would crash evaluating it).
+        if points.is_none() && !two {
             return self.set_error(GL_INVALID_VALUE);
-        };
+        }
         let slot = match target_slot(target) {
             Some((s, d)) if (d == 2) == two => s,
             _ => return self.set_error(GL_INVALID_ENUM),
@@ -261,19 +263,18 @@ impl Context {
                 v: [0.0, 1.0],
                 du: 1.0 / (u[1] - u[0]),
                 dv: 0.0,
-                points: copy_points(points, k, uorder, ustride as usize, 1, 0),
+                points: points.map_or_else(Vec::new, |p| {
+                    copy_points(p, k, uorder, ustride as usize, 1, 0)
+                }),
             },
             Some((v, vstride, vorder)) => {
                 let vorder = vorder as usize;
-                let mut pts = copy_points(
-                    points,
-                    k,
-                    uorder,
-                    ustride as usize,
-                    vorder,
-                    vstride as usize,
-                );
-                pts.resize(bezier::surface_storage(k, uorder, vorder), 0.0);
+                let (us, vs) = (ustride as usize, vstride as usize);
+                let pts = points.map_or_else(Vec::new, |p| {
+                    let mut pts = copy_points(p, k, uorder, us, vorder, vs);
+                    pts.resize(bezier::surface_storage(k, uorder, vorder), 0.0);
+                    pts
+                });
                 Map {
                     uorder,
                     vorder,
@@ -422,7 +423,7 @@ impl Context {
         let two = dim == 2;
         let n = COMPONENTS[slot] * m.uorder * if two { m.vorder } else { 1 };
         Some(match query {
-            GL_COEFF => (m.points[..n].to_vec(), true),
+            GL_COEFF => (m.points.get(..n).unwrap_or_default().to_vec(), true),
             GL_ORDER if two => (vec![m.uorder as f32, m.vorder as f32], false),
             GL_ORDER => (vec![m.uorder as f32], false),
             GL_DOMAIN if two => (vec![m.u[0], m.u[1], m.v[0], m.v[1]], true),
@@ -779,5 +780,28 @@ impl Context {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::enums::*;
+    use crate::Context;
+
+    /// glMap2 with NULL points (main/eval.c `map2` has no NULL check): no error, the orders
+    /// and domain are taken, GL_COEFF writes nothing, and evaluating the map cannot panic.
+    #[test]
+    fn map2_null_points() {
+        let mut c = Context::new(8, 8);
+        c.map_2f(GL_MAP2_VERTEX_3, 0.0, 1.0, 3, 4, 0.0, 1.0, 12, 3, None);
+        assert_eq!(c.get_error(), GL_NO_ERROR);
+        assert_eq!(c.get_map_iv(GL_MAP2_VERTEX_3, GL_ORDER), Some(vec![4, 3]));
+        assert_eq!(c.get_map_fv(GL_MAP2_VERTEX_3, GL_COEFF), Some(vec![]));
+        c.enable(GL_MAP2_VERTEX_3);
+        c.enable(GL_AUTO_NORMAL);
+        c.map_grid_2f(4, 0.0, 1.0, 4, 0.0, 1.0);
+        c.eval_mesh_2(GL_FILL, 0, 4, 0, 4);
+        c.map_1f(GL_MAP1_VERTEX_3, 0.0, 1.0, 3, 2, None);
+        assert_eq!(c.get_error(), GL_INVALID_VALUE);
     }
 }

@@ -47,13 +47,19 @@ pub fn surface_storage(dim: usize, uorder: usize, vorder: usize) -> usize {
 
 /// _math_horner_bezier_curve over `net` from index `cp`: the point at `t` of the curve of
 /// `order` control points of `dim` components.
-fn horner_curve_at(net: &Net<'_>, cp: usize, t: f32, dim: usize, order: usize) -> [f32; 4] {
+fn horner_curve_at(
+    get: impl Fn(usize) -> f32,
+    cp: usize,
+    t: f32,
+    dim: usize,
+    order: usize,
+) -> [f32; 4] {
     let mut out = [0.0f32; 4];
     if order >= 2 {
         let mut bincoeff = (order - 1) as f32;
         let s = 1.0 - t;
         for k in 0..dim {
-            out[k] = s * net.get(cp + k) + bincoeff * t * net.get(cp + dim + k);
+            out[k] = s * get(cp + k) + bincoeff * t * get(cp + dim + k);
         }
         let mut powert = t * t;
         let mut at = cp + 2 * dim;
@@ -61,14 +67,14 @@ fn horner_curve_at(net: &Net<'_>, cp: usize, t: f32, dim: usize, order: usize) -
             bincoeff *= (order - i) as f32;
             bincoeff *= inv(i);
             for k in 0..dim {
-                out[k] = s * out[k] + bincoeff * powert * net.get(at + k);
+                out[k] = s * out[k] + bincoeff * powert * get(at + k);
             }
             powert *= t;
             at += dim;
         }
     } else {
         for k in 0..dim {
-            out[k] = net.get(cp + k);
+            out[k] = get(cp + k);
         }
     }
     out
@@ -76,8 +82,7 @@ fn horner_curve_at(net: &Net<'_>, cp: usize, t: f32, dim: usize, order: usize) -
 
 /// _math_horner_bezier_curve: the point at `t` of the curve in `cp`, into `out[..dim]`.
 pub fn horner_curve(cp: &[f32], out: &mut [f32], t: f32, dim: usize, order: usize) {
-    let mut v = cp.to_vec();
-    let r = horner_curve_at(&Net(&mut v), 0, t, dim, order);
+    let r = horner_curve_at(|i| cp.get(i).copied().unwrap_or(0.0), 0, t, dim, order);
     out[..dim].copy_from_slice(&r[..dim]);
 }
 
@@ -118,20 +123,20 @@ pub fn horner_surface(
                     at += uinc;
                 }
             }
-            horner_curve_at(net, cp, v, dim, vorder)
+            horner_curve_at(|x| net.get(x), cp, v, dim, vorder)
         } else {
-            horner_curve_at(net, 0, v, dim, vorder)
+            horner_curve_at(|x| net.get(x), 0, v, dim, vorder)
         }
     } else if vorder > 1 {
         for i in 0..uorder {
-            let p = horner_curve_at(net, i * uinc, v, dim, vorder);
+            let p = horner_curve_at(|x| net.get(x), i * uinc, v, dim, vorder);
             for k in 0..dim {
                 net.set(cp + i * dim + k, p[k]);
             }
         }
-        horner_curve_at(net, cp, u, dim, uorder)
+        horner_curve_at(|x| net.get(x), cp, u, dim, uorder)
     } else {
-        horner_curve_at(net, 0, u, dim, uorder)
+        horner_curve_at(|x| net.get(x), 0, u, dim, uorder)
     };
     out[..dim].copy_from_slice(&r[..dim]);
 }
