@@ -650,6 +650,10 @@ pub unsafe fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *con
     })
 }
 
+/// GL_EXT_multi_draw_arrays' and GL_EXT_draw_range_elements' names.
+pub use self::glDrawRangeElements as glDrawRangeElementsEXT;
+pub use self::glMultiDrawArrays as glMultiDrawArraysEXT;
+pub use self::glMultiDrawElements as glMultiDrawElementsEXT;
 /// GL_EXT_secondary_color's name for glSecondaryColorPointer.
 pub use self::glSecondaryColorPointer as glSecondaryColorPointerEXT;
 pub use crate::custom_eval::*;

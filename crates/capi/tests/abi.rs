@@ -243,6 +243,29 @@ fn advertised_extensions_have_their_entry_points() {
         ("GL_EXT_separate_specular_color", &[]),
         ("GL_EXT_rescale_normal", &[]),
         ("GL_EXT_bgra", &[]),
+        ("GL_EXT_abgr", &[]),
+        ("GL_EXT_packed_pixels", &[]),
+        ("GL_EXT_stencil_wrap", &[]),
+        ("GL_EXT_draw_range_elements", &["glDrawRangeElementsEXT"]),
+        (
+            "GL_EXT_multi_draw_arrays",
+            &["glMultiDrawArraysEXT", "glMultiDrawElementsEXT"],
+        ),
+        (
+            "GL_ARB_window_pos",
+            &[
+                "glWindowPos2dARB",
+                "glWindowPos2fvARB",
+                "glWindowPos2iARB",
+                "glWindowPos2svARB",
+                "glWindowPos3dvARB",
+                "glWindowPos3fARB",
+                "glWindowPos3ivARB",
+                "glWindowPos3sARB",
+            ],
+        ),
+        ("GL_ARB_provoking_vertex", &["glProvokingVertex"]),
+        ("GL_EXT_provoking_vertex", &["glProvokingVertexEXT"]),
         (
             "GL_ARB_transpose_matrix",
             &[

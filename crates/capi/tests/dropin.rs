@@ -499,6 +499,50 @@ fn missing_entry_points_are_named_once_on_stderr() {
     );
 }
 
+/// GL_EXTENSIONS (issue 23 §13): every extension fixedgl lists is one whose entry points all
+/// resolve, through OSMesaGetProcAddress and as exported symbols, and is named as Mesa names
+/// it (listed by Mesa too, GL_WIN_phong_shading being fixedgl's own).
+#[test]
+fn extension_string_entry_points_resolve() {
+    let src = root().join("crates/capi/tests/c/extensions.c");
+    let exe = work().join("extensions-fixedgl");
+    run(Command::new("cc")
+        .arg("-o")
+        .arg(&exe)
+        .arg(&src)
+        .args(pkg_config(&["--cflags", "--libs", "osmesa"]))
+        .arg(format!("-L{}", dropin().display()))
+        .args(["-lGL", "-ldl"]));
+    let out = exec(&exe, true, &[]);
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        stdout.lines().count() == 1
+            && stdout.contains(" listed, 0 unknown, ")
+            && stdout.ends_with(", 0 unresolved\n"),
+        "{stdout}"
+    );
+    if mesa() {
+        let mesa_exe = work().join("extensions-mesa");
+        run(Command::new("cc")
+            .arg("-o")
+            .arg(&mesa_exe)
+            .arg(&src)
+            .args(["-lOSMesa", "-lGL", "-ldl"]));
+        let list = |on_fixedgl| {
+            let e = if on_fixedgl { &exe } else { &mesa_exe };
+            let o = exec(e, on_fixedgl, &[Path::new("list")]);
+            String::from_utf8(o.stdout).unwrap()
+        };
+        let mesa_list = list(false);
+        for e in list(true).lines() {
+            assert!(
+                e == "GL_WIN_phong_shading" || mesa_list.lines().any(|m| m == e),
+                "{e} is not an extension Mesa lists"
+            );
+        }
+    }
+}
+
 #[test]
 fn display_lists_and_attrib_stack_match_mesa() {
     compare_example("lists");

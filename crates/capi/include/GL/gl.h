@@ -1390,6 +1390,26 @@ GLAPI void GLAPIENTRY glSecondaryColor3uivEXT(const GLuint *v);
 GLAPI void GLAPIENTRY glSecondaryColor3usEXT(GLushort red, GLushort green, GLushort blue);
 GLAPI void GLAPIENTRY glSecondaryColor3usvEXT(const GLushort *v);
 GLAPI void GLAPIENTRY glSecondaryColorPointerEXT(GLint size, GLenum type, GLsizei stride, const void *pointer);
+GLAPI void GLAPIENTRY glWindowPos2dARB(GLdouble x, GLdouble y);
+GLAPI void GLAPIENTRY glWindowPos2dvARB(const GLdouble *v);
+GLAPI void GLAPIENTRY glWindowPos2fARB(GLfloat x, GLfloat y);
+GLAPI void GLAPIENTRY glWindowPos2fvARB(const GLfloat *v);
+GLAPI void GLAPIENTRY glWindowPos2iARB(GLint x, GLint y);
+GLAPI void GLAPIENTRY glWindowPos2ivARB(const GLint *v);
+GLAPI void GLAPIENTRY glWindowPos2sARB(GLshort x, GLshort y);
+GLAPI void GLAPIENTRY glWindowPos2svARB(const GLshort *v);
+GLAPI void GLAPIENTRY glWindowPos3dARB(GLdouble x, GLdouble y, GLdouble z);
+GLAPI void GLAPIENTRY glWindowPos3dvARB(const GLdouble *v);
+GLAPI void GLAPIENTRY glWindowPos3fARB(GLfloat x, GLfloat y, GLfloat z);
+GLAPI void GLAPIENTRY glWindowPos3fvARB(const GLfloat *v);
+GLAPI void GLAPIENTRY glWindowPos3iARB(GLint x, GLint y, GLint z);
+GLAPI void GLAPIENTRY glWindowPos3ivARB(const GLint *v);
+GLAPI void GLAPIENTRY glWindowPos3sARB(GLshort x, GLshort y, GLshort z);
+GLAPI void GLAPIENTRY glWindowPos3svARB(const GLshort *v);
+GLAPI void GLAPIENTRY glMultiDrawArraysEXT(GLenum mode, const GLint *first, const GLsizei *count, GLsizei drawcount);
+GLAPI void GLAPIENTRY glMultiDrawElementsEXT(GLenum mode, const GLsizei *count, GLenum type, const void *const *indices, GLsizei drawcount);
+GLAPI void GLAPIENTRY glDrawRangeElementsEXT(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const void *indices);
+GLAPI void GLAPIENTRY glProvokingVertexEXT(GLenum mode);
 
 #ifdef __cplusplus
 }

@@ -50,8 +50,14 @@ gl_strings! {
     RENDERER, RENDERER_C = "fixedgl (software fixed-function GL 1.x, Mesa llvmpipe rules)";
     /// GL_VERSION: the API fixedgl exports.
     VERSION, VERSION_C = concat!("1.5 fixedgl ", env!("CARGO_PKG_VERSION"));
-    /// GL_EXTENSIONS: only extensions whose functionality works.
-    EXTENSIONS, EXTENSIONS_C = "GL_WIN_phong_shading GL_EXT_separate_specular_color GL_EXT_rescale_normal GL_EXT_secondary_color GL_ARB_transpose_matrix";
+    /// GL_EXTENSIONS: only extensions whose functionality works, named as Mesa names them
+    /// (crates/capi/tests/c/extensions.c resolves every entry point of each).
+    EXTENSIONS, EXTENSIONS_C = concat!(
+        "GL_WIN_phong_shading GL_EXT_abgr GL_EXT_bgra GL_EXT_draw_range_elements ",
+        "GL_EXT_packed_pixels GL_EXT_rescale_normal GL_EXT_separate_specular_color ",
+        "GL_ARB_transpose_matrix GL_EXT_multi_draw_arrays GL_EXT_secondary_color ",
+        "GL_ARB_window_pos GL_EXT_stencil_wrap GL_ARB_provoking_vertex GL_EXT_provoking_vertex"
+    );
 }
 
 impl Context {

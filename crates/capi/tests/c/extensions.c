@@ -1,0 +1,52 @@
+/* Walks GL_EXTENSIONS (issue 23 §13): every listed extension must be one this table knows, and
+ * each of its entry points must resolve through OSMesaGetProcAddress and as an exported
+ * symbol. `extensions list` prints the string one name a line instead. */
+#define _GNU_SOURCE
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <dlfcn.h>
+#include <stdio.h>
+#include <string.h>
+static const char *const table[][40] = {
+    {"GL_WIN_phong_shading"}, {"GL_EXT_separate_specular_color"}, {"GL_EXT_rescale_normal"},
+    {"GL_EXT_abgr"}, {"GL_EXT_bgra"}, {"GL_EXT_packed_pixels"}, {"GL_EXT_stencil_wrap"},
+    {"GL_EXT_secondary_color", "glSecondaryColor3bEXT", "glSecondaryColor3bvEXT", "glSecondaryColor3dEXT",
+     "glSecondaryColor3dvEXT", "glSecondaryColor3fEXT", "glSecondaryColor3fvEXT", "glSecondaryColor3iEXT",
+     "glSecondaryColor3ivEXT", "glSecondaryColor3sEXT", "glSecondaryColor3svEXT", "glSecondaryColor3ubEXT",
+     "glSecondaryColor3ubvEXT", "glSecondaryColor3uiEXT", "glSecondaryColor3uivEXT", "glSecondaryColor3usEXT",
+     "glSecondaryColor3usvEXT", "glSecondaryColorPointerEXT"},
+    {"GL_ARB_transpose_matrix", "glLoadTransposeMatrixfARB", "glLoadTransposeMatrixdARB",
+     "glMultTransposeMatrixfARB", "glMultTransposeMatrixdARB"},
+    {"GL_ARB_window_pos", "glWindowPos2dARB", "glWindowPos2dvARB", "glWindowPos2fARB", "glWindowPos2fvARB",
+     "glWindowPos2iARB", "glWindowPos2ivARB", "glWindowPos2sARB", "glWindowPos2svARB", "glWindowPos3dARB",
+     "glWindowPos3dvARB", "glWindowPos3fARB", "glWindowPos3fvARB", "glWindowPos3iARB", "glWindowPos3ivARB",
+     "glWindowPos3sARB", "glWindowPos3svARB"},
+    {"GL_EXT_multi_draw_arrays", "glMultiDrawArraysEXT", "glMultiDrawElementsEXT"},
+    {"GL_EXT_draw_range_elements", "glDrawRangeElementsEXT"},
+    {"GL_EXT_provoking_vertex", "glProvokingVertexEXT"},
+    {"GL_ARB_provoking_vertex", "glProvokingVertex"},
+};
+int main(int argc, char **argv) {
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    static unsigned char buf[16 * 16 * 4];
+    if (!ctx || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, 16, 16)) return 1;
+    const char *ext = (const char *)glGetString(GL_EXTENSIONS);
+    char s[65536];
+    snprintf(s, sizeof s, "%s", ext ? ext : "");
+    int listed = 0, unknown = 0, unresolved = 0, resolved = 0;
+    for (char *e = strtok(s, " "); e; e = strtok(NULL, " ")) {
+        listed++;
+        if (argc > 1 && !strcmp(argv[1], "list")) { printf("%s\n", e); continue; }
+        int k = -1;
+        for (unsigned i = 0; i < sizeof table / sizeof table[0]; i++) if (!strcmp(table[i][0], e)) k = (int)i;
+        if (k < 0) { printf("unknown extension %s\n", e); unknown++; continue; }
+        for (int j = 1; j < 40 && table[k][j]; j++) {
+            int p = OSMesaGetProcAddress(table[k][j]) != NULL, d = dlsym(RTLD_DEFAULT, table[k][j]) != NULL;
+            if (p && d) resolved++;
+            else { printf("%s: %s unresolved (proc address %d, symbol %d)\n", e, table[k][j], p, d); unresolved++; }
+        }
+    }
+    if (argc == 1) printf("%d listed, %d unknown, %d entry points resolved, %d unresolved\n", listed, unknown, resolved, unresolved);
+    OSMesaDestroyContext(ctx);
+    return 0;
+}
