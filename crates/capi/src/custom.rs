@@ -159,11 +159,8 @@ unsafe fn client_memory<'a>(c: &mut OsContext, max: usize) -> Result<ClientMemor
 
 pub unsafe fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
     call("glDrawArrays", |c| {
-        if first < 0 || count < 0 {
+        if first < 0 || count <= 0 {
             c.core()?.draw_arrays(mode, first, count);
-            return Ok(());
-        }
-        if count == 0 {
             return Ok(());
         }
         // SAFETY: the caller's arrays hold elements first..first+count.
@@ -259,27 +256,82 @@ pub unsafe fn glArrayElement(i: GLint) {
     })
 }
 
+/// Mesa's whole-call validation of the multi-draw commands (main/draw.c
+/// `_mesa_validate_MultiDraw*`): drawcount < 0, then the mode (checked even for drawcount 0),
+/// the index type, then any count[i] < 0; on an error nothing is drawn. NULL arrays with
+/// drawcount > 0 (a crash on Mesa) are GL_INVALID_VALUE.
+///
+/// # Safety
+/// `count` is null or holds `drawcount` entries.
+unsafe fn multi_draw_error(
+    mode: GLenum,
+    ty: Option<GLenum>,
+    count: *const GLsizei,
+    drawcount: GLsizei,
+    arrays_null: bool,
+) -> Option<GLenum> {
+    if drawcount < 0 {
+        return Some(GL_INVALID_VALUE);
+    }
+    if mode > GL_POLYGON {
+        return Some(GL_INVALID_ENUM);
+    }
+    if ty.is_some_and(|t| !matches!(t, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT)) {
+        return Some(GL_INVALID_ENUM);
+    }
+    if drawcount > 0 && arrays_null {
+        return Some(GL_INVALID_VALUE);
+    }
+    // SAFETY: `drawcount` entries (caller).
+    (0..drawcount as usize)
+        .any(|i| unsafe { *count.add(i) } < 0)
+        .then_some(GL_INVALID_VALUE)
+}
+
 pub unsafe fn glMultiDrawArrays(
     mode: GLenum,
     first: *const GLint,
     count: *const GLsizei,
     drawcount: GLsizei,
 ) {
-    if drawcount < 0 {
-        call("glMultiDrawArrays", |_| -> Result<(), GLenum> {
-            Err(GL_INVALID_VALUE)
-        });
-        return;
-    }
-    if drawcount > 0 && (first.is_null() || count.is_null()) {
-        call("glMultiDrawArrays", |_| -> Result<(), GLenum> {
-            Err(GL_INVALID_VALUE)
-        });
-        return;
+    // While compiling, each draw is compiled as glDrawArrays would be.
+    let compiling = call("glMultiDrawArrays", |c| Ok(c.core()?.list_compiling()));
+    let null = first.is_null() || count.is_null();
+    if compiling {
+        // vbo_save_api.c save_MultiDrawArrays: the mode, then drawcount < 0, then any
+        // count[i] < 0 are compile errors (_mesa_compile_error); otherwise each draw with a
+        // positive count is compiled as glDrawArrays.
+        let err = if mode > GL_POLYGON {
+            Some(GL_INVALID_ENUM)
+        } else if drawcount < 0 || drawcount > 0 && null {
+            Some(GL_INVALID_VALUE)
+        } else {
+            // SAFETY: `drawcount` entries in `count`.
+            (0..drawcount as usize)
+                .any(|i| unsafe { *count.add(i) } < 0)
+                .then_some(GL_INVALID_VALUE)
+        };
+        if let Some(e) = err {
+            call("glMultiDrawArrays", |c| {
+                c.core()?.compile_error(e);
+                Ok(())
+            });
+            return;
+        }
+    } else {
+        // SAFETY: `drawcount` entries in `count` when it is not null.
+        if let Some(e) = unsafe { multi_draw_error(mode, None, count, drawcount, null) } {
+            call("glMultiDrawArrays", |_| -> Result<(), GLenum> { Err(e) });
+            return;
+        }
     }
     for i in 0..drawcount as usize {
         // SAFETY: `drawcount` entries in each array.
-        unsafe { glDrawArrays(mode, *first.add(i), *count.add(i)) };
+        let (f, n) = unsafe { (*first.add(i), *count.add(i)) };
+        if n > 0 || !compiling {
+            // SAFETY: the caller's arrays hold elements f..f+n.
+            unsafe { glDrawArrays(mode, f, n) };
+        }
     }
 }
 
@@ -290,10 +342,21 @@ pub unsafe fn glMultiDrawElements(
     indices: *const *const c_void,
     drawcount: GLsizei,
 ) {
-    if drawcount < 0 || (drawcount > 0 && (count.is_null() || indices.is_null())) {
-        call("glMultiDrawElements", |_| -> Result<(), GLenum> {
-            Err(GL_INVALID_VALUE)
-        });
+    let null = count.is_null() || indices.is_null();
+    let compiling = call("glMultiDrawElements", |c| Ok(c.core()?.list_compiling()));
+    let err = if compiling {
+        (drawcount < 0 || drawcount > 0 && null).then_some(GL_INVALID_VALUE)
+    } else {
+        // SAFETY: `drawcount` entries in `count` when it is not null.
+        unsafe { multi_draw_error(mode, Some(type_), count, drawcount, null) }
+    };
+    if let Some(e) = err {
+        call("glMultiDrawElements", |_| -> Result<(), GLenum> { Err(e) });
+        return;
+    }
+    // Client indices (there are no buffer objects): a NULL entry draws nothing at all.
+    // SAFETY: `drawcount` entries.
+    if !compiling && (0..drawcount as usize).any(|i| unsafe { *indices.add(i) }.is_null()) {
         return;
     }
     for i in 0..drawcount as usize {

@@ -545,10 +545,19 @@ impl Context {
         count: GLsizei,
         mem: &ClientMemory<'_>,
     ) {
-        if first < 0 {
+        // draw.c validate_draw_arrays: the count, then the mode (also for count 0). Mesa
+        // does not check `first` (a negative one reads before the arrays); fixedgl raises
+        // GL_INVALID_VALUE for it after those when there is something to read.
+        if count < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
-        if !self.check_draw(mode, count) {
+        if !valid_mode(mode) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        if first < 0 && count > 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        if !self.check_draw(mode, count) || count == 0 {
             return;
         }
         let first = first as usize;

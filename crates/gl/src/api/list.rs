@@ -579,6 +579,25 @@ impl Context {
     }
 
     /// (GL_LIST_INDEX, GL_LIST_MODE) for glGet.
+    /// dlist.c's _mesa_compile_error: while a list is compiled `e` is stored in it (raised
+    /// each time the list is called) and raised now unless the list is GL_COMPILE; outside
+    /// compilation it is raised now.
+    pub fn compile_error(&mut self, e: GLenum) {
+        if self.lists.recording()
+            && self
+                .lists
+                .record_cold(move |c: &mut Context| c.set_error(e))
+        {
+            return;
+        }
+        self.set_error(e);
+    }
+
+    /// True while a display list is being compiled (GL_COMPILE or GL_COMPILE_AND_EXECUTE).
+    pub fn list_compiling(&self) -> bool {
+        self.lists.compiling()
+    }
+
     pub(crate) fn list_state(&self) -> (GLuint, GLenum) {
         match &self.lists.compiling {
             Some(c) => (c.name, c.mode),
