@@ -415,6 +415,7 @@ impl Context {
         let front_ccw = self.raster.front_face == GL_CCW;
         let unfilled = self.raster.polygon_mode;
         let first = self.raster.provoking_first;
+        let flat = self.lighting.shade_model == GL_FLAT;
         let color_of = |v: &Vertex, back: bool| -> [f32; 4] {
             let o = if back { gouraud::BACK } else { gouraud::FRONT };
             [v.var[o], v.var[o + 1], v.var[o + 2], v.var[o + 3]]
@@ -448,7 +449,18 @@ impl Context {
                 let va = &verts[order[a]];
                 let vb = &verts[order[b]];
                 if let Some((l, g)) = clip_line_generated([va, vb], gouraud::COUNT) {
-                    out.line(&win(&l[0], g[0], true), &win(&l[1], g[1], true));
+                    // draw_pipe_clip.c do_clip_line: flat shaded, a vertex made by clipping
+                    // takes the provoking vertex's colours (copy_flat).
+                    let prov = if first { va } else { vb };
+                    let end = |k: usize| {
+                        let mut w = win(&l[k], g[k], true);
+                        if flat && g[k] {
+                            w.front = color_of(prov, false);
+                            w.back = color_of(prov, true);
+                        }
+                        w
+                    };
+                    out.line(&end(0), &end(1));
                 }
             }
             DrawPrim::Tri(idx, flags) => {
@@ -465,8 +477,16 @@ impl Context {
                         std::array::from_fn(|k| win(vs[k], false, edge(idx[k])));
                     vec![(fv, flags)]
                 } else {
+                    // do_clip_tri: flat shaded, the polygon's first vertex takes the
+                    // provoking vertex's colours (copy_flat) before the fan is emitted.
+                    let prov = if first { vs[0] } else { vs[2] };
                     emit_poly(&poly, first, |k| {
-                        win(&poly.verts[k], poly.generated[k], poly.vertex_edge[k])
+                        let mut w = win(&poly.verts[k], poly.generated[k], poly.vertex_edge[k]);
+                        if flat && k == 0 {
+                            w.front = color_of(prov, false);
+                            w.back = color_of(prov, true);
+                        }
+                        w
                     })
                 };
                 for (t, f) in tris {
