@@ -238,8 +238,30 @@ pub fn quiet() -> bool {
 
 static WARNED: Mutex<Vec<&'static str>> = Mutex::new(Vec::new());
 
+/// Entry points GL 2.1 §5.4 (and Mesa's dlist.c) execute at once even while a list is
+/// compiled: the queries, name generation and deletion, and the client-side state.
+fn executes_immediately(name: &str) -> bool {
+    let n = name.strip_prefix("gl").unwrap_or(name);
+    ["Get", "Is", "Gen", "Delete"]
+        .iter()
+        .any(|p| n.starts_with(p))
+        || n.ends_with("Pointer")
+        || matches!(
+            n,
+            "AreTexturesResident"
+                | "ClientActiveTexture"
+                | "BindBuffer"
+                | "BufferData"
+                | "BufferSubData"
+                | "MapBuffer"
+                | "UnmapBuffer"
+        )
+}
+
 /// The body of an entry point the core does not implement: records GL_INVALID_OPERATION and
-/// names the function on stderr the first time it is called.
+/// names the function on stderr the first time it is called. A command Mesa compiles into a
+/// display list is compiled as that error (raised when the list runs, and at once under
+/// GL_COMPILE_AND_EXECUTE), as Mesa raises nothing at compile time.
 pub fn missing<R: Default>(name: &'static str) -> R {
     if current().is_null() {
         return R::default();
@@ -250,6 +272,13 @@ pub fn missing<R: Default>(name: &'static str) -> R {
             w.push(name);
             eprintln!("fixedgl: {name} is not implemented; GL_INVALID_OPERATION recorded");
         }
+    }
+    if !executes_immediately(name) && call(name, |c| Ok(c.core()?.list_compiling())) {
+        call(name, |c| {
+            c.core()?.compile_error(GL_INVALID_OPERATION);
+            Ok(())
+        });
+        return R::default();
     }
     record(current(), GL_INVALID_OPERATION);
     R::default()

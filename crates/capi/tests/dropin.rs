@@ -473,7 +473,8 @@ fn missing_entry_points_are_named_once_on_stderr() {
     let stdout = String::from_utf8(out.stdout).unwrap();
     assert_eq!(
         stdout,
-        "glClearIndex: 0x502\nglClearIndex again: 0x502\nglLogicOp: 0x502\nafter: 0x0\n"
+        "glClearIndex: 0x502\nglClearIndex again: 0x502\nglLogicOp: 0x502\nafter: 0x0\n\
+         compiled: 0x0\ncalled: 0x502\ncompiled and executed: 0x502\nquery while compiling: 0x502\n"
     );
     let stderr = String::from_utf8(out.stderr).unwrap();
     assert_eq!(
