@@ -169,11 +169,8 @@ unsafe fn client_memory<'a>(c: &mut OsContext, max: usize) -> Result<ClientMemor
 
 pub unsafe fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
     call("glDrawArrays", |c| {
-        if first < 0 || count < 0 {
+        if first < 0 || count <= 0 {
             c.core()?.draw_arrays(mode, first, count);
-            return Ok(());
-        }
-        if count == 0 {
             return Ok(());
         }
         // SAFETY: the caller's arrays hold elements first..first+count.
@@ -282,27 +279,82 @@ pub unsafe fn glArrayElement(i: GLint) {
     })
 }
 
+/// Mesa's whole-call validation of the multi-draw commands (main/draw.c
+/// `_mesa_validate_MultiDraw*`): drawcount < 0, then the mode (checked even for drawcount 0),
+/// the index type, then any count[i] < 0; on an error nothing is drawn. NULL arrays with
+/// drawcount > 0 (a crash on Mesa) are GL_INVALID_VALUE.
+///
+/// # Safety
+/// `count` is null or holds `drawcount` entries.
+unsafe fn multi_draw_error(
+    mode: GLenum,
+    ty: Option<GLenum>,
+    count: *const GLsizei,
+    drawcount: GLsizei,
+    arrays_null: bool,
+) -> Option<GLenum> {
+    if drawcount < 0 {
+        return Some(GL_INVALID_VALUE);
+    }
+    if mode > GL_POLYGON {
+        return Some(GL_INVALID_ENUM);
+    }
+    if ty.is_some_and(|t| !matches!(t, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT)) {
+        return Some(GL_INVALID_ENUM);
+    }
+    if drawcount > 0 && arrays_null {
+        return Some(GL_INVALID_VALUE);
+    }
+    // SAFETY: `drawcount` entries (caller).
+    (0..drawcount as usize)
+        .any(|i| unsafe { *count.add(i) } < 0)
+        .then_some(GL_INVALID_VALUE)
+}
+
 pub unsafe fn glMultiDrawArrays(
     mode: GLenum,
     first: *const GLint,
     count: *const GLsizei,
     drawcount: GLsizei,
 ) {
-    if drawcount < 0 {
-        call("glMultiDrawArrays", |_| -> Result<(), GLenum> {
-            Err(GL_INVALID_VALUE)
-        });
-        return;
-    }
-    if drawcount > 0 && (first.is_null() || count.is_null()) {
-        call("glMultiDrawArrays", |_| -> Result<(), GLenum> {
-            Err(GL_INVALID_VALUE)
-        });
-        return;
+    // While compiling, each draw is compiled as glDrawArrays would be.
+    let compiling = call("glMultiDrawArrays", |c| Ok(c.core()?.list_compiling()));
+    let null = first.is_null() || count.is_null();
+    if compiling {
+        // vbo_save_api.c save_MultiDrawArrays: the mode, then drawcount < 0, then any
+        // count[i] < 0 are compile errors (_mesa_compile_error); otherwise each draw with a
+        // positive count is compiled as glDrawArrays.
+        let err = if mode > GL_POLYGON {
+            Some(GL_INVALID_ENUM)
+        } else if drawcount < 0 || drawcount > 0 && null {
+            Some(GL_INVALID_VALUE)
+        } else {
+            // SAFETY: `drawcount` entries in `count`.
+            (0..drawcount as usize)
+                .any(|i| unsafe { *count.add(i) } < 0)
+                .then_some(GL_INVALID_VALUE)
+        };
+        if let Some(e) = err {
+            call("glMultiDrawArrays", |c| {
+                c.core()?.compile_error(e);
+                Ok(())
+            });
+            return;
+        }
+    } else {
+        // SAFETY: `drawcount` entries in `count` when it is not null.
+        if let Some(e) = unsafe { multi_draw_error(mode, None, count, drawcount, null) } {
+            call("glMultiDrawArrays", |_| -> Result<(), GLenum> { Err(e) });
+            return;
+        }
     }
     for i in 0..drawcount as usize {
         // SAFETY: `drawcount` entries in each array.
-        unsafe { glDrawArrays(mode, *first.add(i), *count.add(i)) };
+        let (f, n) = unsafe { (*first.add(i), *count.add(i)) };
+        if n > 0 || !compiling {
+            // SAFETY: the caller's arrays hold elements f..f+n.
+            unsafe { glDrawArrays(mode, f, n) };
+        }
     }
 }
 
@@ -313,10 +365,21 @@ pub unsafe fn glMultiDrawElements(
     indices: *const *const c_void,
     drawcount: GLsizei,
 ) {
-    if drawcount < 0 || (drawcount > 0 && (count.is_null() || indices.is_null())) {
-        call("glMultiDrawElements", |_| -> Result<(), GLenum> {
-            Err(GL_INVALID_VALUE)
-        });
+    let null = count.is_null() || indices.is_null();
+    let compiling = call("glMultiDrawElements", |c| Ok(c.core()?.list_compiling()));
+    let err = if compiling {
+        (drawcount < 0 || drawcount > 0 && null).then_some(GL_INVALID_VALUE)
+    } else {
+        // SAFETY: `drawcount` entries in `count` when it is not null.
+        unsafe { multi_draw_error(mode, Some(type_), count, drawcount, null) }
+    };
+    if let Some(e) = err {
+        call("glMultiDrawElements", |_| -> Result<(), GLenum> { Err(e) });
+        return;
+    }
+    // Client indices (there are no buffer objects): a NULL entry draws nothing at all.
+    // SAFETY: `drawcount` entries.
+    if !compiling && (0..drawcount as usize).any(|i| unsafe { *indices.add(i) }.is_null()) {
         return;
     }
     for i in 0..drawcount as usize {
@@ -328,14 +391,16 @@ pub unsafe fn glMultiDrawElements(
 pub unsafe fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
     call("glGetPointerv", |c| {
         if params.is_null() {
-            return Err(GL_INVALID_VALUE);
+            // Mesa returns without an error.
+            return Ok(());
         }
-        // The selection and feedback buffers live in the caller's memory; the last accepted
-        // glSelectBuffer / glFeedbackBuffer pointer is kept here.
         let a = match pname {
             GL_FEEDBACK_BUFFER_POINTER => c.feedback_buffer.0 as usize,
             GL_SELECTION_BUFFER_POINTER => c.select_buffer.0 as usize,
-            _ => c.core()?.get_pointerv(pname),
+            _ => match c.core()?.get_pointerv(pname) {
+                Some(a) => a,
+                None => return Ok(()),
+            },
         };
         // SAFETY: checked non-null; one pointer is written.
         unsafe { *params = a as *mut c_void };
@@ -578,21 +643,10 @@ pub unsafe fn glRenderMode(mode: GLenum) -> GLint {
     })
 }
 
-/// glRect (GL 2.1 §2.10): exactly Begin(POLYGON)… in the spec; Mesa issues Begin(GL_QUADS),
-/// Vertex2f(x1,y1), (x2,y1), (x2,y2), (x1,y2), End, which decides the llvmpipe quad split.
+/// glRect (GL 2.1 §2.10): Mesa issues Begin(GL_QUADS), Vertex2f(x1,y1), (x2,y1), (x2,y2),
+/// (x1,y2), End, which decides the llvmpipe quad split (the core's rect_f).
 pub fn rect(c: &mut OsContext, x1: f32, y1: f32, x2: f32, y2: f32) -> Result<(), GLenum> {
-    let g = c.core()?;
-    if g.in_primitive() {
-        // glBegin records GL_INVALID_OPERATION and starts nothing.
-        g.begin(GL_QUADS);
-        return Ok(());
-    }
-    g.begin(GL_QUADS);
-    g.vertex_2f(x1, y1);
-    g.vertex_2f(x2, y1);
-    g.vertex_2f(x2, y2);
-    g.vertex_2f(x1, y2);
-    g.end();
+    c.core()?.rect_f(x1, y1, x2, y2);
     Ok(())
 }
 
@@ -614,7 +668,6 @@ fn cap_name(cap: GLenum) -> String {
         GL_POLYGON_OFFSET_FILL => "GL_POLYGON_OFFSET_FILL",
         GL_POLYGON_OFFSET_LINE => "GL_POLYGON_OFFSET_LINE",
         GL_POLYGON_OFFSET_POINT => "GL_POLYGON_OFFSET_POINT",
-        GL_AUTO_NORMAL => "GL_AUTO_NORMAL",
         c if (GL_CLIP_PLANE0..=GL_CLIP_PLANE5).contains(&c) => {
             return format!("GL_CLIP_PLANE{}", c - GL_CLIP_PLANE0)
         }
@@ -665,7 +718,9 @@ pub unsafe fn glCallLists(n: GLsizei, type_: GLenum, lists: *const c_void) {
             return Ok(());
         }
         if lists.is_null() {
-            return Err(GL_INVALID_VALUE);
+            // Mesa calls nothing (after checking the type and count).
+            c.core()?.call_lists(n, type_, &[]);
+            return Ok(());
         }
         // SAFETY: the caller passes `n` names of `type_`; non-null checked above.
         let bytes = unsafe { std::slice::from_raw_parts(lists as *const u8, n as usize * size) };
@@ -682,6 +737,10 @@ pub unsafe fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *con
     })
 }
 
+/// GL_EXT_multi_draw_arrays' and GL_EXT_draw_range_elements' names.
+pub use self::glDrawRangeElements as glDrawRangeElementsEXT;
+pub use self::glMultiDrawArrays as glMultiDrawArraysEXT;
+pub use self::glMultiDrawElements as glMultiDrawElementsEXT;
 /// GL_EXT_secondary_color's name for glSecondaryColorPointer.
 pub use self::glSecondaryColorPointer as glSecondaryColorPointerEXT;
 
@@ -772,3 +831,4 @@ pub unsafe fn glGetBufferPointerv(target: GLenum, pname: GLenum, params: *mut *m
         Ok(())
     })
 }
+pub use crate::custom_eval::*;

@@ -473,7 +473,8 @@ fn missing_entry_points_are_named_once_on_stderr() {
     let stdout = String::from_utf8(out.stdout).unwrap();
     assert_eq!(
         stdout,
-        "glClearIndex: 0x502\nglClearIndex again: 0x502\nglLogicOp: 0x502\nafter: 0x0\n"
+        "glClearIndex: 0x502\nglClearIndex again: 0x502\nglLogicOp: 0x502\nafter: 0x0\n\
+         compiled: 0x0\ncalled: 0x502\ncompiled and executed: 0x502\nquery while compiling: 0x502\n"
     );
     let stderr = String::from_utf8(out.stderr).unwrap();
     assert_eq!(
@@ -530,6 +531,50 @@ fn glu_build_mipmaps_return_without_crashing() {
             .args(["-lOSMesa", glu(), "-lGL"]));
         let m = exec(&mesa_exe, false, &[]);
         assert_eq!(String::from_utf8(m.stdout).unwrap(), "0 0 0\n0x0\n");
+    }
+}
+
+/// GL_EXTENSIONS (issue 23 §13): every extension fixedgl lists is one whose entry points all
+/// resolve, through OSMesaGetProcAddress and as exported symbols, and is named as Mesa names
+/// it (listed by Mesa too, GL_WIN_phong_shading being fixedgl's own).
+#[test]
+fn extension_string_entry_points_resolve() {
+    let src = root().join("crates/capi/tests/c/extensions.c");
+    let exe = work().join("extensions-fixedgl");
+    run(Command::new("cc")
+        .arg("-o")
+        .arg(&exe)
+        .arg(&src)
+        .args(pkg_config(&["--cflags", "--libs", "osmesa"]))
+        .arg(format!("-L{}", dropin().display()))
+        .args(["-lGL", "-ldl"]));
+    let out = exec(&exe, true, &[]);
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        stdout.lines().count() == 1
+            && stdout.contains(" listed, 0 unknown, ")
+            && stdout.ends_with(", 0 unresolved\n"),
+        "{stdout}"
+    );
+    if mesa() {
+        let mesa_exe = work().join("extensions-mesa");
+        run(Command::new("cc")
+            .arg("-o")
+            .arg(&mesa_exe)
+            .arg(&src)
+            .args(["-lOSMesa", "-lGL", "-ldl"]));
+        let list = |on_fixedgl| {
+            let e = if on_fixedgl { &exe } else { &mesa_exe };
+            let o = exec(e, on_fixedgl, &[Path::new("list")]);
+            String::from_utf8(o.stdout).unwrap()
+        };
+        let mesa_list = list(false);
+        for e in list(true).lines() {
+            assert!(
+                e == "GL_WIN_phong_shading" || mesa_list.lines().any(|m| m == e),
+                "{e} is not an extension Mesa lists"
+            );
+        }
     }
 }
 

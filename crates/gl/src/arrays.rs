@@ -313,6 +313,9 @@ fn resolve<'a>(p: &'a ArrayPointer, client: Option<&'a [u8]>) -> Option<&'a [u8]
 impl Context {
     /// glEnableClientState / glDisableClientState.
     fn client_state(&mut self, array: GLenum, on: bool) {
+        if self.begin_end_nop() {
+            return;
+        }
         let a = &mut self.arrays;
         let p = match array {
             GL_VERTEX_ARRAY => &mut a.vertex,
@@ -340,6 +343,9 @@ impl Context {
 
     /// glVertexPointer (§2.8: size 2..4; SHORT, INT, FLOAT, DOUBLE).
     pub fn vertex_pointer(&mut self, size: GLint, ty: GLenum, stride: GLsizei, src: ArraySource) {
+        if self.begin_end_nop() {
+            return;
+        }
         if !(2..=4).contains(&size) || stride < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
@@ -357,6 +363,9 @@ impl Context {
 
     /// glNormalPointer (BYTE, SHORT, INT, FLOAT, DOUBLE).
     pub fn normal_pointer(&mut self, ty: GLenum, stride: GLsizei, src: ArraySource) {
+        if self.begin_end_nop() {
+            return;
+        }
         if stride < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
@@ -374,6 +383,9 @@ impl Context {
 
     /// glColorPointer (size 3 or 4; all integer types, FLOAT, DOUBLE).
     pub fn color_pointer(&mut self, size: GLint, ty: GLenum, stride: GLsizei, src: ArraySource) {
+        if self.begin_end_nop() {
+            return;
+        }
         if !(3..=4).contains(&size) || stride < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
@@ -397,6 +409,9 @@ impl Context {
         stride: GLsizei,
         src: ArraySource,
     ) {
+        if self.begin_end_nop() {
+            return;
+        }
         if size != 3 || stride < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
@@ -634,10 +649,19 @@ impl Context {
         count: GLsizei,
         mem: &ClientMemory<'_>,
     ) {
-        if first < 0 {
+        // draw.c validate_draw_arrays: the count, then the mode (also for count 0). Mesa
+        // does not check `first` (a negative one reads before the arrays); fixedgl raises
+        // GL_INVALID_VALUE for it after those when there is something to read.
+        if count < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
-        if !self.check_draw(mode, count) {
+        if !valid_mode(mode) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        if first < 0 && count > 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        if !self.check_draw(mode, count) || count == 0 {
             return;
         }
         let first = first as usize;
@@ -984,7 +1008,7 @@ impl Context {
     /// glInterleavedArrays (§2.8): sets and enables the arrays of one of the 14 formats in
     /// one buffer, disabling the others.
     pub fn interleaved_arrays(&mut self, format: GLenum, stride: GLsizei, src: ArraySource) {
-        if self.inside_begin_end_else_flush() {
+        if self.begin_end_nop() {
             return;
         }
         let src = self.array_source(src);

@@ -106,6 +106,8 @@ pub struct Context {
     /// glRenderMode and the selection and feedback state (§5.2–5.3).
     pub(crate) render: crate::api::select::RenderState,
     pub(crate) other_caps: crate::api::enable::OtherCaps,
+    /// The evaluator maps and grids (§5.1; their enables are in `other_caps`).
+    pub(crate) eval: crate::api::eval::EvalState,
     pub(crate) lists: crate::api::list::DisplayLists,
     /// Texture units and the proxy objects (`crate::texture`); the texture objects live in
     /// the shared objects of `lists`.
@@ -193,6 +195,7 @@ impl Context {
             accum: Default::default(),
             render: Default::default(),
             other_caps: Default::default(),
+            eval: Default::default(),
             lists,
             texture,
             pending_draw: None,

@@ -28,6 +28,7 @@ pub(crate) struct AttribSnapshot {
     /// GL_TEXTURE_BIT's state (saved only when asked for: it copies object parameters).
     texture: Option<crate::texture::attrib::TextureAttrib>,
     texture_enables: crate::texture::attrib::TextureEnables,
+    eval_grids: crate::api::eval::Grids,
 }
 
 /// The state saved by one glPushClientAttrib.
@@ -70,6 +71,7 @@ impl Context {
             accum_clear: self.accum.clear_value,
             texture: (mask & GL_TEXTURE_BIT != 0).then(|| self.save_texture_attrib()),
             texture_enables: self.save_texture_enables(),
+            eval_grids: self.eval.grids,
         }
     }
 
@@ -142,6 +144,14 @@ impl Context {
             self.other_caps = s.other_caps.clone();
             self.fog.enabled = s.fog.enabled;
             self.restore_texture_enables(&s.texture_enables);
+        }
+        if m & GL_EVAL_BIT != 0 {
+            // The grids and the map enables; the maps themselves are not in the group.
+            let eval = crate::api::eval::is_eval_cap;
+            self.eval.grids = s.eval_grids;
+            self.other_caps.retain(|&c| !eval(c));
+            let saved = s.other_caps.iter().copied().filter(|&c| eval(c));
+            self.other_caps.extend(saved);
         }
         let (l, sl) = (&mut self.lighting, &s.lighting);
         if m & GL_TRANSFORM_BIT != 0 {

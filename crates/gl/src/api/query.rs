@@ -50,8 +50,14 @@ gl_strings! {
     RENDERER, RENDERER_C = "fixedgl (software fixed-function GL 1.x, Mesa llvmpipe rules)";
     /// GL_VERSION: the API fixedgl exports.
     VERSION, VERSION_C = concat!("1.5 fixedgl ", env!("CARGO_PKG_VERSION"));
-    /// GL_EXTENSIONS: only extensions whose functionality works.
-    EXTENSIONS, EXTENSIONS_C = "GL_WIN_phong_shading GL_EXT_separate_specular_color GL_EXT_rescale_normal GL_EXT_secondary_color GL_ARB_transpose_matrix";
+    /// GL_EXTENSIONS: only extensions whose functionality works, named as Mesa names them
+    /// (crates/capi/tests/c/extensions.c resolves every entry point of each).
+    EXTENSIONS, EXTENSIONS_C = concat!(
+        "GL_WIN_phong_shading GL_EXT_abgr GL_EXT_bgra GL_EXT_draw_range_elements ",
+        "GL_EXT_packed_pixels GL_EXT_rescale_normal GL_EXT_separate_specular_color ",
+        "GL_ARB_transpose_matrix GL_EXT_multi_draw_arrays GL_EXT_secondary_color ",
+        "GL_ARB_window_pos GL_EXT_stencil_wrap GL_ARB_provoking_vertex GL_EXT_provoking_vertex"
+    );
 }
 
 impl Context {
@@ -301,20 +307,33 @@ impl Context {
         }
     }
 
-    /// glGetPointerv: the address recorded by a client-memory array pointer (0 otherwise).
-    pub fn get_pointerv(&mut self, pname: GLenum) -> usize {
+    /// glGetPointerv: the address recorded by a client-memory array pointer (0 otherwise);
+    /// None (nothing to write) for a bad pname or between glBegin and glEnd.
+    pub fn get_pointerv(&mut self, pname: GLenum) -> Option<usize> {
+        if self.begin_end_nop() {
+            return None;
+        }
         let a = &self.arrays;
-        match pname {
+        Some(match pname {
             GL_VERTEX_ARRAY_POINTER => a.vertex.source.address(),
             GL_NORMAL_ARRAY_POINTER => a.normal.source.address(),
             GL_COLOR_ARRAY_POINTER => a.color.source.address(),
             GL_SECONDARY_COLOR_ARRAY_POINTER => a.secondary_color.source.address(),
             GL_TEXTURE_COORD_ARRAY_POINTER => a.active_tex_coord().source.address(),
+            GL_INDEX_ARRAY_POINTER => a.index.source.address(),
+            GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.source.address(),
+            GL_FOG_COORD_ARRAY_POINTER => a.fog_coord.source.address(),
+            // The caller's selection and feedback memory is the C layer's; KHR_debug's
+            // callback pointers (answered by Mesa's glGetPointerv) are never set.
+            GL_FEEDBACK_BUFFER_POINTER
+            | GL_SELECTION_BUFFER_POINTER
+            | 0x8244 // GL_DEBUG_CALLBACK_FUNCTION
+            | 0x8245 => 0, // GL_DEBUG_CALLBACK_USER_PARAM
             _ => {
                 self.set_error(GL_INVALID_ENUM);
-                0
+                return None;
             }
-        }
+        })
     }
 }
 
