@@ -831,4 +831,10 @@ pub unsafe fn glGetBufferPointerv(target: GLenum, pname: GLenum, params: *mut *m
         Ok(())
     })
 }
+pub use self::glBufferData as glBufferDataARB;
+pub use self::glBufferSubData as glBufferSubDataARB;
+pub use self::glGetBufferParameteriv as glGetBufferParameterivARB;
+pub use self::glGetBufferPointerv as glGetBufferPointervARB;
+pub use self::glGetBufferSubData as glGetBufferSubDataARB;
+pub use self::glMapBuffer as glMapBufferARB;
 pub use crate::custom_eval::*;

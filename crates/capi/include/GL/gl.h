@@ -1410,6 +1410,17 @@ GLAPI void GLAPIENTRY glMultiDrawArraysEXT(GLenum mode, const GLint *first, cons
 GLAPI void GLAPIENTRY glMultiDrawElementsEXT(GLenum mode, const GLsizei *count, GLenum type, const void *const *indices, GLsizei drawcount);
 GLAPI void GLAPIENTRY glDrawRangeElementsEXT(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const void *indices);
 GLAPI void GLAPIENTRY glProvokingVertexEXT(GLenum mode);
+GLAPI void GLAPIENTRY glBindBufferARB(GLenum target, GLuint buffer);
+GLAPI void GLAPIENTRY glDeleteBuffersARB(GLsizei n, const GLuint *buffers);
+GLAPI void GLAPIENTRY glGenBuffersARB(GLsizei n, GLuint *buffers);
+GLAPI GLboolean GLAPIENTRY glIsBufferARB(GLuint buffer);
+GLAPI void GLAPIENTRY glBufferDataARB(GLenum target, GLsizeiptr size, const void *data, GLenum usage);
+GLAPI void GLAPIENTRY glBufferSubDataARB(GLenum target, GLintptr offset, GLsizeiptr size, const void *data);
+GLAPI void GLAPIENTRY glGetBufferSubDataARB(GLenum target, GLintptr offset, GLsizeiptr size, void *data);
+GLAPI void * GLAPIENTRY glMapBufferARB(GLenum target, GLenum access);
+GLAPI GLboolean GLAPIENTRY glUnmapBufferARB(GLenum target);
+GLAPI void GLAPIENTRY glGetBufferParameterivARB(GLenum target, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetBufferPointervARB(GLenum target, GLenum pname, void * *params);
 
 #ifdef __cplusplus
 }

@@ -25,6 +25,9 @@ static const char *const table[][40] = {
     {"GL_EXT_draw_range_elements", "glDrawRangeElementsEXT"},
     {"GL_EXT_provoking_vertex", "glProvokingVertexEXT"},
     {"GL_ARB_provoking_vertex", "glProvokingVertex"},
+    {"GL_ARB_vertex_buffer_object", "glBindBufferARB", "glDeleteBuffersARB", "glGenBuffersARB",
+     "glIsBufferARB", "glBufferDataARB", "glBufferSubDataARB", "glGetBufferSubDataARB", "glMapBufferARB",
+     "glUnmapBufferARB", "glGetBufferParameterivARB", "glGetBufferPointervARB"},
 };
 int main(int argc, char **argv) {
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
