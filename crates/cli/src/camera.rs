@@ -1,6 +1,10 @@
-//! View and projection (OpenGL 2.1 §2.11, glFrustum / glOrtho): glTF cameras, `--camera`, and
-//! framing the scene's bounds when there is no camera.
+//! View and projection (OpenGL 2.1 §2.11, glFrustum / glOrtho): glTF cameras (checked, their
+//! clip planes narrowed to the scene), `--camera`, `--camera-index`, and framing the scene's
+//! bounds (`--auto-frame`, the default without a camera).
 
+use crate::asset::CameraProjection;
+use crate::scene::CameraInstance;
+use crate::{err, Result};
 use glam::{Mat4, Vec3};
 
 /// A projection, in the terms glFrustum/glOrtho take once the image aspect is known.
@@ -72,35 +76,51 @@ impl Bounds {
     }
 }
 
-/// Near and far planes that hold the bounding sphere seen from `eye`.
-pub fn clip_planes(eye: Vec3, b: &Bounds) -> (f32, f32) {
-    let d = (eye - b.center()).length();
-    let r = b.radius();
-    let far = d + 1.5 * r;
-    let near = (d - 1.5 * r).max(far * 1e-3);
+/// Depth along the view axis of the bounds' centre, and the radius with a margin.
+fn axial(view: &Mat4, b: &Bounds) -> (f32, f32) {
+    (-view.transform_point3(b.center()).z, b.radius() * 1.05)
+}
+
+/// Near and far planes that hold the bounding sphere seen through `view` (far/near at most
+/// 1000, so a 24-bit depth buffer keeps about 14 bits at the far plane).
+pub fn clip_planes(view: &Mat4, b: &Bounds) -> (f32, f32) {
+    let (zc, r) = axial(view, b);
+    let far = (zc + r).max(1e-2 * r);
+    let near = (zc - r).max(far * 1e-3);
     (near, far)
+}
+
+/// A file camera's planes narrowed to the bounding sphere where it lies inside them: nothing
+/// is clipped that was not, and the depth buffer's range covers the scene only.
+pub fn fit_planes(near: f32, far: f32, view: &Mat4, b: &Bounds) -> (f32, f32) {
+    let (zc, r) = axial(view, b);
+    let (n, f) = (near.max(zc - r), far.min(zc + r));
+    if f > n && f.is_finite() {
+        (n, f)
+    } else if far.is_finite() {
+        (near, far)
+    } else {
+        (near, near * 1e4)
+    }
 }
 
 /// Default vertical field of view for `--camera` and framing: 40°.
 pub const DEFAULT_YFOV: f32 = 40.0 * std::f32::consts::PI / 180.0;
 
-/// A perspective camera looking at `target` from `eye`.
-pub fn look_at(eye: Vec3, target: Vec3, up: Vec3, b: &Bounds) -> Camera {
-    let (znear, zfar) = clip_planes(eye, b);
+/// A perspective camera looking at `target` from `eye` with vertical field of view `yfov`.
+pub fn look_at(eye: Vec3, target: Vec3, up: Vec3, b: &Bounds, yfov: f32) -> Camera {
+    let view = Mat4::look_at_rh(eye, target, up);
+    let (znear, zfar) = clip_planes(&view, b);
     Camera {
-        view: Mat4::look_at_rh(eye, target, up),
-        projection: Projection::Perspective {
-            yfov: DEFAULT_YFOV,
-            znear,
-            zfar,
-        },
+        view,
+        projection: Projection::Perspective { yfov, znear, zfar },
     }
 }
 
 /// A camera framing the bounds: looking at their centre from the front, a little above and to
 /// the right (direction (0.3, 0.35, 1)), far enough for the bounding sphere to fit the image.
-pub fn frame(b: &Bounds, aspect: f32) -> Camera {
-    let half = 0.5 * DEFAULT_YFOV;
+pub fn frame(b: &Bounds, aspect: f32, yfov: f32) -> Camera {
+    let half = 0.5 * yfov;
     // The narrower of the two fields of view decides.
     let half_min = if aspect < 1.0 {
         (half.tan() * aspect).atan()
@@ -110,7 +130,185 @@ pub fn frame(b: &Bounds, aspect: f32) -> Camera {
     let dist = b.radius() / half_min.sin() * 1.05;
     let dir = Vec3::new(0.3, 0.35, 1.0).normalize();
     let c = b.center();
-    look_at(c + dir * dist, c, Vec3::Y, b)
+    look_at(c + dir * dist, c, Vec3::Y, b, yfov)
+}
+
+/// How the camera is chosen (`--camera`, `--camera-index`, `--auto-frame`, `--fov`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CameraRequest {
+    pub look_at: Option<crate::options::LookAt>,
+    pub index: Option<usize>,
+    pub auto_frame: bool,
+    /// Vertical field of view in radians (auto-framing, `--camera` and perspective file
+    /// cameras).
+    pub yfov: Option<f32>,
+}
+
+/// The camera a render uses and a line saying which (for `--verbose`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Chosen {
+    pub camera: Camera,
+    pub description: String,
+}
+
+/// The view and projection of a file camera, or an error naming it when the camera cannot
+/// project (glTF 2.0 §5.12–5.14: yfov in (0, π), znear > 0, zfar > znear, xmag/ymag ≠ 0) or its
+/// node's transform is not invertible.
+pub fn from_instance(c: &CameraInstance, yfov_override: Option<f32>) -> Result<Camera> {
+    let bad = |what: String| {
+        err!(
+            "{}: {what}; choose another with --camera-index or frame the scene with --auto-frame",
+            c.label
+        )
+    };
+    let projection = match c.projection {
+        CameraProjection::Perspective {
+            yfov,
+            aspect,
+            znear,
+            zfar,
+        } => {
+            if !(yfov.is_finite() && yfov > 0.0 && yfov < std::f32::consts::PI) {
+                return Err(bad(format!("yfov {yfov} is not in (0, π)")));
+            }
+            if !(znear.is_finite() && znear > 0.0) {
+                return Err(bad(format!("znear {znear} is not > 0")));
+            }
+            if let Some(f) = zfar {
+                if f.is_nan() || f <= znear {
+                    return Err(bad(format!("zfar {f} is not > znear {znear}")));
+                }
+            }
+            if let Some(a) = aspect {
+                if !(a.is_finite() && a > 0.0) {
+                    return Err(bad(format!("aspectRatio {a} is not > 0")));
+                }
+            }
+            Projection::Perspective {
+                yfov: yfov_override.unwrap_or(yfov),
+                znear,
+                zfar: zfar.unwrap_or(f32::INFINITY),
+            }
+        }
+        CameraProjection::Orthographic {
+            xmag,
+            ymag,
+            znear,
+            zfar,
+        } => {
+            for (n, v) in [("xmag", xmag), ("ymag", ymag)] {
+                if !(v.is_finite() && v != 0.0) {
+                    return Err(bad(format!("{n} {v} is not a non-zero number")));
+                }
+            }
+            if !(znear.is_finite() && znear >= 0.0) {
+                return Err(bad(format!("znear {znear} is not >= 0")));
+            }
+            if !(zfar.is_finite() && zfar > znear) {
+                return Err(bad(format!("zfar {zfar} is not > znear {znear}")));
+            }
+            Projection::Orthographic { ymag, znear, zfar }
+        }
+    };
+    let det = c.world.determinant();
+    let view = c.world.inverse();
+    if !(c.world.is_finite() && det.is_finite() && det.abs() > 1e-30 && view.is_finite()) {
+        return Err(bad(
+            "its node's world transform is not invertible or not finite".to_string(),
+        ));
+    }
+    Ok(Camera { view, projection })
+}
+
+fn v3(v: Vec3) -> String {
+    format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z)
+}
+
+/// Chooses the camera: `--camera`, else `--auto-frame`, else `--camera-index N` or the first
+/// camera node, else framing the bounds. `aspect` is the image's width/height.
+pub fn choose(
+    cameras: &[CameraInstance],
+    b: &Bounds,
+    req: &CameraRequest,
+    aspect: f32,
+) -> Result<Chosen> {
+    let yfov = req.yfov.unwrap_or(DEFAULT_YFOV);
+    if let Some(l) = &req.look_at {
+        let camera = look_at(l.eye, l.target, l.up, b, yfov);
+        let [.., n, f] = camera.projection.planes(aspect);
+        return Ok(Chosen {
+            camera,
+            description: format!(
+                "--camera: eye {} looking at {}, yfov {:.1}°, near {n:.4}, far {f:.4} (fitted to the bounds)",
+                v3(l.eye),
+                v3(l.target),
+                yfov.to_degrees()
+            ),
+        });
+    }
+    let index = match (req.auto_frame, req.index) {
+        (true, _) => None,
+        (false, Some(i)) if i >= cameras.len() => {
+            return Err(err!(
+                "--camera-index {i}: the scene has {} camera{}{}",
+                cameras.len(),
+                if cameras.len() == 1 { "" } else { "s" },
+                if cameras.is_empty() {
+                    String::new()
+                } else {
+                    format!(" (0-{})", cameras.len() - 1)
+                }
+            ))
+        }
+        (false, Some(i)) => Some(i),
+        (false, None) => (!cameras.is_empty()).then_some(0),
+    };
+    let Some(i) = index else {
+        let camera = frame(b, aspect, yfov);
+        let eye = camera.view.inverse().transform_point3(Vec3::ZERO);
+        let [.., n, f] = camera.projection.planes(aspect);
+        let why = if req.auto_frame {
+            "--auto-frame"
+        } else {
+            "the file has no camera"
+        };
+        return Ok(Chosen {
+            camera,
+            description: format!(
+                "auto-framed ({why}): eye {} looking at {}, yfov {:.1}°, near {n:.4}, far {f:.4} (fitted to the bounds)",
+                v3(eye),
+                v3(b.center()),
+                yfov.to_degrees()
+            ),
+        });
+    };
+    let inst = &cameras[i];
+    let mut camera = from_instance(inst, req.yfov)?;
+    let (kind, n0, f0) = match camera.projection {
+        Projection::Perspective { yfov, znear, zfar } => (
+            format!("perspective, yfov {:.1}°", yfov.to_degrees()),
+            znear,
+            zfar,
+        ),
+        Projection::Orthographic { ymag, znear, zfar } => {
+            (format!("orthographic, ymag {ymag}"), znear, zfar)
+        }
+    };
+    let (n, f) = fit_planes(n0, f0, &camera.view, b);
+    match &mut camera.projection {
+        Projection::Perspective { znear, zfar, .. }
+        | Projection::Orthographic { znear, zfar, .. } => {
+            (*znear, *zfar) = (n, f);
+        }
+    }
+    Ok(Chosen {
+        camera,
+        description: format!(
+            "camera {i} of {}: {} ({kind}, znear {n0} → {n:.4}, zfar {f0} → {f:.4} fitted to the bounds)",
+            cameras.len(),
+            inst.label
+        ),
+    })
 }
 
 #[cfg(test)]
@@ -142,7 +340,7 @@ mod tests {
         b.add(Vec3::new(-1.0, -1.0, -1.0));
         b.add(Vec3::new(3.0, 1.0, 1.0));
         for aspect in [0.5, 1.0, 2.0] {
-            let cam = frame(&b, aspect);
+            let cam = frame(&b, aspect, DEFAULT_YFOV);
             let eye_c = cam.view.transform_point3(b.center());
             // The centre is straight ahead.
             assert!(eye_c.x.abs() < 1e-4 && eye_c.y.abs() < 1e-4 && eye_c.z < 0.0);

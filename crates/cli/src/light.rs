@@ -330,13 +330,13 @@ mod tests {
         assert_eq!((p.replace, p.light.position), (None, [0.0, 5.0, 5.0, 1.0]));
         assert!(parse_light_spec("1,2", 0)
             .unwrap_err()
-            .0
+            .message
             .contains("position"));
         assert!(parse_light_spec("9@1,2,3", 0).is_err());
         assert!(parse_light_spec("1,2,3;cutoff=120", 0).is_err());
         assert!(parse_light_spec("1,2,3;bogus=1", 0)
             .unwrap_err()
-            .0
+            .message
             .contains("unknown key"));
     }
 

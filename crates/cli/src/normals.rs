@@ -24,6 +24,7 @@ pub fn triangles(mode: Mode, elements: &[u32]) -> Vec<[u32; 3]> {
         Mode::TriangleFan => (1..n.saturating_sub(1))
             .map(|i| [e[0], e[i], e[i + 1]])
             .collect(),
+        Mode::Points | Mode::Lines | Mode::LineLoop | Mode::LineStrip => Vec::new(),
     }
 }
 

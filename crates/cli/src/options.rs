@@ -1,5 +1,6 @@
 //! Render options (what the command line sets) and the parsers for their text forms.
 
+use crate::camera::CameraRequest;
 use crate::light::LightSpec;
 use crate::{err, Result};
 use glam::Vec3;
@@ -32,15 +33,18 @@ pub struct RenderOptions {
     pub lights: Vec<LightSpec>,
     /// GL_LIGHT_MODEL_AMBIENT; `None` keeps GL's (0.2, 0.2, 0.2, 1).
     pub ambient: Option<[f32; 4]>,
-    pub camera: Option<LookAt>,
+    /// `--camera`, `--camera-index`, `--auto-frame`, `--fov`.
+    pub camera: CameraRequest,
     /// glClearColor.
     pub background: [f32; 4],
-    /// GL_LIGHT_MODEL_TWO_SIDE.
+    /// `--two-side`: every material drawn as doubleSided (no culling, two-sided lighting).
     pub two_side: bool,
     /// GL_LIGHT_MODEL_LOCAL_VIEWER.
     pub local_viewer: bool,
     /// GL_LIGHT_MODEL_COLOR_CONTROL = GL_SEPARATE_SPECULAR_COLOR.
     pub separate_specular: bool,
+    /// Supersampling factor: render at N×N times the pixels, then average each N×N block.
+    pub ssaa: u32,
 }
 
 impl Default for RenderOptions {
@@ -51,11 +55,12 @@ impl Default for RenderOptions {
             shade: Shade::Smooth,
             lights: Vec::new(),
             ambient: None,
-            camera: None,
+            camera: CameraRequest::default(),
             background: [0.06, 0.06, 0.08, 1.0],
             two_side: false,
             local_viewer: false,
             separate_specular: false,
+            ssaa: 1,
         }
     }
 }
@@ -116,6 +121,35 @@ pub fn parse_camera(s: &str) -> Result<LookAt> {
         ));
     }
     Ok(LookAt { eye, target, up })
+}
+
+/// Largest `--ssaa` factor.
+pub const MAX_SSAA: u32 = 8;
+
+/// Largest supersampled buffer, in pixels (512 MiB of colour and depth).
+pub const MAX_SSAA_PIXELS: u64 = 1 << 26;
+
+/// Checks that `--ssaa n` at `w`×`h` fits in [`MAX_SSAA_PIXELS`].
+pub fn check_ssaa(n: u32, w: u32, h: u32) -> Result<()> {
+    let px = (w as u64 * n as u64) * (h as u64 * n as u64);
+    if n > 1 && px > MAX_SSAA_PIXELS {
+        return Err(err!(
+            "--ssaa {n} at {w}x{h} needs a {}x{} buffer ({} Mpixels); at most {} Mpixels fit",
+            w * n,
+            h * n,
+            px >> 20,
+            MAX_SSAA_PIXELS >> 20
+        ));
+    }
+    Ok(())
+}
+
+/// Parses a vertical field of view in degrees, in (0, 180), into radians.
+pub fn parse_fov(s: &str) -> Result<f32> {
+    match s.trim().parse::<f32>() {
+        Ok(v) if v > 0.0 && v < 180.0 => Ok(v.to_radians()),
+        _ => Err(err!("--fov '{s}': expected degrees in (0, 180), e.g. 45")),
+    }
 }
 
 /// Parses `flat`, `smooth` (or `gouraud`), `phong`.

@@ -1,11 +1,14 @@
 //! Scene + options → GL calls on a `gl::Context` → image. [`prepare`] does everything that is
-//! not a GL call (camera choice, lights kept, normals) so it can be tested on its own; [`draw`]
-//! issues the calls: projection and modelview (OpenGL 2.1 §2.11), lights and light model
-//! (§2.14.1), materials, vertex arrays and glDrawElements (§2.8).
+//! not a GL call (camera choice, lights kept, normals, unlit colours) so it can be tested on its
+//! own; [`draw`] issues the calls: projection and modelview (OpenGL 2.1 §2.11), lights and light
+//! model (§2.14.1), per-material culling (§3.5.1), alpha test (§4.1.4) and blending (§4.1.8),
+//! vertex arrays and glDrawElements (§2.8). Opaque and masked primitives are drawn first in
+//! scene order, blended ones after them from the farthest to the nearest, without depth writes.
+//! `--ssaa N` renders N×N times the pixels and averages each N×N block (a box filter).
 
-use crate::camera::{self, Camera, Projection};
+use crate::camera::{self, Bounds, Camera, Projection};
 use crate::light::{self, GlLight};
-use crate::material::GlMaterial;
+use crate::material::{AlphaMode, Material};
 use crate::normals;
 use crate::options::{RenderOptions, Shade};
 use crate::scene::{Mode, Scene};
@@ -16,117 +19,153 @@ use glam::{Mat4, Vec3};
 /// One vertex-array draw.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Draw {
+    pub name: String,
     pub model: Mat4,
     pub mode: Mode,
     pub positions: Vec<[f32; 3]>,
-    pub normals: Vec<[f32; 3]>,
+    /// `None` for unlit draws.
+    pub normals: Option<Vec<[f32; 3]>>,
     /// `None`: glDrawArrays over all vertices.
     pub indices: Option<Vec<u32>>,
-    pub material: GlMaterial,
-    /// Per-vertex ambient and diffuse (GL_COLOR_MATERIAL), if the mesh has COLOR_0.
+    pub material: Material,
+    /// Lit: per-vertex ambient and diffuse (GL_COLOR_MATERIAL). Unlit: the vertex colours.
     pub colors: Option<Vec<[f32; 4]>>,
+    /// GL_LIGHTING on. Off for KHR_materials_unlit, and for points and lines without normals
+    /// (glTF 2.0 §3.7.2.1: base colour plus emissive).
+    pub lit: bool,
+    /// Unlit draws without colours: glColor.
+    pub unlit_color: [f32; 4],
+    /// glFrontFace(GL_CW): the model matrix mirrors.
+    pub mirrored: bool,
+    /// World-space centre of its bounds (blended draws are sorted by its depth).
+    pub center: Vec3,
+    /// TEXCOORD_n sets, for the material's textures (see [`crate::texture`]).
+    pub texcoords: Vec<Vec<[f32; 2]>>,
 }
 
 /// What [`draw`] renders.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plan {
     pub camera: Camera,
+    /// Which camera, for `--verbose`.
+    pub camera_description: String,
     pub lights: Vec<GlLight>,
-    /// Set when lights were dropped (GL has eight).
-    pub warning: Option<String>,
+    /// "warning: …" lines (lights dropped, textures not applied).
+    pub warnings: Vec<String>,
     pub draws: Vec<Draw>,
-    /// Centre of the scene's bounds (the turntable's axis goes through it, along world y).
+    /// Centre of the framing bounds (the turntable's axis goes through it, along world y).
     pub center: Vec3,
 }
 
-/// Chooses the camera and lights and gives every mesh normals.
-pub fn prepare(scene: &Scene, opts: &RenderOptions) -> Result<Plan> {
+fn add_rgb(c: [f32; 4], e: [f32; 3]) -> [f32; 4] {
+    [c[0] + e[0], c[1] + e[1], c[2] + e[2], c[3]]
+}
+
+/// Chooses the camera and lights and gives every lit triangle mesh normals. `framing` is the
+/// bounds the camera frames and fits its clip planes to (the scene's, or their union over
+/// every frame of an animation).
+pub fn prepare(scene: &Scene, opts: &RenderOptions, framing: &Bounds) -> Result<Plan> {
     let aspect = opts.width as f32 / opts.height as f32;
-    let b = &scene.bounds;
-    let camera = match (&opts.camera, &scene.camera) {
-        (Some(l), _) => camera::look_at(l.eye, l.target, l.up, b),
-        (None, Some(c)) => {
-            let mut c = *c;
-            let eye = c.view.inverse().transform_point3(Vec3::ZERO);
-            if let Projection::Perspective { zfar, .. } = &mut c.projection {
-                if !zfar.is_finite() {
-                    *zfar = camera::clip_planes(eye, b).1;
-                }
-            }
-            c
-        }
-        (None, None) => camera::frame(b, aspect),
-    };
+    let chosen = camera::choose(&scene.cameras, framing, &opts.camera, aspect)?;
     let (mut lights, warning) = light::combine(scene.lights.clone(), &opts.lights)?;
     if lights.is_empty() {
         lights.push(GlLight::gl_default_light0());
     }
+    let mut warnings: Vec<String> = warning.into_iter().collect();
     let mut draws = Vec::with_capacity(scene.meshes.len());
     for m in &scene.meshes {
-        let d = match (&m.normals, opts.shade) {
-            (Some(n), _) => Draw {
-                model: m.model,
-                mode: m.mode,
-                positions: m.positions.clone(),
-                normals: n.clone(),
-                indices: m.indices.clone(),
-                material: m.material,
-                colors: m.colors.clone(),
-            },
-            (None, Shade::Flat) => {
-                let tris = normals::triangles(m.mode, &m.elements());
-                let (p, n) = normals::flat(&m.positions, &tris);
-                Draw {
-                    model: m.model,
-                    mode: Mode::Triangles,
-                    positions: p,
-                    normals: n,
-                    indices: None,
-                    material: m.material,
-                    colors: m
-                        .colors
-                        .as_ref()
-                        .map(|c| tris.iter().flatten().map(|&v| c[v as usize]).collect()),
-                }
-            }
-            (None, _) => {
-                let tris = normals::triangles(m.mode, &m.elements());
-                Draw {
-                    model: m.model,
-                    mode: m.mode,
-                    positions: m.positions.clone(),
-                    normals: normals::averaged(&m.positions, &tris),
-                    indices: m.indices.clone(),
-                    material: m.material,
-                    colors: m.colors.clone(),
-                }
-            }
+        let mat = &m.material;
+        let lit = !(mat.unlit || m.mode.is_points_or_lines() && m.normals.is_none());
+        let mut local = Bounds::empty();
+        m.positions.iter().for_each(|p| local.add(Vec3::from(*p)));
+        let mut d = Draw {
+            name: m.name.clone(),
+            model: m.model,
+            mode: m.mode,
+            positions: m.positions.clone(),
+            normals: m.normals.clone(),
+            indices: m.indices.clone(),
+            material: mat.clone(),
+            colors: m.colors.clone(),
+            lit,
+            unlit_color: mat.base_color,
+            mirrored: m.mirrored,
+            center: m.model.transform_point3(local.center()),
+            texcoords: m.texcoords.clone(),
         };
+        if !lit {
+            d.normals = None;
+            if !mat.unlit {
+                // Points and lines without normals: base colour (× COLOR_0) + emissive.
+                d.unlit_color = add_rgb(d.unlit_color, mat.emissive);
+                if let Some(c) = &mut d.colors {
+                    c.iter_mut().for_each(|c| *c = add_rgb(*c, mat.emissive));
+                }
+            }
+        } else if m.normals.is_none() {
+            let tris = normals::triangles(m.mode, &m.elements());
+            if opts.shade == Shade::Flat {
+                let (p, n) = normals::flat(&m.positions, &tris);
+                d.mode = Mode::Triangles;
+                d.positions = p;
+                d.normals = Some(n);
+                d.indices = None;
+                let deindex = |v: &Vec<[f32; 2]>| -> Vec<[f32; 2]> {
+                    if v.is_empty() {
+                        Vec::new()
+                    } else {
+                        tris.iter().flatten().map(|&i| v[i as usize]).collect()
+                    }
+                };
+                d.colors = m
+                    .colors
+                    .as_ref()
+                    .map(|c| tris.iter().flatten().map(|&v| c[v as usize]).collect());
+                d.texcoords = m.texcoords.iter().map(deindex).collect();
+            } else {
+                d.normals = Some(normals::averaged(&m.positions, &tris));
+            }
+        }
         draws.push(d);
     }
+    let used = draws
+        .iter()
+        .map(|d| (d.material.label.as_str(), d.material.textures.as_slice()));
+    let mut seen = std::collections::BTreeSet::new();
+    let used: Vec<_> = used.filter(|(l, _)| seen.insert(*l)).collect();
+    warnings.extend(crate::texture::ignored_warning(
+        used,
+        opts.shade == Shade::Phong,
+    ));
     Ok(Plan {
-        camera,
+        camera: chosen.camera,
+        camera_description: chosen.description,
         lights,
-        warning,
+        warnings,
         draws,
-        center: b.center(),
+        center: framing.center(),
     })
 }
 
 fn gl_mode(m: Mode) -> GLenum {
     match m {
+        Mode::Points => GL_POINTS,
+        Mode::Lines => GL_LINES,
+        Mode::LineLoop => GL_LINE_LOOP,
+        Mode::LineStrip => GL_LINE_STRIP,
         Mode::Triangles => GL_TRIANGLES,
         Mode::TriangleStrip => GL_TRIANGLE_STRIP,
         Mode::TriangleFan => GL_TRIANGLE_FAN,
     }
 }
 
-fn flatten(v: &[[f32; 3]]) -> Vec<f32> {
+fn flatten<const N: usize>(v: &[[f32; N]]) -> Vec<f32> {
     v.iter().flatten().copied().collect()
 }
 
-fn set_light(ctx: &mut gl::Context, i: usize, l: &GlLight) {
+fn set_light(ctx: &mut Context, i: usize, l: &GlLight) {
     let id = GL_LIGHT0 + i as GLenum;
+    ctx.enable(id);
     ctx.light_fv(id, GL_AMBIENT, &l.ambient);
     ctx.light_fv(id, GL_DIFFUSE, &l.diffuse);
     ctx.light_fv(id, GL_SPECULAR, &l.specular);
@@ -137,20 +176,61 @@ fn set_light(ctx: &mut gl::Context, i: usize, l: &GlLight) {
     ctx.light_f(id, GL_CONSTANT_ATTENUATION, l.attenuation[0]);
     ctx.light_f(id, GL_LINEAR_ATTENUATION, l.attenuation[1]);
     ctx.light_f(id, GL_QUADRATIC_ATTENUATION, l.attenuation[2]);
-    ctx.enable(id);
 }
 
-/// Renders the plan, the world (geometry and lights) turned by `spin` radians about the
-/// vertical axis through the centre of its bounds: the camera orbits the scene (the turntable).
-/// Eye-space lights (the headlight) stay with the camera.
+/// The draw order: opaque and masked draws in scene order, then blended ones from the
+/// farthest to the nearest (by the eye-space depth of their centres under `view`).
+pub fn draw_order(draws: &[Draw], view: &Mat4) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..draws.len())
+        .filter(|&i| !draws[i].material.blends())
+        .collect();
+    let mut blended: Vec<(f32, usize)> = (0..draws.len())
+        .filter(|&i| draws[i].material.blends())
+        .map(|i| (view.transform_point3(draws[i].center).z, i))
+        .collect();
+    // Eye space looks down −z: the most negative z is the farthest.
+    blended.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    order.extend(blended.into_iter().map(|(_, i)| i));
+    order
+}
+
+/// Averages each `n`×`n` block of `img` (a box filter; each channel rounded to nearest).
+pub fn downsample(img: &image::RgbaImage, n: u32) -> image::RgbaImage {
+    if n <= 1 {
+        return img.clone();
+    }
+    let (w, h) = (img.width() / n, img.height() / n);
+    let area = n * n;
+    image::RgbaImage::from_fn(w, h, |x, y| {
+        let mut sum = [0u32; 4];
+        for j in 0..n {
+            for i in 0..n {
+                let p = img.get_pixel(x * n + i, y * n + j).0;
+                for k in 0..4 {
+                    sum[k] += p[k] as u32;
+                }
+            }
+        }
+        image::Rgba(sum.map(|s| ((s + area / 2) / area) as u8))
+    })
+}
+
+/// Renders the plan with the world turned by `spin` radians about the vertical axis through
+/// `plan.center`.
 pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaImage> {
-    let mut ctx = gl::Context::new(opts.width as usize, opts.height as usize);
+    let s = opts.ssaa.max(1);
+    let (w, h) = (opts.width * s, opts.height * s);
+    let mut ctx = Context::new(w as usize, h as usize);
     let bg = opts.background;
     ctx.clear_color(bg[0], bg[1], bg[2], bg[3]);
     ctx.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     ctx.enable(GL_DEPTH_TEST);
-    ctx.enable(GL_LIGHTING);
     ctx.enable(GL_NORMALIZE);
+    ctx.cull_face(GL_BACK);
+    ctx.blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // Points and lines keep their width in output pixels.
+    ctx.point_size(s as f32);
+    ctx.line_width(s as f32);
     match opts.shade {
         Shade::Flat => ctx.shade_model(GL_FLAT),
         Shade::Smooth => ctx.shade_model(GL_SMOOTH),
@@ -166,7 +246,6 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
     if let Some(a) = opts.ambient {
         ctx.light_model_fv(GL_LIGHT_MODEL_AMBIENT, &a);
     }
-    ctx.light_model_i(GL_LIGHT_MODEL_TWO_SIDE, opts.two_side as GLint);
     ctx.light_model_i(GL_LIGHT_MODEL_LOCAL_VIEWER, opts.local_viewer as GLint);
     if opts.separate_specular {
         ctx.light_model_i(
@@ -194,46 +273,77 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
     // The turntable turns the whole world (geometry and its lights) under the camera.
     let c = plan.center;
     let turn = Mat4::from_translation(c) * Mat4::from_rotation_y(spin) * Mat4::from_translation(-c);
-    ctx.load_matrix_f(&(plan.camera.view * turn).to_cols_array());
+    let view = plan.camera.view * turn;
+    ctx.load_matrix_f(&view.to_cols_array());
     for (i, li) in plan.lights.iter().enumerate().filter(|(_, l)| !l.eye_space) {
         set_light(&mut ctx, i, li);
     }
 
     ctx.enable_client_state(GL_VERTEX_ARRAY);
-    ctx.enable_client_state(GL_NORMAL_ARRAY);
-    for d in &plan.draws {
+    for i in draw_order(&plan.draws, &view) {
+        let d = &plan.draws[i];
         ctx.push_matrix();
         ctx.mult_matrix_f(&d.model.to_cols_array());
         let m = &d.material;
-        ctx.material_fv(GL_FRONT_AND_BACK, GL_AMBIENT, &m.ambient);
-        ctx.material_fv(GL_FRONT_AND_BACK, GL_DIFFUSE, &m.diffuse);
-        ctx.material_fv(GL_FRONT_AND_BACK, GL_SPECULAR, &m.specular);
-        ctx.material_fv(GL_FRONT_AND_BACK, GL_EMISSION, &m.emission);
-        ctx.material_f(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+        // doubleSided: no culling, two-sided lighting; otherwise back faces are culled.
+        if m.double_sided || opts.two_side {
+            ctx.disable(GL_CULL_FACE);
+            ctx.light_model_i(GL_LIGHT_MODEL_TWO_SIDE, 1);
+        } else {
+            ctx.enable(GL_CULL_FACE);
+            ctx.light_model_i(GL_LIGHT_MODEL_TWO_SIDE, 0);
+        }
+        ctx.front_face(if d.mirrored { GL_CW } else { GL_CCW });
+        match m.alpha {
+            AlphaMode::Mask(cutoff) => {
+                ctx.enable(GL_ALPHA_TEST);
+                ctx.alpha_func(GL_GEQUAL, cutoff);
+            }
+            _ => ctx.disable(GL_ALPHA_TEST),
+        }
+        if m.blends() {
+            ctx.enable(GL_BLEND);
+            ctx.depth_mask(GL_FALSE);
+        } else {
+            ctx.disable(GL_BLEND);
+            ctx.depth_mask(GL_TRUE);
+        }
+        // Textures would be bound here for the slots in texture::APPLIED (none yet).
         ctx.vertex_pointer(
             3,
             GL_FLOAT,
             0,
             gl::ArraySource::from_f32(&flatten(&d.positions)),
         );
-        ctx.normal_pointer(GL_FLOAT, 0, gl::ArraySource::from_f32(&flatten(&d.normals)));
+        match &d.normals {
+            Some(nrm) if d.lit => {
+                ctx.enable(GL_LIGHTING);
+                ctx.enable_client_state(GL_NORMAL_ARRAY);
+                ctx.normal_pointer(GL_FLOAT, 0, gl::ArraySource::from_f32(&flatten(nrm)));
+                let g = &m.gl;
+                ctx.material_fv(GL_FRONT_AND_BACK, GL_AMBIENT, &g.ambient);
+                ctx.material_fv(GL_FRONT_AND_BACK, GL_DIFFUSE, &g.diffuse);
+                ctx.material_fv(GL_FRONT_AND_BACK, GL_SPECULAR, &g.specular);
+                ctx.material_fv(GL_FRONT_AND_BACK, GL_EMISSION, &g.emission);
+                ctx.material_f(GL_FRONT_AND_BACK, GL_SHININESS, g.shininess);
+                if d.colors.is_some() {
+                    ctx.color_material(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+                    ctx.enable(GL_COLOR_MATERIAL);
+                }
+            }
+            _ => {
+                ctx.disable(GL_LIGHTING);
+                ctx.disable_client_state(GL_NORMAL_ARRAY);
+                let u = d.unlit_color;
+                ctx.color_4f(u[0], u[1], u[2], u[3]);
+            }
+        }
         if let Some(c) = &d.colors {
-            let flat: Vec<f32> = c.iter().flatten().copied().collect();
-            ctx.color_material(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-            ctx.enable(GL_COLOR_MATERIAL);
             ctx.enable_client_state(GL_COLOR_ARRAY);
-            ctx.color_pointer(4, GL_FLOAT, 0, gl::ArraySource::from_f32(&flat));
+            ctx.color_pointer(4, GL_FLOAT, 0, gl::ArraySource::from_f32(&flatten(c)));
         }
         match &d.indices {
-            Some(idx) => {
-                let bytes: Vec<u8> = idx.iter().flat_map(|i| i.to_ne_bytes()).collect();
-                ctx.draw_elements(
-                    gl_mode(d.mode),
-                    idx.len() as GLsizei,
-                    GL_UNSIGNED_INT,
-                    &bytes,
-                );
-            }
+            Some(idx) => ctx.draw_elements_u32(gl_mode(d.mode), idx),
             None => ctx.draw_arrays(gl_mode(d.mode), 0, d.positions.len() as GLsizei),
         }
         if d.colors.is_some() {
@@ -248,14 +358,19 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
             "GL error 0x{e:04X} while rendering (a fixedgl bug; please report it)"
         ));
     }
-    Ok(ctx.to_image())
+    let mut img = downsample(&ctx.to_image(), s);
+    if bg[3] >= 1.0 {
+        // An opaque background stays opaque under blending (GL's alpha would be as² + ad(1−as)).
+        img.pixels_mut().for_each(|p| p.0[3] = 255);
+    }
+    Ok(img)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::camera::Bounds;
     use crate::light::parse_light_spec;
+    use crate::material::Material;
     use crate::scene::Mesh;
 
     fn quad_scene(normals: bool) -> Scene {
@@ -275,11 +390,12 @@ mod tests {
                 normals: normals.then(|| vec![[0.0, 0.0, 1.0]; 4]),
                 positions,
                 indices: None,
-                material: GlMaterial::default(),
+                material: Material::none(),
                 colors: None,
+                mirrored: false,
+                texcoords: Vec::new(),
             }],
-            camera: None,
-            camera_aspect: None,
+            cameras: vec![],
             lights: vec![],
             bounds,
         }
@@ -287,13 +403,14 @@ mod tests {
 
     #[test]
     fn no_lights_gives_the_gl_headlight() {
-        let p = prepare(&quad_scene(true), &RenderOptions::default()).unwrap();
+        let s = quad_scene(true);
+        let p = prepare(&s, &RenderOptions::default(), &s.bounds).unwrap();
         assert_eq!(p.lights, vec![GlLight::gl_default_light0()]);
         let opts = RenderOptions {
             lights: vec![parse_light_spec("1,1,1", 0).unwrap()],
             ..Default::default()
         };
-        let p = prepare(&quad_scene(true), &opts).unwrap();
+        let p = prepare(&s, &opts, &s.bounds).unwrap();
         assert_eq!(p.lights.len(), 1);
         assert_eq!(p.lights[0].position, [1.0, 1.0, 1.0, 1.0]);
     }
@@ -304,17 +421,62 @@ mod tests {
             shade: Shade::Flat,
             ..Default::default()
         };
-        let p = prepare(&quad_scene(false), &flat).unwrap();
+        let s = quad_scene(false);
+        let p = prepare(&s, &flat, &s.bounds).unwrap();
         assert_eq!(
             (p.draws[0].mode, p.draws[0].positions.len()),
             (Mode::Triangles, 6)
         );
-        assert!(p.draws[0].normals.iter().all(|n| *n == [0.0, 0.0, 1.0]));
-        let p = prepare(&quad_scene(false), &RenderOptions::default()).unwrap();
+        let n = p.draws[0].normals.as_ref().unwrap();
+        assert!(n.iter().all(|n| *n == [0.0, 0.0, 1.0]));
+        let p = prepare(&s, &RenderOptions::default(), &s.bounds).unwrap();
         assert_eq!(
             (p.draws[0].mode, p.draws[0].positions.len()),
             (Mode::TriangleFan, 4)
         );
-        assert!(p.draws[0].normals.iter().all(|n| *n == [0.0, 0.0, 1.0]));
+        let n = p.draws[0].normals.as_ref().unwrap();
+        assert!(n.iter().all(|n| *n == [0.0, 0.0, 1.0]));
+    }
+
+    #[test]
+    fn blended_draws_go_last_far_to_near() {
+        let mut s = quad_scene(true);
+        let m = s.meshes[0].clone();
+        let mut blend = Material::none();
+        blend.alpha = AlphaMode::Blend;
+        s.meshes.clear();
+        for (z, b) in [
+            (-1.0, true),
+            (0.0, false),
+            (-5.0, true),
+            (-3.0, true),
+            (1.0, false),
+        ] {
+            let mut q = m.clone();
+            q.model = Mat4::from_translation(Vec3::new(0.0, 0.0, z));
+            if b {
+                q.material = blend.clone();
+            }
+            s.meshes.push(q);
+        }
+        let p = prepare(&s, &RenderOptions::default(), &s.bounds).unwrap();
+        // Looking down −z from z = 10: opaque 1, 4 in order, then z = −5, −3, −1.
+        let view = Mat4::look_at_rh(Vec3::new(0.0, 0.0, 10.0), Vec3::ZERO, Vec3::Y);
+        assert_eq!(draw_order(&p.draws, &view), vec![1, 4, 2, 3, 0]);
+    }
+
+    #[test]
+    fn box_filter_averages_blocks() {
+        let img = image::RgbaImage::from_fn(4, 2, |x, _| {
+            image::Rgba(if x % 2 == 0 {
+                [255, 0, 10, 255]
+            } else {
+                [0, 0, 11, 255]
+            })
+        });
+        let d = downsample(&img, 2);
+        assert_eq!(d.dimensions(), (2, 1));
+        // (255·2 + 0·2)/4 = 127.5 → 128; (10·2 + 11·2)/4 = 10.5 → 11.
+        assert_eq!(d.get_pixel(0, 0).0, [128, 0, 11, 255]);
     }
 }

@@ -1,28 +1,26 @@
-//! glTF 2.0 → plain scene data: the default scene's nodes walked with their world matrices
-//! (glTF 2.0 §3.5), triangle meshes with their GL materials, the first camera, and the
-//! `KHR_lights_punctual` lights.
+//! An [`Asset`] posed at a moment: local transforms (overridden by an animation at a time,
+//! glTF 2.0 §3.11), world matrices in node order (§3.5.3), morph targets (§3.7.2.2) and skins
+//! (§3.7.3) applied on the CPU, cameras and lights placed. Non-finite or overflowing transforms
+//! are refused with the node's name.
 
-use crate::camera::{Bounds, Camera, Projection};
-use crate::light::{self, GlLight, Punctual};
-use crate::material::{self, GlMaterial};
+use crate::asset::{Asset, CameraProjection, Local, Property};
+use crate::camera::Bounds;
+use crate::light::{self, GlLight};
+use crate::load::UriPolicy;
+use crate::material::{AlphaMode, Material};
 use crate::{err, Result};
-use glam::{Mat4, Vec3};
+use glam::{Mat3, Mat4, Quat, Vec3};
 use std::path::Path;
 
-/// The primitive modes fixedgl renders (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Mode {
-    Triangles,
-    TriangleStrip,
-    TriangleFan,
-}
+pub use crate::asset::Mode;
 
 /// One glTF primitive placed in the world.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mesh {
-    /// "mesh name/primitive i" for messages.
+    /// "node 2 'Body': mesh 0 'Body' primitive 1" for messages.
     pub name: String,
-    /// Object → world (the node's world matrix).
+    /// Object → world (the node's world matrix; identity for skinned meshes, whose positions
+    /// are already in world space).
     pub model: Mat4,
     pub mode: Mode,
     pub positions: Vec<[f32; 3]>,
@@ -30,9 +28,13 @@ pub struct Mesh {
     pub normals: Option<Vec<[f32; 3]>>,
     /// `None`: not indexed.
     pub indices: Option<Vec<u32>>,
-    pub material: GlMaterial,
-    /// COLOR_0 times baseColorFactor (drawn with GL_COLOR_MATERIAL, GL_AMBIENT_AND_DIFFUSE).
+    pub material: Material,
+    /// COLOR_0 times baseColorFactor (alpha 1 for OPAQUE materials).
     pub colors: Option<Vec<[f32; 4]>>,
+    /// The model matrix mirrors (negative determinant): front faces are clockwise (§3.7.2.1).
+    pub mirrored: bool,
+    /// TEXCOORD_n sets the material's textures read (see [`crate::texture`]).
+    pub texcoords: Vec<Vec<[f32; 2]>>,
 }
 
 impl Mesh {
@@ -45,282 +47,283 @@ impl Mesh {
     }
 }
 
-/// A loaded scene.
+/// A camera node of the scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CameraInstance {
+    /// "camera 0 'Main' on node 3 'Cam'".
+    pub label: String,
+    pub projection: CameraProjection,
+    /// The node's world matrix (camera → world).
+    pub world: Mat4,
+}
+
+/// A posed scene.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
     pub meshes: Vec<Mesh>,
-    /// The first camera met walking the scene (depth first, in node order).
-    pub camera: Option<Camera>,
-    /// That camera's width/height: perspective `aspectRatio`, orthographic `xmag / ymag`.
-    pub camera_aspect: Option<f32>,
-    /// glTF lights, in the order the walk meets them.
+    /// Camera nodes in node order (`--camera-index` counts them).
+    pub cameras: Vec<CameraInstance>,
+    /// glTF lights, in node order.
     pub lights: Vec<GlLight>,
     /// World-space bounds of every mesh.
     pub bounds: Bounds,
 }
 
-/// Loads a .gltf or .glb file (external buffers are resolved next to it; images are not read).
-pub fn load_path(path: &Path) -> Result<Scene> {
-    let shown = path.display();
-    let bytes = std::fs::read(path).map_err(|e| err!("cannot read {shown}: {}", io_msg(&e)))?;
-    load_bytes(&bytes, path.parent()).map_err(|e| err!("{shown}: {e}"))
-}
-
-fn io_msg(e: &std::io::Error) -> String {
-    match e.kind() {
-        std::io::ErrorKind::NotFound => "no such file".to_string(),
-        _ => e.to_string(),
-    }
-}
-
-fn gltf_msg(e: gltf::Error) -> String {
-    match e {
-        gltf::Error::Validation(v) => {
-            if let Some((path, _)) = v.iter().find(|(p, _)| p.as_str().ends_with(".mode")) {
-                return format!(
-                    "{path}: unsupported primitive mode (fixedgl renders TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN)"
-                );
-            }
-            let mut s = "invalid glTF:".to_string();
-            for (p, e) in v.iter().take(3) {
-                s += &format!(" {p}: {e};");
-            }
-            s.pop();
-            s
+impl Scene {
+    /// The first camera's width/height, if it gives one.
+    pub fn camera_aspect(&self, index: usize) -> Option<f32> {
+        match self.cameras.get(index)?.projection {
+            CameraProjection::Perspective { aspect, .. } => aspect,
+            CameraProjection::Orthographic { xmag, ymag, .. } => Some(xmag / ymag),
         }
-        gltf::Error::Io(e) => format!("buffer: {}", io_msg(&e)),
-        gltf::Error::Deserialize(e) => format!("invalid glTF JSON: {e}"),
-        gltf::Error::Binary(e) => format!("invalid or truncated .glb: {e}"),
-        other => other.to_string(),
     }
 }
 
-/// Loads a glTF document from memory; `base` resolves relative buffer URIs.
+/// Loads a file and poses it at its bind pose (no animation); see [`crate::asset::load_path`].
+pub fn load_path(path: &Path) -> Result<Scene> {
+    pose(&crate::asset::load_path(path, UriPolicy::default())?, None)
+}
+
+/// [`load_path`] for bytes in memory (`base`: the folder relative URIs are read from).
 pub fn load_bytes(bytes: &[u8], base: Option<&Path>) -> Result<Scene> {
-    let g = gltf::Gltf::from_slice(bytes).map_err(|e| err!("{}", gltf_msg(e)))?;
-    let gltf::Gltf { document, blob } = g;
-    // Check each buffer's URI first for a message that names it.
-    for b in document.buffers() {
-        if let gltf::buffer::Source::Uri(uri) = b.source() {
-            if !uri.starts_with("data:") {
-                let p = base.unwrap_or(Path::new(".")).join(uri);
-                if !p.is_file() {
-                    return Err(err!("buffer {}: '{uri}' does not exist", b.index()));
+    let name = base.map(|b| b.join("memory.gltf"));
+    pose(
+        &crate::asset::load_bytes(bytes, name.as_deref(), UriPolicy::default())?,
+        None,
+    )
+}
+
+fn finite(m: &Mat4) -> bool {
+    m.is_finite()
+}
+
+/// Poses the asset: `at = Some((animation, time))` applies that animation at that time (in
+/// seconds, clamped to its keyframes), `None` keeps the nodes' own transforms.
+pub fn pose(asset: &Asset, at: Option<(usize, f32)>) -> Result<Scene> {
+    let nn = asset.nodes.len();
+    let mut locals: Vec<Local> = asset.nodes.iter().map(|n| n.local).collect();
+    let mut weights: Vec<Option<Vec<f32>>> =
+        asset.nodes.iter().map(|n| n.weights.clone()).collect();
+    if let Some((ai, t)) = at {
+        let anim = asset
+            .animations
+            .get(ai)
+            .ok_or_else(|| err!("animation {ai} does not exist"))?;
+        for ch in &anim.channels {
+            let v = ch.sampler.sample(t, ch.property == Property::Rotation);
+            let (mut tr, mut r, mut s) = locals[ch.node].trs();
+            match ch.property {
+                Property::Translation => tr = Vec3::from_slice(&v),
+                Property::Rotation => r = Quat::from_slice(&v),
+                Property::Scale => s = Vec3::from_slice(&v),
+                Property::Weights => {
+                    weights[ch.node] = Some(v);
+                    continue;
                 }
             }
+            locals[ch.node] = Local::Trs(tr, r, s);
         }
     }
-    let buffers = gltf::import_buffers(&document, Some(base.unwrap_or(Path::new("."))), blob)
-        .map_err(|e| err!("{}", gltf_msg(e)))?;
-    let gscene = document
-        .default_scene()
-        .or_else(|| document.scenes().next());
+    let mut world = vec![Mat4::IDENTITY; nn];
+    for &(n, p) in &asset.order {
+        let parent = p.map_or(Mat4::IDENTITY, |p| world[p]);
+        world[n] = parent * locals[n].matrix();
+    }
+    let overflow = |n: usize| {
+        err!(
+            "{}: its world transform is not finite (a translation, rotation or scale overflows f32)",
+            asset.nodes[n].label
+        )
+    };
+
     let mut scene = Scene {
         meshes: Vec::new(),
-        camera: None,
-        camera_aspect: None,
+        cameras: Vec::new(),
         lights: Vec::new(),
         bounds: Bounds::empty(),
     };
-    if let Some(s) = gscene {
-        for node in s.nodes() {
-            walk(&node, Mat4::IDENTITY, &buffers, &mut scene, 0)?;
+    for &(n, _) in &asset.order {
+        let node = &asset.nodes[n];
+        let w = world[n];
+        if let Some(mi) = node.mesh {
+            if !finite(&w) {
+                return Err(overflow(n));
+            }
+            let mesh = &asset.meshes[mi];
+            let mw = weights[n].as_deref().unwrap_or(&mesh.weights);
+            let skin = node.skin.map(|s| &asset.skins[s]);
+            for prim in &mesh.primitives {
+                let m = place(asset, prim, &node.label, w, mw, skin, &world)?;
+                let mut b = Bounds::empty();
+                for p in &m.positions {
+                    b.add(m.model.transform_point3(Vec3::from(*p)));
+                }
+                if !(b.is_empty() || b.min.is_finite() && b.max.is_finite()) {
+                    return Err(err!(
+                        "{}: {} lies outside the f32 range once transformed (a transform is too large)",
+                        node.label,
+                        prim.label
+                    ));
+                }
+                if !b.is_empty() {
+                    scene.bounds.add(b.min);
+                    scene.bounds.add(b.max);
+                }
+                scene.meshes.push(m);
+            }
+        }
+        if let Some(ci) = node.camera {
+            let c = &asset.cameras[ci];
+            scene.cameras.push(CameraInstance {
+                label: format!("{} on {}", c.label, node.label),
+                projection: c.projection,
+                world: w,
+            });
+        }
+        if let Some(li) = node.light {
+            if !finite(&w) {
+                return Err(overflow(n));
+            }
+            if let Some(l) = asset.lights.get(li) {
+                scene.lights.push(light::from_punctual(
+                    l.label.clone(),
+                    l.kind,
+                    l.color,
+                    l.intensity,
+                    &w,
+                ));
+            }
         }
     }
     Ok(scene)
 }
 
-fn walk(
-    node: &gltf::Node,
-    parent: Mat4,
-    buffers: &[gltf::buffer::Data],
-    scene: &mut Scene,
-    depth: usize,
-) -> Result<()> {
-    if depth > 256 {
-        return Err(err!("node hierarchy deeper than 256 (a cycle?)"));
-    }
-    let world = parent * Mat4::from_cols_array_2d(&node.transform().matrix());
-    if let Some(mesh) = node.mesh() {
-        for prim in mesh.primitives() {
-            let m = read_primitive(&mesh, &prim, world, buffers)?;
-            for p in &m.positions {
-                scene.bounds.add(world.transform_point3(Vec3::from(*p)));
-            }
-            scene.meshes.push(m);
-        }
-    }
-    if let (None, Some(cam)) = (&scene.camera, node.camera()) {
-        let projection = match cam.projection() {
-            gltf::camera::Projection::Perspective(p) => {
-                scene.camera_aspect = p.aspect_ratio();
-                Projection::Perspective {
-                    yfov: p.yfov(),
-                    znear: p.znear(),
-                    zfar: p.zfar().unwrap_or(f32::INFINITY),
-                }
-            }
-            gltf::camera::Projection::Orthographic(o) => {
-                scene.camera_aspect = Some(o.xmag() / o.ymag());
-                Projection::Orthographic {
-                    ymag: o.ymag(),
-                    znear: o.znear(),
-                    zfar: o.zfar(),
-                }
-            }
-        };
-        scene.camera = Some(Camera {
-            view: world.inverse(),
-            projection,
-        });
-    }
-    if let Some(l) = node.light() {
-        let kind = match l.kind() {
-            gltf::khr_lights_punctual::Kind::Directional => Punctual::Directional,
-            gltf::khr_lights_punctual::Kind::Point => Punctual::Point,
-            gltf::khr_lights_punctual::Kind::Spot {
-                inner_cone_angle,
-                outer_cone_angle,
-            } => Punctual::Spot {
-                inner: inner_cone_angle,
-                outer: outer_cone_angle,
-            },
-        };
-        let name = match l.name() {
-            Some(n) => format!("light {} '{n}'", l.index()),
-            None => format!("light {}", l.index()),
-        };
-        scene.lights.push(light::from_punctual(
-            name,
-            kind,
-            l.color(),
-            l.intensity(),
-            &world,
-        ));
-    }
-    for c in node.children() {
-        walk(&c, world, buffers, scene, depth + 1)?;
-    }
-    Ok(())
-}
-
-/// Checks that an accessor's bytes lie inside its buffer view and buffer.
-fn check_accessor(a: &gltf::Accessor, buffers: &[gltf::buffer::Data], what: &str) -> Result<()> {
-    if a.sparse().is_some() {
-        return Err(err!("{what}: sparse accessors are not supported"));
-    }
-    let Some(view) = a.view() else {
-        return Err(err!("{what}: accessor {} has no buffer view", a.index()));
-    };
-    let buf = &buffers[view.buffer().index()];
-    let elem = a.size();
-    let stride = view.stride().unwrap_or(elem);
-    let view_end = view.offset() + view.length();
-    if view_end > buf.len() {
-        return Err(err!(
-            "{what}: buffer view {} runs past the end of its buffer",
-            view.index()
-        ));
-    }
-    if a.count() > 0 {
-        let end = a.offset() + stride * (a.count() - 1) + elem;
-        if end > view.length() {
-            return Err(err!(
-                "{what}: accessor {} runs past the end of buffer view {}",
-                a.index(),
-                view.index()
-            ));
-        }
-    }
-    Ok(())
-}
-
-fn read_primitive(
-    mesh: &gltf::Mesh,
-    prim: &gltf::Primitive,
-    model: Mat4,
-    buffers: &[gltf::buffer::Data],
+/// One primitive with morph targets and skin applied.
+fn place(
+    asset: &Asset,
+    prim: &crate::asset::Primitive,
+    node_label: &str,
+    world: Mat4,
+    weights: &[f32],
+    skin: Option<&crate::asset::Skin>,
+    worlds: &[Mat4],
 ) -> Result<Mesh> {
-    let name = format!(
-        "mesh {} '{}' primitive {}",
-        mesh.index(),
-        mesh.name().unwrap_or(""),
-        prim.index()
-    );
-    let mode = match prim.mode() {
-        gltf::mesh::Mode::Triangles => Mode::Triangles,
-        gltf::mesh::Mode::TriangleStrip => Mode::TriangleStrip,
-        gltf::mesh::Mode::TriangleFan => Mode::TriangleFan,
-        m => {
-            return Err(err!(
-                "{name}: unsupported primitive mode {m:?} (fixedgl renders TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN)"
-            ))
+    let material = asset.materials[prim.material].clone();
+    let mut positions = prim.positions.clone();
+    let mut normals = prim.normals.clone();
+    // Morph targets: p + Σ wᵢ·tᵢ (§3.7.2.2).
+    for (t, &wt) in prim.targets.iter().zip(weights) {
+        if wt == 0.0 || !wt.is_finite() {
+            continue;
         }
-    };
-    let pos_acc = prim
-        .get(&gltf::Semantic::Positions)
-        .ok_or_else(|| err!("{name}: no POSITION attribute"))?;
-    check_accessor(&pos_acc, buffers, &format!("{name} POSITION"))?;
-    if let Some(n) = prim.get(&gltf::Semantic::Normals) {
-        check_accessor(&n, buffers, &format!("{name} NORMAL"))?;
+        if let Some(d) = &t.positions {
+            for (p, d) in positions.iter_mut().zip(d) {
+                for k in 0..3 {
+                    p[k] += wt * d[k];
+                }
+            }
+        }
+        if let (Some(ns), Some(d)) = (&mut normals, &t.normals) {
+            for (nv, d) in ns.iter_mut().zip(d) {
+                for k in 0..3 {
+                    nv[k] += wt * d[k];
+                }
+            }
+        }
     }
-    if let Some(i) = prim.indices() {
-        check_accessor(&i, buffers, &format!("{name} indices"))?;
-    }
-    if let Some(c) = prim.get(&gltf::Semantic::Colors(0)) {
-        check_accessor(&c, buffers, &format!("{name} COLOR_0"))?;
-    }
-    let reader = prim.reader(|b| buffers.get(b.index()).map(|d| &d.0[..]));
-    let positions: Vec<[f32; 3]> = reader
-        .read_positions()
-        .ok_or_else(|| err!("{name}: cannot read POSITION"))?
-        .collect();
-    if positions.iter().flatten().any(|x| !x.is_finite()) {
-        return Err(err!("{name}: POSITION holds a non-finite value"));
-    }
-    let normals: Option<Vec<[f32; 3]>> = reader.read_normals().map(|n| n.collect());
-    if let Some(n) = &normals {
-        if n.len() != positions.len() {
+    if let (Some(skin), false) = (skin, prim.skin_sets.is_empty()) {
+        // Joint matrices in world space; the mesh node's own transform is not used (§3.7.3.3).
+        let joints: Vec<Mat4> = skin
+            .joints
+            .iter()
+            .zip(&skin.inverse_bind)
+            .map(|(&j, ibm)| worlds[j] * *ibm)
+            .collect();
+        let mut first_det = None;
+        for v in 0..positions.len() {
+            let mut m = Mat4::ZERO;
+            let mut total = 0.0;
+            for (js, ws) in &prim.skin_sets {
+                for k in 0..4 {
+                    let wk = ws[v][k];
+                    if wk != 0.0 {
+                        if let Some(jm) = joints.get(js[v][k] as usize) {
+                            m += *jm * wk;
+                            total += wk;
+                        }
+                    }
+                }
+            }
+            let m = if total > 0.0 && total.is_finite() {
+                m * (1.0 / total)
+            } else {
+                world
+            };
+            first_det.get_or_insert(m.determinant());
+            positions[v] = m.transform_point3(Vec3::from(positions[v])).to_array();
+            if let Some(ns) = &mut normals {
+                let nm = Mat3::from_mat4(m).inverse().transpose();
+                let nv = nm * Vec3::from(ns[v]);
+                ns[v] = if nv.is_finite() { nv } else { Vec3::Z }.to_array();
+            }
+        }
+        if positions.iter().flatten().any(|x| !x.is_finite()) {
             return Err(err!(
-                "{name}: NORMAL has {} entries for {} positions",
-                n.len(),
-                positions.len()
+                "{node_label}: {} is not finite once skinned (a joint transform overflows f32)",
+                prim.label
             ));
         }
+        // A mirroring skin flips the front faces as a mirroring node would.
+        let mirrored = first_det.is_some_and(|d| d < 0.0);
+        return Ok(finish(
+            prim,
+            node_label,
+            Mat4::IDENTITY,
+            positions,
+            normals,
+            material,
+            mirrored,
+        ));
     }
-    let indices: Option<Vec<u32>> = reader.read_indices().map(|i| i.into_u32().collect());
-    if let Some(idx) = &indices {
-        if let Some(bad) = idx.iter().find(|&&i| i as usize >= positions.len()) {
-            return Err(err!(
-                "{name}: index {bad} is out of range ({} vertices)",
-                positions.len()
-            ));
-        }
-    }
-    let material = material::from_gltf(Some(prim.material()));
-    let colors: Option<Vec<[f32; 4]>> = reader.read_colors(0).map(|c| {
-        let b = material.diffuse;
-        c.into_rgba_f32()
-            .map(|c| [c[0] * b[0], c[1] * b[1], c[2] * b[2], c[3] * b[3]])
+    let mirrored = world.determinant() < 0.0;
+    Ok(finish(
+        prim, node_label, world, positions, normals, material, mirrored,
+    ))
+}
+
+fn finish(
+    prim: &crate::asset::Primitive,
+    node_label: &str,
+    model: Mat4,
+    positions: Vec<[f32; 3]>,
+    normals: Option<Vec<[f32; 3]>>,
+    material: Material,
+    mirrored: bool,
+) -> Mesh {
+    let b = material.base_color;
+    let opaque = material.alpha == AlphaMode::Opaque;
+    let colors = prim.colors.as_ref().map(|c| {
+        c.iter()
+            .map(|c| {
+                [
+                    c[0] * b[0],
+                    c[1] * b[1],
+                    c[2] * b[2],
+                    if opaque { 1.0 } else { c[3] * b[3] },
+                ]
+            })
             .collect()
     });
-    if let Some(c) = &colors {
-        if c.len() != positions.len() {
-            return Err(err!(
-                "{name}: COLOR_0 has {} entries for {} positions",
-                c.len(),
-                positions.len()
-            ));
-        }
-    }
-    Ok(Mesh {
-        name,
+    Mesh {
+        name: format!("{node_label}: {}", prim.label),
         model,
-        mode,
+        mode: prim.mode,
         positions,
         normals,
-        indices,
+        indices: prim.indices.clone(),
         material,
         colors,
-    })
+        mirrored,
+        texcoords: prim.texcoords.clone(),
+    }
 }

@@ -72,20 +72,19 @@ fn invalid_json() {
 }
 
 #[test]
-fn unsupported_primitive_mode() {
+fn invalid_primitive_mode() {
     let dir = tmpdir("mode");
-    for (mode, needle) in [
-        (1, "unsupported primitive mode Lines"),
-        (0, "unsupported primitive mode Points"),
-        (9, "unsupported primitive mode"),
-    ] {
-        let mut q = quad();
-        q.mode = mode;
-        let (doc, bin) = document(&[q], json!({}), vec![], json!({}));
-        let p = write(&dir, &doc, &bin);
-        let (o, _) = render(&dir, &p, &[]);
-        assert_fails(&o, needle, &dir, &["scene.bin", "scene.gltf"]);
-    }
+    let mut q = quad();
+    q.mode = 9;
+    let (doc, bin) = document(&[q], json!({}), vec![], json!({}));
+    let p = write(&dir, &doc, &bin);
+    let (o, _) = render(&dir, &p, &[]);
+    assert_fails(
+        &o,
+        "mode: Invalid value",
+        &dir,
+        &["scene.bin", "scene.gltf"],
+    );
 }
 
 #[test]
@@ -123,24 +122,99 @@ fn short_buffer_and_bad_indices() {
     );
 }
 
+/// Exit code 2 with clap's usage line, the message containing `needle`, and no file left
+/// in `dir` but `inputs`.
+fn assert_usage_error(o: &Output, needle: &str, dir: &Path, inputs: &[&str]) {
+    let e = stderr(o);
+    assert_eq!(o.status.code(), Some(2), "stderr: {e}");
+    assert!(
+        e.starts_with("error: ") && e.contains(needle) && e.contains("Usage: fixedgl render"),
+        "{e:?} lacks {needle:?} or the usage line"
+    );
+    let mut expect: Vec<String> = inputs.iter().map(|s| s.to_string()).collect();
+    expect.sort();
+    assert_eq!(files(dir), expect, "files left behind");
+}
+
 #[test]
 fn bad_options() {
     let dir = tmpdir("badopts");
     let scene = quad_scene(&dir);
+    let inputs = ["scene.bin", "scene.gltf"];
     for (args, needle) in [
         (&["--size", "0x10"][..], "--size"),
         (&["--light", "1,2"][..], "--light"),
-        (&["--light", "3@0,0,1"][..], "no light 3"),
         (&["--camera", "0,0,0,0,0,0"][..], "--camera"),
         (&["--shade", "toon"][..], "--shade"),
         (&["--background", "red"][..], "--background"),
         (&["--turntable", "0"][..], "--turntable"),
         (&["--turntable", "many"][..], "--turntable"),
+        (&["--ssaa", "9"][..], "--ssaa"),
+        (&["--fov", "180"][..], "--fov"),
+        (&["--time", "1", "--turntable", "3"][..], "--time"),
+        (&["--auto-frame", "--camera-index", "1"][..], "--auto-frame"),
         (&["--no-such-flag"][..], "--no-such-flag"),
     ] {
         let (o, _) = render(&dir, &scene, args);
-        assert_fails(&o, needle, &dir, &["scene.bin", "scene.gltf"]);
+        assert_usage_error(&o, needle, &dir, &inputs);
     }
+    // clap's suggestion for a misspelt flag.
+    let (o, _) = render(&dir, &scene, &["--two-sides"]);
+    assert!(
+        stderr(&o).contains("tip: a similar argument exists: '--two-side'"),
+        "{}",
+        stderr(&o)
+    );
+    // Output paths fixedgl cannot honour are usage errors too.
+    for (out, needle) in [
+        ("x.xyz", "cannot write '.xyz' images"),
+        ("noext", "no extension"),
+    ] {
+        let o = fixedgl(&[
+            "render",
+            scene.to_str().unwrap(),
+            "-o",
+            dir.join(out).to_str().unwrap(),
+        ]);
+        assert_usage_error(&o, needle, &dir, &inputs);
+    }
+    let o = fixedgl(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        "-",
+        "--turntable",
+        "2",
+    ]);
+    assert_usage_error(&o, "-o - writes one PNG", &dir, &inputs);
+    let s = scene.to_str().unwrap();
+    let o = fixedgl(&["render", s, s, "-o", dir.join("one.png").to_str().unwrap()]);
+    assert_usage_error(&o, "2 scenes need a folder for -o", &dir, &inputs);
+    // Errors that depend on the scene: exit 1.
+    let (o, _) = render(&dir, &scene, &["--light", "3@0,0,1"]);
+    assert_fails(&o, "no light 3", &dir, &inputs);
+    let (o, _) = render(&dir, &scene, &["--camera-index", "0"]);
+    assert_fails(
+        &o,
+        "--camera-index 0: the scene has 0 cameras",
+        &dir,
+        &inputs,
+    );
+    let (o, _) = render(&dir, &scene, &["--animation", "2"]);
+    assert_fails(
+        &o,
+        "--animation 2: the scene has 0 animations",
+        &dir,
+        &inputs,
+    );
+    // --accum needs the accumulation buffer: exit 3 until the gl crate has one.
+    let (o, _) = render(&dir, &scene, &["--accum", "8"]);
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("no accumulation buffer"),
+        "{}",
+        stderr(&o)
+    );
     // Unwritable output: no PNG and no temporary file.
     let o = fixedgl(&[
         "render",
@@ -148,7 +222,7 @@ fn bad_options() {
         "-o",
         dir.join("no/such/dir/x.png").to_str().unwrap(),
     ]);
-    assert_fails(&o, "cannot write", &dir, &["scene.bin", "scene.gltf"]);
+    assert_fails(&o, "cannot write", &dir, &inputs);
 }
 
 fn rgba(img: &image::RgbaImage, x: u32, y: u32) -> [u8; 4] {
@@ -339,20 +413,33 @@ fn light_model_flags_change_the_image() {
 }
 
 #[test]
-fn two_side_lights_the_back_face() {
+fn back_faces_are_culled_unless_double_sided() {
     let dir = tmpdir("twoside");
     let scene = quad_scene(&dir);
-    // Seen from behind (eye at z = −4), GL's headlight shines on the back; the normal (0,0,1)
-    // points away from it. One-sided: ambient only, red 0.2·0.9 = 0.18 → 46. Two-sided: the
-    // flipped normal faces the light and red saturates.
-    for (flag, red) in [(None, 45..=47), (Some("--two-side"), 255..=255)] {
+    // Seen from behind (eye at z = −4) the single-sided quad is culled: background. With
+    // --two-side it is drawn with two-sided lighting: GL's headlight shines on the back, the
+    // flipped normal faces it, and red saturates.
+    for (flag, expect) in [(None, [15, 15, 20]), (Some("--two-side"), [255, 189, 158])] {
         let mut args = vec!["--size", "32x32", "--camera", "0,0,-4,0,0,0"];
         args.extend(flag);
         let (o, out) = render(&dir, &scene, &args);
         assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
         let c = rgba(&image::open(&out).unwrap().to_rgba8(), 16, 16);
-        assert!(red.contains(&c[0]), "{flag:?}: {c:?}");
+        for k in 0..3 {
+            assert!((c[k] as i32 - expect[k]).abs() <= 1, "{flag:?}: {c:?}");
+        }
     }
+    // doubleSided in the material does the same without the flag.
+    let (mut doc, bin) = document(&[quad()], json!({}), vec![], json!({}));
+    doc["materials"][0]["doubleSided"] = json!(true);
+    let scene = write(&dir, &doc, &bin);
+    let (o, out) = render(
+        &dir,
+        &scene,
+        &["--size", "32x32", "--camera", "0,0,-4,0,0,0"],
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(rgba(&image::open(&out).unwrap().to_rgba8(), 16, 16)[0], 255);
 }
 
 #[test]

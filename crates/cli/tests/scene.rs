@@ -2,6 +2,7 @@
 
 mod common;
 use common::*;
+use fixedgl::asset::CameraProjection;
 use fixedgl::camera::Projection;
 use fixedgl::scene::{self, Mode};
 use glam::{Mat4, Vec3};
@@ -30,10 +31,13 @@ fn node_hierarchy_multiplies_transforms() {
     assert_eq!(m.mode, Mode::Triangles);
     assert_eq!(m.indices.as_deref(), Some(&[0u32, 1, 2, 0, 2, 3][..]));
     // Material: dielectric, roughness 0.5.
-    assert_eq!(m.material.diffuse, [0.9, 0.2, 0.1, 1.0]);
-    assert_eq!(m.material.specular, [0.5, 0.5, 0.5, 1.0]);
-    assert!((m.material.shininess - 30.0).abs() < 1e-4);
-    assert!(s.camera.is_none() && s.lights.is_empty());
+    assert_eq!(m.material.gl.diffuse, [0.9, 0.2, 0.1, 1.0]);
+    assert_eq!(m.material.gl.specular, [0.5, 0.5, 0.5, 1.0]);
+    assert_eq!(
+        m.material.gl.shininess,
+        fixedgl::material::shininess_from_roughness(0.5)
+    );
+    assert!(s.cameras.is_empty() && s.lights.is_empty());
 }
 
 #[test]
@@ -69,7 +73,19 @@ fn lights_and_camera_from_nodes() {
     assert!((Vec3::from(sp.spot_direction) - Vec3::NEG_Y).length() < 1e-6);
     assert!((sp.spot_cutoff - 0.5f32.to_degrees()).abs() < 1e-4);
     assert!(((0.3f32).cos().powf(sp.spot_exponent) - 0.5).abs() < 1e-5);
-    let cam = s.camera.unwrap();
+    assert_eq!(s.cameras.len(), 1);
+    let inst = &s.cameras[0];
+    assert_eq!(inst.label, "camera 0 on node 5");
+    assert_eq!(
+        inst.projection,
+        CameraProjection::Orthographic {
+            xmag: 2.0,
+            ymag: 1.5,
+            znear: 0.1,
+            zfar: 20.0
+        }
+    );
+    let cam = fixedgl::camera::from_instance(inst, None).unwrap();
     assert!(cam
         .view
         .abs_diff_eq(Mat4::from_translation(Vec3::new(0.0, 0.0, -5.0)), 1e-6));
@@ -95,12 +111,12 @@ fn default_scene_has_seven_lights_and_a_camera() {
         .filter(|l| l.position[3] == 1.0 && l.attenuation[2] > 0.0)
         .count();
     assert_eq!((directional, spots, attenuated), (2, 2, 5));
-    assert!(s.camera.is_some());
+    assert_eq!(s.cameras.len(), 1);
     assert!(s.meshes.len() >= 6);
     let mut mats: Vec<[u32; 4]> = s
         .meshes
         .iter()
-        .map(|m| m.material.diffuse.map(f32::to_bits))
+        .map(|m| m.material.gl.diffuse.map(f32::to_bits))
         .collect();
     mats.sort();
     mats.dedup();

@@ -65,7 +65,7 @@ fn torus(major: f32, minor: f32, rings: u32, sides: u32) -> Geometry {
                 (i + 1) * w + j + 1,
                 i * w + j + 1,
             );
-            g.indices.extend([a, d, c, a, c, b]);
+            g.indices.extend([a, b, c, a, c, d]);
         }
     }
     g
