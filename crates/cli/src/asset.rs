@@ -231,7 +231,7 @@ fn from_loaded(l: Loaded) -> Result<Asset> {
     let mut notes = Vec::new();
     let mut materials: Vec<Material> = doc
         .materials()
-        .map(|m| material::from_gltf(Some(m)))
+        .map(|m| material::from_gltf(Some(m), doc.as_json()))
         .collect();
     let none_material = materials.len();
     materials.push(Material::none());
@@ -337,6 +337,7 @@ fn from_loaded(l: Loaded) -> Result<Asset> {
 
     let mut animations = Vec::new();
     for a in doc.animations() {
+        check_targets(&doc, a.index(), nodes.len())?;
         animations.push(read_animation(
             &a,
             &buffers,
@@ -619,6 +620,30 @@ fn read_primitive(
         targets,
         texcoords,
     })
+}
+
+/// The `gltf` crate's validation skips channel targets; their node and path are checked here
+/// before its accessors (which unwrap them) are used.
+fn check_targets(doc: &gltf::Document, index: usize, nodes: usize) -> Result<()> {
+    use gltf::json::validation::Checked;
+    let a = &doc.as_json().animations[index];
+    for (ci, ch) in a.channels.iter().enumerate() {
+        let what = || format!("invalid glTF: animations[{index}].channels[{ci}].target");
+        if ch.target.node.value() >= nodes {
+            return Err(err!(
+                "{}.node: node {} does not exist ({nodes} nodes)",
+                what(),
+                ch.target.node.value()
+            ));
+        }
+        if let Checked::Invalid = ch.target.path {
+            return Err(err!(
+                "{}.path: not translation, rotation, scale or weights",
+                what()
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn read_animation(

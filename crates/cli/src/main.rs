@@ -556,7 +556,7 @@ fn run(a: RenderArgs) -> i32 {
         if let Err(e) = run_job(job, &a, &opts, &log) {
             // With several inputs, name the one that failed (load errors already do).
             let msg = match &job.scene {
-                Some(p) if jobs.len() > 1 && !e.message.starts_with(&p.display().to_string()) => {
+                Some(p) if jobs.len() > 1 && !e.message.contains(&p.display().to_string()) => {
                     format!("{}: {}", job.shown, e.message)
                 }
                 _ => e.message.clone(),

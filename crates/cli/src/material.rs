@@ -130,7 +130,7 @@ fn finite_or(v: f32, d: f32) -> f32 {
 }
 
 /// The fixedgl material of a glTF material (`None` or the default material: [`Material::none`]).
-pub fn from_gltf(m: Option<gltf::Material>) -> Material {
+pub fn from_gltf(m: Option<gltf::Material>, doc: &gltf::json::Root) -> Material {
     let Some(m) = m.filter(|m| m.index().is_some()) else {
         return Material::none();
     };
@@ -167,7 +167,7 @@ pub fn from_gltf(m: Option<gltf::Material>) -> Material {
         alpha,
         double_sided: m.double_sided(),
         unlit: m.unlit(),
-        textures: texture::collect(&m),
+        textures: texture::collect(&m, doc),
     }
 }
 

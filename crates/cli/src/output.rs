@@ -52,6 +52,21 @@ pub fn encode(img: &RgbaImage, format: ImageFormat) -> Result<Vec<u8>> {
         _ => dynamic,
     };
     let mut out = std::io::Cursor::new(Vec::new());
+    if format == ImageFormat::Pnm {
+        // Binary PPM (P6) rather than the encoder's default, PAM.
+        use image::codecs::pnm::{PnmEncoder, PnmSubtype, SampleEncoding};
+        let rgb = converted.to_rgb8();
+        PnmEncoder::new(&mut out)
+            .with_subtype(PnmSubtype::Pixmap(SampleEncoding::Binary))
+            .encode(
+                &rgb.as_raw()[..],
+                rgb.width(),
+                rgb.height(),
+                image::ExtendedColorType::Rgb8,
+            )
+            .map_err(|e| err!("cannot encode PPM: {e}"))?;
+        return Ok(out.into_inner());
+    }
     converted
         .write_to(&mut out, format)
         .map_err(|e| err!("cannot encode {format:?}: {e}"))?;

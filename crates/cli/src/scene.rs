@@ -93,6 +93,10 @@ pub fn load_bytes(bytes: &[u8], base: Option<&Path>) -> Result<Scene> {
     )
 }
 
+/// Largest world coordinate a mesh may reach: beyond it, framing and the modelview-projection
+/// product overflow f32 (squared distances pass 3.4e38) and the image would come out blank.
+pub const MAX_COORDINATE: f32 = 1e18;
+
 fn finite(m: &Mat4) -> bool {
     m.is_finite()
 }
@@ -158,11 +162,13 @@ pub fn pose(asset: &Asset, at: Option<(usize, f32)>) -> Result<Scene> {
                 for p in &m.positions {
                     b.add(m.model.transform_point3(Vec3::from(*p)));
                 }
-                if !(b.is_empty() || b.min.is_finite() && b.max.is_finite()) {
+                let inside = |v: Vec3| v.abs().max_element() <= MAX_COORDINATE;
+                if !(b.is_empty() || inside(b.min) && inside(b.max)) {
                     return Err(err!(
-                        "{}: {} lies outside the f32 range once transformed (a transform is too large)",
+                        "{}: {} reaches {:e} once transformed, beyond the ±{MAX_COORDINATE:e} fixedgl can project in f32 (a transform is too large)",
                         node.label,
-                        prim.label
+                        prim.label,
+                        b.min.abs().max(b.max.abs()).max_element()
                     ));
                 }
                 if !b.is_empty() {

@@ -44,8 +44,16 @@ pub struct TextureRef {
     pub label: String,
 }
 
-fn texture_label(t: &gltf::Texture) -> (Option<usize>, String) {
+fn texture_label(t: &gltf::Texture, doc: &gltf::json::Root) -> (Option<usize>, String) {
     let img = t.source();
+    let j = &doc.images[img.index()];
+    if j.uri.is_none() && (j.buffer_view.is_none() || j.mime_type.is_none()) {
+        // `Image::source` would unwrap the missing URI or MIME type.
+        return (
+            None,
+            format!("texture {} → image {} (no source)", t.index(), img.index()),
+        );
+    }
     let what = match img.source() {
         gltf::image::Source::Uri { uri, .. } if !uri.starts_with("data:") => {
             format!(" '{uri}'")
@@ -61,10 +69,10 @@ fn texture_label(t: &gltf::Texture) -> (Option<usize>, String) {
 }
 
 /// The textures of a material, in slot order.
-pub fn collect(m: &gltf::Material) -> Vec<TextureRef> {
+pub fn collect(m: &gltf::Material, doc: &gltf::json::Root) -> Vec<TextureRef> {
     let mut v = Vec::new();
     let mut push = |slot, t: gltf::Texture, tex_coord| {
-        let (image, label) = texture_label(&t);
+        let (image, label) = texture_label(&t, doc);
         v.push(TextureRef {
             slot,
             texture: t.index(),

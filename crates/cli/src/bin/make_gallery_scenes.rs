@@ -139,6 +139,7 @@ impl Doc {
             "translation": [center[0], center[1], 10.0]}));
     }
 
+    /// A perspective camera at `eye` looking at `target`; `planes` = (znear, zfar).
     fn perspective(
         &mut self,
         name: &str,
@@ -146,12 +147,11 @@ impl Doc {
         target: Vec3,
         yfov: f32,
         aspect: f32,
-        near: f32,
-        far: f32,
+        planes: (f32, f32),
     ) {
         self.cameras
             .push(json!({"name": name, "type": "perspective",
-            "perspective": {"yfov": yfov, "aspectRatio": aspect, "znear": near, "zfar": far}}));
+            "perspective": {"yfov": yfov, "aspectRatio": aspect, "znear": planes.0, "zfar": planes.1}}));
         let world = Mat4::look_at_rh(eye, target, Vec3::Y).inverse();
         let (_, r, t) = world.to_scale_rotation_translation();
         self.root(json!({"name": name, "camera": self.cameras.len() - 1,
@@ -636,8 +636,7 @@ fn cameras() -> Doc {
         Vec3::ZERO,
         0.7,
         1.5,
-        0.001,
-        1e7,
+        (0.001, 1e7),
     );
     d.cameras.push(
         json!({"name": "sphere close-up (orthographic)", "type": "orthographic",
@@ -650,8 +649,7 @@ fn cameras() -> Doc {
         Vec3::new(1.5, 0.0, 0.0),
         0.6,
         1.5,
-        0.1,
-        50.0,
+        (0.1, 50.0),
     );
     d.perspective(
         "looking away",
@@ -659,8 +657,7 @@ fn cameras() -> Doc {
         Vec3::new(0.0, 0.0, 12.0),
         0.7,
         1.5,
-        0.1,
-        50.0,
+        (0.1, 50.0),
     );
     d
 }
@@ -741,8 +738,7 @@ fn emissive_lamp() -> Doc {
         Vec3::new(0.0, 0.3, 0.0),
         0.8,
         1.5,
-        0.1,
-        30.0,
+        (0.1, 30.0),
     );
     d
 }
@@ -762,7 +758,7 @@ fn animated() -> Doc {
         pos.push([0.25, y, 0.0]);
     }
     let p = d.vec3(&pos, true);
-    let n = d.vec3(&vec![[0.0, 0.0, 1.0]; 6], false);
+    let n = d.vec3(&[[0.0, 0.0, 1.0]; 6], false);
     let joints: Vec<u8> = [0u8, 0, 0, 0, 1, 1]
         .iter()
         .flat_map(|&j| [j, 0, 0, 0])
