@@ -89,7 +89,12 @@ pub fn dropin_dir(root: &Path) -> PathBuf {
 
 /// `Ok(dir)` when the drop-in directory holds a `libOSMesa.so*`, else why it is "not built".
 pub fn dropin_status(root: &Path) -> Result<PathBuf, String> {
-    let dir = dropin_dir(root);
+    dropin_status_in(&dropin_dir(root))
+}
+
+/// [`dropin_status`] for a drop-in laid out in `dir`.
+pub fn dropin_status_in(dir: &Path) -> Result<PathBuf, String> {
+    let dir = dir.to_path_buf();
     let entries = fs::read_dir(&dir).map_err(|_| {
         format!(
             "not built ({} missing; run `cargo xtask dropin`)",

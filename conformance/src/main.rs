@@ -1,4 +1,4 @@
-//! `cargo run --release -p conformance -- [--live | --update] [--case NAME] [--list] [--jobs N] [--timeout S]`
+//! `cargo run --release -p conformance -- [--live | --update] [--case NAME] [--list] [--jobs N] [--timeout S] [--dropin DIR]`
 //!
 //! Without flags: fixedgl against the committed references. `--live`: re-render the references with Mesa
 //! (fails if a committed one is stale), run softpipe as a second opinion. `--update` (`--bless`): rewrite the
@@ -11,7 +11,7 @@ use std::process::ExitCode;
 use std::time::Duration;
 
 fn usage() -> ExitCode {
-    eprintln!("usage: conformance [--live | --update | --bless] [--case NAME] [--list] [--jobs N] [--timeout SECONDS] [--no-docs]");
+    eprintln!("usage: conformance [--live | --update | --bless] [--case NAME] [--list] [--jobs N] [--timeout SECONDS] [--dropin DIR] [--no-docs]");
     ExitCode::from(2)
 }
 
@@ -37,6 +37,10 @@ fn main() -> ExitCode {
             },
             "--timeout" => match args.next().and_then(|n| n.parse().ok()) {
                 Some(n) => opts.timeout = Duration::from_secs(n),
+                None => return usage(),
+            },
+            "--dropin" => match args.next() {
+                Some(d) => opts.dropin = Some(d.into()),
                 None => return usage(),
             },
             "-h" | "--help" => {

@@ -36,6 +36,8 @@ pub struct Options {
     pub out_dir: PathBuf,
     /// Where the case binaries are built (target/conformance/bin), shared by the runner and the test.
     pub bin_dir: PathBuf,
+    /// The drop-in to run fixedgl from (`None`: target/dropin, from `cargo xtask dropin`).
+    pub dropin: Option<PathBuf>,
 }
 
 impl Options {
@@ -48,6 +50,7 @@ impl Options {
             timeout: Duration::from_secs(20),
             bin_dir: out_dir.join("bin"),
             out_dir,
+            dropin: None,
         }
     }
 }
@@ -374,7 +377,10 @@ pub fn run(root: &Path, opts: &Options) -> Result<SuiteResult, String> {
             return Err(format!("no case named `{only}` (see --list)"));
         }
     }
-    let dropin = exec::dropin_status(root);
+    let dropin = match &opts.dropin {
+        Some(d) => exec::dropin_status_in(d),
+        None => exec::dropin_status(root),
+    };
     let dropin_ref: Result<&Path, &str> = match &dropin {
         Ok(p) => Ok(p.as_path()),
         Err(e) => Err(e.as_str()),

@@ -1,40 +1,62 @@
 //! Every case run against fixedgl's drop-in and checked against the committed Mesa llvmpipe references
-//! (no Mesa needed at run time). Builds the drop-in with `cargo xtask dropin` when it is missing; if it
-//! cannot be built the test FAILS with the reason: "fixedgl not built" is never a pass.
+//! (no Mesa needed at run time). The drop-in is `FIXEDGL_DROPIN` if set, else crates/capi built in this
+//! test's own profile (`cargo build -p capi`: already built, and so nearly free, within
+//! `cargo test --workspace`; the images do not depend on the optimisation level) and laid out in
+//! `target/<profile>/conformance-dropin`. If it cannot be built the test FAILS with the reason:
+//! "fixedgl not built" is never a pass.
 
-use conformance::exec;
 use conformance::report;
 use conformance::suite::{self, Mode, Options};
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn ensure_dropin(root: &std::path::Path) -> Result<(), String> {
-    if exec::dropin_status(root).is_ok() {
-        return Ok(());
+/// The drop-in to test: `FIXEDGL_DROPIN`, or crates/capi built in this test's profile and laid out.
+fn dropin(root: &Path) -> Result<PathBuf, String> {
+    if let Some(d) = std::env::var_os("FIXEDGL_DROPIN") {
+        return Ok(PathBuf::from(d));
+    }
+    // This test runs from <target>/<profile dir>/deps/.
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let profile_dir = exe
+        .parent()
+        .and_then(Path::parent)
+        .ok_or("cannot tell the profile directory of the test binary")?;
+    let profile = profile_dir
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let mut args = vec!["build".to_string(), "-p".into(), "capi".into()];
+    match profile.as_str() {
+        "debug" => {}
+        "release" => args.push("--release".into()),
+        p => args.extend(["--profile".to_string(), p.to_string()]),
     }
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    eprintln!("conformance test: target/dropin missing, running `cargo xtask dropin`");
-    let status = Command::new(cargo)
+    let status = Command::new(&cargo)
         .current_dir(root)
-        .args(["xtask", "dropin"])
+        .args(&args)
         .status()
-        .map_err(|e| format!("cannot run `cargo xtask dropin`: {e}"))?;
+        .map_err(|e| format!("cannot run `cargo {}`: {e}", args.join(" ")))?;
     if !status.success() {
-        return Err(format!("`cargo xtask dropin` failed ({status})"));
+        return Err(format!("`cargo {}` failed ({status})", args.join(" ")));
     }
-    exec::dropin_status(root).map(|_| ())
+    let out = profile_dir.join("conformance-dropin");
+    xtask::layout(&profile_dir.join("libOSMesa.so"), &out)?;
+    Ok(out)
 }
 
 #[test]
 fn fixedgl_matches_committed_llvmpipe_references() {
     let root = conformance::repo_root();
-    if let Err(e) = ensure_dropin(&root) {
+    let dropin = dropin(&root).unwrap_or_else(|e| {
         panic!(
             "\n=== CONFORMANCE NOT RUN: fixedgl's drop-in is not built ===\n{e}\n\
              Nothing was checked against the Mesa references; this is a failure, not a pass.\n"
-        );
-    }
+        )
+    });
     let mut opts = Options::new(&root, Mode::Committed);
     opts.out_dir = root.join("target").join("conformance-test");
+    opts.dropin = Some(dropin);
     let s = suite::run(&root, &opts).expect("conformance suite runs");
     let _ = report::write_html(&opts.out_dir, "index.html", &s);
     let expected =
