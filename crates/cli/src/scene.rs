@@ -70,7 +70,7 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// The first camera's width/height, if it gives one.
+    /// Camera node `index`'s width/height, if it gives one.
     pub fn camera_aspect(&self, index: usize) -> Option<f32> {
         match self.cameras.get(index)?.projection {
             CameraProjection::Perspective { aspect, .. } => aspect,
