@@ -1,8 +1,10 @@
 //! Every case run against fixedgl's drop-in and checked against the committed Mesa llvmpipe references
 //! (no Mesa needed at run time). The drop-in is `FIXEDGL_DROPIN` if set, else crates/capi built in this
-//! test's own profile (`cargo build -p capi`: already built, and so nearly free, within
-//! `cargo test --workspace`; the images do not depend on the optimisation level) and laid out in
-//! `target/<profile>/conformance-dropin`. If it cannot be built the test FAILS with the reason:
+//! test's own profile and laid out in `target/<profile>/conformance-dropin`. It is built with
+//! `cargo build --workspace --lib`, which selects the packages (and so unifies the features) as
+//! `cargo test --workspace` does: within that run every library is already built and this costs
+//! nothing, where `-p capi` would rebuild image, gl and capi with capi's own features. The images
+//! do not depend on the optimisation level. If it cannot be built the test FAILS with the reason:
 //! "fixedgl not built" is never a pass.
 
 use conformance::report;
@@ -25,7 +27,7 @@ fn dropin(root: &Path) -> Result<PathBuf, String> {
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    let mut args = vec!["build".to_string(), "-p".into(), "capi".into()];
+    let mut args = vec!["build".to_string(), "--workspace".into(), "--lib".into()];
     match profile.as_str() {
         "debug" => {}
         "release" => args.push("--release".into()),

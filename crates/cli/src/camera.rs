@@ -367,11 +367,18 @@ mod tests {
         let r = b.radius();
         let (n, f) = fit_planes(0.001, 1e7, &view, &b);
         // Every point of the sphere lies between the fitted planes.
-        assert!(n <= 10.0 - r && f >= 10.0 + r && n > 8.0 && f < 12.0, "{n} {f}");
+        assert!(
+            n <= 10.0 - r && f >= 10.0 + r && n > 8.0 && f < 12.0,
+            "{n} {f}"
+        );
         // Planes already inside the sphere's range are kept (nothing new is clipped or shown).
         assert_eq!(fit_planes(9.5, 10.5, &view, &b), (9.5, 10.5));
         // Scene behind the camera: the file's planes stay.
-        let away = Mat4::look_at_rh(Vec3::new(0.0, 0.0, 10.0), Vec3::new(0.0, 0.0, 20.0), Vec3::Y);
+        let away = Mat4::look_at_rh(
+            Vec3::new(0.0, 0.0, 10.0),
+            Vec3::new(0.0, 0.0, 20.0),
+            Vec3::Y,
+        );
         assert_eq!(fit_planes(0.1, 50.0, &away, &b), (0.1, 50.0));
         assert_eq!(fit_planes(0.1, f32::INFINITY, &away, &b), (0.1, 1000.0));
     }
