@@ -66,6 +66,14 @@ pub struct OsContext {
     pub error: GLenum,
     /// The core's framebuffer generation last copied into the user buffer.
     pub written_generation: u64,
+    /// The objects (display lists) this context shares with those created to share them.
+    pub objects: gl::SharedObjects,
+    /// The window-system binding of a GLX or EGL context (crate::winsys).
+    pub ws: crate::winsys::Binding,
+    /// glSelectBuffer's and glFeedbackBuffer's caller memory (filled when glRenderMode
+    /// returns) and its length.
+    pub select_buffer: (*mut GLuint, usize),
+    pub feedback_buffer: (*mut GLfloat, usize),
 }
 
 impl OsContext {
@@ -290,7 +298,17 @@ fn depth_format(depth: i32, stencil: i32) -> DepthFormat {
     }
 }
 
-fn create(format: GLenum, depth: i32, stencil: i32, accum: i32) -> *mut OsContext {
+/// A new context (not yet current) sharing the objects of `share`, if not null.
+///
+/// # Safety
+/// `share` is null or a live context.
+pub unsafe fn create(
+    format: GLenum,
+    depth: i32,
+    stencil: i32,
+    accum: i32,
+    share: OSMesaContext,
+) -> *mut OsContext {
     if !matches!(
         format,
         OSMESA_COLOR_INDEX
@@ -302,13 +320,6 @@ fn create(format: GLenum, depth: i32, stencil: i32, accum: i32) -> *mut OsContex
             | OSMESA_RGB_565
     ) {
         return std::ptr::null_mut();
-    }
-    static ACCUM: AtomicBool = AtomicBool::new(false);
-    if accum > 0 {
-        note_once(
-            &ACCUM,
-            "the accumulation buffer is not implemented (glAccum records GL_INVALID_OPERATION)",
-        );
     }
     Box::into_raw(Box::new(OsContext {
         gl: None,
@@ -325,6 +336,12 @@ fn create(format: GLenum, depth: i32, stencil: i32, accum: i32) -> *mut OsContex
         depth_copy16: Vec::new(),
         error: GL_NO_ERROR,
         written_generation: 0,
+        // SAFETY: `share` is null or a live context (the callers' contract).
+        objects: unsafe { share.as_ref() }
+            .map_or_else(gl::SharedObjects::new, |s| s.objects.clone()),
+        ws: Default::default(),
+        select_buffer: (std::ptr::null_mut(), 0),
+        feedback_buffer: (std::ptr::null_mut(), 0),
     }))
 }
 
@@ -338,24 +355,33 @@ fn guard<R>(fallback: R, f: impl FnOnce() -> R) -> R {
 
 pub type OSMesaContext = *mut OsContext;
 
+/// # Safety
+/// `sharelist` is null or a live context.
 #[no_mangle]
-pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
-    OSMesaCreateContextExt(format, 24, 8, 0, sharelist)
+pub unsafe extern "C" fn OSMesaCreateContext(
+    format: GLenum,
+    sharelist: OSMesaContext,
+) -> OSMesaContext {
+    // SAFETY: same contract.
+    unsafe { OSMesaCreateContextExt(format, 24, 8, 0, sharelist) }
 }
 
+/// # Safety
+/// `sharelist` is null or a live context.
 #[no_mangle]
-pub extern "C" fn OSMesaCreateContextExt(
+pub unsafe extern "C" fn OSMesaCreateContextExt(
     format: GLenum,
     depth_bits: GLint,
     stencil_bits: GLint,
     accum_bits: GLint,
-    _sharelist: OSMesaContext,
+    sharelist: OSMesaContext,
 ) -> OSMesaContext {
     guard(std::ptr::null_mut(), || {
         if depth_bits < 0 || stencil_bits < 0 || accum_bits < 0 {
             return std::ptr::null_mut();
         }
-        create(format, depth_bits, stencil_bits, accum_bits)
+        // SAFETY: the caller's contract.
+        unsafe { create(format, depth_bits, stencil_bits, accum_bits, sharelist) }
     })
 }
 
@@ -364,7 +390,7 @@ pub extern "C" fn OSMesaCreateContextExt(
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     attrib_list: *const i32,
-    _sharelist: OSMesaContext,
+    sharelist: OSMesaContext,
 ) -> OSMesaContext {
     guard(std::ptr::null_mut(), || {
         let (mut format, mut depth, mut stencil, mut accum) = (OSMESA_RGBA, 0, 0, 0);
@@ -411,7 +437,8 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
             eprintln!("fixedgl: OpenGL {major}.{minor} requested; fixedgl provides OpenGL 1.5");
             return std::ptr::null_mut();
         }
-        create(format, depth, stencil, accum)
+        // SAFETY: the caller's contract.
+        unsafe { create(format, depth, stencil, accum, sharelist) }
     })
 }
 
@@ -516,9 +543,13 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
         match c.gl.as_mut() {
             None => {
                 let mut g = gl::Context::with_format(width as usize, height as usize, cf, d, s);
+                g.use_shared_objects(c.objects.clone());
                 if cf == ColorFormat::RgbaF32 && ty != GL_FLOAT {
                     // A fixed-point user buffer: fragment colours are clamped (GL 3.0 FIXED_ONLY).
                     g.clamp_color(GL_CLAMP_FRAGMENT_COLOR, GL_TRUE as GLenum);
+                }
+                if c.accum_bits > 0 {
+                    g.set_accum_bits(16);
                 }
                 c.gl = Some(g);
             }

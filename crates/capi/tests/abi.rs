@@ -11,7 +11,8 @@ use OSMesa::*;
 
 /// A current 4×4 RGBA8 context on this thread (each test runs on its own thread).
 fn context(buf: &mut [u8; 64]) -> OSMesaContext {
-    let c = OSMesaCreateContext(OSMESA_RGBA, std::ptr::null_mut());
+    // SAFETY: no sharelist.
+    let c = unsafe { OSMesaCreateContext(OSMESA_RGBA, std::ptr::null_mut()) };
     assert!(!c.is_null());
     // SAFETY: a live context and a 4×4×4-byte buffer.
     assert_eq!(
@@ -184,8 +185,9 @@ fn every_entry_point_survives_null_and_junk_arguments() {
     std::env::set_var("FIXEDGL_QUIET", "1");
     let mut buf = [0u8; 64];
     let c = context(&mut buf);
-    // 1 MiB of zeros, 16-byte aligned: larger than anything the calls below can address.
-    let scratch = vec![0u128; 1 << 16];
+    // 4 MiB of zeros, 16-byte aligned: larger than anything the calls below can address (the
+    // largest is glBitmap(0x1401, 0x1401, ...): 5121 rows of 641 bytes).
+    let scratch = vec![0u128; 1 << 18];
     let s = scratch.as_ptr() as usize;
     // Numbers: zero, small, negative, GL_UNSIGNED_BYTE (a valid type) and a large count.
     for (num, addr) in [(0, 0), (1, s), (3, s), (-1, s), (0x1401, s), (1000, s)] {
@@ -203,9 +205,11 @@ fn every_entry_point_survives_null_and_junk_arguments() {
             }
         }
     }
-    // Still a working context.
+    // Still a working context (the zero arguments above selected GL_NONE as the draw buffer).
     // SAFETY: plain GL calls on the current context.
     unsafe {
+        glRenderMode(GL_RENDER);
+        glDrawBuffer(GL_FRONT);
         glMatrixMode(GL_MODELVIEW);
         glLoadIdentity();
         glMatrixMode(GL_PROJECTION);
@@ -279,7 +283,8 @@ fn a_buffer_of_64_mb_is_written_whole_at_glfinish() {
     // 4096 × 4096 RGBA8: the size from which glFinish's copy uses streaming stores.
     let (w, h) = (4096usize, 4096usize);
     let mut buf = vec![0xEEu8; w * h * 4];
-    let c = OSMesaCreateContext(OSMESA_RGBA, std::ptr::null_mut());
+    // SAFETY: no sharelist.
+    let c = unsafe { OSMesaCreateContext(OSMESA_RGBA, std::ptr::null_mut()) };
     assert!(!c.is_null());
     // SAFETY: a live context and a w×h×4-byte buffer that outlives its use below.
     unsafe {

@@ -34,11 +34,13 @@ pub mod fragment;
 pub mod framebuffer;
 pub(crate) mod kernels;
 pub mod line;
+pub mod pixel_rect;
 pub mod point;
 pub(crate) mod rast;
 pub mod schedule;
 pub mod setup;
 pub mod state;
+pub mod texture;
 pub mod threads;
 pub mod wide;
 

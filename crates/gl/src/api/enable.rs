@@ -1,6 +1,7 @@
 //! glEnable / glDisable / glIsEnabled (GL 2.1 §2.13–4.1, table 6.x "enable" entries).
 //!
-//! Capabilities fixedgl does not implement (texturing, fog, smoothing, stipple,
+//! Texture targets and coordinate generation are per texture unit (`crate::texture::query`).
+//! Capabilities fixedgl does not implement (fog, smoothing, stipple,
 //! logic ops, user clip planes, polygon offset) are accepted and queryable but change nothing
 //! in rendering; docs/api-coverage.md lists them.
 
@@ -13,15 +14,6 @@ use crate::types::*;
 
 /// Capabilities that are accepted and stored but not implemented by the renderer.
 pub const UNIMPLEMENTED_CAPS: &[GLenum] = &[
-    GL_FOG,
-    GL_TEXTURE_1D,
-    GL_TEXTURE_2D,
-    GL_TEXTURE_3D,
-    GL_TEXTURE_CUBE_MAP,
-    GL_TEXTURE_GEN_S,
-    GL_TEXTURE_GEN_T,
-    GL_TEXTURE_GEN_R,
-    GL_TEXTURE_GEN_Q,
     GL_POINT_SMOOTH,
     GL_LINE_SMOOTH,
     GL_POLYGON_SMOOTH,
@@ -70,6 +62,10 @@ impl Context {
         if self.inside_begin_end_else_flush() {
             return;
         }
+        if self.set_texture_cap(cap, on).is_some() {
+            self.dirty |= dirty::LIGHTING;
+            return;
+        }
         let r = &mut self.raster;
         let l = &mut self.lighting;
         match cap {
@@ -88,13 +84,20 @@ impl Context {
             }
             GL_DEPTH_TEST => r.depth_test = on,
             GL_CULL_FACE => r.cull_face = on,
-            GL_SCISSOR_TEST => r.scissor_test = on,
+            GL_SCISSOR_TEST => {
+                if r.scissor_test != on {
+                    // Batched bitmaps are drawn with the scissor state they were given.
+                    self.flush_bitmaps();
+                }
+                self.raster.scissor_test = on;
+            }
             GL_BLEND => r.blend = on,
             GL_ALPHA_TEST => r.alpha_test = on,
             GL_STENCIL_TEST => r.stencil_test = on,
             GL_DITHER => r.dither = on,
             GL_COLOR_SUM => r.color_sum = on,
             GL_MULTISAMPLE => r.multisample = on,
+            GL_FOG => self.fog.enabled = on,
             _ if UNIMPLEMENTED_CAPS.contains(&cap) => {
                 if on {
                     self.other_caps.insert(cap);
@@ -123,6 +126,9 @@ impl Context {
     pub fn is_enabled(&mut self, cap: GLenum) -> GLboolean {
         if self.inside_begin_end_else_flush() {
             return GL_FALSE;
+        }
+        if let Some(b) = self.texture_cap_enabled(cap) {
+            return b as GLboolean;
         }
         match self.cap_enabled(cap) {
             Some(b) => b as GLboolean,
@@ -153,14 +159,17 @@ impl Context {
             GL_DITHER => r.dither,
             GL_COLOR_SUM => r.color_sum,
             GL_MULTISAMPLE => r.multisample,
+            GL_FOG => self.fog.enabled,
             GL_VERTEX_ARRAY => a.vertex.enabled,
             GL_NORMAL_ARRAY => a.normal.enabled,
             GL_COLOR_ARRAY => a.color.enabled,
             GL_SECONDARY_COLOR_ARRAY => a.secondary_color.enabled,
-            GL_TEXTURE_COORD_ARRAY => a.tex_coord.enabled,
+            GL_TEXTURE_COORD_ARRAY => a.active_tex_coord().enabled,
             GL_INDEX_ARRAY => a.index.enabled,
             GL_FOG_COORD_ARRAY => a.fog_coord.enabled,
             GL_EDGE_FLAG_ARRAY => a.edge_flag.enabled,
+            // Mesa answers glIsEnabled for it (glEnable refuses it).
+            GL_SAMPLE_COVERAGE_INVERT => false,
             _ if UNIMPLEMENTED_CAPS.contains(&cap) => self.other_caps.contains(&cap),
             _ => return None,
         })

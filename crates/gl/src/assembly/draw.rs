@@ -46,6 +46,10 @@ impl Context {
         edge_flags: &[bool],
         path: DrawPath,
     ) {
+        if self.render.mode != GL_RENDER {
+            return self.feedback_draw(mode, verts, elements, edge_flags);
+        }
+        self.flush_bitmaps();
         self.fb_generation += 1;
         let (verts, ready) = match verts {
             DrawVertices::Deferred(attrs) if self.fills_triangles(mode) => {
@@ -212,7 +216,7 @@ impl Context {
                 let (idx, pv) = (idx.map(vertex_of), vertex_of(pv));
                 let copy;
                 let v = if flat {
-                    copy = flat_copy(&idx, pv, verts);
+                    copy = flat_copy(&idx, pv, verts, st.flat_count(st.num_varyings));
                     [&copy[0], &copy[1]]
                 } else {
                     idx.map(|i| &verts[i])
@@ -233,7 +237,7 @@ impl Context {
                 }
                 let copy;
                 let tri = if flat {
-                    copy = flat_copy(&idx, pv, verts);
+                    copy = flat_copy(&idx, pv, verts, st.flat_count(st.num_varyings));
                     [&copy[0], &copy[1], &copy[2]]
                 } else {
                     idx.map(|i| &verts[i])

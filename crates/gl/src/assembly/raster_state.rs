@@ -25,8 +25,8 @@ impl Context {
         }
     }
 
-    /// Snapshot of the rasterizer's state.
-    pub(crate) fn raster_state(&self, num_varyings: usize) -> RasterState {
+    /// Snapshot of the rasterizer's state for a colour source reading `colors` varyings.
+    pub(crate) fn raster_state(&self, colors: usize) -> RasterState {
         let r = &self.raster;
         let rect = |v: [GLint; 4]| raster::Rect {
             x: v[0],
@@ -42,7 +42,12 @@ impl Context {
             depth_test: r.depth_test && self.fb.info().depth_bits > 0,
             depth_func: compare_func(r.depth_func),
             depth_mask: r.depth_mask,
-            color_mask: r.color_mask,
+            // glDrawBuffer(GL_NONE): nothing reaches the colour buffer.
+            color_mask: if self.draws_color() {
+                r.color_mask
+            } else {
+                [false; 4]
+            },
             scissor: r.scissor_test.then(|| rect(r.scissor)),
             blend: r
                 .blend
@@ -72,8 +77,10 @@ impl Context {
             front_ccw: r.front_face == GL_CCW,
             point_size: r.point_size,
             line_width: r.line_width,
-            num_varyings,
+            num_varyings: self.varying_count(colors),
             clamp_fragment: self.fragment_clamped(),
+            flat_varyings: self.extras_at(),
+            program: self.fragment_program(),
             fast: self.fast_paths,
         }
     }
