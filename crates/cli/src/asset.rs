@@ -193,6 +193,8 @@ pub struct Asset {
     pub warnings: Vec<String>,
     /// Notes for `--verbose` (which scene, skins, animations).
     pub notes: Vec<String>,
+    /// glTF images by index: decoded where an applied texture slot uses them.
+    pub images: Vec<crate::texture::ImageSlot>,
 }
 
 fn label(kind: &str, index: usize, name: Option<&str>) -> String {
@@ -202,7 +204,7 @@ fn label(kind: &str, index: usize, name: Option<&str>) -> String {
     }
 }
 
-/// Loads a .gltf or .glb file (buffers resolved next to it; images are not read).
+/// Loads a .gltf or .glb file (buffers and the images of applied textures resolved next to it).
 pub fn load_path(path: &Path, policy: UriPolicy) -> Result<Asset> {
     let bytes = std::fs::read(path).map_err(|e| {
         err!(
@@ -227,6 +229,8 @@ fn from_loaded(l: Loaded) -> Result<Asset> {
         document: doc,
         buffers,
         mut warnings,
+        base,
+        policy,
     } = l;
     let mut notes = Vec::new();
     let mut materials: Vec<Material> = doc
@@ -235,6 +239,7 @@ fn from_loaded(l: Loaded) -> Result<Asset> {
         .collect();
     let none_material = materials.len();
     materials.push(Material::none());
+    let images = crate::texture::read_images(&doc, &buffers, &base, policy, &materials);
 
     let nodes: Vec<Node> = doc
         .nodes()
@@ -412,6 +417,7 @@ fn from_loaded(l: Loaded) -> Result<Asset> {
         lights,
         warnings,
         notes,
+        images,
     })
 }
 

@@ -12,11 +12,12 @@ pub const IMPLEMENTED_EXTENSIONS: &[&str] = &[
     "KHR_materials_emissive_strength",
     "KHR_materials_unlit",
     "KHR_mesh_quantization",
+    "KHR_texture_transform",
 ];
 
 /// Extensions fixedgl reads past: a file may use them (a warning names them); a file that
 /// requires them cannot be rendered as meant and is refused.
-const IGNORED_EXTENSIONS: &[&str] = &["KHR_texture_transform", "KHR_materials_variants"];
+const IGNORED_EXTENSIONS: &[&str] = &["KHR_materials_variants"];
 
 /// How URIs may be resolved.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -31,6 +32,9 @@ pub struct Loaded {
     pub buffers: Vec<Vec<u8>>,
     /// One line each, "warning: …".
     pub warnings: Vec<String>,
+    /// The folder relative URIs (images) resolve against, and how.
+    pub base: PathBuf,
+    pub policy: UriPolicy,
 }
 
 /// What the bytes look like.
@@ -258,6 +262,8 @@ pub fn load(bytes: &[u8], name: Option<&Path>, policy: UriPolicy) -> Result<Load
         document,
         buffers,
         warnings,
+        base: base.to_path_buf(),
+        policy,
     })
 }
 

@@ -41,6 +41,31 @@ pub struct Draw {
     pub center: Vec3,
     /// TEXCOORD_n sets, for the material's textures (see [`crate::texture`]).
     pub texcoords: Vec<Vec<[f32; 2]>>,
+    /// baseColorTexture on texture unit 0 (GL_MODULATE over the lit or unlit colour).
+    pub base_texture: Option<BoundTexture>,
+    /// Emission added on texture unit 1, after the base texture, instead of GL_EMISSION (which
+    /// unit 0 would modulate): set when the draw has a base or emissive texture.
+    pub emission_unit: Option<EmissionUnit>,
+}
+
+/// A texture as one unit draws it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BoundTexture {
+    /// Index into [`Plan::images`].
+    pub image: usize,
+    pub sampler: crate::texture::SamplerGl,
+    /// The TEXCOORD_n set (index into [`Draw::texcoords`]).
+    pub set: usize,
+    /// KHR_texture_transform: the unit's texture matrix.
+    pub transform: Option<[f32; 16]>,
+}
+
+/// Texture unit 1: `previous + emissiveFactor·emissiveStrength · emissiveTexture` (the factor
+/// is multiplied into the texels at upload; without an emissive texture, a 1×1 texture of it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct EmissionUnit {
+    pub factor: [f32; 3],
+    pub texture: Option<BoundTexture>,
 }
 
 /// What [`draw`] renders.
@@ -55,6 +80,8 @@ pub struct Plan {
     pub draws: Vec<Draw>,
     /// Centre of the framing bounds (the turntable's axis goes through it, along world y).
     pub center: Vec3,
+    /// The scene's images (see [`BoundTexture::image`]).
+    pub images: Vec<crate::texture::ImageSlot>,
 }
 
 fn add_rgb(c: [f32; 4], e: [f32; 3]) -> [f32; 4] {
@@ -73,9 +100,47 @@ pub fn prepare(scene: &Scene, opts: &RenderOptions, framing: &Bounds) -> Result<
     }
     let mut warnings: Vec<String> = warning.into_iter().collect();
     let mut draws = Vec::with_capacity(scene.meshes.len());
+    let mut unusable = std::collections::BTreeSet::new();
     for m in &scene.meshes {
         let mat = &m.material;
         let lit = !(mat.unlit || m.mode.is_points_or_lines() && m.normals.is_none());
+        let mut bind = |slot| -> Option<BoundTexture> {
+            let t = crate::texture::find(&mat.textures, slot)?;
+            let set = t.tex_coord as usize;
+            let why = match t.image.map(|i| scene.images.get(i)) {
+                None | Some(None) => Some("its image has no source".to_string()),
+                Some(Some(Err(e))) => Some(e.clone()),
+                Some(Some(Ok(_))) if m.texcoords.get(set).is_none_or(|v| v.is_empty()) => {
+                    Some(format!("{} has no TEXCOORD_{set}", m.name))
+                }
+                Some(Some(Ok(_))) => None,
+            };
+            if let Some(why) = why {
+                unusable.insert(format!(
+                    "warning: {}: {} ({}) cannot be used: {why}; drawn without it",
+                    mat.label,
+                    slot.name(),
+                    t.label
+                ));
+                return None;
+            }
+            Some(BoundTexture {
+                image: t.image?,
+                sampler: t.sampler,
+                set,
+                transform: t.transform,
+            })
+        };
+        let base_texture = bind(crate::texture::Slot::BaseColor);
+        let emissive_texture = bind(crate::texture::Slot::Emissive);
+        let emits = mat.emissive.iter().any(|&e| e > 0.0) && !mat.unlit;
+        let emission_unit =
+            (emits && (base_texture.is_some() || emissive_texture.is_some())).then(|| {
+                EmissionUnit {
+                    factor: mat.emissive,
+                    texture: emissive_texture,
+                }
+            });
         let mut local = Bounds::empty();
         m.positions.iter().for_each(|p| local.add(Vec3::from(*p)));
         let mut d = Draw {
@@ -92,10 +157,12 @@ pub fn prepare(scene: &Scene, opts: &RenderOptions, framing: &Bounds) -> Result<
             mirrored: m.mirrored,
             center: m.model.transform_point3(local.center()),
             texcoords: m.texcoords.clone(),
+            base_texture,
+            emission_unit,
         };
         if !lit {
             d.normals = None;
-            if !mat.unlit {
+            if !mat.unlit && d.emission_unit.is_none() {
                 // Points and lines without normals: base colour (× COLOR_0) + emissive.
                 d.unlit_color = add_rgb(d.unlit_color, mat.emissive);
                 if let Some(c) = &mut d.colors {
@@ -137,6 +204,7 @@ pub fn prepare(scene: &Scene, opts: &RenderOptions, framing: &Bounds) -> Result<
         used,
         opts.shade == Shade::Phong,
     ));
+    warnings.extend(unusable);
     Ok(Plan {
         camera: chosen.camera,
         camera_description: chosen.description,
@@ -144,6 +212,7 @@ pub fn prepare(scene: &Scene, opts: &RenderOptions, framing: &Bounds) -> Result<
         warnings,
         draws,
         center: framing.center(),
+        images: scene.images.clone(),
     })
 }
 
@@ -176,6 +245,126 @@ fn set_light(ctx: &mut Context, i: usize, l: &GlLight) {
     ctx.light_f(id, GL_CONSTANT_ATTENUATION, l.attenuation[0]);
     ctx.light_f(id, GL_LINEAR_ATTENUATION, l.attenuation[1]);
     ctx.light_f(id, GL_QUADRATIC_ATTENUATION, l.attenuation[2]);
+}
+
+/// GL texture objects of one frame, by (image, sampler, emissive factor multiplied in).
+type TextureCache = std::collections::HashMap<(Option<usize>, [u32; 4], [u32; 3]), GLuint>;
+
+/// Creates (or finds) the texture object for `t` (`None`: a 1×1 white texel) with `factor`
+/// multiplied into its colour, and binds it to the active unit.
+fn bind_texture(
+    ctx: &mut Context,
+    cache: &mut TextureCache,
+    images: &[crate::texture::ImageSlot],
+    t: Option<&BoundTexture>,
+    factor: [f32; 3],
+) {
+    let sampler = t.map(|t| t.sampler).unwrap_or(crate::texture::SamplerGl {
+        wrap_s: GL_REPEAT,
+        wrap_t: GL_REPEAT,
+        mag: GL_NEAREST,
+        min: GL_NEAREST,
+    });
+    let key = (
+        t.map(|t| t.image),
+        [sampler.wrap_s, sampler.wrap_t, sampler.mag, sampler.min],
+        factor.map(f32::to_bits),
+    );
+    if let Some(&name) = cache.get(&key) {
+        ctx.bind_texture(GL_TEXTURE_2D, name);
+        return;
+    }
+    let mut name = [0];
+    ctx.gen_textures(1, &mut name);
+    ctx.bind_texture(GL_TEXTURE_2D, name[0]);
+    ctx.tex_parameter_i(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, sampler.wrap_s as GLint);
+    ctx.tex_parameter_i(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, sampler.wrap_t as GLint);
+    ctx.tex_parameter_i(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, sampler.mag as GLint);
+    ctx.tex_parameter_i(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, sampler.min as GLint);
+    if sampler.mipmapped() {
+        ctx.tex_parameter_i(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE as GLint);
+    }
+    let white = image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]));
+    let img = match t.map(|t| &images[t.image]) {
+        Some(Ok(i)) => i.as_ref(),
+        _ => &white,
+    };
+    let scaled;
+    let img = if factor == [1.0; 3] {
+        img
+    } else {
+        let mut i = img.clone();
+        for p in i.pixels_mut() {
+            for (c, f) in p.0.iter_mut().zip(factor) {
+                *c = (*c as f32 * f).round().clamp(0.0, 255.0) as u8;
+            }
+        }
+        scaled = i;
+        &scaled
+    };
+    // Rows top first: GL's t = 0 is the image's top row, as glTF's v = 0 is (§3.8.1).
+    ctx.tex_image_2d(
+        GL_TEXTURE_2D,
+        0,
+        GL_RGBA as GLint,
+        img.width() as GLsizei,
+        img.height() as GLsizei,
+        0,
+        GL_RGBA,
+        GL_UNSIGNED_BYTE,
+        Some(img.as_raw()),
+    );
+    cache.insert(key, name[0]);
+}
+
+/// Sets texture unit `unit` (GL_TEXTURE0 + unit) up for `t`: enabled, bound, its texture
+/// matrix and coordinate array; `combine` is the unit's GL_COMBINE setup.
+#[allow(clippy::too_many_arguments)]
+fn set_unit(
+    ctx: &mut Context,
+    cache: &mut TextureCache,
+    d: &Draw,
+    images: &[crate::texture::ImageSlot],
+    unit: GLenum,
+    t: Option<&BoundTexture>,
+    factor: [f32; 3],
+    combine: &[(GLenum, GLenum)],
+) {
+    ctx.active_texture(GL_TEXTURE0 + unit);
+    ctx.enable(GL_TEXTURE_2D);
+    bind_texture(ctx, cache, images, t, factor);
+    ctx.tex_env_i(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE as GLint);
+    for &(p, v) in combine {
+        ctx.tex_env_i(GL_TEXTURE_ENV, p, v as GLint);
+    }
+    ctx.matrix_mode(GL_TEXTURE);
+    match t.and_then(|t| t.transform) {
+        Some(m) => ctx.load_matrix_f(&m),
+        None => ctx.load_identity(),
+    }
+    ctx.matrix_mode(GL_MODELVIEW);
+    ctx.client_active_texture(GL_TEXTURE0 + unit);
+    match t {
+        Some(t) => {
+            ctx.enable_client_state(GL_TEXTURE_COORD_ARRAY);
+            ctx.tex_coord_pointer(
+                2,
+                GL_FLOAT,
+                0,
+                gl::ArraySource::from_f32(&flatten(&d.texcoords[t.set])),
+            );
+        }
+        None => ctx.disable_client_state(GL_TEXTURE_COORD_ARRAY),
+    }
+}
+
+fn clear_units(ctx: &mut Context) {
+    for unit in [1, 0] {
+        ctx.active_texture(GL_TEXTURE0 + unit);
+        ctx.disable(GL_TEXTURE_2D);
+        ctx.client_active_texture(GL_TEXTURE0 + unit);
+        ctx.disable_client_state(GL_TEXTURE_COORD_ARRAY);
+    }
 }
 
 /// The draw order: opaque and masked draws in scene order, then blended ones from the
@@ -247,12 +436,6 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
         ctx.light_model_fv(GL_LIGHT_MODEL_AMBIENT, &a);
     }
     ctx.light_model_i(GL_LIGHT_MODEL_LOCAL_VIEWER, opts.local_viewer as GLint);
-    if opts.separate_specular {
-        ctx.light_model_i(
-            GL_LIGHT_MODEL_COLOR_CONTROL,
-            GL_SEPARATE_SPECULAR_COLOR as GLint,
-        );
-    }
 
     ctx.matrix_mode(GL_PROJECTION);
     ctx.load_identity();
@@ -280,6 +463,12 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
     }
 
     ctx.enable_client_state(GL_VERTEX_ARRAY);
+    let mut cache = TextureCache::new();
+    let color_control = if opts.separate_specular {
+        GL_SEPARATE_SPECULAR_COLOR
+    } else {
+        GL_SINGLE_COLOR
+    };
     for i in draw_order(&plan.draws, &view) {
         let d = &plan.draws[i];
         ctx.push_matrix();
@@ -308,7 +497,66 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
             ctx.disable(GL_BLEND);
             ctx.depth_mask(GL_TRUE);
         }
-        // Textures would be bound here for the slots in texture::APPLIED (none yet).
+        let textured = d.base_texture.is_some() || d.emission_unit.is_some();
+        if let Some(t) = &d.base_texture {
+            // Unit 0: colour × texture; alpha × texture alpha unless the material is opaque.
+            let alpha: &[(GLenum, GLenum)] = if m.alpha == AlphaMode::Opaque {
+                &[
+                    (GL_COMBINE_ALPHA, GL_REPLACE),
+                    (GL_SOURCE0_ALPHA, GL_PRIMARY_COLOR),
+                ]
+            } else {
+                &[
+                    (GL_COMBINE_ALPHA, GL_MODULATE),
+                    (GL_SOURCE0_ALPHA, GL_TEXTURE),
+                    (GL_SOURCE1_ALPHA, GL_PRIMARY_COLOR),
+                ]
+            };
+            let rgb = [
+                (GL_COMBINE_RGB, GL_MODULATE),
+                (GL_SOURCE0_RGB, GL_TEXTURE),
+                (GL_SOURCE1_RGB, GL_PRIMARY_COLOR),
+            ];
+            let combine: Vec<_> = rgb.iter().chain(alpha).copied().collect();
+            set_unit(
+                &mut ctx,
+                &mut cache,
+                d,
+                &plan.images,
+                0,
+                Some(t),
+                [1.0; 3],
+                &combine,
+            );
+        }
+        if let Some(e) = &d.emission_unit {
+            set_unit(
+                &mut ctx,
+                &mut cache,
+                d,
+                &plan.images,
+                1,
+                e.texture.as_ref(),
+                e.factor,
+                &[
+                    (GL_COMBINE_RGB, GL_ADD),
+                    (GL_SOURCE0_RGB, GL_PREVIOUS),
+                    (GL_SOURCE1_RGB, GL_TEXTURE),
+                    (GL_COMBINE_ALPHA, GL_REPLACE),
+                    (GL_SOURCE0_ALPHA, GL_PREVIOUS),
+                ],
+            );
+        }
+        // The specular term is added after texturing (GL 2.1 §3.9), as glTF's highlights are
+        // not tinted by the base colour texture.
+        ctx.light_model_i(
+            GL_LIGHT_MODEL_COLOR_CONTROL,
+            if textured {
+                GL_SEPARATE_SPECULAR_COLOR
+            } else {
+                color_control
+            } as GLint,
+        );
         ctx.vertex_pointer(
             3,
             GL_FLOAT,
@@ -324,7 +572,12 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
                 ctx.material_fv(GL_FRONT_AND_BACK, GL_AMBIENT, &g.ambient);
                 ctx.material_fv(GL_FRONT_AND_BACK, GL_DIFFUSE, &g.diffuse);
                 ctx.material_fv(GL_FRONT_AND_BACK, GL_SPECULAR, &g.specular);
-                ctx.material_fv(GL_FRONT_AND_BACK, GL_EMISSION, &g.emission);
+                let emission = if d.emission_unit.is_some() {
+                    [0.0, 0.0, 0.0, 1.0]
+                } else {
+                    g.emission
+                };
+                ctx.material_fv(GL_FRONT_AND_BACK, GL_EMISSION, &emission);
                 ctx.material_f(GL_FRONT_AND_BACK, GL_SHININESS, g.shininess);
                 if d.colors.is_some() {
                     ctx.color_material(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
@@ -349,6 +602,9 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
         if d.colors.is_some() {
             ctx.disable(GL_COLOR_MATERIAL);
             ctx.disable_client_state(GL_COLOR_ARRAY);
+        }
+        if textured {
+            clear_units(&mut ctx);
         }
         ctx.pop_matrix();
     }
@@ -398,6 +654,7 @@ mod tests {
             cameras: vec![],
             lights: vec![],
             bounds,
+            images: vec![],
         }
     }
 

@@ -67,6 +67,8 @@ pub struct Scene {
     pub lights: Vec<GlLight>,
     /// World-space bounds of every mesh.
     pub bounds: Bounds,
+    /// The asset's images (materials' [`crate::texture::TextureRef::image`] index them).
+    pub images: Vec<crate::texture::ImageSlot>,
 }
 
 impl Scene {
@@ -145,6 +147,7 @@ pub fn pose(asset: &Asset, at: Option<(usize, f32)>) -> Result<Scene> {
         cameras: Vec::new(),
         lights: Vec::new(),
         bounds: Bounds::empty(),
+        images: asset.images.clone(),
     };
     for &(n, _) in &asset.order {
         let node = &asset.nodes[n];
