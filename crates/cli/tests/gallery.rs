@@ -397,17 +397,38 @@ fn skin_morph_and_animation() {
 }
 
 #[test]
-fn textures_are_named_when_ignored() {
+fn textures_are_applied() {
     let dir = tmpdir("g-tex");
-    let (img, err) = render(&dir, "textured", &["--size", "100x100"]);
-    assert!(
-        err.contains("warning: textures are not applied yet")
-            && err.contains(
-                "material 0 'checker': baseColorTexture (texture 0 → image 0 \"checker\""
-            ),
-        "{err}"
-    );
-    // Untextured: the white base colour, lit (no checker red).
-    near(&img, 50, 50, [255, 255, 255], 0);
-    near(&img, 30, 30, [255, 255, 255], 0);
+    let (blue, red, cream) = ([40, 80, 230], [230, 60, 40], [250, 240, 220]);
+    for shade in ["smooth", "flat", "phong"] {
+        let (img, err) = render(&dir, "textured", &["--size", "800x200", "--shade", shade]);
+        // Quad 0: the 4×4 checker, NEAREST, texel (i, j) 40 pixels square from (20, 20); the
+        // lit colour is white (diffuse 1 + ambient 0.2, clamped), so pixels are the texels.
+        near(&img, 40, 40, blue, 1);
+        near(&img, 80, 40, cream, 1);
+        near(&img, 80, 80, red, 1);
+        near(&img, 40, 160, cream, 1);
+        near(&img, 160, 160, red, 1);
+        // Quad 1: KHR_texture_transform (offset 0.5, scale 0.5) shows texels (2..3, 2..3),
+        // 80 pixels each: red, cream / cream, red (no blue corner).
+        near(&img, 260, 60, red, 1);
+        near(&img, 340, 60, cream, 1);
+        near(&img, 260, 140, cream, 1);
+        near(&img, 340, 140, red, 1);
+        // Quad 2: the emissive texture (black base): at the centre, the four middle texels
+        // of the glow, 1 − (√½)/4 = 0.823 of (255, 220, 120); dark at the corners.
+        near(&img, 500, 100, [210, 181, 99], 2);
+        near(&img, 422, 22, [0, 0, 0], 3);
+        // Quad 3: its image does not decode: the white base colour, with a warning.
+        near(&img, 700, 100, [255, 255, 255], 0);
+        assert!(
+            err.contains(
+                "warning: material 3 'broken': baseColorTexture (texture 3 → image 2 \"broken\" (buffer view)) cannot be used: cannot decode it"
+            ) && err.contains("drawn without it"),
+            "{err}"
+        );
+        // KHR_texture_transform is implemented: no "ignoring extension" warning.
+        assert!(!err.contains("ignoring extension"), "{err}");
+        assert_eq!(err.matches("warning").count(), 1, "{err}");
+    }
 }

@@ -1,7 +1,7 @@
 //! Writes the gallery's sample scenes, `docs/gallery/scenes/*.glb`: one small scene per
 //! `fixedgl render` feature (vertex colours and quantized attributes, alpha modes, double-sided
 //! materials, sparse accessors, points and lines, several cameras, a roughness sweep, an
-//! emissive lamp, a skinned and morphing animation, a textured quad). The tests in
+//! emissive lamp, a skinned and morphing animation, textured quads). The tests in
 //! `crates/cli/tests/gallery.rs` probe pixels of these files at known places; most scenes use
 //! orthographic cameras so that a world position maps to a known pixel.
 //!
@@ -26,6 +26,7 @@ struct Doc {
     skins: Vec<Value>,
     animations: Vec<Value>,
     images: Vec<Value>,
+    samplers: Vec<Value>,
     textures: Vec<Value>,
     used: BTreeSet<&'static str>,
     required: BTreeSet<&'static str>,
@@ -180,6 +181,7 @@ impl Doc {
         put("skins", self.skins);
         put("animations", self.animations);
         put("images", self.images);
+        put("samplers", self.samplers);
         put("textures", self.textures);
         if !self.lights.is_empty() {
             self.used.insert("KHR_lights_punctual");
@@ -832,44 +834,91 @@ fn animated() -> Doc {
     d
 }
 
-/// A quad with a base-colour texture (a 2×2 PNG in a buffer view): drawn untextured until the
-/// gl crate textures, with a warning naming the texture.
+fn png(img: &image::RgbaImage) -> Vec<u8> {
+    let mut png = std::io::Cursor::new(Vec::new());
+    img.write_to(&mut png, image::ImageFormat::Png)
+        .expect("encode png");
+    png.into_inner()
+}
+
+/// Four textured quads side by side (orthographic, xmag 4, ymag 1: 800×200 pixels puts each
+/// quad at 160×160 pixels from x = 20 + 200·i, y = 20): 0, a 4×4 checker (red and cream, its
+/// top-left texel blue) with NEAREST filters and CLAMP_TO_EDGE; 1, the same image through
+/// KHR_texture_transform (offset 0.5, scale 0.5: its bottom-right 2×2 texels), REPEAT; 2, an
+/// emissive "lamp" modelled by texture mapping (black base, an 8×8 radial glow as
+/// emissiveTexture, default sampler: LINEAR, mipmapped); 3, a texture whose image does not
+/// decode, drawn with its factors (white) and named in a warning.
 fn textured() -> Doc {
     let mut d = Doc::default();
-    d.ortho_front("front", [0.0, 0.0], 1.0, 1.0);
-    let img = image::RgbaImage::from_fn(2, 2, |x, y| {
-        image::Rgba(if (x + y) % 2 == 0 {
+    d.ortho_front("front", [0.0, 0.0], 1.0, 4.0);
+    let checker = image::RgbaImage::from_fn(4, 4, |x, y| {
+        image::Rgba(if (x, y) == (0, 0) {
+            [40, 80, 230, 255]
+        } else if (x + y) % 2 == 0 {
             [230, 60, 40, 255]
         } else {
             [250, 240, 220, 255]
         })
     });
-    let mut png = std::io::Cursor::new(Vec::new());
-    img.write_to(&mut png, image::ImageFormat::Png)
-        .expect("encode png");
-    let iv = d.view(png.get_ref(), None);
-    d.images
-        .push(json!({"name": "checker", "bufferView": iv, "mimeType": "image/png"}));
-    d.textures.push(json!({"source": 0}));
-    let mut m = pbr("checker", [1.0; 4], 0.0, 1.0);
-    m["pbrMetallicRoughness"]["baseColorTexture"] = json!({"index": 0});
-    let m = d.material(m);
-    let g = rect(-0.8, -0.8, 0.8, 0.8, 0.0, false);
-    let p = d.vec3(&g.positions, true);
-    let n = d.vec3(&g.normals, false);
+    let glow = image::RgbaImage::from_fn(8, 8, |x, y| {
+        let r = (x as f32 + 0.5 - 4.0).hypot(y as f32 + 0.5 - 4.0);
+        let v = (1.0 - r / 4.0).clamp(0.0, 1.0);
+        image::Rgba([
+            (255.0 * v).round() as u8,
+            (220.0 * v).round() as u8,
+            (120.0 * v).round() as u8,
+            255,
+        ])
+    });
+    for (name, bytes) in [
+        ("checker", png(&checker)),
+        ("glow", png(&glow)),
+        ("broken", b"this is not a PNG file".to_vec()),
+    ] {
+        let v = d.view(&bytes, None);
+        d.images
+            .push(json!({"name": name, "bufferView": v, "mimeType": "image/png"}));
+    }
+    d.samplers
+        .push(json!({"magFilter": 9728, "minFilter": 9728, "wrapS": 33071, "wrapT": 33071}));
+    d.samplers
+        .push(json!({"magFilter": 9728, "minFilter": 9728, "wrapS": 10497, "wrapT": 10497}));
+    d.textures.push(json!({"source": 0, "sampler": 0}));
+    d.textures.push(json!({"source": 0, "sampler": 1}));
+    d.textures.push(json!({"source": 1}));
+    d.textures.push(json!({"source": 2}));
+    let mut m0 = pbr("checker", [1.0; 4], 0.0, 1.0);
+    m0["pbrMetallicRoughness"]["baseColorTexture"] = json!({"index": 0});
+    let mut m1 = pbr("checker, transformed", [1.0; 4], 0.0, 1.0);
+    m1["pbrMetallicRoughness"]["baseColorTexture"] = json!({"index": 1, "extensions":
+        {"KHR_texture_transform": {"offset": [0.5, 0.5], "scale": [0.5, 0.5]}}});
+    d.used.insert("KHR_texture_transform");
+    let mut m2 = pbr("lamp", [0.0, 0.0, 0.0, 1.0], 0.0, 1.0);
+    m2["emissiveTexture"] = json!({"index": 2});
+    m2["emissiveFactor"] = json!([1.0, 1.0, 1.0]);
+    let mut m3 = pbr("broken", [1.0; 4], 0.0, 1.0);
+    m3["pbrMetallicRoughness"]["baseColorTexture"] = json!({"index": 3});
+    // UV (0, 0) at each quad's top-left corner (glTF's UV origin is the image's top-left).
     let uv = d.floats(
         &[0.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
         "VEC2",
         2,
         Some(34962),
     );
-    let i = d.indices(&g.indices);
-    let q = d.mesh_of(
-        "textured quad",
-        vec![json!({"attributes": {"POSITION": p, "NORMAL": n,
-        "TEXCOORD_0": uv}, "indices": i, "material": m})],
-    );
-    d.root(json!({"name": "quad", "mesh": q}));
+    for (k, m) in [m0, m1, m2, m3].into_iter().enumerate() {
+        let m = d.material(m);
+        let x = -3.0 + 2.0 * k as f32;
+        let g = rect(x - 0.8, -0.8, x + 0.8, 0.8, 0.0, false);
+        let p = d.vec3(&g.positions, true);
+        let n = d.vec3(&g.normals, false);
+        let i = d.indices(&g.indices);
+        let q = d.mesh_of(
+            &format!("textured quad {k}"),
+            vec![json!({"attributes": {"POSITION": p, "NORMAL": n,
+            "TEXCOORD_0": uv}, "indices": i, "material": m})],
+        );
+        d.root(json!({"name": format!("quad {k}"), "mesh": q}));
+    }
     d
 }
 
