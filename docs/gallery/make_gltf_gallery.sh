@@ -30,6 +30,7 @@ for t in 0 0.5 1; do fx animated "_t$t" --size 320x200 --time "$t"; done
 fx textured "" --size 800x200
 "$bin/fixedgl" render -o "$out/default_ssaa1.png" -q --size 400x300
 "$bin/fixedgl" render -o "$out/default_ssaa4.png" -q --size 400x300 --ssaa 4
+"$bin/fixedgl" render -o "$out/default_accum8.png" -q --size 400x300 --accum 8
 
 # f3d 1.3 (its own PBR shading, lights and tone): the file's camera 0, fixedgl's background.
 if command -v f3d >/dev/null && command -v xvfb-run >/dev/null; then

@@ -40,7 +40,7 @@ pub const DEFAULT_SCENE: &[u8] = include_bytes!("../assets/default_scene.glb");
 /// Exit status for an error (usage errors, 2, are clap's).
 pub const EXIT_ERROR: i32 = 1;
 /// Exit status when the scene needs a feature fixedgl does not implement (a required glTF
-/// extension such as KHR_draco_mesh_compression, or `--accum` without an accumulation buffer).
+/// extension such as KHR_draco_mesh_compression).
 pub const EXIT_UNSUPPORTED: i32 = 3;
 
 /// An error with a one-line message for the user and the exit status it maps to.

@@ -11,7 +11,7 @@ use fixedgl::light::LightSpec;
 use fixedgl::load::UriPolicy;
 use fixedgl::options::{self, LookAt, RenderOptions, Shade};
 use fixedgl::output::{self, Target};
-use fixedgl::{asset, camera::Bounds, light, render, scene, unsupported, Error, Result};
+use fixedgl::{asset, camera::Bounds, light, render, scene, Result};
 use std::path::PathBuf;
 
 /// fixedgl: the OpenGL 1.x fixed-function pipeline in software. Renders glTF 2.0 scenes
@@ -189,8 +189,8 @@ struct RenderArgs {
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=options::MAX_SSAA as i64))]
     ssaa: Option<u32>,
 
-    /// Antialiasing with N jittered frames in the accumulation buffer (glAccum, the Red Book's
-    /// accanti). Not available yet: this build's gl crate has no accumulation buffer (exit 3).
+    /// Antialiasing with N jittered frames summed in the accumulation buffer (glAccum, as the
+    /// Red Book's accanti): N times the rendering work. Example: --accum 8
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=64))]
     accum: Option<u32>,
 
@@ -342,6 +342,7 @@ fn build_options(a: &RenderArgs) -> RenderOptions {
     o.local_viewer = a.local_viewer;
     o.separate_specular = a.separate_specular;
     o.ssaa = a.ssaa.unwrap_or(1);
+    o.accum = a.accum.unwrap_or(1);
     o
 }
 
@@ -543,13 +544,6 @@ fn run(a: RenderArgs) -> i32 {
         quiet: a.quiet,
         verbose: a.verbose,
     };
-    if a.accum.is_some() {
-        let e: Error = unsupported!(
-            "--accum: this build's gl crate has no accumulation buffer (glAccum) yet; use --ssaa N"
-        );
-        log.error(&e.message);
-        return e.code;
-    }
     let mut code = 0;
     for job in &jobs {
         let start = log.bar.position();

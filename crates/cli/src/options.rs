@@ -45,6 +45,8 @@ pub struct RenderOptions {
     pub separate_specular: bool,
     /// Supersampling factor: render at N×N times the pixels, then average each N×N block.
     pub ssaa: u32,
+    /// Accumulation-buffer antialiasing: N jittered frames summed by glAccum (1: off).
+    pub accum: u32,
 }
 
 impl Default for RenderOptions {
@@ -61,6 +63,7 @@ impl Default for RenderOptions {
             local_viewer: false,
             separate_specular: false,
             ssaa: 1,
+            accum: 1,
         }
     }
 }

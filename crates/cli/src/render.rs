@@ -404,41 +404,46 @@ pub fn downsample(img: &image::RgbaImage, n: u32) -> image::RgbaImage {
     })
 }
 
-/// Renders the plan with the world turned by `spin` radians about the vertical axis through
-/// `plan.center`.
-pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaImage> {
-    let s = opts.ssaa.max(1);
-    let (w, h) = (opts.width * s, opts.height * s);
-    let mut ctx = Context::new(w as usize, h as usize);
-    let bg = opts.background;
-    ctx.clear_color(bg[0], bg[1], bg[2], bg[3]);
-    ctx.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    ctx.enable(GL_DEPTH_TEST);
-    ctx.enable(GL_NORMALIZE);
-    ctx.cull_face(GL_BACK);
-    ctx.blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    // Points and lines keep their width in output pixels.
-    ctx.point_size(s as f32);
-    ctx.line_width(s as f32);
-    match opts.shade {
-        Shade::Flat => ctx.shade_model(GL_FLAT),
-        Shade::Smooth => ctx.shade_model(GL_SMOOTH),
-        Shade::Phong => {
-            ctx.shade_model(GL_PHONG_WIN);
-            if ctx.get_error() != GL_NO_ERROR {
-                return Err(err!(
-                    "--shade phong: this build's gl crate does not implement GL_PHONG_WIN yet"
-                ));
-            }
+/// Sub-pixel offsets of `--accum`'s frames: the first `n` points of the Halton (2, 3)
+/// sequence, centred on the pixel (in pixels, each in (−0.5, 0.5)).
+pub fn jitter(n: u32) -> Vec<(f32, f32)> {
+    let halton = |mut i: u32, b: u32| {
+        let (mut f, mut r) = (1.0f32, 0.0f32);
+        while i > 0 {
+            f /= b as f32;
+            r += f * (i % b) as f32;
+            i /= b;
         }
+        r
+    };
+    if n <= 1 {
+        return vec![(0.0, 0.0)];
     }
-    if let Some(a) = opts.ambient {
-        ctx.light_model_fv(GL_LIGHT_MODEL_AMBIENT, &a);
-    }
-    ctx.light_model_i(GL_LIGHT_MODEL_LOCAL_VIEWER, opts.local_viewer as GLint);
+    (1..=n)
+        .map(|i| (halton(i, 2) - 0.5, halton(i, 3) - 0.5))
+        .collect()
+}
 
+/// One frame: projection (shifted by `jitter` pixels of a `w`×`h` buffer), view, lights and
+/// every draw.
+fn draw_scene(
+    ctx: &mut Context,
+    plan: &Plan,
+    opts: &RenderOptions,
+    spin: f32,
+    jitter: (f32, f32),
+    size: (u32, u32),
+) {
     ctx.matrix_mode(GL_PROJECTION);
     ctx.load_identity();
+    if jitter != (0.0, 0.0) {
+        // The Red Book's accPerspective: move the image by a fraction of a pixel in NDC.
+        ctx.translate_f(
+            2.0 * jitter.0 / size.0 as f32,
+            2.0 * jitter.1 / size.1 as f32,
+            0.0,
+        );
+    }
     let [l, r, b, t, n, f] = plan
         .camera
         .projection
@@ -451,7 +456,7 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
     ctx.load_identity();
     // Eye-space lights with the identity modelview, world-space ones with the view matrix.
     for (i, li) in plan.lights.iter().enumerate().filter(|(_, l)| l.eye_space) {
-        set_light(&mut ctx, i, li);
+        set_light(ctx, i, li);
     }
     // The turntable turns the whole world (geometry and its lights) under the camera.
     let c = plan.center;
@@ -459,7 +464,7 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
     let view = plan.camera.view * turn;
     ctx.load_matrix_f(&view.to_cols_array());
     for (i, li) in plan.lights.iter().enumerate().filter(|(_, l)| !l.eye_space) {
-        set_light(&mut ctx, i, li);
+        set_light(ctx, i, li);
     }
 
     ctx.enable_client_state(GL_VERTEX_ARRAY);
@@ -519,7 +524,7 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
             ];
             let combine: Vec<_> = rgb.iter().chain(alpha).copied().collect();
             set_unit(
-                &mut ctx,
+                ctx,
                 &mut cache,
                 d,
                 &plan.images,
@@ -531,7 +536,7 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
         }
         if let Some(e) = &d.emission_unit {
             set_unit(
-                &mut ctx,
+                ctx,
                 &mut cache,
                 d,
                 &plan.images,
@@ -604,9 +609,64 @@ pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaI
             ctx.disable_client_state(GL_COLOR_ARRAY);
         }
         if textured {
-            clear_units(&mut ctx);
+            clear_units(ctx);
         }
         ctx.pop_matrix();
+    }
+}
+
+/// Renders the plan with the world turned by `spin` radians about the vertical axis through
+/// `plan.center`.
+pub fn draw(plan: &Plan, opts: &RenderOptions, spin: f32) -> Result<image::RgbaImage> {
+    let s = opts.ssaa.max(1);
+    let (w, h) = (opts.width * s, opts.height * s);
+    let mut ctx = Context::new(w as usize, h as usize);
+    let bg = opts.background;
+    ctx.clear_color(bg[0], bg[1], bg[2], bg[3]);
+    ctx.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    ctx.enable(GL_DEPTH_TEST);
+    ctx.enable(GL_NORMALIZE);
+    ctx.cull_face(GL_BACK);
+    ctx.blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // Points and lines keep their width in output pixels.
+    ctx.point_size(s as f32);
+    ctx.line_width(s as f32);
+    match opts.shade {
+        Shade::Flat => ctx.shade_model(GL_FLAT),
+        Shade::Smooth => ctx.shade_model(GL_SMOOTH),
+        Shade::Phong => {
+            ctx.shade_model(GL_PHONG_WIN);
+            if ctx.get_error() != GL_NO_ERROR {
+                return Err(err!(
+                    "--shade phong: this build's gl crate does not implement GL_PHONG_WIN yet"
+                ));
+            }
+        }
+    }
+    if let Some(a) = opts.ambient {
+        ctx.light_model_fv(GL_LIGHT_MODEL_AMBIENT, &a);
+    }
+    ctx.light_model_i(GL_LIGHT_MODEL_LOCAL_VIEWER, opts.local_viewer as GLint);
+
+    let frames = jitter(opts.accum.max(1));
+    if frames.len() > 1 {
+        ctx.set_accum_bits(16);
+        ctx.clear_accum(0.0, 0.0, 0.0, 0.0);
+        ctx.clear(GL_ACCUM_BUFFER_BIT);
+    }
+    for (k, &j) in frames.iter().enumerate() {
+        if k > 0 {
+            // Blended draws leave depth writes off, and glClear honours the depth mask.
+            ctx.depth_mask(GL_TRUE);
+            ctx.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        }
+        draw_scene(&mut ctx, plan, opts, spin, j, (w, h));
+        if frames.len() > 1 {
+            ctx.accum(GL_ACCUM, 1.0 / frames.len() as f32);
+        }
+    }
+    if frames.len() > 1 {
+        ctx.accum(GL_RETURN, 1.0);
     }
     let e = ctx.get_error();
     if e != GL_NO_ERROR {

@@ -207,14 +207,9 @@ fn bad_options() {
         &dir,
         &inputs,
     );
-    // --accum needs the accumulation buffer: exit 3 until the gl crate has one.
-    let (o, _) = render(&dir, &scene, &["--accum", "8"]);
-    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
-    assert!(
-        stderr(&o).contains("no accumulation buffer"),
-        "{}",
-        stderr(&o)
-    );
+    // --accum takes 1 to 64 frames: 0 is a usage error.
+    let (o, _) = render(&dir, &scene, &["--accum", "0"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     // Unwritable output: no PNG and no temporary file.
     let o = fixedgl(&[
         "render",

@@ -432,3 +432,24 @@ fn textures_are_applied() {
         assert_eq!(err.matches("warning").count(), 1, "{err}");
     }
 }
+
+#[test]
+fn accum_antialiases_edges() {
+    let dir = tmpdir("g-accum");
+    // At 801 pixels wide, quad 3's left edge falls on x = 620.5, the centre of pixel 620.
+    let (plain, _) = render(&dir, "textured", &["--size", "801x200"]);
+    let c = px(&plain, 620, 100);
+    assert!(c == BG || c == [255, 255, 255], "{c:?}");
+    let (aa, err) = render(&dir, "textured", &["--size", "801x200", "--accum", "8"]);
+    // Eight frames shifted by the Halton (2, 3) offsets: some cover pixel 620, some do not.
+    let c = px(&aa, 620, 100);
+    assert!(
+        c.iter().all(|&v| v > BG[2] + 40 && v < 255 - 40),
+        "pixel (620, 100) = {c:?}: not between the background and white"
+    );
+    // Inside the quads nothing changes (a NEAREST texel is 40 pixels wide).
+    near(&aa, 700, 100, [255, 255, 255], 1);
+    near(&aa, 40, 40, [40, 80, 230], 1);
+    near(&aa, 80, 80, [230, 60, 40], 1);
+    assert_eq!(err.matches("warning").count(), 1, "{err}");
+}
