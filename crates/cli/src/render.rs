@@ -134,12 +134,10 @@ pub fn prepare(scene: &Scene, opts: &RenderOptions, framing: &Bounds) -> Result<
         let base_texture = bind(crate::texture::Slot::BaseColor);
         let emissive_texture = bind(crate::texture::Slot::Emissive);
         let emits = mat.emissive.iter().any(|&e| e > 0.0) && !mat.unlit;
-        let emission_unit =
-            (emits && (base_texture.is_some() || emissive_texture.is_some())).then(|| {
-                EmissionUnit {
-                    factor: mat.emissive,
-                    texture: emissive_texture,
-                }
+        let emission_unit = (emits && (base_texture.is_some() || emissive_texture.is_some()))
+            .then_some(EmissionUnit {
+                factor: mat.emissive,
+                texture: emissive_texture,
             });
         let mut local = Bounds::empty();
         m.positions.iter().for_each(|p| local.add(Vec3::from(*p)));
