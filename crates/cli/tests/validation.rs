@@ -4,7 +4,7 @@
 
 mod common;
 use common::*;
-use serde_json::json;
+use serde_json::{json, Value};
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -531,4 +531,118 @@ fn supersampling_smooths_edges() {
         plain <= 1 && ss >= 8,
         "intermediate edge levels: {plain} without, {ss} with --ssaa 4"
     );
+}
+
+#[test]
+fn texture_images_are_read_or_named_in_a_warning() {
+    let dir = tmpdir("v-tex");
+    let sub = dir.join("model");
+    std::fs::create_dir_all(&sub).unwrap();
+    let green = image::RgbImage::from_pixel(4, 4, image::Rgb([40, 200, 60]));
+    let mut jpg = std::io::Cursor::new(Vec::new());
+    green
+        .write_to(&mut jpg, image::ImageFormat::Jpeg)
+        .expect("encode jpeg");
+    std::fs::write(sub.join("tex.jpg"), jpg.get_ref()).unwrap();
+    std::fs::write(dir.join("tex.jpg"), jpg.get_ref()).unwrap();
+    let mut png = std::io::Cursor::new(Vec::new());
+    image::RgbaImage::from_pixel(2, 2, image::Rgba([40, 200, 60, 255]))
+        .write_to(&mut png, image::ImageFormat::Png)
+        .expect("encode png");
+    let png_uri = format!("data:image/png;base64,{}", base64(png.get_ref()));
+    let gif_uri = format!(
+        "data:image/gif;base64,{}",
+        base64(b"GIF89a\x01\x00\x01\x00\x00\x00\x00;")
+    );
+
+    let (mut doc, mut bin) = quad_doc();
+    // TEXCOORD_0 for the quad.
+    bin.resize(bin.len().next_multiple_of(4), 0);
+    let offset = bin.len();
+    for uv in [0.0f32, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0] {
+        bin.extend(uv.to_le_bytes());
+    }
+    let views = doc["bufferViews"].as_array().unwrap().len();
+    doc["bufferViews"]
+        .as_array_mut()
+        .unwrap()
+        .push(json!({"buffer": 0, "byteOffset": offset, "byteLength": 32}));
+    let accs = doc["accessors"].as_array().unwrap().len();
+    doc["accessors"]
+        .as_array_mut()
+        .unwrap()
+        .push(json!({"bufferView": views, "componentType": 5126, "count": 4, "type": "VEC2"}));
+    doc["buffers"][0]["byteLength"] = json!(bin.len());
+    doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = json!(accs);
+    doc["textures"] = json!([{"source": 0}]);
+    doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = json!({"index": 0});
+    std::fs::write(sub.join("scene.bin"), &bin).unwrap();
+
+    let centre = |o: &Output| {
+        let p = image::open(sub.join("out.png")).unwrap().to_rgb8();
+        (stderr(o), p.get_pixel(8, 8).0)
+    };
+    // A white base colour: green where the texture is applied, grey-white where it is not.
+    doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = json!([1.0, 1.0, 1.0, 1.0]);
+    let textured = |c: [u8; 3]| c[1] > c[0].max(c[2]) + 80;
+    let untextured = |c: [u8; 3]| c.iter().all(|&v| v > 150) && c[0].abs_diff(c[1]) < 10;
+    let cases: Vec<(Value, Option<&str>, Option<u32>)> = vec![
+        (json!({"uri": "tex.jpg"}), None, None),
+        (json!({"uri": png_uri}), None, None),
+        (
+            json!({"uri": "../tex.jpg"}),
+            Some("'../tex.jpg' leads outside the glTF file's folder"),
+            None,
+        ),
+        (
+            json!({"uri": "missing.png"}),
+            Some("'missing.png' does not exist"),
+            None,
+        ),
+        (
+            json!({"uri": gif_uri}),
+            Some("Gif images are not supported (PNG and JPEG are)"),
+            None,
+        ),
+        (
+            json!({"uri": "tex.jpg"}),
+            Some("mesh 0 primitive 0 has no TEXCOORD_1"),
+            Some(1),
+        ),
+    ];
+    for (image, warning, tex_coord) in cases {
+        doc["images"] = json!([image]);
+        doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] =
+            json!({"index": 0, "texCoord": tex_coord.unwrap_or(0)});
+        let p = sub.join("scene.gltf");
+        std::fs::write(&p, serde_json::to_vec(&doc).unwrap()).unwrap();
+        let o = render(&sub, &p, &[]);
+        ok(&o);
+        let (e, c) = centre(&o);
+        match warning {
+            None => {
+                assert!(!e.contains("warning"), "{image}: {e}");
+                assert!(textured(c), "{image}: centre {c:?}");
+            }
+            Some(w) => {
+                assert!(
+                    e.contains("warning: material 0: baseColorTexture (texture 0 → image 0")
+                        && e.contains(w)
+                        && e.contains("drawn without it"),
+                    "{image}: {e}"
+                );
+                assert!(untextured(c), "{image}: centre {c:?}");
+            }
+        }
+    }
+    // KHR_texture_transform may be required: fixedgl implements it.
+    doc["images"] = json!([{"uri": "tex.jpg"}]);
+    doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = json!({"index": 0});
+    doc["extensionsUsed"] = json!(["KHR_texture_transform"]);
+    doc["extensionsRequired"] = json!(["KHR_texture_transform"]);
+    let p = sub.join("scene.gltf");
+    std::fs::write(&p, serde_json::to_vec(&doc).unwrap()).unwrap();
+    let o = render(&sub, &p, &[]);
+    ok(&o);
+    assert!(!stderr(&o).contains("warning"), "{}", stderr(&o));
 }
