@@ -28,6 +28,7 @@ fx roughness_sweep _phong --size 800x200 --shade phong
 fx emissive_lamp "" --size 450x300
 for t in 0 0.5 1; do fx animated "_t$t" --size 320x200 --time "$t"; done
 fx textured "" --size 800x200
+fx textured_sphere "" --size 240x240
 "$bin/fixedgl" render -o "$out/default_ssaa1.png" -q --size 400x300
 "$bin/fixedgl" render -o "$out/default_ssaa4.png" -q --size 400x300 --ssaa 4
 "$bin/fixedgl" render -o "$out/default_accum8.png" -q --size 400x300 --accum 8
@@ -51,6 +52,7 @@ if command -v f3d >/dev/null && command -v xvfb-run >/dev/null; then
     f3 emissive_lamp 450,300
     f3 animated 320,200
     f3 textured 800,200
+    f3 textured_sphere 240,240
 else
     echo "f3d or xvfb-run not installed: no f3d images"
 fi

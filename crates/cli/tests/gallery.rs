@@ -65,7 +65,7 @@ fn generator_reproduces_the_committed_scenes() {
         .unwrap();
     assert!(o.status.success(), "{}", stderr(&o));
     let names = files(&dir);
-    assert_eq!(names.len(), 10, "{names:?}");
+    assert_eq!(names.len(), 11, "{names:?}");
     for n in names {
         let committed = std::fs::read(scene(n.trim_end_matches(".glb"))).unwrap();
         assert!(
@@ -452,4 +452,18 @@ fn accum_antialiases_edges() {
     near(&aa, 40, 40, [40, 80, 230], 1);
     near(&aa, 80, 80, [230, 60, 40], 1);
     assert_eq!(err.matches("warning").count(), 1, "{err}");
+}
+
+#[test]
+fn textured_sphere_modulates_the_lit_colour() {
+    let dir = tmpdir("g-tsphere");
+    let (img, err) = render(&dir, "textured_sphere", &["--size", "240x240"]);
+    assert!(!err.contains("warning"), "{err}");
+    // (70, 70) is the normal (−0.5, 0.5, 0.707): headlight diffuse 0.707 + ambient 0.2 = 0.907
+    // times the blue texel (40, 80, 230); (70, 170) the same below the equator, green.
+    near(&img, 70, 70, [36, 73, 209], 4);
+    near(&img, 70, 170, [36, 181, 54], 4);
+    // The red column (u = 0.53) at the equator, 20 pixels right of the centre: lit past 1.
+    near(&img, 140, 120, [230, 40, 40], 8);
+    near(&img, 5, 5, BG, 0);
 }

@@ -922,6 +922,54 @@ fn textured() -> Doc {
     d
 }
 
+/// A lit, mipmapped textured sphere (radius 1, orthographic ymag 1.2: 240×240 pixels puts its
+/// centre at (120, 120) and 100 pixels to the unit) under the GL headlight. Its 16×8 texture is
+/// blue above the equator and green below, with a red column at u ∈ [0.5, 0.5625); the UVs
+/// (u = 0.5 + θ/2π, v = φ/π, REPEAT) put u = 0.5 at the front, so the red band runs from the
+/// front meridian 22.5° to the right. Default sampler (LINEAR, LINEAR_MIPMAP_LINEAR), rough
+/// (no highlight).
+fn textured_sphere() -> Doc {
+    let mut d = Doc::default();
+    d.ortho_front("front", [0.0, 0.0], 1.2, 1.0);
+    let tex = image::RgbaImage::from_fn(16, 8, |x, y| {
+        image::Rgba(if x == 8 {
+            [230, 40, 40, 255]
+        } else if y < 4 {
+            [40, 80, 230, 255]
+        } else {
+            [40, 200, 60, 255]
+        })
+    });
+    let v = d.view(&png(&tex), None);
+    d.images
+        .push(json!({"name": "bands", "bufferView": v, "mimeType": "image/png"}));
+    d.textures.push(json!({"source": 0}));
+    let mut m = pbr("bands", [1.0; 4], 0.0, 1.0);
+    m["pbrMetallicRoughness"]["baseColorTexture"] = json!({"index": 0});
+    let m = d.material(m);
+    let (slices, stacks) = (48u32, 24u32);
+    let g = sphere(1.0, slices, stacks);
+    let mut uv = Vec::new();
+    for i in 0..=stacks {
+        for j in 0..=slices {
+            uv.extend([0.5 + j as f32 / slices as f32, i as f32 / stacks as f32]);
+        }
+    }
+    let p = d.vec3(&g.positions, true);
+    let n = d.vec3(&g.normals, false);
+    let t = d.floats(&uv, "VEC2", 2, Some(34962));
+    let i = d.indices(&g.indices);
+    let s = d.mesh_of(
+        "sphere",
+        vec![
+            json!({"attributes": {"POSITION": p, "NORMAL": n, "TEXCOORD_0": t},
+        "indices": i, "material": m}),
+        ],
+    );
+    d.root(json!({"name": "sphere", "mesh": s}));
+    d
+}
+
 /// The scenes, by file name.
 fn scenes() -> Vec<(&'static str, Doc)> {
     vec![
@@ -935,6 +983,7 @@ fn scenes() -> Vec<(&'static str, Doc)> {
         ("emissive_lamp", emissive_lamp()),
         ("animated", animated()),
         ("textured", textured()),
+        ("textured_sphere", textured_sphere()),
     ]
 }
 
