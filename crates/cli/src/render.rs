@@ -46,6 +46,21 @@ pub struct Draw {
     /// Emission added on texture unit 1, after the base texture, instead of GL_EMISSION (which
     /// unit 0 would modulate): set when the draw has a base or emissive texture.
     pub emission_unit: Option<EmissionUnit>,
+    /// occlusionTexture and its strength: drawn as a second, additive pass of the ambient
+    /// terms alone, times the occlusion (the first pass has no ambient term).
+    pub occlusion: Option<(BoundTexture, f32)>,
+}
+
+/// Which terms a drawing pass of a primitive carries.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Pass {
+    /// Everything (no occlusion texture).
+    All,
+    /// Everything but the ambient terms (GL_AMBIENT 0).
+    Direct,
+    /// The ambient terms only, times the base and occlusion textures, added with
+    /// glBlendFunc(GL_ONE, GL_ONE) where the first pass left its depth (GL_EQUAL).
+    Ambient,
 }
 
 /// A texture as one unit draws it.
@@ -133,6 +148,21 @@ pub fn prepare(scene: &Scene, opts: &RenderOptions, framing: &Bounds) -> Result<
         };
         let base_texture = bind(crate::texture::Slot::BaseColor);
         let emissive_texture = bind(crate::texture::Slot::Emissive);
+        let has_occlusion = crate::texture::find(&mat.textures, crate::texture::Slot::Occlusion);
+        let occlusion = match has_occlusion {
+            Some(t) if lit && !mat.blends() => {
+                let s = t.strength;
+                bind(crate::texture::Slot::Occlusion).map(|b| (b, s))
+            }
+            Some(t) if lit => {
+                unusable.insert(format!(
+                    "warning: {}: occlusionTexture ({}) is not applied to BLEND materials (it needs a second, additive pass)",
+                    mat.label, t.label
+                ));
+                None
+            }
+            _ => None,
+        };
         let emits = mat.emissive.iter().any(|&e| e > 0.0) && !mat.unlit;
         let emission_unit = (emits && (base_texture.is_some() || emissive_texture.is_some()))
             .then_some(EmissionUnit {
@@ -157,6 +187,7 @@ pub fn prepare(scene: &Scene, opts: &RenderOptions, framing: &Bounds) -> Result<
             texcoords: m.texcoords.clone(),
             base_texture,
             emission_unit,
+            occlusion,
         };
         if !lit {
             d.normals = None;
@@ -246,16 +277,18 @@ fn set_light(ctx: &mut Context, i: usize, l: &GlLight) {
 }
 
 /// GL texture objects of one frame, by (image, sampler, emissive factor multiplied in).
-type TextureCache = std::collections::HashMap<(Option<usize>, [u32; 4], [u32; 3]), GLuint>;
+type TextureCache = std::collections::HashMap<(Option<usize>, [u32; 4], [u32; 3], u32), GLuint>;
 
 /// Creates (or finds) the texture object for `t` (`None`: a 1×1 white texel) with `factor`
-/// multiplied into its colour, and binds it to the active unit.
+/// multiplied into its colour, and binds it to the active unit. `occlusion = Some(strength)`:
+/// the texture holds `1 + strength·(R − 1)` in every colour channel instead (glTF §3.9.3).
 fn bind_texture(
     ctx: &mut Context,
     cache: &mut TextureCache,
     images: &[crate::texture::ImageSlot],
     t: Option<&BoundTexture>,
     factor: [f32; 3],
+    occlusion: Option<f32>,
 ) {
     let sampler = t.map(|t| t.sampler).unwrap_or(crate::texture::SamplerGl {
         wrap_s: GL_REPEAT,
@@ -267,6 +300,7 @@ fn bind_texture(
         t.map(|t| t.image),
         [sampler.wrap_s, sampler.wrap_t, sampler.mag, sampler.min],
         factor.map(f32::to_bits),
+        occlusion.map_or(u32::MAX, f32::to_bits),
     );
     if let Some(&name) = cache.get(&key) {
         ctx.bind_texture(GL_TEXTURE_2D, name);
@@ -288,7 +322,16 @@ fn bind_texture(
         _ => &white,
     };
     let scaled;
-    let img = if factor == [1.0; 3] {
+    let img = if let Some(s) = occlusion {
+        let mut i = img.clone();
+        for p in i.pixels_mut() {
+            let o = (1.0 + s * (p.0[0] as f32 / 255.0 - 1.0)).clamp(0.0, 1.0);
+            let v = (o * 255.0).round() as u8;
+            p.0 = [v, v, v, 255];
+        }
+        scaled = i;
+        &scaled
+    } else if factor == [1.0; 3] {
         img
     } else {
         let mut i = img.clone();
@@ -326,11 +369,12 @@ fn set_unit(
     unit: GLenum,
     t: Option<&BoundTexture>,
     factor: [f32; 3],
+    occlusion: Option<f32>,
     combine: &[(GLenum, GLenum)],
 ) {
     ctx.active_texture(GL_TEXTURE0 + unit);
     ctx.enable(GL_TEXTURE_2D);
-    bind_texture(ctx, cache, images, t, factor);
+    bind_texture(ctx, cache, images, t, factor, occlusion);
     ctx.tex_env_i(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE as GLint);
     for &(p, v) in combine {
         ctx.tex_env_i(GL_TEXTURE_ENV, p, v as GLint);
@@ -500,114 +544,163 @@ fn draw_scene(
             ctx.disable(GL_BLEND);
             ctx.depth_mask(GL_TRUE);
         }
-        let textured = d.base_texture.is_some() || d.emission_unit.is_some();
-        if let Some(t) = &d.base_texture {
-            // Unit 0: colour × texture; alpha × texture alpha unless the material is opaque.
-            let alpha: &[(GLenum, GLenum)] = if m.alpha == AlphaMode::Opaque {
-                &[
-                    (GL_COMBINE_ALPHA, GL_REPLACE),
-                    (GL_SOURCE0_ALPHA, GL_PRIMARY_COLOR),
-                ]
-            } else {
-                &[
-                    (GL_COMBINE_ALPHA, GL_MODULATE),
-                    (GL_SOURCE0_ALPHA, GL_TEXTURE),
-                    (GL_SOURCE1_ALPHA, GL_PRIMARY_COLOR),
-                ]
-            };
-            let rgb = [
-                (GL_COMBINE_RGB, GL_MODULATE),
-                (GL_SOURCE0_RGB, GL_TEXTURE),
-                (GL_SOURCE1_RGB, GL_PRIMARY_COLOR),
-            ];
-            let combine: Vec<_> = rgb.iter().chain(alpha).copied().collect();
-            set_unit(
-                ctx,
-                &mut cache,
-                d,
-                &plan.images,
-                0,
-                Some(t),
-                [1.0; 3],
-                &combine,
-            );
-        }
-        if let Some(e) = &d.emission_unit {
-            set_unit(
-                ctx,
-                &mut cache,
-                d,
-                &plan.images,
-                1,
-                e.texture.as_ref(),
-                e.factor,
-                &[
-                    (GL_COMBINE_RGB, GL_ADD),
-                    (GL_SOURCE0_RGB, GL_PREVIOUS),
-                    (GL_SOURCE1_RGB, GL_TEXTURE),
-                    (GL_COMBINE_ALPHA, GL_REPLACE),
-                    (GL_SOURCE0_ALPHA, GL_PREVIOUS),
-                ],
-            );
-        }
-        // The specular term is added after texturing (GL 2.1 §3.9), as glTF's highlights are
-        // not tinted by the base colour texture.
-        ctx.light_model_i(
-            GL_LIGHT_MODEL_COLOR_CONTROL,
-            if textured {
-                GL_SEPARATE_SPECULAR_COLOR
-            } else {
-                color_control
-            } as GLint,
-        );
-        ctx.vertex_pointer(
-            3,
-            GL_FLOAT,
-            0,
-            gl::ArraySource::from_f32(&flatten(&d.positions)),
-        );
-        match &d.normals {
-            Some(nrm) if d.lit => {
-                ctx.enable(GL_LIGHTING);
-                ctx.enable_client_state(GL_NORMAL_ARRAY);
-                ctx.normal_pointer(GL_FLOAT, 0, gl::ArraySource::from_f32(&flatten(nrm)));
-                let g = &m.gl;
-                ctx.material_fv(GL_FRONT_AND_BACK, GL_AMBIENT, &g.ambient);
-                ctx.material_fv(GL_FRONT_AND_BACK, GL_DIFFUSE, &g.diffuse);
-                ctx.material_fv(GL_FRONT_AND_BACK, GL_SPECULAR, &g.specular);
-                let emission = if d.emission_unit.is_some() {
-                    [0.0, 0.0, 0.0, 1.0]
+        let passes: &[Pass] = if d.occlusion.is_some() {
+            &[Pass::Direct, Pass::Ambient]
+        } else {
+            &[Pass::All]
+        };
+        for &pass in passes {
+            let textured =
+                d.base_texture.is_some() || d.emission_unit.is_some() || pass == Pass::Ambient;
+            if pass == Pass::Ambient {
+                ctx.enable(GL_BLEND);
+                ctx.blend_func(GL_ONE, GL_ONE);
+                ctx.depth_func(GL_EQUAL);
+                ctx.depth_mask(GL_FALSE);
+                ctx.disable(GL_ALPHA_TEST);
+            }
+            if let Some(t) = &d.base_texture {
+                // Unit 0: colour × texture; alpha × texture alpha unless the material is opaque.
+                let alpha: &[(GLenum, GLenum)] = if m.alpha == AlphaMode::Opaque {
+                    &[
+                        (GL_COMBINE_ALPHA, GL_REPLACE),
+                        (GL_SOURCE0_ALPHA, GL_PRIMARY_COLOR),
+                    ]
                 } else {
-                    g.emission
+                    &[
+                        (GL_COMBINE_ALPHA, GL_MODULATE),
+                        (GL_SOURCE0_ALPHA, GL_TEXTURE),
+                        (GL_SOURCE1_ALPHA, GL_PRIMARY_COLOR),
+                    ]
                 };
-                ctx.material_fv(GL_FRONT_AND_BACK, GL_EMISSION, &emission);
-                ctx.material_f(GL_FRONT_AND_BACK, GL_SHININESS, g.shininess);
-                if d.colors.is_some() {
-                    ctx.color_material(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-                    ctx.enable(GL_COLOR_MATERIAL);
+                let rgb = [
+                    (GL_COMBINE_RGB, GL_MODULATE),
+                    (GL_SOURCE0_RGB, GL_TEXTURE),
+                    (GL_SOURCE1_RGB, GL_PRIMARY_COLOR),
+                ];
+                let combine: Vec<_> = rgb.iter().chain(alpha).copied().collect();
+                set_unit(
+                    ctx,
+                    &mut cache,
+                    d,
+                    &plan.images,
+                    0,
+                    Some(t),
+                    [1.0; 3],
+                    None,
+                    &combine,
+                );
+            }
+            if let (Pass::Ambient, Some((t, strength))) = (pass, &d.occlusion) {
+                set_unit(
+                    ctx,
+                    &mut cache,
+                    d,
+                    &plan.images,
+                    1,
+                    Some(t),
+                    [1.0; 3],
+                    Some(*strength),
+                    &[
+                        (GL_COMBINE_RGB, GL_MODULATE),
+                        (GL_SOURCE0_RGB, GL_PREVIOUS),
+                        (GL_SOURCE1_RGB, GL_TEXTURE),
+                        (GL_COMBINE_ALPHA, GL_REPLACE),
+                        (GL_SOURCE0_ALPHA, GL_PREVIOUS),
+                    ],
+                );
+            } else if let Some(e) = &d.emission_unit {
+                set_unit(
+                    ctx,
+                    &mut cache,
+                    d,
+                    &plan.images,
+                    1,
+                    e.texture.as_ref(),
+                    e.factor,
+                    None,
+                    &[
+                        (GL_COMBINE_RGB, GL_ADD),
+                        (GL_SOURCE0_RGB, GL_PREVIOUS),
+                        (GL_SOURCE1_RGB, GL_TEXTURE),
+                        (GL_COMBINE_ALPHA, GL_REPLACE),
+                        (GL_SOURCE0_ALPHA, GL_PREVIOUS),
+                    ],
+                );
+            }
+            // The specular term is added after texturing (GL 2.1 §3.9), as glTF's highlights are
+            // not tinted by the base colour texture.
+            ctx.light_model_i(
+                GL_LIGHT_MODEL_COLOR_CONTROL,
+                if textured {
+                    GL_SEPARATE_SPECULAR_COLOR
+                } else {
+                    color_control
+                } as GLint,
+            );
+            ctx.vertex_pointer(
+                3,
+                GL_FLOAT,
+                0,
+                gl::ArraySource::from_f32(&flatten(&d.positions)),
+            );
+            match &d.normals {
+                Some(nrm) if d.lit => {
+                    ctx.enable(GL_LIGHTING);
+                    ctx.enable_client_state(GL_NORMAL_ARRAY);
+                    ctx.normal_pointer(GL_FLOAT, 0, gl::ArraySource::from_f32(&flatten(nrm)));
+                    let mut g = m.gl;
+                    if d.emission_unit.is_some() || pass == Pass::Ambient {
+                        g.emission = [0.0, 0.0, 0.0, 1.0];
+                    }
+                    let tracked = match pass {
+                        Pass::All => GL_AMBIENT_AND_DIFFUSE,
+                        Pass::Direct => {
+                            g.ambient = [0.0, 0.0, 0.0, g.ambient[3]];
+                            GL_DIFFUSE
+                        }
+                        Pass::Ambient => {
+                            g.diffuse = [0.0, 0.0, 0.0, g.diffuse[3]];
+                            g.specular = [0.0, 0.0, 0.0, 1.0];
+                            GL_AMBIENT
+                        }
+                    };
+                    ctx.material_fv(GL_FRONT_AND_BACK, GL_AMBIENT, &g.ambient);
+                    ctx.material_fv(GL_FRONT_AND_BACK, GL_DIFFUSE, &g.diffuse);
+                    ctx.material_fv(GL_FRONT_AND_BACK, GL_SPECULAR, &g.specular);
+                    ctx.material_fv(GL_FRONT_AND_BACK, GL_EMISSION, &g.emission);
+                    ctx.material_f(GL_FRONT_AND_BACK, GL_SHININESS, g.shininess);
+                    if d.colors.is_some() {
+                        ctx.color_material(GL_FRONT_AND_BACK, tracked);
+                        ctx.enable(GL_COLOR_MATERIAL);
+                    }
+                }
+                _ => {
+                    ctx.disable(GL_LIGHTING);
+                    ctx.disable_client_state(GL_NORMAL_ARRAY);
+                    let u = d.unlit_color;
+                    ctx.color_4f(u[0], u[1], u[2], u[3]);
                 }
             }
-            _ => {
-                ctx.disable(GL_LIGHTING);
-                ctx.disable_client_state(GL_NORMAL_ARRAY);
-                let u = d.unlit_color;
-                ctx.color_4f(u[0], u[1], u[2], u[3]);
+            if let Some(c) = &d.colors {
+                ctx.enable_client_state(GL_COLOR_ARRAY);
+                ctx.color_pointer(4, GL_FLOAT, 0, gl::ArraySource::from_f32(&flatten(c)));
             }
-        }
-        if let Some(c) = &d.colors {
-            ctx.enable_client_state(GL_COLOR_ARRAY);
-            ctx.color_pointer(4, GL_FLOAT, 0, gl::ArraySource::from_f32(&flatten(c)));
-        }
-        match &d.indices {
-            Some(idx) => ctx.draw_elements_u32(gl_mode(d.mode), idx),
-            None => ctx.draw_arrays(gl_mode(d.mode), 0, d.positions.len() as GLsizei),
-        }
-        if d.colors.is_some() {
-            ctx.disable(GL_COLOR_MATERIAL);
-            ctx.disable_client_state(GL_COLOR_ARRAY);
-        }
-        if textured {
-            clear_units(ctx);
+            match &d.indices {
+                Some(idx) => ctx.draw_elements_u32(gl_mode(d.mode), idx),
+                None => ctx.draw_arrays(gl_mode(d.mode), 0, d.positions.len() as GLsizei),
+            }
+            if d.colors.is_some() {
+                ctx.disable(GL_COLOR_MATERIAL);
+                ctx.disable_client_state(GL_COLOR_ARRAY);
+            }
+            if textured {
+                clear_units(ctx);
+            }
+            if pass == Pass::Ambient {
+                ctx.blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+                ctx.depth_func(GL_LESS);
+            }
         }
         ctx.pop_matrix();
     }

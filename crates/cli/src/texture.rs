@@ -1,6 +1,7 @@
 //! The texture slots of glTF materials (glTF 2.0 §3.8 textures, images and samplers, §3.9
 //! materials) and their images. fixedgl applies baseColorTexture (texture unit 0, modulating
-//! the lit colour) and emissiveTexture (unit 1, added); the other slots are named in one
+//! the lit colour), emissiveTexture (unit 1, added) and occlusionTexture (a second pass of the
+//! ambient terms times it); the other slots are named in one
 //! warning. A texture that cannot be used (an image that does not decode, a missing
 //! TEXCOORD_n) is named in a warning and its slot is drawn with the material's factors.
 //! The GL calls are in render.rs; the mapping is documented in docs/gltf-mapping.md §Textures.
@@ -34,7 +35,7 @@ impl Slot {
 }
 
 /// Slots the renderer applies.
-pub const APPLIED: &[Slot] = &[Slot::BaseColor, Slot::Emissive];
+pub const APPLIED: &[Slot] = &[Slot::BaseColor, Slot::Emissive, Slot::Occlusion];
 
 /// A glTF sampler as GL texture parameters (§3.8.4: the enums are GL's own).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -135,6 +136,8 @@ pub struct TextureRef {
     pub sampler: SamplerGl,
     /// KHR_texture_transform as a texture matrix.
     pub transform: Option<[f32; 16]>,
+    /// occlusionTexture's `strength` (1 for the other slots).
+    pub strength: f32,
 }
 
 fn texture_label(t: &gltf::Texture, doc: &gltf::json::Root) -> (Option<usize>, String) {
@@ -164,7 +167,7 @@ fn texture_label(t: &gltf::Texture, doc: &gltf::json::Root) -> (Option<usize>, S
 /// The textures of a material, in slot order.
 pub fn collect(m: &gltf::Material, doc: &gltf::json::Root) -> Vec<TextureRef> {
     let mut v = Vec::new();
-    let mut push = |slot, t: gltf::Texture, tex_coord, transform: Option<_>| {
+    let mut push = |slot, t: gltf::Texture, tex_coord, transform: Option<_>, strength: f32| {
         let (image, label) = texture_label(&t, doc);
         let (tex_coord, transform) = match transform {
             Some((tc, m)) => (Option::unwrap_or(tc, tex_coord), Some(m)),
@@ -178,6 +181,11 @@ pub fn collect(m: &gltf::Material, doc: &gltf::json::Root) -> Vec<TextureRef> {
             label,
             sampler: SamplerGl::from_gltf(&t.sampler()),
             transform,
+            strength: if strength.is_finite() {
+                strength.clamp(0.0, 1.0)
+            } else {
+                1.0
+            },
         });
     };
     let tt = |i: &gltf::texture::Info| {
@@ -190,19 +198,31 @@ pub fn collect(m: &gltf::Material, doc: &gltf::json::Root) -> Vec<TextureRef> {
     };
     let pbr = m.pbr_metallic_roughness();
     if let Some(i) = pbr.base_color_texture() {
-        push(Slot::BaseColor, i.texture(), i.tex_coord(), tt(&i));
+        push(Slot::BaseColor, i.texture(), i.tex_coord(), tt(&i), 1.0);
     }
     if let Some(i) = m.emissive_texture() {
-        push(Slot::Emissive, i.texture(), i.tex_coord(), tt(&i));
+        push(Slot::Emissive, i.texture(), i.tex_coord(), tt(&i), 1.0);
     }
     if let Some(i) = m.normal_texture() {
-        push(Slot::Normal, i.texture(), i.tex_coord(), None);
+        push(Slot::Normal, i.texture(), i.tex_coord(), None, 1.0);
     }
     if let Some(i) = m.occlusion_texture() {
-        push(Slot::Occlusion, i.texture(), i.tex_coord(), None);
+        push(
+            Slot::Occlusion,
+            i.texture(),
+            i.tex_coord(),
+            None,
+            i.strength(),
+        );
     }
     if let Some(i) = pbr.metallic_roughness_texture() {
-        push(Slot::MetallicRoughness, i.texture(), i.tex_coord(), None);
+        push(
+            Slot::MetallicRoughness,
+            i.texture(),
+            i.tex_coord(),
+            None,
+            1.0,
+        );
     }
     v
 }
@@ -334,7 +354,7 @@ pub fn ignored_warning<'a>(
         items.join("; ")
     };
     Some(format!(
-        "warning: fixedgl applies baseColorTexture and emissiveTexture only; not applied: {shown}{}",
+        "warning: fixedgl applies baseColorTexture, emissiveTexture and occlusionTexture only; not applied: {shown}{}",
         if phong && normal_maps {
             " (normal maps are not implemented under --shade phong either)"
         } else {

@@ -555,25 +555,8 @@ fn texture_images_are_read_or_named_in_a_warning() {
         base64(b"GIF89a\x01\x00\x01\x00\x00\x00\x00;")
     );
 
-    let (mut doc, mut bin) = quad_doc();
-    // TEXCOORD_0 for the quad.
-    bin.resize(bin.len().next_multiple_of(4), 0);
-    let offset = bin.len();
-    for uv in [0.0f32, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0] {
-        bin.extend(uv.to_le_bytes());
-    }
-    let views = doc["bufferViews"].as_array().unwrap().len();
-    doc["bufferViews"]
-        .as_array_mut()
-        .unwrap()
-        .push(json!({"buffer": 0, "byteOffset": offset, "byteLength": 32}));
-    let accs = doc["accessors"].as_array().unwrap().len();
-    doc["accessors"]
-        .as_array_mut()
-        .unwrap()
-        .push(json!({"bufferView": views, "componentType": 5126, "count": 4, "type": "VEC2"}));
-    doc["buffers"][0]["byteLength"] = json!(bin.len());
-    doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = json!(accs);
+    let (doc, bin) = textured_quad_doc();
+    let mut doc = doc;
     doc["textures"] = json!([{"source": 0}]);
     doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = json!({"index": 0});
     std::fs::write(sub.join("scene.bin"), &bin).unwrap();
@@ -645,4 +628,80 @@ fn texture_images_are_read_or_named_in_a_warning() {
     let o = render(&sub, &p, &[]);
     ok(&o);
     assert!(!stderr(&o).contains("warning"), "{}", stderr(&o));
+}
+
+/// [`quad_doc`] with TEXCOORD_0 (u 0 → 1 left to right, v 0 at the top).
+fn textured_quad_doc() -> (Value, Vec<u8>) {
+    let (mut doc, mut bin) = quad_doc();
+    bin.resize(bin.len().next_multiple_of(4), 0);
+    let offset = bin.len();
+    for uv in [0.0f32, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0] {
+        bin.extend(uv.to_le_bytes());
+    }
+    let views = doc["bufferViews"].as_array().unwrap().len();
+    doc["bufferViews"]
+        .as_array_mut()
+        .unwrap()
+        .push(json!({"buffer": 0, "byteOffset": offset, "byteLength": 32}));
+    let accs = doc["accessors"].as_array().unwrap().len();
+    doc["accessors"]
+        .as_array_mut()
+        .unwrap()
+        .push(json!({"bufferView": views, "componentType": 5126, "count": 4, "type": "VEC2"}));
+    doc["buffers"][0]["byteLength"] = json!(bin.len());
+    doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = json!(accs);
+    (doc, bin)
+}
+
+#[test]
+fn occlusion_texture_scales_the_ambient_terms_only() {
+    let dir = tmpdir("v-occl");
+    let (mut doc, bin) = textured_quad_doc();
+    std::fs::write(dir.join("scene.bin"), &bin).unwrap();
+    let mut png = std::io::Cursor::new(Vec::new());
+    image::RgbaImage::from_fn(2, 1, |x, _| {
+        image::Rgba(if x == 0 {
+            [0, 9, 9, 255]
+        } else {
+            [255, 0, 0, 255]
+        })
+    })
+    .write_to(&mut png, image::ImageFormat::Png)
+    .expect("encode png");
+    let grey = json!([0.5, 0.5, 0.5, 1.0]);
+    doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = grey;
+    let at = |args: &[&str], doc: &Value| {
+        let p = dir.join("scene.gltf");
+        std::fs::write(&p, serde_json::to_vec(doc).unwrap()).unwrap();
+        let mut a = vec!["--size", "64x64"];
+        a.extend_from_slice(args);
+        let o = render(&dir, &p, &a);
+        ok(&o);
+        assert!(!stderr(&o).contains("warning"), "{}", stderr(&o));
+        let img = image::open(dir.join("out.png")).unwrap().to_rgb8();
+        (img.get_pixel(24, 32).0, img.get_pixel(40, 32).0)
+    };
+    // One-pass references: direct + ambient (GL_LIGHT_MODEL_AMBIENT 0.5) and direct alone.
+    let both = at(&["--ambient", "0.5,0.5,0.5"], &doc);
+    let direct = at(&["--ambient", "0,0,0"], &doc);
+    assert!(both.0[0] > direct.0[0] + 40, "{both:?} {direct:?}");
+    doc["images"] = json!([{"uri": format!("data:image/png;base64,{}", base64(png.get_ref()))}]);
+    doc["samplers"] = json!([{"magFilter": 9728, "minFilter": 9728}]);
+    doc["textures"] = json!([{"source": 0, "sampler": 0}]);
+    let near = |a: [u8; 3], b: [u8; 3]| a.iter().zip(b).all(|(x, y)| x.abs_diff(y) <= 2);
+    for (strength, left) in [(1.0f32, 0.0f32), (0.5, 0.5)] {
+        doc["materials"][0]["occlusionTexture"] = json!({"index": 0, "strength": strength});
+        let occ = at(&["--ambient", "0.5,0.5,0.5"], &doc);
+        // Right half: occlusion 1, as without it. Left half: R = 0 keeps 1 − strength of the
+        // ambient term (the G and B of the texel play no part).
+        assert!(near(occ.1, both.1), "{occ:?} vs {both:?}");
+        let want = |k: usize| {
+            let (d, b) = (direct.0[k] as f32, both.0[k] as f32);
+            (d + left * (b - d)).round() as u8
+        };
+        assert!(
+            near(occ.0, [want(0), want(1), want(2)]),
+            "strength {strength}: {occ:?}, direct {direct:?}, both {both:?}"
+        );
+    }
 }
