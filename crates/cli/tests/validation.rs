@@ -705,3 +705,76 @@ fn occlusion_texture_scales_the_ambient_terms_only() {
         );
     }
 }
+
+#[test]
+fn the_texcoord_set_is_the_materials_or_the_transforms() {
+    let dir = tmpdir("v-texcoord");
+    let (mut doc, mut bin) = textured_quad_doc();
+    // TEXCOORD_1: u mirrored (1 − u).
+    let offset = bin.len();
+    for uv in [1.0f32, 1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0] {
+        bin.extend(uv.to_le_bytes());
+    }
+    let views = doc["bufferViews"].as_array().unwrap().len();
+    doc["bufferViews"]
+        .as_array_mut()
+        .unwrap()
+        .push(json!({"buffer": 0, "byteOffset": offset, "byteLength": 32}));
+    let accs = doc["accessors"].as_array().unwrap().len();
+    doc["accessors"]
+        .as_array_mut()
+        .unwrap()
+        .push(json!({"bufferView": views, "componentType": 5126, "count": 4, "type": "VEC2"}));
+    doc["buffers"][0]["byteLength"] = json!(bin.len());
+    doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_1"] = json!(accs);
+    std::fs::write(dir.join("scene.bin"), &bin).unwrap();
+    let mut png = std::io::Cursor::new(Vec::new());
+    image::RgbaImage::from_fn(2, 1, |x, _| {
+        image::Rgba(if x == 0 {
+            [220, 30, 30, 255]
+        } else {
+            [30, 30, 220, 255]
+        })
+    })
+    .write_to(&mut png, image::ImageFormat::Png)
+    .expect("encode png");
+    doc["images"] = json!([{"uri": format!("data:image/png;base64,{}", base64(png.get_ref()))}]);
+    doc["samplers"] = json!([{"magFilter": 9728, "minFilter": 9728}]);
+    doc["textures"] = json!([{"source": 0, "sampler": 0}]);
+    doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = json!([1.0, 1.0, 1.0, 1.0]);
+    doc["extensionsUsed"] = json!(["KHR_texture_transform"]);
+    let mut left = |info: Value| {
+        doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = info;
+        let p = dir.join("scene.gltf");
+        std::fs::write(&p, serde_json::to_vec(&doc).unwrap()).unwrap();
+        let o = render(&dir, &p, &["--size", "64x64"]);
+        ok(&o);
+        assert!(!stderr(&o).contains("warning"), "{}", stderr(&o));
+        let c = image::open(dir.join("out.png"))
+            .unwrap()
+            .to_rgb8()
+            .get_pixel(20, 32)
+            .0
+            .map(u16::from);
+        if c[0] > 2 * c[2] {
+            "red"
+        } else if c[2] > 2 * c[0] {
+            "blue"
+        } else {
+            panic!("{c:?}")
+        }
+    };
+    assert_eq!(left(json!({"index": 0})), "red");
+    assert_eq!(left(json!({"index": 0, "texCoord": 1})), "blue");
+    // KHR_texture_transform's texCoord overrides the textureInfo's.
+    assert_eq!(
+        left(json!({"index": 0, "texCoord": 0,
+            "extensions": {"KHR_texture_transform": {"texCoord": 1}}})),
+        "blue"
+    );
+    assert_eq!(
+        left(json!({"index": 0, "texCoord": 1,
+            "extensions": {"KHR_texture_transform": {"texCoord": 0}}})),
+        "red"
+    );
+}
