@@ -1,5 +1,5 @@
 //! `cargo run --release -p conformance -- [--live | --update] [--case NAME] [--list] [--jobs N] [--timeout S]
-//!  [--candidate DIR [--candidate-env K=V]... [--candidate-name NAME]]`
+//!  [--dropin DIR] [--candidate DIR [--candidate-env K=V]... [--candidate-name NAME]]`
 //!
 //! `--candidate DIR`: test the libOSMesa.so.8 in DIR (another Mesa, softpipe with
 //! `--candidate-env GALLIUM_DRIVER=softpipe`, fixedgl built another way) in fixedgl's place; the
@@ -16,7 +16,7 @@ use std::process::ExitCode;
 use std::time::Duration;
 
 fn usage() -> ExitCode {
-    eprintln!("usage: conformance [--live | --update | --bless] [--case NAME] [--list] [--jobs N] [--timeout SECONDS] [--no-docs] [--candidate DIR [--candidate-env KEY=VALUE]... [--candidate-name NAME]]");
+    eprintln!("usage: conformance [--live | --update | --bless] [--case NAME] [--list] [--jobs N] [--timeout SECONDS] [--dropin DIR] [--no-docs] [--candidate DIR [--candidate-env KEY=VALUE]... [--candidate-name NAME]]");
     ExitCode::from(2)
 }
 
@@ -43,6 +43,10 @@ fn main() -> ExitCode {
             },
             "--timeout" => match args.next().and_then(|n| n.parse().ok()) {
                 Some(n) => opts.timeout = Duration::from_secs(n),
+                None => return usage(),
+            },
+            "--dropin" => match args.next() {
+                Some(d) => opts.dropin = Some(d.into()),
                 None => return usage(),
             },
             "--candidate" => match args.next() {

@@ -36,6 +36,8 @@ pub struct Options {
     pub out_dir: PathBuf,
     /// Where the case binaries are built (target/conformance/bin), shared by the runner and the test.
     pub bin_dir: PathBuf,
+    /// The drop-in to run fixedgl from (`None`: target/dropin, from `cargo xtask dropin`).
+    pub dropin: Option<PathBuf>,
     /// `--candidate`: test this implementation instead of fixedgl's drop-in.
     pub candidate: Option<Candidate>,
 }
@@ -83,6 +85,7 @@ impl Options {
             timeout: Duration::from_secs(20),
             bin_dir: out_dir.join("bin"),
             out_dir,
+            dropin: None,
             candidate: None,
         }
     }
@@ -427,9 +430,10 @@ pub fn run(root: &Path, opts: &Options) -> Result<SuiteResult, String> {
             return Err(format!("no case named `{only}` (see --list)"));
         }
     }
-    let dropin = match &opts.candidate {
-        Some(c) => Ok(c.dir.clone()),
-        None => exec::dropin_status(root),
+    let dropin = match (&opts.candidate, &opts.dropin) {
+        (Some(c), _) => Ok(c.dir.clone()),
+        (None, Some(d)) => exec::dropin_status_in(d),
+        (None, None) => exec::dropin_status(root),
     };
     let dropin_ref: Result<&Path, &str> = match &dropin {
         Ok(p) => Ok(p.as_path()),
