@@ -613,6 +613,44 @@ pub unsafe fn glEnable(cap: GLenum) {
     })
 }
 
+pub unsafe fn glPolygonStipple(mask: *const GLubyte) {
+    call("glPolygonStipple", |c| {
+        let g = c.core()?;
+        let st = *g.unpack_state();
+        // SAFETY: the caller's 32 × 32 bitmap under the unpack state.
+        let data = unsafe {
+            client_image(
+                mask as *const c_void,
+                32,
+                32,
+                GL_COLOR_INDEX,
+                GL_BITMAP,
+                &st,
+            )
+        };
+        g.polygon_stipple(data);
+        Ok(())
+    })
+}
+
+pub unsafe fn glGetPolygonStipple(mask: *mut GLubyte) {
+    call("glGetPolygonStipple", |c| {
+        let g = c.core()?;
+        let st = *g.pack_state();
+        let len = gl::image_bytes(32, 32, GL_COLOR_INDEX, GL_BITMAP, &st).unwrap_or(0);
+        if mask.is_null() || len == 0 {
+            // Mesa writes nothing to a NULL destination (and raises no error).
+            g.get_polygon_stipple(&mut []);
+            return Ok(());
+        }
+        // SAFETY: the caller's buffer holds the bitmap under the current pack state, `len`
+        // bytes from `mask`.
+        let dst = unsafe { std::slice::from_raw_parts_mut(mask, len) };
+        g.get_polygon_stipple(dst);
+        Ok(())
+    })
+}
+
 /// Bytes per list name of a glCallLists `type` (0 for an invalid type).
 fn list_name_size(ty: GLenum) -> usize {
     match ty {

@@ -473,7 +473,7 @@ fn missing_entry_points_are_named_once_on_stderr() {
     let stdout = String::from_utf8(out.stdout).unwrap();
     assert_eq!(
         stdout,
-        "glClearIndex: 0x502\nglClearIndex again: 0x502\nglLogicOp: 0x502\nafter: 0x0\n"
+        "glClearIndex: 0x502\nglClearIndex again: 0x502\nglIndexMask: 0x502\nafter: 0x0\n"
     );
     let stderr = String::from_utf8(out.stderr).unwrap();
     assert_eq!(
@@ -485,7 +485,7 @@ fn missing_entry_points_are_named_once_on_stderr() {
         "{stderr}"
     );
     assert_eq!(
-        stderr.lines().filter(|l| l.contains("glLogicOp")).count(),
+        stderr.lines().filter(|l| l.contains("glIndexMask")).count(),
         1,
         "{stderr}"
     );

@@ -124,6 +124,9 @@ pub struct Context {
     pub(crate) client_attrib_stack: Vec<crate::api::attrib::ClientAttribSnapshot>,
     /// The fast paths drawing may use ([`Context::set_fast_paths`]).
     pub(crate) fast_paths: raster::FastPaths,
+    /// The draw module's pipeline state carried across primitives (the line stipple
+    /// counter).
+    pub(crate) draw_pipeline: raster::DrawPipelineState,
 }
 
 impl Context {
@@ -180,6 +183,7 @@ impl Context {
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
             fast_paths: raster::FastPaths::from_env(),
+            draw_pipeline: Default::default(),
         }
     }
 

@@ -273,8 +273,45 @@ pub struct RasterControl {
     pub scissor_test: bool,
     pub scissor: [GLint; 4],
     pub blend: bool,
+    /// glBlendFuncSeparate's RGB factors (glBlendFunc sets both pairs).
     pub blend_src: GLenum,
     pub blend_dst: GLenum,
+    pub blend_src_alpha: GLenum,
+    pub blend_dst_alpha: GLenum,
+    /// glBlendEquationSeparate (RGB, alpha).
+    pub blend_equation: [GLenum; 2],
+    /// glBlendColor, unclamped (glGet clamps it while fragment colours are clamped).
+    pub blend_color: Vec4,
+    pub color_logic_op: bool,
+    /// GL_INDEX_LOGIC_OP (GL 1.0's GL_LOGIC_OP): stored, no effect in RGBA.
+    pub index_logic_op: bool,
+    pub logic_op: GLenum,
+    /// glClipPlane's planes in eye coordinates (float, as Mesa stores them).
+    pub clip_eye: [[f32; 4]; 8],
+    /// The planes in clip coordinates (Mesa's _ClipUserPlane): eye plane · P⁻¹, recomputed
+    /// where Mesa recomputes it ([`RasterControl::clip_projection_stale`]).
+    pub clip_space: [[f32; 4]; 8],
+    /// Bit i: GL_CLIP_PLANE0 + i enabled.
+    pub clip_enabled: u8,
+    /// The projection matrix changed since the clip-space planes were computed (Mesa's
+    /// _NEW_PROJECTION, handled at the next state validation).
+    pub clip_projection_stale: bool,
+    pub polygon_offset_factor: f32,
+    pub polygon_offset_units: f32,
+    pub polygon_offset_line: bool,
+    pub polygon_offset_point: bool,
+    /// glLineStipple (factor clamped to [1, 256]).
+    pub line_stipple_factor: GLint,
+    pub line_stipple_pattern: u16,
+    /// glPolygonStipple's pattern, 32 rows of 4 bytes (first row bottom, MSB leftmost).
+    pub polygon_stipple_pattern: [u8; 128],
+    /// GL 1.4 point parameters.
+    pub point_size_min: f32,
+    pub point_size_max: f32,
+    pub point_fade_threshold: f32,
+    pub point_distance_attenuation: [f32; 3],
+    /// GL_POINT_SPRITE_COORD_ORIGIN (GL 2.0): stored; fixedgl has no point sprites.
+    pub point_sprite_coord_origin: GLenum,
     pub alpha_test: bool,
     pub alpha_func: GLenum,
     pub alpha_ref: f32,
@@ -327,6 +364,29 @@ impl Default for RasterControl {
             blend: false,
             blend_src: GL_ONE,
             blend_dst: GL_ZERO,
+            blend_src_alpha: GL_ONE,
+            blend_dst_alpha: GL_ZERO,
+            blend_equation: [GL_FUNC_ADD; 2],
+            blend_color: Vec4::ZERO,
+            color_logic_op: false,
+            index_logic_op: false,
+            logic_op: GL_COPY,
+            clip_eye: [[0.0; 4]; 8],
+            clip_space: [[0.0; 4]; 8],
+            clip_enabled: 0,
+            clip_projection_stale: false,
+            polygon_offset_factor: 0.0,
+            polygon_offset_units: 0.0,
+            polygon_offset_line: false,
+            polygon_offset_point: false,
+            line_stipple_factor: 1,
+            line_stipple_pattern: 0xFFFF,
+            polygon_stipple_pattern: [0; 128],
+            point_size_min: 0.0,
+            point_size_max: 255.0,
+            point_fade_threshold: 1.0,
+            point_distance_attenuation: [1.0, 0.0, 0.0],
+            point_sprite_coord_origin: 0x8CA2,
             alpha_test: false,
             alpha_func: GL_ALWAYS,
             alpha_ref: 0.0,

@@ -1,4 +1,5 @@
-//! Homogeneous clipping against the six frustum planes (GL 2.1 §2.12), no guard band.
+//! Homogeneous clipping against the six frustum planes and the user clip planes (GL 2.1
+//! §2.12), no guard band.
 //!
 //! Follows gallium's draw_pipe_clip.c as mesa-behaviour.md §4.1 describes it: Sutherland–
 //! Hodgman against the planes in draw's order (w−x, w+x, w−y, w+y, w+z, w−z), a new vertex
@@ -7,9 +8,13 @@
 //! uses only when the inside end is nearer or on ties), every varying interpolated in clip
 //! space (which is
 //! perspective-correct), NaN/∞ distances discard the primitive. Lines clip parametrically
-//! from both ends; points are kept or dropped by their centre.
+//! from both ends; points are kept or dropped by their centre. The enabled user planes come
+//! after the frustum planes as planes 6 + i, with the same clipper (draw_pipe_clip.c's
+//! `ffs(clipmask)` order); an edge created along a user plane is drawn by unfilled polygon
+//! modes, one along a frustum plane is not.
 
-use crate::state::{Vertex, MAX_VARYINGS};
+use crate::convert::fma_f32;
+use crate::state::{UserClipPlanes, Vertex, MAX_USER_CLIP_PLANES, MAX_VARYINGS};
 
 /// The clip planes as (a, b, c, d) on (x, y, z, w), in gallium draw's order
 /// (draw_context.c: plane 4 is z ≥ −w, plane 5 z ≤ w).
@@ -22,31 +27,62 @@ pub const CLIP_PLANES: [[f32; 4]; 6] = [
     [0.0, 0.0, -1.0, 1.0],
 ];
 
-/// Most vertices a triangle can have after clipping against six planes.
-pub const MAX_CLIPPED_VERTICES: usize = 3 + 6;
+/// Most vertices a triangle can have after clipping against the six frustum planes and
+/// every user plane.
+pub const MAX_CLIPPED_VERTICES: usize = 3 + 6 + MAX_USER_CLIP_PLANES;
 
-/// Signed distance of `c` to plane `p` as draw's dot4 computes it in f32.
+/// Signed distance of `c` to plane `p` (0–5: [`CLIP_PLANES`], 6 + i: user plane i) as
+/// draw's dot4 computes it in f32, unfused.
 #[inline]
-pub fn plane_distance(c: &[f32; 4], p: usize) -> f32 {
-    let q = &CLIP_PLANES[p];
+pub fn plane_distance(c: &[f32; 4], p: usize, user: &UserClipPlanes) -> f32 {
+    let q = if p < 6 {
+        &CLIP_PLANES[p]
+    } else {
+        &user.planes[p - 6]
+    };
     c[0] * q[0] + c[1] * q[1] + c[2] * q[2] + c[3] * q[3]
+}
+
+/// The user-plane bits (6 + i) of [`clip_mask`]: draw's vertex stage evaluates each enabled
+/// plane as `fma(p3, w, fma(p2, z, fma(p1, y, p0·x)))` and sets the bit when `0 > s`
+/// (draw_llvm.c `generate_clipmask`).
+#[inline]
+pub fn user_clip_mask(c: &[f32; 4], user: &UserClipPlanes) -> u32 {
+    let mut m = 0;
+    let mut bits = user.enabled;
+    while bits != 0 {
+        let i = bits.trailing_zeros() as usize;
+        bits &= bits - 1;
+        let p = &user.planes[i];
+        let s = fma_f32(
+            p[3],
+            c[3],
+            fma_f32(p[2], c[2], fma_f32(p[1], c[1], p[0] * c[0])),
+        );
+        m |= ((0.0 > s) as u32) << (6 + i);
+    }
+    m
 }
 
 /// The view-volume outcodes of a clip-space position (GL 2.1 §2.12), as draw's vertex stage
 /// computes them (draw_llvm.c `generate_clipmask`): bit p set when the position is outside
 /// plane p of [`CLIP_PLANES`] (w − x < 0, x + w < 0, w − y < 0, y + w < 0, z + w < 0,
-/// w − z < 0, the draw module's x > w … z > w). The comparisons are ordered: a NaN coordinate sets no bit, and its primitives are dropped
-/// later (no snapped position, or the clipper's NaN rule). This is the one test of "outside
-/// the view volume": the clipper, the rasterizer's prepared vertices and the `gl` crate's
-/// choice of Mesa's draw path all use it.
+/// w − z < 0, the draw module's x > w … z > w), and bit 6 + i when it is outside enabled
+/// user plane i ([`user_clip_mask`]). The comparisons are ordered: a NaN coordinate sets no
+/// bit, and its primitives are dropped later (no snapped position, or the clipper's NaN
+/// rule). This is the one test of "outside the view volume": the clipper, the rasterizer's
+/// prepared vertices and the `gl` crate's choice of Mesa's draw path all use it.
 #[inline]
-pub fn clip_mask(c: &[f32; 4]) -> u32 {
+pub fn clip_mask(c: &[f32; 4], user: &UserClipPlanes) -> u32 {
     let [x, y, z, w] = *c;
     // The planes' distances (plane_distance for finite values), compared ordered.
     let d = [w - x, x + w, w - y, y + w, z + w, w - z];
     let mut m = 0;
     for (p, &dp) in d.iter().enumerate() {
         m |= ((dp < 0.0) as u32) << p;
+    }
+    if user.enabled != 0 {
+        m |= user_clip_mask(c, user);
     }
     m
 }
@@ -108,8 +144,12 @@ impl<const N: usize> ClippedPolygon<N> {
 /// Clips a triangle. Returns None when it is entirely outside or a distance is NaN/∞;
 /// an unclipped triangle comes back as its three vertices unchanged. `nv` varyings are
 /// interpolated.
-pub fn clip_triangle<const N: usize>(v: [&Vertex<N>; 3], nv: usize) -> Option<ClippedPolygon<N>> {
-    clip_triangle_edges(v, nv, [true; 3])
+pub fn clip_triangle<const N: usize>(
+    v: [&Vertex<N>; 3],
+    nv: usize,
+    user: &UserClipPlanes,
+) -> Option<ClippedPolygon<N>> {
+    clip_triangle_edges(v, nv, [true; 3], user)
 }
 
 /// [`clip_triangle`] carrying edge flags (`edges[i]`: the edge from v[i] to v[i+1 mod 3])
@@ -118,11 +158,12 @@ pub fn clip_triangle_edges<const N: usize>(
     v: [&Vertex<N>; 3],
     nv: usize,
     edges: [bool; 3],
+    user: &UserClipPlanes,
 ) -> Option<ClippedPolygon<N>> {
     let masks = [
-        clip_mask(&v[0].clip),
-        clip_mask(&v[1].clip),
-        clip_mask(&v[2].clip),
+        clip_mask(&v[0].clip, user),
+        clip_mask(&v[1].clip, user),
+        clip_mask(&v[2].clip, user),
     ];
     if masks[0] & masks[1] & masks[2] != 0 {
         // Outside one plane with every vertex (before the polygon is built).
@@ -149,7 +190,7 @@ pub fn clip_triangle_edges<const N: usize>(
     let mut scratch_gen = [false; MAX_CLIPPED_VERTICES + 1];
     let mut scratch_edge = [true; MAX_CLIPPED_VERTICES + 1];
     let mut scratch_vedge = [true; MAX_CLIPPED_VERTICES + 1];
-    for p in 0..6 {
+    for p in 0..6 + MAX_USER_CLIP_PLANES {
         if any & (1 << p) == 0 {
             continue;
         }
@@ -161,7 +202,7 @@ pub fn clip_triangle_edges<const N: usize>(
         let mut prev = poly.verts[0];
         let mut prev_gen = poly.generated[0];
         let (mut prev_edge, mut prev_vedge) = (poly.edge[0], poly.vertex_edge[0]);
-        let mut dp_prev = plane_distance(&prev.clip, p);
+        let mut dp_prev = plane_distance(&prev.clip, p, user);
         if !dp_prev.is_finite() {
             return None;
         }
@@ -169,7 +210,7 @@ pub fn clip_triangle_edges<const N: usize>(
             let cur = poly.verts[i % n];
             let cur_gen = poly.generated[i % n];
             let (cur_edge, cur_vedge) = (poly.edge[i % n], poly.vertex_edge[i % n]);
-            let dp = plane_distance(&cur.clip, p);
+            let dp = plane_distance(&cur.clip, p, user);
             if !dp.is_finite() {
                 return None;
             }
@@ -196,10 +237,15 @@ pub fn clip_triangle_edges<const N: usize>(
                     lerp_vertex(inside, outside, d_in / (d_in - d_out), nv)
                 };
                 scratch_gen[out] = true;
-                // Going out: no edge along the frustum plane; coming in: the outside
-                // vertex's flag.
-                scratch_edge[out] = prev_edge;
-                scratch_vedge[out] = if dp < 0.0 { false } else { prev_vedge };
+                // Going out: an edge along a user plane is drawn, none along a frustum
+                // plane; coming in: the previous vertex's flags.
+                let (e, ve) = match (dp < 0.0, p >= 6) {
+                    (true, true) => (true, true),
+                    (true, false) => (prev_edge, false),
+                    (false, _) => (prev_edge, prev_vedge),
+                };
+                scratch_edge[out] = e;
+                scratch_vedge[out] = ve;
                 out += 1;
             }
             prev = cur;
@@ -223,17 +269,22 @@ pub fn clip_triangle_edges<const N: usize>(
 /// Clips a line segment (draw_pipe_clip.c do_clip_line): the parameters t0 (from v0) and
 /// t1 (from v1) are the largest over the planes each end is outside of; the segment is
 /// dropped when t0 + t1 ≥ 1. A clipped end becomes `v_end + t·(v_other − v_end)`.
-pub fn clip_line<const N: usize>(v: [&Vertex<N>; 2], nv: usize) -> Option<[Vertex<N>; 2]> {
-    clip_line_generated(v, nv).map(|(l, _)| l)
+pub fn clip_line<const N: usize>(
+    v: [&Vertex<N>; 2],
+    nv: usize,
+    user: &UserClipPlanes,
+) -> Option<[Vertex<N>; 2]> {
+    clip_line_generated(v, nv, user).map(|(l, _)| l)
 }
 
 /// [`clip_line`], also saying which end the clipper moved.
 pub fn clip_line_generated<const N: usize>(
     v: [&Vertex<N>; 2],
     nv: usize,
+    user: &UserClipPlanes,
 ) -> Option<([Vertex<N>; 2], [bool; 2])> {
-    let m0 = clip_mask(&v[0].clip);
-    let m1 = clip_mask(&v[1].clip);
+    let m0 = clip_mask(&v[0].clip, user);
+    let m1 = clip_mask(&v[1].clip, user);
     if m0 | m1 == 0 {
         return Some(([*v[0], *v[1]], [false, false]));
     }
@@ -241,12 +292,12 @@ pub fn clip_line_generated<const N: usize>(
         return None;
     }
     let (mut t0, mut t1) = (0.0f32, 0.0f32);
-    for p in 0..6 {
+    for p in 0..6 + MAX_USER_CLIP_PLANES {
         if (m0 | m1) & (1 << p) == 0 {
             continue;
         }
-        let dp0 = plane_distance(&v[0].clip, p);
-        let dp1 = plane_distance(&v[1].clip, p);
+        let dp0 = plane_distance(&v[0].clip, p, user);
+        let dp1 = plane_distance(&v[1].clip, p, user);
         if !dp0.is_finite() || !dp1.is_finite() {
             return None;
         }
@@ -273,15 +324,50 @@ pub fn clip_line_generated<const N: usize>(
     Some(([a, b], [m0 != 0, m1 != 0]))
 }
 
-/// A point survives clipping when its centre is inside all six planes
-/// (mesa-behaviour.md §4.1: points are clipped by their centre).
-pub fn point_visible<const N: usize>(v: &Vertex<N>) -> bool {
-    v.clip.iter().all(|c| c.is_finite()) && clip_mask(&v.clip) == 0
+/// A point survives clipping when its centre is inside all six planes and the enabled user
+/// planes (mesa-behaviour.md §4.1: points are clipped by their centre).
+pub fn point_visible<const N: usize>(v: &Vertex<N>, user: &UserClipPlanes) -> bool {
+    v.clip.iter().all(|c| c.is_finite()) && clip_mask(&v.clip, user) == 0
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    const N0: UserClipPlanes = UserClipPlanes::NONE;
+
+    #[test]
+    fn user_planes_clip_after_the_frustum() {
+        // x >= 0 as user plane 2 cuts (-0.5,0) (0.5,0) (0.25,0.5) at (0,0) and (0,1/3); the
+        // edge along x = 0 starts at the vertex where the polygon leaves, and is drawn in
+        // unfilled modes.
+        let mut user = UserClipPlanes::NONE;
+        user.planes[2] = [1.0, 0.0, 0.0, 0.0];
+        user.enabled = 1 << 2;
+        let a = vtx(-0.5, 0.0, 0.0, 1.0, 0.0);
+        let b = vtx(0.5, 0.0, 0.0, 1.0, 1.0);
+        let c = vtx(0.25, 0.5, 0.0, 1.0, 0.5);
+        assert_eq!(clip_mask(&a.clip, &user), 1 << 8);
+        assert_eq!(clip_mask(&b.clip, &user), 0);
+        let p = clip_triangle([&a, &b, &c], 1, &user).unwrap();
+        assert_eq!(p.len, 4);
+        let v = p.as_slice();
+        assert_eq!(v[0].clip, [0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(v[0].var[0], 0.5);
+        assert_eq!((v[1].clip, v[2].clip), (b.clip, c.clip));
+        assert_eq!(v[3].clip[0], 0.0);
+        assert!(p.edge[..4].iter().all(|&e| e));
+        assert!(p.vertex_edge[..4].iter().all(|&e| e));
+        // The right frustum plane instead: the new vertex where it leaves hides its edge.
+        let d = vtx(1.5, 0.0, 0.0, 1.0, 0.0);
+        let p = clip_triangle([&c, &a, &d], 1, &N0).unwrap();
+        assert_eq!(p.vertex_edge[..p.len].iter().filter(|&&e| !e).count(), 1);
+        // A point exactly on the plane is kept (0 > s is false).
+        assert!(point_visible(&vtx(0.0, 0.2, 0.0, 1.0, 0.0), &user));
+        assert!(!point_visible(&vtx(-1e-6, 0.2, 0.0, 1.0, 0.0), &user));
+        let [q, _] = clip_line([&a, &b], 1, &user).unwrap();
+        assert_eq!(q.clip[0], 0.0);
+    }
 
     fn vtx(x: f32, y: f32, z: f32, w: f32, c: f32) -> Vertex {
         let mut v = Vertex {
@@ -297,7 +383,7 @@ mod tests {
         let a = vtx(0.0, 0.0, 0.0, 1.0, 0.0);
         let b = vtx(0.5, 0.0, 0.0, 1.0, 1.0);
         let c = vtx(0.0, 0.5, 0.0, 1.0, 0.5);
-        let p = clip_triangle([&a, &b, &c], 1).unwrap();
+        let p = clip_triangle([&a, &b, &c], 1, &UserClipPlanes::NONE).unwrap();
         assert_eq!(p.as_slice(), &[a, b, c]);
     }
 
@@ -306,7 +392,7 @@ mod tests {
         let a = vtx(2.0, 0.0, 0.0, 1.0, 0.0);
         let b = vtx(3.0, 0.0, 0.0, 1.0, 0.0);
         let c = vtx(2.0, 0.5, 0.0, 1.0, 0.0);
-        assert!(clip_triangle([&a, &b, &c], 1).is_none());
+        assert!(clip_triangle([&a, &b, &c], 1, &UserClipPlanes::NONE).is_none());
     }
 
     #[test]
@@ -315,7 +401,7 @@ mod tests {
         let a = vtx(0.0, 0.0, 0.0, 1.0, 0.0);
         let b = vtx(2.0, 0.0, 0.0, 1.0, 1.0);
         let c = vtx(0.0, 1.0, 0.0, 1.0, 0.0);
-        let p = clip_triangle([&a, &b, &c], 1).unwrap();
+        let p = clip_triangle([&a, &b, &c], 1, &UserClipPlanes::NONE).unwrap();
         assert_eq!(p.len, 4);
         let v = p.as_slice();
         assert_eq!(v[0].clip, [0.0, 0.0, 0.0, 1.0]);
@@ -337,7 +423,7 @@ mod tests {
         let a = vtx(0.0, 0.0, 0.0, 1.0, 0.0);
         let b = vtx(0.0, 0.0, -5.0, 3.0, 1.0);
         let c = vtx(0.5, 0.0, 0.0, 1.0, 0.0);
-        let p = clip_triangle([&a, &b, &c], 1).unwrap();
+        let p = clip_triangle([&a, &b, &c], 1, &UserClipPlanes::NONE).unwrap();
         // dp(a) = 1, dp(b) = -2 → t = 1/3 from a.
         let nv = p.as_slice().iter().find(|v| v.var[0] > 0.0).unwrap();
         assert!((nv.var[0] - 1.0 / 3.0).abs() < 1e-6);
@@ -348,20 +434,20 @@ mod tests {
     fn line_clipping() {
         let a = vtx(-3.0, 0.0, 0.0, 1.0, 0.0);
         let b = vtx(1.0, 0.0, 0.0, 1.0, 1.0);
-        let [p, q] = clip_line([&a, &b], 1).unwrap();
+        let [p, q] = clip_line([&a, &b], 1, &UserClipPlanes::NONE).unwrap();
         assert_eq!(p.clip[0], -1.0);
         assert_eq!(p.var[0], 0.5);
         assert_eq!(q, b);
         let c = vtx(-3.0, 0.0, 0.0, 1.0, 0.0);
         let d = vtx(-2.0, 5.0, 0.0, 1.0, 0.0);
-        assert!(clip_line([&c, &d], 1).is_none());
+        assert!(clip_line([&c, &d], 1, &UserClipPlanes::NONE).is_none());
     }
 
     #[test]
     fn points_by_centre() {
-        assert!(point_visible(&vtx(1.0, -1.0, 0.0, 1.0, 0.0)));
-        assert!(!point_visible(&vtx(1.0001, 0.0, 0.0, 1.0, 0.0)));
-        assert!(!point_visible(&vtx(0.0, 0.0, 0.0, -1.0, 0.0)));
-        assert!(!point_visible(&vtx(f32::NAN, 0.0, 0.0, 1.0, 0.0)));
+        assert!(point_visible(&vtx(1.0, -1.0, 0.0, 1.0, 0.0), &N0));
+        assert!(!point_visible(&vtx(1.0001, 0.0, 0.0, 1.0, 0.0), &N0));
+        assert!(!point_visible(&vtx(0.0, 0.0, 0.0, -1.0, 0.0), &N0));
+        assert!(!point_visible(&vtx(f32::NAN, 0.0, 0.0, 1.0, 0.0), &N0));
     }
 }

@@ -8,7 +8,7 @@
 use crate::framebuffer::Framebuffer;
 use crate::schedule::Window;
 use crate::setup::PreparedVertex;
-use crate::state::{RasterState, Shader, Vertex, MAX_VARYINGS, WIDE_VARYINGS};
+use crate::state::{DrawPipelineState, RasterState, Shader, Vertex, MAX_VARYINGS, WIDE_VARYINGS};
 
 /// The entry points at one vertex width `N` (implemented by [`Widths`] for the widths the
 /// crate is built for).
@@ -26,9 +26,24 @@ pub trait Width<const N: usize> {
         sh: &dyn Shader,
         v: [&Vertex<N>; 3],
         edges: [bool; 3],
+        ps: &mut DrawPipelineState,
+        reset: bool,
     );
-    fn draw_line(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: [&Vertex<N>; 2]);
-    fn draw_point(fb: &mut Framebuffer, st: &RasterState, sh: &dyn Shader, v: &Vertex<N>);
+    fn draw_line(
+        fb: &mut Framebuffer,
+        st: &RasterState,
+        sh: &dyn Shader,
+        v: [&Vertex<N>; 2],
+        ps: &mut DrawPipelineState,
+        reset: bool,
+    );
+    fn draw_point(
+        fb: &mut Framebuffer,
+        st: &RasterState,
+        sh: &dyn Shader,
+        v: &Vertex<N>,
+        ps: &mut DrawPipelineState,
+    );
 }
 
 /// The vertex widths the back end is compiled for.
@@ -59,24 +74,29 @@ macro_rules! width {
                 sh: &dyn Shader,
                 v: [&Vertex<{ $n }>; 3],
                 edges: [bool; 3],
+                ps: &mut DrawPipelineState,
+                reset: bool,
             ) {
-                crate::rast::polygon::triangle_edges(fb, st, sh, v, edges)
+                crate::rast::polygon::triangle_edges(fb, st, sh, v, edges, ps, reset)
             }
             fn draw_line(
                 fb: &mut Framebuffer,
                 st: &RasterState,
                 sh: &dyn Shader,
                 v: [&Vertex<{ $n }>; 2],
+                ps: &mut DrawPipelineState,
+                reset: bool,
             ) {
-                crate::line::line(fb, st, sh, v)
+                crate::line::line(fb, st, sh, v, ps, reset)
             }
             fn draw_point(
                 fb: &mut Framebuffer,
                 st: &RasterState,
                 sh: &dyn Shader,
                 v: &Vertex<{ $n }>,
+                ps: &mut DrawPipelineState,
             ) {
-                crate::point::point(fb, st, sh, v)
+                crate::point::point(fb, st, sh, v, ps)
             }
         }
     };
@@ -110,7 +130,8 @@ pub fn prepare_vertices<const N: usize>(
     <Widths as Width<N>>::prepare_vertices(st, fb_height, verts, out)
 }
 
-/// One filled triangle, clipped, culled and drawn in its facing's polygon mode.
+/// One filled triangle, clipped, culled and drawn in its facing's polygon mode (a draw of
+/// its own).
 pub fn draw_triangle<const N: usize>(
     fb: &mut Framebuffer,
     st: &RasterState,
@@ -119,7 +140,7 @@ pub fn draw_triangle<const N: usize>(
 ) where
     Widths: Width<N>,
 {
-    <Widths as Width<N>>::draw_triangle_edges(fb, st, sh, v, [true; 3])
+    draw_triangle_edges(fb, st, sh, v, [true; 3])
 }
 
 /// [`draw_triangle`] with edge flags for glPolygonMode GL_LINE/GL_POINT (`edges[i]`: the
@@ -133,10 +154,27 @@ pub fn draw_triangle_edges<const N: usize>(
 ) where
     Widths: Width<N>,
 {
-    <Widths as Width<N>>::draw_triangle_edges(fb, st, sh, v, edges)
+    let mut ps = DrawPipelineState::default();
+    draw_triangle_in(fb, st, sh, v, edges, &mut ps, true)
 }
 
-/// One line segment, clipped.
+/// [`draw_triangle_edges`] as one primitive of a draw whose pipeline state is `ps`; `reset`:
+/// the primitive restarts the line stipple (see [`DrawPipelineState`]).
+pub fn draw_triangle_in<const N: usize>(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    v: [&Vertex<N>; 3],
+    edges: [bool; 3],
+    ps: &mut DrawPipelineState,
+    reset: bool,
+) where
+    Widths: Width<N>,
+{
+    <Widths as Width<N>>::draw_triangle_edges(fb, st, sh, v, edges, ps, reset)
+}
+
+/// One line segment, clipped (a draw of its own).
 pub fn draw_line<const N: usize>(
     fb: &mut Framebuffer,
     st: &RasterState,
@@ -145,7 +183,22 @@ pub fn draw_line<const N: usize>(
 ) where
     Widths: Width<N>,
 {
-    <Widths as Width<N>>::draw_line(fb, st, sh, v)
+    draw_line_in(fb, st, sh, v, &mut DrawPipelineState::default(), true)
+}
+
+/// [`draw_line`] as one segment of a draw whose pipeline state is `ps`; `reset`: the segment
+/// restarts the line stipple.
+pub fn draw_line_in<const N: usize>(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    v: [&Vertex<N>; 2],
+    ps: &mut DrawPipelineState,
+    reset: bool,
+) where
+    Widths: Width<N>,
+{
+    <Widths as Width<N>>::draw_line(fb, st, sh, v, ps, reset)
 }
 
 /// One point, dropped when its centre is clipped.
@@ -157,5 +210,18 @@ pub fn draw_point<const N: usize>(
 ) where
     Widths: Width<N>,
 {
-    <Widths as Width<N>>::draw_point(fb, st, sh, v)
+    draw_point_in(fb, st, sh, v, &mut DrawPipelineState::default())
+}
+
+/// [`draw_point`] as one point of a draw whose pipeline state is `ps`.
+pub fn draw_point_in<const N: usize>(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    v: &Vertex<N>,
+    ps: &mut DrawPipelineState,
+) where
+    Widths: Width<N>,
+{
+    <Widths as Width<N>>::draw_point(fb, st, sh, v, ps)
 }

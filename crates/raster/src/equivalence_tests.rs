@@ -434,11 +434,47 @@ fn states_the_fast_paths_do_not_take() {
         depth_test: true,
         ..state(fw, fh)
     };
-    let cases: [(&str, RasterState); 4] = [
+    let mut stipple = [0u32; 32];
+    for (r, row) in stipple.iter_mut().enumerate() {
+        *row = 0x9e37_79b9u32.rotate_left(r as u32 * 5) ^ (r as u32 * 0x0101_0101);
+    }
+    let cases: [(&str, RasterState); 7] = [
         (
             "blend",
             RasterState {
-                blend: Some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                blend: Some(Blend::func(
+                    BlendFactor::SrcAlpha,
+                    BlendFactor::OneMinusSrcAlpha,
+                )),
+                ..base
+            },
+        ),
+        (
+            "blend equations and constant colour",
+            RasterState {
+                blend: Some(Blend {
+                    src_rgb: BlendFactor::ConstantColor,
+                    dst_rgb: BlendFactor::OneMinusConstantAlpha,
+                    src_alpha: BlendFactor::One,
+                    dst_alpha: BlendFactor::One,
+                    eq_rgb: BlendEquation::ReverseSubtract,
+                    eq_alpha: BlendEquation::Max,
+                    color: [0.3, 0.6, 0.9, 0.25],
+                }),
+                ..base
+            },
+        ),
+        (
+            "logic op",
+            RasterState {
+                logic_op: Some(LogicOp::Xor),
+                ..base
+            },
+        ),
+        (
+            "polygon stipple",
+            RasterState {
+                polygon_stipple: Some(stipple),
                 ..base
             },
         ),
@@ -466,6 +502,49 @@ fn states_the_fast_paths_do_not_take() {
     ];
     for (what, st) in cases {
         check(what, &st, &PRIMARY, &verts, &|| cleared(fw, fh, 24, 1.0));
+    }
+    // Polygon offset (llvmpipe's set-up path: per fragment, on the span kernels but not the
+    // small path) and user clip planes (the prepared vertices' inside test includes them).
+    let mut planes = UserClipPlanes::NONE;
+    planes.planes[1] = [0.7, -0.4, 0.1, 0.3];
+    planes.planes[5] = [-0.2, 0.9, 0.0, 0.5];
+    planes.enabled = 0b10_0010;
+    let offset = PolygonOffset {
+        factor: 1.7,
+        units: 3.0 * 2.0 / 16_777_215.0,
+        fill: true,
+        ..PolygonOffset::default()
+    };
+    for (what, st) in [
+        (
+            "polygon offset",
+            RasterState {
+                polygon_offset: offset,
+                depth_func: CompareFunc::Lequal,
+                ..base
+            },
+        ),
+        (
+            "polygon offset with only GL_POLYGON_OFFSET_POINT",
+            RasterState {
+                polygon_offset: PolygonOffset {
+                    fill: false,
+                    point: true,
+                    factor: -2.5,
+                    ..offset
+                },
+                ..base
+            },
+        ),
+        (
+            "user clip planes",
+            RasterState {
+                clip_planes: planes,
+                ..base
+            },
+        ),
+    ] {
+        check(what, &st, &PRIMARY, &verts, &|| cleared(fw, fh, 24, 0.6));
     }
     let float = || {
         let mut fb = Framebuffer::new(fw, fh, ColorFormat::RgbaF32, 32, 0);

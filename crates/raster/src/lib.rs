@@ -47,8 +47,8 @@ pub mod wide;
 mod equivalence_tests;
 
 pub use entry::{
-    draw_line, draw_pieces, draw_point, draw_triangle, draw_triangle_edges, prepare_vertices,
-    Width, Widths,
+    draw_line, draw_line_in, draw_pieces, draw_point, draw_point_in, draw_triangle,
+    draw_triangle_edges, draw_triangle_in, prepare_vertices, Width, Widths,
 };
 pub use framebuffer::{ColorFormat, Framebuffer, Target};
 pub use setup::{WindowPos, WindowVertex};

@@ -17,8 +17,9 @@ use crate::clip::clip_line_generated;
 use crate::convert::fma_f32;
 use crate::fragment::Pipeline;
 use crate::framebuffer::Framebuffer;
-use crate::setup::{Coverage, WindowVertex, MAX_FIXED_COORD};
-use crate::state::{RasterState, Shader, Vertex};
+use crate::setup::plane::plane_at;
+use crate::setup::{Coverage, TriangleSetup, WindowVertex, MAX_FIXED_COORD};
+use crate::state::{DrawPipelineState, RasterState, Shader, Vertex};
 
 /// gallium's `util_iround` on x86-64 (u_math.h, generic branch): `(int)(f + 0.5f)` for
 /// f ≥ 0, `(int)(f − 0.5f)` otherwise, in f32: round half away from zero.
@@ -235,15 +236,19 @@ pub fn line_depth_plane(x1: f32, y1: f32, z1: f32, x2: f32, y2: f32, z2: f32) ->
     [a0, dadx, dady]
 }
 
-/// Clips and rasterizes one line segment given in clip coordinates.
+/// Clips and rasterizes one line segment given in clip coordinates; `reset` restarts the
+/// line stipple (the first segment of a strip or loop, every GL_LINES segment), when the
+/// segment survives clipping (the flag travels with it through draw's clip stage).
 pub(crate) fn line<const N: usize>(
     fb: &mut Framebuffer,
     st: &RasterState,
     sh: &dyn Shader,
     v: [&Vertex<N>; 2],
+    ps: &mut DrawPipelineState,
+    reset: bool,
 ) {
     let nv = st.num_varyings.min(N);
-    let Some(([c0, c1], generated)) = clip_line_generated(v, nv) else {
+    let Some(([c0, c1], generated)) = clip_line_generated(v, nv, &st.clip_planes) else {
         return;
     };
     let Some(region) = st.draw_region(fb.width, fb.height) else {
@@ -258,7 +263,227 @@ pub(crate) fn line<const N: usize>(
     };
     let w0 = win(&c0, generated[0]);
     let w1 = win(&c1, generated[1]);
-    rasterize_line(fb, st, sh, &w0, &w1, true, region);
+    if reset {
+        ps.stipple_counter = 0;
+    }
+    draw_window_line(fb, st, sh, [&w0, &w1], true, region, ps);
+}
+
+/// A line between window-space vertices after clipping, through the draw module's line
+/// stages: the line stipple (draw_pipe_stipple.c) cuts it into the segments it draws, each
+/// an ordinary llvmpipe line ([`rasterize_line`]) or, with GL_LINE_SMOOTH, an antialiased
+/// one ([`smooth_line`]).
+pub fn draw_window_line<const N: usize>(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    [w0, w1]: [&WindowVertex<N>; 2],
+    front_facing: bool,
+    region: (i32, i32, i32, i32),
+    ps: &mut DrawPipelineState,
+) {
+    let Some(stipple) = st.line_stipple.filter(|s| s.pattern != 0xFFFF) else {
+        return line_segment(fb, st, sh, w0, w1, front_facing, region);
+    };
+    let (x0, y0, x1, y1) = (w0.x, w0.y_down, w1.x, w1.y_down);
+    let length = if st.line_smooth {
+        let (dx, dy) = (x1 - x0, y1 - y0);
+        (dx * dx + dy * dy).sqrt()
+    } else {
+        let dx = if x0 > x1 { x0 - x1 } else { x1 - x0 };
+        let dy = if y0 > y1 { y0 - y1 } else { y1 - y0 };
+        // MAX2(dx, dy).
+        if dx > dy {
+            dx
+        } else {
+            dy
+        }
+    };
+    let n = if length.is_finite() {
+        length.ceil() as i64
+    } else {
+        0
+    };
+    let nv = st.num_varyings.min(N);
+    let mut emit = |t0: f32, t1: f32| {
+        let a = if t0 > 0.0 {
+            screen_interp(w0, w1, t0, nv)
+        } else {
+            *w0
+        };
+        let b = if t1 < 1.0 {
+            screen_interp(w0, w1, t1, nv)
+        } else {
+            *w1
+        };
+        line_segment(fb, st, sh, &a, &b, front_facing, region);
+    };
+    let (mut start, mut on) = (0.0f32, false);
+    let counter = ps.stipple_counter;
+    for i in 0..n {
+        let bit = (counter.wrapping_add(i as u32) / stipple.factor) & 15;
+        let result = stipple.pattern >> bit & 1 != 0;
+        if result != on {
+            if on {
+                emit(start / length, i as f32 / length);
+            } else {
+                start = i as f32;
+            }
+            on = result;
+        }
+    }
+    if on && start < length {
+        emit(start / length, 1.0);
+    }
+    ps.stipple_counter = counter.wrapping_add(n as u32);
+}
+
+/// draw_pipe_stipple.c `screen_interp`: every window attribute `a0 + t·(a1 − a0)` in f32
+/// (1/w and the varyings linearly in window space).
+fn screen_interp<const N: usize>(
+    a: &WindowVertex<N>,
+    b: &WindowVertex<N>,
+    t: f32,
+    nv: usize,
+) -> WindowVertex<N> {
+    let l = |p: f32, q: f32| p + t * (q - p);
+    let mut v = *a;
+    v.x = l(a.x, b.x);
+    v.y = l(a.y, b.y);
+    v.y_down = l(a.y_down, b.y_down);
+    v.z = l(a.z, b.z);
+    v.inv_w = l(a.inv_w, b.inv_w);
+    for k in 0..nv {
+        v.var[k] = l(a.var[k], b.var[k]);
+    }
+    v
+}
+
+/// One line segment: smooth or not.
+fn line_segment<const N: usize>(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    w0: &WindowVertex<N>,
+    w1: &WindowVertex<N>,
+    front_facing: bool,
+    region: (i32, i32, i32, i32),
+) {
+    if st.line_smooth {
+        smooth_line(fb, st, sh, w0, w1, front_facing, region);
+    } else {
+        rasterize_line(fb, st, sh, w0, w1, front_facing, region);
+    }
+}
+
+/// An antialiased line (GL 2.1 §3.4.2) as the draw module draws it (draw_pipe_aaline.c with
+/// nir_lower_aaline_fs): a quad around the segment, half a pixel longer at each end and
+/// `max(1, width/2 + 1/2)` wide on each side, along the direction from glibc's
+/// atan2f/cosf/sinf, drawn as the triangles (q2, q1, q0), (q3, q1, q2) without culling or
+/// stipple, each fragment's alpha multiplied by its coverage
+/// `sat(hw − |u|) · sat(hl − |v|)` from the perspective-interpolated quad coordinates.
+pub fn smooth_line<const N: usize>(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    w0: &WindowVertex<N>,
+    w1: &WindowVertex<N>,
+    front_facing: bool,
+    region: (i32, i32, i32, i32),
+) {
+    let hw = if st.line_width <= 1.0 {
+        1.0
+    } else {
+        0.5 * st.line_width + 0.5
+    };
+    let (dx, dy) = (w1.x - w0.x, w1.y_down - w0.y_down);
+    let a = dy.atan2(dx);
+    let (c, s) = (a.cos(), a.sin());
+    let mut hl = 0.5 * (dx * dx + dy * dy).sqrt();
+    hl = if hl < 0.5 { 2.0 * hl } else { hl + 0.5 };
+    let tl = 0.5f32;
+    let mut q = [*w0, *w0, *w1, *w1];
+    let offsets = [
+        (-tl * c - hw * s, -tl * s + hw * c),
+        (-tl * c - -hw * s, -tl * s + -hw * c),
+        (tl * c - hw * s, tl * s + hw * c),
+        (tl * c - -hw * s, tl * s + -hw * c),
+    ];
+    let h = fb.height as f32;
+    for (v, (ox, oy)) in q.iter_mut().zip(offsets) {
+        v.x += ox;
+        v.y_down += oy;
+        v.y = h - v.y_down;
+    }
+    let aa = [
+        [-hw, hw, -hl, hl],
+        [hw, hw, -hl, hl],
+        [-hw, hw, hl, hl],
+        [hw, hw, hl, hl],
+    ];
+    let coverage = |a: [f32; 4]| {
+        let sat = |x: f32| if x.is_nan() { 0.0 } else { x.clamp(0.0, 1.0) };
+        sat(a[1] - a[0].abs()) * sat(a[3] - a[2].abs())
+    };
+    for [i, j, k] in [[2, 1, 0], [3, 1, 2]] {
+        covered_triangle(
+            fb,
+            st,
+            sh,
+            [&q[i], &q[j], &q[k]],
+            [aa[i], aa[j], aa[k]],
+            front_facing,
+            region,
+            |a| Some(coverage(a)),
+        );
+    }
+}
+
+/// One triangle of a smooth point's or line's quad (`v`, with the quad coordinates `aa`)
+/// through llvmpipe's set-up without culling, offset or stipple; `coverage(aa)` at a
+/// fragment gives the factor of its alpha, or None to discard it.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn covered_triangle<const N: usize>(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    v: [&WindowVertex<N>; 3],
+    aa: [[f32; 4]; 3],
+    front_facing: bool,
+    region: (i32, i32, i32, i32),
+    coverage: impl Fn([f32; 4]) -> Option<f32>,
+) {
+    let nv = st.num_varyings.min(N);
+    let Some(s) = TriangleSetup::new(v, true, nv, fb.height, st.flat_shading) else {
+        return;
+    };
+    let planes = s.extra_planes([&v[0].pos(), &v[1].pos(), &v[2].pos()], aa);
+    let yd_max = fb.height as i32 - 1;
+    let mut t = fb.target();
+    let mut p = Pipeline::for_target(st, &t);
+    p.stipple = None;
+    let flat = s.flat.then(|| s.flat_values());
+    let mut var = [0.0f32; N];
+    s.coverage.for_each_pixel(region, |x, y| {
+        let (xf, yf) = (x as f32, (yd_max - y) as f32);
+        let oow = s.one_over_inv_w(x, y);
+        let a = planes.map(|q| plane_at(&q, xf, yf) * oow);
+        let Some(cov) = coverage(a) else {
+            return;
+        };
+        let z = p.depth_fixed(s.depth_at(x, y));
+        let idx = t.index(x, y);
+        p.run_covered(&mut t, idx, z, Some(cov), || {
+            let v = match &flat {
+                Some(f) => &f[..nv],
+                None => {
+                    s.varyings_at(x, y, &mut var);
+                    &var[..nv]
+                }
+            };
+            sh.colors(front_facing, v)
+        });
+    });
 }
 
 /// Rasterizes a line between two window-space vertices (no clipping) within `region`,

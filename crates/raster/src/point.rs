@@ -14,7 +14,7 @@ use crate::fragment::Pipeline;
 use crate::framebuffer::Framebuffer;
 use crate::line::util_iround;
 use crate::setup::WindowVertex;
-use crate::state::{RasterState, Shader, Vertex};
+use crate::state::{DrawPipelineState, RasterState, Shader, Vertex};
 
 /// The rounded size llvmpipe uses: `max(1, (subpixel_snap(size) + 127) & !255) / 256`.
 pub fn point_int_size(size: f32) -> i64 {
@@ -61,15 +61,106 @@ pub(crate) fn point<const N: usize>(
     st: &RasterState,
     sh: &dyn Shader,
     v: &Vertex<N>,
+    ps: &mut DrawPipelineState,
 ) {
-    if !point_visible(v) {
+    if !point_visible(v, &st.clip_planes) {
         return;
     }
     let Some(region) = st.draw_region(fb.width, fb.height) else {
         return;
     };
+    // The line stipple stage restarts at every point it sees.
+    ps.stipple_counter = 0;
     let win = st.to_window(v, fb.height);
-    rasterize_point(fb, st, sh, &win, true, region);
+    draw_window_point(fb, st, sh, &win, true, region);
+}
+
+/// The size of the point at `win`: its own (point parameters' attenuation) or the state's.
+#[inline]
+fn size_of<const N: usize>(st: &RasterState, win: &WindowVertex<N>) -> f32 {
+    match st.point_size_varying {
+        Some(k) if k < N => win.var[k],
+        _ => st.point_size,
+    }
+}
+
+/// A point at a window-space vertex after clipping: an ordinary llvmpipe point
+/// ([`rasterize_point`]) or, with GL_POINT_SMOOTH, an antialiased one ([`smooth_point`]).
+pub fn draw_window_point<const N: usize>(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    win: &WindowVertex<N>,
+    front_facing: bool,
+    region: (i32, i32, i32, i32),
+) {
+    if st.point_smooth {
+        smooth_point(fb, st, sh, win, front_facing, region);
+    } else {
+        rasterize_point(fb, st, sh, win, front_facing, region);
+    }
+}
+
+/// An antialiased point as the draw module draws it (draw_pipe_aapoint.c with
+/// nir_lower_aapoint_fs): radius r = size/2 for a per-vertex size, else 1 up to size 2 and
+/// size/2 above; a square ±r around the centre as the triangles (0, 1, 2), (0, 2, 3) with
+/// the coordinates (±1, ±1, k, 1), k = 1 − 2/r + 1/r²; a fragment with s² + t² > 1 is
+/// discarded and the others keep their alpha where s² + t² > k and multiply it by
+/// (1 − s² − t²)/(1 − k) inside. (Mesa 22.3's lowering has the selection that way round, so
+/// the rim is hard and the centre saturates: docs/mesa-findings.md "Smooth points".)
+pub fn smooth_point<const N: usize>(
+    fb: &mut Framebuffer,
+    st: &RasterState,
+    sh: &dyn Shader,
+    win: &WindowVertex<N>,
+    front_facing: bool,
+    region: (i32, i32, i32, i32),
+) {
+    let size = size_of(st, win);
+    let r = if st.point_size_varying.is_some() {
+        0.5 * size
+    } else if size <= 2.0 {
+        1.0
+    } else {
+        0.5 * size
+    };
+    let k = 1.0 / r;
+    let k = 1.0 - 2.0 * k + k * k;
+    let h = fb.height as f32;
+    let mut q = [*win; 4];
+    let corners = [(-r, -r), (r, -r), (r, r), (-r, r)];
+    for (v, (dx, dy)) in q.iter_mut().zip(corners) {
+        v.x += dx;
+        v.y_down += dy;
+        v.y = h - v.y_down;
+    }
+    let aa = [
+        [-1.0, -1.0, k, 1.0],
+        [1.0, -1.0, k, 1.0],
+        [1.0, 1.0, k, 1.0],
+        [-1.0, 1.0, k, 1.0],
+    ];
+    let coverage = |a: [f32; 4]| {
+        let (s, t, kk, one) = (a[0], a[1], a[2], a[3]);
+        let d = s * s + t * t;
+        if one < d {
+            return None;
+        }
+        let cov = (1.0 / (one - kk)) * (one - d);
+        Some(if kk >= d { cov } else { one })
+    };
+    for [i, j, l] in [[0, 1, 2], [0, 2, 3]] {
+        crate::line::covered_triangle(
+            fb,
+            st,
+            sh,
+            [&q[i], &q[j], &q[l]],
+            [aa[i], aa[j], aa[l]],
+            front_facing,
+            region,
+            coverage,
+        );
+    }
 }
 
 /// Rasterizes a point at a window-space vertex (no clipping) within `region`, shading with
@@ -83,7 +174,8 @@ pub fn rasterize_point<const N: usize>(
     region: (i32, i32, i32, i32),
 ) {
     let y_down = win.y_down;
-    let Some((x0, y0, x1, y1)) = point_rect(win.x, y_down, st.point_size, fb.height) else {
+    let size = size_of(st, win);
+    let Some((x0, y0, x1, y1)) = point_rect(win.x, y_down, size, fb.height) else {
         return;
     };
     let x0 = x0.max(region.0 as i64);

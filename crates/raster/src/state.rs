@@ -93,6 +93,154 @@ pub enum BlendFactor {
     DstAlpha,
     OneMinusDstAlpha,
     SrcAlphaSaturate,
+    ConstantColor,
+    OneMinusConstantColor,
+    ConstantAlpha,
+    OneMinusConstantAlpha,
+}
+
+/// Blend equations (GL 1.4 glBlendEquation; GL 2.1 §4.1.8 table 4.1).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum BlendEquation {
+    #[default]
+    Add,
+    Subtract,
+    ReverseSubtract,
+    /// min(s, d) of the colours, unweighted.
+    Min,
+    /// max(s, d) of the colours, unweighted.
+    Max,
+}
+
+/// Blending (GL 2.1 §4.1.8): factors and equations for RGB and alpha, and the constant
+/// colour (glBlendColor).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Blend {
+    pub src_rgb: BlendFactor,
+    pub dst_rgb: BlendFactor,
+    pub src_alpha: BlendFactor,
+    pub dst_alpha: BlendFactor,
+    pub eq_rgb: BlendEquation,
+    pub eq_alpha: BlendEquation,
+    /// The constant colour as the colour buffer uses it (an RGBA8 buffer converts it to
+    /// unorm8 with clamping).
+    pub color: [f32; 4],
+}
+
+impl Blend {
+    /// glBlendFunc(src, dst) with GL_FUNC_ADD and a zero constant colour.
+    pub fn func(src: BlendFactor, dst: BlendFactor) -> Blend {
+        Blend {
+            src_rgb: src,
+            dst_rgb: dst,
+            src_alpha: src,
+            dst_alpha: dst,
+            eq_rgb: BlendEquation::Add,
+            eq_alpha: BlendEquation::Add,
+            color: [0.0; 4],
+        }
+    }
+}
+
+/// The sixteen logic operations of glLogicOp (GL 2.1 §4.1.10, table 4.3), numbered as GL's
+/// enums (GL_CLEAR + n): bit k of the number is the result for (s, d) = table 4.3's order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LogicOp {
+    Clear,
+    And,
+    AndReverse,
+    Copy,
+    AndInverted,
+    Noop,
+    Xor,
+    Or,
+    Nor,
+    Equiv,
+    Invert,
+    OrReverse,
+    CopyInverted,
+    OrInverted,
+    Nand,
+    Set,
+}
+
+/// Most user clip planes (GL_MAX_CLIP_PLANES, as llvmpipe).
+pub const MAX_USER_CLIP_PLANES: usize = 8;
+
+/// The enabled user clip planes (glClipPlane, GL 2.1 §2.12) in clip coordinates: plane i
+/// (a, b, c, d) keeps the points with a·x + b·y + c·z + d·w ≥ 0. They are clipped against
+/// after the six frustum planes, in index order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct UserClipPlanes {
+    pub planes: [[f32; 4]; MAX_USER_CLIP_PLANES],
+    /// Bit i: plane i is enabled.
+    pub enabled: u8,
+}
+
+impl UserClipPlanes {
+    pub const NONE: UserClipPlanes = UserClipPlanes {
+        planes: [[0.0; 4]; MAX_USER_CLIP_PLANES],
+        enabled: 0,
+    };
+}
+
+/// glPolygonOffset with the enables of GL_POLYGON_OFFSET_FILL / _LINE / _POINT (GL 2.1
+/// §3.5.5). `units` is glPolygonOffset's value; one unit is two steps of the depth buffer,
+/// as llvmpipe computes it (docs/mesa-findings.md "Polygon offset").
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PolygonOffset {
+    pub factor: f32,
+    pub units: f32,
+    pub fill: bool,
+    pub line: bool,
+    pub point: bool,
+}
+
+impl PolygonOffset {
+    /// Any of the three enables is on.
+    pub fn any(&self) -> bool {
+        self.fill || self.line || self.point
+    }
+
+    /// Whether polygons rasterized in `mode` are offset (the draw module's rule).
+    pub fn applies(&self, mode: PolygonMode) -> bool {
+        match mode {
+            PolygonMode::Fill => self.fill,
+            PolygonMode::Line => self.line,
+            PolygonMode::Point => self.point,
+        }
+    }
+}
+
+/// glLineStipple with GL_LINE_STIPPLE enabled (GL 2.1 §3.4.2): `factor` in 1..=256,
+/// `pattern` the 16-bit pattern, read from its least significant bit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LineStipple {
+    pub factor: u32,
+    pub pattern: u16,
+}
+
+/// glPolygonStipple with GL_POLYGON_STIPPLE enabled (GL 2.1 §3.5.6): row r (window y mod
+/// 32) as a 32-bit word whose bit 31 − c is column c (window x mod 32).
+pub type PolygonStipple = [u32; 32];
+
+/// What the draw module's pipeline stages keep from one primitive to the next: the line
+/// stipple counter (draw_pipe_stipple.c: it runs across the segments of a strip, a loop or
+/// a polygon's edges, restarts where a primitive says so, and is kept across draws as the
+/// stage keeps it), and the polygon offset stage's choice for the current draw, made at its
+/// first triangle (draw_pipe_offset.c `offset_first_tri`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct DrawPipelineState {
+    pub stipple_counter: u32,
+    /// Whether the offset stage offsets this draw's triangles (None: no triangle yet).
+    pub offset: Option<bool>,
+}
+
+impl DrawPipelineState {
+    /// The start of a new draw: the stages' per-draw choices are made again.
+    pub fn begin_draw(&mut self) {
+        self.offset = None;
+    }
 }
 
 /// How polygons of one facing are rasterized (glPolygonMode, GL 2.1 §3.5.4).
@@ -196,8 +344,29 @@ pub struct RasterState {
     pub color_mask: [bool; 4],
     /// GL_SCISSOR_TEST with glScissor's rectangle, or None.
     pub scissor: Option<Rect>,
-    /// GL_BLEND with glBlendFunc (src, dst), or None.
-    pub blend: Option<(BlendFactor, BlendFactor)>,
+    /// GL_BLEND with its factors, equations and constant colour, or None.
+    pub blend: Option<Blend>,
+    /// GL_COLOR_LOGIC_OP with glLogicOp, or None; replaces blending (fixed-point buffers).
+    pub logic_op: Option<LogicOp>,
+    /// The enabled user clip planes.
+    pub clip_planes: UserClipPlanes,
+    /// glPolygonOffset and its enables.
+    pub polygon_offset: PolygonOffset,
+    /// GL_LINE_STIPPLE with glLineStipple, or None.
+    pub line_stipple: Option<LineStipple>,
+    /// GL_POLYGON_STIPPLE with glPolygonStipple's pattern, or None.
+    pub polygon_stipple: Option<PolygonStipple>,
+    /// GL_POINT_SMOOTH.
+    pub point_smooth: bool,
+    /// GL_LINE_SMOOTH.
+    pub line_smooth: bool,
+    /// Each vertex's point size is its varying at this index (GL 1.4 point parameters with
+    /// distance attenuation), instead of [`RasterState::point_size`].
+    pub point_size_varying: Option<usize>,
+    /// GL_LIGHT_MODEL_TWO_SIDE with lighting: the shader picks colours by facing, which the
+    /// draw module then decides for polygons it processes (see
+    /// [`RasterState::triangles_through_draw`]).
+    pub two_side: bool,
     /// GL_STENCIL_TEST with its function and operations, or None.
     pub stencil: Option<StencilState>,
     /// GL_ALPHA_TEST with glAlphaFunc, or None.
@@ -243,6 +412,15 @@ impl Default for RasterState {
             color_mask: [true; 4],
             scissor: None,
             blend: None,
+            logic_op: None,
+            clip_planes: UserClipPlanes::NONE,
+            polygon_offset: PolygonOffset::default(),
+            line_stipple: None,
+            polygon_stipple: None,
+            point_smooth: false,
+            line_smooth: false,
+            point_size_varying: None,
+            two_side: false,
             alpha_test: None,
             stencil: None,
             cull: None,
@@ -259,6 +437,39 @@ impl Default for RasterState {
 }
 
 impl RasterState {
+    /// llvmpipe's `need_pipeline` (lp_state_rasterizer.c): with an unfilled polygon mode,
+    /// smooth points or lines, a line stipple or a polygon stipple, the draw module's
+    /// pipeline stages do polygon offset and two-sided colour selection (per vertex and by
+    /// its determinant) instead of llvmpipe's set-up. A stipple pattern of 0xFFFF counts as
+    /// no stipple (st_atom_rasterizer.c).
+    pub fn uses_draw_pipeline(&self) -> bool {
+        self.polygon_mode != [PolygonMode::Fill; 2]
+            || self.point_smooth
+            || self.line_smooth
+            || self.line_stipple.is_some_and(|s| s.pattern != 0xFFFF)
+            || self.polygon_stipple.is_some()
+    }
+
+    /// Whether filled triangles go through the draw module's pipeline stages
+    /// (draw_need_pipeline for triangles under [`RasterState::uses_draw_pipeline`]):
+    /// polygon stipple, unfilled modes, polygon offset or two-sided colours. Such triangles
+    /// are culled and given their facing by the f32 determinant and offset per vertex.
+    pub fn triangles_through_draw(&self) -> bool {
+        self.uses_draw_pipeline()
+            && (self.polygon_stipple.is_some()
+                || self.polygon_mode != [PolygonMode::Fill; 2]
+                || self.polygon_offset.any()
+                || self.two_side)
+    }
+
+    /// The polygon offset llvmpipe's set-up adds to the fragments of filled triangles
+    /// (factor, units) when they do not go through the draw module: every enable of the
+    /// three offsets filled polygons there (Mesa's set-up does not check which one is on).
+    pub fn setup_offset(&self) -> Option<(f32, f32)> {
+        let o = &self.polygon_offset;
+        (o.any() && !self.uses_draw_pipeline()).then_some((o.factor, o.units))
+    }
+
     /// The pixel rectangle fragments may be written to (pixel ownership and the scissor test,
     /// GL 2.1 §4.1.1–4.1.2): the framebuffer of `width` × `height` pixels intersected with the
     /// scissor box, as (x0, y0, x1, y1) with exclusive upper bounds; None when empty.

@@ -325,7 +325,7 @@ fn blended_alpha_tested_triangles_match_mesa() {
                 None,
                 [true; 4],
             );
-            st.blend = Some((
+            st.blend = Some(raster::Blend::func(
                 raster::BlendFactor::SrcAlpha,
                 raster::BlendFactor::OneMinusSrcAlpha,
             ));

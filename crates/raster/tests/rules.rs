@@ -6,7 +6,7 @@ mod common;
 use common::*;
 use raster::framebuffer::ClearRequest;
 use raster::{
-    draw_line, draw_point, draw_triangle, BlendFactor, ColorFormat, CompareFunc, CullFace,
+    draw_line, draw_point, draw_triangle, Blend, BlendFactor, ColorFormat, CompareFunc, CullFace,
     Framebuffer, Rect,
 };
 
@@ -76,7 +76,7 @@ fn hypotenuse_through_centres() {
 #[test]
 fn shared_edges_no_gaps_no_double_hits() {
     let mut st = state(16, 16);
-    st.blend = Some((BlendFactor::One, BlendFactor::One));
+    st.blend = Some(Blend::func(BlendFactor::One, BlendFactor::One));
     let mut fb = fb16();
     let c = [0.25, 0.25, 0.25, 1.0];
     for p in [
@@ -109,7 +109,7 @@ fn shared_edges_of_a_fan_cover_each_pixel_once() {
     // A fan of 12 triangles around an off-grid centre, half-integer rim: every pixel of the
     // union is hit exactly once.
     let mut st = state(16, 16);
-    st.blend = Some((BlendFactor::One, BlendFactor::One));
+    st.blend = Some(Blend::func(BlendFactor::One, BlendFactor::One));
     let mut fb = fb16();
     let c = [1.0 / 255.0, 0.0, 0.0, 1.0];
     let centre = (7.3, 8.1);
@@ -422,7 +422,7 @@ fn lines() {
     line(&mut fb, &st, (8.2, 1.2), (12.7, 9.9));
     assert_eq!(dump(&fb, 0, 0, 15, 10), mesa_dump(EXP_RASTER, "7d."));
     // Line strip: each segment drawn on its own; the corner pixel is drawn once.
-    st.blend = Some((BlendFactor::One, BlendFactor::One));
+    st.blend = Some(Blend::func(BlendFactor::One, BlendFactor::One));
     let mut fb = fb16();
     let c = [0.25, 0.25, 0.25, 1.0];
     let p = [(1.5, 1.5), (7.5, 1.5), (7.5, 7.5)].map(|(x, y)| wv(W, H, x, y, 0.0, c));
@@ -532,7 +532,7 @@ fn blending_and_depth_clear_match_mesa() {
         if l.starts_with("blend") {
             let (a, s, d) = (n[0] as usize, n[1] as usize, n[2] as usize);
             let mut st = state(8, 8);
-            st.blend = Some(f[a]);
+            st.blend = Some(Blend::func(f[a].0, f[a].1));
             let mut fb = Framebuffer::new(8, 8, ColorFormat::Rgba8, 24, 8);
             fb.clear(
                 &ClearRequest {

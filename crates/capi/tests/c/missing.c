@@ -12,8 +12,8 @@ int main(void)
     printf("glClearIndex: 0x%x\n", glGetError());
     glClearIndex(1.0f);
     printf("glClearIndex again: 0x%x\n", glGetError());
-    glLogicOp(GL_XOR);
-    printf("glLogicOp: 0x%x\n", glGetError());
+    glIndexMask(0xff);
+    printf("glIndexMask: 0x%x\n", glGetError());
     printf("after: 0x%x\n", glGetError());
     OSMesaDestroyContext(c);
     return 0;

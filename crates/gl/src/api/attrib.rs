@@ -108,6 +108,16 @@ impl Context {
             r.dither = sr.dither;
             r.color_sum = sr.color_sum;
             r.multisample = sr.multisample;
+            r.point_smooth = sr.point_smooth;
+            r.line_smooth = sr.line_smooth;
+            r.polygon_smooth = sr.polygon_smooth;
+            r.line_stipple = sr.line_stipple;
+            r.polygon_stipple = sr.polygon_stipple;
+            r.polygon_offset_fill = sr.polygon_offset_fill;
+            r.polygon_offset_line = sr.polygon_offset_line;
+            r.polygon_offset_point = sr.polygon_offset_point;
+            r.color_logic_op = sr.color_logic_op;
+            r.index_logic_op = sr.index_logic_op;
             self.other_caps = s.other_caps.clone();
         }
         if m & GL_TRANSFORM_BIT != 0 {
@@ -128,6 +138,13 @@ impl Context {
             r.blend = sr.blend;
             r.blend_src = sr.blend_src;
             r.blend_dst = sr.blend_dst;
+            r.blend_src_alpha = sr.blend_src_alpha;
+            r.blend_dst_alpha = sr.blend_dst_alpha;
+            r.blend_equation = sr.blend_equation;
+            r.blend_color = sr.blend_color;
+            r.logic_op = sr.logic_op;
+            r.color_logic_op = sr.color_logic_op;
+            r.index_logic_op = sr.index_logic_op;
             r.dither = sr.dither;
             r.color_mask = sr.color_mask;
             r.clear_color = sr.clear_color;
@@ -139,6 +156,16 @@ impl Context {
             r.cull_face_mode = sr.cull_face_mode;
             r.front_face = sr.front_face;
             r.polygon_mode = sr.polygon_mode;
+            r.polygon_offset_factor = sr.polygon_offset_factor;
+            r.polygon_offset_units = sr.polygon_offset_units;
+            r.polygon_smooth = sr.polygon_smooth;
+            r.polygon_stipple = sr.polygon_stipple;
+            r.polygon_offset_fill = sr.polygon_offset_fill;
+            r.polygon_offset_line = sr.polygon_offset_line;
+            r.polygon_offset_point = sr.polygon_offset_point;
+        }
+        if m & GL_POLYGON_STIPPLE_BIT != 0 {
+            r.polygon_stipple_pattern = sr.polygon_stipple_pattern;
         }
         if m & GL_VIEWPORT_BIT != 0 {
             r.viewport = sr.viewport;
@@ -150,9 +177,19 @@ impl Context {
         }
         if m & GL_POINT_BIT != 0 {
             r.point_size = sr.point_size;
+            r.point_smooth = sr.point_smooth;
+            r.point_distance_attenuation = sr.point_distance_attenuation;
+            r.point_size_min = sr.point_size_min;
+            r.point_size_max = sr.point_size_max;
+            r.point_fade_threshold = sr.point_fade_threshold;
+            r.point_sprite_coord_origin = sr.point_sprite_coord_origin;
         }
         if m & GL_LINE_BIT != 0 {
             r.line_width = sr.line_width;
+            r.line_smooth = sr.line_smooth;
+            r.line_stipple = sr.line_stipple;
+            r.line_stipple_factor = sr.line_stipple_factor;
+            r.line_stipple_pattern = sr.line_stipple_pattern;
         }
         if m & GL_HINT_BIT != 0 {
             r.hints = sr.hints;
@@ -169,7 +206,25 @@ impl Context {
             r.stencil_depth_pass = sr.stencil_depth_pass;
             r.stencil_write_mask = sr.stencil_write_mask;
         }
+        // Clip planes, in attrib.c's order: the enables of GL_ENABLE_BIT, then
+        // GL_TRANSFORM_BIT's eye planes and enables. A clip-space plane is recomputed only
+        // where an enable changes; the others keep the value they had.
+        if m & GL_ENABLE_BIT != 0 {
+            self.restore_clip_enables(s.raster.clip_enabled);
+        }
+        if m & GL_TRANSFORM_BIT != 0 {
+            self.raster.clip_eye = s.raster.clip_eye;
+            self.restore_clip_enables(s.raster.clip_enabled);
+        }
         self.dirty |= dirty::LIGHTING;
+    }
+
+    /// glPopAttrib's restore of the clip-plane enables: each plane whose enable changes
+    /// goes through glEnable / glDisable (enabling computes its clip-space plane).
+    fn restore_clip_enables(&mut self, enabled: u8) {
+        for p in 0..crate::api::clip_plane::MAX_CLIP_PLANES {
+            self.set_clip_plane_enabled(p, enabled >> p & 1 != 0);
+        }
     }
 
     /// glPushClientAttrib.

@@ -1,11 +1,13 @@
 //! glEnable / glDisable / glIsEnabled (GL 2.1 §2.13–4.1, table 6.x "enable" entries).
 //!
-//! Capabilities fixedgl does not implement (texturing, fog, smoothing, stipple,
-//! logic ops, user clip planes, polygon offset) are accepted and queryable but change nothing
-//! in rendering; docs/api-coverage.md lists them.
+//! Capabilities fixedgl does not implement (texturing, fog, evaluators, multisample
+//! coverage) are accepted and queryable but change nothing in rendering; docs/api-coverage.md
+//! lists them. GL_POLYGON_SMOOTH and GL_INDEX_LOGIC_OP are stored and, as on llvmpipe with
+//! an RGBA context, change nothing.
 
 use std::collections::BTreeSet;
 
+use crate::api::clip_plane::plane_index as clip_plane_index;
 use crate::api::list::record;
 use crate::context::{dirty, Context};
 use crate::enums::*;
@@ -22,22 +24,6 @@ pub const UNIMPLEMENTED_CAPS: &[GLenum] = &[
     GL_TEXTURE_GEN_T,
     GL_TEXTURE_GEN_R,
     GL_TEXTURE_GEN_Q,
-    GL_POINT_SMOOTH,
-    GL_LINE_SMOOTH,
-    GL_POLYGON_SMOOTH,
-    GL_LINE_STIPPLE,
-    GL_POLYGON_STIPPLE,
-    GL_INDEX_LOGIC_OP,
-    GL_COLOR_LOGIC_OP,
-    GL_POLYGON_OFFSET_FILL,
-    GL_POLYGON_OFFSET_LINE,
-    GL_POLYGON_OFFSET_POINT,
-    GL_CLIP_PLANE0,
-    GL_CLIP_PLANE1,
-    GL_CLIP_PLANE2,
-    GL_CLIP_PLANE3,
-    GL_CLIP_PLANE4,
-    GL_CLIP_PLANE5,
     GL_AUTO_NORMAL,
     GL_MAP1_VERTEX_3,
     GL_MAP1_VERTEX_4,
@@ -101,6 +87,20 @@ impl Context {
             GL_DITHER => r.dither = on,
             GL_COLOR_SUM => r.color_sum = on,
             GL_MULTISAMPLE => r.multisample = on,
+            GL_POINT_SMOOTH => r.point_smooth = on,
+            GL_LINE_SMOOTH => r.line_smooth = on,
+            GL_POLYGON_SMOOTH => r.polygon_smooth = on,
+            GL_LINE_STIPPLE => r.line_stipple = on,
+            GL_POLYGON_STIPPLE => r.polygon_stipple = on,
+            GL_POLYGON_OFFSET_FILL => r.polygon_offset_fill = on,
+            GL_POLYGON_OFFSET_LINE => r.polygon_offset_line = on,
+            GL_POLYGON_OFFSET_POINT => r.polygon_offset_point = on,
+            GL_COLOR_LOGIC_OP => r.color_logic_op = on,
+            GL_INDEX_LOGIC_OP => r.index_logic_op = on,
+            _ if clip_plane_index(cap).is_some() => {
+                let p = clip_plane_index(cap).unwrap_or(0);
+                self.set_clip_plane_enabled(p, on);
+            }
             _ if UNIMPLEMENTED_CAPS.contains(&cap) => {
                 if on {
                     self.other_caps.insert(cap);
@@ -159,6 +159,19 @@ impl Context {
             GL_DITHER => r.dither,
             GL_COLOR_SUM => r.color_sum,
             GL_MULTISAMPLE => r.multisample,
+            GL_POINT_SMOOTH => r.point_smooth,
+            GL_LINE_SMOOTH => r.line_smooth,
+            GL_POLYGON_SMOOTH => r.polygon_smooth,
+            GL_LINE_STIPPLE => r.line_stipple,
+            GL_POLYGON_STIPPLE => r.polygon_stipple,
+            GL_POLYGON_OFFSET_FILL => r.polygon_offset_fill,
+            GL_POLYGON_OFFSET_LINE => r.polygon_offset_line,
+            GL_POLYGON_OFFSET_POINT => r.polygon_offset_point,
+            GL_COLOR_LOGIC_OP => r.color_logic_op,
+            GL_INDEX_LOGIC_OP => r.index_logic_op,
+            _ if clip_plane_index(cap).is_some() => {
+                r.clip_enabled >> clip_plane_index(cap).unwrap_or(0) & 1 != 0
+            }
             GL_VERTEX_ARRAY => a.vertex.enabled,
             GL_NORMAL_ARRAY => a.normal.enabled,
             GL_COLOR_ARRAY => a.color.enabled,

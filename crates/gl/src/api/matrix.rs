@@ -24,6 +24,9 @@ impl Context {
         if matches!(self.transform.matrix_mode, GL_MODELVIEW | GL_PROJECTION) {
             self.dirty |= dirty::MATRIX;
         }
+        if self.transform.matrix_mode == GL_PROJECTION {
+            self.projection_changed();
+        }
     }
 
     /// Replaces the top of the current stack.

@@ -2,6 +2,7 @@
 pub mod accum;
 pub mod attrib;
 pub mod bitmap;
+pub mod clip_plane;
 pub mod draw_pixels;
 pub mod enable;
 pub mod lighting;

@@ -9,6 +9,10 @@ use crate::enums::*;
 use crate::pixel::transfer::map_size_index;
 use crate::types::*;
 
+/// GL 2.0 pnames of the state of this module (not in fixedgl's GL 1.5 enum list).
+const GL_BLEND_EQUATION_ALPHA: GLenum = 0x883D;
+const GL_POINT_SPRITE_COORD_ORIGIN: GLenum = 0x8CA0;
+
 /// The compressed texture formats llvmpipe lists (FXT1, S3TC, ETC2/EAC).
 const COMPRESSED_FORMATS: [i64; 12] = [
     0x86B0, 0x86B1, 0x83F0, 0x83F2, 0x83F3, 0x9274, 0x9278, 0x9270, 0x9272, 0x9271, 0x9273, 0x9276,
@@ -104,28 +108,34 @@ impl Context {
             GL_STENCIL_VALUE_MASK => Some(UInt(vec![r.stencil_value_mask])),
             GL_STENCIL_WRITEMASK => Some(UInt(vec![r.stencil_write_mask])),
             GL_STENCIL_REF => Some(UInt(vec![r.stencil_ref.clamp(0, 255) as u32])),
-            GL_BLEND_SRC_RGB | GL_BLEND_SRC_ALPHA => e(r.blend_src),
-            GL_BLEND_DST_RGB | GL_BLEND_DST_ALPHA => e(r.blend_dst),
+            GL_BLEND_SRC_RGB => e(r.blend_src),
+            GL_BLEND_DST_RGB => e(r.blend_dst),
+            GL_BLEND_SRC_ALPHA => e(r.blend_src_alpha),
+            GL_BLEND_DST_ALPHA => e(r.blend_dst_alpha),
+            GL_BLEND_EQUATION => e(r.blend_equation[0]),
+            GL_BLEND_EQUATION_ALPHA => e(r.blend_equation[1]),
+            GL_BLEND_COLOR => n4(self.blend_color_used()),
+            GL_LOGIC_OP_MODE => e(r.logic_op),
+            GL_LINE_STIPPLE_PATTERN => i(&[r.line_stipple_pattern as i64]),
+            GL_LINE_STIPPLE_REPEAT => i(&[r.line_stipple_factor as i64]),
+            GL_POLYGON_OFFSET_FACTOR => f(&[r.polygon_offset_factor]),
+            GL_POLYGON_OFFSET_UNITS => f(&[r.polygon_offset_units]),
+            GL_POINT_SIZE_MIN => f(&[r.point_size_min]),
+            GL_POINT_SIZE_MAX => f(&[r.point_size_max]),
+            GL_POINT_FADE_THRESHOLD_SIZE => f(&[r.point_fade_threshold]),
+            GL_POINT_DISTANCE_ATTENUATION => f(&r.point_distance_attenuation),
+            GL_POINT_SPRITE_COORD_ORIGIN => e(r.point_sprite_coord_origin),
             // State whose setters are not implemented: Mesa's defaults.
-            GL_LINE_STIPPLE_PATTERN => i(&[65535]),
-            GL_LINE_STIPPLE_REPEAT => i(&[1]),
             GL_FOG_INDEX | GL_FOG_START => f(&[0.0]),
             GL_FOG_DENSITY | GL_FOG_END => f(&[1.0]),
             GL_FOG_MODE => e(GL_EXP),
-            GL_FOG_COLOR | GL_BLEND_COLOR => Some(Norm(vec![0.0; 4])),
+            GL_FOG_COLOR => Some(Norm(vec![0.0; 4])),
             GL_FOG_COORDINATE_SOURCE => e(GL_FRAGMENT_DEPTH),
             GL_CURRENT_FOG_COORDINATE => f(&[self.current.fog_coord]),
-            GL_LOGIC_OP_MODE => e(GL_COPY),
             GL_INDEX_CLEAR_VALUE => i(&[0]),
             GL_INDEX_WRITEMASK => i(&[-1]),
-            GL_BLEND_EQUATION => e(GL_FUNC_ADD),
-            GL_POLYGON_OFFSET_FACTOR | GL_POLYGON_OFFSET_UNITS => f(&[0.0]),
             GL_SAMPLE_COVERAGE_VALUE => f(&[1.0]),
             GL_SAMPLE_COVERAGE_INVERT => b(false),
-            GL_POINT_SIZE_MIN => f(&[0.0]),
-            GL_POINT_SIZE_MAX => f(&[255.0]),
-            GL_POINT_FADE_THRESHOLD_SIZE => f(&[1.0]),
-            GL_POINT_DISTANCE_ATTENUATION => f(&[1.0, 0.0, 0.0]),
             GL_GENERATE_MIPMAP_HINT | GL_TEXTURE_COMPRESSION_HINT => e(GL_DONT_CARE),
             GL_MAX_EVAL_ORDER => i(&[30]),
             GL_MAP1_GRID_DOMAIN => f(&[0.0, 1.0]),

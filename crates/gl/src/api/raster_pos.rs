@@ -51,6 +51,7 @@ impl Context {
             return;
         }
         self.flush_current();
+        self.validate_clip_planes();
         let v = [x, y, z, w];
         let mv = self.transform.modelview.top().to_cols_array();
         let proj = self.transform.projection.top().to_cols_array();
@@ -63,7 +64,7 @@ impl Context {
             || clip[0] < -clip[3]
             || clip[1] > clip[3]
             || clip[1] < -clip[3]);
-        if !inside {
+        if !inside || !self.inside_user_planes(clip) {
             self.raster_pos.valid = false;
             return;
         }

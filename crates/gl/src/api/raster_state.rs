@@ -15,7 +15,16 @@ fn is_compare_func(f: GLenum) -> bool {
     (GL_NEVER..=GL_ALWAYS).contains(&f)
 }
 
-fn is_blend_factor(f: GLenum, dst: bool) -> bool {
+/// GL_SRC1_COLOR and its relatives (ARB_blend_func_extended, which llvmpipe exposes: the
+/// factors are accepted; without a second fragment colour they read as zero).
+pub(crate) const GL_SRC1_COLOR: GLenum = 0x88F9;
+pub(crate) const GL_ONE_MINUS_SRC1_COLOR: GLenum = 0x88FA;
+pub(crate) const GL_ONE_MINUS_SRC1_ALPHA: GLenum = 0x88FB;
+
+/// A blend factor glBlendFunc[Separate] accepts (blend.c legal_src_factor /
+/// legal_dst_factor on a desktop context with ARB_blend_func_extended: the same set for
+/// source and destination, GL_SRC_ALPHA_SATURATE included).
+fn is_blend_factor(f: GLenum) -> bool {
     matches!(
         f,
         GL_ZERO
@@ -28,7 +37,33 @@ fn is_blend_factor(f: GLenum, dst: bool) -> bool {
             | GL_ONE_MINUS_SRC_ALPHA
             | GL_DST_ALPHA
             | GL_ONE_MINUS_DST_ALPHA
-    ) || (!dst && f == GL_SRC_ALPHA_SATURATE)
+            | GL_SRC_ALPHA_SATURATE
+            | GL_CONSTANT_COLOR
+            | GL_ONE_MINUS_CONSTANT_COLOR
+            | GL_CONSTANT_ALPHA
+            | GL_ONE_MINUS_CONSTANT_ALPHA
+            | GL_SRC1_COLOR
+            | GL_SRC1_ALPHA
+            | GL_ONE_MINUS_SRC1_COLOR
+            | GL_ONE_MINUS_SRC1_ALPHA
+    )
+}
+
+const GL_POINT_SPRITE_COORD_ORIGIN: GLenum = 0x8CA0;
+const GL_LOWER_LEFT: GLenum = 0x8CA1;
+const GL_UPPER_LEFT: GLenum = 0x8CA2;
+
+/// A blend equation glBlendEquation[Separate] accepts.
+fn is_blend_equation(e: GLenum) -> bool {
+    matches!(
+        e,
+        GL_FUNC_ADD | GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT | GL_MIN | GL_MAX
+    )
+}
+
+/// The sixteen glLogicOp opcodes are GL_CLEAR ..= GL_SET.
+fn is_logic_op(op: GLenum) -> bool {
+    (GL_CLEAR..=GL_SET).contains(&op)
 }
 
 impl Context {
@@ -226,17 +261,259 @@ impl Context {
         self.raster.scissor = [x, y, width, height];
     }
 
-    /// glBlendFunc.
+    /// glBlendFunc: both factor pairs.
     pub fn blend_func(&mut self, src: GLenum, dst: GLenum) {
         record!(self, move |c: &mut Context| c.blend_func(src, dst));
         if self.inside_begin_end_else_flush() {
             return;
         }
-        if !is_blend_factor(src, false) || !is_blend_factor(dst, true) {
+        self.set_blend_factors([src, dst, src, dst]);
+    }
+
+    /// glBlendFuncSeparate (GL 1.4).
+    pub fn blend_func_separate(
+        &mut self,
+        src_rgb: GLenum,
+        dst_rgb: GLenum,
+        src_alpha: GLenum,
+        dst_alpha: GLenum,
+    ) {
+        record!(self, move |c: &mut Context| c
+            .blend_func_separate(src_rgb, dst_rgb, src_alpha, dst_alpha));
+        if self.inside_begin_end_else_flush() {
+            return;
+        }
+        self.set_blend_factors([src_rgb, dst_rgb, src_alpha, dst_alpha]);
+    }
+
+    /// blend.c `validate_blend_factors` then the store: RGB source, RGB destination, then
+    /// the alpha ones where they differ from the RGB ones; GL_INVALID_ENUM for the first
+    /// illegal one.
+    fn set_blend_factors(&mut self, f: [GLenum; 4]) {
+        let r = &self.raster;
+        if [
+            r.blend_src,
+            r.blend_dst,
+            r.blend_src_alpha,
+            r.blend_dst_alpha,
+        ] == f
+        {
+            return;
+        }
+        let bad = !is_blend_factor(f[0])
+            || !is_blend_factor(f[1])
+            || (f[2] != f[0] && !is_blend_factor(f[2]))
+            || (f[3] != f[1] && !is_blend_factor(f[3]));
+        if bad {
             return self.set_error(GL_INVALID_ENUM);
         }
-        self.raster.blend_src = src;
-        self.raster.blend_dst = dst;
+        let r = &mut self.raster;
+        [
+            r.blend_src,
+            r.blend_dst,
+            r.blend_src_alpha,
+            r.blend_dst_alpha,
+        ] = f;
+    }
+
+    /// glBlendEquation (GL 1.4 / ARB_imaging): the RGB and alpha equations.
+    pub fn blend_equation(&mut self, mode: GLenum) {
+        record!(self, move |c: &mut Context| c.blend_equation(mode));
+        if self.inside_begin_end_else_flush() {
+            return;
+        }
+        if self.raster.blend_equation == [mode; 2] {
+            return;
+        }
+        if !is_blend_equation(mode) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.raster.blend_equation = [mode; 2];
+    }
+
+    /// glBlendEquationSeparate (GL 2.0; Mesa exposes it with EXT_blend_equation_separate).
+    pub fn blend_equation_separate(&mut self, rgb: GLenum, alpha: GLenum) {
+        record!(self, move |c: &mut Context| c
+            .blend_equation_separate(rgb, alpha));
+        if self.inside_begin_end_else_flush() {
+            return;
+        }
+        if self.raster.blend_equation == [rgb, alpha] {
+            return;
+        }
+        if !is_blend_equation(rgb) || !is_blend_equation(alpha) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.raster.blend_equation = [rgb, alpha];
+    }
+
+    /// glBlendColor: stored unclamped (see [`crate::state::RasterControl::blend_color`]).
+    pub fn blend_color(&mut self, r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
+        record!(self, move |c: &mut Context| c.blend_color(r, g, b, a));
+        if self.inside_begin_end_else_flush() {
+            return;
+        }
+        self.raster.blend_color = glam::Vec4::new(r, g, b, a);
+    }
+
+    /// glLogicOp: the operation of GL_COLOR_LOGIC_OP.
+    pub fn logic_op(&mut self, opcode: GLenum) {
+        record!(self, move |c: &mut Context| c.logic_op(opcode));
+        if self.inside_begin_end_else_flush() {
+            return;
+        }
+        if self.raster.logic_op == opcode {
+            return;
+        }
+        if !is_logic_op(opcode) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.raster.logic_op = opcode;
+    }
+
+    /// glPolygonOffset (GL 1.1): no error for any value.
+    pub fn polygon_offset(&mut self, factor: GLfloat, units: GLfloat) {
+        record!(self, move |c: &mut Context| c.polygon_offset(factor, units));
+        if self.inside_begin_end_else_flush() {
+            return;
+        }
+        self.raster.polygon_offset_factor = factor;
+        self.raster.polygon_offset_units = units;
+    }
+
+    /// glLineStipple: the factor clamps to [1, 256].
+    pub fn line_stipple(&mut self, factor: GLint, pattern: GLushort) {
+        record!(self, move |c: &mut Context| c.line_stipple(factor, pattern));
+        if self.inside_begin_end_else_flush() {
+            return;
+        }
+        self.raster.line_stipple_factor = factor.clamp(1, 256);
+        self.raster.line_stipple_pattern = pattern;
+    }
+
+    /// glPolygonStipple: `pattern` is the caller's 32 × 32 bitmap under the unpack state
+    /// (None: a NULL pointer, which changes nothing, as in Mesa). A display list records the
+    /// pattern unpacked at compile time (dlist.c save_PolygonStipple).
+    pub fn polygon_stipple(&mut self, pattern: Option<&[u8]>) {
+        let unpacked = pattern.and_then(|p| self.unpack_stipple(p));
+        record!(self, move |c: &mut Context| c.set_polygon_stipple(unpacked));
+        self.set_polygon_stipple(unpacked);
+    }
+
+    fn set_polygon_stipple(&mut self, unpacked: Option<[u8; 128]>) {
+        if self.inside_begin_end_else_flush() {
+            return;
+        }
+        if let Some(p) = unpacked {
+            self.raster.polygon_stipple_pattern = p;
+        }
+    }
+
+    /// A 32 × 32 GL_BITMAP image under the unpack state, as 32 rows of 4 bytes, most
+    /// significant bit leftmost (pack.c `_mesa_unpack_polygon_stipple`).
+    fn unpack_stipple(&self, data: &[u8]) -> Option<[u8; 128]> {
+        let img = crate::pixel::unpack::ClientImage::new(
+            data,
+            32,
+            32,
+            GL_COLOR_INDEX,
+            GL_BITMAP,
+            &self.pixel.unpack,
+        )?;
+        let mut out = [0u8; 128];
+        for r in 0..32 {
+            for c in 0..32 {
+                if img.bit(r, c) {
+                    out[r * 4 + c / 8] |= 0x80 >> (c % 8);
+                }
+            }
+        }
+        Some(out)
+    }
+
+    /// glGetPolygonStipple: the pattern into `out` (the caller's memory from its pointer)
+    /// under the pack state (pack.c `_mesa_pack_bitmap`).
+    pub fn get_polygon_stipple(&mut self, out: &mut [u8]) {
+        if self.inside_begin_end_else_flush() {
+            return;
+        }
+        let st = self.pixel.pack;
+        let Some(layout) =
+            crate::pixel::format::Layout::new(32, 32, GL_COLOR_INDEX, GL_BITMAP, &st)
+        else {
+            return;
+        };
+        let pat = self.raster.polygon_stipple_pattern;
+        for r in 0..32 {
+            // The bytes a row touches are written whole (their other bits cleared).
+            let (first, _) = layout.bit(r, 0);
+            let (last, _) = layout.bit(r, 31);
+            for o in out.iter_mut().take(last + 1).skip(first) {
+                *o = 0;
+            }
+            for c in 0..32 {
+                let (byte, b) = layout.bit(r, c);
+                let Some(o) = out.get_mut(byte) else {
+                    continue;
+                };
+                if pat[r * 4 + c / 8] & (0x80 >> (c % 8)) != 0 {
+                    *o |= if st.lsb_first { 1 << b } else { 0x80 >> b };
+                }
+            }
+        }
+    }
+
+    /// glPointParameterf (GL 1.4): the scalar form; GL_POINT_DISTANCE_ATTENUATION takes
+    /// (param, 0, 0).
+    pub fn point_parameter_f(&mut self, pname: GLenum, param: GLfloat) {
+        self.point_parameter_fv(pname, &[param, 0.0, 0.0]);
+    }
+
+    /// glPointParameteri.
+    pub fn point_parameter_i(&mut self, pname: GLenum, param: GLint) {
+        self.point_parameter_fv(pname, &[param as f32, 0.0, 0.0]);
+    }
+
+    /// glPointParameteriv.
+    pub fn point_parameter_iv(&mut self, pname: GLenum, params: &[GLint]) {
+        let v: Vec<f32> = params.iter().take(3).map(|&p| p as f32).collect();
+        self.point_parameter_fv(pname, &v);
+    }
+
+    /// glPointParameterfv (points.c): negative GL_POINT_SIZE_MIN / _MAX /
+    /// GL_POINT_FADE_THRESHOLD_SIZE are GL_INVALID_VALUE, an unknown pname
+    /// GL_INVALID_ENUM. GL_POINT_SPRITE_COORD_ORIGIN (GL 2.0, which Mesa's context is) is
+    /// accepted and stored.
+    pub fn point_parameter_fv(&mut self, pname: GLenum, params: &[GLfloat]) {
+        record!(self, {
+            let p = params.to_vec();
+            move |c: &mut Context| c.point_parameter_fv(pname, &p)
+        });
+        if self.inside_begin_end_else_flush() {
+            return;
+        }
+        let at = |i: usize| params.get(i).copied().unwrap_or(0.0);
+        let r = &mut self.raster;
+        match pname {
+            GL_POINT_DISTANCE_ATTENUATION => {
+                r.point_distance_attenuation = [at(0), at(1), at(2)];
+                self.dirty |= crate::context::dirty::LIGHTING;
+            }
+            GL_POINT_SIZE_MIN | GL_POINT_SIZE_MAX | GL_POINT_FADE_THRESHOLD_SIZE if at(0) < 0.0 => {
+                self.set_error(GL_INVALID_VALUE)
+            }
+            GL_POINT_SIZE_MIN => r.point_size_min = at(0),
+            GL_POINT_SIZE_MAX => r.point_size_max = at(0),
+            GL_POINT_FADE_THRESHOLD_SIZE => r.point_fade_threshold = at(0),
+            GL_POINT_SPRITE_COORD_ORIGIN => {
+                let v = at(0) as GLenum;
+                if v != GL_LOWER_LEFT && v != GL_UPPER_LEFT {
+                    return self.set_error(GL_INVALID_VALUE);
+                }
+                r.point_sprite_coord_origin = v;
+            }
+            _ => self.set_error(GL_INVALID_ENUM),
+        }
     }
 
     /// glStencilFunc (§4.1.5): the reference is clamped to [0, 2^s − 1] when used.

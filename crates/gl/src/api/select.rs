@@ -440,14 +440,15 @@ impl Context {
         for_each_prim(mode, order.len(), !first, &mut |p| match p {
             DrawPrim::Point(i) => {
                 let v = &verts[order[i]];
-                if point_visible(v) {
+                if point_visible(v, &st.clip_planes) {
                     out.point(&win(v, false, true));
                 }
             }
             DrawPrim::Line(a, b) => {
                 let va = &verts[order[a]];
                 let vb = &verts[order[b]];
-                if let Some((l, g)) = clip_line_generated([va, vb], gouraud::COUNT) {
+                if let Some((l, g)) = clip_line_generated([va, vb], gouraud::COUNT, &st.clip_planes)
+                {
                     out.line(&win(&l[0], g[0], true), &win(&l[1], g[1], true));
                 }
             }
@@ -457,7 +458,8 @@ impl Context {
                 // glEdgeFlag allow it.
                 let eflags: [bool; 3] =
                     std::array::from_fn(|k| flags & (1 << k) != 0 && edge(idx[k]));
-                let Some(poly) = clip_triangle_edges(vs, gouraud::COUNT, eflags) else {
+                let Some(poly) = clip_triangle_edges(vs, gouraud::COUNT, eflags, &st.clip_planes)
+                else {
                     return;
                 };
                 let tris: Vec<([FbVertex; 3], u32)> = if !poly.clipped {

@@ -46,6 +46,7 @@ impl Context {
         edge_flags: &[bool],
         path: DrawPath,
     ) {
+        self.validate_clip_planes();
         if self.render.mode != GL_RENDER {
             return self.feedback_draw(mode, verts, elements, edge_flags);
         }
@@ -82,11 +83,17 @@ impl Context {
         Context: QueueSlot<N>,
         raster::Widths: raster::Width<N>,
     {
-        // A draw with any vertex outside the view volume goes through the draw module's clip
-        // pipeline, which splits quads as the indexed path does (observed on llvmpipe:
-        // conformance cases quad_split_clipped, quad_split_merged_draws).
-        let outside = |v: &Vertex<N>| raster::clip::clip_mask(&v.clip) != 0;
-        let path = if mode == GL_QUADS && path == DrawPath::Sequential && verts.iter().any(outside)
+        // A draw with any vertex outside the view volume (or a user clip plane) goes through
+        // the draw module's clip pipeline, which splits quads as the indexed path does
+        // (observed on llvmpipe: conformance cases quad_split_clipped,
+        // quad_split_merged_draws); so does one whose triangles go through its pipeline
+        // stages.
+        let planes = self.user_clip_planes();
+        let outside = |v: &Vertex<N>| raster::clip::clip_mask(&v.clip, &planes) != 0;
+        let through_draw = self.triangles_through_draw();
+        let path = if mode == GL_QUADS
+            && path == DrawPath::Sequential
+            && (through_draw || verts.iter().any(outside))
         {
             DrawPath::Indexed
         } else {
@@ -103,8 +110,16 @@ impl Context {
         } else {
             self.gouraud_shader()
         };
-        let st = self.raster_state(nvar);
-        if st.polygon_mode == [raster::PolygonMode::Fill; 2] && !lines_or_points {
+        let mut st = self.raster_state(nvar);
+        if self.point_attenuated() {
+            // Each vertex carries its point size in its last varying, interpolated where the
+            // clipper makes the vertices of a polygon drawn as points.
+            st.point_size_varying = Some(N - 1);
+            if !lines_or_points && st.polygon_mode.contains(&raster::PolygonMode::Point) {
+                st.num_varyings = N;
+            }
+        }
+        if !st.triangles_through_draw() && !lines_or_points {
             let q = self.take_queue::<N>(st, phong, shader);
             self.queue_filled(q, mode, verts, ready, elements, path);
         } else {
@@ -204,15 +219,22 @@ impl Context {
         let n = elements.map_or(verts.len(), |e| e.len());
         let vertex_of = |i: usize| elements.map_or(i, |e| e[i] as usize);
         self.join_raster();
+        let ps = &mut self.draw_pipeline;
+        ps.begin_draw();
         let fb = self.fb.get_mut();
+        // draw_decompose_tmp.h's DRAW_PIPE_RESET_STIPPLE: every GL_LINES segment and the first
+        // of a strip or loop; every triangle, but only a quad's first and a polygon's first.
+        let (mut lines, mut tris) = (0usize, 0usize);
         decompose(mode, n, path, flat, first, &mut |p| match p {
             Piece::Point(i) => {
                 let i = vertex_of(i);
                 if finite(&verts[i]) {
-                    raster::draw_point(fb, st, shader, &verts[i]);
+                    raster::draw_point_in(fb, st, shader, &verts[i], ps);
                 }
             }
             Piece::Line(idx, pv) => {
+                let reset = mode == GL_LINES || lines == 0;
+                lines += 1;
                 let (idx, pv) = (idx.map(vertex_of), vertex_of(pv));
                 let copy;
                 let v = if flat {
@@ -222,10 +244,16 @@ impl Context {
                     idx.map(|i| &verts[i])
                 };
                 if v.iter().all(|v| finite(v)) {
-                    raster::draw_line(fb, st, shader, v);
+                    raster::draw_line_in(fb, st, shader, v, ps, reset);
                 }
             }
             Piece::Triangle(pos, pv, boundary) => {
+                let reset = match mode {
+                    GL_QUADS | GL_QUAD_STRIP => tris % 2 == 0,
+                    GL_POLYGON => tris == 0,
+                    _ => true,
+                };
+                tris += 1;
                 // Edge flags are indexed by position in the primitive.
                 let flagged = takes_edge_flags(mode);
                 let edges: [bool; 3] = std::array::from_fn(|k| {
@@ -242,7 +270,7 @@ impl Context {
                 } else {
                     idx.map(|i| &verts[i])
                 };
-                raster::draw_triangle_edges(fb, st, shader, tri, edges);
+                raster::draw_triangle_in(fb, st, shader, tri, edges, ps, reset);
             }
         });
     }

@@ -183,6 +183,33 @@ pub(crate) struct VertexProgram {
     /// glColorMaterial's (faces, attributes) when enabled.
     tracked: Option<(u8, u8)>,
     mats: [Material; 2],
+    /// GL 1.4 point-size attenuation, when on: each vertex's size in its last varying.
+    point_size: Option<PointAttenuation>,
+}
+
+/// The point parameters' size attenuation (GL 1.4 §3.3), as Mesa's fixed-function vertex
+/// program computes it (ffvertex_prog.c `build_atten_pointsize`, f32 unfused): with
+/// d = |z_eye|, size = clamp(glPointSize / sqrt(|p0 + d·(p1 + d·p2)|), max(min, 1),
+/// min(max, 255)).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct PointAttenuation {
+    pub params: [f32; 3],
+    pub size: f32,
+    pub min: f32,
+    pub max: f32,
+}
+
+impl PointAttenuation {
+    /// The size of a vertex at eye-space depth `eye_z`.
+    #[inline]
+    pub(crate) fn size_at(&self, eye_z: f32) -> f32 {
+        let [p0, p1, p2] = self.params;
+        let d = eye_z.abs();
+        let t = d * p2 + p1;
+        let t = d * t + p0;
+        let t = 1.0 / t.abs().sqrt();
+        (t * self.size).max(self.min).min(self.max)
+    }
 }
 
 impl VertexProgram {
@@ -217,6 +244,11 @@ impl VertexProgram {
         };
         for (o, lit) in out.iter_mut().zip(&lit) {
             put_lit(&mut o.var, lit);
+        }
+        if let Some(p) = &self.point_size {
+            for (o, e) in out.iter_mut().zip(&eye) {
+                o.var[N - 1] = p.size_at(e.z);
+            }
         }
     }
 
@@ -271,6 +303,16 @@ impl VertexProgram {
 
     /// Transforms and lights one vertex.
     pub(crate) fn run<const N: usize>(&self, a: &VertexAttribs) -> Vertex<N> {
+        let mut v = self.run_colours::<N>(a);
+        if let Some(p) = &self.point_size {
+            let eye_z = (self.d.modelview * a.position).z;
+            v.var[N - 1] = p.size_at(eye_z);
+        }
+        v
+    }
+
+    /// [`VertexProgram::run`] without the point size.
+    fn run_colours<const N: usize>(&self, a: &VertexAttribs) -> Vertex<N> {
         let d = &*self.d;
         let mut v = Vertex {
             clip: (d.mvp * a.position).to_array(),
@@ -374,6 +416,23 @@ impl Context {
             rescale_on: self.lighting.rescale_normal,
             tracked: self.lighting.tracked_material(),
             mats: self.lighting.material,
+            point_size: self.point_attenuated().then(|| {
+                let r = &self.raster;
+                PointAttenuation {
+                    params: r.point_distance_attenuation,
+                    size: r.point_size,
+                    min: if r.point_size_min >= 1.0 {
+                        r.point_size_min
+                    } else {
+                        1.0
+                    },
+                    max: if r.point_size_max <= 255.0 {
+                        r.point_size_max
+                    } else {
+                        255.0
+                    },
+                }
+            }),
         }
     }
     /// Replaces Phong varyings (eye position, normal, colour) by the colours lit at the vertex,

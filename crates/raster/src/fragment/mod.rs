@@ -23,7 +23,7 @@ pub mod ops;
 pub mod pixels;
 
 use crate::framebuffer::{ColorFormat, ColorRows, Target};
-use crate::state::{BlendFactor, CompareFunc, RasterState, StencilState};
+use crate::state::{Blend, CompareFunc, LogicOp, PolygonStipple, RasterState, StencilState};
 
 /// One stage of the fragment pipeline, in order (see the module).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -38,9 +38,10 @@ pub enum Stage {
         stencil: Option<StencilState>,
         depth: Option<(CompareFunc, bool)>,
     },
-    /// Conversion, blending (src, dst), the colour mask and the store.
+    /// Conversion, blending or the logic operation, the colour mask and the store.
     Output {
-        blend: Option<(BlendFactor, BlendFactor)>,
+        blend: Option<Blend>,
+        logic: Option<LogicOp>,
         mask: [bool; 4],
     },
 }
@@ -94,6 +95,9 @@ pub struct Pipeline {
     /// Depth buffer bits (0: none).
     pub depth_bits: u32,
     pub format: ColorFormat,
+    /// §3.5.6: the polygon stipple, a coverage test of filled polygons at their window
+    /// position ([`Pipeline::stippled`]) that the triangle rasterizers apply.
+    pub stipple: Option<PolygonStipple>,
 }
 
 impl Pipeline {
@@ -117,8 +121,12 @@ impl Pipeline {
                 stages.push(Stage::Shade);
             }
         }
+        // A logic operation replaces blending; on a float buffer it does nothing
+        // (lp_bld_blend_aos.c), blending included.
+        let float = format == ColorFormat::RgbaF32;
         stages.push(Stage::Output {
-            blend: st.blend,
+            blend: st.blend.filter(|_| st.logic_op.is_none()),
+            logic: st.logic_op.filter(|_| !float),
             mask: st.color_mask,
         });
         let mut shading = List::new(ShadeStep::Colors);
@@ -133,6 +141,7 @@ impl Pipeline {
             shading,
             depth_bits,
             format,
+            stipple: st.polygon_stipple,
         }
     }
 
@@ -156,6 +165,16 @@ impl Pipeline {
         }
     }
 
+    /// Whether the polygon stipple keeps pixel (x, y) of a filled polygon (always without
+    /// one): bit 31 − (x mod 32) of row y mod 32, window-aligned (st_atom_stipple.c).
+    #[inline(always)]
+    pub fn stippled(&self, x: i32, y: i32) -> bool {
+        match &self.stipple {
+            None => true,
+            Some(rows) => rows[(y & 31) as usize] >> (31 - (x & 31)) & 1 != 0,
+        }
+    }
+
     /// Runs the stages for one fragment at pixel index `idx` with stored depth `z`;
     /// `colors()` gives its primary and secondary colours ([`crate::Shader::colors`]) and is
     /// called at most once, when the colour can matter.
@@ -167,13 +186,28 @@ impl Pipeline {
         z: u32,
         colors: impl FnOnce() -> ([f32; 4], Option<[f32; 3]>),
     ) {
+        self.run_covered(t, idx, z, None, colors)
+    }
+
+    /// [`Pipeline::run`] for a fragment of a smooth point or line: the fragment colour's
+    /// alpha is multiplied by `coverage` before the final clamp (as the draw module's
+    /// antialiasing fragment-shader epilogue does).
+    #[inline]
+    pub fn run_covered(
+        &self,
+        t: &mut Target,
+        idx: usize,
+        z: u32,
+        coverage: Option<f32>,
+        colors: impl FnOnce() -> ([f32; 4], Option<[f32; 3]>),
+    ) {
         let mut colors = Some(colors);
         let mut c = [0.0f32; 4];
         for stage in self.stages.iter() {
             match *stage {
                 Stage::Shade => {
                     let Some(f) = colors.take() else { return };
-                    c = self.shade(f());
+                    c = self.shade_covered(f(), coverage);
                 }
                 Stage::AlphaTest(func, reference) => {
                     if !func.test(c[3], reference) {
@@ -185,15 +219,31 @@ impl Pipeline {
                         return;
                     }
                 }
-                Stage::Output { blend, mask } => ops::write_color(t, idx, c, blend, mask),
+                Stage::Output {
+                    ref blend,
+                    logic,
+                    mask,
+                } => ops::write_color(t, idx, c, blend.as_ref(), logic, mask),
             }
         }
     }
 
     /// The fragment colour from its source colours: [`Pipeline::shading`] in order.
     #[inline]
-    pub fn shade(&self, (primary, secondary): ([f32; 4], Option<[f32; 3]>)) -> [f32; 4] {
+    pub fn shade(&self, colors: ([f32; 4], Option<[f32; 3]>)) -> [f32; 4] {
+        self.shade_covered(colors, None)
+    }
+
+    /// [`Pipeline::shade`] with the alpha multiplied by `coverage` after the colour steps
+    /// and before the clamp.
+    #[inline]
+    fn shade_covered(
+        &self,
+        (primary, secondary): ([f32; 4], Option<[f32; 3]>),
+        coverage: Option<f32>,
+    ) -> [f32; 4] {
         let mut c = primary;
+        let mut covered = coverage.is_none();
         for step in self.shading.iter() {
             match step {
                 ShadeStep::Colors => {}
@@ -203,9 +253,16 @@ impl Pipeline {
                     }
                 }
                 ShadeStep::Clamp => {
+                    if let Some(a) = coverage {
+                        c[3] *= a;
+                        covered = true;
+                    }
                     c = c.map(|v| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) });
                 }
             }
+        }
+        if !covered {
+            c[3] *= coverage.unwrap_or(1.0);
         }
         c
     }
@@ -218,6 +275,7 @@ impl Pipeline {
             self.shading[..] == [ShadeStep::Colors, ShadeStep::ColorSum, ShadeStep::Clamp][..];
         let output = Stage::Output {
             blend: None,
+            logic: None,
             mask: [true; 4],
         };
         let depth = match self.stages[..] {
@@ -232,16 +290,17 @@ impl Pipeline {
             }
             _ => return None,
         };
-        (rgba8 && shading && self.depth_bits <= 24).then_some(PlainState {
+        let plain = rgba8 && shading && self.depth_bits <= 24 && self.stipple.is_none();
+        plain.then_some(PlainState {
             depth,
             depth_bits: self.depth_bits,
         })
     }
 }
 
-/// The plain state: an RGBA8 buffer, no alpha test, stencil test, blending or colour mask,
-/// the colour the colour sum of the source colours (clamped), depth of at most 24 bits — what
-/// the fast kernels draw.
+/// The plain state: an RGBA8 buffer, no alpha test, stencil test, blending, logic operation,
+/// colour mask or polygon stipple, the colour the colour sum of the source colours
+/// (clamped), depth of at most 24 bits — what the fast kernels draw.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlainState {
     /// The depth test (function, depth writes), when there is one and a depth buffer.

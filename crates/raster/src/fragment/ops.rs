@@ -5,7 +5,9 @@
 
 use crate::convert::float_to_unorm8;
 use crate::framebuffer::{ColorRows, Target};
-use crate::state::{BlendFactor, CompareFunc, StencilOp, StencilState};
+use crate::state::{
+    Blend, BlendEquation, BlendFactor, CompareFunc, LogicOp, StencilOp, StencilState,
+};
 use crate::wide::I32x8;
 
 impl CompareFunc {
@@ -104,25 +106,29 @@ pub fn stencil_depth(
     true
 }
 
-/// Blending (GL 2.1 §4.1.8, FUNC_ADD) in the buffer's precision, the colour mask (§4.2.2)
-/// and the write of colour `c` (clamped already for RGBA8) at pixel index `idx`.
+/// Blending (GL 2.1 §4.1.8) or the logic operation (§4.1.10) in the buffer's precision, the
+/// colour mask (§4.2.2) and the write of colour `c` (clamped already for RGBA8) at pixel
+/// index `idx`. A logic operation replaces blending on an RGBA8 buffer and does nothing on a
+/// float one (llvmpipe's lp_bld_blend_aos.c).
 #[inline]
 pub fn write_color(
     t: &mut Target,
     idx: usize,
     c: [f32; 4],
-    blend: Option<(BlendFactor, BlendFactor)>,
+    blend: Option<&Blend>,
+    logic: Option<LogicOp>,
     m: [bool; 4],
 ) {
     match &mut t.color {
-        ColorRows::Rgba8(v) if blend.is_none() && m == [true; 4] => {
+        ColorRows::Rgba8(v) if blend.is_none() && logic.is_none() && m == [true; 4] => {
             v[idx] = c.map(float_to_unorm8);
         }
         ColorRows::Rgba8(v) => {
             let src = c.map(float_to_unorm8);
-            let out = match blend {
-                None => src,
-                Some((sf, df)) => blend_unorm8(src, v[idx], sf, df),
+            let out = match (logic, blend) {
+                (Some(op), _) => src_logic(op, src, v[idx]),
+                (None, Some(b)) => blend_unorm8(src, v[idx], b),
+                (None, None) => src,
             };
             let p = &mut v[idx];
             for k in 0..4 {
@@ -132,9 +138,9 @@ pub fn write_color(
             }
         }
         ColorRows::RgbaF32(v) => {
-            let out = match blend {
-                None => c,
-                Some((sf, df)) => blend_f32(c, v[idx], sf, df),
+            let out = match (logic, blend) {
+                (None, Some(b)) => blend_f32(c, v[idx], b),
+                _ => c,
             };
             let p = &mut v[idx];
             for k in 0..4 {
@@ -142,6 +148,37 @@ pub fn write_color(
                     p[k] = out[k];
                 }
             }
+        }
+    }
+}
+
+/// The logic operation `op` on each byte of source `s` and destination `d` (table 4.3).
+#[inline]
+fn src_logic(op: LogicOp, s: [u8; 4], d: [u8; 4]) -> [u8; 4] {
+    std::array::from_fn(|k| op.apply(s[k], d[k]))
+}
+
+impl LogicOp {
+    /// `s op d` bitwise (GL 2.1 table 4.3).
+    #[inline]
+    pub fn apply(self, s: u8, d: u8) -> u8 {
+        match self {
+            LogicOp::Clear => 0,
+            LogicOp::And => s & d,
+            LogicOp::AndReverse => s & !d,
+            LogicOp::Copy => s,
+            LogicOp::AndInverted => !s & d,
+            LogicOp::Noop => d,
+            LogicOp::Xor => s ^ d,
+            LogicOp::Or => s | d,
+            LogicOp::Nor => !(s | d),
+            LogicOp::Equiv => !(s ^ d),
+            LogicOp::Invert => !d,
+            LogicOp::OrReverse => s | !d,
+            LogicOp::CopyInverted => !s,
+            LogicOp::OrInverted => !s | d,
+            LogicOp::Nand => !(s & d),
+            LogicOp::Set => 0xFF,
         }
     }
 }
@@ -155,23 +192,39 @@ fn mul_unorm8(a: u8, b: u8) -> u32 {
 }
 
 /// Blending into an RGBA8 buffer. llvmpipe blends in the render target's 8-bit unorm
-/// precision: the source is first converted with lrintf(c·255), factors are 8-bit,
-/// products use [`mul_unorm8`] and the sum saturates.
+/// precision: the source is first converted with lrintf(c·255), factors are 8-bit (the
+/// constant colour converted the same way, clamped), products use [`mul_unorm8`], the
+/// additive equations saturate and MIN / MAX take the unweighted colours.
 #[inline]
-fn blend_unorm8(s: [u8; 4], d: [u8; 4], sf: BlendFactor, df: BlendFactor) -> [u8; 4] {
-    let f = unorm8_factor(sf, s, d);
-    let g = unorm8_factor(df, s, d);
+fn blend_unorm8(s: [u8; 4], d: [u8; 4], b: &Blend) -> [u8; 4] {
+    let cc = b.color.map(float_to_unorm8);
+    let f = unorm8_factor(b.src_rgb, s, d, cc);
+    let g = unorm8_factor(b.dst_rgb, s, d, cc);
+    let fa = unorm8_factor(b.src_alpha, s, d, cc)[3];
+    let ga = unorm8_factor(b.dst_alpha, s, d, cc)[3];
     let mut out = [0u8; 4];
     for k in 0..4 {
-        let v = mul_unorm8(s[k], f[k]) + mul_unorm8(d[k], g[k]);
-        out[k] = v.min(255) as u8;
+        let (sf, df, eq) = if k == 3 {
+            (fa, ga, b.eq_alpha)
+        } else {
+            (f[k], g[k], b.eq_rgb)
+        };
+        let (st, dt) = (mul_unorm8(s[k], sf), mul_unorm8(d[k], df));
+        out[k] = match eq {
+            BlendEquation::Add => (st + dt).min(255) as u8,
+            BlendEquation::Subtract => st.saturating_sub(dt) as u8,
+            BlendEquation::ReverseSubtract => dt.saturating_sub(st) as u8,
+            BlendEquation::Min => s[k].min(d[k]),
+            BlendEquation::Max => s[k].max(d[k]),
+        };
     }
     out
 }
 
-/// The four 8-bit factors of `fac` (GL 2.1 table 4.2) for source `s` and destination `d`.
+/// The four 8-bit factors of `fac` (GL 2.1 table 4.2) for source `s`, destination `d` and
+/// constant colour `c`.
 #[inline]
-fn unorm8_factor(fac: BlendFactor, s: [u8; 4], d: [u8; 4]) -> [u8; 4] {
+fn unorm8_factor(fac: BlendFactor, s: [u8; 4], d: [u8; 4], c: [u8; 4]) -> [u8; 4] {
     match fac {
         BlendFactor::Zero => [0; 4],
         BlendFactor::One => [255; 4],
@@ -187,11 +240,16 @@ fn unorm8_factor(fac: BlendFactor, s: [u8; 4], d: [u8; 4]) -> [u8; 4] {
             let sat = s[3].min(255 - d[3]);
             [sat, sat, sat, 255]
         }
+        BlendFactor::ConstantColor => c,
+        BlendFactor::OneMinusConstantColor => c.map(|v| 255 - v),
+        BlendFactor::ConstantAlpha => [c[3]; 4],
+        BlendFactor::OneMinusConstantAlpha => [255 - c[3]; 4],
     }
 }
 
 /// Blending into a float buffer, in f32.
-fn blend_f32(s: [f32; 4], d: [f32; 4], sf: BlendFactor, df: BlendFactor) -> [f32; 4] {
+fn blend_f32(s: [f32; 4], d: [f32; 4], b: &Blend) -> [f32; 4] {
+    let c = b.color;
     let f = |fac: BlendFactor, k: usize| -> f32 {
         match fac {
             BlendFactor::Zero => 0.0,
@@ -211,11 +269,26 @@ fn blend_f32(s: [f32; 4], d: [f32; 4], sf: BlendFactor, df: BlendFactor) -> [f32
                     s[3].min(1.0 - d[3])
                 }
             }
+            BlendFactor::ConstantColor => c[k],
+            BlendFactor::OneMinusConstantColor => 1.0 - c[k],
+            BlendFactor::ConstantAlpha => c[3],
+            BlendFactor::OneMinusConstantAlpha => 1.0 - c[3],
         }
     };
     let mut out = [0.0f32; 4];
     for k in 0..4 {
-        out[k] = s[k] * f(sf, k) + d[k] * f(df, k);
+        let (sf, df, eq) = if k == 3 {
+            (b.src_alpha, b.dst_alpha, b.eq_alpha)
+        } else {
+            (b.src_rgb, b.dst_rgb, b.eq_rgb)
+        };
+        out[k] = match eq {
+            BlendEquation::Add => s[k] * f(sf, k) + d[k] * f(df, k),
+            BlendEquation::Subtract => s[k] * f(sf, k) - d[k] * f(df, k),
+            BlendEquation::ReverseSubtract => d[k] * f(df, k) - s[k] * f(sf, k),
+            BlendEquation::Min => s[k].min(d[k]),
+            BlendEquation::Max => s[k].max(d[k]),
+        };
     }
     out
 }
@@ -249,8 +322,13 @@ mod tests {
             DstAlpha,
             OneMinusDstAlpha,
             SrcAlphaSaturate,
+            ConstantColor,
+            OneMinusConstantColor,
+            ConstantAlpha,
+            OneMinusConstantAlpha,
         ];
         // Table 4.2, channel by channel.
+        let c = [51u8, 128, 0, 254];
         let factor = |fac: BlendFactor, s: [u8; 4], d: [u8; 4], k: usize| -> u8 {
             match fac {
                 Zero => 0,
@@ -265,6 +343,10 @@ mod tests {
                 OneMinusDstAlpha => 255 - d[3],
                 SrcAlphaSaturate if k == 3 => 255,
                 SrcAlphaSaturate => s[3].min(255 - d[3]),
+                ConstantColor => c[k],
+                OneMinusConstantColor => 255 - c[k],
+                ConstantAlpha => c[3],
+                OneMinusConstantAlpha => 255 - c[3],
             }
         };
         let mut x = 0xdead_beefu32;
@@ -276,7 +358,11 @@ mod tests {
             let d = x.rotate_left(11).to_le_bytes();
             for sf in all {
                 for df in all {
-                    let got = blend_unorm8(s, d, sf, df);
+                    let b = Blend {
+                        color: [0.2, 128.0 / 255.0, -0.5, 0.998],
+                        ..Blend::func(sf, df)
+                    };
+                    let got = blend_unorm8(s, d, &b);
                     for k in 0..4 {
                         let v = mul_unorm8(s[k], factor(sf, s, d, k))
                             + mul_unorm8(d[k], factor(df, s, d, k));

@@ -127,6 +127,8 @@ fn plane_v(p: &Broadcast, xf: F32x8, yf: F32x8) -> F32x8 {
 /// A triangle's depth and colour planes broadcast once, for the kernels of [`span`].
 pub struct SpanPlanes {
     z: Broadcast,
+    /// The triangle's polygon offset, added to each depth.
+    zoffset: F32x8,
     color: SpanColor,
 }
 
@@ -143,9 +145,10 @@ enum SpanColor {
 
 impl SpanPlanes {
     #[inline(always)]
-    pub fn new(zplane: &[f32; 3], colors: &Colors<'_>) -> SpanPlanes {
+    pub fn new(zplane: &[f32; 3], zoffset: f32, colors: &Colors<'_>) -> SpanPlanes {
         SpanPlanes {
             z: broadcast(zplane),
+            zoffset: F32x8::splat(zoffset),
             color: match colors {
                 Colors::Flat(v) => SpanColor::Flat(I32x8::splat(*v as i32)),
                 Colors::Persp { w, rgba, secondary } => SpanColor::Persp {
@@ -170,7 +173,7 @@ impl SpanPlanes {
         live: I32x8,
         (stored, ds): (Option<I32x8>, DepthState),
     ) -> Option<(I32x8, Option<I32x8>, I32x8)> {
-        let z = || plane_v(&self.z, xf, yf);
+        let z = || plane_v(&self.z, xf, yf) + self.zoffset;
         let (live, new_depth) = depth_stage::<MODE>(live, stored, ds, z)?;
         let px = match &self.color {
             SpanColor::Flat(v) => *v,

@@ -42,11 +42,12 @@ pub struct Plan {
 }
 
 impl Plan {
-    /// The plan of pipeline `p` with the fast paths `fast`.
-    pub fn select(p: &Pipeline, fast: FastPaths) -> Plan {
-        let plain = p.plain();
+    /// The plan of pipeline `p` for triangles in state `st`.
+    pub fn select(p: &Pipeline, st: &RasterState) -> Plan {
+        let (plain, fast) = (p.plain(), st.fast);
         let on = |f: FastPaths| fast.contains(f);
-        let small = plain.filter(|_| on(FastPaths::SMALL));
+        // The small path sets up no planes, and so no polygon offset.
+        let small = plain.filter(|_| on(FastPaths::SMALL) && st.setup_offset().is_none());
         Plan {
             spans: plain.filter(|_| on(FastPaths::SPANS)),
             small,
@@ -90,7 +91,7 @@ impl<'a> Rasterizer<'a> {
     ) -> Option<Rasterizer<'a>> {
         let region = st.draw_region(target.width, fb_height)?;
         let pipeline = Pipeline::for_target(st, target);
-        let plan = Plan::select(&pipeline, st.fast);
+        let plan = Plan::select(&pipeline, st);
         Some(Rasterizer {
             st,
             pipeline,
@@ -187,16 +188,17 @@ impl<'a> Rasterizer<'a> {
         var: [&[f32; N]; 3],
     ) -> Option<TriangleSetup<N>> {
         let st = self.st;
+        let pos = [*pos[0], *pos[1], *pos[2]];
         let s = TriangleSetup::from_fixed(
             f.wide(),
-            [*pos[0], *pos[1], *pos[2]],
+            pos,
             var,
             st.front_ccw,
             self.nv,
             self.fb_height,
             st.flat_shading,
         )?;
-        (!is_culled(st.cull, s.front_facing)).then_some(s)
+        (!is_culled(st.cull, s.front_facing)).then(|| s.offset_in(st, pos))
     }
 
     /// Whether every triangle is culled (glCullFace(GL_FRONT_AND_BACK)).

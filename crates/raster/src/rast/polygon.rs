@@ -1,38 +1,46 @@
-//! One triangle drawn on its own (outside a queued batch), in any polygon mode: filled, it is
-//! clipped, set up and rasterized; in GL_LINE / GL_POINT mode (GL 2.1 §3.5.4) it follows
-//! gallium draw's pipeline (draw_pipe_clip.c → cull → unfilled).
+//! One triangle drawn on its own (outside a queued batch), in any polygon mode: without the
+//! draw module's pipeline it is clipped, set up and rasterized; through it (unfilled modes
+//! GL 2.1 §3.5.4, polygon stipple, polygon offset or two-sided colours under
+//! [`RasterState::uses_draw_pipeline`]) it follows gallium draw's stages: clip → cull →
+//! two-side → offset → unfilled → llvmpipe's set-up.
 
 use super::{Band, Rasterizer};
 use crate::clip::{clip_triangle_edges, MAX_CLIPPED_VERTICES};
 use crate::framebuffer::Framebuffer;
-use crate::line::rasterize_line;
-use crate::point::rasterize_point;
-use crate::setup::{clip_and_set_up, is_culled, TriangleSetup, WindowVertex};
-use crate::state::{CullFace, PolygonMode, RasterState, Shader, Vertex};
+use crate::line::draw_window_line;
+use crate::point::draw_window_point;
+use crate::setup::{clip_and_set_up, is_culled, vertex_offset, TriangleSetup, WindowVertex};
+use crate::state::{CullFace, DrawPipelineState, PolygonMode, RasterState, Shader, Vertex};
 
-/// Clips, culls and rasterizes one triangle given in clip coordinates, with edge flags for glPolygonMode GL_LINE/GL_POINT: `edges[i]` says
-/// whether the edge from v[i] to v[(i+1) % 3] is a boundary edge to draw (the caller folds
-/// glEdgeFlag and the internal edges of quads and polygons into it). Filled polygons ignore
-/// it.
+/// Clips, culls and rasterizes one triangle given in clip coordinates, with edge flags for
+/// glPolygonMode GL_LINE/GL_POINT: `edges[i]` says whether the edge from v[i] to
+/// v[(i+1) % 3] is a boundary edge to draw (the caller folds glEdgeFlag and the internal
+/// edges of quads and polygons into it). Filled polygons ignore it. `reset`: the primitive
+/// restarts the line stipple (draw_decompose_tmp.h's DRAW_PIPE_RESET_STIPPLE: every
+/// triangle, the first of a quad, the first of a polygon); `ps` is the pipeline state of the
+/// draw.
 ///
-/// Unfilled polygons: each triangle handed on by the clipper is culled and given its facing
-/// by the f32 determinant of its y-down window coordinates (draw_pipe_cull.c — not the
-/// snapped area the rasterizer's set-up uses), and then, in draw_pipe_unfilled.c's order,
-/// draws its flagged edges as lines (v2→v0, v0→v1, v1→v2 for an unclipped triangle) or its
-/// flagged vertices as points (v0, v1, v2), through the llvmpipe line and point rules without
-/// further clipping.
+/// Through the draw module each triangle handed on by the clipper is culled and given its
+/// facing by the f32 determinant of its y-down window coordinates (draw_pipe_cull.c — not
+/// the snapped area the rasterizer's set-up uses; a zero determinant is a back face for
+/// culling), offset per vertex (draw_pipe_offset.c) and then, in draw_pipe_unfilled.c's
+/// order, draws its flagged edges as lines (v2→v0, v0→v1, v1→v2) or its flagged vertices as
+/// points (v0, v1, v2) without further clipping, or is filled by llvmpipe's set-up (which
+/// culls again by its snapped area) with the polygon stipple.
 pub(crate) fn triangle_edges<const N: usize>(
     fb: &mut Framebuffer,
     st: &RasterState,
     sh: &dyn Shader,
     v: [&Vertex<N>; 3],
     edges: [bool; 3],
+    ps: &mut DrawPipelineState,
+    reset: bool,
 ) {
     let height = fb.height;
     let Some(r) = Rasterizer::new(st, sh, &fb.target(), height) else {
         return;
     };
-    if st.polygon_mode == [PolygonMode::Fill; 2] {
+    if !st.triangles_through_draw() {
         let mut band = Band::new(fb.target(), &r);
         clip_and_set_up(st, height, v, |s| r.draw_setup(&mut band, &s));
         return;
@@ -42,7 +50,7 @@ pub(crate) fn triangle_edges<const N: usize>(
     }
     let region = r.region;
     let nv = st.num_varyings.min(N);
-    let Some(poly) = clip_triangle_edges(v, nv, edges) else {
+    let Some(poly) = clip_triangle_edges(v, nv, edges, &st.clip_planes) else {
         return;
     };
     let n = poly.len;
@@ -56,16 +64,17 @@ pub(crate) fn triangle_edges<const N: usize>(
     }
     let (mut last_tri_was_null, mut tri_was_not_null) = (false, false);
     for (t, [a, b, c]) in poly.fan_indices().enumerate() {
-        let tri = [&w[a], &w[b], &w[c]];
+        let mut tri = [w[a], w[b], w[c]];
         // Edge flags per header edge: FLAG_0 = v0→v1, FLAG_1 = v1→v2, FLAG_2 = v2→v0.
-        let flags = if !poly.clipped {
-            [poly.edge[0], poly.edge[1], poly.edge[2]]
+        let (flags, reset) = if !poly.clipped {
+            ([poly.edge[0], poly.edge[1], poly.edge[2]], reset)
         } else {
             // draw_pipe_clip.c emit_poly, last-vertex convention: header (inlist[i-1],
             // inlist[i], inlist[0]); FLAG_0 is the polygon edge i-1 → i, FLAG_1 the closing
-            // edge n-1 → 0 on the last triangle, FLAG_2 the edge 0 → 1 on the first. Null
-            // triangles after a non-null one, or after another null one, are skipped.
-            let tri_null = is_tri_null(tri);
+            // edge n-1 → 0 on the last triangle, FLAG_2 the edge 0 → 1 on the first, which
+            // also restarts the line stipple. Null triangles after a non-null one, or after
+            // another null one, are skipped.
+            let tri_null = is_tri_null([&tri[0], &tri[1], &tri[2]]);
             if (tri_was_not_null || last_tri_was_null) && tri_null {
                 last_tri_was_null = tri_null;
                 continue;
@@ -73,32 +82,55 @@ pub(crate) fn triangle_edges<const N: usize>(
             last_tri_was_null = tri_null;
             tri_was_not_null |= !tri_null;
             let i = t + 2;
-            [
-                poly.edge[i - 1],
-                i == n - 1 && poly.edge[i],
-                t == 0 && poly.edge[0],
-            ]
+            (
+                [
+                    poly.edge[i - 1],
+                    i == n - 1 && poly.edge[i],
+                    t == 0 && poly.edge[0],
+                ],
+                t == 0,
+            )
         };
         let vflag = [
             poly.vertex_edge[a],
             poly.vertex_edge[b],
             poly.vertex_edge[c],
         ];
-        // det < 0 is counter-clockwise in GL window coordinates; det = 0 counts as clockwise
-        // and is not culled (Mesa draws such slivers in GL_LINE mode).
-        let det = window_det(tri);
+        // det < 0 is counter-clockwise in GL window coordinates.
+        let det = window_det([&tri[0], &tri[1], &tri[2]]);
         if !det.is_finite() {
             continue;
         }
-        let front = (det < 0.0) == st.front_ccw;
-        if det != 0.0 && is_culled(st.cull, front) {
+        // draw_pipe_cull.c: a zero determinant is a back face.
+        let cull_front = det != 0.0 && (det < 0.0) == st.front_ccw;
+        if is_culled(st.cull, cull_front) {
             continue;
         }
-        match st.polygon_mode[if front { 0 } else { 1 }] {
+        // The unfilled and offset stages' facing (det ≥ 0 is clockwise), and the two-side
+        // stage's (back colours only where det has the back faces' sign).
+        let front = (det < 0.0) == st.front_ccw;
+        let colour_front = if st.front_ccw { det <= 0.0 } else { det >= 0.0 };
+        let mode = st.polygon_mode[if front { 0 } else { 1 }];
+        if st.polygon_offset.any() {
+            let on = *ps
+                .offset
+                .get_or_insert_with(|| st.polygon_offset.applies(mode));
+            let o = &st.polygon_offset;
+            let (factor, units) = if on { (o.factor, o.units) } else { (0.0, 0.0) };
+            let zo = vertex_offset([&tri[0].pos(), &tri[1].pos(), &tri[2].pos()], factor, units);
+            for v in tri.iter_mut() {
+                v.z = saturate(v.z + zo);
+            }
+        }
+        let tri = [&tri[0], &tri[1], &tri[2]];
+        match mode {
             PolygonMode::Fill => {
+                // The line stipple stage restarts at every triangle it sees.
+                ps.stipple_counter = 0;
                 let s = TriangleSetup::new(tri, st.front_ccw, nv, height, st.flat_shading);
-                if let Some(s) = s {
+                if let Some(mut s) = s {
                     if !is_culled(st.cull, s.front_facing) {
+                        s.front_facing = colour_front;
                         r.draw_setup(&mut Band::new(fb.target(), &r), &s);
                     }
                 }
@@ -108,21 +140,32 @@ pub(crate) fn triangle_edges<const N: usize>(
             // polygon leaves the view volume has its flag cleared, hiding the edge along the
             // frustum plane).
             PolygonMode::Line => {
+                if reset {
+                    ps.stipple_counter = 0;
+                }
                 for e in [2usize, 0, 1] {
                     if flags[e] && vflag[e] {
-                        rasterize_line(fb, st, sh, tri[e], tri[(e + 1) % 3], front, region);
+                        let (p, q) = (tri[e], tri[(e + 1) % 3]);
+                        draw_window_line(fb, st, sh, [p, q], colour_front, region, ps);
                     }
                 }
             }
             PolygonMode::Point => {
+                ps.stipple_counter = 0;
                 for k in 0..3 {
                     if flags[k] && vflag[k] {
-                        rasterize_point(fb, st, sh, tri[k], front, region);
+                        draw_window_point(fb, st, sh, tri[k], colour_front, region);
                     }
                 }
             }
         }
     }
+}
+
+/// gallium's SATURATE: [0, 1], NaN kept.
+#[inline]
+fn saturate(x: f32) -> f32 {
+    x.clamp(0.0, 1.0)
 }
 
 /// draw_pipe_cull.c's determinant of y-down window positions (< 0: counter-clockwise in GL

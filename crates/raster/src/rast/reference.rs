@@ -1,7 +1,8 @@
-//! The reference rasterizer: a set-up triangle's covered spans (§3.5.1), each fragment's
-//! depth and perspective-correct varyings from its planes, its colours from the colour
-//! source, and the whole fragment pipeline ([`Pipeline::run`]). Every other path must give
-//! its pixels (tests/equivalence.rs).
+//! The reference rasterizer: a set-up triangle's covered spans (§3.5.1) less those the
+//! polygon stipple drops, each fragment's depth (with its polygon offset) and
+//! perspective-correct varyings from its planes, its colours from the colour source, and
+//! the whole fragment pipeline ([`Pipeline::run`]). Every other path must give its pixels
+//! (tests/equivalence.rs).
 
 use crate::fragment::Pipeline;
 use crate::framebuffer::Target;
@@ -50,7 +51,10 @@ fn walk<const N: usize>(
         let yd = s.row_down(y);
         let base = t.index(0, y);
         for x in lo..=hi {
-            let z = p.depth_fixed(plane_at(&s.zplane, x as f32, yd));
+            if !p.stippled(x, y) {
+                continue;
+            }
+            let z = p.depth_fixed(s.offset_depth(plane_at(&s.zplane, x as f32, yd)));
             p.run(t, base + x as usize, z, || colors(x, y));
         }
     });

@@ -50,7 +50,7 @@ pub fn draw<const N: usize>(
         }
     };
     let ds = super::Rasterizer::kernel_depth(plain);
-    let sp = SpanPlanes::new(&s.zplane, &colors);
+    let sp = SpanPlanes::new(&s.zplane, s.zoffset, &colors);
     let h = s.fb_height;
     let draw = match DepthState::mode(ds) {
         NO_DEPTH => draw_spans::<NO_DEPTH>,
@@ -110,6 +110,7 @@ fn shaded_spans<const MODE: u8, const N: usize>(
     let mut depth = t.depth.as_deref_mut().filter(|_| ds.is_some());
     let ds = ds.unwrap_or(DepthState::new(crate::CompareFunc::Always, false, 0));
     let zplane = s.zplane.map(F32x8::splat);
+    let zoffset = F32x8::splat(s.zoffset);
     let (front, nv) = (s.front_facing, s.nv);
     let flat = s.flat.then(|| sh.colors(front, &s.flat_values()[..nv]));
     s.coverage.for_each_span(rect, false, |y, lo, hi| {
@@ -125,7 +126,7 @@ fn shaded_spans<const MODE: u8, const N: usize>(
             let stored = depth
                 .as_deref()
                 .map(|d| I32x8::load_u32(d[at..at + 8].try_into().expect("group")));
-            let z = || zplane[2].mul_add(yf, zplane[1].mul_add(xf, zplane[0]));
+            let z = || zplane[2].mul_add(yf, zplane[1].mul_add(xf, zplane[0])) + zoffset;
             let Some((live, nd)) = crate::kernels::depth_stage::<MODE>(live, stored, ds, z) else {
                 x += 8;
                 continue;

@@ -62,6 +62,46 @@ pub struct TriangleSetup<const N: usize = MAX_VARYINGS> {
     pub(crate) vplanes: [[f32; 3]; N],
     pub(crate) fb_height: i32,
     pub(crate) nv: usize,
+    /// llvmpipe's polygon offset of this triangle ([`fragment_offset`]), added to each
+    /// fragment's depth; 0 without one.
+    pub(crate) zoffset: f32,
+}
+
+/// llvmpipe's polygon offset of a filled triangle (lp_state_setup.c `lp_do_offset_tri`): from
+/// its window positions in set-up order (y down), in f32 unfused,
+/// `units + max(|dz/dx|, |dz/dy|) · factor` (a NaN slope picks dz/dx); `units` is already in
+/// depth units ([`crate::PolygonOffset::units`]).
+pub fn fragment_offset(o: [&WindowPos; 3], factor: f32, units: f32) -> f32 {
+    let (dx01, dy01, dz01) = (o[0].x - o[1].x, o[0].y_down - o[1].y_down, o[0].z - o[1].z);
+    let (dx20, dy20, dz20) = (o[2].x - o[0].x, o[2].y_down - o[0].y_down, o[2].z - o[0].z);
+    let e = dx01 * dy20;
+    let f = dy01 * dx20;
+    let ooa = 1.0 / (e - f);
+    let dzdx = ((dz20 * dy01 - dy20 * dz01) * ooa).abs();
+    let dzdy = ((dx20 * dz01 - dz20 * dx01) * ooa).abs();
+    let m = if dzdx > dzdy || dzdx.is_nan() || dzdy.is_nan() {
+        dzdx
+    } else {
+        dzdy
+    };
+    units + m * factor
+}
+
+/// The draw module's polygon offset of a triangle (draw_pipe_offset.c `do_offset_tri`), from
+/// its window positions in primitive order (y down), in f32 unfused; it is added to each
+/// vertex's depth, which is then clamped to [0, 1].
+pub fn vertex_offset(v: [&WindowPos; 3], factor: f32, units: f32) -> f32 {
+    let (ex, ey, ez) = (v[0].x - v[2].x, v[0].y_down - v[2].y_down, v[0].z - v[2].z);
+    let (fx, fy, fz) = (v[1].x - v[2].x, v[1].y_down - v[2].y_down, v[1].z - v[2].z);
+    let det = ex * fy - ey * fx;
+    let inv_det = 1.0 / det;
+    let a = ey * fz - ez * fy;
+    let b = ez * fx - ex * fz;
+    let dzdx = (a * inv_det).abs();
+    let dzdy = (b * inv_det).abs();
+    // MAX2(a, b): a > b ? a : b.
+    let m = if dzdx > dzdy { dzdx } else { dzdy };
+    units + m * factor
 }
 
 impl<const N: usize> TriangleSetup<N> {
@@ -83,6 +123,65 @@ impl<const N: usize> TriangleSetup<N> {
             fb_height,
             flat,
         )
+    }
+
+    /// [`TriangleSetup::new`] in raster state `st`: with its flat shading, and with the
+    /// polygon offset llvmpipe's set-up applies ([`RasterState::setup_offset`]).
+    pub fn in_state(
+        st: &RasterState,
+        w: [&WindowVertex<N>; 3],
+        nv: usize,
+        fb_height: usize,
+    ) -> Option<TriangleSetup<N>> {
+        let s = Self::new(w, st.front_ccw, nv, fb_height, st.flat_shading)?;
+        Some(s.offset_in(st, [w[0].pos(), w[1].pos(), w[2].pos()]))
+    }
+
+    /// This set-up with llvmpipe's polygon offset in `st`, from the triangle's window
+    /// positions `w` (in the order the set-up was given them).
+    #[inline]
+    pub fn offset_in(mut self, st: &RasterState, w: [WindowPos; 3]) -> TriangleSetup<N> {
+        if let Some((factor, units)) = st.setup_offset() {
+            let ccw = self.front_facing == st.front_ccw;
+            let o = plane::set_up_order(ccw, [&w[0], &w[1], &w[2]]);
+            self.zoffset = fragment_offset(o, factor, units);
+        }
+        self
+    }
+
+    /// Perspective planes of `K` more attributes of the triangle this set-up was made from
+    /// by [`TriangleSetup::new`] with `front_ccw` true (its window positions `w`, the values
+    /// `vals` per vertex, in the order given): the planes of a·(1/w) that
+    /// [`TriangleSetup::varyings_at`] evaluates, computed by the same arithmetic. Used for
+    /// the coverage coordinates of smooth points and lines.
+    pub(crate) fn extra_planes<const K: usize>(
+        &self,
+        w: [&WindowPos; 3],
+        vals: [[f32; K]; 3],
+    ) -> [[f32; 3]; K] {
+        let ccw = self.front_facing;
+        let o = plane::set_up_order(ccw, w);
+        let ov = plane::set_up_order(ccw, vals);
+        let g = PlaneGeometry::new(o);
+        std::array::from_fn(|k| {
+            g.plane([
+                ov[0][k] * o[0].inv_w,
+                ov[1][k] * o[1].inv_w,
+                ov[2][k] * o[2].inv_w,
+            ])
+        })
+    }
+
+    /// The 1/w plane's reciprocal at pixel (x, y), as [`TriangleSetup::varyings_at`] uses it.
+    #[inline]
+    pub(crate) fn one_over_inv_w(&self, x: i32, y: i32) -> f32 {
+        1.0 / plane_at(&self.wplane, x as f32, self.row_down(y))
+    }
+
+    /// A fragment's window depth from its depth plane's value `z`: with the polygon offset.
+    #[inline(always)]
+    pub fn offset_depth(&self, z: f32) -> f32 {
+        z + self.zoffset
     }
 
     /// [`TriangleSetup::new`] from window positions and the vertices' varyings; with `flat`
@@ -158,6 +257,7 @@ impl<const N: usize> TriangleSetup<N> {
             vplanes,
             fb_height: fb_height as i32,
             nv,
+            zoffset: 0.0,
         })
     }
 
@@ -173,7 +273,7 @@ impl<const N: usize> TriangleSetup<N> {
     /// depth-test ties.
     #[inline]
     pub fn depth_at(&self, x: i32, y: i32) -> f32 {
-        plane_at(&self.zplane, x as f32, self.row_down(y))
+        self.offset_depth(plane_at(&self.zplane, x as f32, self.row_down(y)))
     }
 
     /// Perspective-correct varyings at the centre of pixel (x, y) into `out[..nv]`, as
@@ -285,6 +385,7 @@ impl PreparedVertex {
 pub struct Preparer {
     xform: ViewportXform,
     fb_height: usize,
+    planes: crate::state::UserClipPlanes,
 }
 
 impl Preparer {
@@ -292,6 +393,7 @@ impl Preparer {
         Preparer {
             xform: st.viewport_xform(fb_height),
             fb_height,
+            planes: st.clip_planes,
         }
     }
 
@@ -299,7 +401,7 @@ impl Preparer {
     #[inline]
     pub fn prepare<const N: usize>(&self, v: &Vertex<N>) -> PreparedVertex {
         PreparedVertex::new(
-            clip_mask(&v.clip) == 0,
+            clip_mask(&v.clip, &self.planes) == 0,
             window_position(v, &self.xform, true),
             self.fb_height,
         )
@@ -373,22 +475,16 @@ pub fn clip_and_set_up<const N: usize>(
             }
         }
     };
-    if v.iter().all(|v| clip_mask(&v.clip) == 0) {
+    if v.iter().all(|v| clip_mask(&v.clip, &st.clip_planes) == 0) {
         // Inside the view volume: the clipper passes the triangle on unchanged.
         let xform = st.viewport_xform(fb_height);
         let pos = v.map(|v| window_position(v, &xform, true));
         let var = v.map(|v| &v.var);
-        emit(TriangleSetup::from_parts(
-            pos,
-            var,
-            st.front_ccw,
-            nv,
-            fb_height,
-            st.flat_shading,
-        ));
+        let s = TriangleSetup::from_parts(pos, var, st.front_ccw, nv, fb_height, st.flat_shading);
+        emit(s.map(|s| s.offset_in(st, pos)));
         return;
     }
-    let Some(poly) = crate::clip::clip_triangle(v, nv) else {
+    let Some(poly) = crate::clip::clip_triangle(v, nv, &st.clip_planes) else {
         return;
     };
     let win = |i: usize| {
@@ -400,12 +496,11 @@ pub fn clip_and_set_up<const N: usize>(
     };
     for [a, b, c] in poly.fan_indices() {
         let w = [win(a), win(b), win(c)];
-        emit(TriangleSetup::new(
+        emit(TriangleSetup::in_state(
+            st,
             [&w[0], &w[1], &w[2]],
-            st.front_ccw,
             nv,
             fb_height,
-            st.flat_shading,
         ));
     }
 }
@@ -439,7 +534,7 @@ pub fn set_up_prepared<const N: usize>(
             fb_height,
             st.flat_shading,
         );
-        if let Some(s) = s {
+        if let Some(s) = s.map(|s| s.offset_in(st, pos)) {
             if !is_culled(st.cull, s.front_facing) {
                 f(s);
             }
