@@ -89,7 +89,7 @@ fn main() -> ExitCode {
     }
     // A single-case run keeps the full report (index.html) and writes case-<name>.html beside it.
     let html_name = match &opts.only {
-        Some(n) => format!("case-{n}.html"),
+        Some(n) => format!("case-{}.html", n.trim_end_matches('*')),
         None => "index.html".to_owned(),
     };
     let images = match report::write_html(&opts.out_dir, &html_name, &s) {

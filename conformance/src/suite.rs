@@ -369,7 +369,11 @@ pub fn run(root: &Path, opts: &Options) -> Result<SuiteResult, String> {
     let start = Instant::now();
     let mut all = cases::discover(&cases::cases_dir(root))?;
     if let Some(only) = &opts.only {
-        all.retain(|c| &c.name == only);
+        // `NAME*` selects every case whose name starts with NAME.
+        match only.strip_suffix('*') {
+            Some(prefix) => all.retain(|c| c.name.starts_with(prefix)),
+            None => all.retain(|c| &c.name == only),
+        }
         if all.is_empty() {
             return Err(format!("no case named `{only}` (see --list)"));
         }
