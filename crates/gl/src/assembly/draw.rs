@@ -225,7 +225,7 @@ impl Context {
         // draw_decompose_tmp.h's DRAW_PIPE_RESET_STIPPLE: every GL_LINES segment and the first
         // of a strip or loop; every triangle, but only a quad's first and a polygon's first.
         let (mut lines, mut tris) = (0usize, 0usize);
-        decompose(mode, n, path, flat, first, &mut |p| match p {
+        let mut draw_piece = |p: Piece| match p {
             Piece::Point(i) => {
                 let i = vertex_of(i);
                 if finite(&verts[i]) {
@@ -272,6 +272,21 @@ impl Context {
                 };
                 raster::draw_triangle_in(fb, st, shader, tri, edges, ps, reset);
             }
-        });
+        };
+        if mode == GL_QUAD_STRIP && !first {
+            // The draw module takes each quad of a strip as (s2, s0, s3), which restarts the
+            // stipple, then (s0, s1, s3) (draw_decompose_tmp.h, last vertex provoking):
+            // [`decompose`]'s pair in the other order.
+            let mut held = None;
+            decompose(mode, n, path, flat, first, &mut |p| match held.take() {
+                None => held = Some(p),
+                Some(h) => {
+                    draw_piece(p);
+                    draw_piece(h);
+                }
+            });
+        } else {
+            decompose(mode, n, path, flat, first, &mut draw_piece);
+        }
     }
 }
