@@ -1369,6 +1369,7 @@ GLAPI void GLAPIENTRY glGetBufferParameteriv(GLenum target, GLenum pname, GLint 
 GLAPI void GLAPIENTRY glGetBufferPointerv(GLenum target, GLenum pname, void * *params);
 GLAPI void GLAPIENTRY glProvokingVertex(GLenum mode);
 GLAPI void GLAPIENTRY glClampColor(GLenum target, GLenum clamp);
+GLAPI void GLAPIENTRY glBlendEquationSeparate(GLenum modeRGB, GLenum modeAlpha);
 GLAPI void GLAPIENTRY glLoadTransposeMatrixfARB(const GLfloat *m);
 GLAPI void GLAPIENTRY glLoadTransposeMatrixdARB(const GLdouble *m);
 GLAPI void GLAPIENTRY glMultTransposeMatrixfARB(const GLfloat *m);
