@@ -312,7 +312,8 @@ impl Context {
         };
     }
 
-    /// glSecondaryColorPointer (size 3).
+    /// glSecondaryColorPointer (size 3 or 4, as Mesa's compatibility context accepts; the
+    /// fourth component is not used).
     pub fn secondary_color_pointer(
         &mut self,
         size: GLint,
@@ -320,7 +321,7 @@ impl Context {
         stride: GLsizei,
         src: ArraySource,
     ) {
-        if size != 3 || stride < 0 {
+        if !(3..=4).contains(&size) || stride < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
         if type_size(ty) == 0 {
