@@ -303,7 +303,8 @@ pub struct RasterControl {
     /// glLineStipple (factor clamped to [1, 256]).
     pub line_stipple_factor: GLint,
     pub line_stipple_pattern: u16,
-    /// glPolygonStipple's pattern, 32 rows of 4 bytes (first row bottom, MSB leftmost).
+    /// glPolygonStipple's pattern, 32 rows of 4 bytes (first row bottom, MSB leftmost); all
+    /// ones by default (Mesa's context init).
     pub polygon_stipple_pattern: [u8; 128],
     /// GL 1.4 point parameters.
     pub point_size_min: f32,
@@ -381,7 +382,7 @@ impl Default for RasterControl {
             polygon_offset_point: false,
             line_stipple_factor: 1,
             line_stipple_pattern: 0xFFFF,
-            polygon_stipple_pattern: [0; 128],
+            polygon_stipple_pattern: [0xFF; 128],
             point_size_min: 0.0,
             point_size_max: 255.0,
             point_fade_threshold: 1.0,
