@@ -12,6 +12,9 @@ use crate::osmesa::OsContext;
 
 use gl::api::query::{EXTENSIONS_C, RENDERER_C, VENDOR_C, VERSION_C};
 
+// The texture entry points' bodies (client images, compressed data, name arrays).
+pub use crate::texture::*;
+
 pub unsafe fn glGetString(name: GLenum) -> *const GLubyte {
     call("glGetString", |c| {
         // The core decides the strings and records the errors; the C layer hands out the
@@ -56,6 +59,9 @@ fn flush(c: &mut OsContext, finish: bool) -> Result<(), GLenum> {
     if !inside && generation != c.written_generation {
         c.write_user_buffer();
         c.written_generation = generation;
+    }
+    if !inside {
+        crate::winsys::flushed(c);
     }
     Ok(())
 }
@@ -151,6 +157,13 @@ unsafe fn client_memory<'a>(c: &mut OsContext, max: usize) -> Result<ClientMemor
         normal: get(&arrays.normal)?,
         color: get(&arrays.color)?,
         secondary_color: get(&arrays.secondary_color)?,
+        tex_coord: {
+            let mut t = [None; gl::texture::MAX_TEXTURE_COORD_UNITS];
+            for (o, a) in t.iter_mut().zip(arrays.tex_coord.iter()) {
+                *o = get(a)?;
+            }
+            t
+        },
     })
 }
 
@@ -598,7 +611,8 @@ static NOTED_CAPS: std::sync::Mutex<Vec<GLenum>> = std::sync::Mutex::new(Vec::ne
 /// render (fog, texturing, stencil test, …), so the user knows why the image lacks it.
 pub unsafe fn glEnable(cap: GLenum) {
     call("glEnable", |c| {
-        if gl::UNIMPLEMENTED_CAPS.contains(&cap) && !crate::entry::quiet() {
+        let unrendered = gl::UNIMPLEMENTED_CAPS.contains(&cap);
+        if unrendered && !crate::entry::quiet() {
             let mut noted = NOTED_CAPS.lock().unwrap_or_else(|e| e.into_inner());
             if !noted.contains(&cap) {
                 noted.push(cap);

@@ -11,7 +11,8 @@ use OSMesa::*;
 
 /// A current 4×4 RGBA8 context on this thread (each test runs on its own thread).
 fn context(buf: &mut [u8; 64]) -> OSMesaContext {
-    let c = OSMesaCreateContext(OSMESA_RGBA, std::ptr::null_mut());
+    // SAFETY: no sharelist.
+    let c = unsafe { OSMesaCreateContext(OSMESA_RGBA, std::ptr::null_mut()) };
     assert!(!c.is_null());
     // SAFETY: a live context and a 4×4×4-byte buffer.
     assert_eq!(
@@ -161,10 +162,13 @@ fn unimplemented_entry_points_record_invalid_operation() {
     );
 }
 
-/// One value for every parameter: `num` for numbers, `addr` for pointers.
+/// One value for every parameter: `num` for numbers, `addr` for pointers (`len` bytes, zeroed
+/// again before each pointer is handed out, since output entry points such as glGenTextures
+/// write into it and a later call would read what they wrote as pointers).
 struct Arg {
     num: i64,
     addr: usize,
+    len: usize,
 }
 
 impl OSMesa::entry::SmokeArg for Arg {
@@ -172,6 +176,10 @@ impl OSMesa::entry::SmokeArg for Arg {
         T::from_i64(self.num)
     }
     fn ptr<T: OSMesa::entry::FromSmokePtr>(&self) -> T {
+        if self.addr != 0 {
+            // SAFETY: `addr` addresses the test's scratch of `len` bytes, not borrowed now.
+            unsafe { std::ptr::write_bytes(self.addr as *mut u8, 0, self.len) };
+        }
         T::from_addr(self.addr)
     }
 }
@@ -186,8 +194,9 @@ fn every_entry_point_survives_null_and_junk_arguments() {
     let c = context(&mut buf);
     // 4 MiB of zeros, 16-byte aligned: larger than anything the calls below can address (the
     // largest is glBitmap(0x1401, 0x1401, ...): 5121 rows of 641 bytes).
-    let scratch = vec![0u128; 1 << 18];
-    let s = scratch.as_ptr() as usize;
+    let mut scratch = vec![0u128; 1 << 18];
+    let len = std::mem::size_of_val(&scratch[..]);
+    let s = scratch.as_mut_ptr() as usize;
     // Numbers: zero, small, negative, GL_UNSIGNED_BYTE (a valid type) and a large count.
     for (num, addr) in [(0, 0), (1, s), (3, s), (-1, s), (0x1401, s), (1000, s)] {
         for inside in [false, true] {
@@ -196,7 +205,7 @@ fn every_entry_point_survives_null_and_junk_arguments() {
                 if inside {
                     glBegin(GL_TRIANGLES);
                 }
-                call_every_entry_point(&Arg { num, addr });
+                call_every_entry_point(&Arg { num, addr, len });
                 glEnd();
                 while glGetError() != GL_NO_ERROR {}
                 // The context is still current (calls above may release it: make it current).
@@ -282,7 +291,8 @@ fn a_buffer_of_64_mb_is_written_whole_at_glfinish() {
     // 4096 × 4096 RGBA8: the size from which glFinish's copy uses streaming stores.
     let (w, h) = (4096usize, 4096usize);
     let mut buf = vec![0xEEu8; w * h * 4];
-    let c = OSMesaCreateContext(OSMESA_RGBA, std::ptr::null_mut());
+    // SAFETY: no sharelist.
+    let c = unsafe { OSMesaCreateContext(OSMESA_RGBA, std::ptr::null_mut()) };
     assert!(!c.is_null());
     // SAFETY: a live context and a w×h×4-byte buffer that outlives its use below.
     unsafe {

@@ -89,7 +89,11 @@ pub struct ClientArrays {
     pub normal: ArrayPointer,
     pub color: ArrayPointer,
     pub secondary_color: ArrayPointer,
-    pub tex_coord: ArrayPointer,
+    /// Per texture coordinate unit; glTexCoordPointer and GL_TEXTURE_COORD_ARRAY address the
+    /// one `client_active_texture` selects.
+    pub tex_coord: [ArrayPointer; crate::texture::MAX_TEXTURE_COORD_UNITS],
+    /// glClientActiveTexture's unit.
+    pub client_active_texture: usize,
     pub index: ArrayPointer,
     pub fog_coord: ArrayPointer,
     pub edge_flag: ArrayPointer,
@@ -102,11 +106,19 @@ impl Default for ClientArrays {
             normal: ArrayPointer::new(3),
             color: ArrayPointer::new(4),
             secondary_color: ArrayPointer::new(3),
-            tex_coord: ArrayPointer::new(4),
+            tex_coord: std::array::from_fn(|_| ArrayPointer::new(4)),
+            client_active_texture: 0,
             index: ArrayPointer::new(1),
             fog_coord: ArrayPointer::new(1),
             edge_flag: ArrayPointer::new(1),
         }
+    }
+}
+
+impl ClientArrays {
+    /// The texture-coordinate array of the client-active unit.
+    pub fn active_tex_coord(&self) -> &ArrayPointer {
+        &self.tex_coord[self.client_active_texture]
     }
 }
 
@@ -118,6 +130,8 @@ pub struct ClientMemory<'a> {
     pub normal: Option<&'a [u8]>,
     pub color: Option<&'a [u8]>,
     pub secondary_color: Option<&'a [u8]>,
+    /// Per texture coordinate unit.
+    pub tex_coord: [Option<&'a [u8]>; crate::texture::MAX_TEXTURE_COORD_UNITS],
 }
 
 /// Size in bytes of a GL data type.
@@ -220,6 +234,40 @@ struct Fetch<'a> {
     normal: Option<&'a [u8]>,
     color: Option<&'a [u8]>,
     secondary: Option<&'a [u8]>,
+    /// Per texture coordinate unit.
+    tex: [Option<&'a [u8]>; crate::texture::MAX_TEXTURE_COORD_UNITS],
+}
+
+impl Fetch<'_> {
+    fn any_tex(&self) -> bool {
+        self.tex.iter().any(Option::is_some)
+    }
+}
+
+/// Each unit's texture coordinates of one vertex.
+pub(crate) type TexCoords = [Vec4; crate::texture::MAX_TEXTURE_COORD_UNITS];
+
+/// The texture coordinates of element `i`: the enabled arrays' (missing components 0, 0, 1
+/// as §2.8 says), the current ones elsewhere; None when an array is too short for it.
+fn element_tex(
+    a: &ClientArrays,
+    current: &TexCoords,
+    f: &Fetch<'_>,
+    i: usize,
+) -> Option<TexCoords> {
+    let mut out = *current;
+    for (u, b) in f.tex.iter().enumerate() {
+        let Some(b) = b else { continue };
+        let p = &a.tex_coord[u];
+        if p.bytes_needed(i) > b.len() {
+            return None;
+        }
+        let mut v = [0.0, 0.0, 0.0, 1.0];
+        let n = p.size as usize;
+        read_components(b, p, i, n, false, &mut v[..n]);
+        out[u] = Vec4::from_array(v);
+    }
+    Some(out)
 }
 
 fn resolve<'a>(p: &'a ArrayPointer, client: Option<&'a [u8]>) -> Option<&'a [u8]> {
@@ -242,7 +290,7 @@ impl Context {
             GL_NORMAL_ARRAY => &mut a.normal,
             GL_COLOR_ARRAY => &mut a.color,
             GL_SECONDARY_COLOR_ARRAY => &mut a.secondary_color,
-            GL_TEXTURE_COORD_ARRAY => &mut a.tex_coord,
+            GL_TEXTURE_COORD_ARRAY => &mut a.tex_coord[a.client_active_texture],
             GL_INDEX_ARRAY => &mut a.index,
             GL_FOG_COORD_ARRAY => &mut a.fog_coord,
             GL_EDGE_FLAG_ARRAY => &mut a.edge_flag,
@@ -343,6 +391,7 @@ impl Context {
             normal: resolve(&a.normal, mem.normal),
             color: resolve(&a.color, mem.color),
             secondary: resolve(&a.secondary_color, mem.secondary_color),
+            tex: std::array::from_fn(|u| resolve(&a.tex_coord[u], mem.tex_coord[u])),
         })
     }
 
@@ -395,7 +444,8 @@ fn element_attribs_in_bounds(
         attrs.color_varies = true;
     }
     if let Some(b) = f.secondary {
-        let mut c = Vec4::new(0.0, 0.0, 0.0, 1.0);
+        // (w holds the fog coordinate.)
+        let mut c = attrs.secondary;
         for k in 0..3 {
             c[k] = read_component(b, &a.secondary_color, i, k, true);
         }
@@ -469,30 +519,55 @@ impl Context {
         mem: &ClientMemory<'_>,
     ) {
         let mut attrs = Vec::new();
+        let mut tcs = Vec::new();
         {
             let Some(f) = self.fetch(mem) else { return };
+            // Texture coordinates are read where they can matter: a wide draw, or a list
+            // (texturing may be on when it is called).
+            let tex = f.any_tex() && (self.list_recording() || self.wide_vertices());
             for i in indices {
                 match self.element_attribs(&f, i) {
                     Some(a) => attrs.push(a),
                     None => return self.set_error(GL_INVALID_OPERATION),
                 }
+                if tex {
+                    match element_tex(&self.arrays, &self.current.tex_coord, &f, i) {
+                        Some(t) => tcs.push(t),
+                        None => return self.set_error(GL_INVALID_OPERATION),
+                    }
+                }
             }
         }
         if self.list_recording() {
             // Arrays are dereferenced when the list is compiled (§5.4).
-            let recorded = attrs.clone();
-            let cmd = move |c: &mut Context| c.draw_attribs(mode, &recorded, DrawPath::Indexed);
+            let (recorded, recorded_tcs) = (attrs.clone(), tcs.clone());
+            let cmd = move |c: &mut Context| {
+                c.draw_attribs(mode, &recorded, &recorded_tcs, DrawPath::Indexed)
+            };
             if self.record_command(Box::new(cmd)) {
                 return;
             }
         }
-        self.draw_attribs(mode, &attrs, path);
+        self.draw_attribs(mode, &attrs, &tcs, path);
     }
 
-    /// Transforms, lights and draws vertices given with their attributes.
-    pub(crate) fn draw_attribs(&mut self, mode: GLenum, attrs: &[VertexAttribs], path: DrawPath) {
+    /// Transforms, lights and draws vertices given with their attributes; `tcs` holds each
+    /// vertex's texture coordinates, or is empty for the current ones.
+    pub(crate) fn draw_attribs(
+        &mut self,
+        mode: GLenum,
+        attrs: &[VertexAttribs],
+        tcs: &[TexCoords],
+        path: DrawPath,
+    ) {
         let verts = if self.wide_vertices() {
-            let wide = attrs.iter().map(|a| self.process_vertex_wide(a)).collect();
+            let prog = self.wide_vertex_program();
+            let current = self.current.tex_coord;
+            let wide = attrs
+                .iter()
+                .enumerate()
+                .map(|(k, a)| prog.run_wide(a, tcs.get(k).unwrap_or(&current)))
+                .collect();
             crate::assembly::Verts::Wide(wide)
         } else {
             let mut verts = Vec::new();
@@ -621,7 +696,7 @@ impl Context {
     /// the same as processing every index.
     fn draw_indexed_cached(&mut self, mode: GLenum, idx: &[u32], mem: &ClientMemory<'_>) {
         if idx.is_empty() {
-            return self.draw_attribs(mode, &[], DrawPath::Indexed);
+            return self.draw_attribs(mode, &[], &[], DrawPath::Indexed);
         }
         let range = |idx: &[u32]| {
             idx.iter()
@@ -762,13 +837,21 @@ impl Context {
         if i < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
-        let attrs = {
+        let (attrs, tc) = {
             let Some(f) = self.fetch(mem) else { return };
-            self.element_attribs(&f, i as usize)
+            let tc = f
+                .any_tex()
+                .then(|| element_tex(&self.arrays, &self.current.tex_coord, &f, i as usize));
+            (self.element_attribs(&f, i as usize), tc)
         };
-        let Some(a) = attrs else {
+        let (Some(a), Some(tc)) = (attrs, tc.unwrap_or(Some(self.current.tex_coord))) else {
             return self.set_error(GL_INVALID_OPERATION);
         };
+        for (u, t) in tc.iter().enumerate() {
+            if self.arrays.tex_coord[u].enabled {
+                self.multi_tex_coord_4f(GL_TEXTURE0 + u as GLenum, t.x, t.y, t.z, t.w);
+            }
+        }
         // Element values become current, as the equivalent immediate-mode calls would (and
         // those calls are what a display list records).
         if self.arrays.normal.enabled {
@@ -844,7 +927,7 @@ impl Context {
     }
 
     /// glInterleavedArrays (§2.8): sets and enables the arrays of one of the 14 formats in
-    /// one buffer, disabling the others. (Texture coordinates are recorded, not rendered.)
+    /// one buffer, disabling the others.
     pub fn interleaved_arrays(&mut self, format: GLenum, stride: GLsizei, src: ArraySource) {
         if self.inside_begin_end_else_flush() {
             return;
@@ -877,10 +960,13 @@ impl Context {
         a.index.enabled = false;
         a.fog_coord.enabled = false;
         a.secondary_color.enabled = false;
+        // The texture coordinates go to the client-active unit (Mesa's glInterleavedArrays
+        // calls glTexCoordPointer / glDisableClientState(GL_TEXTURE_COORD_ARRAY)).
+        let tc = &mut a.tex_coord[a.client_active_texture];
         if l.tc > 0 {
-            a.tex_coord = mk(l.tc, GL_FLOAT, l.offsets[0]);
+            *tc = mk(l.tc, GL_FLOAT, l.offsets[0]);
         } else {
-            a.tex_coord.enabled = false;
+            tc.enabled = false;
         }
         match l.color {
             Some((n, ty)) => a.color = mk(n, ty, l.offsets[1]),

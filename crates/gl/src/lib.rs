@@ -12,14 +12,17 @@ pub(crate) mod assembly;
 pub mod context;
 pub mod convert;
 pub mod enums;
+pub mod matrix;
 pub mod pixel;
 pub(crate) mod raster_job;
 pub mod state;
+pub mod texture;
 pub mod tnl;
 pub mod types;
 
 pub use api::enable::UNIMPLEMENTED_CAPS;
 pub use api::lighting::{light_model_pname_count, light_pname_count, material_pname_count};
+pub use api::list::SharedObjects;
 pub use api::pixels::image_size;
 pub use api::query::{get_pname_count, pname_count};
 pub use arrays::{ArraySource, ClientMemory};

@@ -326,7 +326,7 @@ impl Default for FastPaths {
 }
 
 /// Everything the back end needs besides the primitive itself.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct RasterState {
     /// glViewport.
     pub viewport: Rect,
@@ -391,6 +391,12 @@ pub struct RasterState {
     /// Clamp the shaded colour to [0, 1] before the fragment operations
     /// (GL_CLAMP_FRAGMENT_COLOR; always on for fixed-point buffers).
     pub clamp_fragment: bool,
+    /// With [`RasterState::flat_shading`], how many leading varyings are constant (the
+    /// colours); the others (texture coordinates, fog) are interpolated.
+    pub flat_varyings: usize,
+    /// Texturing, texture environments and fog (the fixed-function fragment program), when
+    /// the draw has any; None: the colour sum alone.
+    pub program: Option<std::sync::Arc<crate::fragment::program::FragmentProgram>>,
     /// The fast paths that may draw.
     pub fast: FastPaths,
 }
@@ -431,6 +437,8 @@ impl Default for RasterState {
             num_varyings: 0,
             flat_shading: false,
             clamp_fragment: true,
+            flat_varyings: usize::MAX,
+            program: None,
             fast: FastPaths::default(),
         }
     }
@@ -468,6 +476,17 @@ impl RasterState {
     pub fn setup_offset(&self) -> Option<(f32, f32)> {
         let o = &self.polygon_offset;
         (o.any() && !self.uses_draw_pipeline()).then_some((o.factor, o.units))
+    }
+
+    /// How many leading varyings of `nv` a primitive uses as they are (flat shading), not
+    /// interpolated: 0 for smooth shading.
+    #[inline]
+    pub fn flat_count(&self, nv: usize) -> usize {
+        if self.flat_shading {
+            self.flat_varyings.min(nv)
+        } else {
+            0
+        }
     }
 
     /// The pixel rectangle fragments may be written to (pixel ownership and the scissor test,

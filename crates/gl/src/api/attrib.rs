@@ -17,6 +17,7 @@ pub(crate) struct AttribSnapshot {
     mask: GLbitfield,
     lighting: LightingState,
     raster: RasterControl,
+    fog: crate::api::fog::FogState,
     current: Current,
     matrix_mode: GLenum,
     other_caps: crate::api::enable::OtherCaps,
@@ -24,6 +25,9 @@ pub(crate) struct AttribSnapshot {
     buffers: crate::pixel::Buffers,
     raster_pos: crate::pixel::RasterPos,
     accum_clear: [f32; 4],
+    /// GL_TEXTURE_BIT's state (saved only when asked for: it copies object parameters).
+    texture: Option<crate::texture::attrib::TextureAttrib>,
+    texture_enables: crate::texture::attrib::TextureEnables,
 }
 
 /// The state saved by one glPushClientAttrib.
@@ -45,11 +49,18 @@ impl Context {
         if self.attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
             return self.set_error(GL_STACK_OVERFLOW);
         }
+        let s = self.attrib_snapshot(mask);
+        self.attrib_stack.push(s);
+    }
+
+    /// The server state groups of `mask`, as glPushAttrib saves them.
+    fn attrib_snapshot(&mut self, mask: GLbitfield) -> AttribSnapshot {
         self.flush_current();
-        self.attrib_stack.push(AttribSnapshot {
+        AttribSnapshot {
             mask,
             lighting: self.lighting.clone(),
             raster: self.raster.clone(),
+            fog: self.fog,
             current: self.current,
             matrix_mode: self.transform.matrix_mode,
             other_caps: self.other_caps.clone(),
@@ -57,7 +68,24 @@ impl Context {
             buffers: self.buffers,
             raster_pos: self.raster_pos,
             accum_clear: self.accum.clear_value,
-        });
+            texture: (mask & GL_TEXTURE_BIT != 0).then(|| self.save_texture_attrib()),
+            texture_enables: self.save_texture_enables(),
+        }
+    }
+
+    /// glXCopyContext: the groups of `mask` (glPushAttrib bits) copied from `src`, applied as
+    /// glPopAttrib applies them. Not recorded in a display list.
+    pub fn copy_attribs_from(&mut self, src: &mut Context, mask: GLbitfield) {
+        if src.in_primitive() || self.in_primitive() {
+            return;
+        }
+        let snap = src.attrib_snapshot(mask);
+        let saved = std::mem::take(&mut self.attrib_stack);
+        let compiling = self.lists.compiling_for_copy();
+        self.attrib_stack.push(snap);
+        self.pop_attrib();
+        self.attrib_stack = saved;
+        self.lists.restore_compiling(compiling);
     }
 
     /// glPopAttrib: restores the groups pushed by the matching glPushAttrib.
@@ -84,6 +112,9 @@ impl Context {
         }
         if m & GL_ACCUM_BUFFER_BIT != 0 {
             self.accum.clear_value = s.accum_clear;
+        }
+        if m & GL_FOG_BIT != 0 {
+            self.fog = s.fog;
         }
         if m & GL_LIGHTING_BIT != 0 {
             let (normalize, rescale) = (l.normalize, l.rescale_normal);
@@ -119,12 +150,20 @@ impl Context {
             r.color_logic_op = sr.color_logic_op;
             r.index_logic_op = sr.index_logic_op;
             self.other_caps = s.other_caps.clone();
+            self.fog.enabled = s.fog.enabled;
+            self.restore_texture_enables(&s.texture_enables);
         }
+        let (l, sl) = (&mut self.lighting, &s.lighting);
         if m & GL_TRANSFORM_BIT != 0 {
-            self.transform.matrix_mode = s.matrix_mode;
             l.normalize = sl.normalize;
             l.rescale_normal = sl.rescale_normal;
+            self.restore_matrix_mode(s.matrix_mode);
         }
+        if let Some(t) = &s.texture {
+            self.restore_texture_attrib(t);
+        }
+        let r = &mut self.raster;
+        let sr = &s.raster;
         if m & GL_DEPTH_BUFFER_BIT != 0 {
             r.depth_test = sr.depth_test;
             r.depth_func = sr.depth_func;

@@ -26,7 +26,7 @@ const CACHE_H: i32 = 32;
 const Z_EPSILON: f32 = 1e-6;
 
 /// The per-fragment state a pixel operation draws with, captured when Mesa validates it.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub(crate) struct PixelDrawState {
     pub st: raster::RasterState,
     /// The current secondary colour when the colour sum is enabled.
@@ -238,7 +238,7 @@ impl Context {
             {
                 // Flushed with the state just validated for this call.
                 if let Some(b) = self.bitmap_cache.as_mut() {
-                    b.state = state;
+                    b.state = state.clone();
                 }
                 self.flush_bitmaps();
             }
@@ -251,7 +251,7 @@ impl Context {
                 z,
                 color,
                 bits: vec![false; (CACHE_W * CACHE_H) as usize],
-                state,
+                state: state.clone(),
             }
         });
         let (px, py) = (x - b.x, y - b.y);

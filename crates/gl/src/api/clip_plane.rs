@@ -9,18 +9,11 @@
 use crate::api::list::record;
 use crate::context::Context;
 use crate::enums::*;
-use crate::pixel::matrix;
+use crate::matrix::transform_row_vector as transform_vector;
 use crate::types::*;
 
 /// GL_MAX_CLIP_PLANES, as llvmpipe.
 pub const MAX_CLIP_PLANES: usize = raster::MAX_USER_CLIP_PLANES;
-
-/// `v · M` for a column-major M (Mesa's `_mesa_transform_vector`, f32 unfused).
-fn transform_vector(v: [f32; 4], m: &[f32; 16]) -> [f32; 4] {
-    std::array::from_fn(|i| {
-        v[0] * m[i * 4] + v[1] * m[i * 4 + 1] + v[2] * m[i * 4 + 2] + v[3] * m[i * 4 + 3]
-    })
-}
 
 /// The plane index of `plane` (GL_CLIP_PLANE0 + i), None outside 0..MAX_CLIP_PLANES.
 pub(crate) fn plane_index(plane: GLenum) -> Option<usize> {
@@ -42,8 +35,9 @@ impl Context {
             return self.set_error(GL_INVALID_ENUM);
         };
         let eq = equation.map(|v| v as f32);
-        let mv = self.transform.modelview.top().to_cols_array();
-        let eye = transform_vector(eq, &matrix::inverse(&mv));
+        // Mesa's modelview inverse, by the matrix's type and flags (crate::matrix).
+        let inv = *self.transform.modelview.top_matrix_mut().analysed_inverse();
+        let eye = transform_vector(eq, &inv);
         if self.raster.clip_eye[p] == eye {
             return;
         }
@@ -83,8 +77,11 @@ impl Context {
     /// Mesa's `_mesa_update_clip_plane`: clip-space plane p from its eye plane and the
     /// current projection.
     fn update_clip_plane(&mut self, p: usize) {
-        let proj = self.transform.projection.top().to_cols_array();
-        let inv = matrix::inverse(&proj);
+        let inv = *self
+            .transform
+            .projection
+            .top_matrix_mut()
+            .analysed_inverse();
         self.raster.clip_space[p] = transform_vector(self.raster.clip_eye[p], &inv);
     }
 
@@ -114,8 +111,9 @@ impl Context {
         let r = &self.raster;
         let mut planes = r.clip_space;
         if r.clip_projection_stale && r.clip_enabled != 0 {
-            let proj = self.transform.projection.top().to_cols_array();
-            let inv = matrix::inverse(&proj);
+            // The analysis validation would make (on a copy: this is a query).
+            let mut proj = *self.transform.projection.top_matrix();
+            let inv = *proj.analysed_inverse();
             for (p, q) in planes.iter_mut().enumerate() {
                 if r.clip_enabled & (1 << p) != 0 {
                     *q = transform_vector(r.clip_eye[p], &inv);

@@ -1,9 +1,10 @@
 //! glEnable / glDisable / glIsEnabled (GL 2.1 §2.13–4.1, table 6.x "enable" entries).
 //!
-//! Capabilities fixedgl does not implement (texturing, fog, evaluators, multisample
-//! coverage) are accepted and queryable but change nothing in rendering; docs/api-coverage.md
-//! lists them. GL_POLYGON_SMOOTH and GL_INDEX_LOGIC_OP are stored and, as on llvmpipe with
-//! an RGBA context, change nothing.
+//! Texture targets and coordinate generation are per texture unit (`crate::texture::query`).
+//! Capabilities fixedgl does not implement (evaluators, multisample coverage) are accepted
+//! and queryable but change nothing in rendering; docs/api-coverage.md lists them.
+//! GL_POLYGON_SMOOTH and GL_INDEX_LOGIC_OP are stored and, as on llvmpipe with an RGBA
+//! context, change nothing.
 
 use std::collections::BTreeSet;
 
@@ -15,15 +16,6 @@ use crate::types::*;
 
 /// Capabilities that are accepted and stored but not implemented by the renderer.
 pub const UNIMPLEMENTED_CAPS: &[GLenum] = &[
-    GL_FOG,
-    GL_TEXTURE_1D,
-    GL_TEXTURE_2D,
-    GL_TEXTURE_3D,
-    GL_TEXTURE_CUBE_MAP,
-    GL_TEXTURE_GEN_S,
-    GL_TEXTURE_GEN_T,
-    GL_TEXTURE_GEN_R,
-    GL_TEXTURE_GEN_Q,
     GL_AUTO_NORMAL,
     GL_MAP1_VERTEX_3,
     GL_MAP1_VERTEX_4,
@@ -54,6 +46,10 @@ pub(crate) type OtherCaps = BTreeSet<GLenum>;
 impl Context {
     fn set_cap(&mut self, cap: GLenum, on: bool) {
         if self.inside_begin_end_else_flush() {
+            return;
+        }
+        if self.set_texture_cap(cap, on).is_some() {
+            self.dirty |= dirty::LIGHTING;
             return;
         }
         let r = &mut self.raster;
@@ -101,6 +97,7 @@ impl Context {
                 let p = clip_plane_index(cap).unwrap_or(0);
                 self.set_clip_plane_enabled(p, on);
             }
+            GL_FOG => self.fog.enabled = on,
             _ if UNIMPLEMENTED_CAPS.contains(&cap) => {
                 if on {
                     self.other_caps.insert(cap);
@@ -129,6 +126,9 @@ impl Context {
     pub fn is_enabled(&mut self, cap: GLenum) -> GLboolean {
         if self.inside_begin_end_else_flush() {
             return GL_FALSE;
+        }
+        if let Some(b) = self.texture_cap_enabled(cap) {
+            return b as GLboolean;
         }
         match self.cap_enabled(cap) {
             Some(b) => b as GLboolean,
@@ -172,11 +172,12 @@ impl Context {
             _ if clip_plane_index(cap).is_some() => {
                 r.clip_enabled >> clip_plane_index(cap).unwrap_or(0) & 1 != 0
             }
+            GL_FOG => self.fog.enabled,
             GL_VERTEX_ARRAY => a.vertex.enabled,
             GL_NORMAL_ARRAY => a.normal.enabled,
             GL_COLOR_ARRAY => a.color.enabled,
             GL_SECONDARY_COLOR_ARRAY => a.secondary_color.enabled,
-            GL_TEXTURE_COORD_ARRAY => a.tex_coord.enabled,
+            GL_TEXTURE_COORD_ARRAY => a.active_tex_coord().enabled,
             GL_INDEX_ARRAY => a.index.enabled,
             GL_FOG_COORD_ARRAY => a.fog_coord.enabled,
             GL_EDGE_FLAG_ARRAY => a.edge_flag.enabled,

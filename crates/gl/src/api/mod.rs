@@ -5,6 +5,7 @@ pub mod bitmap;
 pub mod clip_plane;
 pub mod draw_pixels;
 pub mod enable;
+pub mod fog;
 pub mod lighting;
 pub mod list;
 pub mod matrix;

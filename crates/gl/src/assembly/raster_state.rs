@@ -98,8 +98,8 @@ impl Context {
         self.raster.point_distance_attenuation != [1.0, 0.0, 0.0]
     }
 
-    /// Snapshot of the rasterizer's state.
-    pub(crate) fn raster_state(&self, num_varyings: usize) -> RasterState {
+    /// Snapshot of the rasterizer's state for a colour source reading `colors` varyings.
+    pub(crate) fn raster_state(&self, colors: usize) -> RasterState {
         let r = &self.raster;
         let rect = |v: [GLint; 4]| raster::Rect {
             x: v[0],
@@ -181,8 +181,10 @@ impl Context {
             // point parameters' [min, max]; line widths to llvmpipe's [1, 255].
             point_size: clamp_c(r.point_size, r.point_size_min, r.point_size_max),
             line_width: clamp_c(r.line_width, 1.0, 255.0),
-            num_varyings,
+            num_varyings: self.varying_count(colors),
             clamp_fragment: self.fragment_clamped(),
+            flat_varyings: self.extras_at(),
+            program: self.fragment_program(),
             fast: self.fast_paths,
         }
     }

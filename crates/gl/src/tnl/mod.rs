@@ -4,6 +4,7 @@
 pub mod lighting;
 #[cfg(simd_kernel)]
 mod powf;
+pub mod texgen;
 
 use glam::{Vec3, Vec4};
 use std::mem::MaybeUninit;
@@ -40,6 +41,7 @@ pub(crate) struct VertexAttribs {
     pub position: Vec4,
     pub normal: Vec3,
     pub color: Vec4,
+    /// The secondary colour (RGB; its alpha plays no part) and, in w, the fog coordinate.
     pub secondary: Vec4,
     /// The colour comes from a colour array, so colour material tracks it per vertex.
     pub color_varies: bool,
@@ -65,7 +67,7 @@ impl VertexAttribs {
             position,
             normal: current.normal,
             color: current.color,
-            secondary: current.secondary_color,
+            secondary: current.secondary_color.truncate().extend(current.fog_coord),
             color_varies: false,
         }
     }
@@ -171,6 +173,40 @@ fn map_vertices_on<T: Sync, const N: usize>(
     ok
 }
 
+/// Where and how the vertex program writes the fog coordinate (§3.10; Mesa's
+/// ffvertex_prog.c build_fog).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct FogOutput {
+    /// The varying it is written to.
+    pub slot: usize,
+    pub src: raster::fragment::fog::FogCoordSource,
+    /// The program builds the whole eye position anyway (lighting with a positional light
+    /// or a local viewer), so eye z comes from it (`vertex_fog_coord`).
+    pub eye_pos: bool,
+    /// The modelview matrix, column-major.
+    pub modelview: [f32; 16],
+}
+
+/// Where and how the vertex program writes one unit's texture coordinates (§2.11.4, Mesa's
+/// ffvertex_prog.c build_texture_transform).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TexOutput {
+    pub unit: usize,
+    /// The first of the four varyings (s, t, r, q).
+    pub slot: usize,
+    pub gen: texgen::TexGenUnit,
+}
+
+/// The texture-coordinate outputs of a draw and what their generation reads.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct TexOutputs {
+    pub units: Vec<TexOutput>,
+    /// Some unit generates coordinates: the eye position and the transformed normal.
+    pub normals: Option<texgen::NormalState>,
+    /// The modelview matrix, column-major (texgen's eye position).
+    pub modelview: [f32; 16],
+}
+
 /// Per-vertex transform and lighting for one state (§2.11–2.14), specialised once per draw.
 pub(crate) struct VertexProgram {
     d: std::sync::Arc<crate::context::Derived>,
@@ -185,6 +221,9 @@ pub(crate) struct VertexProgram {
     mats: [Material; 2],
     /// GL 1.4 point-size attenuation, when on: each vertex's size in its last varying.
     point_size: Option<PointAttenuation>,
+    fog: Option<FogOutput>,
+    /// Texture coordinates (wide vertices only: [`VertexProgram::run_wide`]).
+    tex: TexOutputs,
 }
 
 /// The point parameters' size attenuation (GL 1.4 §3.3), as Mesa's fixed-function vertex
@@ -218,7 +257,6 @@ impl VertexProgram {
     /// [`lighting::LightingSetup::light_batch`], the rest through [`VertexProgram::run`]
     /// (identical results).
     pub(crate) fn run_batch<const N: usize>(&self, a: &[VertexAttribs], out: &mut [Vertex<N>]) {
-        let d = &*self.d;
         let batch = a.len() == lighting::BATCH
             && self.lighting_on
             && !self.phong
@@ -229,6 +267,16 @@ impl VertexProgram {
             }
             return;
         }
+        self.lit_batch(a, out);
+        for (o, a) in out.iter_mut().zip(a) {
+            self.finish(a, o);
+        }
+    }
+
+    /// [`Self::run_batch`] for a full batch lit in lanes: clip position and colours.
+    #[inline(always)]
+    fn lit_batch<const N: usize>(&self, a: &[VertexAttribs], out: &mut [Vertex<N>]) {
+        let d = &*self.d;
         let mut eye = [Vec3::ZERO; lighting::BATCH];
         let mut n = [Vec3::ZERO; lighting::BATCH];
         for k in 0..lighting::BATCH {
@@ -244,11 +292,6 @@ impl VertexProgram {
         };
         for (o, lit) in out.iter_mut().zip(&lit) {
             put_lit(&mut o.var, lit);
-        }
-        if let Some(p) = &self.point_size {
-            for (o, e) in out.iter_mut().zip(&eye) {
-                o.var[N - 1] = p.size_at(e.z);
-            }
         }
     }
 
@@ -302,17 +345,59 @@ impl VertexProgram {
     }
 
     /// Transforms and lights one vertex.
+    #[inline]
     pub(crate) fn run<const N: usize>(&self, a: &VertexAttribs) -> Vertex<N> {
-        let mut v = self.run_colours::<N>(a);
-        if let Some(p) = &self.point_size {
-            let eye_z = (self.d.modelview * a.position).z;
-            v.var[N - 1] = p.size_at(eye_z);
+        let mut v = self.run_colors(a);
+        self.finish(a, &mut v);
+        v
+    }
+
+    /// [`VertexProgram::run`] of a vertex with the texture coordinates `tc` of every unit:
+    /// each textured unit's coordinates after generation and the texture matrix.
+    pub(crate) fn run_wide<const N: usize>(
+        &self,
+        a: &VertexAttribs,
+        tc: &[Vec4; crate::texture::MAX_TEXTURE_COORD_UNITS],
+    ) -> Vertex<N> {
+        let mut v = self.run(a);
+        let t = &self.tex;
+        let obj = a.position.to_array();
+        let (eye, n) = match &t.normals {
+            Some(ns) => (
+                texgen::eye_position(&t.modelview, obj),
+                texgen::transformed_normal(ns, a.normal.to_array()),
+            ),
+            None => ([0.0; 4], [0.0; 3]),
+        };
+        for u in &t.units {
+            let c = texgen::texgen_vertex(&u.gen, obj, eye, n, tc[u.unit].to_array());
+            v.var[u.slot..u.slot + 4].copy_from_slice(&c);
         }
         v
     }
 
-    /// [`VertexProgram::run`] without the point size.
-    fn run_colours<const N: usize>(&self, a: &VertexAttribs) -> Vertex<N> {
+    /// The varyings after the colours: the fog coordinate, and the point size (last
+    /// varying) with the point parameters' attenuation.
+    #[inline(always)]
+    fn finish<const N: usize>(&self, a: &VertexAttribs, v: &mut Vertex<N>) {
+        if let Some(p) = &self.point_size {
+            let eye_z = (self.d.modelview * a.position).z;
+            v.var[N - 1] = p.size_at(eye_z);
+        }
+        if let Some(f) = &self.fog {
+            v.var[f.slot] = raster::fragment::fog::vertex_fog_coord(
+                f.src,
+                &f.modelview,
+                a.position.to_array(),
+                f.eye_pos,
+                a.secondary.w,
+            );
+        }
+    }
+
+    /// Clip position and colours of one vertex.
+    #[inline(always)]
+    fn run_colors<const N: usize>(&self, a: &VertexAttribs) -> Vertex<N> {
         let d = &*self.d;
         let mut v = Vertex {
             clip: (d.mvp * a.position).to_array(),
@@ -376,7 +461,13 @@ impl Context {
 
     /// Transforms and lights one vertex into a wide vertex, with its texture coordinates.
     pub(crate) fn process_vertex_wide(&mut self, a: &VertexAttribs) -> raster::WideVertex {
-        self.vertex_program().run(a)
+        let p = match self.wide_program.take() {
+            Some(p) => p,
+            None => Box::new(self.wide_vertex_program()),
+        };
+        let v = p.run_wide(a, &self.current.tex_coord);
+        self.wide_program = Some(p);
+        v
     }
 
     /// Whether draws use wide vertices (texture coordinates): with texturing, or always when
@@ -384,6 +475,7 @@ impl Context {
     pub(crate) fn wide_vertices(&self) -> bool {
         static FORCED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
         *FORCED.get_or_init(|| std::env::var("FIXEDGL_WIDE_VERTICES").is_ok_and(|v| v != "0"))
+            || !self.sampling_units().is_empty()
     }
 
     /// Transforms and lights `attrs` in order, appending to `out`.
@@ -402,10 +494,19 @@ impl Context {
         self.vertex_program_ref()
     }
 
+    /// [`Context::vertex_program`] with the texture-coordinate outputs wide vertices carry.
+    pub(crate) fn wide_vertex_program(&mut self) -> VertexProgram {
+        let tex = self.tex_outputs();
+        let mut p = self.vertex_program();
+        p.tex = tex;
+        p
+    }
+
     /// [`Context::vertex_program`] when the derived state is known to be up to date
     /// (`derived()` called since the last state change).
     pub(crate) fn vertex_program_ref(&self) -> VertexProgram {
         let d = self.derived.clone().expect("derived state computed");
+        let fog = self.fog_output(&d);
         VertexProgram {
             d,
             phong: self.lighting.shade_model == GL_PHONG_WIN && self.lighting.lighting,
@@ -433,6 +534,8 @@ impl Context {
                     },
                 }
             }),
+            fog,
+            tex: TexOutputs::default(),
         }
     }
     /// Replaces Phong varyings (eye position, normal, colour) by the colours lit at the vertex,
@@ -452,6 +555,166 @@ impl Context {
             let lit = setup.light(&mats, eye, n);
             put_lit(&mut v.var, &lit);
         }
+    }
+
+    /// Where the varyings after the colours begin: after the Gouraud layout's colours the
+    /// state needs, or after the whole Gouraud layout with Phong (whose points and lines are
+    /// lit into the Gouraud layout at their vertices, `light_phong_vertices`).
+    pub(crate) fn extras_at(&self) -> usize {
+        if self.phong_active() {
+            gouraud::COUNT
+        } else {
+            self.gouraud_shader().1
+        }
+    }
+
+    /// The fog coordinate's varying, when the draw fogs.
+    pub(crate) fn fog_slot(&self) -> Option<usize> {
+        self.fog_enabled().then(|| self.extras_at())
+    }
+
+    /// The first varying of the `k`-th textured unit's coordinates: after the fog
+    /// coordinate.
+    pub(crate) fn tex_slot(&self, k: usize) -> usize {
+        self.extras_at() + self.fog_enabled() as usize + 4 * k
+    }
+
+    /// How many varyings a draw whose colour source reads `colors` interpolates: the colours,
+    /// then after [`Context::extras_at`] the fog coordinate and each textured unit's four
+    /// coordinates.
+    pub(crate) fn varying_count(&self, colors: usize) -> usize {
+        let units = self.sampling_units().len();
+        if units > 0 {
+            self.tex_slot(units)
+        } else {
+            match self.fog_slot() {
+                Some(f) => f + 1,
+                None => colors,
+            }
+        }
+    }
+
+    /// The texture-coordinate outputs of the vertex program for the current state.
+    fn tex_outputs(&mut self) -> TexOutputs {
+        let units: Vec<usize> = self.sampling_units().iter().map(|u| u.unit).collect();
+        if units.is_empty() {
+            return TexOutputs::default();
+        }
+        let outs: Vec<TexOutput> = units
+            .iter()
+            .enumerate()
+            .map(|(k, &unit)| TexOutput {
+                unit,
+                slot: self.tex_slot(k),
+                gen: self.texgen_unit(unit),
+            })
+            .collect();
+        let normals = outs.iter().any(|u| u.gen.generates()).then(|| {
+            let l = &self.lighting;
+            let eye_texgen = outs.iter().any(|u| u.gen.needs_eye());
+            let mv = self.transform.modelview.top_matrix_mut();
+            mv.analyse();
+            let length_preserving = mv.is_length_preserving();
+            let lighting_eye = l.lighting
+                && (l.local_viewer
+                    || l.lights.iter().any(|li| li.enabled && li.position.w != 0.0)
+                    || !length_preserving);
+            self.texgen_normal_state(eye_texgen || lighting_eye)
+        });
+        let modelview = self.derived().modelview.to_cols_array();
+        TexOutputs {
+            units: outs,
+            normals,
+            modelview,
+        }
+    }
+
+    /// The fog output of the vertex program, when the draw fogs.
+    fn fog_output(&self, d: &crate::context::Derived) -> Option<FogOutput> {
+        use raster::fragment::fog::FogCoordSource as S;
+        let slot = self.fog_slot()?;
+        let f = &self.fog;
+        let src = if f.coord_src == GL_FOG_COORD {
+            S::FogCoord
+        } else {
+            match f.distance_mode {
+                GL_EYE_PLANE => S::DepthSigned,
+                crate::api::fog::GL_EYE_RADIAL_NV => S::DepthRadial,
+                _ => S::DepthAbs,
+            }
+        };
+        let l = &self.lighting;
+        // build_lighting asks for the eye position for positional lights and a local viewer.
+        let eye_pos = l.lighting
+            && !self.phong_active()
+            && (l.local_viewer || l.lights.iter().any(|li| li.enabled && li.position.w != 0.0));
+        Some(FogOutput {
+            slot,
+            src,
+            eye_pos,
+            modelview: d.modelview.to_cols_array(),
+        })
+    }
+
+    /// The fragment program of the current state (texture environments, colour sum, fog),
+    /// when it is not the colour sum alone.
+    pub(crate) fn fragment_program(
+        &self,
+    ) -> Option<std::sync::Arc<raster::fragment::program::FragmentProgram>> {
+        use raster::fragment::fog::{Fog, FogMode};
+        use raster::fragment::program::{FragmentProgram, TexturedUnit};
+        use raster::fragment::texenv::{TexEnvProgram, TexEnvState};
+        let units = self.sampling_units();
+        let fog_slot = self.fog_slot();
+        if units.is_empty() && fog_slot.is_none() {
+            return None;
+        }
+        let f = &self.fog;
+        let fog = fog_slot.map(|_| Fog {
+            mode: match f.mode {
+                GL_LINEAR => FogMode::Linear,
+                GL_EXP2 => FogMode::Exp2,
+                _ => FogMode::Exp,
+            },
+            start: f.start,
+            end: f.end,
+            density: f.density,
+            color: f.color.to_array(),
+        });
+        let mut state = TexEnvState {
+            color_sum: self.phong_active() || self.gouraud_key().1,
+            fog,
+            ..TexEnvState::default()
+        };
+        for u in &units {
+            state.units[u.unit] =
+                crate::texture::sampling::unit_env(&self.texture.fixed[u.unit].env, u.base_format);
+        }
+        // Building a program runs Mesa's optimisations: once per state.
+        let mut cache = self.program_cache.borrow_mut();
+        let program = match &*cache {
+            Some((s, p)) if *s == state => p.clone(),
+            _ => {
+                let p = std::sync::Arc::new(TexEnvProgram::new(&state));
+                *cache = Some((state, p.clone()));
+                p
+            }
+        };
+        let units = units
+            .into_iter()
+            .enumerate()
+            .map(|(k, u)| TexturedUnit {
+                unit: u.unit,
+                texture: u.texture,
+                sampler: u.sampler,
+                coords: self.tex_slot(k),
+            })
+            .collect();
+        Some(std::sync::Arc::new(FragmentProgram {
+            units,
+            program,
+            fog_coord: fog_slot,
+        }))
     }
 
     /// The flat/Gouraud colour-sum shader, specialised on which varyings the state needs.

@@ -19,8 +19,11 @@
 //! kernels (`crate::kernels`) are specialisations of it for the states [`Pipeline::plain`]
 //! recognises, selected in one place (`crate::rast::Plan`).
 
+pub mod fog;
 pub mod ops;
 pub mod pixels;
+pub mod program;
+pub mod texenv;
 
 use crate::framebuffer::{ColorFormat, ColorRows, Target};
 use crate::state::{Blend, CompareFunc, LogicOp, PolygonStipple, RasterState, StencilState};
@@ -53,6 +56,9 @@ pub enum ShadeStep {
     Colors,
     /// §3.9: the secondary colour's RGB added to the primary's.
     ColorSum,
+    /// The texture environments, colour sum and fog of the draw's [`program::FragmentProgram`]
+    /// (instead of [`ShadeStep::ColorSum`]).
+    Program,
     /// Clamp to [0, 1] (fixed-point buffers; GL_CLAMP_FRAGMENT_COLOR).
     Clamp,
 }
@@ -88,7 +94,7 @@ impl<T: Copy, const N: usize> std::ops::Deref for List<T, N> {
 
 /// The fragment pipeline of one draw: its stages, derived once from [`RasterState`] and the
 /// framebuffer's formats.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Pipeline {
     pub stages: List<Stage, 4>,
     pub shading: List<ShadeStep, 4>,
@@ -98,6 +104,8 @@ pub struct Pipeline {
     /// §3.5.6: the polygon stipple, a coverage test of filled polygons at their window
     /// position ([`Pipeline::stippled`]) that the triangle rasterizers apply.
     pub stipple: Option<PolygonStipple>,
+    /// The fragment program of [`ShadeStep::Program`].
+    pub program: Option<std::sync::Arc<program::FragmentProgram>>,
 }
 
 impl Pipeline {
@@ -131,7 +139,11 @@ impl Pipeline {
         });
         let mut shading = List::new(ShadeStep::Colors);
         shading.push(ShadeStep::Colors);
-        shading.push(ShadeStep::ColorSum);
+        shading.push(if st.program.is_some() {
+            ShadeStep::Program
+        } else {
+            ShadeStep::ColorSum
+        });
         // Fixed-point colour buffers always clamp (GL 2.1 §4.1.8 / §3.13).
         if st.clamp_fragment || format == ColorFormat::Rgba8 {
             shading.push(ShadeStep::Clamp);
@@ -142,6 +154,7 @@ impl Pipeline {
             depth_bits,
             format,
             stipple: st.polygon_stipple,
+            program: st.program.clone(),
         }
     }
 
@@ -176,38 +189,17 @@ impl Pipeline {
     }
 
     /// Runs the stages for one fragment at pixel index `idx` with stored depth `z`;
-    /// `colors()` gives its primary and secondary colours ([`crate::Shader::colors`]) and is
-    /// called at most once, when the colour can matter.
+    /// `shade()` gives its shaded colour ([`Pipeline::shade`] of its colours, or
+    /// [`Pipeline::shade_program`]) and is called at most once, when the colour can matter.
     #[inline]
-    pub fn run(
-        &self,
-        t: &mut Target,
-        idx: usize,
-        z: u32,
-        colors: impl FnOnce() -> ([f32; 4], Option<[f32; 3]>),
-    ) {
-        self.run_covered(t, idx, z, None, colors)
-    }
-
-    /// [`Pipeline::run`] for a fragment of a smooth point or line: the fragment colour's
-    /// alpha is multiplied by `coverage` before the final clamp (as the draw module's
-    /// antialiasing fragment-shader epilogue does).
-    #[inline]
-    pub fn run_covered(
-        &self,
-        t: &mut Target,
-        idx: usize,
-        z: u32,
-        coverage: Option<f32>,
-        colors: impl FnOnce() -> ([f32; 4], Option<[f32; 3]>),
-    ) {
-        let mut colors = Some(colors);
+    pub fn run(&self, t: &mut Target, idx: usize, z: u32, shade: impl FnOnce() -> [f32; 4]) {
+        let mut shade = Some(shade);
         let mut c = [0.0f32; 4];
         for stage in self.stages.iter() {
             match *stage {
                 Stage::Shade => {
-                    let Some(f) = colors.take() else { return };
-                    c = self.shade_covered(f(), coverage);
+                    let Some(f) = shade.take() else { return };
+                    c = f();
                 }
                 Stage::AlphaTest(func, reference) => {
                     if !func.test(c[3], reference) {
@@ -228,21 +220,54 @@ impl Pipeline {
         }
     }
 
-    /// The fragment colour from its source colours: [`Pipeline::shading`] in order.
+    /// The fragment colour from its source colours: [`Pipeline::shading`] in order (for a
+    /// pipeline without a fragment program: the program step leaves the colour as it is).
     #[inline]
     pub fn shade(&self, colors: ([f32; 4], Option<[f32; 3]>)) -> [f32; 4] {
-        self.shade_covered(colors, None)
+        self.shade_via(colors, || colors.0)
     }
 
-    /// [`Pipeline::shade`] with the alpha multiplied by `coverage` after the colour steps
-    /// and before the clamp.
+    /// The fragment colour of a fragment at GL pixel (x, y) through the draw's fragment
+    /// program `bound` (sampling each unit's texel from the fragment's quad: `at` gives the
+    /// primitive's `nv` varyings at any pixel, `var` those at the fragment), then the clamp.
+    #[allow(clippy::too_many_arguments)]
     #[inline]
-    fn shade_covered(
+    pub fn shade_program(
+        &self,
+        bound: &program::BoundProgram<'_>,
+        colors: ([f32; 4], Option<[f32; 3]>),
+        var: &[f32],
+        xy: (i32, i32),
+        fb_height: i32,
+        at: &dyn program::VaryingsAt,
+        nv: usize,
+    ) -> [f32; 4] {
+        self.shade_via(colors, || bound.shade(colors, var, xy, fb_height, at, nv))
+    }
+
+    /// [`Pipeline::shading`] in order, with `program()` giving the
+    /// [`ShadeStep::Program`] step's colour.
+    #[inline(always)]
+    pub fn shade_via(
+        &self,
+        colors: ([f32; 4], Option<[f32; 3]>),
+        program: impl FnOnce() -> [f32; 4],
+    ) -> [f32; 4] {
+        self.shade_via_covered(colors, program, None)
+    }
+
+    /// [`Pipeline::shade_via`] for a fragment of a smooth point or line: the alpha is
+    /// multiplied by `coverage` after the colour steps and before the clamp (as the draw
+    /// module's antialiasing fragment-shader epilogue does).
+    #[inline(always)]
+    pub fn shade_via_covered(
         &self,
         (primary, secondary): ([f32; 4], Option<[f32; 3]>),
+        program: impl FnOnce() -> [f32; 4],
         coverage: Option<f32>,
     ) -> [f32; 4] {
         let mut c = primary;
+        let mut program = Some(program);
         let mut covered = coverage.is_none();
         for step in self.shading.iter() {
             match step {
@@ -250,6 +275,11 @@ impl Pipeline {
                 ShadeStep::ColorSum => {
                     if let Some(s) = secondary {
                         c = [c[0] + s[0], c[1] + s[1], c[2] + s[2], c[3]];
+                    }
+                }
+                ShadeStep::Program => {
+                    if let Some(p) = program.take() {
+                        c = p();
                     }
                 }
                 ShadeStep::Clamp => {
@@ -265,6 +295,11 @@ impl Pipeline {
             c[3] *= coverage.unwrap_or(1.0);
         }
         c
+    }
+
+    /// The draw's fragment program bound for drawing, when it has one.
+    pub fn bind_program(&self) -> Option<program::BoundProgram<'_>> {
+        self.program.as_deref().map(program::BoundProgram::new)
     }
 
     /// The depth test of the plain state when this pipeline is one (see

@@ -69,8 +69,8 @@ impl<'a> PixelWriter<'a> {
             return;
         }
         let idx = self.target.index(x, y);
-        self.pipeline
-            .run(&mut self.target, idx, z, || (color, secondary));
+        let p = &self.pipeline;
+        p.run(&mut self.target, idx, z, || p.shade((color, secondary)));
     }
 
     /// Writes stencil value `s` at (x, y) under `write_mask`, bypassing the stencil and depth

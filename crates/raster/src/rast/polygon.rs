@@ -127,7 +127,7 @@ pub(crate) fn triangle_edges<const N: usize>(
             PolygonMode::Fill => {
                 // The line stipple stage restarts at every triangle it sees.
                 ps.stipple_counter = 0;
-                let s = TriangleSetup::new(tri, st.front_ccw, nv, height, st.flat_shading);
+                let s = TriangleSetup::new(tri, st.front_ccw, nv, height, st.flat_count(nv));
                 if let Some(mut s) = s {
                     if !is_culled(st.cull, s.front_facing) {
                         s.front_facing = colour_front;
