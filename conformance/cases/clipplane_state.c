@@ -20,15 +20,22 @@ int main(int argc, char **argv) {
     glRotatef(40, 0, 0, 1);
     get(GL_CLIP_PLANE1);
     glPopMatrix();
-    /* Rotation without scale: Mesa inverts by its matrix flags, fixedgl from the values;
-     * the two agree here, not for rotation combined with scale (docs/mesa-findings.md). */
+    /* Rotation with uniform scale: Mesa inverts by the matrix's flags (angle-preserving). */
     glPushMatrix();
     glTranslatef(1, 2, 3);
+    glScalef(2, 2, 2);
     glRotatef(40, 0, 0, 1);
     glRotatef(33, 1, 0.5f, 0);
     glClipPlane((GL_CLIP_PLANE0 + 7), e);
     glPopMatrix();
     get((GL_CLIP_PLANE0 + 7));
+    /* After glLoadMatrix (analysed from the values) and then a rotation. */
+    glPushMatrix();
+    glLoadMatrixf((GLfloat[16]){2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 1, 2, 3, 1});
+    glRotatef(25, 0.3f, 1, 0.2f);
+    glClipPlane(GL_CLIP_PLANE0 + 6, e);
+    glPopMatrix();
+    get(GL_CLIP_PLANE0 + 6);
     glClipPlane(GL_CLIP_PLANE0 + 8, e);
     case_errors("glClipPlane(GL_CLIP_PLANE8)");
     glGetClipPlane(GL_CLIP_PLANE0 + 8, (GLdouble[4]){0});
