@@ -21,6 +21,14 @@ impl Indices {
 /// The calls a scene makes (GL names, see docs/api-conventions.md).
 pub trait Gl {
     fn enable(&mut self, cap: GLenum);
+    fn disable(&mut self, cap: GLenum);
+    fn blend_func(&mut self, src: GLenum, dst: GLenum);
+    fn depth_func(&mut self, func: GLenum);
+    fn polygon_mode(&mut self, face: GLenum, mode: GLenum);
+    fn polygon_offset(&mut self, factor: f32, units: f32);
+    /// glPolygonStipple with the default unpack state.
+    fn polygon_stipple(&mut self, pattern: &[u8; 128]);
+    fn color_3f(&mut self, r: f32, g: f32, b: f32);
     fn enable_client_state(&mut self, array: GLenum);
     fn matrix_mode(&mut self, mode: GLenum);
     fn load_identity(&mut self);
@@ -71,6 +79,27 @@ pub trait Gl {
 impl Gl for gl::Context {
     fn enable(&mut self, cap: GLenum) {
         gl::Context::enable(self, cap)
+    }
+    fn disable(&mut self, cap: GLenum) {
+        gl::Context::disable(self, cap)
+    }
+    fn blend_func(&mut self, src: GLenum, dst: GLenum) {
+        gl::Context::blend_func(self, src, dst)
+    }
+    fn depth_func(&mut self, func: GLenum) {
+        gl::Context::depth_func(self, func)
+    }
+    fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
+        gl::Context::polygon_mode(self, face, mode)
+    }
+    fn polygon_offset(&mut self, factor: f32, units: f32) {
+        gl::Context::polygon_offset(self, factor, units)
+    }
+    fn polygon_stipple(&mut self, pattern: &[u8; 128]) {
+        gl::Context::polygon_stipple(self, Some(pattern))
+    }
+    fn color_3f(&mut self, r: f32, g: f32, b: f32) {
+        gl::Context::color_3f(self, r, g, b)
     }
     fn enable_client_state(&mut self, array: GLenum) {
         gl::Context::enable_client_state(self, array)

@@ -46,6 +46,13 @@ gl_table! {
     get_string = "glGetString": fn(name: GLenum) -> *const u8;
     get_error = "glGetError": fn() -> GLenum;
     enable = "glEnable": fn(cap: GLenum);
+    disable = "glDisable": fn(cap: GLenum);
+    blend_func = "glBlendFunc": fn(s: GLenum, d: GLenum);
+    depth_func = "glDepthFunc": fn(f: GLenum);
+    polygon_mode = "glPolygonMode": fn(face: GLenum, mode: GLenum);
+    polygon_offset = "glPolygonOffset": fn(factor: GLfloat, units: GLfloat);
+    polygon_stipple = "glPolygonStipple": fn(mask: *const u8);
+    color_3f = "glColor3f": fn(r: GLfloat, g: GLfloat, b: GLfloat);
     enable_client_state = "glEnableClientState": fn(a: GLenum);
     matrix_mode = "glMatrixMode": fn(m: GLenum);
     load_identity = "glLoadIdentity": fn();
@@ -195,6 +202,12 @@ impl OsMesaGl {
 impl crate::api::Gl for OsMesaGl {
     forward! {
         enable(cap: GLenum);
+        disable(cap: GLenum);
+        blend_func(s: GLenum, d: GLenum);
+        depth_func(f: GLenum);
+        polygon_mode(face: GLenum, mode: GLenum);
+        polygon_offset(factor: f32, units: f32);
+        color_3f(r: f32, g: f32, b: f32);
         enable_client_state(a: GLenum);
         matrix_mode(m: GLenum);
         load_identity();
@@ -254,6 +267,11 @@ impl crate::api::Gl for OsMesaGl {
     fn tex_env_i(&mut self, p: GLenum, v: GLint) {
         // SAFETY: a by-value GL call on this library's current context.
         unsafe { (self.imp.f.tex_env_i)(gl::GL_TEXTURE_ENV, p, v) }
+    }
+
+    fn polygon_stipple(&mut self, pattern: &[u8; 128]) {
+        // SAFETY: 128 readable bytes, the 32 × 32 bitmap under the default unpack state.
+        unsafe { (self.imp.f.polygon_stipple)(pattern.as_ptr()) }
     }
 
     fn fog_fv(&mut self, p: GLenum, v: &[f32; 4]) {

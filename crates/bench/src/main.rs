@@ -36,7 +36,7 @@ struct Options {
 }
 
 const USAGE: &str = "usage: cargo run --release -p bench -- [--quick] [--scene ID] [--width W] [--no-write] [--rounds N] [--no-dropin-build] [--mesa PATH] [--save-images DIR]\n\
-  --scene ID   1, 2, 3, 4, 5, 6 (6a+6b), 6a, 6b, 7 (both sweeps), 7t, 7r, 8 (8f+8t+8q+8c: fog, textures), 8f, 8t, 8q or 8c; implies --no-write\n\
+  --scene ID   1, 2, 3, 4, 5, 6 (6a+6b), 6a, 6b, 7 (both sweeps), 7t, 7r, 8 (8f+8t+8q+8c: fog, textures), 8f, 8t, 8q, 8c, 9 (9b+9w+9s: blended, wireframe with offset, stippled), 9b, 9w or 9s; implies --no-write\n\
   --width W    only the scenes W pixels wide (e.g. --scene 7r --width 4096); implies --no-write\n\
   --mesa PATH  Mesa's libOSMesa.so.8 (default /usr/lib/x86_64-linux-gnu/libOSMesa.so.8)\n\
   --save-images DIR  write each scene's checked read-backs as PNG (scene-ID-WxH-{mesa,fixedgl,rust}.png)";
@@ -319,6 +319,7 @@ fn selected(id: &str, pick: &Option<String>) -> bool {
         Some("6") => id.starts_with('6'),
         Some("7") => id.starts_with('7'),
         Some("8") => id.starts_with('8'),
+        Some("9") => id.starts_with('9'),
         Some(p) => p == id,
     }
 }

@@ -192,6 +192,13 @@ pub enum Kind {
     /// Scene 4's quads textured, minified (LINEAR_MIPMAP_LINEAR); `combine`: a second unit
     /// in GL_COMBINE.
     TexturedFill { combine: bool },
+    /// Scene 4's quads blended (diffuse alpha 0.5, SRC_ALPHA / ONE_MINUS_SRC_ALPHA).
+    BlendedFill,
+    /// Scene 2's mesh filled with GL_POLYGON_OFFSET_FILL, then again in GL_LINE mode with
+    /// GL_LEQUAL, unlit (the wireframe-over-solid idiom).
+    Wireframe,
+    /// Scene 1 with a polygon stipple (through llvmpipe's draw pipeline).
+    StippledSphere,
 }
 
 /// One benchmark scene.
@@ -224,10 +231,12 @@ impl Scene {
             Kind::SphereImmediate { .. }
             | Kind::SphereElements
             | Kind::FogSphere
-            | Kind::TexturedSphere => Some(Mesh::sphere(1.8, self.tess, self.tess)),
+            | Kind::TexturedSphere
+            | Kind::Wireframe
+            | Kind::StippledSphere => Some(Mesh::sphere(1.8, self.tess, self.tess)),
             Kind::Torus => Some(Mesh::torus(1.2, 0.45, self.tess, self.tess / 2)),
             Kind::Tiny => Some(Mesh::wave_grid(self.tess)),
-            Kind::Fill | Kind::TexturedFill { .. } => None,
+            Kind::Fill | Kind::TexturedFill { .. } | Kind::BlendedFill => None,
         }
     }
 
@@ -236,10 +245,13 @@ impl Scene {
             Kind::SphereImmediate { .. }
             | Kind::SphereElements
             | Kind::FogSphere
-            | Kind::TexturedSphere => 2 * self.tess * self.tess,
+            | Kind::TexturedSphere
+            | Kind::StippledSphere => 2 * self.tess * self.tess,
+            // Filled, then every triangle again as lines.
+            Kind::Wireframe => 4 * self.tess * self.tess,
             Kind::Torus => self.tess * self.tess,
             Kind::Tiny => 2 * self.tess * self.tess,
-            Kind::Fill | Kind::TexturedFill { .. } => 40,
+            Kind::Fill | Kind::TexturedFill { .. } | Kind::BlendedFill => 40,
         }
     }
 }
@@ -335,6 +347,30 @@ pub fn main_scenes() -> Vec<Scene> {
             2048,
             Kind::TexturedFill { combine: true },
             0,
+        ),
+        Scene::new(
+            "9b",
+            "scene 4 blended: 20 full-screen quads, alpha 0.5, SRC_ALPHA/ONE_MINUS_SRC_ALPHA",
+            2048,
+            2048,
+            Kind::BlendedFill,
+            0,
+        ),
+        Scene::new(
+            "9w",
+            "wireframe over solid: scene 2's mesh with GL_POLYGON_OFFSET_FILL, then GL_LINE",
+            1024,
+            1024,
+            Kind::Wireframe,
+            128,
+        ),
+        Scene::new(
+            "9s",
+            "scene 1 with GL_POLYGON_STIPPLE",
+            1024,
+            1024,
+            Kind::StippledSphere,
+            256,
         ),
     ]
 }
@@ -446,8 +482,10 @@ pub fn setup<G: Gl>(g: &mut G, s: &Scene, mesh: Option<&Mesh>) {
         | Kind::SphereElements
         | Kind::Torus
         | Kind::FogSphere
-        | Kind::TexturedSphere => perspective(g, 40.0, aspect, 1.0, 20.0),
-        Kind::Fill | Kind::Tiny | Kind::TexturedFill { .. } => {
+        | Kind::TexturedSphere
+        | Kind::Wireframe
+        | Kind::StippledSphere => perspective(g, 40.0, aspect, 1.0, 20.0),
+        Kind::Fill | Kind::Tiny | Kind::TexturedFill { .. } | Kind::BlendedFill => {
             g.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
         }
     }
@@ -520,13 +558,40 @@ pub fn setup<G: Gl>(g: &mut G, s: &Scene, mesh: Option<&Mesh>) {
             two_lights(g);
         }
         Kind::Fill => two_lights(g),
+        Kind::BlendedFill => {
+            two_lights(g);
+            g.material_fv(GL_FRONT, GL_DIFFUSE, &[0.8, 0.8, 0.8, 0.5]);
+            g.enable(GL_BLEND);
+            g.blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        }
+        Kind::Wireframe => {
+            g.translate_f(0.0, 0.0, -5.0);
+            g.enable(GL_NORMALIZE);
+            two_lights(g);
+            g.depth_func(GL_LEQUAL);
+            g.polygon_offset(1.0, 1.0);
+        }
+        Kind::StippledSphere => {
+            g.translate_f(0.0, 0.0, -5.0);
+            g.enable(GL_NORMALIZE);
+            eight_lights(g);
+            let mut pat = [0u8; 128];
+            for (i, b) in pat.iter_mut().enumerate() {
+                *b = if (i / 4) % 2 == 0 { 0xAA } else { 0x55 };
+            }
+            g.polygon_stipple(&pat);
+            g.enable(GL_POLYGON_STIPPLE);
+        }
         Kind::Tiny => {
             g.light_fv(GL_LIGHT0, GL_POSITION, &[0.3, 0.5, 1.0, 0.0]);
             g.enable(GL_LIGHT0);
         }
     }
     if let Some(m) = mesh {
-        if matches!(s.kind, Kind::SphereElements | Kind::Torus | Kind::Tiny) {
+        if matches!(
+            s.kind,
+            Kind::SphereElements | Kind::Torus | Kind::Tiny | Kind::Wireframe
+        ) {
             g.enable_client_state(GL_VERTEX_ARRAY);
             g.enable_client_state(GL_NORMAL_ARRAY);
             g.vertex_pointer_f32(3, m.positions.clone());
@@ -553,7 +618,7 @@ pub fn frame<G: Gl>(g: &mut G, s: &Scene, mesh: Option<&Mesh>) {
     g.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     g.push_matrix();
     match (s.kind, mesh) {
-        (Kind::SphereImmediate { .. } | Kind::FogSphere, Some(m)) => {
+        (Kind::SphereImmediate { .. } | Kind::FogSphere | Kind::StippledSphere, Some(m)) => {
             g.rotate_f(25.0, 0.3, 1.0, 0.0);
             m.draw_strips(g);
         }
@@ -565,6 +630,18 @@ pub fn frame<G: Gl>(g: &mut G, s: &Scene, mesh: Option<&Mesh>) {
             g.rotate_f(25.0, 0.3, 1.0, 0.0);
             g.draw_elements_u32(GL_TRIANGLES, &m.indices);
         }
+        (Kind::Wireframe, Some(m)) => {
+            g.rotate_f(25.0, 0.3, 1.0, 0.0);
+            g.enable(GL_LIGHTING);
+            g.enable(GL_POLYGON_OFFSET_FILL);
+            g.polygon_mode(GL_FRONT_AND_BACK, GL_FILL);
+            g.draw_elements_u32(GL_TRIANGLES, &m.indices);
+            g.disable(GL_POLYGON_OFFSET_FILL);
+            g.disable(GL_LIGHTING);
+            g.polygon_mode(GL_FRONT_AND_BACK, GL_LINE);
+            g.color_3f(1.0, 1.0, 0.3);
+            g.draw_elements_u32(GL_TRIANGLES, &m.indices);
+        }
         (Kind::Torus, Some(m)) => {
             g.rotate_f(55.0, 1.0, 0.2, 0.0);
             g.draw_elements_u32(GL_TRIANGLES, &m.indices);
@@ -573,7 +650,7 @@ pub fn frame<G: Gl>(g: &mut G, s: &Scene, mesh: Option<&Mesh>) {
             g.rotate_f(7.0, 0.0, 0.0, 1.0);
             g.draw_elements_u32(GL_TRIANGLES, &m.indices);
         }
-        (Kind::Fill | Kind::TexturedFill { .. }, _) => {
+        (Kind::Fill | Kind::TexturedFill { .. } | Kind::BlendedFill, _) => {
             let tex = matches!(s.kind, Kind::TexturedFill { .. });
             let two = s.kind == Kind::TexturedFill { combine: true };
             // Back to front, so every fragment of every quad passes the depth test.
