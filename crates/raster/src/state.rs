@@ -367,6 +367,9 @@ pub struct RasterState {
     /// draw module then decides for polygons it processes (see
     /// [`RasterState::triangles_through_draw`]).
     pub two_side: bool,
+    /// glProvokingVertex(GL_FIRST_VERTEX_CONVENTION): the draw module's clipper emits a
+    /// clipped polygon's triangles as (v0, v[i−1], v[i]) instead of (v[i−1], v[i], v0).
+    pub provoking_first: bool,
     /// GL_STENCIL_TEST with its function and operations, or None.
     pub stencil: Option<StencilState>,
     /// GL_ALPHA_TEST with glAlphaFunc, or None.
@@ -427,6 +430,7 @@ impl Default for RasterState {
             line_smooth: false,
             point_size_varying: None,
             two_side: false,
+            provoking_first: false,
             alpha_test: None,
             stencil: None,
             cull: None,

@@ -97,8 +97,9 @@ pub(crate) fn valid_mode(mode: GLenum) -> bool {
 pub(crate) enum Piece {
     Point(usize),
     Line([usize; 2], usize),
-    /// Vertex indices, provoking vertex, and which edges (v[i] → v[i+1]) are polygon boundary.
-    Triangle([usize; 3], usize, [bool; 3]),
+    /// Vertex indices and provoking vertex (unfilled polygons' edges:
+    /// [`draw_pipeline_triangles`]).
+    Triangle([usize; 3], usize),
 }
 
 /// Decomposes `n` vertices of `mode` (table 2.12; mesa-behaviour.md §4.1 splits), handing
@@ -113,11 +114,7 @@ pub(crate) fn decompose<F: FnMut(Piece)>(
     out: &mut F,
 ) {
     let tri = |a: usize, b: usize, c: usize, first_pv: usize, out: &mut F| {
-        out(Piece::Triangle(
-            [a, b, c],
-            if first { first_pv } else { c },
-            [true; 3],
-        ));
+        out(Piece::Triangle([a, b, c], if first { first_pv } else { c }));
     };
     match mode {
         GL_POINTS => (0..n).for_each(|i| out(Piece::Point(i))),
@@ -163,11 +160,11 @@ pub(crate) fn decompose<F: FnMut(Piece)>(
                 let (v0, v1, v2, v3) = (q, q + 1, q + 2, q + 3);
                 if path == DrawPath::Sequential && !flat && !first {
                     // llvmpipe's rect path: diagonal v0–v2.
-                    out(Piece::Triangle([v0, v1, v2], v3, [true, true, false]));
-                    out(Piece::Triangle([v0, v2, v3], v3, [false, true, true]));
+                    out(Piece::Triangle([v0, v1, v2], v3));
+                    out(Piece::Triangle([v0, v2, v3], v3));
                 } else {
-                    out(Piece::Triangle([v0, v1, v3], v3, [true, false, true]));
-                    out(Piece::Triangle([v1, v2, v3], v3, [true, true, false]));
+                    out(Piece::Triangle([v0, v1, v3], v3));
+                    out(Piece::Triangle([v1, v2, v3], v3));
                 }
             }
         }
@@ -175,23 +172,118 @@ pub(crate) fn decompose<F: FnMut(Piece)>(
             let mut i = 0;
             while i + 3 < n {
                 let (s0, s1, s2, s3) = (i, i + 1, i + 2, i + 3);
-                out(Piece::Triangle([s0, s1, s3], s3, [true, true, false]));
-                out(Piece::Triangle([s2, s0, s3], s3, [true, false, true]));
+                out(Piece::Triangle([s0, s1, s3], s3));
+                out(Piece::Triangle([s2, s0, s3], s3));
                 i += 2;
             }
         }
         GL_POLYGON => {
             // Fan around v0 with v0 emitted last; provoking vertex v0.
             for i in 2..n {
-                out(Piece::Triangle(
-                    [i - 1, i, 0],
-                    0,
-                    [true, i == n - 1, i == 2],
-                ));
+                out(Piece::Triangle([i - 1, i, 0], 0));
             }
         }
         _ => {}
     }
+}
+
+/// One triangle as gallium draw's pipeline receives it (draw_decompose_tmp.h): vertex
+/// positions in the primitive in the order emitted, the provoking vertex, the edge flags of
+/// the decomposition (edge i runs v[i] → v[i+1]) and whether it restarts the line stipple.
+pub(crate) struct DrawTriangle {
+    pub pos: [usize; 3],
+    pub pv: usize,
+    pub edges: [bool; 3],
+    pub reset: bool,
+}
+
+/// The triangles of `n` vertices of triangle mode `mode` in draw_decompose_tmp.h's order, for
+/// primitives that go through the draw module's pipeline stages (unfilled, stippled or
+/// offset polygons there depend on the vertex order and the stipple resets). `first`:
+/// glProvokingVertex(GL_FIRST_VERTEX_CONVENTION); quads always take their last vertex
+/// (llvmpipe: PIPE_CAP_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION is 0). The provoking vertex
+/// is the emitted v0 with `first`, else v2. False for the other modes.
+pub(crate) fn draw_pipeline_triangles(
+    mode: GLenum,
+    n: usize,
+    first: bool,
+    out: &mut impl FnMut(DrawTriangle),
+) -> bool {
+    const ALL: [bool; 3] = [true; 3];
+    let mut tri = |pos: [usize; 3], edges: [bool; 3], reset: bool| {
+        let pv = if first { pos[0] } else { pos[2] };
+        out(DrawTriangle {
+            pos,
+            pv,
+            edges,
+            reset,
+        })
+    };
+    match mode {
+        GL_TRIANGLES => {
+            for i in (0..n / 3 * 3).step_by(3) {
+                tri([i, i + 1, i + 2], ALL, true);
+            }
+        }
+        GL_TRIANGLE_STRIP => {
+            for i in 0..n.saturating_sub(2) {
+                let pos = match (first, i & 1 == 1) {
+                    (false, true) => [i + 1, i, i + 2],
+                    (true, true) => [i, i + 2, i + 1],
+                    _ => [i, i + 1, i + 2],
+                };
+                tri(pos, ALL, true);
+            }
+        }
+        GL_TRIANGLE_FAN => {
+            for i in 0..n.saturating_sub(2) {
+                let pos = if first {
+                    [i + 1, i + 2, 0]
+                } else {
+                    [0, i + 1, i + 2]
+                };
+                tri(pos, ALL, true);
+            }
+        }
+        GL_QUADS => {
+            for q in (0..n / 4 * 4).step_by(4) {
+                let [v0, v1, v2, v3] = [q, q + 1, q + 2, q + 3];
+                if first {
+                    tri([v3, v0, v1], [true, true, false], true);
+                    tri([v3, v1, v2], [false, true, true], false);
+                } else {
+                    tri([v0, v1, v3], [true, false, true], true);
+                    tri([v1, v2, v3], [true, true, false], false);
+                }
+            }
+        }
+        GL_QUAD_STRIP => {
+            let mut i = 0;
+            while i + 3 < n {
+                let [s0, s1, s2, s3] = [i, i + 1, i + 2, i + 3];
+                if first {
+                    tri([s3, s2, s0], [true, true, false], true);
+                    tri([s3, s0, s1], [false, true, true], false);
+                } else {
+                    tri([s2, s0, s3], [true, false, true], true);
+                    tri([s0, s1, s3], [true, true, false], false);
+                }
+                i += 2;
+            }
+        }
+        GL_POLYGON => {
+            for i in 0..n.saturating_sub(2) {
+                let (start, last) = (i == 0, i + 3 == n);
+                if first {
+                    tri([0, i + 1, i + 2], [start, true, last], start);
+                } else {
+                    tri([i + 1, i + 2, 0], [true, last, start], start);
+                }
+            }
+        }
+        _ => return false,
+    }
+    true
 }
 
 /// Whether the edges of `mode`'s polygons take edge flags: independent triangles, quads and
@@ -270,7 +362,7 @@ mod tests {
         decompose(mode, n, path, flat, false, &mut |p| out.push(p));
         out.into_iter()
             .filter_map(|p| match p {
-                Piece::Triangle(t, pv, _) => Some((t, pv)),
+                Piece::Triangle(t, pv) => Some((t, pv)),
                 _ => None,
             })
             .collect()
@@ -312,7 +404,7 @@ mod tests {
                     let slots: Vec<u32> = (0..n as u32).map(|i| 3 * i + 7).collect();
                     let mut want = Vec::new();
                     decompose(mode, n, DrawPath::Sequential, false, first, &mut |p| {
-                        if let Piece::Triangle(t, pv, _) = p {
+                        if let Piece::Triangle(t, pv) = p {
                             let at = |i: usize| slots[i] + 100;
                             want.push((t.map(at), at(pv)));
                         }
@@ -351,5 +443,47 @@ mod tests {
             vec![([0, 1, 2], 2), ([0, 2, 3], 3)]
         );
         assert_eq!(tris(GL_TRIANGLES, 7, DrawPath::Sequential, false).len(), 2);
+    }
+
+    /// The flagged edges of the draw-module decomposition, as (from, to) vertex pairs in the
+    /// order draw_pipe_unfilled.c draws them (FLAG_2, FLAG_0, FLAG_1).
+    fn draw_edges(mode: GLenum, n: usize, first: bool) -> (Vec<(usize, usize)>, Vec<bool>) {
+        let (mut edges, mut resets) = (Vec::new(), Vec::new());
+        assert!(draw_pipeline_triangles(mode, n, first, &mut |t| {
+            for k in [2, 0, 1] {
+                if t.edges[k] {
+                    edges.push((t.pos[k], t.pos[(k + 1) % 3]));
+                }
+            }
+            resets.push(t.reset);
+            let pv = if first { t.pos[0] } else { t.pos[2] };
+            assert_eq!(t.pv, pv);
+        }));
+        (edges, resets)
+    }
+
+    #[test]
+    fn draw_pipeline_polygons_flag_their_outline_once() {
+        for first in [false, true] {
+            // A quad's and a polygon's outline, each edge once, in draw_decompose's order.
+            let (e, r) = draw_edges(GL_QUADS, 4, first);
+            let mut sorted: Vec<_> = e.iter().map(|&(a, b)| (a.min(b), a.max(b))).collect();
+            sorted.sort();
+            assert_eq!(sorted, vec![(0, 1), (0, 3), (1, 2), (2, 3)]);
+            assert_eq!(r, vec![true, false]);
+            let (e, r) = draw_edges(GL_POLYGON, 6, first);
+            let mut sorted: Vec<_> = e.iter().map(|&(a, b)| (a.min(b), a.max(b))).collect();
+            sorted.sort();
+            assert_eq!(sorted, vec![(0, 1), (0, 5), (1, 2), (2, 3), (3, 4), (4, 5)]);
+            assert_eq!(r, vec![true, false, false, false]);
+            let (e, r) = draw_edges(GL_QUAD_STRIP, 6, first);
+            assert_eq!(e.len(), 8);
+            assert_eq!(r, vec![true, false, true, false]);
+            // Strips and fans flag every edge of every triangle and restart at each.
+            let (e, r) = draw_edges(GL_TRIANGLE_FAN, 5, first);
+            assert_eq!((e.len(), r), (9, vec![true; 3]));
+        }
+        // The last-vertex quad strip emits (s2, s0, s3) first: its edges s3→s2 then s2→s0.
+        assert_eq!(draw_edges(GL_QUAD_STRIP, 4, false).0[..2], [(3, 2), (2, 0)]);
     }
 }

@@ -5,7 +5,8 @@ use raster::setup::{PreparedVertex, Preparer};
 use raster::{RasterState, Shader, Vertex};
 
 use super::decompose::{
-    decompose, finite, flat_copy, takes_edge_flags, DrawPath, DrawVertices, Piece, Verts,
+    decompose, draw_pipeline_triangles, finite, flat_copy, takes_edge_flags, DrawPath,
+    DrawTriangle, DrawVertices, Piece, Verts,
 };
 use super::queue::{QueueSlot, RasterQueue};
 use crate::context::Context;
@@ -185,7 +186,7 @@ impl Context {
             _ => {
                 let vertex_of = |i: usize| elements.map_or(i, |e| e[i] as usize);
                 decompose(mode, n, path, flat, first, &mut |p| {
-                    if let Piece::Triangle(idx, pv, _) = p {
+                    if let Piece::Triangle(idx, pv) = p {
                         let at = |i: usize| (base + vertex_of(i)) as u32;
                         q.push_piece(fb, (idx.map(at), at(pv)));
                     }
@@ -222,10 +223,33 @@ impl Context {
         let ps = &mut self.draw_pipeline;
         ps.begin_draw();
         let fb = self.fb.get_mut();
-        // draw_decompose_tmp.h's DRAW_PIPE_RESET_STIPPLE: every GL_LINES segment and the first
-        // of a strip or loop; every triangle, but only a quad's first and a polygon's first.
-        let (mut lines, mut tris) = (0usize, 0usize);
-        let mut draw_piece = |p: Piece| match p {
+        // draw_decompose_tmp.h's DRAW_PIPE_RESET_STIPPLE for lines: every GL_LINES segment
+        // and the first of a strip or loop.
+        let mut lines = 0usize;
+        let triangle =
+            |fb: &mut raster::Framebuffer, ps: &mut raster::DrawPipelineState, t: DrawTriangle| {
+                // Edge flags are indexed by position in the primitive.
+                let flagged = takes_edge_flags(mode);
+                let edges: [bool; 3] = std::array::from_fn(|k| {
+                    t.edges[k] && (!flagged || edge_flags.get(t.pos[k]).copied().unwrap_or(true))
+                });
+                let (idx, pv) = (t.pos.map(vertex_of), vertex_of(t.pv));
+                if !idx.iter().all(|&i| finite(&verts[i])) {
+                    return;
+                }
+                let copy;
+                let tri = if flat {
+                    copy = flat_copy(&idx, pv, verts, st.flat_count(st.num_varyings));
+                    [&copy[0], &copy[1], &copy[2]]
+                } else {
+                    idx.map(|i| &verts[i])
+                };
+                raster::draw_triangle_in(fb, st, shader, tri, edges, ps, t.reset);
+            };
+        if draw_pipeline_triangles(mode, n, first, &mut |t| triangle(fb, ps, t)) {
+            return;
+        }
+        decompose(mode, n, path, flat, first, &mut |p| match p {
             Piece::Point(i) => {
                 let i = vertex_of(i);
                 if finite(&verts[i]) {
@@ -247,46 +271,8 @@ impl Context {
                     raster::draw_line_in(fb, st, shader, v, ps, reset);
                 }
             }
-            Piece::Triangle(pos, pv, boundary) => {
-                let reset = match mode {
-                    GL_QUADS | GL_QUAD_STRIP => tris % 2 == 0,
-                    GL_POLYGON => tris == 0,
-                    _ => true,
-                };
-                tris += 1;
-                // Edge flags are indexed by position in the primitive.
-                let flagged = takes_edge_flags(mode);
-                let edges: [bool; 3] = std::array::from_fn(|k| {
-                    boundary[k] && (!flagged || edge_flags.get(pos[k]).copied().unwrap_or(true))
-                });
-                let (idx, pv) = (pos.map(vertex_of), vertex_of(pv));
-                if !idx.iter().all(|&i| finite(&verts[i])) {
-                    return;
-                }
-                let copy;
-                let tri = if flat {
-                    copy = flat_copy(&idx, pv, verts, st.flat_count(st.num_varyings));
-                    [&copy[0], &copy[1], &copy[2]]
-                } else {
-                    idx.map(|i| &verts[i])
-                };
-                raster::draw_triangle_in(fb, st, shader, tri, edges, ps, reset);
-            }
-        };
-        if mode == GL_QUAD_STRIP && !first {
-            // The draw module takes each quad of a strip as (s2, s0, s3), which restarts the
-            // stipple, then (s0, s1, s3) (draw_decompose_tmp.h, last vertex provoking):
-            // [`decompose`]'s pair in the other order.
-            let mut held = None;
-            decompose(mode, n, path, flat, first, &mut |p| match held.take() {
-                None => held = Some(p),
-                Some(h) => {
-                    draw_piece(p);
-                    draw_piece(h);
-                }
-            });
-        } else {
-            decompose(mode, n, path, flat, first, &mut draw_piece);
-        }
+            // Triangle modes were drawn above.
+            Piece::Triangle(..) => {}
+        });
     }
 }

@@ -48,7 +48,7 @@ impl Context {
         if !strip {
             let vertex_of = |i: usize| base + slots[elements.map_or(i, |e| e[i] as usize)] as usize;
             decompose(mode, n, path, flat, first, &mut |p| {
-                if let Piece::Triangle(idx, pv, _) = p {
+                if let Piece::Triangle(idx, pv) = p {
                     let at = |i: usize| vertex_of(i) as u32;
                     q.pieces.push((idx.map(at), at(pv)));
                 }

@@ -154,6 +154,7 @@ impl Context {
             line_smooth: r.line_smooth,
             point_size_varying: None,
             two_side: self.lighting.lighting && self.lighting.two_side,
+            provoking_first: self.raster.provoking_first,
             alpha_test: r
                 .alpha_test
                 .then(|| (compare_func(r.alpha_func), r.alpha_ref)),

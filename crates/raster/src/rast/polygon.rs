@@ -64,6 +64,12 @@ pub(crate) fn triangle_edges<const N: usize>(
     }
     let (mut last_tri_was_null, mut tri_was_not_null) = (false, false);
     for (t, [a, b, c]) in poly.fan_indices().enumerate() {
+        // draw_pipe_clip.c emit_poly with the first-vertex convention: (v0, v[i-1], v[i]).
+        let [a, b, c] = if poly.clipped && st.provoking_first {
+            [c, a, b]
+        } else {
+            [a, b, c]
+        };
         let mut tri = [w[a], w[b], w[c]];
         // Edge flags per header edge: FLAG_0 = v0→v1, FLAG_1 = v1→v2, FLAG_2 = v2→v0.
         let (flags, reset) = if !poly.clipped {
@@ -82,14 +88,19 @@ pub(crate) fn triangle_edges<const N: usize>(
             last_tri_was_null = tri_null;
             tri_was_not_null |= !tri_null;
             let i = t + 2;
-            (
-                [
-                    poly.edge[i - 1],
-                    i == n - 1 && poly.edge[i],
-                    t == 0 && poly.edge[0],
-                ],
-                t == 0,
-            )
+            let (first, middle, last) = (
+                t == 0 && poly.edge[0],
+                poly.edge[i - 1],
+                i == n - 1 && poly.edge[i],
+            );
+            // With the first-vertex convention FLAG_0 is the edge 0 → 1 (first triangle),
+            // FLAG_1 the polygon edge i-1 → i, FLAG_2 the closing edge.
+            let flags = if st.provoking_first {
+                [first, middle, last]
+            } else {
+                [middle, last, first]
+            };
+            (flags, t == 0)
         };
         let vflag = [
             poly.vertex_edge[a],
