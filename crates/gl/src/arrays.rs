@@ -401,7 +401,8 @@ impl Context {
         };
     }
 
-    /// glSecondaryColorPointer (size 3).
+    /// glSecondaryColorPointer (size 3 or 4, as Mesa's compatibility context accepts; the
+    /// fourth component is not used).
     pub fn secondary_color_pointer(
         &mut self,
         size: GLint,
@@ -412,7 +413,7 @@ impl Context {
         if self.begin_end_nop() {
             return;
         }
-        if size != 3 || stride < 0 {
+        if !(3..=4).contains(&size) || stride < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
         if type_size(ty) == 0 {

@@ -132,6 +132,9 @@ pub struct Context {
     pub(crate) client_attrib_stack: Vec<crate::api::attrib::ClientAttribSnapshot>,
     /// The fast paths drawing may use ([`Context::set_fast_paths`]).
     pub(crate) fast_paths: raster::FastPaths,
+    /// The draw module's pipeline state carried across primitives (the line stipple
+    /// counter).
+    pub(crate) draw_pipeline: raster::DrawPipelineState,
     /// Sampler views of recently sampled texture objects.
     pub(crate) sampler_views: std::cell::RefCell<Vec<crate::texture::sampling::CachedView>>,
     /// The wide vertex program of the open glBegin/glEnd primitive, built at its first
@@ -207,6 +210,7 @@ impl Context {
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
             fast_paths: raster::FastPaths::from_env(),
+            draw_pipeline: Default::default(),
             program_cache: Default::default(),
             sampler_views: Default::default(),
             wide_program: None,

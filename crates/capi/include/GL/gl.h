@@ -1421,6 +1421,7 @@ GLAPI void * GLAPIENTRY glMapBufferARB(GLenum target, GLenum access);
 GLAPI GLboolean GLAPIENTRY glUnmapBufferARB(GLenum target);
 GLAPI void GLAPIENTRY glGetBufferParameterivARB(GLenum target, GLenum pname, GLint *params);
 GLAPI void GLAPIENTRY glGetBufferPointervARB(GLenum target, GLenum pname, void * *params);
+GLAPI void GLAPIENTRY glBlendEquationSeparate(GLenum modeRGB, GLenum modeAlpha);
 
 #ifdef __cplusplus
 }

@@ -1,5 +1,6 @@
 /* Calls entry points fixedgl does not implement: each records GL_INVALID_OPERATION and is
  * named once on stderr (unless FIXEDGL_QUIET=1). Prints the errors seen. */
+#define GL_GLEXT_PROTOTYPES
 #include <stdio.h>
 #include <GL/osmesa.h>
 
@@ -12,24 +13,24 @@ int main(void)
     printf("glClearIndex: 0x%x\n", glGetError());
     glClearIndex(1.0f);
     printf("glClearIndex again: 0x%x\n", glGetError());
-    glLogicOp(GL_XOR);
-    printf("glLogicOp: 0x%x\n", glGetError());
+    glIndexMask(0xff);
+    printf("glIndexMask: 0x%x\n", glGetError());
     printf("after: 0x%x\n", glGetError());
     /* Compiled into a list: the error is raised when the list runs (and at once under
-       GL_COMPILE_AND_EXECUTE); glGetClipPlane executes at once. */
+       GL_COMPILE_AND_EXECUTE); glGetQueryiv executes at once. */
     glNewList(1, GL_COMPILE);
-    glLogicOp(GL_XOR);
+    glIndexMask(0xf);
     glEndList();
     printf("compiled: 0x%x\n", glGetError());
     glCallList(1);
     printf("called: 0x%x\n", glGetError());
     glNewList(2, GL_COMPILE_AND_EXECUTE);
-    glLogicOp(GL_XOR);
+    glIndexMask(0xf);
     glEndList();
     printf("compiled and executed: 0x%x\n", glGetError());
-    GLdouble eq[4];
+    GLint q[1];
     glNewList(3, GL_COMPILE);
-    glGetClipPlane(GL_CLIP_PLANE0, eq);
+    glGetQueryiv(0x8914 /* GL_SAMPLES_PASSED */, 0x8865 /* GL_CURRENT_QUERY */, q);
     glEndList();
     printf("query while compiling: 0x%x\n", glGetError());
     OSMesaDestroyContext(c);

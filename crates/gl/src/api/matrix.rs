@@ -27,6 +27,9 @@ impl Context {
         if matches!(self.transform.matrix_mode, GL_MODELVIEW | GL_PROJECTION) {
             self.dirty |= dirty::MATRIX;
         }
+        if self.transform.matrix_mode == GL_PROJECTION {
+            self.projection_changed();
+        }
     }
 
     /// Applies `op` to the top of the current stack, outside Begin/End.

@@ -5,7 +5,8 @@ use raster::setup::{PreparedVertex, Preparer};
 use raster::{RasterState, Shader, Vertex};
 
 use super::decompose::{
-    decompose, finite, flat_copy, takes_edge_flags, DrawPath, DrawVertices, Piece, Verts,
+    decompose, draw_pipeline_triangles, finite, flat_copy, takes_edge_flags, DrawPath,
+    DrawTriangle, DrawVertices, Piece, Verts,
 };
 use super::queue::{QueueSlot, RasterQueue};
 use crate::context::Context;
@@ -46,6 +47,7 @@ impl Context {
         edge_flags: &[bool],
         path: DrawPath,
     ) {
+        self.validate_clip_planes();
         if self.render.mode != GL_RENDER {
             return self.feedback_draw(mode, verts, elements, edge_flags);
         }
@@ -82,11 +84,17 @@ impl Context {
         Context: QueueSlot<N>,
         raster::Widths: raster::Width<N>,
     {
-        // A draw with any vertex outside the view volume goes through the draw module's clip
-        // pipeline, which splits quads as the indexed path does (observed on llvmpipe:
-        // conformance cases quad_split_clipped, quad_split_merged_draws).
-        let outside = |v: &Vertex<N>| raster::clip::clip_mask(&v.clip) != 0;
-        let path = if mode == GL_QUADS && path == DrawPath::Sequential && verts.iter().any(outside)
+        // A draw with any vertex outside the view volume (or a user clip plane) goes through
+        // the draw module's clip pipeline, which splits quads as the indexed path does
+        // (observed on llvmpipe: conformance cases quad_split_clipped,
+        // quad_split_merged_draws); so does one whose triangles go through its pipeline
+        // stages.
+        let planes = self.user_clip_planes();
+        let outside = |v: &Vertex<N>| raster::clip::clip_mask(&v.clip, &planes) != 0;
+        let through_draw = self.triangles_through_draw();
+        let path = if mode == GL_QUADS
+            && path == DrawPath::Sequential
+            && (through_draw || verts.iter().any(outside))
         {
             DrawPath::Indexed
         } else {
@@ -103,8 +111,16 @@ impl Context {
         } else {
             self.gouraud_shader()
         };
-        let st = self.raster_state(nvar);
-        if st.polygon_mode == [raster::PolygonMode::Fill; 2] && !lines_or_points {
+        let mut st = self.raster_state(nvar);
+        if self.point_attenuated() {
+            // Each vertex carries its point size in its last varying, interpolated where the
+            // clipper makes the vertices of a polygon drawn as points.
+            st.point_size_varying = Some(N - 1);
+            if !lines_or_points && st.polygon_mode.contains(&raster::PolygonMode::Point) {
+                st.num_varyings = N;
+            }
+        }
+        if !st.triangles_through_draw() && !lines_or_points {
             let q = self.take_queue::<N>(st, phong, shader);
             self.queue_filled(q, mode, verts, ready, elements, path);
         } else {
@@ -170,7 +186,7 @@ impl Context {
             _ => {
                 let vertex_of = |i: usize| elements.map_or(i, |e| e[i] as usize);
                 decompose(mode, n, path, flat, first, &mut |p| {
-                    if let Piece::Triangle(idx, pv, _) = p {
+                    if let Piece::Triangle(idx, pv) = p {
                         let at = |i: usize| (base + vertex_of(i)) as u32;
                         q.push_piece(fb, (idx.map(at), at(pv)));
                     }
@@ -204,34 +220,20 @@ impl Context {
         let n = elements.map_or(verts.len(), |e| e.len());
         let vertex_of = |i: usize| elements.map_or(i, |e| e[i] as usize);
         self.join_raster();
+        let ps = &mut self.draw_pipeline;
+        ps.begin_draw();
         let fb = self.fb.get_mut();
-        decompose(mode, n, path, flat, first, &mut |p| match p {
-            Piece::Point(i) => {
-                let i = vertex_of(i);
-                if finite(&verts[i]) {
-                    raster::draw_point(fb, st, shader, &verts[i]);
-                }
-            }
-            Piece::Line(idx, pv) => {
-                let (idx, pv) = (idx.map(vertex_of), vertex_of(pv));
-                let copy;
-                let v = if flat {
-                    copy = flat_copy(&idx, pv, verts, st.flat_count(st.num_varyings));
-                    [&copy[0], &copy[1]]
-                } else {
-                    idx.map(|i| &verts[i])
-                };
-                if v.iter().all(|v| finite(v)) {
-                    raster::draw_line(fb, st, shader, v);
-                }
-            }
-            Piece::Triangle(pos, pv, boundary) => {
+        // draw_decompose_tmp.h's DRAW_PIPE_RESET_STIPPLE for lines: every GL_LINES segment
+        // and the first of a strip or loop.
+        let mut lines = 0usize;
+        let triangle =
+            |fb: &mut raster::Framebuffer, ps: &mut raster::DrawPipelineState, t: DrawTriangle| {
                 // Edge flags are indexed by position in the primitive.
                 let flagged = takes_edge_flags(mode);
                 let edges: [bool; 3] = std::array::from_fn(|k| {
-                    boundary[k] && (!flagged || edge_flags.get(pos[k]).copied().unwrap_or(true))
+                    t.edges[k] && (!flagged || edge_flags.get(t.pos[k]).copied().unwrap_or(true))
                 });
-                let (idx, pv) = (pos.map(vertex_of), vertex_of(pv));
+                let (idx, pv) = (t.pos.map(vertex_of), vertex_of(t.pv));
                 if !idx.iter().all(|&i| finite(&verts[i])) {
                     return;
                 }
@@ -242,8 +244,35 @@ impl Context {
                 } else {
                     idx.map(|i| &verts[i])
                 };
-                raster::draw_triangle_edges(fb, st, shader, tri, edges);
+                raster::draw_triangle_in(fb, st, shader, tri, edges, ps, t.reset);
+            };
+        if draw_pipeline_triangles(mode, n, first, &mut |t| triangle(fb, ps, t)) {
+            return;
+        }
+        decompose(mode, n, path, flat, first, &mut |p| match p {
+            Piece::Point(i) => {
+                let i = vertex_of(i);
+                if finite(&verts[i]) {
+                    raster::draw_point_in(fb, st, shader, &verts[i], ps);
+                }
             }
+            Piece::Line(idx, pv) => {
+                let reset = mode == GL_LINES || lines == 0;
+                lines += 1;
+                let (idx, pv) = (idx.map(vertex_of), vertex_of(pv));
+                let copy;
+                let v = if flat {
+                    copy = flat_copy(&idx, pv, verts, st.flat_count(st.num_varyings));
+                    [&copy[0], &copy[1]]
+                } else {
+                    idx.map(|i| &verts[i])
+                };
+                if v.iter().all(|v| finite(v)) {
+                    raster::draw_line_in(fb, st, shader, v, ps, reset);
+                }
+            }
+            // Triangle modes were drawn above.
+            Piece::Triangle(..) => {}
         });
     }
 }

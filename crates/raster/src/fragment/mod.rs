@@ -27,7 +27,7 @@ pub mod texenv;
 
 use crate::convert::float_to_unorm8;
 use crate::framebuffer::{ColorFormat, ColorRows, Target};
-use crate::state::{BlendFactor, CompareFunc, RasterState, StencilState};
+use crate::state::{Blend, CompareFunc, LogicOp, PolygonStipple, RasterState, StencilState};
 
 /// One stage of the fragment pipeline, in order (see the module).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -45,9 +45,10 @@ pub enum Stage {
         stencil: Option<StencilState>,
         depth: Option<(CompareFunc, bool)>,
     },
-    /// Conversion, blending (src, dst), the colour mask and the store.
+    /// Conversion, blending or the logic operation, the colour mask and the store.
     Output {
-        blend: Option<(BlendFactor, BlendFactor)>,
+        blend: Option<Blend>,
+        logic: Option<LogicOp>,
         mask: [bool; 4],
     },
 }
@@ -104,6 +105,9 @@ pub struct Pipeline {
     /// Depth buffer bits (0: none).
     pub depth_bits: u32,
     pub format: ColorFormat,
+    /// §3.5.6: the polygon stipple, a coverage test of filled polygons at their window
+    /// position ([`Pipeline::stippled`]) that the triangle rasterizers apply.
+    pub stipple: Option<PolygonStipple>,
     /// The fragment program of [`ShadeStep::Program`].
     pub program: Option<std::sync::Arc<program::FragmentProgram>>,
 }
@@ -133,8 +137,12 @@ impl Pipeline {
                 stages.push(Stage::Shade);
             }
         }
+        // A logic operation replaces blending; on a float buffer it does nothing
+        // (lp_bld_blend_aos.c), blending included.
+        let float = format == ColorFormat::RgbaF32;
         stages.push(Stage::Output {
-            blend: st.blend,
+            blend: st.blend.filter(|_| st.logic_op.is_none()),
+            logic: st.logic_op.filter(|_| !float),
             mask: st.color_mask,
         });
         let mut shading = List::new(ShadeStep::Colors);
@@ -153,6 +161,7 @@ impl Pipeline {
             shading,
             depth_bits,
             format,
+            stipple: st.polygon_stipple,
             program: st.program.clone(),
         }
     }
@@ -174,6 +183,16 @@ impl Pipeline {
             0
         } else {
             crate::convert::depth_to_fixed(z, self.depth_bits)
+        }
+    }
+
+    /// Whether the polygon stipple keeps pixel (x, y) of a filled polygon (always without
+    /// one): bit 31 − (x mod 32) of row y mod 32, window-aligned (st_atom_stipple.c).
+    #[inline(always)]
+    pub fn stippled(&self, x: i32, y: i32) -> bool {
+        match &self.stipple {
+            None => true,
+            Some(rows) => rows[(y & 31) as usize] >> (31 - (x & 31)) & 1 != 0,
         }
     }
 
@@ -205,7 +224,11 @@ impl Pipeline {
                         return;
                     }
                 }
-                Stage::Output { blend, mask } => ops::write_color(t, idx, c, blend, mask),
+                Stage::Output {
+                    ref blend,
+                    logic,
+                    mask,
+                } => ops::write_color(t, idx, c, blend.as_ref(), logic, mask),
             }
         }
     }
@@ -240,11 +263,25 @@ impl Pipeline {
     #[inline(always)]
     pub fn shade_via(
         &self,
+        colors: ([f32; 4], Option<[f32; 3]>),
+        program: impl FnOnce() -> [f32; 4],
+    ) -> [f32; 4] {
+        self.shade_via_covered(colors, program, None)
+    }
+
+    /// [`Pipeline::shade_via`] for a fragment of a smooth point or line: the alpha is
+    /// multiplied by `coverage` after the colour steps and before the clamp (as the draw
+    /// module's antialiasing fragment-shader epilogue does).
+    #[inline(always)]
+    pub fn shade_via_covered(
+        &self,
         (primary, secondary): ([f32; 4], Option<[f32; 3]>),
         program: impl FnOnce() -> [f32; 4],
+        coverage: Option<f32>,
     ) -> [f32; 4] {
         let mut c = primary;
         let mut program = Some(program);
+        let mut covered = coverage.is_none();
         for step in self.shading.iter() {
             match step {
                 ShadeStep::Colors => {}
@@ -259,9 +296,16 @@ impl Pipeline {
                     }
                 }
                 ShadeStep::Clamp => {
+                    if let Some(a) = coverage {
+                        c[3] *= a;
+                        covered = true;
+                    }
                     c = c.map(|v| if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) });
                 }
             }
+        }
+        if !covered {
+            c[3] *= coverage.unwrap_or(1.0);
         }
         c
     }
@@ -279,6 +323,7 @@ impl Pipeline {
             self.shading[..] == [ShadeStep::Colors, ShadeStep::ColorSum, ShadeStep::Clamp][..];
         let output = Stage::Output {
             blend: None,
+            logic: None,
             mask: [true; 4],
         };
         let depth = match self.stages[..] {
@@ -293,16 +338,17 @@ impl Pipeline {
             }
             _ => return None,
         };
-        (rgba8 && shading && self.depth_bits <= 24).then_some(PlainState {
+        let plain = rgba8 && shading && self.depth_bits <= 24 && self.stipple.is_none();
+        plain.then_some(PlainState {
             depth,
             depth_bits: self.depth_bits,
         })
     }
 }
 
-/// The plain state: an RGBA8 buffer, no alpha test, stencil test, blending or colour mask,
-/// the colour the colour sum of the source colours (clamped), depth of at most 24 bits — what
-/// the fast kernels draw.
+/// The plain state: an RGBA8 buffer, no alpha test, stencil test, blending, logic operation,
+/// colour mask or polygon stipple, the colour the colour sum of the source colours
+/// (clamped), depth of at most 24 bits — what the fast kernels draw.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlainState {
     /// The depth test (function, depth writes), when there is one and a depth buffer.

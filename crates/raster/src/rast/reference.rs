@@ -1,7 +1,8 @@
-//! The reference rasterizer: a set-up triangle's covered spans (§3.5.1), each fragment's
-//! depth and perspective-correct varyings from its planes, its colours from the colour
-//! source, and the whole fragment pipeline ([`Pipeline::run`]). Every other path must give
-//! its pixels (tests/equivalence.rs).
+//! The reference rasterizer: a set-up triangle's covered spans (§3.5.1) less those the
+//! polygon stipple drops, each fragment's depth (with its polygon offset) and
+//! perspective-correct varyings from its planes, its colours from the colour source, and
+//! the whole fragment pipeline ([`Pipeline::run`]). Every other path must give its pixels
+//! (tests/equivalence.rs).
 
 use crate::fragment::program::BoundProgram;
 use crate::fragment::texenv::MAX_TEXTURE_UNITS;
@@ -65,7 +66,10 @@ fn walk<const N: usize>(
         let yd = s.row_down(y);
         let base = t.index(0, y);
         for x in lo..=hi {
-            let z = p.depth_fixed(plane_at(&s.zplane, x as f32, yd));
+            if !p.stippled(x, y) {
+                continue;
+            }
+            let z = p.depth_fixed(s.offset_depth(plane_at(&s.zplane, x as f32, yd)));
             p.run(t, base + x as usize, z, || shade(x, y));
         }
     });
@@ -108,8 +112,11 @@ fn walk_quads<const N: usize>(
                 let yd = fbh - 1 - y;
                 let base = t.index(0, y);
                 for x in qx.max(l)..=(qx + 1).min(h) {
+                    if !p.stippled(x, y) {
+                        continue;
+                    }
                     let lane = ((x & 1) + 2 * (yd & 1)) as usize;
-                    let z = p.depth_fixed(plane_at(&s.zplane, x as f32, yd as f32));
+                    let z = p.depth_fixed(s.offset_depth(plane_at(&s.zplane, x as f32, yd as f32)));
                     p.run(t, base + x as usize, z, || {
                         let q = quad.get_or_init(|| bound.quad((qx, qyd), fbh, &at, nv));
                         let v = &q.var[lane][..nv];
