@@ -453,7 +453,8 @@ impl Context {
             DrawPrim::Line(a, b) => {
                 let va = &verts[order[a]];
                 let vb = &verts[order[b]];
-                if let Some((l, g)) = clip_line_generated([va, vb], gouraud::COUNT, &st.clip_planes) {
+                if let Some((l, g)) = clip_line_generated([va, vb], gouraud::COUNT, &st.clip_planes)
+                {
                     // draw_pipe_clip.c do_clip_line: flat shaded, a vertex made by clipping
                     // takes the provoking vertex's colours (copy_flat).
                     let prov = if first { va } else { vb };
