@@ -164,6 +164,7 @@ unsafe fn client_memory<'a>(c: &mut OsContext, max: usize) -> Result<ClientMemor
             }
             t
         },
+        fog_coord: get(&arrays.fog_coord)?,
     })
 }
 
@@ -876,3 +877,11 @@ pub use self::glGetBufferPointerv as glGetBufferPointervARB;
 pub use self::glGetBufferSubData as glGetBufferSubDataARB;
 pub use self::glMapBuffer as glMapBufferARB;
 pub use crate::custom_eval::*;
+
+pub unsafe fn glFogCoordPointer(type_: GLenum, stride: GLsizei, pointer: *const c_void) {
+    call("glFogCoordPointer", |c| {
+        c.core()?
+            .fog_coord_pointer(type_, stride, ArraySource::Client(pointer as usize));
+        Ok(())
+    })
+}

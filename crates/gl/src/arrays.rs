@@ -160,6 +160,7 @@ pub struct ClientMemory<'a> {
     pub secondary_color: Option<&'a [u8]>,
     /// Per texture coordinate unit.
     pub tex_coord: [Option<&'a [u8]>; crate::texture::MAX_TEXTURE_COORD_UNITS],
+    pub fog_coord: Option<&'a [u8]>,
 }
 
 /// Size in bytes of a GL data type.
@@ -264,6 +265,7 @@ struct Fetch<'a> {
     secondary: Option<&'a [u8]>,
     /// Per texture coordinate unit.
     tex: [Option<&'a [u8]>; crate::texture::MAX_TEXTURE_COORD_UNITS],
+    fog: Option<&'a [u8]>,
 }
 
 impl Fetch<'_> {
@@ -428,6 +430,27 @@ impl Context {
         };
     }
 
+    /// glFogCoordPointer (GL 1.4): GL_FLOAT or GL_DOUBLE (GL_HALF_FLOAT, which Mesa also takes,
+    /// is GL_INVALID_ENUM here); a negative stride is GL_INVALID_VALUE.
+    pub fn fog_coord_pointer(&mut self, ty: GLenum, stride: GLsizei, src: ArraySource) {
+        if self.begin_end_nop() {
+            return;
+        }
+        if stride < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        if !matches!(ty, GL_FLOAT | GL_DOUBLE) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.arrays.fog_coord = ArrayPointer {
+            enabled: self.arrays.fog_coord.enabled,
+            size: 1,
+            ty,
+            stride,
+            source: self.array_source(src),
+        };
+    }
+
     fn fetch<'a>(&'a self, mem: &ClientMemory<'a>) -> Option<Fetch<'a>> {
         let a = &self.arrays;
         Some(Fetch {
@@ -436,6 +459,7 @@ impl Context {
             color: resolve(&a.color, mem.color),
             secondary: resolve(&a.secondary_color, mem.secondary_color),
             tex: std::array::from_fn(|u| resolve(&a.tex_coord[u], mem.tex_coord[u])),
+            fog: resolve(&a.fog_coord, mem.fog_coord),
         })
     }
 
@@ -457,7 +481,8 @@ fn element_attribs(
     let all = fits(&a.vertex, Some(f.vertex))
         && fits(&a.normal, f.normal)
         && fits(&a.color, f.color)
-        && fits(&a.secondary_color, f.secondary);
+        && fits(&a.secondary_color, f.secondary)
+        && fits(&a.fog_coord, f.fog);
     all.then(|| element_attribs_in_bounds(a, current, f, i))
 }
 
@@ -495,6 +520,9 @@ fn element_attribs_in_bounds(
         }
         attrs.secondary = c;
     }
+    if let Some(b) = f.fog {
+        attrs.secondary.w = read_component(b, &a.fog_coord, i, 0, false);
+    }
     attrs
 }
 
@@ -515,7 +543,8 @@ impl<'a> FloatFetch<'a> {
             && (2..=4).contains(&a.vertex.size)
             && (f.normal.is_none() || a.normal.ty == GL_FLOAT)
             && f.color.is_none()
-            && f.secondary.is_none();
+            && f.secondary.is_none()
+            && f.fog.is_none();
         plain.then(|| FloatFetch {
             vertex: f.vertex,
             stride: a.vertex.effective_stride(),
@@ -943,6 +972,9 @@ impl Context {
         if self.arrays.secondary_color.enabled {
             let s = a.secondary;
             self.secondary_color_3f(s.x, s.y, s.z);
+        }
+        if self.arrays.fog_coord.enabled {
+            self.fog_coord_f(a.secondary.w);
         }
         let p = a.position;
         self.vertex_4f(p.x, p.y, p.z, p.w);

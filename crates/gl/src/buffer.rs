@@ -509,7 +509,8 @@ impl Context {
         let main = [&a.vertex, &a.normal, &a.color, &a.secondary_color].map(snap);
         let tex: [_; crate::texture::MAX_TEXTURE_COORD_UNITS] =
             std::array::from_fn(|u| snap(&a.tex_coord[u]));
-        if main.iter().chain(&tex).all(Option::is_none) {
+        let fog = snap(&a.fog_coord);
+        if main.iter().chain(&tex).all(Option::is_none) && fog.is_none() {
             return f(self, mem);
         }
         fn bytes(s: &Option<(Arc<Vec<u8>>, usize)>) -> Option<&[u8]> {
@@ -531,6 +532,9 @@ impl Context {
             if let Some(b) = bytes(s) {
                 *slot = Some(b);
             }
+        }
+        if let Some(b) = bytes(&fog) {
+            m.fog_coord = Some(b);
         }
         f(self, &m)
     }
