@@ -291,6 +291,15 @@ fn advertised_extensions_have_their_entry_points() {
                 "glSecondaryColorPointerEXT",
             ],
         ),
+        (
+            "GL_ARB_vertex_buffer_object",
+            &[
+                "glBindBufferARB",
+                "glBufferDataARB",
+                "glMapBufferARB",
+                "glGetBufferPointervARB",
+            ],
+        ),
     ];
     for e in ext.split_whitespace() {
         let Some((_, names)) = entry_points.iter().find(|(n, _)| *n == e) else {
