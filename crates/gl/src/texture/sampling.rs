@@ -56,6 +56,12 @@ impl Context {
                     continue;
                 };
                 let o = lock(&obj);
+                // A depth texture's environment sees its GL_DEPTH_TEXTURE_MODE as the base
+                // format (texstate.c update_tex_combine).
+                let base_format = match base_format {
+                    GL_DEPTH_COMPONENT | GL_DEPTH_STENCIL => o.params.depth_texture_mode,
+                    f => f,
+                };
                 let params = o.params.sampler_params(self.texture.units[u].lod_bias);
                 let sampler = Sampler::from_gl(&params, texture.format());
                 out.push(SamplingUnit {
@@ -147,10 +153,6 @@ pub(crate) fn unit_env(env: &TexEnv, base_format: GLenum) -> TexUnitEnv {
             GL_LUMINANCE_ALPHA => BaseFormat::LuminanceAlpha,
             GL_INTENSITY => BaseFormat::Intensity,
             GL_RGB => BaseFormat::Rgb,
-            // Depth textures sample as (d, d, d, 1) through their depth mode: Mesa's
-            // _BaseFormat is GL_DEPTH_COMPONENT, which the legacy modes treat as LUMINANCE
-            // (texstate.c calculate_derived_texenv).
-            GL_DEPTH_COMPONENT => BaseFormat::Luminance,
             _ => BaseFormat::Rgba,
         },
         mode: match env.mode {
