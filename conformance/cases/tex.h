@@ -132,6 +132,27 @@ static void tx_tilted(float reps) {
     glPopMatrix();
 }
 
+
+/* A window quad with smooth primary colours per corner (alpha too) and texcoords (0.013,0.021)-(1.013,1.021). */
+static void tx_colour_quad(float x0, float y0, float x1, float y1) {
+    glBegin(GL_QUADS);
+    glColor4f(1.0f, 0.2f, 0.1f, 0.9f); glTexCoord2f(0.013f, 0.021f); glVertex2f(x0, y0);
+    glColor4f(0.1f, 0.9f, 0.3f, 0.3f); glTexCoord2f(1.013f, 0.021f); glVertex2f(x1, y0);
+    glColor4f(0.2f, 0.3f, 1.0f, 0.6f); glTexCoord2f(1.013f, 1.021f); glVertex2f(x1, y1);
+    glColor4f(0.9f, 0.9f, 0.2f, 0.1f); glTexCoord2f(0.013f, 1.021f); glVertex2f(x0, y1);
+    glEnd();
+}
+/* Binds a new 8×8 random texture stored as `ifmt` to GL_TEXTURE_2D of the active unit, LINEAR. */
+static GLuint tx_new_random_tex(GLenum ifmt, uint32_t seed) {
+    GLuint t; glGenTextures(1, &t); glBindTexture(GL_TEXTURE_2D, t);
+    GLubyte *p = tx_random_rgba(8, 8, 1, seed);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, (GLint)ifmt, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, p);
+    free(p);
+    tx_filter(GL_LINEAR, GL_LINEAR);
+    return t;
+}
+
 static void tx_err(const char *what) {
     GLenum e;
     int any = 0;
