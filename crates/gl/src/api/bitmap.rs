@@ -6,8 +6,8 @@
 //! bitmap's colour and depth and drawn at the next flush with the state of the last
 //! glBitmap call.
 //!
-//! Texturing of bitmap fragments (§3.7: the current texture coordinates through the
-//! texture matrix) comes with the texturing work: see [`Context::pixel_texture_hook`].
+//! Bitmap fragments are textured (§3.7) with the current texture coordinates:
+//! [`Context::pixel_texturing`].
 
 use std::sync::Arc;
 
@@ -31,6 +31,8 @@ pub(crate) struct PixelDrawState {
     pub st: raster::RasterState,
     /// The current secondary colour when the colour sum is enabled.
     pub secondary: Option<[f32; 3]>,
+    /// Texturing and fog of the fragments ([`Context::pixel_texturing`]).
+    pub tex: Option<PixelTexturing>,
 }
 
 /// Bitmaps gathered but not yet drawn (st_cb_bitmap.c's cache).
@@ -60,6 +62,14 @@ impl Bits {
     }
 }
 
+/// The texturing of a pixel rectangle's fragments: the draw's fragment program and each
+/// unit's one texel.
+#[derive(Clone, Debug)]
+pub(crate) struct PixelTexturing {
+    prog: std::sync::Arc<raster::fragment::program::FragmentProgram>,
+    texels: [[f32; 4]; raster::fragment::texenv::MAX_TEXTURE_UNITS],
+}
+
 impl Context {
     /// The per-fragment state of a pixel operation now.
     pub(crate) fn pixel_draw_state(&self) -> PixelDrawState {
@@ -69,16 +79,50 @@ impl Context {
                 .raster
                 .color_sum
                 .then(|| self.current.secondary_color.truncate().to_array()),
+            tex: self.pixel_texturing(),
         }
     }
 
-    /// Texturing of pixel-rectangle fragments (GL 2.1 §3.6.4, §3.7): returns the fragment
-    /// colour after the texture environments. Texturing is not implemented yet, so the colour
-    /// is unchanged; the texturing work replaces this (bitmaps: the current texture
-    /// coordinates through the texture matrix; glDrawPixels: the current coordinates
-    /// without it; fog uses fog coordinate 0 for both).
-    pub(crate) fn pixel_texture_hook(&self, color: [f32; 4]) -> [f32; 4] {
-        color
+    /// The texturing of the fragments of a pixel rectangle (GL 2.1 §3.6.4, §3.7), when a
+    /// unit textures or fog is on: each unit samples its current texture coordinates, without the
+    /// texture matrix (one texel for the whole rectangle); fog uses fog coordinate 0.
+    /// Mesa's fixed-function fragment program reads the current coordinates as a constant
+    /// only while they cannot vary (no texgen, identity texture matrix, no varying texcoord
+    /// in the last draw); otherwise glBitmap samples the bitmap's own cache coordinates,
+    /// which is not reproduced (docs/mesa-findings.md "Textured pixel rectangles").
+    pub(crate) fn pixel_texturing(&self) -> Option<PixelTexturing> {
+        let prog = self.fragment_program()?;
+        Some(self.pixel_texels(prog))
+    }
+
+    /// `prog` with each unit's texel at the current texture coordinates. A bitmap batch
+    /// keeps the program of its last glBitmap call but samples the coordinates current when
+    /// it is drawn (Mesa reads them as constants at the draw).
+    fn pixel_texels(
+        &self,
+        prog: std::sync::Arc<raster::fragment::program::FragmentProgram>,
+    ) -> PixelTexturing {
+        let mut texels = [[0.0f32; 4]; raster::fragment::texenv::MAX_TEXTURE_UNITS];
+        for u in &prog.units {
+            let quad = [self.current.tex_coord[u.unit].to_array(); 4];
+            let unit = raster::texture::Unit::new(&u.texture, &u.sampler);
+            texels[u.unit] = unit.sample_quad(&quad, Some(&quad))[0];
+        }
+        PixelTexturing { prog, texels }
+    }
+
+    /// A pixel-rectangle fragment's colour after the texture environments and fog of
+    /// `tx` ([`Context::pixel_texturing`]); unchanged without texturing. The colour sum is
+    /// left to the fragment writer.
+    pub(crate) fn pixel_texture_hook(
+        &self,
+        tx: &Option<PixelTexturing>,
+        color: [f32; 4],
+    ) -> [f32; 4] {
+        match tx {
+            Some(t) => t.prog.program.eval(color, None, &t.texels, 0.0),
+            None => color,
+        }
     }
 
     /// glBitmap: `bitmap` holds the image under the unpack state (None: a NULL pointer,
@@ -298,7 +342,11 @@ impl Context {
         size: (i32, i32),
     ) {
         self.fb_generation += 1;
-        let color = self.pixel_texture_hook(color.to_array());
+        let tx = state
+            .tex
+            .as_ref()
+            .map(|t| self.pixel_texels(t.prog.clone()));
+        let color = self.pixel_texture_hook(&tx, color.to_array());
         self.join_raster();
         let fb = self.fb.get_mut();
         let mut wr = raster::fragment::pixels::PixelWriter::new(fb, &state.st);

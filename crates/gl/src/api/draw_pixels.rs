@@ -6,7 +6,8 @@
 //! stencil images write stencil under the write mask only. glCopyPixels blits when nothing
 //! can change the pixels, else draws its source through the same quad.
 //!
-//! Texturing of the fragments comes with the texturing work ([`Context::pixel_texture_hook`]).
+//! The fragments are textured with the current texture coordinates
+//! ([`Context::pixel_texturing`]).
 
 use std::sync::Arc;
 
@@ -322,18 +323,19 @@ impl Context {
             t.zoom[0],
             t.zoom[1],
         );
-        let raster_color = self.pixel_texture_hook(self.raster_pos.color.to_array());
+        let tx = state.tex.clone();
+        let raster_color = self.pixel_texture_hook(&tx, self.raster_pos.color.to_array());
         let stencil_mask = self.raster.stencil_write_mask as u8;
         let depth_mask = self.raster.depth_mask;
         // Colour images: the fragment-shader transfer of each sampled texel.
         let colors: Vec<[f32; 4]> = match &*tex {
-            Texels::Index(v) => v.iter().map(|&c| self.pixel_texture_hook(c)).collect(),
+            Texels::Index(v) => v.iter().map(|&c| self.pixel_texture_hook(&tx, c)).collect(),
             Texels::Color(v) => {
                 let maps = &self.pixel.maps;
                 v.iter()
                     .map(|&c| {
                         let c = transfer::shader_color(&t, maps, c, (w, h), |c, r| v[r * w + c]);
-                        self.pixel_texture_hook(c)
+                        self.pixel_texture_hook(&tx, c)
                     })
                     .collect()
             }
@@ -513,7 +515,8 @@ impl Context {
         let rp = self.raster_pos.position;
         let t = self.pixel.transfer;
         let state = self.pixel_draw_state();
-        let current = self.pixel_texture_hook(self.current.color.to_array());
+        let tx = state.tex.clone();
+        let current = self.pixel_texture_hook(&tx, self.current.color.to_array());
         let stencil_mask = self.raster.stencil_write_mask as u8;
         let depth_mask = self.raster.depth_mask;
         let (wu, hu) = (w as usize, h as usize);
@@ -556,7 +559,7 @@ impl Context {
                 let c = transfer::shader_color(&t, maps, *v, (wu, hu), |c, r| {
                     tex[(hu - 1 - r) * wu + c]
                 });
-                *v = self.pixel_texture_hook(c);
+                *v = self.pixel_texture_hook(&tx, c);
             }
         }
         let fb = self.fb.get_mut();
