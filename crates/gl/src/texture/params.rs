@@ -173,8 +173,9 @@ impl Context {
                 if p.depth_texture_mode == e {
                     return;
                 }
+                // GL_RED too: llvmpipe has ARB_texture_rg (texparam.c:519).
                 match e {
-                    GL_LUMINANCE | GL_INTENSITY | GL_ALPHA => {
+                    GL_LUMINANCE | GL_INTENSITY | GL_ALPHA | GL_RED => {
                         p.depth_texture_mode = e;
                         None
                     }

@@ -153,6 +153,7 @@ pub(crate) fn unit_env(env: &TexEnv, base_format: GLenum) -> TexUnitEnv {
             GL_LUMINANCE_ALPHA => BaseFormat::LuminanceAlpha,
             GL_INTENSITY => BaseFormat::Intensity,
             GL_RGB => BaseFormat::Rgb,
+            GL_RED => BaseFormat::Red,
             _ => BaseFormat::Rgba,
         },
         mode: match env.mode {

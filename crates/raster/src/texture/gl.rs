@@ -5,6 +5,7 @@
 pub const NONE: u32 = 0;
 // pixel formats
 pub const DEPTH_COMPONENT: u32 = 0x1902;
+pub const RED: u32 = 0x1903;
 pub const ALPHA: u32 = 0x1906;
 pub const RGB: u32 = 0x1907;
 pub const RGBA: u32 = 0x1908;

@@ -63,7 +63,7 @@ pub struct GlSamplerParams {
     pub compare_mode: u32,
     /// GL_TEXTURE_COMPARE_FUNC (GL_NEVER … GL_ALWAYS).
     pub compare_func: u32,
-    /// GL_DEPTH_TEXTURE_MODE (GL_LUMINANCE, GL_INTENSITY or GL_ALPHA).
+    /// GL_DEPTH_TEXTURE_MODE (GL_LUMINANCE, GL_INTENSITY, GL_ALPHA or GL_RED).
     pub depth_texture_mode: u32,
 }
 
@@ -202,7 +202,7 @@ fn translate_border(c: [f32; 4], base: BaseFormat) -> [f32; 4] {
 }
 
 /// The view swizzle: identity for colour formats; GL_DEPTH_TEXTURE_MODE for depth formats
-/// (LUMINANCE XXX1, INTENSITY XXXX, ALPHA 000X).
+/// (LUMINANCE XXX1, INTENSITY XXXX, ALPHA 000X, RED X001).
 fn view_swizzle(format: Format, mode: u32) -> [Swizzle; 4] {
     use Swizzle::*;
     if !format.is_depth() {
@@ -211,6 +211,7 @@ fn view_swizzle(format: Format, mode: u32) -> [Swizzle; 4] {
     match mode {
         gl::INTENSITY => [Channel(0); 4],
         gl::ALPHA => [Zero, Zero, Zero, Channel(0)],
+        gl::RED => [Channel(0), Zero, Zero, One],
         _ => [Channel(0), Channel(0), Channel(0), One],
     }
 }
