@@ -577,15 +577,10 @@ pub fn rect(c: &mut OsContext, x1: f32, y1: f32, x2: f32, y2: f32) -> Result<(),
     Ok(())
 }
 
-/// Names of the capabilities the core accepts but does not render (gl::UNIMPLEMENTED_CAPS,
-/// gl::texture::query::UNRENDERED_TEXTURE_CAPS).
+/// Names of the capabilities the core accepts but does not render (gl::UNIMPLEMENTED_CAPS).
 fn cap_name(cap: GLenum) -> String {
     let n = match cap {
         GL_FOG => "GL_FOG",
-        GL_TEXTURE_1D => "GL_TEXTURE_1D",
-        GL_TEXTURE_2D => "GL_TEXTURE_2D",
-        GL_TEXTURE_3D => "GL_TEXTURE_3D",
-        GL_TEXTURE_CUBE_MAP => "GL_TEXTURE_CUBE_MAP",
         GL_STENCIL_TEST => "GL_STENCIL_TEST",
         GL_POINT_SMOOTH => "GL_POINT_SMOOTH",
         GL_LINE_SMOOTH => "GL_LINE_SMOOTH",
@@ -600,7 +595,6 @@ fn cap_name(cap: GLenum) -> String {
         c if (GL_CLIP_PLANE0..=GL_CLIP_PLANE5).contains(&c) => {
             return format!("GL_CLIP_PLANE{}", c - GL_CLIP_PLANE0)
         }
-        c if (GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q).contains(&c) => "GL_TEXTURE_GEN_*",
         _ => return format!("0x{cap:04X}"),
     };
     n.to_string()
@@ -612,8 +606,7 @@ static NOTED_CAPS: std::sync::Mutex<Vec<GLenum>> = std::sync::Mutex::new(Vec::ne
 /// render (fog, texturing, stencil test, …), so the user knows why the image lacks it.
 pub unsafe fn glEnable(cap: GLenum) {
     call("glEnable", |c| {
-        let unrendered = gl::UNIMPLEMENTED_CAPS.contains(&cap)
-            || gl::texture::query::UNRENDERED_TEXTURE_CAPS.contains(&cap);
+        let unrendered = gl::UNIMPLEMENTED_CAPS.contains(&cap);
         if unrendered && !crate::entry::quiet() {
             let mut noted = NOTED_CAPS.lock().unwrap_or_else(|e| e.into_inner());
             if !noted.contains(&cap) {

@@ -9,19 +9,6 @@ use crate::context::Context;
 use crate::enums::*;
 use crate::types::*;
 
-/// Texture capabilities whose state is kept but which the fragment pipeline does not render
-/// yet (sampling is integrated separately, issue 22): the C layer notes them on stderr.
-pub const UNRENDERED_TEXTURE_CAPS: &[GLenum] = &[
-    GL_TEXTURE_1D,
-    GL_TEXTURE_2D,
-    GL_TEXTURE_3D,
-    GL_TEXTURE_CUBE_MAP,
-    GL_TEXTURE_GEN_S,
-    GL_TEXTURE_GEN_T,
-    GL_TEXTURE_GEN_R,
-    GL_TEXTURE_GEN_Q,
-];
-
 /// The compressed formats llvmpipe lists (GL_COMPRESSED_TEXTURE_FORMATS): FXT1, S3TC
 /// (without RGBA DXT1), ETC2/EAC.
 pub const COMPRESSED_FORMATS: [i64; 12] = [
