@@ -121,6 +121,38 @@ impl CompressedFormat {
         out
     }
 
+    /// [`CompressedFormat::decode`] with Mesa's reference interpolation for the channel
+    /// blocks (texcompress_rgtc_tmp.h), as glGetTexImage of LATC2 returns it.
+    pub fn decode_reference(self, blocks: &[u8], w: u32, h: u32, depth: u32) -> Vec<[u8; 4]> {
+        let (bw, bh) = (w.div_ceil(4) as usize, h.div_ceil(4) as usize);
+        let slice = bw * bh * self.block_bytes();
+        let mut out = Vec::with_capacity((w * h * depth) as usize);
+        for z in 0..depth as usize {
+            for y in 0..h as usize {
+                for x in 0..w as usize {
+                    let off = z * slice + ((y / 4) * bw + x / 4) * self.block_bytes();
+                    let mut b = [0u8; 16];
+                    for (k, v) in b.iter_mut().enumerate().take(self.block_bytes()) {
+                        *v = blocks.get(off + k).copied().unwrap_or(0);
+                    }
+                    let (i, j) = (x & 3, y & 3);
+                    out.push(match self {
+                        CompressedFormat::Latc1 => {
+                            let l = alpha_block_reference(&b[..8], i, j);
+                            [l, l, l, 255]
+                        }
+                        CompressedFormat::Latc2 => {
+                            let l = alpha_block_reference(&b[..8], i, j);
+                            [l, l, l, alpha_block_reference(&b[8..16], i, j)]
+                        }
+                        _ => self.texel(&b, i, j),
+                    });
+                }
+            }
+        }
+        out
+    }
+
     /// Texel (i, j) of one block.
     fn texel(self, b: &[u8; 16], i: usize, j: usize) -> [u8; 4] {
         use CompressedFormat::*;
@@ -151,9 +183,12 @@ impl CompressedFormat {
     }
 }
 
-/// dxt135_decode_imageblock: a 4-colour (or, for DXT1 with c0 ≤ c1, 3-colour plus black or
-/// transparent) block's texel, colours expanded from 5:6:5 by bit replication and
-/// interpolated in integers.
+/// A DXT1/3/5 colour block's texel as llvmpipe's sampler decodes it (gallivm
+/// lp_bld_format_s3tc.c s3tc_dxt1_full_to_rgba_aos, n = 4): colours expanded from 5:6:5 by
+/// bit replication; 4-colour blocks interpolate each 8-bit channel as
+/// `c0 + floor(85·(c1 − c0) / 256)` and `c0 + floor(170·(c1 − c0) / 256)` (lp_build_lerp23),
+/// 3-colour DXT1 blocks average with rounding up (pavgb) and code 3 is black (transparent
+/// for DXT1 RGBA). texcompress_s3tc_tmp.h's `(2·c0 + c1) / 3` differs by up to 1 LSB.
 fn dxt135(b: &[u8], i: usize, j: usize, dxt_type: u32) -> [u8; 4] {
     let c0 = u16::from_le_bytes([b[0], b[1]]) as u32;
     let c1 = u16::from_le_bytes([b[2], b[3]]) as u32;
@@ -168,13 +203,19 @@ fn dxt135(b: &[u8], i: usize, j: usize, dxt_type: u32) -> [u8; 4] {
     };
     let (e0, e1) = (exp(c0), exp(c1));
     let four = dxt_type > 1 || c0 > c1;
+    let lerp = |w: i32| -> [u32; 3] {
+        std::array::from_fn(|k| {
+            let d = e1[k] as i32 - e0[k] as i32;
+            (e0[k] as i32 + (w * d).div_euclid(256)) as u32
+        })
+    };
     let mut a = 255u8;
     let rgb: [u32; 3] = match code {
         0 => e0,
         1 => e1,
-        2 if four => std::array::from_fn(|k| (e0[k] * 2 + e1[k]) / 3),
-        2 => std::array::from_fn(|k| (e0[k] + e1[k]) / 2),
-        _ if four => std::array::from_fn(|k| (e0[k] + e1[k] * 2) / 3),
+        2 if four => lerp(85),
+        2 => std::array::from_fn(|k| (e0[k] + e1[k] + 1) >> 1),
+        _ if four => lerp(170),
         _ => {
             if dxt_type == 1 {
                 a = 0;
@@ -185,8 +226,37 @@ fn dxt135(b: &[u8], i: usize, j: usize, dxt_type: u32) -> [u8; 4] {
     [rgb[0] as u8, rgb[1] as u8, rgb[2] as u8, a]
 }
 
-/// A DXT5 alpha / RGTC channel block's texel (unsigned).
+/// A DXT5 alpha / RGTC channel block's texel (unsigned) as llvmpipe decodes it
+/// (lp_bld_format_s3tc.c s3tc_dxt5_alpha_channel, lp_build_lerpdxta): codes 2… interpolate
+/// `a0 + ((u16)((a1 − a0)·w) >> 8)` in 8 bits with `w = (W·(code − 1)) >> 6`,
+/// W = 255·64/7 when a0 > a1, else 255·64/5 (codes 6 and 7 then 0 and 255).
 fn alpha_block(b: &[u8], i: usize, j: usize) -> u8 {
+    let (a0, a1) = (b[0] as u32, b[1] as u32);
+    let bit_pos = (j * 4 + i) * 3;
+    let low = b[2 + bit_pos / 8] as u32;
+    let high = if 3 + bit_pos / 8 < 8 {
+        b[3 + bit_pos / 8] as u32
+    } else {
+        0
+    };
+    let code = ((low >> (bit_pos & 7)) | (high << (8 - (bit_pos & 7)))) & 7;
+    let lerp = |big: u32| -> u32 {
+        let w = (big * (code - 1)) >> 6;
+        let d = (a1 as i32 - a0 as i32) as u32;
+        (a0 + ((d.wrapping_mul(w) & 0xffff) >> 8)) & 0xff
+    };
+    (match code {
+        0 => a0,
+        1 => a1,
+        _ if a0 > a1 => lerp(255 * 64 / 7),
+        _ if code < 6 => lerp(255 * 64 / 5),
+        6 => 0,
+        _ => 255,
+    }) as u8
+}
+
+/// [`alpha_block`] with texcompress_rgtc_tmp.h's integer interpolation.
+fn alpha_block_reference(b: &[u8], i: usize, j: usize) -> u8 {
     let (a0, a1) = (b[0] as u32, b[1] as u32);
     let bit_pos = (j * 4 + i) * 3;
     let low = b[2 + bit_pos / 8] as u32;

@@ -211,7 +211,20 @@ impl Context {
         }
         let texels = match &img.data {
             Some(ImageData::Plain(i)) => i.clone(),
-            Some(ImageData::Compressed { decoded, .. }) => decoded.clone(),
+            Some(ImageData::Compressed { blocks, decoded }) => match img.format {
+                // LATC2 reads back with texcompress_rgtc_tmp.h's interpolation, not the
+                // sampler's (tex_compressed_decode).
+                TexFormat::Compressed(c @ super::compressed::CompressedFormat::Latc2) => {
+                    let [w, h, d] = img.size();
+                    let rgba = c.decode_reference(blocks, w, h, d);
+                    std::sync::Arc::new(Image::new(
+                        c.decoded_format(),
+                        [w, h, d],
+                        raster::texture::Source::Rgba8(&rgba),
+                    ))
+                }
+                _ => decoded.clone(),
+            },
             None => return,
         };
         let compressed = matches!(img.format, TexFormat::Compressed(_));
