@@ -25,8 +25,14 @@ pub enum ArraySource {
     /// Bytes owned by the context.
     Owned(Arc<[u8]>),
     /// A caller-owned address (the C ABI's pointer, kept for glGetPointerv); its bytes are
-    /// passed in at draw time.
+    /// passed in at draw time. Given to gl*Pointer while a buffer is bound to
+    /// GL_ARRAY_BUFFER, it is an offset into that buffer and becomes [`ArraySource::Buffer`].
     Client(usize),
+    /// Bytes of a buffer object from `offset` on (GL 1.5 §2.9.1), read at each draw.
+    Buffer {
+        bound: crate::buffer::Bound,
+        offset: usize,
+    },
 }
 
 impl ArraySource {
@@ -43,6 +49,7 @@ impl ArraySource {
     pub fn address(&self) -> usize {
         match self {
             ArraySource::Client(a) => *a,
+            ArraySource::Buffer { offset, .. } => *offset,
             _ => 0,
         }
     }
@@ -97,6 +104,10 @@ pub struct ClientArrays {
     pub index: ArrayPointer,
     pub fog_coord: ArrayPointer,
     pub edge_flag: ArrayPointer,
+    /// GL_ARRAY_BUFFER's binding (what gl*Pointer calls capture).
+    pub array_buffer: Option<crate::buffer::Bound>,
+    /// GL_ELEMENT_ARRAY_BUFFER's binding (where glDrawElements reads indices).
+    pub element_buffer: Option<crate::buffer::Bound>,
 }
 
 impl Default for ClientArrays {
@@ -111,6 +122,8 @@ impl Default for ClientArrays {
             index: ArrayPointer::new(1),
             fog_coord: ArrayPointer::new(1),
             edge_flag: ArrayPointer::new(1),
+            array_buffer: None,
+            element_buffer: None,
         }
     }
 }
@@ -119,6 +132,21 @@ impl ClientArrays {
     /// The texture-coordinate array of the client-active unit.
     pub fn active_tex_coord(&self) -> &ArrayPointer {
         &self.tex_coord[self.client_active_texture]
+    }
+
+    /// Every array pointer.
+    pub(crate) fn pointers_mut(&mut self) -> impl Iterator<Item = &mut ArrayPointer> {
+        [
+            &mut self.vertex,
+            &mut self.normal,
+            &mut self.color,
+            &mut self.secondary_color,
+            &mut self.index,
+            &mut self.fog_coord,
+            &mut self.edge_flag,
+        ]
+        .into_iter()
+        .chain(self.tex_coord.iter_mut())
     }
 }
 
@@ -234,6 +262,40 @@ struct Fetch<'a> {
     normal: Option<&'a [u8]>,
     color: Option<&'a [u8]>,
     secondary: Option<&'a [u8]>,
+    /// Per texture coordinate unit.
+    tex: [Option<&'a [u8]>; crate::texture::MAX_TEXTURE_COORD_UNITS],
+}
+
+impl Fetch<'_> {
+    fn any_tex(&self) -> bool {
+        self.tex.iter().any(Option::is_some)
+    }
+}
+
+/// Each unit's texture coordinates of one vertex.
+pub(crate) type TexCoords = [Vec4; crate::texture::MAX_TEXTURE_COORD_UNITS];
+
+/// The texture coordinates of element `i`: the enabled arrays' (missing components 0, 0, 1
+/// as §2.8 says), the current ones elsewhere; None when an array is too short for it.
+fn element_tex(
+    a: &ClientArrays,
+    current: &TexCoords,
+    f: &Fetch<'_>,
+    i: usize,
+) -> Option<TexCoords> {
+    let mut out = *current;
+    for (u, b) in f.tex.iter().enumerate() {
+        let Some(b) = b else { continue };
+        let p = &a.tex_coord[u];
+        if p.bytes_needed(i) > b.len() {
+            return None;
+        }
+        let mut v = [0.0, 0.0, 0.0, 1.0];
+        let n = p.size as usize;
+        read_components(b, p, i, n, false, &mut v[..n]);
+        out[u] = Vec4::from_array(v);
+    }
+    Some(out)
 }
 
 fn resolve<'a>(p: &'a ArrayPointer, client: Option<&'a [u8]>) -> Option<&'a [u8]> {
@@ -242,7 +304,8 @@ fn resolve<'a>(p: &'a ArrayPointer, client: Option<&'a [u8]>) -> Option<&'a [u8]
     }
     match &p.source {
         ArraySource::Owned(b) => Some(b),
-        ArraySource::Client(_) => client,
+        // (Context::with_buffer_arrays puts a buffer's bytes into the client memory.)
+        ArraySource::Client(_) | ArraySource::Buffer { .. } => client,
         ArraySource::None => None,
     }
 }
@@ -288,7 +351,7 @@ impl Context {
             size,
             ty,
             stride,
-            source: src,
+            source: self.array_source(src),
         };
     }
 
@@ -305,7 +368,7 @@ impl Context {
             size: 3,
             ty,
             stride,
-            source: src,
+            source: self.array_source(src),
         };
     }
 
@@ -322,7 +385,7 @@ impl Context {
             size,
             ty,
             stride,
-            source: src,
+            source: self.array_source(src),
         };
     }
 
@@ -345,7 +408,7 @@ impl Context {
             size,
             ty,
             stride,
-            source: src,
+            source: self.array_source(src),
         };
     }
 
@@ -356,6 +419,7 @@ impl Context {
             normal: resolve(&a.normal, mem.normal),
             color: resolve(&a.color, mem.color),
             secondary: resolve(&a.secondary_color, mem.secondary_color),
+            tex: std::array::from_fn(|u| resolve(&a.tex_coord[u], mem.tex_coord[u])),
         })
     }
 
@@ -483,30 +547,55 @@ impl Context {
         mem: &ClientMemory<'_>,
     ) {
         let mut attrs = Vec::new();
+        let mut tcs = Vec::new();
         {
             let Some(f) = self.fetch(mem) else { return };
+            // Texture coordinates are read where they can matter: a wide draw, or a list
+            // (texturing may be on when it is called).
+            let tex = f.any_tex() && (self.list_recording() || self.wide_vertices());
             for i in indices {
                 match self.element_attribs(&f, i) {
                     Some(a) => attrs.push(a),
                     None => return self.set_error(GL_INVALID_OPERATION),
                 }
+                if tex {
+                    match element_tex(&self.arrays, &self.current.tex_coord, &f, i) {
+                        Some(t) => tcs.push(t),
+                        None => return self.set_error(GL_INVALID_OPERATION),
+                    }
+                }
             }
         }
         if self.list_recording() {
             // Arrays are dereferenced when the list is compiled (§5.4).
-            let recorded = attrs.clone();
-            let cmd = move |c: &mut Context| c.draw_attribs(mode, &recorded, DrawPath::Indexed);
+            let (recorded, recorded_tcs) = (attrs.clone(), tcs.clone());
+            let cmd = move |c: &mut Context| {
+                c.draw_attribs(mode, &recorded, &recorded_tcs, DrawPath::Indexed)
+            };
             if self.record_command(Box::new(cmd)) {
                 return;
             }
         }
-        self.draw_attribs(mode, &attrs, path);
+        self.draw_attribs(mode, &attrs, &tcs, path);
     }
 
-    /// Transforms, lights and draws vertices given with their attributes.
-    pub(crate) fn draw_attribs(&mut self, mode: GLenum, attrs: &[VertexAttribs], path: DrawPath) {
+    /// Transforms, lights and draws vertices given with their attributes; `tcs` holds each
+    /// vertex's texture coordinates, or is empty for the current ones.
+    pub(crate) fn draw_attribs(
+        &mut self,
+        mode: GLenum,
+        attrs: &[VertexAttribs],
+        tcs: &[TexCoords],
+        path: DrawPath,
+    ) {
         let verts = if self.wide_vertices() {
-            let wide = attrs.iter().map(|a| self.process_vertex_wide(a)).collect();
+            let prog = self.wide_vertex_program();
+            let current = self.current.tex_coord;
+            let wide = attrs
+                .iter()
+                .enumerate()
+                .map(|(k, a)| prog.run_wide(a, tcs.get(k).unwrap_or(&current)))
+                .collect();
             crate::assembly::Verts::Wide(wide)
         } else {
             let mut verts = Vec::new();
@@ -552,12 +641,14 @@ impl Context {
             return;
         }
         let first = first as usize;
-        self.draw_indices(
-            mode,
-            first..first + count as usize,
-            DrawPath::Sequential,
-            mem,
-        );
+        self.with_buffer_arrays(mem, |c, mem| {
+            c.draw_indices(
+                mode,
+                first..first + count as usize,
+                DrawPath::Sequential,
+                mem,
+            )
+        });
     }
 
     /// glDrawElements with context-owned arrays; `indices` holds the native-endian index bytes.
@@ -622,11 +713,32 @@ impl Context {
     /// [`Context::draw_elements_client`] once the indices are u32 (mode, count and type
     /// checked).
     fn draw_u32_indices(&mut self, mode: GLenum, idx: &[u32], mem: &ClientMemory<'_>) {
-        if self.list_recording() || self.wide_vertices() {
-            let it = idx.iter().map(|&i| i as usize);
-            return self.draw_indices(mode, it, DrawPath::Indexed, mem);
+        self.with_buffer_arrays(mem, |c, mem| {
+            if c.list_recording() || c.wide_vertices() {
+                let it = idx.iter().map(|&i| i as usize);
+                return c.draw_indices(mode, it, DrawPath::Indexed, mem);
+            }
+            c.draw_indexed_cached(mode, idx, mem);
+        })
+    }
+
+    /// glDrawElements whose `indices` is an offset into the buffer bound to
+    /// GL_ELEMENT_ARRAY_BUFFER (the Rust API's form of a C call with a bound index buffer);
+    /// without one, GL_INVALID_OPERATION.
+    pub fn draw_elements_offset(
+        &mut self,
+        mode: GLenum,
+        count: GLsizei,
+        ty: GLenum,
+        offset: usize,
+    ) {
+        let len = (count.max(0) as usize).saturating_mul(type_size(ty));
+        match self.element_buffer_bytes(offset, len) {
+            Some(bytes) if bytes.len() == len => self.draw_elements(mode, count, ty, &bytes),
+            // A range outside the store draws nothing (after the usual checks).
+            Some(_) => self.draw_elements(mode, count.min(0), ty, &[]),
+            None => self.set_error(GL_INVALID_OPERATION),
         }
-        self.draw_indexed_cached(mode, idx, mem);
     }
 
     /// glDrawElements outside list compilation: each distinct element is transformed and lit
@@ -635,7 +747,7 @@ impl Context {
     /// the same as processing every index.
     fn draw_indexed_cached(&mut self, mode: GLenum, idx: &[u32], mem: &ClientMemory<'_>) {
         if idx.is_empty() {
-            return self.draw_attribs(mode, &[], DrawPath::Indexed);
+            return self.draw_attribs(mode, &[], &[], DrawPath::Indexed);
         }
         let range = |idx: &[u32]| {
             idx.iter()
@@ -776,13 +888,25 @@ impl Context {
         if i < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
-        let attrs = {
+        self.with_buffer_arrays(mem, |c, mem| c.array_element_in(i, mem))
+    }
+
+    fn array_element_in(&mut self, i: GLint, mem: &ClientMemory<'_>) {
+        let (attrs, tc) = {
             let Some(f) = self.fetch(mem) else { return };
-            self.element_attribs(&f, i as usize)
+            let tc = f
+                .any_tex()
+                .then(|| element_tex(&self.arrays, &self.current.tex_coord, &f, i as usize));
+            (self.element_attribs(&f, i as usize), tc)
         };
-        let Some(a) = attrs else {
+        let (Some(a), Some(tc)) = (attrs, tc.unwrap_or(Some(self.current.tex_coord))) else {
             return self.set_error(GL_INVALID_OPERATION);
         };
+        for (u, t) in tc.iter().enumerate() {
+            if self.arrays.tex_coord[u].enabled {
+                self.multi_tex_coord_4f(GL_TEXTURE0 + u as GLenum, t.x, t.y, t.z, t.w);
+            }
+        }
         // Element values become current, as the equivalent immediate-mode calls would (and
         // those calls are what a display list records).
         if self.arrays.normal.enabled {
@@ -863,6 +987,7 @@ impl Context {
         if self.inside_begin_end_else_flush() {
             return;
         }
+        let src = self.array_source(src);
         if stride < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
@@ -876,6 +1001,10 @@ impl Context {
         };
         let at = |off: usize| match &src {
             ArraySource::Client(a) => ArraySource::Client(a + off),
+            ArraySource::Buffer { bound, offset } => ArraySource::Buffer {
+                bound: bound.clone(),
+                offset: offset + off,
+            },
             ArraySource::Owned(b) => ArraySource::Owned(b.get(off..).unwrap_or(&[]).into()),
             ArraySource::None => ArraySource::None,
         };

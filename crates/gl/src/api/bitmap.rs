@@ -6,8 +6,9 @@
 //! bitmap's colour and depth and drawn at the next flush with the state of the last
 //! glBitmap call.
 //!
-//! Bitmap fragments are textured (§3.7) with the current texture coordinates:
-//! [`Context::pixel_texturing`].
+//! Bitmap fragments are textured with each unit's current texture coordinates (not the
+//! raster position's, and without the texture matrix, as Mesa's st draws them) and fogged with
+//! fog coordinate 0 ([`PixelDrawState::tex`]).
 
 use std::sync::Arc;
 
@@ -31,8 +32,10 @@ pub(crate) struct PixelDrawState {
     pub st: raster::RasterState,
     /// The current secondary colour when the colour sum is enabled.
     pub secondary: Option<[f32; 3]>,
-    /// Texturing and fog of the fragments ([`Context::pixel_texturing`]).
-    pub tex: Option<PixelTexturing>,
+    /// The texture coordinates the fragments are textured with: each unit's current ones,
+    /// without the texture matrix (Mesa's st draws pixel rectangles as quads carrying the
+    /// current coordinates, not the raster position's; docs/mesa-findings.md "Pixel path").
+    pub tex: [[f32; 4]; crate::texture::MAX_TEXTURE_COORD_UNITS],
 }
 
 /// Bitmaps gathered but not yet drawn (st_cb_bitmap.c's cache).
@@ -62,14 +65,6 @@ impl Bits {
     }
 }
 
-/// The texturing of a pixel rectangle's fragments: the draw's fragment program and each
-/// unit's one texel.
-#[derive(Clone, Debug)]
-pub(crate) struct PixelTexturing {
-    prog: std::sync::Arc<raster::fragment::program::FragmentProgram>,
-    texels: [[f32; 4]; raster::fragment::texenv::MAX_TEXTURE_UNITS],
-}
-
 impl Context {
     /// The per-fragment state of a pixel operation now.
     pub(crate) fn pixel_draw_state(&self) -> PixelDrawState {
@@ -79,49 +74,7 @@ impl Context {
                 .raster
                 .color_sum
                 .then(|| self.current.secondary_color.truncate().to_array()),
-            tex: self.pixel_texturing(),
-        }
-    }
-
-    /// The texturing of the fragments of a pixel rectangle (GL 2.1 §3.6.4, §3.7), when a
-    /// unit textures or fog is on: each unit samples its current texture coordinates, without the
-    /// texture matrix (one texel for the whole rectangle); fog uses fog coordinate 0.
-    /// Mesa's fixed-function fragment program reads the current coordinates as a constant
-    /// only while they cannot vary (no texgen, identity texture matrix, no varying texcoord
-    /// in the last draw); otherwise glBitmap samples the bitmap's own cache coordinates,
-    /// which is not reproduced (docs/mesa-findings.md "Textured pixel rectangles").
-    pub(crate) fn pixel_texturing(&self) -> Option<PixelTexturing> {
-        let prog = self.fragment_program()?;
-        Some(self.pixel_texels(prog))
-    }
-
-    /// `prog` with each unit's texel at the current texture coordinates. A bitmap batch
-    /// keeps the program of its last glBitmap call but samples the coordinates current when
-    /// it is drawn (Mesa reads them as constants at the draw).
-    fn pixel_texels(
-        &self,
-        prog: std::sync::Arc<raster::fragment::program::FragmentProgram>,
-    ) -> PixelTexturing {
-        let mut texels = [[0.0f32; 4]; raster::fragment::texenv::MAX_TEXTURE_UNITS];
-        for u in &prog.units {
-            let quad = [self.current.tex_coord[u.unit].to_array(); 4];
-            let unit = raster::texture::Unit::new(&u.texture, &u.sampler);
-            texels[u.unit] = unit.sample_quad(&quad, Some(&quad))[0];
-        }
-        PixelTexturing { prog, texels }
-    }
-
-    /// A pixel-rectangle fragment's colour after the texture environments and fog of
-    /// `tx` ([`Context::pixel_texturing`]); unchanged without texturing. The colour sum is
-    /// left to the fragment writer.
-    pub(crate) fn pixel_texture_hook(
-        &self,
-        tx: &Option<PixelTexturing>,
-        color: [f32; 4],
-    ) -> [f32; 4] {
-        match tx {
-            Some(t) => t.prog.program.eval(color, None, &t.texels, 0.0),
-            None => color,
+            tex: self.current.tex_coord.map(|t| t.to_array()),
         }
     }
 
@@ -342,14 +295,11 @@ impl Context {
         size: (i32, i32),
     ) {
         self.fb_generation += 1;
-        let tx = state
-            .tex
-            .as_ref()
-            .map(|t| self.pixel_texels(t.prog.clone()));
-        let color = self.pixel_texture_hook(&tx, color.to_array());
+        let color = color.to_array();
         self.join_raster();
         let fb = self.fb.get_mut();
-        let mut wr = raster::fragment::pixels::PixelWriter::new(fb, &state.st);
+        let mut wr =
+            raster::fragment::pixels::PixelWriter::new(fb, &state.st).with_inputs(&state.tex, 0.0);
         let Some((x0, y0, x1, y1)) = wr.region() else {
             return;
         };

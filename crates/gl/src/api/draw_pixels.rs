@@ -6,8 +6,9 @@
 //! stencil images write stencil under the write mask only. glCopyPixels blits when nothing
 //! can change the pixels, else draws its source through the same quad.
 //!
-//! The fragments are textured with the current texture coordinates
-//! ([`Context::pixel_texturing`]).
+//! The fragments are textured with each unit's current texture coordinates and fogged with
+//! fog coordinate 0 (`raster::fragment::pixels::PixelWriter::with_inputs`), as Mesa's st
+//! draws them.
 
 use std::sync::Arc;
 
@@ -323,20 +324,16 @@ impl Context {
             t.zoom[0],
             t.zoom[1],
         );
-        let tx = state.tex.clone();
-        let raster_color = self.pixel_texture_hook(&tx, self.raster_pos.color.to_array());
+        let raster_color = self.raster_pos.color.to_array();
         let stencil_mask = self.raster.stencil_write_mask as u8;
         let depth_mask = self.raster.depth_mask;
         // Colour images: the fragment-shader transfer of each sampled texel.
         let colors: Vec<[f32; 4]> = match &*tex {
-            Texels::Index(v) => v.iter().map(|&c| self.pixel_texture_hook(&tx, c)).collect(),
+            Texels::Index(v) => v.clone(),
             Texels::Color(v) => {
                 let maps = &self.pixel.maps;
                 v.iter()
-                    .map(|&c| {
-                        let c = transfer::shader_color(&t, maps, c, (w, h), |c, r| v[r * w + c]);
-                        self.pixel_texture_hook(&tx, c)
-                    })
+                    .map(|&c| transfer::shader_color(&t, maps, c, (w, h), |c, r| v[r * w + c]))
                     .collect()
             }
             _ => Vec::new(),
@@ -344,7 +341,7 @@ impl Context {
         self.join_raster();
         let fb = self.fb.get_mut();
         let depth_bits = fb.depth_bits();
-        let mut wr = PixelWriter::new(fb, &state.st);
+        let mut wr = PixelWriter::new(fb, &state.st).with_inputs(&state.tex, 0.0);
         let Some((rx0, ry0, rx1, ry1)) = wr.region() else {
             return;
         };
@@ -512,11 +509,20 @@ impl Context {
     /// The quad path of glCopyPixels: the source (inside the read buffer) copied to a
     /// temporary image, then drawn like glDrawPixels with t inverted.
     fn quad_copy(&mut self, sx: GLint, sy: GLint, w: GLsizei, h: GLsizei, ty: GLenum) {
+        // st_CopyPixels: a source entirely outside the read buffer draws nothing
+        // (_mesa_clip_readpixels fails); a partly outside one draws the whole rectangle.
+        let (fw, fh) = {
+            let info = self.fb.info();
+            (info.width as i64, info.height as i64)
+        };
+        let (sx64, sy64) = (sx as i64, sy as i64);
+        if sx64 >= fw || sy64 >= fh || sx64 + w as i64 <= 0 || sy64 + h as i64 <= 0 {
+            return;
+        }
         let rp = self.raster_pos.position;
         let t = self.pixel.transfer;
         let state = self.pixel_draw_state();
-        let tx = state.tex.clone();
-        let current = self.pixel_texture_hook(&tx, self.current.color.to_array());
+        let current = self.current.color.to_array();
         let stencil_mask = self.raster.stencil_write_mask as u8;
         let depth_mask = self.raster.depth_mask;
         let (wu, hu) = (w as usize, h as usize);
@@ -559,19 +565,31 @@ impl Context {
                 let c = transfer::shader_color(&t, maps, *v, (wu, hu), |c, r| {
                     tex[(hu - 1 - r) * wu + c]
                 });
-                *v = self.pixel_texture_hook(&tx, c);
+                *v = c;
             }
         }
+        let depth_bits = self.fb.info().depth_bits;
         let fb = self.fb.get_mut();
         let rect =
             PixelRect::new_copy(fw as i32, fh as i32, rp.x, rp.y, w, h, t.zoom[0], t.zoom[1]);
         let zoom1 = t.zoom == [1.0, 1.0];
-        let mut wr = PixelWriter::new(fb, &state.st);
+        let mut wr = PixelWriter::new(fb, &state.st).with_inputs(&state.tex, 0.0);
         let Some((rx0, ry0, rx1, ry1)) = wr.region() else {
             return;
         };
         let (bx0, by0, bx1, by1) = rect.bounds();
         let zf = wr.depth_fixed(quad_depth(rp.z));
+        // Depth copies go through a texture of the depth buffer's format, twice: the blit of
+        // the source into the temporary texture and the quad each sample the depth as a float
+        // (z / (2^bits - 1) in f32) and store it again (values above about 0.8 grow by 2).
+        let resample = |wr: &PixelWriter, z: u32| {
+            let once = |z: u32| match depth_bits {
+                16 => wr.depth_fixed(z as f32 * (1.0 / 65535.0)),
+                24 => wr.depth_fixed(z as f32 * (1.0 / 16777215.0)),
+                _ => z,
+            };
+            once(once(z))
+        };
         for j in by0.max(ry0)..by1.min(ry1) {
             for i in bx0.max(rx0)..bx1.min(rx1) {
                 let Some((c, r)) = rect.texel(i, j) else {
@@ -586,7 +604,10 @@ impl Context {
                 let k = r * wu + c;
                 match ty {
                     GL_COLOR => wr.fragment(i, j, zf, colors[k], None),
-                    GL_DEPTH => wr.fragment(i, j, depth[k], current, None),
+                    GL_DEPTH => {
+                        let z = resample(&wr, depth[k]);
+                        wr.fragment(i, j, z, current, None)
+                    }
                     GL_STENCIL => wr.stencil(i, j, stencil[k], stencil_mask),
                     _ => {
                         if depth_mask {
@@ -615,7 +636,8 @@ struct Clip {
 /// A stencil texel: the index in 8 bits, through S_TO_S first when `map`.
 fn stencil_texel(maps: &crate::pixel::PixelMaps, s: u32, map: bool) -> u8 {
     if map {
-        maps.stencil(s) as i64 as u8
+        // (GLuint) of the float, then the low byte.
+        crate::convert::c_to_u32(maps.stencil(s) as f64) as u8
     } else {
         s as u8
     }
