@@ -270,13 +270,18 @@ impl Context {
         let Some(b) = self.bitmap_cache.take() else {
             return;
         };
+        // The batch keeps the state of its last glBitmap call, but Mesa reads the texture
+        // coordinates (constants of the fragment program) when the batch is drawn
+        // (docs/mesa-findings.md "Textured pixel rectangles", case tex_bitmap_fog_units).
+        let mut state = b.state.clone();
+        state.tex = self.current.tex_coord.map(|t| t.to_array());
         let bits = &b.bits;
         self.write_bitmap(
             b.x,
             b.y,
             b.z,
             b.color,
-            &b.state,
+            &state,
             |c, r| bits[(r * CACHE_W + c) as usize],
             (CACHE_W, CACHE_H),
         );
