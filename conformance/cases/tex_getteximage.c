@@ -7,6 +7,7 @@ int main(int argc, char **argv) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 3, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, s);
     GLubyte b[256]; GLfloat f[64]; GLushort us[16];
+    memset(us, 0xab, sizeof us); /* the 565 rows are padded to 8 bytes: padding stays 0xabab */
     memset(b, 0xee, sizeof b);
     glGetTexImage(GL_TEXTURE_2D, 0, GL_BGRA, GL_UNSIGNED_BYTE, b);
     printf("BGRA (pack alignment 4):"); for (int i = 0; i < 28; i++) printf(" %u", b[i]); printf("\n");
