@@ -655,10 +655,6 @@ pub fn rect(c: &mut OsContext, x1: f32, y1: f32, x2: f32, y2: f32) -> Result<(),
 fn cap_name(cap: GLenum) -> String {
     let n = match cap {
         GL_FOG => "GL_FOG",
-        GL_TEXTURE_1D => "GL_TEXTURE_1D",
-        GL_TEXTURE_2D => "GL_TEXTURE_2D",
-        GL_TEXTURE_3D => "GL_TEXTURE_3D",
-        GL_TEXTURE_CUBE_MAP => "GL_TEXTURE_CUBE_MAP",
         GL_STENCIL_TEST => "GL_STENCIL_TEST",
         GL_POINT_SMOOTH => "GL_POINT_SMOOTH",
         GL_LINE_SMOOTH => "GL_LINE_SMOOTH",
@@ -672,7 +668,6 @@ fn cap_name(cap: GLenum) -> String {
         c if (GL_CLIP_PLANE0..=GL_CLIP_PLANE5).contains(&c) => {
             return format!("GL_CLIP_PLANE{}", c - GL_CLIP_PLANE0)
         }
-        c if (GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q).contains(&c) => "GL_TEXTURE_GEN_*",
         _ => return format!("0x{cap:04X}"),
     };
     n.to_string()
