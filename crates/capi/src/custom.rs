@@ -880,3 +880,57 @@ pub unsafe fn glFogCoordPointer(type_: GLenum, stride: GLsizei, pointer: *const 
         Ok(())
     })
 }
+
+/// glGetQueryiv: nothing written on error.
+///
+/// # Safety
+/// `params` is null or addresses one writable GLint.
+pub unsafe fn glGetQueryiv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    call("glGetQueryiv", |c| {
+        if let Some(v) = c.core()?.get_query(target, pname) {
+            if params.is_null() {
+                return Err(GL_INVALID_VALUE);
+            }
+            // SAFETY: one GLint (the GL signature).
+            unsafe { params.write_unaligned(v) };
+        }
+        Ok(())
+    })
+}
+
+/// glGetQueryObjectiv: the result clamped to GLint's range; nothing written on error.
+///
+/// # Safety
+/// `params` is null or addresses one writable GLint.
+pub unsafe fn glGetQueryObjectiv(id: GLuint, pname: GLenum, params: *mut GLint) {
+    call("glGetQueryObjectiv", |c| {
+        if let Some(v) = c.core()?.get_query_object(id, pname) {
+            if params.is_null() {
+                return Err(GL_INVALID_VALUE);
+            }
+            // SAFETY: one GLint (the GL signature).
+            unsafe { params.write_unaligned(v.min(i32::MAX as u64) as GLint) };
+        }
+        Ok(())
+    })
+}
+
+/// glGetQueryObjectuiv: the result clamped to GLuint's range; nothing written on error.
+///
+/// # Safety
+/// `params` is null or addresses one writable GLuint.
+pub unsafe fn glGetQueryObjectuiv(id: GLuint, pname: GLenum, params: *mut GLuint) {
+    call("glGetQueryObjectuiv", |c| {
+        if let Some(v) = c.core()?.get_query_object(id, pname) {
+            if params.is_null() {
+                return Err(GL_INVALID_VALUE);
+            }
+            // SAFETY: one GLuint (the GL signature).
+            unsafe { params.write_unaligned(v.min(u32::MAX as u64) as GLuint) };
+        }
+        Ok(())
+    })
+}
+pub use self::glGetQueryObjectiv as glGetQueryObjectivARB;
+pub use self::glGetQueryObjectuiv as glGetQueryObjectuivARB;
+pub use self::glGetQueryiv as glGetQueryivARB;

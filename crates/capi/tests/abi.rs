@@ -300,6 +300,14 @@ fn advertised_extensions_have_their_entry_points() {
                 "glGetBufferPointervARB",
             ],
         ),
+        (
+            "GL_ARB_occlusion_query",
+            &[
+                "glGenQueriesARB",
+                "glBeginQueryARB",
+                "glGetQueryObjectuivARB",
+            ],
+        ),
     ];
     for e in ext.split_whitespace() {
         let Some((_, names)) = entry_points.iter().find(|(n, _)| *n == e) else {

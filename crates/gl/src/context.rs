@@ -141,6 +141,8 @@ pub struct Context {
     /// vertex (dropped at glBegin and when glMaterial or colour material changes the
     /// material inside it: [`Context::settle_vertices`]).
     pub(crate) wide_program: Option<Box<crate::tnl::VertexProgram>>,
+    /// Occlusion query objects and the active query.
+    pub(crate) queries: crate::api::occlusion::Queries,
     /// The last fragment program built and the state it was built for.
     pub(crate) program_cache: std::cell::RefCell<
         Option<(
@@ -214,6 +216,7 @@ impl Context {
             program_cache: Default::default(),
             sampler_views: Default::default(),
             wide_program: None,
+            queries: Default::default(),
         }
     }
 

@@ -402,6 +402,31 @@ pub struct RasterState {
     pub program: Option<std::sync::Arc<crate::fragment::program::FragmentProgram>>,
     /// The fast paths that may draw.
     pub fast: FastPaths,
+    /// The active occlusion query's counter (GL 1.5 §4.1.6.1): every fragment that passes
+    /// the per-fragment tests adds one.
+    pub samples: Option<SampleCounter>,
+}
+
+/// A samples-passed counter shared by the threads drawing a query's primitives.
+#[derive(Clone, Debug, Default)]
+pub struct SampleCounter(pub std::sync::Arc<std::sync::atomic::AtomicU64>);
+
+impl SampleCounter {
+    #[inline]
+    pub fn add(&self, n: u64) {
+        self.0.fetch_add(n, std::sync::atomic::Ordering::Relaxed);
+    }
+
+    pub fn get(&self) -> u64 {
+        self.0.load(std::sync::atomic::Ordering::Relaxed)
+    }
+}
+
+impl PartialEq for SampleCounter {
+    /// The same counter.
+    fn eq(&self, o: &SampleCounter) -> bool {
+        std::sync::Arc::ptr_eq(&self.0, &o.0)
+    }
 }
 
 impl Default for RasterState {
@@ -444,6 +469,7 @@ impl Default for RasterState {
             flat_varyings: usize::MAX,
             program: None,
             fast: FastPaths::default(),
+            samples: None,
         }
     }
 }

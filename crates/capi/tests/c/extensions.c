@@ -28,6 +28,8 @@ static const char *const table[][40] = {
     {"GL_ARB_vertex_buffer_object", "glBindBufferARB", "glDeleteBuffersARB", "glGenBuffersARB",
      "glIsBufferARB", "glBufferDataARB", "glBufferSubDataARB", "glGetBufferSubDataARB", "glMapBufferARB",
      "glUnmapBufferARB", "glGetBufferParameterivARB", "glGetBufferPointervARB"},
+    {"GL_ARB_occlusion_query", "glGenQueriesARB", "glDeleteQueriesARB", "glIsQueryARB", "glBeginQueryARB",
+     "glEndQueryARB", "glGetQueryivARB", "glGetQueryObjectivARB", "glGetQueryObjectuivARB"},
 };
 int main(int argc, char **argv) {
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);

@@ -10,6 +10,7 @@ pub mod fog;
 pub mod lighting;
 pub mod list;
 pub mod matrix;
+pub mod occlusion;
 pub mod pixel_state;
 pub mod pixels;
 pub mod query;

@@ -57,7 +57,7 @@ gl_strings! {
         "GL_EXT_packed_pixels GL_EXT_rescale_normal GL_EXT_separate_specular_color ",
         "GL_ARB_transpose_matrix GL_EXT_multi_draw_arrays GL_EXT_secondary_color ",
         "GL_ARB_window_pos GL_EXT_stencil_wrap GL_ARB_provoking_vertex GL_EXT_provoking_vertex ",
-        "GL_ARB_vertex_buffer_object"
+        "GL_ARB_vertex_buffer_object GL_ARB_occlusion_query"
     );
 }
 

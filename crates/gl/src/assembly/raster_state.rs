@@ -187,6 +187,7 @@ impl Context {
             flat_varyings: self.extras_at(),
             program: self.fragment_program(),
             fast: self.fast_paths,
+            samples: self.queries.counter(),
         }
     }
 }

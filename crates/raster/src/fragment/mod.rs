@@ -110,6 +110,8 @@ pub struct Pipeline {
     pub stipple: Option<PolygonStipple>,
     /// The fragment program of [`ShadeStep::Program`].
     pub program: Option<std::sync::Arc<program::FragmentProgram>>,
+    /// The occlusion query counting the fragments that reach [`Stage::Output`].
+    pub samples: Option<crate::state::SampleCounter>,
 }
 
 impl Pipeline {
@@ -163,6 +165,7 @@ impl Pipeline {
             format,
             stipple: st.polygon_stipple,
             program: st.program.clone(),
+            samples: st.samples.clone(),
         }
     }
 
@@ -228,7 +231,12 @@ impl Pipeline {
                     ref blend,
                     logic,
                     mask,
-                } => ops::write_color(t, idx, c, blend.as_ref(), logic, mask),
+                } => {
+                    if let Some(s) = &self.samples {
+                        s.add(1);
+                    }
+                    ops::write_color(t, idx, c, blend.as_ref(), logic, mask)
+                }
             }
         }
     }
@@ -318,6 +326,10 @@ impl Pipeline {
     /// The depth test of the plain state when this pipeline is one (see
     /// [`Pipeline::plain`]): None without one, else (function, depth writes).
     pub fn plain(&self) -> Option<PlainState> {
+        // The kernels do not count fragments for an occlusion query.
+        if self.samples.is_some() {
+            return None;
+        }
         let rgba8 = self.format == ColorFormat::Rgba8;
         let shading =
             self.shading[..] == [ShadeStep::Colors, ShadeStep::ColorSum, ShadeStep::Clamp][..];
