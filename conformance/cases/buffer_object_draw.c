@@ -58,6 +58,17 @@ int main(int argc, char **argv) {
     for (int i = 0; i < 4; i++) glArrayElement(i);
     glEnd();
     glPopMatrix();
+    /* glMultiDrawElements from the element buffer: entries are offsets, 0 among them */
+    glEnableClientState(GL_COLOR_ARRAY);
+    glBindBuffer(GL_ARRAY_BUFFER, b[0]);
+    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof vtx[0], (void *)8);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    GLsizei counts[2] = {3, 3};
+    const void *offsets[2] = {(void *)0, (void *)6};
+    glPushMatrix(); glTranslatef(0.55f, 0.55f, 0.0f); glScalef(0.4f, 0.4f, 1.0f);
+    glMultiDrawElements(GL_TRIANGLES, counts, GL_UNSIGNED_SHORT, offsets, 2);
+    glPopMatrix();
+    printf("multidraw error 0x%x\n", glGetError());
     GLint bound = -1; glGetIntegerv(GL_COLOR_ARRAY_BUFFER_BINDING, &bound);
     printf("colour array buffer %d\n", bound);
     glGetIntegerv(GL_VERTEX_ARRAY_BUFFER_BINDING, &bound);

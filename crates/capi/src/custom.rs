@@ -378,9 +378,14 @@ pub unsafe fn glMultiDrawElements(
         call("glMultiDrawElements", |_| -> Result<(), GLenum> { Err(e) });
         return;
     }
-    // Client indices (there are no buffer objects): a NULL entry draws nothing at all.
+    // Client indices: a NULL entry draws nothing at all. (With an element buffer bound the
+    // entries are offsets into it, and 0 is one.)
+    let offsets = call("glMultiDrawElements", |c| {
+        Ok(c.core()?.element_buffer_bound())
+    });
     // SAFETY: `drawcount` entries.
-    if !compiling && (0..drawcount as usize).any(|i| unsafe { *indices.add(i) }.is_null()) {
+    let any_null = (0..drawcount as usize).any(|i| unsafe { *indices.add(i) }.is_null());
+    if !compiling && !offsets && any_null {
         return;
     }
     for i in 0..drawcount as usize {

@@ -478,6 +478,12 @@ impl Context {
         }
     }
 
+    /// Whether a buffer is bound to GL_ELEMENT_ARRAY_BUFFER (glDrawElements' `indices` is then
+    /// an offset into it).
+    pub fn element_buffer_bound(&self) -> bool {
+        self.arrays.element_buffer.is_some()
+    }
+
     /// The index bytes of a glDrawElements whose `indices` is an offset into the bound
     /// element array buffer (None when none is bound; an empty list when the range lies
     /// outside the store: nothing is drawn, as Mesa draws nothing from it).
