@@ -3833,6 +3833,7 @@ static void fuzz_call(int f, int exec)
             out_prefill();
             glGetPointerv(a0, a1);
             pr_ret_none();
+            fix_ptr_out();
             pr_outhash(1);
         } else {
             pr_skipped();
@@ -7654,6 +7655,7 @@ static void fuzz_call(int f, int exec)
             out_prefill();
             glGetBufferPointerv(a0, a1, a2);
             pr_ret_none();
+            fix_ptr_out();
             pr_outhash(1);
         } else {
             pr_skipped();

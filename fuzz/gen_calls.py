@@ -341,6 +341,8 @@ def main():
         else:
             w(f"            const void *r = (const void *){call};")
             w("            pr_ret_ptr(r);")
+        if any("* *" in c for c, _ in params):
+            w("            fix_ptr_out();")
         w(f"            pr_outhash({1 if need_out or name == 'glRenderMode' else 0});")
         w("        } else {")
         w("            pr_skipped();")

@@ -6,6 +6,7 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -41,16 +42,37 @@ static uint32_t fnv(const void *p, size_t n, uint32_t h)
     return h;
 }
 
-static unsigned char *fz_area(void)
+#ifndef MAP_FIXED_NOREPLACE
+#define MAP_FIXED_NOREPLACE 0x100000
+#endif
+/* Fixed addresses, so that pointers read back (glGetPointerv) are equal in both processes. */
+static unsigned char *fz_area(int i)
 {
-    void *p = mmap(NULL, AREA_SIZE, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-    if (p == MAP_FAILED) { perror("mmap"); exit(3); }
+    void *want = (void *)(uintptr_t)(0x3F0000000000ull + (uint64_t)i * 0x10000000ull);
+    void *p = mmap(want, AREA_SIZE, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED_NOREPLACE, -1, 0);
+    if (p == MAP_FAILED || p != want) { perror("mmap at a fixed address"); exit(3); }
     return p;
+}
+
+/* A pointer written by glGetPointerv/glGetBufferPointerv that is not in an area (a mapped buffer's
+ * storage) is replaced by 1, so that only its being non-null is compared. */
+static int in_areas(uintptr_t v)
+{
+    return v >= 0x3F0000000000ull && v < 0x3F0000000000ull + 4 * 0x10000000ull;
+}
+static void fix_ptr_out(void)
+{
+    uintptr_t v;
+    memcpy(&v, OUT, sizeof v);
+    if (v && v != (uintptr_t)0xA5A5A5A5A5A5A5A5ull && !in_areas(v)) {
+        v = 1;
+        memcpy(OUT, &v, sizeof v);
+    }
 }
 
 static void fz_setup(void)
 {
-    IN = fz_area(); ZERO = fz_area(); OUT = fz_area(); OUTK = fz_area();
+    IN = fz_area(0); ZERO = fz_area(1); OUT = fz_area(2); OUTK = fz_area(3);
     /* IN: 256 KiB of floats in [-1.5, 1.5], then bytes of a fixed sequence. */
     uint64_t s = 12345;
     float *f = (float *)IN;
