@@ -25,7 +25,7 @@ from pathlib import Path
 FUZZ = Path(__file__).resolve().parent
 ROOT = FUZZ.parent
 DROPIN = ROOT / "target/dropin"
-BUILD = ROOT / "target/fuzz"
+BUILD = Path(os.environ.get("FUZZ_BUILD_DIR", ROOT / "target/fuzz"))
 RUNNER = BUILD / "runner"
 CI_SEEDS, CI_CALLS = 700, 400
 
@@ -154,6 +154,7 @@ def campaign(seeds, calls, jobs, timeout, quiet=False):
     gets = collections.Counter()
     examples = {}
     bad_fixedgl = []
+    mesa_hangs = []
     t0 = time.time()
     with ThreadPoolExecutor(max_workers=jobs) as ex:
         for seed, (ms, ml, _), (fs, fl, fe) in ex.map(lambda s: run_seed(s, calls, timeout), seeds):
@@ -164,6 +165,8 @@ def campaign(seeds, calls, jobs, timeout, quiet=False):
                 last = [ln for ln in fl if ln.strip()][-1:] or [""]
                 bad_fixedgl.append((seed, fs, last[0][:300], fe.strip().splitlines()[-3:]))
             if ms != "ok":
+                if ms == "hang":
+                    mesa_hangs.append(seed)
                 stats["mesa_excluded"] += 1
                 continue
             r = compare(ml, fl)
@@ -182,6 +185,8 @@ def campaign(seeds, calls, jobs, timeout, quiet=False):
             for p in r["get_mism"]:
                 gets[p] += 1
     stats["seconds"] = round(time.time() - t0, 1)
+    if mesa_hangs:
+        print(f"Mesa hung on seeds {mesa_hangs[:20]}")
     return stats, status, first, allm, gets, examples, bad_fixedgl
 
 
