@@ -1360,7 +1360,7 @@ static void fuzz_call(int f, int exec)
     }
     case 57: { /* glDeleteLists */
         GLuint a0 = (GLuint)g_listname();
-        GLsizei a1 = (GLsizei)g_int(0, 0);
+        GLsizei a1 = (GLsizei)g_del_range();
         pr_begin("glDeleteLists");
         pr_uint(a0);
         pr_str(", ");

@@ -249,10 +249,10 @@ def main():
                     ct = "GLint" if ctype in ("GLint", "GLsizei") else "GLuint"
                     enumish = {"param": 1, "internalformat": 2, "components": 2}.get(pn.lower(), 0)
                     if pn in ("list", "range") or pn.endswith("list"):
-                        # glDeleteLists takes any range (Mesa's time is proportional to the lists
-                        # that exist); glGenLists' range creates that many lists, so it stays small.
-                        rb = 0 if name == "glDeleteLists" else bounded
-                        w(f"        {ctype} {v} = ({ctype})g_listname();" if pn != "range" else f"        {ctype} {v} = ({ctype})g_int({rb}, 0);")
+                        # glDeleteLists' range reaches 2^20 (Mesa's time grows with the range:
+                        # INT_MAX takes seconds); glGenLists' range creates that many lists.
+                        rng = "g_del_range()" if name == "glDeleteLists" else f"g_int({bounded}, 0)"
+                        w(f"        {ctype} {v} = ({ctype})g_listname();" if pn != "range" else f"        {ctype} {v} = ({ctype}){rng};")
                     elif ctype == "GLuint" and pn in ("texture", "buffer", "name", "base"):
                         w(f"        {ctype} {v} = ({ctype})g_name();")
                     else:

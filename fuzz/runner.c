@@ -42,6 +42,12 @@ static long long g_int(int bounded, int enumish)
     return (int32_t)g_u64();
 }
 
+static long long g_del_range(void)
+{
+    static const long long big[] = {65536, 1 << 20, -1, INT32_MIN, 1000};
+    return g_below(8) == 0 ? big[g_below(5)] : g_int(1, 0);
+}
+
 static long long g_small_int(int bits, int is_signed)
 {
     uint32_t r = g_below(100);
