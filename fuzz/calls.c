@@ -4279,7 +4279,7 @@ static void fuzz_call(int f, int exec)
     }
     case 224: { /* glPixelStoref */
         GLenum a0 = g_enum(pool_pname, NPOOL(pool_pname));
-        GLfloat a1 = (GLfloat)g_double(1, 1);
+        GLfloat a1 = (GLfloat)g_double(1, 0);
         pr_begin("glPixelStoref");
         pr_hex(a0);
         pr_str(", ");
@@ -4296,7 +4296,7 @@ static void fuzz_call(int f, int exec)
     }
     case 225: { /* glPixelStorei */
         GLenum a0 = g_enum(pool_pname, NPOOL(pool_pname));
-        GLint a1 = (GLint)g_int(1, 1);
+        GLint a1 = (GLint)g_int(1, 0);
         pr_begin("glPixelStorei");
         pr_hex(a0);
         pr_str(", ");

@@ -248,6 +248,8 @@ def main():
                 elif k in ("I", "U"):
                     ct = "GLint" if ctype in ("GLint", "GLsizei") else "GLuint"
                     enumish = {"param": 1, "internalformat": 2, "components": 2}.get(pn.lower(), 0)
+                    if name.startswith("glPixelStore"):
+                        enumish = 0  # pixel-store values are sizes that scale image addresses
                     if pn in ("list", "range") or pn.endswith("list"):
                         # glDeleteLists' range reaches 2^20 (Mesa's time grows with the range:
                         # INT_MAX takes seconds); glGenLists' range creates that many lists.
@@ -259,7 +261,8 @@ def main():
                         w(f"        {ctype} {v} = ({ctype})g_int({bounded}, {enumish});")
                     prints_at[i] = (f'pr_int((long long){v});' if ct == "GLint" else f'pr_uint({v});')
                 elif k == "F":
-                    w(f"        {ctype} {v} = ({ctype})g_double({bounded}, {1 if pn.lower().startswith('param') else 0});")
+                    paramish = 1 if pn.lower().startswith("param") and not name.startswith("glPixelStore") else 0
+                    w(f"        {ctype} {v} = ({ctype})g_double({bounded}, {paramish});")
                     prints_at[i] = (f"pr_float({v});")
                 elif k == "D":
                     w(f"        {ctype} {v} = g_double({bounded}, {1 if pn.lower().startswith('param') else 0});")
