@@ -245,9 +245,10 @@ impl Context {
         self.lists.update_recording();
     }
 
-    /// glEndList.
+    /// glEndList. Inside glBegin/glEnd (a GL_COMPILE_AND_EXECUTE list's glBegin) it raises
+    /// GL_INVALID_OPERATION and still ends the list being compiled, as Mesa's `_mesa_EndList`.
     pub fn end_list(&mut self) {
-        if self.inside_begin_end_else_flush() {
+        if self.inside_begin_end_else_flush() && self.lists.compiling.is_none() {
             return;
         }
         let Some((name, _, cmds)) = self.lists.compiling.take() else {
