@@ -123,7 +123,7 @@ VERTEXISH = re.compile(
 )
 # Calls that size or read memory: their integer sizes stay small (no memory or time bombs).
 BOUNDED = re.compile(
-    r"Tex|Pixel|Bitmap|Copy|Map|Buffer|Lists|Select|Feedback|Draw|Array|Pointer|Element|Accum|Name"
+    r"Tex|Pixel|Bitmap|Copy|Map|Buffer|Lists|Select|Feedback|Draw|Array|Pointer|Element|Accum|Name|Quer"
 )
 SCALAR = {
     "GLenum": "E", "GLint": "I", "GLsizei": "I", "GLuint": "U", "GLfloat": "F", "GLclampf": "F",

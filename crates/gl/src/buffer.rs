@@ -424,6 +424,11 @@ impl Context {
         if self.inside_begin_end_else_flush() {
             return None;
         }
+        // Mesa checks the pname before the buffer (bufferobj.c _mesa_GetBufferPointerv).
+        if pname != GL_BUFFER_MAP_POINTER {
+            self.set_error(GL_INVALID_ENUM);
+            return None;
+        }
         let obj = match self.bound_buffer(target) {
             Ok(o) => o,
             Err(e) => {
@@ -431,10 +436,6 @@ impl Context {
                 return None;
             }
         };
-        if pname != GL_BUFFER_MAP_POINTER {
-            self.set_error(GL_INVALID_ENUM);
-            return None;
-        }
         let o = lock(&obj);
         Some(if o.mapped {
             o.data.as_ptr() as usize
