@@ -936,6 +936,16 @@ pub unsafe fn glGetQueryObjectuiv(id: GLuint, pname: GLenum, params: *mut GLuint
         Ok(())
     })
 }
+pub use self::glCompressedTexImage1D as glCompressedTexImage1DARB;
+pub use self::glCompressedTexImage2D as glCompressedTexImage2DARB;
+pub use self::glCompressedTexImage3D as glCompressedTexImage3DARB;
+pub use self::glCompressedTexSubImage1D as glCompressedTexSubImage1DARB;
+pub use self::glCompressedTexSubImage2D as glCompressedTexSubImage2DARB;
+pub use self::glCompressedTexSubImage3D as glCompressedTexSubImage3DARB;
+pub use self::glFogCoordPointer as glFogCoordPointerEXT;
+pub use self::glGetCompressedTexImage as glGetCompressedTexImageARB;
 pub use self::glGetQueryObjectiv as glGetQueryObjectivARB;
 pub use self::glGetQueryObjectuiv as glGetQueryObjectuivARB;
 pub use self::glGetQueryiv as glGetQueryivARB;
+pub use self::glTexImage3D as glTexImage3DEXT;
+pub use self::glTexSubImage3D as glTexSubImage3DEXT;

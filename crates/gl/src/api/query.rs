@@ -57,7 +57,18 @@ gl_strings! {
         "GL_EXT_packed_pixels GL_EXT_rescale_normal GL_EXT_separate_specular_color ",
         "GL_ARB_transpose_matrix GL_EXT_multi_draw_arrays GL_EXT_secondary_color ",
         "GL_ARB_window_pos GL_EXT_stencil_wrap GL_ARB_provoking_vertex GL_EXT_provoking_vertex ",
-        "GL_ARB_vertex_buffer_object GL_ARB_occlusion_query"
+        "GL_ARB_vertex_buffer_object GL_ARB_occlusion_query ",
+        "GL_ARB_multitexture GL_EXT_fog_coord GL_ARB_point_parameters ",
+        "GL_EXT_point_parameters GL_EXT_blend_color GL_EXT_blend_minmax ",
+        "GL_EXT_blend_func_separate GL_ARB_texture_compression GL_EXT_texture3D ",
+        "GL_EXT_blend_subtract GL_ARB_texture_cube_map GL_EXT_texture_lod_bias ",
+        "GL_ARB_texture_env_combine GL_ARB_texture_env_dot3 GL_ARB_texture_env_crossbar ",
+        "GL_ARB_texture_env_add GL_EXT_texture_env_add GL_EXT_texture_env_combine ",
+        "GL_EXT_texture_env_dot3 GL_ARB_depth_texture GL_ARB_shadow ",
+        "GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat ",
+        "GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp GL_EXT_texture_edge_clamp ",
+        "GL_SGIS_texture_lod GL_ARB_texture_non_power_of_two ",
+        "GL_EXT_texture_compression_s3tc"
     );
 }
 
