@@ -17,7 +17,7 @@ int main(void)
     printf("glIndexMask: 0x%x\n", glGetError());
     printf("after: 0x%x\n", glGetError());
     /* Compiled into a list: the error is raised when the list runs (and at once under
-       GL_COMPILE_AND_EXECUTE); glGetQueryiv executes at once. */
+       GL_COMPILE_AND_EXECUTE); glGetHistogramParameteriv executes at once. */
     glNewList(1, GL_COMPILE);
     glIndexMask(0xf);
     glEndList();
@@ -30,7 +30,7 @@ int main(void)
     printf("compiled and executed: 0x%x\n", glGetError());
     GLint q[1];
     glNewList(3, GL_COMPILE);
-    glGetQueryiv(0x8914 /* GL_SAMPLES_PASSED */, 0x8865 /* GL_CURRENT_QUERY */, q);
+    glGetHistogramParameteriv(0x8024 /* GL_HISTOGRAM */, 0x8026 /* GL_HISTOGRAM_WIDTH */, q);
     glEndList();
     printf("query while compiling: 0x%x\n", glGetError());
     OSMesaDestroyContext(c);
