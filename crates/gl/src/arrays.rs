@@ -348,11 +348,9 @@ impl Context {
         if self.begin_end_nop() {
             return;
         }
-        if !(2..=4).contains(&size) || stride < 0 {
-            return self.set_error(GL_INVALID_VALUE);
-        }
-        if !matches!(ty, GL_SHORT | GL_INT | GL_FLOAT | GL_DOUBLE) {
-            return self.set_error(GL_INVALID_ENUM);
+        let ty_ok = matches!(ty, GL_SHORT | GL_INT | GL_FLOAT | GL_DOUBLE);
+        if !self.pointer_checks(stride, ty_ok, (2..=4).contains(&size)) {
+            return;
         }
         self.arrays.vertex = ArrayPointer {
             enabled: self.arrays.vertex.enabled,
@@ -368,11 +366,9 @@ impl Context {
         if self.begin_end_nop() {
             return;
         }
-        if stride < 0 {
-            return self.set_error(GL_INVALID_VALUE);
-        }
-        if !matches!(ty, GL_BYTE | GL_SHORT | GL_INT | GL_FLOAT | GL_DOUBLE) {
-            return self.set_error(GL_INVALID_ENUM);
+        let ty_ok = matches!(ty, GL_BYTE | GL_SHORT | GL_INT | GL_FLOAT | GL_DOUBLE);
+        if !self.pointer_checks(stride, ty_ok, true) {
+            return;
         }
         self.arrays.normal = ArrayPointer {
             enabled: self.arrays.normal.enabled,
@@ -388,11 +384,8 @@ impl Context {
         if self.begin_end_nop() {
             return;
         }
-        if !(3..=4).contains(&size) || stride < 0 {
-            return self.set_error(GL_INVALID_VALUE);
-        }
-        if type_size(ty) == 0 {
-            return self.set_error(GL_INVALID_ENUM);
+        if !self.pointer_checks(stride, type_size(ty) != 0, (3..=4).contains(&size)) {
+            return;
         }
         self.arrays.color = ArrayPointer {
             enabled: self.arrays.color.enabled,
@@ -415,11 +408,8 @@ impl Context {
         if self.begin_end_nop() {
             return;
         }
-        if !(3..=4).contains(&size) || stride < 0 {
-            return self.set_error(GL_INVALID_VALUE);
-        }
-        if type_size(ty) == 0 {
-            return self.set_error(GL_INVALID_ENUM);
+        if !self.pointer_checks(stride, type_size(ty) != 0, (3..=4).contains(&size)) {
+            return;
         }
         self.arrays.secondary_color = ArrayPointer {
             enabled: self.arrays.secondary_color.enabled,
@@ -430,17 +420,33 @@ impl Context {
         };
     }
 
+    /// The checks of a gl*Pointer call in Mesa's order (varray.c update_array): a negative
+    /// stride records GL_INVALID_VALUE and the pointer is still set, unless the type
+    /// (GL_INVALID_ENUM) or then the size (GL_INVALID_VALUE) is wrong; the first error is
+    /// the one kept. Whether to set the pointer.
+    fn pointer_checks(&mut self, stride: GLsizei, ty_ok: bool, size_ok: bool) -> bool {
+        if stride < 0 {
+            self.set_error(GL_INVALID_VALUE);
+        }
+        if !ty_ok {
+            self.set_error(GL_INVALID_ENUM);
+            return false;
+        }
+        if !size_ok {
+            self.set_error(GL_INVALID_VALUE);
+            return false;
+        }
+        true
+    }
+
     /// glFogCoordPointer (GL 1.4): GL_FLOAT or GL_DOUBLE (GL_HALF_FLOAT, which Mesa also takes,
-    /// is GL_INVALID_ENUM here); a negative stride is GL_INVALID_VALUE.
+    /// is GL_INVALID_ENUM here), checked as [`Context::pointer_checks`] says.
     pub fn fog_coord_pointer(&mut self, ty: GLenum, stride: GLsizei, src: ArraySource) {
         if self.begin_end_nop() {
             return;
         }
-        if stride < 0 {
-            return self.set_error(GL_INVALID_VALUE);
-        }
-        if !matches!(ty, GL_FLOAT | GL_DOUBLE) {
-            return self.set_error(GL_INVALID_ENUM);
+        if !self.pointer_checks(stride, matches!(ty, GL_FLOAT | GL_DOUBLE), true) {
+            return;
         }
         self.arrays.fog_coord = ArrayPointer {
             enabled: self.arrays.fog_coord.enabled,
