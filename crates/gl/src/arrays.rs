@@ -314,7 +314,7 @@ fn resolve<'a>(p: &'a ArrayPointer, client: Option<&'a [u8]>) -> Option<&'a [u8]
 
 impl Context {
     /// glEnableClientState / glDisableClientState.
-    fn client_state(&mut self, array: GLenum, on: bool) {
+    pub(crate) fn client_state(&mut self, array: GLenum, on: bool) {
         if self.begin_end_nop() {
             return;
         }

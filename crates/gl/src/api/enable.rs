@@ -80,6 +80,16 @@ impl Context {
                 self.set_clip_plane_enabled(p, on);
             }
             GL_FOG => self.fog.enabled = on,
+            // Mesa's glEnable/glDisable take the client arrays too, as
+            // glEnable/DisableClientState (case `client_array_caps`).
+            GL_VERTEX_ARRAY
+            | GL_NORMAL_ARRAY
+            | GL_COLOR_ARRAY
+            | GL_INDEX_ARRAY
+            | GL_TEXTURE_COORD_ARRAY
+            | GL_EDGE_FLAG_ARRAY
+            | GL_FOG_COORD_ARRAY
+            | GL_SECONDARY_COLOR_ARRAY => return self.client_state(cap, on),
             _ if UNIMPLEMENTED_CAPS.contains(&cap) || crate::api::eval::is_eval_cap(cap) => {
                 if on {
                     self.other_caps.insert(cap);
