@@ -67,25 +67,9 @@ pub struct SharedBuffers {
 pub type SharedBuffersRef = Arc<Mutex<SharedBuffers>>;
 
 impl SharedBuffers {
-    /// `n` consecutive unused names (after the largest key, else the first free block).
+    /// `n` consecutive unused names, as texture names are found.
     fn free_names(&self, n: u32) -> Option<GLuint> {
-        let max = u32::MAX - 1;
-        if max - n > self.max_key {
-            return Some(self.max_key + 1);
-        }
-        let (mut start, mut count) = (1u32, 0u32);
-        for key in 1..max {
-            if self.names.contains_key(&key) {
-                count = 0;
-                start = key + 1;
-            } else {
-                count += 1;
-                if count == n {
-                    return Some(start);
-                }
-            }
-        }
-        None
+        crate::texture::object::free_key_block(self.max_key, n, |k| self.names.contains_key(&k))
     }
 
     /// The object of `name`, created when it has none.

@@ -224,27 +224,37 @@ impl SharedTextures {
         self.objects.insert(name, t);
     }
 
-    /// `n` new names (Mesa's block after the largest key; or the first free block when the
-    /// key space is exhausted).
+    /// `n` new names ([`free_key_block`]).
     fn free_names(&self, n: u32) -> Option<GLuint> {
-        let max = u32::MAX - 1;
-        if max - n > self.max_key {
-            return Some(self.max_key + 1);
-        }
-        let (mut start, mut count) = (1u32, 0u32);
-        for key in 1..max {
-            if self.objects.contains_key(&key) {
-                count = 0;
-                start = key + 1;
-            } else {
-                count += 1;
-                if count == n {
-                    return Some(start);
-                }
+        free_key_block(self.max_key, n, |k| self.objects.contains_key(&k))
+    }
+}
+
+/// `n` consecutive unused names of a namespace whose largest key is `max_key`: Mesa's
+/// `_mesa_HashFindFreeKeyBlock` (the block after the largest key, or the first free block
+/// when the key space is exhausted).
+pub(crate) fn free_key_block(
+    max_key: GLuint,
+    n: u32,
+    used: impl Fn(GLuint) -> bool,
+) -> Option<GLuint> {
+    let max = u32::MAX - 1;
+    if max - n > max_key {
+        return Some(max_key + 1);
+    }
+    let (mut start, mut count) = (1u32, 0u32);
+    for key in 1..max {
+        if used(key) {
+            count = 0;
+            start = key + 1;
+        } else {
+            count += 1;
+            if count == n {
+                return Some(start);
             }
         }
-        None
     }
+    None
 }
 
 /// A shared namespace handle.
